@@ -1,0 +1,166 @@
+"""The free-body assembler: any :class:`~derive.description.ModelDescription` → equations.
+
+For every generalised coordinate q_j (body heave, pitch, roll) the generalised force is the sum
+of the vertical element forces F_P at the points P they act on, weighted by ∂z_P/∂q_j — for a
+heave coordinate that is the force balance on the body, for pitch and roll the moment balance
+about its CG.  With M from the kinetic energy, the equations of motion are M q'' = Q(q, q', w, u);
+for a mechanically linear model Q = F − C q' − K q and M, C, K, F are extracted exactly by
+differentiation.  The state vector is x = [q, q', w] with w the element and block states.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .description import ModelDescription
+from .kinematics import Kinematics, velocity_symbol
+from .symbols import Quantity, sym
+
+
+@dataclass
+class DerivedModel:
+    """The symbolic result of assembling a description.
+
+    Attributes
+    ----------
+    description : ModelDescription
+    states, inputs, parameters : list of Quantity
+        Order of x, u and p in the generated function ``f(t, x, u, p)``.
+    xdot : sympy.Matrix, shape (nx, 1)
+        State derivative.
+    outputs : list of (Quantity, sympy.Expr)
+        Named outputs.
+    M, C, K, F : sympy.Matrix or None
+        Mass, damping, stiffness matrices and forcing vector when the mechanical part is
+        linear in (q, q'), else None.
+    A, B : sympy.Matrix
+        Jacobians ∂xdot/∂x and ∂xdot/∂u (the state-space form for linear models).
+    linear : bool
+        True when xdot = A x + B u exactly.
+    """
+
+    description: ModelDescription
+    coordinates: list
+    states: list
+    inputs: list
+    parameters: list
+    xdot: sp.Matrix
+    outputs: list
+    M: sp.Matrix | None
+    C: sp.Matrix | None
+    K: sp.Matrix | None
+    F: sp.Matrix | None
+    Q: sp.Matrix
+    A: sp.Matrix
+    B: sp.Matrix
+    linear: bool
+
+    @property
+    def name(self) -> str:
+        """Model name."""
+        return self.description.name
+
+    def symbols(self, quantities) -> list[sp.Symbol]:
+        """SymPy symbols of a list of quantities."""
+        return [q.symbol for q in quantities]
+
+
+def _dedupe(quantities):
+    seen: dict[str, Quantity] = {}
+    for q in quantities:
+        seen.setdefault(q.name, q)
+    return list(seen.values())
+
+
+def assemble(desc: ModelDescription) -> DerivedModel:
+    """Derive the equations of motion of ``desc`` by free-body force balances.
+
+    Parameters
+    ----------
+    desc : ModelDescription
+
+    Returns
+    -------
+    DerivedModel
+    """
+    kin = Kinematics(desc.bodies)
+    coords = [(q, inertia) for b in desc.bodies for q, inertia in b.coordinates()]
+    q = sp.Matrix([c.symbol for c, _ in coords])
+    qd = sp.Matrix([velocity_symbol(c.name) for c, _ in coords])
+
+    # kinetic energy of rigid bodies with CG coordinates -> mass matrix
+    T = sum(sp.Rational(1, 2) * inertia.symbol * velocity_symbol(c.name) ** 2 for c, inertia in coords)
+    M = sp.hessian(T, list(qd))
+
+    # generalised forces from the element loads (force and moment balance per body)
+    Q = sp.zeros(len(coords), 1)
+    for element in desc.elements:
+        for point, force in element.loads(kin):
+            zp = kin.position(point)
+            for j, (c, _) in enumerate(coords):
+                Q[j] += force * sp.diff(zp, c.symbol)
+    Q = Q.applyfunc(sp.expand)
+
+    # internal states of elements and blocks, block substitutions (controller → command input)
+    internal = [st for e in (*desc.elements, *desc.blocks) for st in e.states()]
+    subs: dict[sp.Symbol, sp.Expr] = {}
+    for block in desc.blocks:
+        subs.update({sym(k): v for k, v in block.substitutions(kin).items()})
+    # derivatives of internal states that appear in forces (series jack rate d_dot)
+    rates = {sym(f"{w.name}_dot"): rhs for w, rhs in internal}
+    subs.update(rates)
+
+    def close(expr):
+        # substitute until fixed point (block outputs may reference other block outputs)
+        for _ in range(8):
+            new = expr.xreplace(subs) if hasattr(expr, "xreplace") else expr
+            if new == expr:
+                return new
+            expr = new
+        raise ValueError(f"{desc.name}: substitutions do not terminate")
+
+    Qc = Q.applyfunc(close)
+    w_rhs = sp.Matrix([close(rhs) for _, rhs in internal]) if internal else sp.zeros(0, 1)
+    qdd = sp.Matrix([Qc[j] / M[j, j] for j in range(len(coords))]) if M.is_diagonal() else M.LUsolve(Qc)
+
+    states = [c for c, _ in coords] + [Quantity(f"{c.name}_dot", _rate_unit(c.unit), f"rate of {c.name}")
+                                       for c, _ in coords] + [w for w, _ in internal]
+    x = sp.Matrix([s.symbol for s in states])
+    xdot = sp.Matrix.vstack(qd, qdd, w_rhs)
+
+    inputs = _dedupe([i for e in (*desc.elements, *desc.blocks) for i in e.inputs()])
+    substituted = {str(k) for k in subs}
+    inputs = [i for i in inputs if i.name not in substituted]
+    u = sp.Matrix([i.symbol for i in inputs])
+    parameters = desc.parameters()
+
+    # mechanical M, C, K, F when Q is linear in (q, q')
+    Mm = Cm = Km = Fm = None
+    Kq, Cq = -Q.jacobian(q), -Q.jacobian(qd)
+    if all(sp.diff(e, v) == 0 for e in (*Kq, *Cq) for v in (*q, *qd)):
+        Fq = (Q + Cq * qd + Kq * q).applyfunc(sp.expand)
+        if all(not (Fq[j].free_symbols & set(q) | Fq[j].free_symbols & set(qd)) for j in range(len(coords))):
+            Mm, Cm, Km, Fm = M, Cq, Kq, Fq
+
+    A, B = xdot.jacobian(x), xdot.jacobian(u) if len(u) else sp.zeros(len(x), 0)
+    linear = all(not (e.free_symbols & (set(x) | set(u))) for e in (*A, *B)) and \
+        (xdot - A * x - B * u).applyfunc(sp.expand) == sp.zeros(len(x), 1)
+
+    # outputs: accelerations, element outputs, then the description's named outputs
+    table: dict[str, sp.Expr] = {s.name: s.symbol for s in (*states, *inputs, *parameters)}
+    table.update({f"{c.name}_ddot": qdd[j] for j, (c, _) in enumerate(coords)})
+    element_outputs = {}
+    for e in desc.elements:
+        for name, (qty, expr) in e.outputs(kin).items():
+            element_outputs[name] = (qty, close(expr))
+    table.update({k: v for k, (_, v) in element_outputs.items()})
+    outputs = [(o_qty, sp.expand(o_expr)) for o_qty, o_expr in
+               ((Quantity(o.name, o.unit, o.description), close(sp.sympify(o.expr(table)))) for o in desc.outputs)]
+    return DerivedModel(desc, [c for c, _ in coords], states, inputs, parameters, xdot, outputs,
+                        Mm, Cm, Km, Fm, Qc, A, B, bool(linear))
+
+
+def _rate_unit(unit: str) -> str:
+    return {"m": "m/s", "rad": "rad/s"}.get(unit, f"{unit}/s")

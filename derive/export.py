@@ -1,0 +1,230 @@
+"""Exporter: a :class:`~derive.assemble.DerivedModel` → a readable CasADi Python module.
+
+`regenerate()` writes one module per bundled model plus ``manifest.json`` into ``generated/``;
+the output is deterministic (fixed ordering, no timestamps), so ``check=True`` can compare a
+fresh derivation with the committed files byte for byte.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import tempfile
+from importlib.metadata import version
+from pathlib import Path
+
+import sympy as sp
+
+from .assemble import DerivedModel, assemble
+from .casadi_printer import CasadiPrinter, identifier
+
+FORMAT = 1
+HEADER = "# generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)"
+GENERATED_DIR = Path(__file__).resolve().parent.parent / "generated"
+
+
+def derivation_hash() -> str:
+    """sha256 of every source file of the ``derive`` package (paths and contents, sorted).
+
+    Returns
+    -------
+    str
+        Hex digest; it changes whenever the derivation code changes.
+    """
+    root = Path(__file__).resolve().parent
+    h = hashlib.sha256()
+    for path in sorted(root.rglob("*.py")):
+        h.update(path.relative_to(root).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+def tool_versions() -> dict[str, str]:
+    """Versions of the tools whose output or runtime the generated code depends on."""
+    return {"sympy": sp.__version__, "casadi": version("casadi")}
+
+
+def _table(quantities) -> str:
+    return "".join(f"    ({q.name!r}, {q.unit!r}, {q.description!r}),\n" for q in quantities)
+
+
+def _doc_rows(quantities) -> str:
+    return "".join(f"    {i:<3d} {q.name:<16s} [{q.unit}]  {q.description}\n" for i, q in enumerate(quantities))
+
+
+def _function_body(name: str, model: DerivedModel, exprs: list[tuple[str, object]], inputs: list[str]) -> str:
+    """Source of a builder function returning a named ca.Function of ``inputs``."""
+    printer = CasadiPrinter()
+    flat, shapes = [], []
+    for _, e in exprs:
+        m = e if isinstance(e, sp.MatrixBase) else sp.Matrix([e])
+        shapes.append(m.shape)
+        flat.extend(m)
+    repl, reduced = sp.cse(flat, symbols=sp.numbered_symbols("_w"), optimizations=None, order="canonical")
+    lines = []
+    sizes = {"t": 1, "x": len(model.states), "u": len(model.inputs), "p": len(model.parameters)}
+    for v in inputs:
+        lines.append(f"    _{v} = ca.SX.sym({v!r}, {sizes[v]})")
+    groups = {"x": model.states, "u": model.inputs, "p": model.parameters}
+    for v in inputs:
+        for i, q in enumerate(groups.get(v, ())):
+            lines.append(f"    {identifier(q.name)} = _{v}[{i}]")
+    if "t" in inputs:
+        lines.append("    t = _t[0]")
+    for s, e in repl:
+        lines.append(f"    {s.name} = {printer.doprint(e)}")
+    out_src, k = [], 0
+    for (oname, _), (r, c) in zip(exprs, shapes):
+        entries = [printer.doprint(reduced[k + i]) for i in range(r * c)]
+        k += r * c
+        if (r, c) == (1, 1):
+            src = entries[0]
+        else:
+            rows = ["ca.horzcat(" + ", ".join(entries[i * c:(i + 1) * c]) + ")" for i in range(r)]
+            src = "ca.vertcat(\n        " + ",\n        ".join(rows) + ")" if c > 1 else \
+                "ca.vertcat(\n        " + ",\n        ".join(entries) + ")"
+        if (r, c) != (1, 1) and r * c == 0:
+            src = f"ca.SX({r}, {c})"
+        lines.append(f"    {oname} = {src}")
+        out_src.append(oname)
+    ins = ", ".join(f"_{v}" for v in inputs)
+    lines.append(f"    return ca.Function(\n        {name!r},\n        [{ins}],\n        [{', '.join(out_src)}],"
+                 f"\n        {inputs!r},\n        {[o for o, _ in exprs]!r},\n    )")
+    return "\n".join(lines) + "\n"
+
+
+def render_module(model: DerivedModel, source_hash: str) -> str:
+    """The complete source of the generated module for ``model``.
+
+    Parameters
+    ----------
+    model : DerivedModel
+        Assembled model.
+    source_hash : str
+        :func:`derivation_hash` of the derivation code.
+
+    Returns
+    -------
+    str
+        Python source text (deterministic).
+    """
+    d = model.description
+    tools = tool_versions()
+    outputs = [q for q, _ in model.outputs]
+    dyn = [("xdot", model.xdot)] + [(q.name, e) for q, e in model.outputs]
+    lin = [("A", model.A), ("B", model.B)]
+    parts = [
+        HEADER,
+        f"# model: {d.name}",
+        f"# derivation-sha256: {source_hash}",
+        f"# tools: sympy {tools['sympy']}, casadi {tools['casadi']}, exporter format {FORMAT}",
+        f'"""{d.title}.',
+        "",
+        "Derived by the free-body assembler in ``derive/`` from the description",
+        f"``derive.catalog.MODELS[{d.name!r}]``.  Every model function has the signature",
+        "``f(t, x, u, p)`` with named inputs ``t`` [s], ``x``, ``u``, ``p`` as listed below.",
+        "",
+        f"States x ({len(model.states)}):",
+        _doc_rows(model.states),
+        f"Inputs u ({len(model.inputs)}):",
+        _doc_rows(model.inputs),
+        f"Parameters p ({len(model.parameters)}):",
+        _doc_rows(model.parameters),
+        "Outputs of build_dynamics() besides ``xdot``:",
+        _doc_rows(outputs),
+        f"Linear (xdot = A x + B u exactly): {model.linear}.",
+        '"""',
+        "",
+        "import casadi as ca",
+        "",
+        f"NAME = {d.name!r}",
+        f"TITLE = {d.title!r}",
+        f"DERIVATION_SHA256 = {source_hash!r}",
+        f"LINEAR = {model.linear!r}",
+        f"INTEGRATOR = {d.integrator!r}",
+        f"COORDINATES = {tuple(c.name for c in model.coordinates)!r}",
+        "STATES = (\n" + _table(model.states) + ")",
+        "INPUTS = (\n" + _table(model.inputs) + ")",
+        "PARAMETERS = (\n" + _table(model.parameters) + ")",
+        "OUTPUTS = (\n" + _table(outputs) + ")",
+        f"EXTRA = {dict(sorted(d.extra.items()))!r}",
+        "",
+        "",
+        "def build_dynamics():",
+        '    """Named CasADi Function ``f(t, x, u, p) -> (xdot, <outputs>)``."""',
+        _function_body(d.name, model, dyn, ["t", "x", "u", "p"]),
+        "",
+        "def build_jacobians():",
+        '    """Named CasADi Function ``(x, u, p) -> (A, B)``: the symbolic Jacobians of xdot."""',
+        _function_body(d.name + "_jacobians", model, lin, ["x", "u", "p"]),
+    ]
+    if model.M is not None:
+        mck = [("M", model.M), ("C", model.C), ("K", model.K), ("F", model.F)]
+        parts += [
+            "",
+            "def build_mck():",
+            '    """Named CasADi Function ``(x, u, p) -> (M, C, K, F)``: M q\'\' + C q\' + K q = F."""',
+            _function_body(d.name + "_mck", model, mck, ["x", "u", "p"]),
+        ]
+    return "\n".join(parts)
+
+
+def render_all() -> dict[str, str]:
+    """Derive and render every bundled model: file name → content, manifest included.
+
+    Returns
+    -------
+    dict of str to str
+    """
+    from .catalog import MODELS
+
+    source_hash = derivation_hash()
+    files: dict[str, str] = {}
+    manifest = {"format": FORMAT, "derivation_sha256": source_hash, "tools": tool_versions(), "models": {}}
+    for name, builder in MODELS.items():
+        model = assemble(builder())
+        text = render_module(model, source_hash)
+        files[f"{name}.py"] = text
+        manifest["models"][name] = {
+            "module": f"{name}.py",
+            "sha256": hashlib.sha256(text.encode()).hexdigest(),
+            "title": model.description.title,
+            "linear": model.linear,
+        }
+    files["manifest.json"] = json.dumps(manifest, indent=2, sort_keys=True) + "\n"
+    files["__init__.py"] = HEADER + '\n"""Generated CasADi model modules; see manifest.json."""\n'
+    return files
+
+
+def regenerate(out_dir: Path | str = GENERATED_DIR, *, check: bool = False) -> list[str]:
+    """Write (or, with ``check``, compare) the generated modules in ``out_dir``.
+
+    Parameters
+    ----------
+    out_dir : path-like
+        Target folder (default: the package's ``generated/``).
+    check : bool
+        If True write nothing and return the files that differ from a fresh derivation
+        (missing, changed, or stale extra ``.py`` files).
+
+    Returns
+    -------
+    list of str
+        File names that were written (``check=False``) or that differ (``check=True``).
+    """
+    out = Path(out_dir)
+    files = render_all()
+    if check:
+        differ = [n for n, text in files.items()
+                  if not (out / n).is_file() or (out / n).read_text() != text]
+        extra = [p.name for p in out.glob("*.py") if p.name not in files] if out.is_dir() else []
+        return sorted(differ + extra)
+    out.mkdir(parents=True, exist_ok=True)
+    for p in out.glob("*.py"):
+        if p.name not in files:
+            p.unlink()
+    for name, text in files.items():
+        # atomic replace: a reader never sees a half-written module
+        with tempfile.NamedTemporaryFile("w", dir=out, delete=False, suffix=".tmp") as fh:
+            fh.write(text)
+        Path(fh.name).replace(out / name)
+    return sorted(files)

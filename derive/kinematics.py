@@ -1,0 +1,146 @@
+"""Bodies, their generalised coordinates and the vertical motion of attachment points.
+
+Small-angle rigid-body kinematics, vertical positions up-positive, measured from static
+equilibrium (or from the reference configuration for nonlinear models):
+
+    z_P = z + x_P·θ − y_P·φ
+
+with z the heave of the body's centre of gravity, θ the pitch angle (nose up positive, x forward
+positive) and φ the roll angle (right wing down positive, y to the right positive).  A body
+without pitch (roll) inertia has no pitch (roll) coordinate.  ``None`` as a body is the ground.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .symbols import Quantity, sym
+
+
+@dataclass(frozen=True)
+class Body:
+    """A rigid body moving vertically (and optionally pitching and rolling).
+
+    Parameters
+    ----------
+    name : str
+        Heave coordinate name, e.g. ``"z1"``; pitch and roll coordinates are ``theta``/``phi``
+        suffixed by the body name unless given.
+    mass : Quantity
+        Mass parameter [kg].
+    description : str
+        What the body is (``"sprung mass (aircraft body)"``).
+    pitch_inertia, roll_inertia : Quantity, optional
+        Inertias [kg·m²] about the CG; giving one adds the coordinate.
+    """
+
+    name: str
+    mass: Quantity
+    description: str
+    pitch_inertia: Quantity | None = None
+    roll_inertia: Quantity | None = None
+    pitch_name: str = "theta"
+    roll_name: str = "phi"
+
+    def coordinates(self) -> list[tuple[Quantity, Quantity]]:
+        """Generalised coordinates with their inertia parameter, in a fixed order.
+
+        Returns
+        -------
+        list of (Quantity, Quantity)
+            ``(coordinate, inertia)`` pairs: heave first, then pitch, then roll.
+        """
+        out = [(Quantity(self.name, "m", f"{self.description}: vertical displacement"), self.mass)]
+        if self.pitch_inertia is not None:
+            out.append((Quantity(self.pitch_name, "rad", f"{self.description}: pitch angle, nose up"),
+                        self.pitch_inertia))
+        if self.roll_inertia is not None:
+            out.append((Quantity(self.roll_name, "rad", f"{self.description}: roll angle, right wing down"),
+                        self.roll_inertia))
+        return out
+
+
+@dataclass(frozen=True)
+class Point:
+    """An attachment point on a body (or on the ground when ``body`` is None).
+
+    Parameters
+    ----------
+    body : str or None
+        Heave-coordinate name of the body; None for the ground.
+    x, y : sympy expression or float
+        Position [m] relative to the body's CG: x forward, y to the right.
+    """
+
+    body: str | None
+    x: sp.Expr | float = 0
+    y: sp.Expr | float = 0
+
+
+def velocity_symbol(coordinate: str) -> sp.Symbol:
+    """Symbol of the time derivative of a coordinate: ``z1`` → ``z1_dot``.
+
+    Parameters
+    ----------
+    coordinate : str
+        Coordinate name.
+
+    Returns
+    -------
+    sympy.Symbol
+    """
+    return sym(f"{coordinate}_dot")
+
+
+class Kinematics:
+    """Maps attachment points to vertical position and velocity expressions.
+
+    Parameters
+    ----------
+    bodies : sequence of Body
+        The bodies of the model.
+    """
+
+    def __init__(self, bodies):
+        self.bodies = {b.name: b for b in bodies}
+
+    def position(self, point: Point) -> sp.Expr:
+        """Vertical position z_P [m] of ``point`` (0 for the ground).
+
+        Parameters
+        ----------
+        point : Point
+
+        Returns
+        -------
+        sympy.Expr
+        """
+        if point.body is None:
+            return sp.Integer(0)
+        body = self.bodies[point.body]
+        z = sym(body.name)
+        if body.pitch_inertia is not None:
+            z = z + sp.sympify(point.x) * sym(body.pitch_name)
+        if body.roll_inertia is not None:
+            z = z - sp.sympify(point.y) * sym(body.roll_name)
+        return z
+
+    def velocity(self, point: Point) -> sp.Expr:
+        """Vertical velocity of ``point`` [m/s]: the position with coordinates → velocities.
+
+        Parameters
+        ----------
+        point : Point
+
+        Returns
+        -------
+        sympy.Expr
+        """
+        z = self.position(point)
+        return z.subs({s: velocity_symbol(s.name) for s in z.free_symbols if self._is_coordinate(s)},
+                      simultaneous=True)
+
+    def _is_coordinate(self, s: sp.Symbol) -> bool:
+        return any(s.name == q.name for b in self.bodies.values() for q, _ in b.coordinates())

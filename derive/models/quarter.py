@@ -1,0 +1,86 @@
+"""Linear quarter-aircraft descriptions (SPEC §3.1, §3.2): passive, and with a force actuator."""
+
+from __future__ import annotations
+
+from ..description import ModelDescription, Output
+from ..elements import Damper, ForceActuator, Ground, Spring, Tyre
+from ..kinematics import Body, Point
+from ..symbols import param
+
+m1 = param("m1", "kg", "sprung mass (aircraft body share)")
+m2 = param("m2", "kg", "unsprung mass (wheel, axle, lower strut)")
+k1 = param("k1", "N/m", "strut stiffness")
+c1 = param("c1", "N*s/m", "strut damping")
+k2 = param("k2", "N/m", "tyre stiffness")
+c2 = param("c2", "N*s/m", "tyre damping")
+tau_a = param("tau_a", "s", "force actuator lag time constant")
+Fa_max = param("Fa_max", "N", "force actuator saturation limit")
+
+BODY = Body("z1", m1, "sprung mass")
+WHEEL = Body("z2", m2, "unsprung mass")
+
+
+def strut_and_tyre(series: str | None = None) -> tuple:
+    """The linear strut (spring + damper, body to wheel) and the tyre (wheel to runway ``y``).
+
+    Parameters
+    ----------
+    series : str, optional
+        State name of a jack in series with the strut (servo-hydraulic actuator).
+
+    Returns
+    -------
+    tuple of Element
+    """
+    return (
+        Spring("strut_spring", Point("z1"), Point("z2"), k=k1, series=series),
+        Damper("strut_damper", Point("z1"), Point("z2"), c=c1, series=series),
+        Tyre("tyre", Point("z2"), Ground("y"), k=k2, c=c2),
+    )
+
+
+def quarter_outputs(*extra: Output) -> tuple:
+    """The outputs every quarter model exposes (SPEC §5), plus ``extra``.
+
+    Parameters
+    ----------
+    *extra : Output
+
+    Returns
+    -------
+    tuple of Output
+    """
+    return (
+        Output("body_acceleration", "m/s^2", "sprung-mass acceleration z1''", lambda s: s["z1_ddot"]),
+        Output("wheel_acceleration", "m/s^2", "unsprung-mass acceleration z2''", lambda s: s["z2_ddot"]),
+        Output("stroke", "m", "gear travel z1 - z2", lambda s: s["z1"] - s["z2"]),
+        Output("strut_force", "N", "strut force on the body, compression positive",
+               lambda s: s["strut_spring_force"] + s["strut_damper_force"]),
+        Output("tyre_force", "N", "dynamic tyre load k2 (y - z2) + c2 (y' - z2')", lambda s: s["tyre_force"]),
+        Output("tyre_deflection", "m", "tyre deflection y - z2", lambda s: s["tyre_deflection"]),
+        *extra,
+    )
+
+
+def passive() -> ModelDescription:
+    """Linear passive quarter aircraft, seed Eq. 3.1–3.3."""
+    return ModelDescription(
+        name="quarter_passive",
+        title="Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3)",
+        bodies=(BODY, WHEEL),
+        elements=strut_and_tyre(),
+        outputs=quarter_outputs(),
+    )
+
+
+def active_force() -> ModelDescription:
+    """Passive quarter aircraft plus an ideal parallel force actuator (SPEC §3.2, §3.3 a), open loop."""
+    return ModelDescription(
+        name="quarter_active_force",
+        title="Linear quarter aircraft with a parallel force actuator, open loop (SPEC §3.2, §3.3 a)",
+        bodies=(BODY, WHEEL),
+        elements=(*strut_and_tyre(), ForceActuator("actuator", Point("z1"), Point("z2"),
+                                                   tau=tau_a, fmax=Fa_max, command="u", state="Fa")),
+        outputs=quarter_outputs(Output("actuator_force", "N", "delivered actuator force Fa",
+                                       lambda s: s["Fa"])),
+    )

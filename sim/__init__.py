@@ -1,0 +1,12 @@
+"""Runtime of the landing-gear tool: CasADi + NumPy; loads only generated/ (never sympy or derive).
+
+Main entry points: :func:`simulate`, :func:`parametric_study`, :class:`Model`, the parameter sets
+in :mod:`sim.params` and the runway inputs in :mod:`sim.runway`.
+"""
+
+from .model import Model
+from .params import ForceActuatorParams, QuarterParams
+from .runway import Bump
+from .simulate import simulate
+
+__all__ = ["Model", "QuarterParams", "ForceActuatorParams", "Bump", "simulate"]

@@ -1,0 +1,199 @@
+"""A generated model as the runtime sees it: metadata, CasADi Functions, parameters, modes."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import casadi as ca
+import numpy as np
+
+from . import params as P
+from .errors import InputError, ParameterError
+from .loader import load_module
+
+#: user-facing alias -> (generated model name, parameter class)
+MODELS: dict[str, tuple[str, type[P.ParameterGroup]]] = {
+    "passive": ("quarter_passive", P.QuarterParams),
+    "active_force_open_loop": ("quarter_active_force", P.ForceActuatorParams),
+}
+ALIASES = {"active": "active_force_open_loop"}
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One vibration mode from a complex-conjugate eigenvalue pair (SPEC §5).
+
+    Attributes
+    ----------
+    eigenvalue : complex
+        λ with Im λ > 0 [rad/s].
+    natural_frequency : float
+        ωn = |λ| [rad/s].
+    damped_frequency : float
+        Im λ [rad/s].
+    damping_ratio : float
+        ζ = −Re λ / |λ| [-].
+    """
+
+    eigenvalue: complex
+
+    @property
+    def natural_frequency(self) -> float:
+        return float(abs(self.eigenvalue))
+
+    @property
+    def damped_frequency(self) -> float:
+        return float(self.eigenvalue.imag)
+
+    @property
+    def damping_ratio(self) -> float:
+        return float(-self.eigenvalue.real / abs(self.eigenvalue))
+
+
+class Model:
+    """A generated model: ``f(t, x, u, p)`` plus metadata (state, input, parameter order, units).
+
+    Parameters
+    ----------
+    name : str
+        Alias (``"passive"``, ...) or generated model name (``"quarter_passive"``).
+
+    Examples
+    --------
+    >>> m = Model("passive")
+    >>> m.state_names
+    ('z1', 'z2', 'z1_dot', 'z2_dot')
+    """
+
+    def __init__(self, name: str):
+        alias = ALIASES.get(name, name)
+        by_generated = {g: (a, cls) for a, (g, cls) in MODELS.items()}
+        if alias in MODELS:
+            self.alias, (self.name, self.params_class) = alias, MODELS[alias]
+        elif alias in by_generated:
+            self.name = alias
+            self.alias, self.params_class = by_generated[alias]
+        else:
+            raise InputError(f"unknown model {name!r}; expected one of {', '.join([*MODELS, *ALIASES])}")
+        self.module = load_module(self.name)
+
+    def __repr__(self) -> str:
+        return f"Model({self.alias!r})"
+
+    # metadata ---------------------------------------------------------------------------
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        """State order of x."""
+        return tuple(s[0] for s in self.module.STATES)
+
+    @property
+    def input_names(self) -> tuple[str, ...]:
+        """Input order of u."""
+        return tuple(s[0] for s in self.module.INPUTS)
+
+    @property
+    def parameter_names(self) -> tuple[str, ...]:
+        """Parameter order of p."""
+        return tuple(s[0] for s in self.module.PARAMETERS)
+
+    @property
+    def output_names(self) -> tuple[str, ...]:
+        """Named outputs of the dynamics function besides ``xdot``."""
+        return tuple(s[0] for s in self.module.OUTPUTS)
+
+    @property
+    def units(self) -> dict[str, str]:
+        """Unit of every state, input, parameter and output by name."""
+        return {n: u for table in (self.module.STATES, self.module.INPUTS, self.module.PARAMETERS,
+                                   self.module.OUTPUTS) for n, u, _ in table}
+
+    @property
+    def linear(self) -> bool:
+        """True when the generated dynamics are exactly linear in (x, u)."""
+        return bool(self.module.LINEAR)
+
+    @property
+    def default_integrator(self) -> str:
+        """``"rk4"`` or ``"cvodes"``, as declared by the model description."""
+        return self.module.INTEGRATOR
+
+    # functions --------------------------------------------------------------------------
+    @cached_property
+    def dynamics(self) -> ca.Function:
+        """CasADi Function ``f(t, x, u, p) -> (xdot, <outputs>)``."""
+        return self.module.build_dynamics()
+
+    @cached_property
+    def jacobians(self) -> ca.Function:
+        """CasADi Function ``(x, u, p) -> (A, B)`` from the symbolic derivation."""
+        return self.module.build_jacobians()
+
+    @cached_property
+    def mck(self) -> ca.Function | None:
+        """CasADi Function ``(x, u, p) -> (M, C, K, F)``, or None for a nonlinear mechanism."""
+        return self.module.build_mck() if hasattr(self.module, "build_mck") else None
+
+    # parameters -------------------------------------------------------------------------
+    def params(self, params: P.ParameterGroup | None = None, **overrides) -> P.ParameterGroup:
+        """The model's parameter set: defaults, or ``params``, with ``overrides`` applied.
+
+        Parameters
+        ----------
+        params : ParameterGroup, optional
+            Base set (default: the model's defaults).
+        **overrides : float
+            Parameter values [SI] by name; unknown names raise UnknownParameterError.
+
+        Returns
+        -------
+        ParameterGroup
+        """
+        base = self.params_class() if params is None else params
+        if not isinstance(base, P.ParameterGroup):
+            raise ParameterError(f"params must be a {self.params_class.__name__}, got {type(base).__name__}")
+        return base.replace(**overrides) if overrides else base
+
+    def parameter_vector(self, params: P.ParameterGroup) -> np.ndarray:
+        """Values of ``params`` in the model's parameter order, shape (np,)."""
+        return np.asarray(params.vector(self.parameter_names), dtype=float)
+
+    # linear analysis --------------------------------------------------------------------
+    def linearise(self, params: P.ParameterGroup | None = None, x=None, u=None):
+        """State-space matrices A = ∂f/∂x, B = ∂f/∂u at (x, u), default the rest state.
+
+        Parameters
+        ----------
+        params : ParameterGroup, optional
+        x : array_like, shape (nx,), optional
+            Operating state (default zeros).
+        u : array_like, shape (nu,), optional
+            Operating input (default zeros).
+
+        Returns
+        -------
+        A : numpy.ndarray, shape (nx, nx)
+        B : numpy.ndarray, shape (nx, nu)
+        """
+        p = self.parameter_vector(self.params(params))
+        x = np.zeros(len(self.state_names)) if x is None else np.asarray(x, float)
+        u = np.zeros(len(self.input_names)) if u is None else np.asarray(u, float)
+        A, B = self.jacobians(x, u, p)
+        return np.array(A), np.array(B)
+
+    def modes(self, params: P.ParameterGroup | None = None) -> list[Mode]:
+        """Oscillatory modes of the linearisation at rest, sorted by natural frequency.
+
+        Parameters
+        ----------
+        params : ParameterGroup, optional
+
+        Returns
+        -------
+        list of Mode
+            First is the body mode, last the wheel mode (SPEC §5).
+        """
+        A, _ = self.linearise(params)
+        lam = np.linalg.eigvals(A)
+        pairs = [Mode(complex(v)) for v in lam if v.imag > 1e-9 * max(1.0, abs(v))]
+        return sorted(pairs, key=lambda m: m.natural_frequency)

@@ -1,0 +1,152 @@
+"""The result of one simulation: time series, metrics, CSV export and plots."""
+
+from __future__ import annotations
+
+import csv
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import comfort
+from . import metrics as M
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """Time series of one run on a uniform grid.
+
+    Attributes
+    ----------
+    model : sim.model.Model
+    params : ParameterGroup
+        Parameter values used.
+    t : numpy.ndarray, shape (n,)
+        Times [s].
+    states : dict of str to numpy.ndarray, shape (n,)
+        Every state by name (units: ``model.units``).
+    outputs : dict of str to numpy.ndarray, shape (n,)
+        Every model output by name (``body_acceleration`` [m/s²], ``stroke`` [m], ...).
+    inputs : dict of str to numpy.ndarray, shape (n,)
+        Every model input by name (runway ``y`` [m], ``y_dot`` [m/s], ...).
+    excitation_start : float
+        Time the excitation starts [s] (settling time is measured from it).
+    info : dict
+        How it was computed: method, steps, tolerances, wall time.
+    """
+
+    model: object
+    params: object
+    t: np.ndarray
+    states: dict
+    outputs: dict
+    inputs: dict
+    excitation_start: float = 0.0
+    info: dict = field(default_factory=dict)
+    label: str = ""
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        """A state, output or input time series by name."""
+        for table in (self.states, self.outputs, self.inputs):
+            if name in table:
+                return table[name]
+        raise KeyError(f"no series {name!r}; have {', '.join([*self.states, *self.outputs, *self.inputs])}")
+
+    def metrics(self) -> M.Metrics:
+        """The SPEC §5 metrics of this run.
+
+        Returns
+        -------
+        Metrics
+        """
+        modes = self.model.modes(self.params)
+        body = modes[0] if modes else None
+        return M.Metrics(
+            body_mode_natural_frequency_rad_s=body.natural_frequency if body else None,
+            body_mode_damping_ratio=body.damping_ratio if body else None,
+            settling_time_s=M.settling_time(self.t, self.states["z1"], self.excitation_start),
+            peak_body_displacement_m=M.peak(self.states["z1"]),
+            peak_body_acceleration_m_s2=M.peak(self.outputs["body_acceleration"]),
+            peak_stroke_m=M.peak(self.outputs["stroke"]),
+            rms_body_acceleration_m_s2=M.rms(self.t, self.outputs["body_acceleration"]),
+        )
+
+    def extra_metrics(self) -> M.ExtraMetrics:
+        """Further SPEC §5 quantities: damped frequency, wheel mode, tyre deflection, ISO 2631 RMS.
+
+        Returns
+        -------
+        ExtraMetrics
+        """
+        modes = self.model.modes(self.params)
+        wheel = modes[-1] if len(modes) > 1 else None
+        return M.ExtraMetrics(
+            body_mode_damped_frequency_rad_s=modes[0].damped_frequency if modes else None,
+            wheel_mode_natural_frequency_rad_s=wheel.natural_frequency if wheel else None,
+            wheel_mode_damping_ratio=wheel.damping_ratio if wheel else None,
+            peak_tyre_deflection_m=M.peak(self.outputs["tyre_deflection"]),
+            rms_weighted_body_acceleration_m_s2=comfort.weighted_rms(self.t, self.outputs["body_acceleration"]),
+        )
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """All series as ``"name [unit]"`` → array, time first."""
+        units = self.model.units
+        cols = {"t [s]": self.t}
+        for table in (self.inputs, self.states, self.outputs):
+            cols.update({f"{k} [{units.get(k, '-')}]": v for k, v in table.items()})
+        return cols
+
+    def to_csv(self, path) -> Path:
+        """Write every series to a CSV file (atomically), one row per output time.
+
+        Parameters
+        ----------
+        path : path-like
+            Target file.
+
+        Returns
+        -------
+        pathlib.Path
+        """
+        path = Path(path)
+        cols = self.columns()
+        data = np.column_stack(list(cols.values()))
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+        with os.fdopen(fd, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(cols.keys())
+            w.writerows([[f"{v:.12g}" for v in row] for row in data])
+        os.replace(tmp, path)
+        return path
+
+    def plot(self, signals=("body_acceleration", "z1", "stroke"), *, fig=None):
+        """Plot selected series against time, one axis each.
+
+        Parameters
+        ----------
+        signals : sequence of str
+            State, output or input names.
+        fig : matplotlib.figure.Figure, optional
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        import matplotlib.pyplot as plt
+
+        from .plotting import LABELS
+
+        fig = fig or plt.figure(figsize=(8, 2.4 * len(signals)))
+        axes = fig.subplots(len(signals), 1, sharex=True, squeeze=False)[:, 0]
+        for ax, name in zip(axes, signals):
+            ax.plot(self.t, self[name], label=self.label or self.model.alias)
+            ax.set_ylabel(LABELS.get(name, f"{name} [{self.model.units.get(name, '-')}]"))
+            ax.grid(True, alpha=0.3)
+            ax.legend(loc="upper right")
+        axes[-1].set_xlabel("time [s]")
+        axes[0].set_title(f"{self.model.module.TITLE}: {self.label or 'response'}")
+        fig.tight_layout()
+        return fig

@@ -1,0 +1,42 @@
+"""Runway inputs (SPEC §4): each is a frozen value object exposing CasADi expressions of time.
+
+=====================  ==========================================================
+:class:`Bump`          single 1-cosine bump (seed Eq. 3.21)
+:class:`RepeatedBumps` ``count`` 1-cosine bumps at a fixed pitch
+:class:`Step`          step of given rise length (1-cosine or linear rise)
+:class:`Ramp`          linear ramp of given length, then level
+:class:`RandomRunway`  ISO 8608 random runway (classes A–H or Gd(n0), exponent w)
+:class:`MeasuredProfile` measured (distance, elevation) profile, e.g. from CSV
+:class:`Superposition` sum of inputs
+:class:`Delayed`       an input reaching a later gear
+=====================  ==========================================================
+"""
+
+from .base import RunwayInput
+from .bump import Bump
+from .combined import Superposition
+from .delayed import Delayed
+from .iso8608 import RandomRunway
+from .profile import MeasuredProfile, read_profile_csv
+from .psd import ISO8608_CLASSES, PsdCheck, iso8608_psd, iso8608_variance, roughness_gd_n0, welch_psd
+from .repeated import RepeatedBumps
+from .step import Ramp, Step
+
+__all__ = [
+    "RunwayInput",
+    "Bump",
+    "Delayed",
+    "RepeatedBumps",
+    "Step",
+    "Ramp",
+    "RandomRunway",
+    "MeasuredProfile",
+    "read_profile_csv",
+    "Superposition",
+    "ISO8608_CLASSES",
+    "PsdCheck",
+    "iso8608_psd",
+    "iso8608_variance",
+    "roughness_gd_n0",
+    "welch_psd",
+]

@@ -1,0 +1,125 @@
+"""The runway-input interface shared by every profile (bump, random, measured ...)."""
+
+from __future__ import annotations
+
+import abc
+from functools import cached_property
+
+import casadi as ca
+import numpy as np
+
+
+class RunwayInput(abc.ABC):
+    """A runway elevation seen by one tyre as a function of time.
+
+    Subclasses are frozen dataclasses (value objects).  They implement :meth:`expr`, which
+    returns the elevation y [m] and its rate dy/dt [m/s] as CasADi expressions of a symbolic
+    time, so the profile can sit inside integrators and NLPs; numeric sampling, delays and
+    plotting are provided here.
+    """
+
+    @abc.abstractmethod
+    def expr(self, t):
+        """Elevation and its rate at time ``t``.
+
+        Parameters
+        ----------
+        t : casadi.SX or casadi.MX
+            Symbolic time [s], scalar.
+
+        Returns
+        -------
+        tuple of casadi expressions
+            ``(y, yd)``: elevation [m] and its time derivative [m/s].
+        """
+
+    def breakpoints(self) -> tuple[float, ...]:
+        """Times [s] where the profile or its derivative is not smooth (for adaptive steps)."""
+        return ()
+
+    @cached_property
+    def _function(self) -> ca.Function:
+        t = ca.SX.sym("t")
+        y, yd = self.expr(t)
+        return ca.Function("runway", [t], [y, yd], ["t"], ["y", "yd"])
+
+    def sample(self, t) -> tuple[np.ndarray, np.ndarray]:
+        """Evaluate the profile on an array of times.
+
+        Parameters
+        ----------
+        t : array_like, shape (n,)
+            Times [s].
+
+        Returns
+        -------
+        y, yd : numpy.ndarray, shape (n,)
+            Elevation [m] and its rate [m/s].
+        """
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        f = self._function.map(t.size)
+        y, yd = f(t.reshape(1, -1))
+        return np.asarray(y).ravel(), np.asarray(yd).ravel()
+
+    def delayed(self, delay: float) -> "RunwayInput":
+        """The same profile reaching a tyre ``delay`` seconds later.
+
+        Parameters
+        ----------
+        delay : float
+            Delay [s] (distance between gears [m] / ground speed [m/s]); may be 0.
+
+        Returns
+        -------
+        RunwayInput
+        """
+        from .delayed import Delayed
+
+        return Delayed(self, float(delay))
+
+    def plot(self, ax=None, t=None, *, t_end: float = 5.0, dt: float = 1e-3):
+        """Plot the elevation against time.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure is made if omitted.
+        t : array_like, optional
+            Times [s]; default ``0 .. t_end`` every ``dt``.
+        t_end, dt : float
+            End time and step [s] of the default grid.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        import matplotlib.pyplot as plt
+
+        if ax is None:
+            _, ax = plt.subplots(figsize=(7, 3))
+        if t is None:
+            t = np.arange(0.0, t_end + dt / 2, dt)
+        y, _ = self.sample(t)
+        ax.plot(t, y, label=self.label())
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("runway elevation y [m]")
+        ax.set_title(f"Runway input: {self.label()}")
+        ax.legend()
+        return ax
+
+    def check_covers(self, t_end: float) -> None:
+        """Raise :class:`~sim.errors.InputError` if the profile does not reach time ``t_end``.
+
+        Inputs defined for all time (bumps, steps ...) accept any ``t_end``; finite profiles
+        (measured, random) override this and name the distance needed and available.
+
+        Parameters
+        ----------
+        t_end : float
+            End time of the run [s].
+        """
+        return None
+
+    def label(self) -> str:
+        """A short human-readable description used in legends and reports."""
+        return type(self).__name__

@@ -1,0 +1,69 @@
+"""The 1-cosine runway bump of SPEC §4 (seed Eq. 3.21)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import casadi as ca
+
+from ..errors import InputError
+from .base import RunwayInput
+
+
+@dataclass(frozen=True)
+class Bump(RunwayInput):
+    """A single 1-cosine bump crossed at constant speed.
+
+    y(t) = (h/2)(1 − cos(2πV(t − t0)/L)) for t0 ≤ t ≤ t0 + L/V, else 0; ẏ analytic.
+
+    Parameters
+    ----------
+    height : float
+        Bump height h [m], > 0. Default 0.06 m (passive study; the active study uses 0.10 m).
+    length : float
+        Bump length L [m], > 0. Default 44 m.
+    speed : float
+        Ground speed V [m/s], > 0. Default 55 m/s.
+    start : float
+        Time t0 [s] at which the tyre reaches the bump, >= 0. Default 0.5 s.
+
+    Examples
+    --------
+    >>> b = Bump()
+    >>> y, yd = b.sample([0.0, 0.9, 1.3])
+    >>> round(float(y[1]), 6)
+    0.06
+    """
+
+    height: float = 0.06
+    length: float = 44.0
+    speed: float = 55.0
+    start: float = 0.5
+
+    def __post_init__(self):
+        for name, unit in (("height", "m"), ("length", "m"), ("speed", "m/s")):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not (0 < v < math.inf):
+                raise InputError(f"bump {name} must be > 0 {unit} and finite, got {v!r}")
+        if not isinstance(self.start, (int, float)) or not (0 <= self.start < math.inf):
+            raise InputError(f"bump start must be >= 0 s and finite, got {self.start!r}")
+
+    @property
+    def duration(self) -> float:
+        """Time [s] the tyre spends on the bump, L / V."""
+        return self.length / self.speed
+
+    def expr(self, t):
+        h, omega = self.height, 2.0 * math.pi * self.speed / self.length
+        tau = t - self.start
+        on = ca.logic_and(tau >= 0, tau <= self.duration)
+        y = ca.if_else(on, 0.5 * h * (1 - ca.cos(omega * tau)), 0)
+        yd = ca.if_else(on, 0.5 * h * omega * ca.sin(omega * tau), 0)
+        return y, yd
+
+    def breakpoints(self):
+        return (self.start, self.start + self.duration)
+
+    def label(self) -> str:
+        return f"{self.height:g} m x {self.length:g} m bump at {self.speed:g} m/s"

@@ -1,0 +1,136 @@
+"""`simulate()`: one run of a generated model over a runway input on a uniform output grid."""
+
+from __future__ import annotations
+
+import math
+import time
+from functools import lru_cache
+
+import numpy as np
+
+from .compiled import CompiledFunction
+from .errors import InputError, IntegrationError
+from .integrate import build_simulator, rk4_substeps
+from .model import Model
+from .params import ParameterGroup
+from .result import SimulationResult
+from .runway import Bump, RunwayInput
+
+
+@lru_cache(maxsize=None)
+def get_model(name: str) -> Model:
+    """The (cached) :class:`~sim.model.Model` for a name or alias."""
+    return Model(name)
+
+
+def _grid(t_end, dt) -> int:
+    for name, v in (("t_end", t_end), ("dt", dt)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < v < math.inf):
+            raise InputError(f"{name} must be > 0 s and finite, got {v!r}")
+    n = round(t_end / dt)
+    if abs(n * dt - t_end) > 1e-9 * t_end:
+        raise InputError(f"t_end must be a whole number of output steps dt: {t_end!r} s / {dt!r} s = {t_end / dt!r}")
+    if n < 2:
+        raise InputError(f"the run needs at least 2 output steps, got t_end/dt = {t_end / dt!r}")
+    return n
+
+
+def simulate(model: str | Model = "passive", params: ParameterGroup | None = None,
+             runway: RunwayInput | dict | None = None, *, t_end: float = 5.0, dt: float = 1e-3,
+             x0=None, inputs: dict | None = None, method: str | None = None, rtol: float = 1e-8,
+             atol: float = 1e-10, jit: bool = True, label: str = "", **overrides) -> SimulationResult:
+    """Simulate a model over a runway input.
+
+    Parameters
+    ----------
+    model : str or Model
+        ``"passive"`` (default), ``"active"``, or any generated model name.
+    params : ParameterGroup, optional
+        Parameter set (default: the model's defaults, SPEC §3).
+    runway : RunwayInput or dict, optional
+        Profile under the tyre (default :class:`~sim.runway.Bump`: 0.06 m × 44 m at 55 m/s from
+        0.5 s), or ground-input name → profile for multi-tyre models.
+    t_end : float
+        Run length [s], default 5.
+    dt : float
+        Output interval [s], default 1e-3.
+    x0 : array_like, shape (nx,), optional
+        Initial state (default rest, zeros).
+    inputs : dict, optional
+        Constant values of non-runway inputs (e.g. an open-loop command ``u`` [N]).
+    method : {"rk4", "cvodes"}, optional
+        Integration scheme; default is the model's declared scheme.
+    rtol, atol : float
+        CVODES tolerances (SPEC §5: 1e-8, 1e-10).
+    jit : bool
+        Compile the fixed-step simulator to C (needs a C compiler; interpreted by CasADi otherwise,
+        ``info["compiled"]`` says which).
+    label : str
+        Case name used in legends.
+    **overrides : float
+        Parameter overrides by name, e.g. ``k1=2e5`` [N/m]; unknown names are errors.
+
+    Returns
+    -------
+    SimulationResult
+
+    Raises
+    ------
+    ParameterError, UnknownParameterError, InputError
+        Invalid parameters or arguments.
+    IntegrationError
+        The integrator failed or produced non-finite values (reports time and state).
+
+    Examples
+    --------
+    >>> r = simulate("passive", t_end=5.0)
+    >>> round(r.metrics().peak_body_displacement_m, 4)
+    0.078
+    """
+    m = model if isinstance(model, Model) else get_model(model)
+    prm = m.params(params, **overrides)
+    p = m.parameter_vector(prm)
+    n = _grid(t_end, dt)
+    runway = Bump() if runway is None else runway
+    ground = [name for name in m.input_names if f"{name}_dot" in m.input_names]
+    if isinstance(runway, RunwayInput):
+        if len(ground) != 1:
+            raise InputError(f"model {m.alias!r} has {len(ground)} tyres ({ground}); pass runway as a dict")
+        runway = {ground[0]: runway}
+    if not isinstance(runway, dict) or not all(isinstance(r, RunwayInput) for r in runway.values()):
+        raise InputError(f"runway must be a RunwayInput or a dict of them, got {type(runway).__name__}")
+    constants = {k: float(v) for k, v in (inputs or {}).items()}
+    nx = len(m.state_names)
+    x0 = np.zeros(nx) if x0 is None else np.asarray(x0, dtype=float).ravel()
+    if x0.shape != (nx,) or not np.all(np.isfinite(x0)):
+        raise InputError(f"x0 must be {nx} finite values ({', '.join(m.state_names)}), got {x0!r}")
+    method = method or m.default_integrator
+    substeps = rk4_substeps(m, p, x0, dt) if method == "rk4" else 1
+    key = (tuple(sorted(runway.items(), key=lambda kv: kv[0])), tuple(sorted(constants.items())))
+    sim = build_simulator(m, key, n, float(dt), method, substeps, rtol, atol, min(1e-2, 10 * dt), jit)
+    t0 = time.perf_counter()
+    try:
+        X, Y, U = sim(x0, p)
+    except RuntimeError as exc:
+        raise IntegrationError(f"{method} integration of {m.alias!r} failed: {exc}") from exc
+    wall = time.perf_counter() - t0
+    tgrid = dt * np.arange(n + 1)
+    bad = ~np.all(np.isfinite(X), axis=0)
+    if bad.any():
+        k = int(np.argmax(bad))
+        last = X[:, max(k - 1, 0)]
+        state = ", ".join(f"{s}={v:.4g}" for s, v in zip(m.state_names, last))
+        raise IntegrationError(f"{method} integration of {m.alias!r} produced non-finite states at "
+                               f"t = {tgrid[k]:.6g} s (last finite state: {state}); check the parameters "
+                               "or use method='cvodes'")
+    starts = [b for r in runway.values() for b in r.breakpoints()]
+    return SimulationResult(
+        model=m, params=prm, t=tgrid,
+        states=dict(zip(m.state_names, X)),
+        outputs=dict(zip(m.output_names, Y)),
+        inputs=dict(zip(m.input_names, U)),
+        excitation_start=min(starts) if starts else 0.0,
+        info={"method": method, "substeps": substeps, "dt": dt, "rtol": rtol, "atol": atol,
+              "wall_time_s": wall, "compiled": isinstance(sim, CompiledFunction)},
+        label=label,
+    )
