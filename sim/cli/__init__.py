@@ -1,0 +1,43 @@
+"""The `landing-gear` command line: one module per subcommand, each with ``register(subparsers)``."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from ..errors import LandingGearError
+
+#: subcommand modules in help order; each defines register(subparsers) -> None and sets
+#: ``func(args) -> int`` on its parser with ``set_defaults(func=...)``.
+COMMANDS = ["regenerate", "simulate", "study", "report"]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser with every subcommand registered."""
+    ap = argparse.ArgumentParser(
+        prog="landing-gear",
+        description="Landing-gear dynamics: derive, simulate, study, tune and optimise quarter-aircraft "
+                    "landing-gear models (SymPy derivation -> generated CasADi code).")
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name in COMMANDS:
+        importlib.import_module(f"{__name__}.{name}").register(sub)
+    return ap
+
+
+def main(argv=None) -> int:
+    """Console-script entry point; returns the exit status (0 ok, 1 failure, 2 usage error)."""
+    ap = build_parser()
+    args = ap.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except LandingGearError as exc:
+        print(f"landing-gear {args.command}: error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"landing-gear {args.command}: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,76 @@
+"""Argument helpers shared by the subcommands: ``--set name=value``, ``--json`` output."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+
+from ..errors import ParameterError
+
+
+def add_set_option(parser) -> None:
+    """Add the repeatable ``--set name=value`` parameter override option."""
+    parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="NAME=VALUE",
+                        help="override a model parameter in SI units (repeatable), e.g. --set k1=2e5")
+
+
+def add_json_option(parser) -> None:
+    """Add ``--json`` (machine-readable output on stdout)."""
+    parser.add_argument("--json", action="store_true", help="print a machine-readable JSON object")
+
+
+def parse_overrides(items) -> dict[str, float]:
+    """``["k1=2e5", ...]`` → ``{"k1": 200000.0}``.
+
+    Parameters
+    ----------
+    items : list of str
+
+    Returns
+    -------
+    dict of str to float
+
+    Raises
+    ------
+    ParameterError
+        On a malformed item or a non-numeric value.
+    """
+    out: dict[str, float] = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip():
+            raise ParameterError(f"--set expects NAME=VALUE, got {item!r}")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            raise ParameterError(f"--set {name.strip()} needs a number in SI units, got {value!r}") from None
+    return out
+
+
+def _clean(obj):
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    if isinstance(obj, dict):
+        return {k: _clean(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_clean(v) for v in obj]
+    if hasattr(obj, "item") and callable(obj.item):
+        return _clean(obj.item())
+    return obj
+
+
+def print_json(obj) -> None:
+    """Print ``obj`` as JSON (non-finite floats become null)."""
+    json.dump(_clean(obj), sys.stdout, indent=2)
+    sys.stdout.write("\n")
+
+
+def print_table(rows, title: str = "") -> None:
+    """Print ``(name, value, unit)`` rows aligned for a terminal."""
+    if title:
+        print(title)
+    width = max((len(r[0]) for r in rows), default=0)
+    for name, value, unit in rows:
+        v = "did not settle" if value is None else (f"{value:.6g}" if isinstance(value, float) else str(value))
+        print(f"  {name:<{width}}  {v} {unit}".rstrip())

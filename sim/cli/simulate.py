@@ -1,0 +1,64 @@
+"""`landing-gear simulate`: one run over a runway input; metrics on screen or as JSON."""
+
+from __future__ import annotations
+
+from ..model import ALIASES, MODELS
+from ..runway import Bump
+from ..simulate import simulate
+from .common import add_json_option, add_set_option, parse_overrides, print_json, print_table
+
+#: extra option groups added by other capabilities: callables (parser) -> None
+EXTENSIONS: list = []
+#: hooks that turn parsed args into simulate() keyword arguments: callables (args, kwargs) -> None
+ARGUMENT_HOOKS: list = []
+
+
+def register(sub) -> None:
+    """Add the subcommand."""
+    p = sub.add_parser("simulate", help="simulate one run and print its metrics",
+                       description="Simulate a model over a 1-cosine runway bump (default: the passive study "
+                                   "case, 0.06 m x 44 m at 55 m/s from 0.5 s, 5 s run, 1 ms grid).")
+    p.add_argument("--model", default="passive", choices=sorted({*MODELS, *ALIASES}),
+                   help="model to simulate (default: %(default)s)")
+    p.add_argument("--bump-height", type=float, default=0.06, help="bump height h [m] (default: %(default)s)")
+    p.add_argument("--bump-length", type=float, default=44.0, help="bump length L [m] (default: %(default)s)")
+    p.add_argument("--speed", type=float, default=55.0, help="ground speed V [m/s] (default: %(default)s)")
+    p.add_argument("--bump-start", type=float, default=0.5, help="time the tyre reaches the bump [s] "
+                   "(default: %(default)s)")
+    p.add_argument("--t-end", type=float, default=5.0, help="run length [s] (default: %(default)s)")
+    p.add_argument("--dt", type=float, default=1e-3, help="output interval [s] (default: %(default)s)")
+    p.add_argument("--method", choices=["rk4", "cvodes"], help="integrator (default: the model's own)")
+    add_set_option(p)
+    add_json_option(p)
+    p.add_argument("--csv", metavar="FILE", help="write every time series to FILE")
+    p.add_argument("--plot", metavar="FILE", help="write a PNG of body acceleration, displacement and stroke")
+    for extend in EXTENSIONS:
+        extend(p)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    """Execute the subcommand."""
+    kwargs = {"runway": Bump(args.bump_height, args.bump_length, args.speed, args.bump_start),
+              "t_end": args.t_end, "dt": args.dt, "method": args.method}
+    for hook in ARGUMENT_HOOKS:
+        hook(args, kwargs)
+    result = simulate(args.model, **kwargs, **parse_overrides(args.overrides))
+    metrics = result.metrics().to_dict()
+    if args.csv:
+        result.to_csv(args.csv)
+    if args.plot:
+        from ..figures import save
+
+        save(result.plot(), args.plot)
+    if args.json:
+        print_json({"model": result.model.alias, "metrics": metrics,
+                    "additional_metrics": result.extra_metrics().to_dict(),
+                    "parameters": result.params.as_dict(), "info": result.info})
+        return 0
+    units = {"body_mode_natural_frequency_rad_s": "rad/s", "body_mode_damping_ratio": "",
+             "settling_time_s": "s", "peak_body_displacement_m": "m", "peak_body_acceleration_m_s2": "m/s^2",
+             "peak_stroke_m": "m", "rms_body_acceleration_m_s2": "m/s^2"}
+    print_table([(k, v, units.get(k, "")) for k, v in metrics.items()],
+                title=f"{result.model.module.TITLE}\n{kwargs['runway'].label()}, {args.t_end:g} s run")
+    return 0
