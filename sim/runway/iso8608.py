@@ -2,10 +2,12 @@
 
 A realisation is a harmonic superposition with deterministic amplitudes and random phases,
 
-    y(x) = Σ_k A_k cos(2π n_k x + φ_k),   A_k = sqrt(2 Gd(n_k) Δn),   φ_k ~ U(0, 2π),
+    y(x) = Σ_k A_k cos(2π n_k x + φ_k),   A_k² / 2 = ∫ Gd(n) dn over bin k,   φ_k ~ U(0, 2π),
 
-over the harmonics ``n_k = k / Lp`` of the realisation length ``Lp`` inside the band
-``n_min .. n_max`` (default 0.01 .. 10 cycle/m).  The sum is evaluated once, exactly, by an
+over the harmonics ``n_k = k / Lp`` of the realisation length ``Lp`` whose bins
+``[n_k − Δn/2, n_k + Δn/2]`` (Δn = 1/Lp) meet the band ``n_min .. n_max`` (default
+0.01 .. 10 cycle/m); bins are clipped to the band, so A_k² / 2 ≈ Gd(n_k) Δn inside it and the
+realised variance equals the band variance of the target exactly.  The sum is evaluated once, exactly, by an
 inverse FFT on a fine spatial grid (default spacing ``dx = 1 / (8 n_max)`` = 12.5 mm, i.e. 8
 samples per shortest wavelength), and the grid is interpolated by a periodic cubic B-spline.
 The integrator therefore sees one spline lookup, not thousands of cosines, and ẏ = V dy/dx is
@@ -150,11 +152,15 @@ class RandomRunway(RunwayInput):
         N = int(math.ceil(need / dx - 1e-9))
         N += N % 2
         Lp = N * dx
+        dn = 1.0 / Lp
         k = np.arange(1, N // 2)
-        n = k / Lp
-        sel = (n >= self.n_min * (1 - 1e-12)) & (n <= self.n_max * (1 + 1e-12))
-        kk, nk = k[sel], n[sel]
-        amp = np.sqrt(2.0 * _psd.iso8608_psd(nk, self.roughness, self.waviness, self.n0) / Lp)
+        lo = np.maximum(k * dn - 0.5 * dn, self.n_min)
+        hi = np.minimum(k * dn + 0.5 * dn, self.n_max)
+        sel = hi > lo
+        kk, nk = k[sel], k[sel] * dn
+        # each harmonic carries the exact target variance of its bin (clipped to the band)
+        power = _psd.iso8608_variance(self.roughness, self.waviness, self.n0, (lo[sel], hi[sel]))
+        amp = np.sqrt(2.0 * power)
         rng = np.random.default_rng(int(self.seed))
         phase = rng.uniform(0.0, 2.0 * np.pi, size=kk.size)
         Z = np.zeros(N // 2 + 1, dtype=complex)

@@ -133,12 +133,12 @@ def iso8608_variance(roughness="C", waviness: float = 2.0, n0: float = N0, band=
         Exponent ``w`` [-].
     n0 : float
         Reference spatial frequency [cycle/m].
-    band : tuple of float
-        ``(n_min, n_max)`` [cycle/m].
+    band : tuple of float or of arrays
+        ``(n_min, n_max)`` [cycle/m]; arrays of equal shape give one variance per band.
 
     Returns
     -------
-    float
+    float or numpy.ndarray
         Variance [m²].
 
     Examples
@@ -147,11 +147,13 @@ def iso8608_variance(roughness="C", waviness: float = 2.0, n0: float = N0, band=
     255.744
     """
     gd0 = roughness_gd_n0(roughness)
-    a, b = float(band[0]), float(band[1])
+    a, b = np.asarray(band[0], dtype=float), np.asarray(band[1], dtype=float)
     w = float(waviness)
     if abs(w - 1.0) < 1e-12:
-        return gd0 * n0 * math.log(b / a)
-    return gd0 * n0**w * (b ** (1 - w) - a ** (1 - w)) / (1 - w)
+        out = gd0 * n0 * np.log(b / a)
+    else:
+        out = gd0 * n0**w * (b ** (1 - w) - a ** (1 - w)) / (1 - w)
+    return float(out) if out.ndim == 0 else out
 
 
 def welch_psd(y, dx: float, segment_length: float | None = None, overlap: float = 0.5):
