@@ -40,14 +40,14 @@ def _validate_arrays(distance, elevation, where):
         bad = np.flatnonzero(~np.isfinite(arr))
         if bad.size:
             i = int(bad[0])
-            raise ProfileError(f"{where(i)}: {name} must be finite ({unit}), got {arr[i]!r}")
+            raise ProfileError(f"{where(i)}: {name} must be finite ({unit}), got {float(arr[i])!r}")
     steps = np.diff(distance)
     bad = np.flatnonzero(~(steps > 0))
     if bad.size:
         i = int(bad[0]) + 1
         raise ProfileError(
-            f"{where(i)}: distance must be strictly increasing (m), got {distance[i]!r} "
-            f"after {distance[i - 1]!r}"
+            f"{where(i)}: distance must be strictly increasing (m), got {float(distance[i])!r} "
+            f"after {float(distance[i - 1])!r}"
         )
 
 
@@ -150,7 +150,9 @@ class MeasuredProfile(RunwayInput):
     start : float
         Time [s] at which the tyre is at ``distance[0]``, >= 0. Default 0.
     interpolation : {"bspline", "linear"}
-        CasADi interpolant type. Default ``"bspline"`` (C² cubic through the points).
+        CasADi interpolant type. Default ``"bspline"`` (C² cubic through the points).  The
+        cubic B-spline needs at least 8 points; shorter profiles are interpolated linearly
+        (see :attr:`effective_interpolation`).
     source : str
         Where the data came from (file name), for labels.
 
@@ -242,9 +244,16 @@ class MeasuredProfile(RunwayInput):
         """Time [s] the tyre reaches the last measured point."""
         return self.start + self.profile_length / self.speed
 
+    @property
+    def effective_interpolation(self) -> str:
+        """Interpolant actually used: ``"linear"`` if a B-spline was asked for fewer than 8 points."""
+        if self.interpolation == "bspline" and self.distance.size < 8:
+            return "linear"
+        return self.interpolation
+
     @cached_property
     def _interpolant(self) -> ca.Function:
-        f = ca.interpolant("profile", self.interpolation, [self.distance.tolist()], self.elevation.tolist())
+        f = ca.interpolant("profile", self.effective_interpolation, [self.distance.tolist()], self.elevation.tolist())
         x = ca.MX.sym("x")
         s = f(x)
         return ca.Function("profile_yd", [x], [s, ca.jacobian(s, x)], ["x"], ["s", "ds"], {"never_inline": True})
@@ -264,7 +273,7 @@ class MeasuredProfile(RunwayInput):
         return y, yd / self.speed
 
     def breakpoints(self):
-        if self.interpolation == "linear":
+        if self.effective_interpolation == "linear":
             return tuple(float(self.start + (d - self.distance[0]) / self.speed) for d in self.distance)
         return (float(self.start), float(self.end_time))
 
@@ -304,7 +313,7 @@ class MeasuredProfile(RunwayInput):
             _, ax = plt.subplots(figsize=(7, 3))
         xs = np.linspace(self.distance[0], self.distance[-1], max(200, 4 * self.distance.size))
         ys, _ = self.elevation_at_distance(xs)
-        ax.plot(xs, ys, lw=0.9, label=f"{self.interpolation} interpolant")
+        ax.plot(xs, ys, lw=0.9, label=f"{self.effective_interpolation} interpolant")
         if points:
             ax.plot(self.distance, self.elevation, ".", ms=3, label="measured")
         ax.set_xlabel("distance x [m]")
