@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
-from .models import quarter
+from .models import active, quarter
 
 #: name -> zero-argument builder of a ModelDescription; the order is the manifest order.
 MODELS = {
     "quarter_passive": quarter.passive,
     "quarter_active_force": quarter.active_force,
+    "quarter_nonlinear": nonlinear.nonlinear,
+    "quarter_active_servo_pid": active.servo_pid,
+    "quarter_active_force_pid": active.force_pid,
 }

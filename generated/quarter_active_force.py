@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force
-# derivation-sha256: 1f0cca2a98a748cc628efa764ef50026a43710703a4c3a93d0cbfd380770d7b8
+# derivation-sha256: 4f29d50cab47f6e9d61cfd5c00533fb3fab84162af647e2c039e79b68a4afb60
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
 """Linear quarter aircraft with a parallel force actuator, open loop (SPEC §3.2, §3.3 a).
 
@@ -46,7 +46,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force'
 TITLE = 'Linear quarter aircraft with a parallel force actuator, open loop (SPEC §3.2, §3.3 a)'
-DERIVATION_SHA256 = '1f0cca2a98a748cc628efa764ef50026a43710703a4c3a93d0cbfd380770d7b8'
+DERIVATION_SHA256 = '4f29d50cab47f6e9d61cfd5c00533fb3fab84162af647e2c039e79b68a4afb60'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')

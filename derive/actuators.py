@@ -1,0 +1,213 @@
+"""The servo-hydraulic series jack (SPEC §3.3 b), with its algebraic loop solved symbolically.
+
+A hydraulic jack of extension ``d`` sits in series with the linear strut, so the strut
+compression is ``s = z2 − z1 + d`` and the strut force ``Fs = k1 s + c1 s'`` (SPEC §3.3 b).  A
+3-way servo valve with spool travel ``xv`` meters oil into the jack (xv ≥ 0, from the supply at
+``Ps``) or out of it (xv < 0, to the reservoir at ``Pr``); the jack pressure is
+``Pj = Pj0 + Fs/Aj`` with the static pressure ``Pj0 = m1 g / Aj``, and ``Aj d' = Q``.
+
+The algebraic loop
+------------------
+``Q`` depends on ``Pj``, which depends on ``Fs``, which depends on ``d' = Q/Aj`` through the strut
+damper.  Write ``F0 = k1 s + c1 (z2' − z1')`` (the strut force without the jack rate) and
+``β = c1/Aj²``, ``a = Cd w xv √(2/ρ)``.  Per branch the pressure drop across the valve is
+
+- supply branch (xv ≥ 0):    Ps − Pj = Δ − β Q,  Δ = Ps − Pj0 − F0/Aj
+- reservoir branch (xv < 0): Pj − Pr = Δ + β Q,  Δ = Pj0 − Pr + F0/Aj
+
+and the orifice law Q = a √(drop) with sign(Q) = sign(a) becomes, in both branches, the quadratic
+``Q² + β a |a| Q − a² Δ = 0``, whose root of the sign of ``a`` is, rationalised so that no √ of
+a quantity vanishing with ``a`` appears,
+
+    Q = 2 a Δ / (|a| β + √(a² β² + 4 Δ)).
+
+:func:`solve_flow` derives this form with SymPy (``sympy.solve`` on each branch) and proves that
+it is the same root (the residual of the implicit branch equation simplifies to 0), so nothing
+is iterated at run time.
+
+Safe switching
+--------------
+``max(Δ, 0)`` is replaced by the smooth positive part ``Δ⁺ = (Δ + √(Δ² + ε²))/2`` with a small
+pressure ``ε = dp_eps`` (default 1 kPa, i.e. 5e-5 of the supply pressure: Δ⁺ − Δ ≈ ε²/(4Δ) ≈ 0.02 Pa
+at the operating drop of 10 MPa), so the root argument is ≥ ε/2 > 0 everywhere and its slope is
+bounded by 1/√ε.  At xv = 0 both branches give Q = 0 with the same slope
+``∂Q/∂xv = Cd w √(2Δ⁺/ρ)`` (= Kq = Cd w √((Ps − Pr)/ρ) at rest, since Pj0 = (Ps + Pr)/2), and
+the branch switch is a CasADi ``if_else`` (the unselected branch and its derivative are zeroed),
+so values and gradients are finite at xv = 0 and where a pressure difference reaches 0.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .elements import Element
+from .kinematics import Point, velocity_symbol
+from .symbols import Quantity, param, sym
+
+Ps = param("Ps", "Pa", "supply (accumulator) pressure")
+Pr = param("Pr", "Pa", "reservoir (return) pressure")
+rho_oil = param("rho_oil", "kg/m^3", "hydraulic oil density")
+Cd_v = param("Cd_v", "-", "servo-valve discharge coefficient")
+w_v = param("w_v", "m", "servo-valve area gradient (orifice width)")
+xv_max = param("xv_max", "m", "spool travel limit")
+tau_v = param("tau_v", "s", "spool time constant")
+Aj = param("Aj", "m^2", "jack piston area")
+g = param("g", "m/s^2", "gravitational acceleration (static jack pressure Pj0 = m1 g / Aj)")
+dp_eps = param("dp_eps", "Pa", "pressure smoothing of the valve's max(drop, 0) (regularised root)")
+
+
+def smooth_positive(x: sp.Expr, eps: sp.Expr) -> sp.Expr:
+    """Smooth positive part (x + √(x² + ε²))/2 ≥ ε/2·min(1, ε/|x|) > 0, → max(x, 0) as ε → 0.
+
+    Parameters
+    ----------
+    x : sympy.Expr
+        Argument [Pa].
+    eps : sympy.Expr
+        Smoothing pressure ε [Pa], > 0.
+
+    Returns
+    -------
+    sympy.Expr
+    """
+    return (x + sp.sqrt(x ** 2 + eps ** 2)) / 2
+
+
+def solve_flow() -> tuple[sp.Expr, dict]:
+    """Derive the explicit valve flow Q(a, Δ, β) that resolves the jack's algebraic loop.
+
+    Solves each branch equation ``Q² = a²·drop(Q)`` (drop = Δ − βQ for the supply branch, a > 0;
+    drop = Δ + βQ for the reservoir branch, a < 0) with :func:`sympy.solve`, picks the root with
+    the sign of ``a``, and proves that the unified rationalised form
+    ``2 a Δ / (|a| β + √(a² β² + 4 Δ))`` equals it on each branch.
+
+    Returns
+    -------
+    Q : sympy.Expr
+        The unified explicit flow [m³/s] in the symbols ``a`` [m³/(s·√Pa)], ``Delta`` [Pa],
+        ``beta`` [Pa·s/m³].
+    symbols : dict
+        ``{"a": a, "Delta": Δ, "beta": β}``.
+
+    Raises
+    ------
+    AssertionError
+        If the derivation does not confirm the equivalence (the derivation is then wrong).
+    """
+    a, D, b, Q = sp.symbols("a Delta beta Q", real=True)
+    unified = 2 * a * D / (sp.Abs(a) * b + sp.sqrt(a ** 2 * b ** 2 + 4 * D))
+    for sign, drop in ((1, D - b * Q), (-1, D + b * Q)):
+        ap = sp.Symbol("a_p", positive=True)          # |a|
+        Dp, bp = sp.Symbol("D_p", positive=True), sp.Symbol("b_p", positive=True)
+        aa = sign * ap
+        eq = sp.Eq(Q ** 2, aa ** 2 * drop.subs({D: Dp, b: bp}))
+        roots = sp.solve(eq, Q)
+        # the physical root has the sign of a: check at a sample point, then symbolically
+        sample = {ap: sp.Rational(3, 7), Dp: sp.Rational(5, 2), bp: sp.Rational(2, 3)}
+        phys = [r for r in roots if sp.sign(r.subs(sample)) == sign]
+        assert len(phys) == 1, f"branch {sign}: expected one root of sign {sign}, got {roots}"
+        u = unified.subs({a: aa, D: Dp, b: bp})
+        assert sp.simplify(sp.radsimp(u - phys[0])) == 0, f"branch {sign}: unified flow differs from {phys[0]}"
+        # and it satisfies the implicit orifice equation exactly
+        assert sp.simplify(u ** 2 - aa ** 2 * drop.subs({D: Dp, b: bp, Q: u})) == 0
+    return unified, {"a": a, "Delta": D, "beta": b}
+
+
+@dataclass(frozen=True)
+class ServoJack(Element):
+    """Servo-valve-driven hydraulic jack in series with a linear strut (SPEC §3.3 b).
+
+    The jack carries the strut force (it adds no loads of its own: the strut spring and damper,
+    declared with ``series=<state>``, act through it).  States: spool ``xv`` [m] with
+    τv xv' = sat(u, ±xv_max) − xv, and jack extension ``d`` [m] with d' = Q/Aj, Q from
+    :func:`solve_flow` (explicit, no run-time iteration).  Outputs: ``jack_flow`` [m³/s],
+    ``jack_pressure`` [Pa], ``spool`` [m], ``jack_extension`` [m].
+
+    Parameters
+    ----------
+    k, c : Quantity
+        Stiffness [N/m] and damping [N·s/m] of the strut in series with the jack.
+    mass : Quantity
+        Sprung mass carried statically by the jack [kg] (Pj0 = m g / Aj).
+    command : str
+        Input name of the spool command [m] (a controller block replaces it).
+    state : str
+        Jack-extension state name (the strut's ``series`` state).
+    spool : str
+        Spool-displacement state name.
+
+    Notes
+    -----
+    The attachment points must be body heave points (x = y = 0): the jack law needs the strut
+    compression and rate in ``states()``, which the element computes from its own points.
+    """
+
+    k: Quantity = None
+    c: Quantity = None
+    mass: Quantity = None
+    command: str = "u"
+    state: str = "d"
+    spool: str = "xv"
+
+    def _strut_f0(self) -> sp.Expr:
+        """Strut force without the jack-rate term, F0 = k s + c (z_b' − z_t') [N]."""
+        for p in (self.top, self.bottom):
+            if not isinstance(p, Point) or p.body is None or p.x != 0 or p.y != 0:
+                raise ValueError(f"{self.name}: jack ends must be body heave points, got {p}")
+        s = sym(self.bottom.body) - sym(self.top.body) + sym(self.state)
+        sd = velocity_symbol(self.bottom.body) - velocity_symbol(self.top.body)
+        return self.k.symbol * s + self.c.symbol * sd
+
+    def static_pressure(self) -> sp.Expr:
+        """Pj0 = m g / Aj [Pa]."""
+        return self.mass.symbol * g.symbol / Aj.symbol
+
+    def flow(self) -> sp.Expr:
+        """Explicit valve flow Q [m³/s] in states and parameters (algebraic loop resolved)."""
+        unified, S = solve_flow()
+        xv = sym(self.spool)
+        f0 = self._strut_f0()
+        pj0 = self.static_pressure()
+        drop_supply = Ps.symbol - pj0 - f0 / Aj.symbol
+        drop_return = pj0 - Pr.symbol + f0 / Aj.symbol
+        a = Cd_v.symbol * w_v.symbol * xv * sp.sqrt(2 / rho_oil.symbol)
+        beta = self.c.symbol / Aj.symbol ** 2
+        eps = dp_eps.symbol
+        branch = sp.Piecewise((smooth_positive(drop_supply, eps), xv >= 0),
+                              (smooth_positive(drop_return, eps), True))
+        return unified.subs({S["a"]: a, S["beta"]: beta, S["Delta"]: branch})
+
+    def pressure(self) -> sp.Expr:
+        """Jack pressure Pj = Pj0 + Fs/Aj [Pa], Fs = F0 + c Q/Aj."""
+        fs = self._strut_f0() + self.c.symbol * self.flow() / Aj.symbol
+        return self.static_pressure() + fs / Aj.symbol
+
+    def force(self, kin):
+        return sp.Integer(0)
+
+    def loads(self, kin):
+        return []
+
+    def states(self):
+        u, xm = sym(self.command), xv_max.symbol
+        sat = sp.Min(sp.Max(u, -xm), xm)
+        return [(Quantity(self.spool, "m", "servo-valve spool displacement"),
+                 (sat - sym(self.spool)) / tau_v.symbol),
+                (Quantity(self.state, "m", "hydraulic jack extension (in series with the strut)"),
+                 self.flow() / Aj.symbol)]
+
+    def parameters(self):
+        return [Ps, Pr, rho_oil, Cd_v, w_v, xv_max, tau_v, Aj, g, dp_eps]
+
+    def inputs(self):
+        return [Quantity(self.command, "m", "spool displacement command")]
+
+    def outputs(self, kin):
+        return {
+            "jack_flow": (Quantity("jack_flow", "m^3/s", "valve flow into the jack Q"), self.flow()),
+            "jack_pressure": (Quantity("jack_pressure", "Pa", "jack pressure Pj"), self.pressure()),
+            "spool": (Quantity("spool", "m", "spool displacement xv"), sym(self.spool)),
+            "jack_extension": (Quantity("jack_extension", "m", "jack extension d"), sym(self.state)),
+        }

@@ -1,0 +1,132 @@
+"""Controller blocks composed symbolically with a plant (SPEC §3.4).
+
+A block has ``states()``, ``parameters()``, ``inputs()`` and ``substitutions(kin)``; the
+assembler replaces the block's output input symbol (an actuator command, e.g. ``u``) by the
+expression the block returns, so the closed loop is derived, exported and linearised like any
+other model.
+
+PID (seed Eq. 3.12–3.18)
+------------------------
+Measured signal, a *selection vector* over the four signals of SPEC §3.4 (parameters, so one
+generated module per actuator serves every feedback choice; exactly one weight is 1 in normal
+use, :mod:`sim.active` sets them by name)::
+
+    ym = w_bd z1 + w_bv z1' + w_st (z1 − z2) + w_sv (z1' − z2')
+
+Error e = r − ym (reference input ``r``, 0 by default).  States: the integral ``xi`` = ∫e dt and
+the first-order filtered error ``ef`` with τf ef' = e − ef, whose rate (e − ef)/τf is the
+filtered derivative.  Raw command u_raw = Kp e + Ki xi + Kd (e − ef)/τf; the command is
+sat(u_raw, ±limit).  Anti-windup by *clamping* (conditional integration): the integrator holds
+(xi' = 0) while the raw command is beyond the limit and the error would drive it further out
+(u_raw ≥ limit and e > 0, or u_raw ≤ −limit and e < 0; gains are ≥ 0), else xi' = e.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .kinematics import Kinematics, Point
+from .symbols import Quantity, param, sym
+
+Kp = param("Kp", "u/ym", "PID proportional gain (command unit per measured-signal unit)")
+Ki = param("Ki", "u/(ym*s)", "PID integral gain")
+Kd = param("Kd", "u*s/ym", "PID derivative gain")
+tau_f = param("tau_f", "s", "PID derivative filter time constant")
+w_bd = param("w_bd", "-", "feedback selection weight: body displacement z1")
+w_bv = param("w_bv", "-", "feedback selection weight: body velocity z1'")
+w_st = param("w_st", "-", "feedback selection weight: stroke z1 - z2")
+w_sv = param("w_sv", "-", "feedback selection weight: stroke velocity z1' - z2'")
+
+#: feedback signal name -> selection-weight parameter name (SPEC §3.4)
+FEEDBACK_WEIGHTS = {"body_displacement": "w_bd", "body_velocity": "w_bv", "stroke": "w_st",
+                    "stroke_velocity": "w_sv"}
+
+
+@dataclass(frozen=True)
+class PID:
+    """PID controller block with selectable measurement, filtered derivative, saturation, anti-windup.
+
+    Parameters
+    ----------
+    body, wheel : Point
+        Points whose heave gives z1 (body) and z2 (wheel) for the measured signals.
+    limit : Quantity
+        Saturation limit of the command (the actuator's, e.g. ``xv_max`` [m] or ``Fa_max`` [N]).
+    output : str
+        Name of the input the block drives (the actuator command, default ``"u"``).
+    integral, filtered : str
+        State names of ∫e dt and of the filtered error.
+    reference : str
+        Input name of the reference r (same unit as ym).
+    """
+
+    body: Point
+    wheel: Point
+    limit: Quantity
+    output: str = "u"
+    integral: str = "xi"
+    filtered: str = "ef"
+    reference: str = "r"
+
+    def measured(self, kin: Kinematics) -> sp.Expr:
+        """ym: the selection-weighted measured signal."""
+        z1, z2 = kin.position(self.body), kin.position(self.wheel)
+        v1, v2 = kin.velocity(self.body), kin.velocity(self.wheel)
+        return w_bd.symbol * z1 + w_bv.symbol * v1 + w_st.symbol * (z1 - z2) + w_sv.symbol * (v1 - v2)
+
+    def error(self, kin: Kinematics) -> sp.Expr:
+        """e = r − ym."""
+        return sym(self.reference) - self.measured(kin)
+
+    def raw_command(self, kin: Kinematics) -> sp.Expr:
+        """u_raw = Kp e + Ki xi + Kd (e − ef)/τf (before saturation)."""
+        e = self.error(kin)
+        return (Kp.symbol * e + Ki.symbol * sym(self.integral)
+                + Kd.symbol * (e - sym(self.filtered)) / tau_f.symbol)
+
+    def command(self, kin: Kinematics) -> sp.Expr:
+        """u = sat(u_raw, ±limit)."""
+        lim = self.limit.symbol
+        return sp.Min(sp.Max(self.raw_command(kin), -lim), lim)
+
+    # block interface --------------------------------------------------------------------
+    def states_with(self, kin: Kinematics) -> list[tuple[Quantity, sp.Expr]]:
+        """States and their derivatives given the kinematics."""
+        e, raw, lim = self.error(kin), self.raw_command(kin), self.limit.symbol
+        clamp = sp.Or(sp.And(raw >= lim, e > 0), sp.And(raw <= -lim, e < 0))
+        return [(Quantity(self.integral, "ym*s", "PID integral of the error"),
+                 sp.Piecewise((sp.Integer(0), clamp), (e, True))),
+                (Quantity(self.filtered, "ym", "PID filtered error (derivative filter state)"),
+                 (e - sym(self.filtered)) / tau_f.symbol)]
+
+    def states(self):
+        # the measured signals are heave points (x = y = 0), whose kinematics need no bodies
+        return self.states_with(_HeaveKinematics())
+
+    def parameters(self):
+        return [Kp, Ki, Kd, tau_f, w_bd, w_bv, w_st, w_sv]
+
+    def inputs(self):
+        return [Quantity(self.reference, "ym", "PID reference r for the measured signal")]
+
+    def substitutions(self, kin):
+        return {self.output: self.command(kin)}
+
+
+class _HeaveKinematics(Kinematics):
+    """Kinematics of heave-only attachment points (position = body heave coordinate)."""
+
+    def __init__(self):
+        super().__init__(())
+
+    def position(self, point):
+        if point.body is None:
+            return sp.Integer(0)
+        if point.x != 0 or point.y != 0:
+            raise ValueError(f"PID measurement points must be heave points, got {point}")
+        return sym(point.body)
+
+    def velocity(self, point):
+        return sp.Integer(0) if point.body is None else sym(f"{point.body}_dot")

@@ -1,0 +1,71 @@
+"""Closed-loop active quarter aircraft (SPEC §3.2–3.4): plant + actuator + PID block.
+
+Two generated modules, one per actuator; the measured signal is selected at run time by the
+PID's selection-weight parameters (``w_bd``, ``w_bv``, ``w_st``, ``w_sv``; see
+:mod:`derive.controllers`), so every feedback choice of SPEC §3.4 is served without one module
+per signal:
+
+- ``quarter_active_servo_pid``: servo-hydraulic jack in series with the strut (SPEC §3.3 b),
+  PID command = spool displacement [m];
+- ``quarter_active_force_pid``: ideal parallel force actuator (SPEC §3.3 a), PID command = force [N].
+
+With zero gains the command is 0 and each reproduces the passive model exactly.
+"""
+
+from __future__ import annotations
+
+from ..actuators import ServoJack, xv_max
+from ..controllers import PID
+from ..description import ModelDescription, Output
+from ..elements import ForceActuator
+from ..kinematics import Body, Kinematics, Point
+from .quarter import BODY, WHEEL, Fa_max, c1, k1, m1, quarter_outputs, strut_and_tyre, tau_a
+
+_KIN = Kinematics((BODY, WHEEL))
+
+
+def _pid_outputs(pid: PID) -> tuple:
+    return (
+        Output("control", "u", "PID command after saturation", lambda s: pid.command(_KIN)),
+        Output("control_raw", "u", "PID command before saturation", lambda s: pid.raw_command(_KIN)),
+        Output("measured", "ym", "measured (fed-back) signal ym", lambda s: pid.measured(_KIN)),
+    )
+
+
+def servo_pid() -> ModelDescription:
+    """Quarter aircraft with the servo-hydraulic series jack and a PID on the spool command."""
+    pid = PID(Point("z1"), Point("z2"), limit=xv_max, output="u")
+    jack = ServoJack("jack", Point("z1"), Point("z2"), k=k1, c=c1, mass=m1, command="u", state="d", spool="xv")
+    return ModelDescription(
+        name="quarter_active_servo_pid",
+        title="Linear quarter aircraft with a servo-hydraulic series jack and PID control (SPEC §3.3 b, §3.4)",
+        bodies=(BODY, WHEEL),
+        elements=(*strut_and_tyre(series="d"), jack),
+        blocks=(pid,),
+        outputs=quarter_outputs(
+            Output("actuator_force", "N", "dynamic jack force (Pj - Pj0) Aj = strut force",
+                   lambda s: (s["jack_pressure"] - jack.static_pressure()) * s["Aj"]),
+            Output("jack_flow", "m^3/s", "valve flow into the jack Q", lambda s: s["jack_flow"]),
+            Output("jack_pressure", "Pa", "jack pressure Pj", lambda s: s["jack_pressure"]),
+            Output("spool", "m", "spool displacement xv", lambda s: s["xv"]),
+            Output("jack_extension", "m", "jack extension d", lambda s: s["d"]),
+            *_pid_outputs(pid)),
+        extra={"actuator": "servo", "command_unit": "m", "limit": "xv_max"},
+    )
+
+
+def force_pid() -> ModelDescription:
+    """Quarter aircraft with the ideal parallel force actuator and a PID on the force command."""
+    pid = PID(Point("z1"), Point("z2"), limit=Fa_max, output="u")
+    return ModelDescription(
+        name="quarter_active_force_pid",
+        title="Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4)",
+        bodies=(BODY, WHEEL),
+        elements=(*strut_and_tyre(), ForceActuator("actuator", Point("z1"), Point("z2"),
+                                                   tau=tau_a, fmax=Fa_max, command="u", state="Fa")),
+        blocks=(pid,),
+        outputs=quarter_outputs(
+            Output("actuator_force", "N", "delivered actuator force Fa", lambda s: s["Fa"]),
+            *_pid_outputs(pid)),
+        extra={"actuator": "force", "command_unit": "N", "limit": "Fa_max"},
+    )
