@@ -130,3 +130,15 @@ def test_value_semantics_and_plots():
     for ax in (a.plot(t_end=0.4, dt=0.01), a.plot_distance()):
         assert ax.get_lines()
         plt.close(ax.figure)
+
+
+def test_pickle_round_trip():
+    import pickle
+
+    a = MeasuredProfile([0.0, 1.0, 2.0, 3.0], [0.0, 0.01, 0.0, 0.02], speed=5.0, source="x.csv")
+    a.sample([0.1])
+    b = pickle.loads(pickle.dumps(a))
+    assert a == b and b.source == "x.csv"
+    np.testing.assert_allclose(b.sample([0.3])[0], a.sample([0.3])[0])
+    with pytest.raises(ValueError):
+        b.elevation[0] = 1.0

@@ -144,3 +144,18 @@ def test_plots():
     for ax in (r.plot(t_end=2.0, dt=0.01), r.plot_distance(max_length=100.0), r.plot_psd()):
         assert ax.get_lines()
         plt.close(ax.figure)
+
+
+def test_pickle_round_trip_is_small_and_identical():
+    import pickle
+
+    r = RandomRunway("C", speed=55.0, duration=10.0, seed=9)
+    t = np.linspace(0.0, 9.0, 50)
+    y, yd = r.elevation_on_grid(t)
+    r.sample(t)  # populate the CasADi cache
+    blob = pickle.dumps(r)
+    assert len(blob) < 2000, f"pickled runway should carry parameters only, got {len(blob)} bytes"
+    r2 = pickle.loads(blob)
+    assert r2 == r
+    np.testing.assert_array_equal(r2.elevation_on_grid(t)[0], y)
+    np.testing.assert_allclose(r2.sample(t)[1], yd, atol=1e-9)

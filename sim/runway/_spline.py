@@ -4,7 +4,7 @@ The interpolation coefficients are found exactly by FFT (the cubic B-spline inte
 filter ``(c[j-1] + 4 c[j] + c[j+1]) / 6 = y[j]`` is a circular convolution), so no linear
 system is solved and construction is O(N log N).  The same spline is evaluated
 
-* in CasADi by :meth:`casadi.Function.bspline` (uniform knots, O(1) "linear" lookup), wrapped
+* in CasADi by :meth:`casadi.Function.bspline` (uniform knots, O(1) "exact" lookup), wrapped
   in a ``never_inline`` Function so that it can be called on SX as well as MX, and
 * in NumPy by :meth:`PeriodicCubicSpline.evaluate`, for batch use,
 
@@ -72,7 +72,7 @@ class PeriodicCubicSpline:
         m = self.n + 3  # coefficients c[-1] .. c[N+1]
         knots = (np.arange(m + 4) - 3.0) * self.h
         bs = ca.Function.bspline(
-            name + "_bs", [knots.tolist()], self._c[:m].tolist(), [3], 1, {"lookup_mode": ["linear"]}
+            name + "_bs", [knots.tolist()], self._c[:m].tolist(), [3], 1, {"lookup_mode": ["exact"]}
         )
         x = ca.MX.sym("x")
         s = bs(x)

@@ -61,6 +61,37 @@ class RunwayInput(abc.ABC):
         y, yd = f(t.reshape(1, -1))
         return np.asarray(y).ravel(), np.asarray(yd).ravel()
 
+    def elevation_on_grid(self, t) -> tuple[np.ndarray, np.ndarray]:
+        """Elevation and rate on an array of times, for batch simulations.
+
+        Same as :meth:`sample`; profiles with a faster NumPy path (random runway) override it.
+
+        Parameters
+        ----------
+        t : array_like, shape (n,)
+            Times [s].
+
+        Returns
+        -------
+        y, yd : numpy.ndarray, shape (n,)
+            Elevation [m] and its rate [m/s].
+        """
+        return self.sample(t)
+
+    def __getstate__(self):
+        # pickle only the dataclass fields: cached Functions/realisations are rebuilt on demand
+        # (deterministically), which keeps objects small when shipped to worker processes
+        fields = getattr(self, "__dataclass_fields__", None)
+        if fields is None:
+            return dict(self.__dict__)
+        return {k: v for k, v in self.__dict__.items() if k in fields}
+
+    def __setstate__(self, state):
+        for v in state.values():
+            if isinstance(v, np.ndarray):
+                v.setflags(write=False)  # array fields of value objects stay read-only
+        self.__dict__.update(state)
+
     def delayed(self, delay: float) -> "RunwayInput":
         """The same profile reaching a tyre ``delay`` seconds later.
 
