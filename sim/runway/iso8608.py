@@ -15,6 +15,13 @@ continuous (the spline is C²).  Distance maps to time by ``x = V (t − start)`
 
 Because the amplitudes are deterministic, the realised profile reproduces the target PSD on
 every harmonic; the random phases make it a sample of a (nearly) Gaussian process.
+
+Time resolution: the band reaches ``V n_max`` in time (550 Hz at 55 m/s), beyond the 500 Hz
+Nyquist frequency of a 1 ms output grid.  Batch simulations that sample
+:meth:`RandomRunway.elevation_on_grid` at 1 ms alias the top of the band (this matters for
+outputs fed through ẏ, e.g. tyre load); use a step ≤ 1 / (4 V n_max) or a lower ``n_max``.
+Adaptive integrators resolve the content but need many steps (about 6.6e4 steps per second of
+run for the passive quarter model at rtol 1e-8, 3.4 s of CVODES time for a 10 s run).
 """
 
 from __future__ import annotations
