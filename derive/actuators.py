@@ -21,9 +21,10 @@ a quantity vanishing with ``a`` appears,
 
     Q = 2 a Δ / (|a| β + √(a² β² + 4 Δ)).
 
-:func:`solve_flow` derives this form with SymPy (``sympy.solve`` on each branch) and proves that
-it is the same root (the residual of the implicit branch equation simplifies to 0), so nothing
-is iterated at run time.
+:func:`solve_flow` derives it with SymPy (``sympy.solve`` on each branch) and proves that it is
+the same root (the residual of the implicit branch equation simplifies to 0), so nothing is
+iterated at run time.  The generated code uses the per-branch forms (|a| = ±a) so that the
+symbolic Jacobians have no 0/0 at xv = 0.
 
 Safe switching
 --------------
@@ -75,19 +76,24 @@ def smooth_positive(x: sp.Expr, eps: sp.Expr) -> sp.Expr:
     return (x + sp.sqrt(x ** 2 + eps ** 2)) / 2
 
 
-def solve_flow() -> tuple[sp.Expr, dict]:
-    """Derive the explicit valve flow Q(a, Δ, β) that resolves the jack's algebraic loop.
+def solve_flow() -> tuple[dict, dict]:
+    """Derive the explicit valve flow per branch, resolving the jack's algebraic loop.
 
-    Solves each branch equation ``Q² = a²·drop(Q)`` (drop = Δ − βQ for the supply branch, a > 0;
+    Solves each branch equation ``Q² = a²·drop(Q)`` (drop = Δ − βQ for the supply branch, a ≥ 0;
     drop = Δ + βQ for the reservoir branch, a < 0) with :func:`sympy.solve`, picks the root with
-    the sign of ``a``, and proves that the unified rationalised form
-    ``2 a Δ / (|a| β + √(a² β² + 4 Δ))`` equals it on each branch.
+    the sign of ``a``, and proves that the rationalised forms
+
+    - supply:    Q = 2 a Δ / ( a β + √(a² β² + 4 Δ))
+    - reservoir: Q = 2 a Δ / (−a β + √(a² β² + 4 Δ))
+
+    (both ``2 a Δ / (|a| β + √(a² β² + 4 Δ))``; written without ``|a|`` so that symbolic
+    derivatives stay finite at a = 0) equal it and satisfy the implicit equation exactly.
 
     Returns
     -------
-    Q : sympy.Expr
-        The unified explicit flow [m³/s] in the symbols ``a`` [m³/(s·√Pa)], ``Delta`` [Pa],
-        ``beta`` [Pa·s/m³].
+    flows : dict
+        ``{"supply": Q_s, "return": Q_r}``, sympy expressions [m³/s] in the symbols ``a``
+        [m³/(s·√Pa)], ``Delta`` [Pa], ``beta`` [Pa·s/m³].
     symbols : dict
         ``{"a": a, "Delta": Δ, "beta": β}``.
 
@@ -97,22 +103,22 @@ def solve_flow() -> tuple[sp.Expr, dict]:
         If the derivation does not confirm the equivalence (the derivation is then wrong).
     """
     a, D, b, Q = sp.symbols("a Delta beta Q", real=True)
-    unified = 2 * a * D / (sp.Abs(a) * b + sp.sqrt(a ** 2 * b ** 2 + 4 * D))
-    for sign, drop in ((1, D - b * Q), (-1, D + b * Q)):
+    flows = {"supply": 2 * a * D / (a * b + sp.sqrt(a ** 2 * b ** 2 + 4 * D)),
+             "return": 2 * a * D / (-a * b + sp.sqrt(a ** 2 * b ** 2 + 4 * D))}
+    for (branch, form), sign, drop in zip(flows.items(), (1, -1), (D - b * Q, D + b * Q)):
         ap = sp.Symbol("a_p", positive=True)          # |a|
         Dp, bp = sp.Symbol("D_p", positive=True), sp.Symbol("b_p", positive=True)
         aa = sign * ap
-        eq = sp.Eq(Q ** 2, aa ** 2 * drop.subs({D: Dp, b: bp}))
-        roots = sp.solve(eq, Q)
-        # the physical root has the sign of a: check at a sample point, then symbolically
+        drop_p = drop.subs({D: Dp, b: bp})
+        roots = sp.solve(sp.Eq(Q ** 2, aa ** 2 * drop_p), Q)
+        # the physical root has the sign of a (checked at a sample point)
         sample = {ap: sp.Rational(3, 7), Dp: sp.Rational(5, 2), bp: sp.Rational(2, 3)}
         phys = [r for r in roots if sp.sign(r.subs(sample)) == sign]
-        assert len(phys) == 1, f"branch {sign}: expected one root of sign {sign}, got {roots}"
-        u = unified.subs({a: aa, D: Dp, b: bp})
-        assert sp.simplify(sp.radsimp(u - phys[0])) == 0, f"branch {sign}: unified flow differs from {phys[0]}"
-        # and it satisfies the implicit orifice equation exactly
-        assert sp.simplify(u ** 2 - aa ** 2 * drop.subs({D: Dp, b: bp, Q: u})) == 0
-    return unified, {"a": a, "Delta": D, "beta": b}
+        assert len(phys) == 1, f"{branch}: expected one root of sign {sign}, got {roots}"
+        u = form.subs({a: aa, D: Dp, b: bp})
+        assert sp.simplify(sp.radsimp(u - phys[0])) == 0, f"{branch}: explicit flow differs from {phys[0]}"
+        assert sp.simplify(u ** 2 - aa ** 2 * drop_p.subs(Q, u)) == 0, f"{branch}: implicit residual != 0"
+    return flows, {"a": a, "Delta": D, "beta": b}
 
 
 @dataclass(frozen=True)
@@ -166,7 +172,7 @@ class ServoJack(Element):
 
     def flow(self) -> sp.Expr:
         """Explicit valve flow Q [m³/s] in states and parameters (algebraic loop resolved)."""
-        unified, S = solve_flow()
+        flows, S = solve_flow()
         xv = sym(self.spool)
         f0 = self._strut_f0()
         pj0 = self.static_pressure()
@@ -175,9 +181,10 @@ class ServoJack(Element):
         a = Cd_v.symbol * w_v.symbol * xv * sp.sqrt(2 / rho_oil.symbol)
         beta = self.c.symbol / Aj.symbol ** 2
         eps = dp_eps.symbol
-        branch = sp.Piecewise((smooth_positive(drop_supply, eps), xv >= 0),
-                              (smooth_positive(drop_return, eps), True))
-        return unified.subs({S["a"]: a, S["beta"]: beta, S["Delta"]: branch})
+        common = {S["a"]: a, S["beta"]: beta}
+        q_supply = flows["supply"].subs({**common, S["Delta"]: smooth_positive(drop_supply, eps)})
+        q_return = flows["return"].subs({**common, S["Delta"]: smooth_positive(drop_return, eps)})
+        return sp.Piecewise((q_supply, xv >= 0), (q_return, True))
 
     def pressure(self) -> sp.Expr:
         """Jack pressure Pj = Pj0 + Fs/Aj [Pa], Fs = F0 + c Q/Aj."""
