@@ -37,8 +37,16 @@ class IntegrationError(LandingGearError, RuntimeError):
     """The integrator failed, or produced non-finite values (reports time and state)."""
 
 
+class SchedulerError(LandingGearError, ConnectionError):
+    """A distributed scheduler could not be reached or lost its workers (Monte Carlo, Dask)."""
+
+
 class UnstableError(LandingGearError, RuntimeError):
     """A closed loop is unstable where a stable one is required."""
+
+
+class NoUltimateGainError(LandingGearError, ValueError):
+    """A proportional-only loop has no finite ultimate gain (no pole pair ever crosses the axis)."""
 
 
 class OptimisationError(LandingGearError, RuntimeError):

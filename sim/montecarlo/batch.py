@@ -1,0 +1,372 @@
+"""Batch simulator for Monte Carlo: one CasADi Function for every runway realisation and sample.
+
+The runway enters as *sampled sequences*, not as an expression of time, so that a single
+CasADi Function serves every realisation and parameter sample:
+
+    metrics = F(x0, p, U, T)
+
+* ``x0`` (nx,) initial state, ``p`` (np,) parameters in the model's order;
+* ``U`` (nu·(2s+1), n) the model inputs at the RK4 evaluation points of each output interval
+  k (s = substeps per interval, h = dt/s): column k stacks ``u(t_k + j h/2)`` for
+  j = 0 .. 2s (input-major within a point);
+* ``T`` (2, n): row 0 the interval start times t_k [s], row 1 the RMS window weight of the
+  interval (1 inside ``[t_skip, t_end]``, 0 before);
+* ``metrics`` (m,) per-sample metrics, accumulated *inside* the RK4 ``mapaccum`` (running
+  peaks and trapezoidal sums), so no time series is held: peak over the whole run and RMS
+  over the window of every monitored signal (:data:`SIGNALS` that the model has).
+
+The step is classical RK4, as in :func:`sim.integrate.build_simulator`; the step count per
+output interval is chosen by :func:`sim.integrate.rk4_substeps` (h·|λ|max ≤ 0.2) from the
+largest over all samples, so one Function fits the whole run.  Models that declare a stiff or
+switching integrator (``model.default_integrator == "cvodes"``) are refused: a fixed-step
+batch would be either wrong or very slow for them.
+
+Evaluation: the Function is compiled to C through :class:`sim.compiled.CompiledFunction` (one
+instance per thread, each with its own work arrays) and samples are spread over a thread pool;
+the ctypes call releases the GIL, so threads run in parallel with zero-copy NumPy I/O.
+Without a C compiler, CasADi's own ``F.map(k, "thread", n_threads)`` evaluates the chunk.
+Both give per-sample results that do not depend on the chunking or the number of threads.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import queue
+from concurrent.futures import ThreadPoolExecutor
+from functools import lru_cache
+
+import casadi as ca
+import numpy as np
+
+from ..compiled import CompiledFunction, compiler
+from ..errors import InputError
+
+#: monitored signals: (name, kind, source name, unit suffix of the metric keys)
+SIGNALS = (
+    ("body_acceleration", "output", "body_acceleration", "m_s2"),
+    ("body_displacement", "state", "z1", "m"),
+    ("stroke", "output", "stroke", "m"),
+    ("tyre_force", "output", "tyre_force", "N"),
+    ("tyre_deflection", "output", "tyre_deflection", "m"),
+)
+
+
+def ground_inputs(model) -> list[str]:
+    """Names of the model's runway inputs (``y`` with a ``y_dot`` partner)."""
+    return [n for n in model.input_names if f"{n}_dot" in model.input_names]
+
+
+def check_batchable(model) -> None:
+    """Raise :class:`InputError` unless ``model`` can run through the fixed-step batch path.
+
+    Parameters
+    ----------
+    model : sim.model.Model
+    """
+    if model.default_integrator != "rk4":
+        raise InputError(
+            f"model {model.alias!r} declares the {model.default_integrator!r} integrator (stiff or "
+            "switching dynamics); the Monte Carlo batch path integrates with fixed-step RK4 only, "
+            "expected a model whose default integrator is 'rk4'")
+    if len(ground_inputs(model)) != 1:
+        raise InputError(f"Monte Carlo batch needs a model with exactly 1 tyre input, model "
+                         f"{model.alias!r} has {ground_inputs(model)}")
+
+
+class BatchSimulator:
+    """Per-sample metrics of many runs of one model on one time grid.
+
+    Parameters
+    ----------
+    model : sim.model.Model
+        A non-stiff, single-tyre model (see :func:`check_batchable`).
+    n_steps : int
+        Output intervals; the run is ``t_end = n_steps · dt``.
+    dt : float
+        Output interval [s].
+    substeps : int
+        RK4 steps per output interval (>= 1).
+    t_skip : float
+        Start of the RMS window [s] (the start-up transient before it is excluded from RMS
+        metrics; peaks cover the whole run).
+    constants : dict, optional
+        Values of non-runway inputs (e.g. an open-loop actuator command), by name.
+    jit : bool
+        Compile to C when a compiler exists.
+
+    Attributes
+    ----------
+    metric_names : tuple of str
+        Keys of the metric vector, e.g. ``"rms_body_acceleration_m_s2"``.
+    function : casadi.Function
+        ``F(x0, p, U, T) -> metrics`` (see the module docstring).
+    """
+
+    def __init__(self, model, n_steps: int, dt: float, substeps: int = 1, t_skip: float = 0.0,
+                 constants: dict | None = None, jit: bool = True, _function: ca.Function | None = None):
+        check_batchable(model)
+        self.model = model
+        self.n_steps, self.dt, self.substeps = int(n_steps), float(dt), int(substeps)
+        self.t_skip = float(t_skip)
+        if not 0 <= self.t_skip < self.n_steps * self.dt:
+            raise InputError(f"t_skip must satisfy 0 <= t_skip < t_end = {self.n_steps * self.dt:g} s, "
+                             f"got {t_skip!r}")
+        self.constants = {k: float(v) for k, v in (constants or {}).items()}
+        unknown = sorted(set(self.constants) - set(model.input_names))
+        if unknown or set(self.constants) & set(ground_inputs(model)):
+            raise InputError(f"constant inputs {sorted(self.constants)} are not non-runway inputs of "
+                             f"{model.alias!r}; inputs: {model.input_names}")
+        self.signals = [s for s in SIGNALS
+                        if (s[2] in model.output_names if s[1] == "output" else s[2] in model.state_names)]
+        self.metric_names = tuple([f"peak_{s[0]}_{s[3]}" for s in self.signals]
+                                  + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
+        self.function = _function if _function is not None else self._build()
+        self.jit = bool(jit) and compiler() is not None
+        self._pool: queue.SimpleQueue = queue.SimpleQueue()  # compiled instances, one per concurrent call
+        if self.jit:
+            self._pool.put(CompiledFunction(self.function))
+
+    # ------------------------------------------------------------------ construction
+    def _signals_of(self, xx, outs):
+        vals = []
+        for _, kind, src, _ in self.signals:
+            if kind == "state":
+                vals.append(xx[self.model.state_names.index(src)])
+            else:
+                vals.append(outs[1 + self.model.output_names.index(src)])
+        return ca.vertcat(*vals)
+
+    def _build(self) -> ca.Function:
+        m, s = self.model, self.substeps
+        f = m.dynamics
+        nx, nu, npar, ns = len(m.state_names), len(m.input_names), len(m.parameter_names), len(self.signals)
+        h = self.dt / s
+        x = ca.SX.sym("x", nx)
+        p = ca.SX.sym("p", npar)
+        tw = ca.SX.sym("tw", 2)
+        useq = ca.SX.sym("u", nu * (2 * s + 1))
+        peak, sumsq, prev = ca.SX.sym("peak", ns), ca.SX.sym("sumsq", ns), ca.SX.sym("prev", ns)
+
+        def u_at(j):
+            return useq[j * nu:(j + 1) * nu]
+
+        xk = x
+        for i in range(s):
+            ti = tw[0] + i * h
+            k1 = f(ti, xk, u_at(2 * i), p)[0]
+            k2 = f(ti + h / 2, xk + h / 2 * k1, u_at(2 * i + 1), p)[0]
+            k3 = f(ti + h / 2, xk + h / 2 * k2, u_at(2 * i + 1), p)[0]
+            k4 = f(ti + h, xk + h * k3, u_at(2 * i + 2), p)[0]
+            xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        sig = self._signals_of(xk, f(tw[0] + self.dt, xk, u_at(2 * s), p))
+        sq = sig * sig
+        state = ca.vertcat(x, peak, sumsq, prev)
+        new = ca.vertcat(xk, ca.fmax(peak, ca.fabs(sig)), sumsq + tw[1] * (prev + sq) * (self.dt / 2), sq)
+        step = ca.Function("mc_rk4_step", [state, tw, useq, p], [new])
+
+        n = self.n_steps
+        X0 = ca.MX.sym("x0", nx)
+        P = ca.MX.sym("p", npar)
+        U = ca.MX.sym("U", nu * (2 * s + 1), n)
+        T = ca.MX.sym("T", 2, n)
+        sig0 = ca.Function("mc_signals0", [x, tw, useq, p],
+                           [self._signals_of(x, f(tw[0], x, u_at(0), p))])(X0, T[:, 0], U[:, 0], P)
+        init = ca.vertcat(X0, ca.fabs(sig0), ca.MX.zeros(ns), sig0 * sig0)
+        final = step.mapaccum("mc_rk4_grid", n)(init, T, U, ca.repmat(P, 1, n))[:, -1]
+        window = (n * self.dt - self.t_skip)
+        peaks = final[nx:nx + ns]
+        rmss = ca.sqrt(final[nx + ns:nx + 2 * ns] / window)
+        return ca.Function(f"mc_{m.name}_n{n}_s{s}", [X0, P, U, T], [ca.vertcat(peaks, rmss)],
+                           ["x0", "p", "U", "T"], ["metrics"])
+
+    # ------------------------------------------------------------------ serialisation
+    def spec(self) -> dict:
+        """Plain-data description (for shipping to workers with :meth:`from_spec`)."""
+        return {"model": self.model.name, "n_steps": self.n_steps, "dt": self.dt, "substeps": self.substeps,
+                "t_skip": self.t_skip, "constants": dict(self.constants), "jit": self.jit,
+                "function": self.function.serialize()}
+
+    @classmethod
+    def from_spec(cls, spec: dict) -> "BatchSimulator":
+        """Rebuild from :meth:`spec`: the CasADi Function is deserialized, not re-derived."""
+        return _from_spec_cached(_freeze(spec))
+
+    @property
+    def digest(self) -> str:
+        """sha256 of the serialized Function (identifies the numerics of a run)."""
+        return hashlib.sha256(self.function.serialize().encode()).hexdigest()
+
+    # ------------------------------------------------------------------ inputs
+    @property
+    def n_fine(self) -> int:
+        """Number of input sample times, ``2·s·n + 1`` (spacing h/2)."""
+        return 2 * self.substeps * self.n_steps + 1
+
+    def fine_times(self) -> np.ndarray:
+        """Input sample times [s], shape (n_fine,): ``j · dt / (2 s)``."""
+        return np.arange(self.n_fine) * (self.dt / (2 * self.substeps))
+
+    def input_sequence(self, runway) -> np.ndarray:
+        """The ``U`` argument for one runway, shape (n, 2s+1, nu), C order (its ``.T`` per sample
+        is the Fortran-ordered (nu·(2s+1), n) matrix the Function takes).
+
+        Parameters
+        ----------
+        runway : RunwayInput
+            A :class:`~sim.runway.RandomRunway` is sampled by its NumPy spline (same spline
+            as its CasADi expression); any other input by :meth:`RunwayInput.sample`.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n_steps, 2s+1, nu)
+        """
+        t = self.fine_times()
+        runway.check_covers(float(t[-1]))
+        if hasattr(runway, "elevation_on_grid"):
+            y, yd = runway.elevation_on_grid(t)
+        else:
+            y, yd = runway.sample(t)
+        m = self.model
+        g = ground_inputs(m)[0]
+        fine = np.zeros((self.n_fine, len(m.input_names)))
+        fine[:, m.input_names.index(g)] = y
+        fine[:, m.input_names.index(f"{g}_dot")] = yd
+        for name, v in self.constants.items():
+            fine[:, m.input_names.index(name)] = v
+        s2 = 2 * self.substeps
+        idx = s2 * np.arange(self.n_steps)[:, None] + np.arange(s2 + 1)[None, :]
+        return fine[idx]
+
+    def time_input(self) -> np.ndarray:
+        """The ``T`` argument, shape (2, n): interval starts [s] and RMS-window weights."""
+        t = self.dt * np.arange(self.n_steps)
+        w = (t >= self.t_skip - 1e-9 * self.dt).astype(float)
+        return np.vstack([t, w])
+
+    # ------------------------------------------------------------------ evaluation
+    def _call_compiled(self, *args) -> np.ndarray:
+        try:
+            c = self._pool.get_nowait()
+        except queue.Empty:
+            c = CompiledFunction(self.function)  # same cached library, own work arrays
+        try:
+            return c(*args)[0].ravel()
+        finally:
+            self._pool.put(c)
+
+    def evaluate(self, x0, P, U, n_threads: int = 1) -> np.ndarray:
+        """Metrics of k samples.
+
+        Parameters
+        ----------
+        x0 : array_like, shape (nx,)
+            Initial state shared by the samples.
+        P : array_like, shape (k, np)
+            Parameter vectors.
+        U : array_like, shape (k, n_steps, 2s+1, nu)
+            Input sequences (from :meth:`input_sequence`).
+        n_threads : int
+            Threads.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, m)
+            Metrics in :attr:`metric_names` order.
+        """
+        P = np.atleast_2d(np.asarray(P, float))
+        k = P.shape[0]
+        T = self.time_input()
+        x0 = np.asarray(x0, float)
+        if not self.jit:
+            Fm = self.function.map(k, "thread", max(1, int(n_threads)))
+            Ub = np.concatenate([U[i].reshape(self.n_steps, -1).T for i in range(k)], axis=1)
+            out = Fm(np.tile(x0[:, None], (1, k)), P.T, np.asfortranarray(Ub), np.tile(T, (1, k)))
+            return np.array(out).T
+
+        def one(i):
+            return self._call_compiled(x0, P[i], U[i].reshape(self.n_steps, -1).T, T)
+
+        if n_threads <= 1 or k == 1:
+            return np.array([one(i) for i in range(k)])
+        with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
+            return np.array(list(pool.map(one, range(k))))
+
+    def evaluate_runways(self, x0, P, runways, n_threads: int = 1) -> np.ndarray:
+        """Metrics of k samples, sampling each runway inside the worker thread.
+
+        Parameters
+        ----------
+        x0 : array_like, shape (nx,)
+        P : array_like, shape (k, np)
+            Parameter vectors [SI].
+        runways : sequence of RunwayInput, length k
+        n_threads : int
+            Threads (runway sampling and integration both run in the pool).
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, m)
+        """
+        P = np.atleast_2d(np.asarray(P, float))
+        if not self.jit:
+            return self.evaluate(x0, P, np.stack([self.input_sequence(r) for r in runways]), n_threads)
+        T = self.time_input()
+        x0 = np.asarray(x0, float)
+
+        def one(i):
+            U = self.input_sequence(runways[i])
+            return self._call_compiled(x0, P[i], U.reshape(self.n_steps, -1).T, T)
+
+        if n_threads <= 1 or len(runways) == 1:
+            return np.array([one(i) for i in range(len(runways))])
+        with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
+            return np.array(list(pool.map(one, range(len(runways)))))
+
+
+def _freeze(spec: dict):
+    return tuple(sorted((k, tuple(sorted(v.items())) if isinstance(v, dict) else v) for k, v in spec.items()))
+
+
+@lru_cache(maxsize=8)
+def _from_spec_cached(frozen) -> BatchSimulator:
+    from ..model import Model
+
+    spec = dict(frozen)
+    fun = ca.Function.deserialize(spec["function"])
+    return BatchSimulator(Model(spec["model"]), spec["n_steps"], spec["dt"], spec["substeps"], spec["t_skip"],
+                          dict(spec["constants"]), spec["jit"], _function=fun)
+
+
+def choose_substeps(model, P, x0, dt: float) -> int:
+    """RK4 substeps valid for every parameter vector in ``P`` (max of
+    :func:`sim.integrate.rk4_substeps`).
+
+    Parameters
+    ----------
+    model : sim.model.Model
+    P : array_like, shape (k, np)
+    x0 : array_like, shape (nx,)
+    dt : float
+        Output interval [s].
+
+    Returns
+    -------
+    int
+    """
+    from ..integrate import rk4_substeps
+
+    P = np.atleast_2d(P)
+    # the bound is monotone in the fastest eigenvalue; evaluating every sample is cheap
+    return max(rk4_substeps(model, p, x0, dt) for p in P) if len(P) else 1
+
+
+def grid_steps(t_end, dt) -> int:
+    """Output intervals of a run (``t_end / dt``, a whole number >= 2)."""
+    for name, v in (("t_end", t_end), ("dt", dt)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < v < math.inf):
+            raise InputError(f"{name} must be > 0 s and finite, got {v!r}")
+    n = round(t_end / dt)
+    if abs(n * dt - t_end) > 1e-9 * t_end or n < 2:
+        raise InputError(f"t_end must be a whole number (>= 2) of steps dt: {t_end!r} s / {dt!r} s")
+    return n

@@ -1,0 +1,118 @@
+"""Dask distributed backend for :func:`sim.montecarlo.monte_carlo` (optional extra ``distributed``).
+
+* ``scheduler=None``: a :class:`distributed.LocalCluster` of ``workers`` processes (one thread
+  each) is started and closed with the run;
+* ``scheduler="tcp://host:port"``: an existing cluster is used (the workers need this package
+  installed).
+
+The CasADi Function travels as its ``Function.serialize()`` text inside the batch spec
+(scattered once to every worker) and is rebuilt with ``Function.deserialize`` and compiled in
+each worker (cached per process and on disk), so workers run exactly the numerics of the
+local path; chunks are computed by the same :func:`~sim.montecarlo.runner.evaluate_chunk`.
+Completed chunks are yielded as they arrive (the caller writes them atomically and updates
+the progress bar).  A worker that dies has its chunks rescheduled by Dask.
+"""
+
+from __future__ import annotations
+
+from ..errors import InputError, SchedulerError
+
+CONNECT_TIMEOUT_S = 10.0
+
+
+def _distributed():
+    try:
+        import distributed
+    except ImportError:
+        raise InputError("the Dask backend needs the optional extra: pip install 'landing-gear[distributed]'") from None
+    return distributed
+
+
+def connect(scheduler: str | None, workers: int = 2):
+    """A Dask client: on ``scheduler``, or on a new LocalCluster of ``workers`` processes.
+
+    Parameters
+    ----------
+    scheduler : str or None
+        ``tcp://host:port`` of a running scheduler, or None for a LocalCluster.
+    workers : int
+        LocalCluster worker processes (ignored with ``scheduler``).
+
+    Returns
+    -------
+    distributed.Client
+
+    Raises
+    ------
+    SchedulerError
+        The scheduler cannot be reached within 10 s.
+    """
+    distributed = _distributed()
+    import dask
+
+    if scheduler is None:
+        cluster = distributed.LocalCluster(n_workers=int(workers), threads_per_worker=1, processes=True,
+                                           dashboard_address=None, silence_logs=40)
+        client = distributed.Client(cluster)
+        client._lg_cluster = cluster
+        return client
+    if not isinstance(scheduler, str) or "://" not in scheduler:
+        raise InputError(f"scheduler must be an address like tcp://host:port, got {scheduler!r}")
+    try:
+        with dask.config.set({"distributed.comm.timeouts.connect": f"{CONNECT_TIMEOUT_S}s"}):
+            client = distributed.Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
+    except (OSError, TimeoutError, ValueError) as exc:
+        raise SchedulerError(f"cannot reach the Dask scheduler at {scheduler} within {CONNECT_TIMEOUT_S:g} s "
+                             f"({type(exc).__name__}: {exc}); expected a running scheduler "
+                             "(start one with `dask scheduler`) or omit --scheduler for a local cluster") from None
+    client._lg_cluster = None
+    return client
+
+
+def close(client) -> None:
+    """Close the client and the LocalCluster it owns (if any)."""
+    cluster = getattr(client, "_lg_cluster", None)
+    try:
+        client.close()
+    finally:
+        if cluster is not None:
+            cluster.close()
+
+
+def run_chunks(client, spec: dict, config: dict, chunks, P):
+    """Compute chunks on the cluster; yields ``((c, start, stop), metrics)`` as they complete.
+
+    Parameters
+    ----------
+    client : distributed.Client
+    spec : dict
+        :meth:`BatchSimulator.spec` (contains the serialized CasADi Function).
+    config : dict
+        :meth:`MonteCarloConfig.to_dict`.
+    chunks : list of (int, int, int)
+        ``(chunk index, start, stop)``.
+    P : numpy.ndarray, shape (N, np)
+        All parameter vectors.
+
+    Yields
+    ------
+    tuple
+        ``((c, start, stop), metrics (stop-start, m))``.
+    """
+    distributed = _distributed()
+    from .runner import evaluate_chunk
+
+    if not chunks:
+        return
+    spec_f = client.scatter(spec, broadcast=True)
+    futures = {}
+    for c, s, e in chunks:
+        fut = client.submit(evaluate_chunk, spec_f, config, s, e, P[s:e], 1, key=f"lg-mc-chunk-{c}-{s}-{e}-"
+                            f"{config['seed']}-{id(spec)}", pure=False)
+        futures[fut] = (c, s, e)
+    try:
+        for fut in distributed.as_completed(futures):
+            yield futures[fut], fut.result()
+    finally:
+        for fut in futures:
+            fut.cancel()

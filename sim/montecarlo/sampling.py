@@ -1,0 +1,219 @@
+"""Reproducible sampling for Monte Carlo: parameter distributions and per-sample seeds.
+
+Every random quantity of sample ``i`` is drawn from a generator seeded by the pair
+``(seed, i)`` (through :class:`numpy.random.SeedSequence`), never from a shared stream, so the
+value of sample ``i`` does not depend on how the run is chunked, on the number of threads or
+workers, or on which samples were already computed before an interruption.
+
+Distribution specification
+--------------------------
+``uncertainty`` maps a parameter name of the model to one of
+
+* a string ``"KIND:SPREAD"``, e.g. ``"normal:10%"`` or ``"uniform:0.05"`` (a trailing ``%``
+  divides by 100; otherwise SPREAD is a fraction of the nominal value);
+* a tuple ``(KIND, SPREAD)``, e.g. ``("normal", 0.1)``;
+* a :class:`Distribution`.
+
+KIND is
+
+``normal``     value = nominal · (1 + SPREAD · N(0, 1))        (SPREAD = relative std. deviation)
+``uniform``    value = nominal · (1 + SPREAD · U(−1, 1))       (SPREAD = relative half-width)
+``lognormal``  value = nominal · exp(SPREAD · N(0, 1))         (SPREAD = std. dev. of ln value)
+
+The nominal value is the parameter's value in the base parameter set (model defaults plus
+overrides).  Unknown parameter names are :class:`~sim.errors.UnknownParameterError`; a drawn
+value that violates the parameter's rule (e.g. a normal draw giving m1 <= 0) is a
+:class:`~sim.errors.ParameterError` naming the sample.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError, ParameterError, UnknownParameterError
+
+KINDS = ("normal", "uniform", "lognormal")
+
+# stream identifiers mixed into the (seed, i) seed sequence
+_RUNWAY_STREAM = 0
+_PARAMETER_STREAM = 1
+
+
+@dataclass(frozen=True)
+class Distribution:
+    """Relative uncertainty of one parameter about its nominal value.
+
+    Parameters
+    ----------
+    kind : {"normal", "uniform", "lognormal"}
+        Shape (see the module docstring).
+    spread : float
+        Relative spread [-], >= 0 and finite (0.1 means 10 %).
+    """
+
+    kind: str
+    spread: float
+
+    def __post_init__(self):
+        if self.kind not in KINDS:
+            raise InputError(f"distribution kind must be one of {', '.join(KINDS)}, got {self.kind!r}")
+        s = self.spread
+        if isinstance(s, bool) or not isinstance(s, (int, float)) or not (0 <= s < math.inf):
+            raise InputError(f"distribution spread must be a finite fraction >= 0, got {s!r}")
+        object.__setattr__(self, "spread", float(s))
+
+    def draw(self, nominal: float, z: float) -> float:
+        """Value for a standard draw ``z`` (N(0, 1) for normal/lognormal, U(−1, 1) for uniform)."""
+        if self.kind == "lognormal":
+            return nominal * math.exp(self.spread * z)
+        return nominal * (1.0 + self.spread * z)
+
+    def label(self) -> str:
+        """``"normal:10%"``-style text."""
+        return f"{self.kind}:{100 * self.spread:g}%"
+
+
+def parse_distribution(spec) -> Distribution:
+    """A :class:`Distribution` from ``"normal:10%"``, ``("normal", 0.1)`` or a Distribution.
+
+    Parameters
+    ----------
+    spec : str, tuple or Distribution
+
+    Returns
+    -------
+    Distribution
+
+    Raises
+    ------
+    InputError
+        Malformed specification.
+
+    Examples
+    --------
+    >>> parse_distribution("normal:10%")
+    Distribution(kind='normal', spread=0.1)
+    >>> parse_distribution(("uniform", 0.05)).label()
+    'uniform:5%'
+    """
+    if isinstance(spec, Distribution):
+        return spec
+    if isinstance(spec, str):
+        kind, sep, spread = spec.partition(":")
+        if not sep:
+            raise InputError(f"distribution must look like KIND:SPREAD (e.g. normal:10%), got {spec!r}")
+        text = spread.strip()
+        scale = 1.0
+        if text.endswith("%"):
+            text, scale = text[:-1], 0.01
+        try:
+            value = float(text) * scale
+        except ValueError:
+            raise InputError(f"distribution spread must be a number or percentage, got {spread!r} in {spec!r}") from None
+        return Distribution(kind.strip().lower(), value)
+    if isinstance(spec, (tuple, list)) and len(spec) == 2:
+        return Distribution(str(spec[0]).lower(), spec[1])
+    raise InputError(f"distribution must be 'KIND:SPREAD', (KIND, SPREAD) or a Distribution, got {spec!r}")
+
+
+def parse_uncertainty(uncertainty, parameter_names) -> dict[str, Distribution]:
+    """Validate a ``{name: spec}`` mapping against the model's parameter names.
+
+    Parameters
+    ----------
+    uncertainty : dict or None
+        Parameter name → distribution spec (see :func:`parse_distribution`).
+    parameter_names : sequence of str
+        The model's parameters.
+
+    Returns
+    -------
+    dict of str to Distribution
+        In the model's parameter order.
+
+    Raises
+    ------
+    UnknownParameterError
+        A name the model does not have.
+    """
+    uncertainty = dict(uncertainty or {})
+    unknown = sorted(set(uncertainty) - set(parameter_names))
+    if unknown:
+        raise UnknownParameterError(f"unknown uncertain parameter(s) {', '.join(map(repr, unknown))}; "
+                                    f"valid names: {', '.join(parameter_names)}")
+    return {n: parse_distribution(uncertainty[n]) for n in parameter_names if n in uncertainty}
+
+
+def _check_seed(seed) -> int:
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise InputError(f"seed must be an integer >= 0, got {seed!r}")
+    return int(seed)
+
+
+def runway_seed(seed: int, i: int) -> int:
+    """Runway seed of sample ``i``: a 63-bit integer derived from ``(seed, i)`` only.
+
+    Parameters
+    ----------
+    seed : int
+        Run seed, >= 0.
+    i : int
+        Sample index, >= 0.
+
+    Returns
+    -------
+    int
+        Seed for :class:`~sim.runway.RandomRunway`.
+    """
+    ss = np.random.SeedSequence([_check_seed(seed), _RUNWAY_STREAM, int(i)])
+    return int(ss.generate_state(1, np.uint64)[0] >> np.uint64(1))
+
+
+def sample_parameters(base, uncertainty: dict[str, Distribution], parameter_names, seed: int,
+                      indices) -> np.ndarray:
+    """Parameter vectors of samples ``indices``, each drawn from its own ``(seed, i)`` stream.
+
+    Parameters
+    ----------
+    base : ParameterGroup
+        Nominal parameter set.
+    uncertainty : dict of str to Distribution
+        From :func:`parse_uncertainty`.
+    parameter_names : sequence of str
+        Model parameter order.
+    seed : int
+        Run seed, >= 0.
+    indices : array_like of int, shape (k,)
+        Sample indices.
+
+    Returns
+    -------
+    numpy.ndarray, shape (k, np)
+        Parameter values [SI] in the model's parameter order.
+
+    Raises
+    ------
+    ParameterError
+        A drawn value breaks its parameter's rule (names the sample and the value).
+    """
+    seed = _check_seed(seed)
+    nominal = base.as_dict()
+    names = list(parameter_names)
+    out = np.empty((len(indices), len(names)))
+    for row, i in enumerate(indices):
+        values = dict(nominal)
+        if uncertainty:
+            rng = np.random.default_rng(np.random.SeedSequence([seed, _PARAMETER_STREAM, int(i)]))
+            for name, dist in uncertainty.items():  # fixed (parameter) order: reproducible
+                z = rng.uniform(-1.0, 1.0) if dist.kind == "uniform" else rng.standard_normal()
+                values[name] = dist.draw(nominal[name], z)
+            try:
+                prm = base.replace(**{n: values[n] for n in uncertainty})
+            except ParameterError as exc:
+                raise ParameterError(f"sample {i} (seed {seed}): drawn parameters are invalid: {exc}") from None
+            values = prm.as_dict()
+        out[row] = [values[n] for n in names]
+    return out
