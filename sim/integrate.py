@@ -5,7 +5,7 @@ expressions of time:
 
 - ``"rk4"``: classical Runge–Kutta with a fixed step dt/substeps (``mapaccum`` over the grid),
   compiled to C through :mod:`sim.compiled` when a compiler exists.  The step count per output interval is chosen from the fastest
-  eigenvalue of the linearisation at the initial state so that h·|λ|max ≤ 0.2, which keeps the
+  eigenvalue of the linearisation at the initial state so that h·|λ|max ≤ 0.1, which keeps the
   global error at the level of an adaptive solver at rtol 1e-8 (shown in the tests against
   matrix-exponential and CVODES references).
 - ``"cvodes"``: SUNDIALS CVODES (BDF, adaptive) at rtol/atol, for stiff or switching models;
@@ -23,7 +23,7 @@ import numpy as np
 from .compiled import CompiledFunction, compiler
 from .errors import InputError
 
-_RK4_H_LAMBDA = 0.2
+_RK4_H_LAMBDA = 0.1
 
 
 def input_function(model, runways: dict, constants: dict) -> ca.Function:
@@ -57,7 +57,7 @@ def input_function(model, runways: dict, constants: dict) -> ca.Function:
 
 
 def rk4_substeps(model, p, x0, dt: float) -> int:
-    """RK4 steps per output interval so that h·|λ|max ≤ 0.2 at the initial state.
+    """RK4 steps per output interval so that h·|λ|max ≤ 0.1 at the initial state.
 
     Parameters
     ----------
@@ -151,3 +151,42 @@ def build_simulator(model, ufun_key, n_steps: int, dt: float, method: str, subst
     if jit and method == "rk4" and compiler() is not None:
         return CompiledFunction(fun)
     return lambda x0, p: [np.array(v) for v in fun(x0, p)]
+
+
+def locate_cvodes_failure(model, ufun_key, n_steps: int, dt: float, x0, p, rtol: float, atol: float,
+                          max_step: float, chunk: int = 100):
+    """Re-run a failed CVODES simulation chunk by chunk to find where it fails.
+
+    Parameters
+    ----------
+    model, ufun_key, n_steps, dt, rtol, atol, max_step
+        As for :func:`build_simulator`.
+    x0, p : array_like
+        Initial state and parameters.
+    chunk : int
+        Output steps per chunk.
+
+    Returns
+    -------
+    (float, float, numpy.ndarray)
+        Start and end time [s] of the failing chunk and the last state reached (at its start).
+    """
+    runways, constants = (dict(ufun_key[0]), dict(ufun_key[1]))
+    ufun = input_function(model, runways, constants)
+    x = ca.SX.sym("x", len(model.state_names))
+    pp = ca.SX.sym("p", len(model.parameter_names))
+    t = ca.SX.sym("t")
+    dae = {"x": x, "p": pp, "t": t, "ode": model.dynamics(t, x, ufun(t), pp)[0]}
+    opts = {"reltol": rtol, "abstol": atol, "max_step_size": max_step, "max_num_steps": 200000}
+    xk = np.asarray(x0, float)
+    for k0 in range(0, n_steps, chunk):
+        k1 = min(k0 + chunk, n_steps)
+        F = ca.integrator("cvodes_chunk", "cvodes", dae, k0 * dt, [k1 * dt], opts)
+        try:
+            xk_new = np.array(F(x0=xk, p=p)["xf"]).ravel()
+        except RuntimeError:
+            return k0 * dt, k1 * dt, xk
+        if not np.all(np.isfinite(xk_new)):
+            return k0 * dt, k1 * dt, xk
+        xk = xk_new
+    return n_steps * dt, n_steps * dt, xk

@@ -7,6 +7,7 @@ import importlib
 import json
 from functools import lru_cache
 from importlib import resources
+from pathlib import Path
 
 from .errors import GeneratedCodeError
 
@@ -39,9 +40,56 @@ def available_models() -> list[str]:
     return list(manifest()["models"])
 
 
+def verify_module(name: str, directory=None) -> bytes:
+    """Check ``<directory>/<module>`` of model ``name`` against the manifest in ``directory``.
+
+    Parameters
+    ----------
+    name : str
+        Generated model name.
+    directory : path-like, optional
+        Folder holding ``manifest.json`` and the modules (default: the ``generated`` package).
+
+    Returns
+    -------
+    bytes
+        The verified module source.
+
+    Raises
+    ------
+    GeneratedCodeError
+        Unknown model, missing file, or content/hash mismatch (stale or hand-edited).
+    """
+    if directory is None:
+        root, man = resources.files("generated"), manifest()
+    else:
+        root = Path(directory)
+        try:
+            man = json.loads((root / "manifest.json").read_text())
+        except (FileNotFoundError, json.JSONDecodeError) as exc:
+            raise GeneratedCodeError(f"{root}/manifest.json is missing or unreadable ({exc}); {REGENERATE}") from exc
+    models = man["models"]
+    if name not in models:
+        raise GeneratedCodeError(f"no generated model {name!r}; available: {', '.join(models)}; {REGENERATE}")
+    entry = models[name]
+    try:
+        data = root.joinpath(entry["module"]).read_bytes()
+    except FileNotFoundError as exc:
+        raise GeneratedCodeError(f"generated/{entry['module']} is missing; {REGENERATE}") from exc
+    found = hashlib.sha256(data).hexdigest()
+    if found != entry["sha256"]:
+        raise GeneratedCodeError(
+            f"generated/{entry['module']} does not match its manifest entry (sha256 {found[:12]}..., "
+            f"expected {entry['sha256'][:12]}...): it was edited by hand or is stale; {REGENERATE}")
+    if f"# derivation-sha256: {man['derivation_sha256']}".encode() not in data:
+        raise GeneratedCodeError(f"generated/{entry['module']} was derived from other sources than the "
+                                 f"manifest records; {REGENERATE}")
+    return data
+
+
 @lru_cache(maxsize=None)
 def load_module(name: str):
-    """Import ``generated.<name>`` after checking its sha256 against the manifest.
+    """Import ``generated.<name>`` after :func:`verify_module` has accepted it.
 
     Parameters
     ----------
@@ -57,22 +105,5 @@ def load_module(name: str):
     GeneratedCodeError
         Unknown model, missing file, or content/hash mismatch (stale or hand-edited).
     """
-    models = manifest()["models"]
-    if name not in models:
-        raise GeneratedCodeError(f"no generated model {name!r}; available: {', '.join(models)}")
-    entry = models[name]
-    path = resources.files("generated").joinpath(entry["module"])
-    try:
-        data = path.read_bytes()
-    except FileNotFoundError as exc:
-        raise GeneratedCodeError(f"generated/{entry['module']} is missing; {REGENERATE}") from exc
-    found = hashlib.sha256(data).hexdigest()
-    if found != entry["sha256"]:
-        raise GeneratedCodeError(
-            f"generated/{entry['module']} does not match its manifest entry (sha256 {found[:12]}…, "
-            f"expected {entry['sha256'][:12]}…): it was edited by hand or is stale; {REGENERATE}")
-    module = importlib.import_module(f"generated.{name}")
-    if module.DERIVATION_SHA256 != manifest()["derivation_sha256"]:
-        raise GeneratedCodeError(f"generated/{entry['module']} was derived from other sources than the "
-                                 f"manifest records; {REGENERATE}")
-    return module
+    verify_module(name)
+    return importlib.import_module(f"generated.{name}")

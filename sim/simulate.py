@@ -10,7 +10,7 @@ import numpy as np
 
 from .compiled import CompiledFunction
 from .errors import InputError, IntegrationError
-from .integrate import build_simulator, rk4_substeps
+from .integrate import build_simulator, locate_cvodes_failure, rk4_substeps
 from .model import Model
 from .params import ParameterGroup
 from .result import SimulationResult
@@ -38,7 +38,7 @@ def _grid(t_end, dt) -> int:
 def simulate(model: str | Model = "passive", params: ParameterGroup | None = None,
              runway: RunwayInput | dict | None = None, *, t_end: float = 5.0, dt: float = 1e-3,
              x0=None, inputs: dict | None = None, method: str | None = None, rtol: float = 1e-8,
-             atol: float = 1e-10, jit: bool = True, label: str = "", **overrides) -> SimulationResult:
+             atol: float = 1e-10, substeps: int | None = None, jit: bool = True, label: str = "", **overrides) -> SimulationResult:
     """Simulate a model over a runway input.
 
     Parameters
@@ -62,6 +62,8 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
         Integration scheme; default is the model's declared scheme.
     rtol, atol : float
         CVODES tolerances (SPEC §5: 1e-8, 1e-10).
+    substeps : int, optional
+        RK4 steps per output interval (default: chosen so that h·|λ|max ≤ 0.1 at x0).
     jit : bool
         Compile the fixed-step simulator to C (needs a C compiler; interpreted by CasADi otherwise,
         ``info["compiled"]`` says which).
@@ -105,14 +107,27 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     if x0.shape != (nx,) or not np.all(np.isfinite(x0)):
         raise InputError(f"x0 must be {nx} finite values ({', '.join(m.state_names)}), got {x0!r}")
     method = method or m.default_integrator
-    substeps = rk4_substeps(m, p, x0, dt) if method == "rk4" else 1
+    for name, v in (("rtol", rtol), ("atol", atol)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < v < 1):
+            raise InputError(f"{name} must be in (0, 1), got {v!r}")
+    if substeps is not None and (isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1):
+        raise InputError(f"substeps must be a whole number >= 1, got {substeps!r}")
+    if method == "rk4" and substeps is None:
+        substeps = rk4_substeps(m, p, x0, dt)
+    substeps = substeps if method == "rk4" else 1
     key = (tuple(sorted(runway.items(), key=lambda kv: kv[0])), tuple(sorted(constants.items())))
     sim = build_simulator(m, key, n, float(dt), method, substeps, rtol, atol, min(1e-2, 10 * dt), jit)
     t0 = time.perf_counter()
     try:
         X, Y, U = sim(x0, p)
     except RuntimeError as exc:
-        raise IntegrationError(f"{method} integration of {m.alias!r} failed: {exc}") from exc
+        why = next((ln.strip() for ln in str(exc).splitlines() if "CVode returned" in ln), str(exc).splitlines()[-1])
+        why = why[why.find("CVode returned"):].replace(". Consult CVODES documentation.", "") if "CVode returned" in why else why
+        ta, tb, xa = locate_cvodes_failure(m, key, n, float(dt), x0, p, rtol, atol, min(1e-2, 10 * dt))
+        state = ", ".join(f"{s}={v:.4g}" for s, v in zip(m.state_names, xa))
+        raise IntegrationError(f"{method} integration of {m.alias!r} failed between t = {ta:.6g} s and "
+                               f"{tb:.6g} s ({why}); state at t = {ta:.6g} s: {state}; rtol = {rtol}, "
+                               f"atol = {atol}") from exc
     wall = time.perf_counter() - t0
     tgrid = dt * np.arange(n + 1)
     bad = ~np.all(np.isfinite(X), axis=0)

@@ -1,0 +1,48 @@
+"""Shared fixtures: SPEC §3.1 defaults and an independent SciPy reference of the quarter model."""
+
+import matplotlib
+import numpy as np
+import pytest
+
+matplotlib.use("Agg")
+
+#: SPEC §3.1 defaults, written out independently of sim.params
+SPEC_DEFAULTS = dict(m1=8800.0, m2=260.0, k1=324578.6, c1=37411.0, k2=1.0e6, c2=3711.6)
+
+
+def bump(t, h=0.06, L=44.0, V=55.0, t0=0.5):
+    """SPEC §4 1-cosine bump and its rate, numpy."""
+    t = np.asarray(t, float)
+    w = 2 * np.pi * V / L
+    on = (t >= t0) & (t <= t0 + L / V)
+    return np.where(on, h / 2 * (1 - np.cos(w * (t - t0))), 0.0), np.where(on, h / 2 * w * np.sin(w * (t - t0)), 0.0)
+
+
+def quarter_rhs(p):
+    """SPEC §3.1 equations of motion, written directly from the text."""
+    m1, m2, k1, c1, k2, c2 = (p[k] for k in ("m1", "m2", "k1", "c1", "k2", "c2"))
+
+    def rhs(t, x):
+        z1, z2, v1, v2 = x
+        y, yd = bump(t)
+        a1 = -(c1 * (v1 - v2) + k1 * (z1 - z2)) / m1
+        a2 = (c1 * (v1 - v2) + k1 * (z1 - z2) - c2 * (v2 - yd) - k2 * (z2 - y)) / m2
+        return [v1, v2, a1, a2]
+
+    return rhs
+
+
+def spec_matrices(p):
+    """A (4x4) and the body-acceleration row from SPEC §3.1."""
+    m1, m2, k1, c1, k2, c2 = (p[k] for k in ("m1", "m2", "k1", "c1", "k2", "c2"))
+    M = np.diag([m1, m2])
+    C = np.array([[c1, -c1], [-c1, c1 + c2]])
+    K = np.array([[k1, -k1], [-k1, k1 + k2]])
+    Mi = np.linalg.inv(M)
+    A = np.block([[np.zeros((2, 2)), np.eye(2)], [-Mi @ K, -Mi @ C]])
+    return A
+
+
+@pytest.fixture
+def spec_defaults():
+    return dict(SPEC_DEFAULTS)

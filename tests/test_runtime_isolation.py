@@ -1,0 +1,70 @@
+"""sim/ never imports sympy or derive (SPEC §2), and refuses edited generated code."""
+
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from sim.errors import GeneratedCodeError
+from sim.loader import verify_module
+
+
+def test_simulation_does_not_import_sympy_or_derive():
+    code = ("import sys; from sim import simulate; r = simulate(); r.metrics(); "
+            "bad = sorted(m for m in sys.modules if m.split('.')[0] in ('sympy', 'derive')); "
+            "print(','.join(bad))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
+    assert out == "", f"sim imported {out}"
+
+
+def test_loader_accepts_committed_modules():
+    assert b"generated, do not edit" in verify_module("quarter_passive")
+
+
+def test_hand_edited_module_is_refused_with_regenerate_hint(tmp_path):
+    import generated
+
+    src = __import__("pathlib").Path(generated.__file__).parent
+    dst = tmp_path / "generated"
+    shutil.copytree(src, dst)
+    path = dst / "quarter_passive.py"
+    path.write_text(path.read_text().replace("k1 = _p[2]", "k1 = 2 * _p[2]"))
+    with pytest.raises(GeneratedCodeError, match="edited by hand or is stale.*landing-gear regenerate"):
+        verify_module("quarter_passive", dst)
+
+
+def test_missing_module_is_refused(tmp_path):
+    import generated
+
+    src = __import__("pathlib").Path(generated.__file__).parent
+    dst = tmp_path / "generated"
+    shutil.copytree(src, dst)
+    (dst / "quarter_passive.py").unlink()
+    with pytest.raises(GeneratedCodeError, match="missing"):
+        verify_module("quarter_passive", dst)
+
+
+def test_regenerate_check_passes_on_committed_files():
+    res = subprocess.run([sys.executable, "-m", "sim.cli", "regenerate", "--check"], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+
+
+def test_regenerate_check_fails_on_stale_folder(tmp_path):
+    import generated
+
+    src = __import__("pathlib").Path(generated.__file__).parent
+    shutil.copytree(src, tmp_path / "g")
+    (tmp_path / "g" / "quarter_passive.py").write_text("# stale\n")
+    res = subprocess.run([sys.executable, "-m", "derive", "--check", "--out", str(tmp_path / "g")],
+                         capture_output=True, text=True)
+    assert res.returncode == 1 and "quarter_passive.py" in res.stderr
+
+
+def test_regenerate_into_folder_reproduces_committed_files(tmp_path):
+    import generated
+
+    subprocess.run([sys.executable, "-m", "derive", "--out", str(tmp_path)], check=True, capture_output=True)
+    src = __import__("pathlib").Path(generated.__file__).parent
+    for f in sorted(tmp_path.iterdir()):
+        assert f.read_bytes() == (src / f.name).read_bytes(), f"{f.name} differs from a fresh derivation"
