@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .models import active, quarter
+from .models import active, nonlinear, quarter
 
 #: name -> zero-argument builder of a ModelDescription; the order is the manifest order.
 MODELS = {

@@ -9,15 +9,21 @@ import casadi as ca
 import numpy as np
 
 from . import params as P
+from .active import params as _active_params
 from .errors import InputError, ParameterError
 from .loader import load_module
+from .oleo.params import OleoParams
 
 #: user-facing alias -> (generated model name, parameter class)
 MODELS: dict[str, tuple[str, type[P.ParameterGroup]]] = {
     "passive": ("quarter_passive", P.QuarterParams),
     "active_force_open_loop": ("quarter_active_force", P.ForceActuatorParams),
+    "nonlinear": ("quarter_nonlinear", OleoParams),
+    "active_servo_pid": ("quarter_active_servo_pid", _active_params.ServoPIDParams),
+    "active_force_pid": ("quarter_active_force_pid", _active_params.ForcePIDParams),
 }
-ALIASES = {"active": "active_force_open_loop"}
+#: "active" is the closed-loop servo-hydraulic PID gear (SPEC §3.2-3.4, issue 3)
+ALIASES = {"active": "active_servo_pid"}
 
 
 @dataclass(frozen=True)
