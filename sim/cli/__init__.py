@@ -7,10 +7,11 @@ import importlib
 import sys
 
 from ..errors import LandingGearError
+from . import simulate_runway  # noqa: F401  (adds --runway-class/--seed/--profile to simulate)
 
 #: subcommand modules in help order; each defines register(subparsers) -> None and sets
 #: ``func(args) -> int`` on its parser with ``set_defaults(func=...)``.
-COMMANDS = ["regenerate", "simulate", "study", "report"]
+COMMANDS = ["regenerate", "simulate", "study", "report", "montecarlo"]
 
 
 def build_parser() -> argparse.ArgumentParser:

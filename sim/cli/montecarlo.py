@@ -1,0 +1,77 @@
+"""`landing-gear montecarlo`: random-runway Monte Carlo, local threads or Dask; summary on screen or JSON."""
+
+from __future__ import annotations
+
+from ..model import ALIASES, MODELS
+from .common import add_json_option, add_set_option, parse_overrides, print_json, print_table
+
+
+def _uncertainty(items) -> dict:
+    from ..errors import InputError
+
+    out = {}
+    for item in items:
+        name, sep, spec = item.partition("=")
+        if not sep or not name.strip():
+            raise InputError(f"--uncertain expects NAME=KIND:SPREAD (e.g. k1=normal:10%), got {item!r}")
+        out[name.strip()] = spec.strip()
+    return out
+
+
+def register(sub) -> None:
+    """Add the subcommand."""
+    p = sub.add_parser("montecarlo", help="Monte Carlo over random ISO 8608 runways and parameter uncertainty",
+                       description="Run N simulations over independent random runways (ISO 8608 class, seeded "
+                                   "per sample from --seed) with optional parameter uncertainty; print summary "
+                                   "statistics with 95%% confidence intervals. With --out the run is chunked to "
+                                   "disk and a rerun resumes the missing chunks.")
+    p.add_argument("--model", default="passive", choices=sorted({*MODELS, *ALIASES}),
+                   help="model (default: %(default)s)")
+    p.add_argument("--runway-class", default="C", help="ISO 8608 roughness class A-H (default: %(default)s)")
+    p.add_argument("--speed", type=float, default=55.0, help="ground speed [m/s] (default: %(default)s)")
+    p.add_argument("--samples", type=int, default=100, help="number of samples N (default: %(default)s)")
+    p.add_argument("--seed", type=int, default=0, help="run seed (default: %(default)s)")
+    p.add_argument("--t-end", type=float, default=10.0, help="run length [s] (default: %(default)s)")
+    p.add_argument("--dt", type=float, default=1e-3, help="output interval [s] (default: %(default)s)")
+    p.add_argument("--t-skip", type=float, default=1.0, help="RMS window starts here [s] (default: %(default)s)")
+    p.add_argument("--uncertain", action="append", default=[], metavar="NAME=KIND:SPREAD",
+                   help="parameter uncertainty, repeatable, e.g. --uncertain k1=normal:10%% "
+                        "(kinds: normal, uniform, lognormal; spread relative to nominal)")
+    p.add_argument("--workers", type=int, help="local threads (default: CPU count) or Dask worker processes "
+                   "(default 2)")
+    p.add_argument("--dask", action="store_true", help="run on a Dask LocalCluster of --workers processes")
+    p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on an existing Dask scheduler")
+    p.add_argument("--chunk-size", type=int, help="samples per chunk file (default 64)")
+    p.add_argument("--out", metavar="DIR", help="write chunks, samples.csv, summary.json, histograms.png here "
+                   "(rerun to resume)")
+    p.add_argument("--no-progress", action="store_true", help="hide the progress bar")
+    add_set_option(p)
+    add_json_option(p)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    """Execute the subcommand."""
+    from ..montecarlo import monte_carlo
+
+    res = monte_carlo(args.model, samples=args.samples, seed=args.seed, runway_class=args.runway_class,
+                      speed=args.speed, t_end=args.t_end, dt=args.dt, t_skip=args.t_skip,
+                      uncertainty=_uncertainty(args.uncertain), chunk_size=args.chunk_size, out=args.out,
+                      backend="dask" if (args.dask or args.scheduler) else "local", workers=args.workers,
+                      scheduler=args.scheduler, progress=not args.no_progress, **parse_overrides(args.overrides))
+    if args.out:
+        from ..figures import save
+
+        save(res.plot_histograms(), f"{args.out}/histograms.png")
+    summary = res.summary()
+    if args.json:
+        print_json({**summary, "info": res.info})
+        return 0
+    st = res.statistics()
+    rows = [(m, st[m]["mean"], f"(95% CI {st[m]['ci95'][0]:.5g} .. {st[m]['ci95'][1]:.5g}, std {st[m]['std']:.4g})")
+            for m in res.metric_names]
+    if res.theory:
+        rows += [(f"frequency-domain rms {k}", v, "") for k, v in res.theory.items()]
+    print_table(rows, title=f"Monte Carlo: {res.config.model}, class {res.config.roughness}, "
+                            f"{res.config.speed:g} m/s, N = {summary['samples']}, seed {res.config.seed}")
+    return 0
