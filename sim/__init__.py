@@ -5,8 +5,9 @@ in :mod:`sim.params` and the runway inputs in :mod:`sim.runway`.
 """
 
 from .model import Model
+from .montecarlo import monte_carlo
 from .params import ForceActuatorParams, QuarterParams
 from .runway import Bump
 from .simulate import simulate
 
-__all__ = ["Model", "QuarterParams", "ForceActuatorParams", "Bump", "simulate"]
+__all__ = ["monte_carlo", "Model", "QuarterParams", "ForceActuatorParams", "Bump", "simulate"]
