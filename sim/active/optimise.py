@@ -300,7 +300,7 @@ def _solve(prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, peak, max_i
             "ipopt.sb": "yes", "ipopt.mu_strategy": "adaptive", "ipopt.nlp_scaling_method": "gradient-based"}
     if jit and compiler() is not None:
         opts.update({"jit": True, "compiler": "shell", "jit_cleanup": True,
-                     "jit_options": {"flags": ["-O0"], "compiler": compiler()}})
+                     "jit_options": {"flags": ["-O1"], "compiler": compiler()}})
     solver = ca.nlpsol("optimise", "ipopt", {"x": xvar, "f": f, "g": g}, opts)
     t0 = time.perf_counter()
     sol = solver(x0=x0, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
