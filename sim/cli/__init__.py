@@ -11,7 +11,7 @@ from . import simulate_runway  # noqa: F401  (adds --runway-class/--seed/--profi
 
 #: subcommand modules in help order; each defines register(subparsers) -> None and sets
 #: ``func(args) -> int`` on its parser with ``set_defaults(func=...)``.
-COMMANDS = ["regenerate", "simulate", "study", "report", "montecarlo"]
+COMMANDS = ["regenerate", "simulate", "study", "report", "montecarlo", "tune", "optimise"]
 
 
 def build_parser() -> argparse.ArgumentParser:
