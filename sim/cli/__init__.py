@@ -11,7 +11,7 @@ from . import simulate_runway  # noqa: F401  (adds --runway-class/--seed/--profi
 
 #: subcommand modules in help order; each defines register(subparsers) -> None and sets
 #: ``func(args) -> int`` on its parser with ``set_defaults(func=...)``.
-COMMANDS = ["regenerate", "simulate", "study", "report", "montecarlo", "tune", "optimise"]
+COMMANDS = ["regenerate", "simulate", "study", "report", "montecarlo", "tune", "optimise", "drop"]
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -23,6 +23,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMANDS:
         importlib.import_module(f"{__name__}.{name}").register(sub)
+    importlib.import_module(f"{__name__}.optimise_drop").extend(sub)  # `optimise --drop` (metering pin)
     return ap
 
 

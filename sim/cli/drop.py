@@ -1,0 +1,49 @@
+"""`landing-gear drop`: drop test of the nonlinear oleo-pneumatic gear (SPEC §3.5)."""
+
+from __future__ import annotations
+
+from .common import add_json_option, add_set_option, parse_overrides, print_json, print_table
+
+UNITS = {"peak_strut_force_n": "N", "peak_tyre_force_n": "N", "load_factor": "", "max_stroke_m": "m",
+         "strut_efficiency": "", "energy_balance_residual": "", "input_energy_j": "J", "bottomed_out": "",
+         "bottoming_time_s": "s", "liftoff_time_s": "s", "rebound_speed_m_s": "m/s"}
+
+
+def register(sub) -> None:
+    """Add the subcommand."""
+    p = sub.add_parser("drop", help="drop test of the nonlinear oleo-pneumatic gear",
+                       description="Drop test (SPEC §3.5): tyre just touching, strut fully extended and preloaded, "
+                                   "both masses descending at the sink speed; CVODES, 1 ms grid.")
+    p.add_argument("--sink-speed", type=float, default=3.05, help="sink speed v0 [m/s] (default: %(default)s)")
+    p.add_argument("--lift-ratio", type=float, default=None, help="wing lift / weight lambda (default: 1.0)")
+    p.add_argument("--t-end", type=float, default=1.5, help="run length [s] (default: %(default)s)")
+    add_set_option(p)
+    add_json_option(p)
+    p.add_argument("--csv", metavar="FILE", help="write every time series and energy term to FILE")
+    p.add_argument("--plot", metavar="FILE", help="write a PNG of the force-stroke loop and time histories")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    """Execute the subcommand."""
+    from ..oleo.drop import drop_test
+
+    r = drop_test(sink_speed=args.sink_speed, lift_ratio=args.lift_ratio, t_end=args.t_end,
+                  **parse_overrides(args.overrides))
+    if args.csv:
+        r.to_csv(args.csv)
+    if args.plot:
+        from ..figures import save
+
+        save(r.plot(), args.plot)
+    figs = r.figures()
+    if args.json:
+        print_json({"model": "nonlinear", "metrics": figs, "energy": r.energy.final(),
+                    "parameters": r.params.as_dict(), "info": r.info})
+        return 0
+    print_table([(k, v, UNITS.get(k, "")) for k, v in figs.items()],
+                title=f"Drop test, v0 = {r.sink_speed:g} m/s, lambda = {r.params.lam:g}")
+    if r.bottomed_out:
+        print(f"  WARNING: the strut bottomed out (stroke > s_max = {r.params.s_max:g} m) at t = "
+              f"{r.bottoming_time:.4f} s")
+    return 0

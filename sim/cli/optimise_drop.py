@@ -1,0 +1,49 @@
+"""`landing-gear optimise --drop`: metering-pin optimisation (SPEC §6), grafted onto `optimise`.
+
+``sim/cli/optimise.py`` (PID optimisation) is another team's module without an extension hook,
+so :func:`extend` adds the ``--drop`` option to its parser after registration and dispatches to
+:func:`run` when it is given.
+"""
+
+from __future__ import annotations
+
+from .common import add_set_option, parse_overrides, print_json, print_table
+
+
+def extend(sub) -> None:
+    """Add ``--drop`` (and its options) to the registered ``optimise`` subparser, if present."""
+    p = sub.choices.get("optimise")
+    if p is None:
+        return
+    g = p.add_argument_group("metering-pin optimisation (--drop)")
+    g.add_argument("--drop", action="store_true",
+                   help="optimise the metering-pin orifice profile for the drop test instead of PID gains")
+    g.add_argument("--sink-speed", type=float, default=3.05, help="drop-test sink speed [m/s] (default 3.05)")
+    g.add_argument("--pin-stroke-limit", type=float, default=0.95, help="--drop: max stroke / s_max (default 0.95)")
+    if "--set" not in p._option_string_actions:
+        add_set_option(p)
+    other = p.get_default("func")
+
+    def dispatch(args):
+        return run(args) if args.drop else other(args)
+
+    p.set_defaults(func=dispatch)
+
+
+def run(args) -> int:
+    """Run the pin optimisation and print baseline vs optimised figures."""
+    from ..oleo.pin import optimise_pin
+
+    overrides = parse_overrides(getattr(args, "overrides", []) or [])
+    r = optimise_pin(sink_speed=args.sink_speed, stroke_limit=args.pin_stroke_limit, **overrides)
+    s = r.summary()
+    if getattr(args, "json", False):
+        print_json(s)
+        return 0
+    rows = [(k, s["baseline"][k], s["optimised"][k]) for k in
+            ("peak_strut_force_n", "max_stroke_m", "strut_efficiency", "load_factor")]
+    print(f"Metering-pin optimisation: IPOPT {r.status}, {r.iterations} iterations, {r.wall_time_s:.0f} s")
+    print_table([(f"{k} (baseline -> optimised)", f"{b:.6g} -> {o:.6g}", "") for k, b, o in rows])
+    print_table([(f"stroke {a * 1e3:6.1f} mm", f"{v * 1e6:.1f}", "mm^2") for a, v in zip(r.strokes, r.areas)],
+                title="net orifice area profile")
+    return 0
