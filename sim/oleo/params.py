@@ -127,14 +127,14 @@ class OleoParams(ParameterGroup):
         if bad.size:
             k = int(bad[0])
             raise ParameterError(
-                f"metering-pin strokes must be strictly increasing: pin_s{k + 1} = {s[k + 1]!r} m is not > "
-                f"pin_s{k} = {s[k]!r} m")
+                f"metering-pin strokes must be strictly increasing: pin_s{k + 1} = {float(s[k + 1])!r} m is not > "
+                f"pin_s{k} = {float(s[k])!r} m")
         net = self.Ao - a
         if np.any(net <= 0):
             k = int(np.argmin(net))
             raise ParameterError(
                 f"net orifice area Ao - pin_a{k} must be > 0 m^2 everywhere in the pin table, got "
-                f"{self.Ao!r} - {a[k]!r} = {net[k]!r} m^2 at pin_s{k} = {s[k]!r} m")
+                f"{self.Ao!r} - {float(a[k])!r} = {float(net[k])!r} m^2 at pin_s{k} = {float(s[k])!r} m")
 
     # metering pin ----------------------------------------------------------------------------
     @property
@@ -177,8 +177,8 @@ class OleoParams(ParameterGroup):
                                  f"{s.size} strokes and {a.size} areas")
         if np.any(~np.isfinite(a)) or np.any(a <= 0):
             k = int(np.argmin(np.where(np.isfinite(a), a, -np.inf)))
-            raise ParameterError(f"orifice area must be > 0 m^2 at every knot, got {a[k]!r} m^2 at stroke "
-                                 f"{s[k]!r} m (knot {k})")
+            raise ParameterError(f"orifice area must be > 0 m^2 at every knot, got {float(a[k])!r} m^2 at stroke "
+                                 f"{float(s[k])!r} m (knot {k})")
         ao = max(self.Ao, float(a.max()))
         changes = {"Ao": ao, **{f"pin_s{k}": float(s[k]) for k in range(PIN_KNOTS)},
                    **{f"pin_a{k}": float(ao - a[k]) for k in range(PIN_KNOTS)}}
