@@ -4,7 +4,7 @@ force of the drop test subject to a stroke limit.
 Decision variables: the net orifice area ``a_k = Ao − Ap(s_k)`` at the :data:`PIN_KNOTS` table
 strokes (default uniform over [0, s_max]), scaled by the baseline orifice Ao, plus the epigraph
 variable F for the peak force.  The drop test (SPEC §3.5 initial state) is discretised by
-classical RK4 with a fixed step (default 0.5 ms over 0.4 s, which covers the compression
+classical RK4 with a fixed step (default 0.25 ms over 0.5 s, which covers the compression
 stroke; the tests show it agrees with CVODES) and single shooting; IPOPT gets exact first
 derivatives of every constraint by CasADi's algorithmic differentiation through the whole
 shooting chain (limited-memory Hessian).  The NLP is
@@ -119,8 +119,8 @@ def rk4_drop(params: OleoParams, sink_speed: float, horizon: float, step: float)
 
 
 def optimise_pin(params: OleoParams | None = None, *, sink_speed: float = 3.05, stroke_limit: float = 0.95,
-                 area_bounds: tuple[float, float] = (0.05, 3.0), smoothness: float = 0.3,
-                 horizon: float = 0.4, step: float = 5e-4, max_iter: int = 300, verbose: bool = False,
+                 area_bounds: tuple[float, float] = (0.05, 3.0), smoothness: float = 0.5,
+                 horizon: float = 0.5, step: float = 2.5e-4, max_iter: int = 300, verbose: bool = False,
                  **overrides) -> PinOptimum:
     """Metering-pin profile minimising the drop-test peak strut force with stroke ≤ limit.
 
@@ -136,7 +136,7 @@ def optimise_pin(params: OleoParams | None = None, *, sink_speed: float = 3.05, 
     area_bounds : (float, float)
         Bounds on the net orifice area relative to the baseline Ao (default 0.05 … 3).
     smoothness : float
-        Bound on |second difference| of the net area between knots, relative to Ao (default 0.3).
+        Bound on |second difference| of the net area between knots, relative to Ao (default 0.5).
     horizon, step : float
         RK4 shooting horizon [s] (must cover the compression stroke) and step [s].
     max_iter : int
@@ -186,7 +186,7 @@ def optimise_pin(params: OleoParams | None = None, *, sink_speed: float = 3.05, 
     ubg = np.concatenate([np.zeros(n), stroke_limit * np.ones(n), smoothness * np.ones(PIN_KNOTS - 2)])
     w = ca.vertcat(a, F)
     nlp = {"x": w, "f": F, "g": ca.vertcat(*g)}
-    opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.max_iter": max_iter, "ipopt.tol": 1e-6,
+    opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.max_iter": max_iter, "ipopt.tol": 1e-8,
             "ipopt.acceptable_tol": 1e-6, "ipopt.print_level": 5 if verbose else 0, "print_time": verbose}
     solver = ca.nlpsol("pin", "ipopt", nlp, opts)
     fs0 = np.array(sim(p_base)[0]).ravel()
