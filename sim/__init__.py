@@ -9,5 +9,8 @@ from .montecarlo import monte_carlo
 from .params import ForceActuatorParams, QuarterParams
 from .runway import Bump
 from .simulate import simulate
+from .oleo.drop import drop_test
+from .oleo.params import OleoParams
+from .oleo.pin import optimise_pin
 
-__all__ = ["monte_carlo", "Model", "QuarterParams", "ForceActuatorParams", "Bump", "simulate"]
+__all__ = ["drop_test", "optimise_pin", "OleoParams", "monte_carlo", "Model", "QuarterParams", "ForceActuatorParams", "Bump", "simulate"]
