@@ -35,8 +35,9 @@ class DerivedModel:
     M, C, K, F : sympy.Matrix or None
         Mass, damping, stiffness matrices and forcing vector when the mechanical part is
         linear in (q, q'), else None.
-    A, B : sympy.Matrix
-        Jacobians ∂xdot/∂x and ∂xdot/∂u (the state-space form for linear models).
+    A, B : sympy.Matrix or None
+        Jacobians ∂xdot/∂x and ∂xdot/∂u (the state-space form for linear models); None for a
+        description with nonlinear force laws (the exported code then differentiates with CasADi).
     linear : bool
         True when xdot = A x + B u exactly.
     """
@@ -53,8 +54,8 @@ class DerivedModel:
     K: sp.Matrix | None
     F: sp.Matrix | None
     Q: sp.Matrix
-    A: sp.Matrix
-    B: sp.Matrix
+    A: sp.Matrix | None
+    B: sp.Matrix | None
     linear: bool
 
     @property
@@ -101,7 +102,9 @@ def assemble(desc: ModelDescription) -> DerivedModel:
             zp = kin.position(point)
             for j, (c, _) in enumerate(coords):
                 Q[j] += force * sp.diff(zp, c.symbol)
-    Q = Q.applyfunc(sp.expand)
+    mech_linear = all(getattr(e, "LINEAR_FORCE", True) for e in desc.elements)
+    if mech_linear:
+        Q = Q.applyfunc(sp.expand)
 
     # internal states of elements and blocks, block substitutions (controller → command input)
     internal = [st for e in (*desc.elements, *desc.blocks) for st in e.states()]
@@ -137,16 +140,19 @@ def assemble(desc: ModelDescription) -> DerivedModel:
     parameters = desc.parameters()
 
     # mechanical M, C, K, F when Q is linear in (q, q')
-    Mm = Cm = Km = Fm = None
-    Kq, Cq = -Q.jacobian(q), -Q.jacobian(qd)
-    if all(sp.diff(e, v) == 0 for e in (*Kq, *Cq) for v in (*q, *qd)):
-        Fq = (Q + Cq * qd + Kq * q).applyfunc(sp.expand)
-        if all(not (Fq[j].free_symbols & set(q) | Fq[j].free_symbols & set(qd)) for j in range(len(coords))):
-            Mm, Cm, Km, Fm = M, Cq, Kq, Fq
-
-    A, B = xdot.jacobian(x), xdot.jacobian(u) if len(u) else sp.zeros(len(x), 0)
-    linear = all(not (e.free_symbols & (set(x) | set(u))) for e in (*A, *B)) and \
-        (xdot - A * x - B * u).applyfunc(sp.expand) == sp.zeros(len(x), 1)
+    # Only for descriptions made of linear-force elements (otherwise the symbolic Jacobians are
+    # large and the runtime differentiates the exported dynamics with CasADi AD instead).
+    Mm = Cm = Km = Fm = A = B = None
+    linear = False
+    if mech_linear:
+        Kq, Cq = -Q.jacobian(q), -Q.jacobian(qd)
+        if all(sp.diff(e, v) == 0 for e in (*Kq, *Cq) for v in (*q, *qd)):
+            Fq = (Q + Cq * qd + Kq * q).applyfunc(sp.expand)
+            if all(not (Fq[j].free_symbols & set(q) | Fq[j].free_symbols & set(qd)) for j in range(len(coords))):
+                Mm, Cm, Km, Fm = M, Cq, Kq, Fq
+        A, B = xdot.jacobian(x), xdot.jacobian(u) if len(u) else sp.zeros(len(x), 0)
+        linear = all(not (e.free_symbols & (set(x) | set(u))) for e in (*A, *B)) and \
+            (xdot - A * x - B * u).applyfunc(sp.expand) == sp.zeros(len(x), 1)
 
     # outputs: accelerations, element outputs, then the description's named outputs
     table: dict[str, sp.Expr] = {s.name: s.symbol for s in (*states, *inputs, *parameters)}

@@ -13,6 +13,7 @@ tyre).  Its *compression* is ``s = z_bottom − z_top (+ series offset)`` and a 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 import sympy as sp
 
@@ -71,6 +72,10 @@ class Element:
     name: str
     top: Point
     bottom: "Point | Ground"
+
+    #: True when the force is linear in positions, velocities, states and inputs; the assembler
+    #: then extracts M, C, K, F and the exact state space (a nonlinear element sets False).
+    LINEAR_FORCE: ClassVar[bool] = True
 
     def compression(self, kin: Kinematics) -> sp.Expr:
         """Compression s [m] = z_bottom − z_top (+ series offset)."""

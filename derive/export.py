@@ -111,7 +111,6 @@ def render_module(model: DerivedModel, source_hash: str) -> str:
     tools = tool_versions()
     outputs = [q for q, _ in model.outputs]
     dyn = [("xdot", model.xdot)] + [(q.name, e) for q, e in model.outputs]
-    lin = [("A", model.A), ("B", model.B)]
     parts = [
         HEADER,
         f"# model: {d.name}",
@@ -154,9 +153,22 @@ def render_module(model: DerivedModel, source_hash: str) -> str:
         _function_body(d.name, model, dyn, ["t", "x", "u", "p"]),
         "",
         "def build_jacobians():",
-        '    """Named CasADi Function ``(x, u, p) -> (A, B)``: the symbolic Jacobians of xdot."""',
-        _function_body(d.name + "_jacobians", model, lin, ["x", "u", "p"]),
     ]
+    if model.A is not None:
+        parts += [
+            '    """Named CasADi Function ``(x, u, p) -> (A, B)``: the symbolic Jacobians of xdot."""',
+            _function_body(d.name + "_jacobians", model, [("A", model.A), ("B", model.B)], ["x", "u", "p"]),
+        ]
+    else:
+        parts += [
+            '    """Named CasADi Function ``(x, u, p) -> (A, B)``: xdot differentiated by CasADi AD (exact)."""',
+            "    f = build_dynamics()",
+            "    _x, _u, _p = ca.SX.sym('x', f.size1_in(1)), ca.SX.sym('u', f.size1_in(2)), ca.SX.sym('p', f.size1_in(3))",
+            "    xdot = f(0, _x, _u, _p)[0]",
+            f"    return ca.Function({d.name + '_jacobians'!r}, [_x, _u, _p], [ca.jacobian(xdot, _x), ca.jacobian(xdot, _u)],",
+            "                       ['x', 'u', 'p'], ['A', 'B'])",
+            "",
+        ]
     if model.M is not None:
         mck = [("M", model.M), ("C", model.C), ("K", model.K), ("F", model.F)]
         parts += [

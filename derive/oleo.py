@@ -125,6 +125,8 @@ class AirSpring(Element):
         polytropic exponent [-].
     """
 
+    LINEAR_FORCE = False
+
     P0: Quantity = P0
     Aa: Quantity = Aa
     V0: Quantity = V0
@@ -152,6 +154,8 @@ class OrificeDamper(Element):
     knots : int
         Metering-pin table size; 0 for a constant orifice without pin parameters.
     """
+
+    LINEAR_FORCE = False
 
     rho: Quantity = rho
     Ah: Quantity = Ah
@@ -194,6 +198,8 @@ class StrutFriction(Element):
         Friction coefficient [-], smoothing velocity [m/s].
     """
 
+    LINEAR_FORCE = False
+
     air: AirSpring = None
     mu: Quantity = mu
     v_eps: Quantity = v_eps
@@ -214,6 +220,8 @@ class EndStops(Element):
     kstop, cstop, s_max : Quantity
         Stop stiffness [N/m], damping [N·s/m], stroke at bottoming [m].
     """
+
+    LINEAR_FORCE = False
 
     kstop: Quantity = kstop
     cstop: Quantity = cstop
@@ -247,6 +255,8 @@ class OneSidedTyre(Element):
     k, c : Quantity
         Tyre stiffness [N/m] and damping [N·s/m].
     """
+
+    LINEAR_FORCE = False
 
     k: Quantity = None
     c: Quantity = None

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force_pid
-# derivation-sha256: e7b29a91138059409196c5c07371dce452faa6c375fbfeef94f31f0c1a85685e
+# derivation-sha256: 842b3294b93db3b9dcfd9cdce10bcdf44f6949482b94dd6f45bb2cb2f08b3dfe
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
 """Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4).
 
@@ -59,7 +59,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force_pid'
 TITLE = 'Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4)'
-DERIVATION_SHA256 = 'e7b29a91138059409196c5c07371dce452faa6c375fbfeef94f31f0c1a85685e'
+DERIVATION_SHA256 = '842b3294b93db3b9dcfd9cdce10bcdf44f6949482b94dd6f45bb2cb2f08b3dfe'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')

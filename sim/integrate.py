@@ -79,7 +79,7 @@ def rk4_substeps(model, p, x0, dt: float) -> int:
 @lru_cache(maxsize=64)
 def build_simulator(model, ufun_key, n_steps: int, dt: float, method: str, substeps: int = 1,
                     rtol: float = 1e-8, atol: float = 1e-10, max_step: float = 1e-2, jit: bool = True):
-    """A CasADi Function ``(x0, p) -> (X, Y)`` on the grid t_k = k·dt, k = 0..n_steps.
+    """A callable ``(x0, p) -> [X, Y, U]`` on the grid t_k = k·dt, k = 0..n_steps (cached).
 
     Parameters
     ----------
@@ -105,6 +105,23 @@ def build_simulator(model, ufun_key, n_steps: int, dt: float, method: str, subst
     callable
         ``sim(x0, p) -> [X, Y, U]`` NumPy arrays: ``X`` (nx, n_steps+1), ``Y`` (n_outputs,
         n_steps+1) in ``model.output_names`` order, ``U`` (nu, n_steps+1).
+    """
+    fun = symbolic_simulator(model, ufun_key, n_steps, dt, method, substeps, rtol, atol, max_step)
+    if jit and method == "rk4" and compiler() is not None:
+        return CompiledFunction(fun)
+    return lambda x0, p: [np.array(v) for v in fun(x0, p)]
+
+
+def symbolic_simulator(model, ufun_key, n_steps: int, dt: float, method: str, substeps: int = 1,
+                       rtol: float = 1e-8, atol: float = 1e-10, max_step: float = 1e-2) -> ca.Function:
+    """The CasADi Function behind :func:`build_simulator`: ``(x0, p) -> (X, Y, U)``.
+
+    It can be mapped over parameter variants (``.map(n, "thread", k)``), differentiated, or
+    embedded in an NLP.  Arguments as for :func:`build_simulator`.
+
+    Returns
+    -------
+    casadi.Function
     """
     runways, constants = (dict(ufun_key[0]), dict(ufun_key[1]))
     ufun = input_function(model, runways, constants)
@@ -147,10 +164,7 @@ def build_simulator(model, ufun_key, n_steps: int, dt: float, method: str, subst
     U = ufun.map(n_steps + 1)(T)
     outs = f.map(n_steps + 1)(T, X, U, ca.repmat(Pm, 1, n_steps + 1))
     Y = ca.vertcat(*outs[1:]) if len(outs) > 1 else ca.MX(0, n_steps + 1)
-    fun = ca.Function(f"simulate_{model.name}_{method}", [X0, Pm], [X, Y, U], ["x0", "p"], ["X", "Y", "U"])
-    if jit and method == "rk4" and compiler() is not None:
-        return CompiledFunction(fun)
-    return lambda x0, p: [np.array(v) for v in fun(x0, p)]
+    return ca.Function(f"simulate_{model.name}_{method}", [X0, Pm], [X, Y, U], ["x0", "p"], ["X", "Y", "U"])
 
 
 def locate_cvodes_failure(model, ufun_key, n_steps: int, dt: float, x0, p, rtol: float, atol: float,
