@@ -92,6 +92,44 @@ def _function_body(name: str, model: DerivedModel, exprs: list[tuple[str, object
     return "\n".join(lines) + "\n"
 
 
+def latex_summary(model: DerivedModel) -> dict[str, str]:
+    """LaTeX of the element forces, the equations of motion and (if linear) M, C, K, F, A, B.
+
+    Parameters
+    ----------
+    model : DerivedModel
+
+    Returns
+    -------
+    dict of str to str
+        Keys ``"force:<element>"``, ``"eom"`` (aligned equations), ``"M"``, ``"C"``, ``"K"``,
+        ``"F"``, ``"A"``, ``"B"`` where available.
+    """
+    from .kinematics import Kinematics
+
+    def tex(e):
+        names = {}
+        for v in sp.sympify(e).free_symbols:
+            if v.name.endswith("_dot"):
+                names[v] = f"\\dot{{{sp.latex(sp.Symbol(v.name[:-4]))}}}"
+        return sp.latex(e, symbol_names=names)
+
+    kin = Kinematics(model.description.bodies)
+    out: dict[str, str] = {}
+    for e in model.description.elements:
+        out[f"force:{e.name}"] = tex(e.force(kin))
+    inertias = [inertia for b in model.description.bodies for _, inertia in b.coordinates()]
+    rows = [f"{tex(inertia.symbol)}\\,\\ddot{{{tex(c.symbol)}}} &= {tex(model.Q[j])}"
+            for j, (c, inertia) in enumerate(zip(model.coordinates, inertias))]
+    out["eom"] = "\\begin{aligned}" + " \\\\ ".join(rows) + "\\end{aligned}"
+    if model.M is not None:
+        for k in ("M", "C", "K", "F"):
+            out[k] = tex(getattr(model, k))
+    if model.A is not None:
+        out["A"], out["B"] = tex(model.A), tex(model.B)
+    return out
+
+
 def render_module(model: DerivedModel, source_hash: str) -> str:
     """The complete source of the generated module for ``model``.
 
@@ -146,6 +184,8 @@ def render_module(model: DerivedModel, source_hash: str) -> str:
         "PARAMETERS = (\n" + _table(model.parameters) + ")",
         "OUTPUTS = (\n" + _table(outputs) + ")",
         f"EXTRA = {dict(sorted(d.extra.items()))!r}",
+        "#: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)",
+        "LATEX = {\n" + "".join(f"    {k!r}: {v!r},\n" for k, v in latex_summary(model).items()) + "}",
         "",
         "",
         "def build_dynamics():",

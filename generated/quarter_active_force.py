@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force
-# derivation-sha256: 842b3294b93db3b9dcfd9cdce10bcdf44f6949482b94dd6f45bb2cb2f08b3dfe
+# derivation-sha256: 109108a933503a9773288a33660fc64e27213b73a069296e629621681c557e9c
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
 """Linear quarter aircraft with a parallel force actuator, open loop (SPEC §3.2, §3.3 a).
 
@@ -46,7 +46,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force'
 TITLE = 'Linear quarter aircraft with a parallel force actuator, open loop (SPEC §3.2, §3.3 a)'
-DERIVATION_SHA256 = '842b3294b93db3b9dcfd9cdce10bcdf44f6949482b94dd6f45bb2cb2f08b3dfe'
+DERIVATION_SHA256 = '109108a933503a9773288a33660fc64e27213b73a069296e629621681c557e9c'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
@@ -82,6 +82,20 @@ OUTPUTS = (
     ('actuator_force', 'N', 'delivered actuator force Fa'),
 )
 EXTRA = {}
+#: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
+LATEX = {
+    'force:strut_spring': 'k_{1} \\left(- z_{1} + z_{2}\\right)',
+    'force:strut_damper': 'c_{1} \\left(- \\dot{z_{1}} + \\dot{z_{2}}\\right)',
+    'force:tyre': 'c_{2} \\left(\\dot{y} - \\dot{z_{2}}\\right) + k_{2} \\left(y - z_{2}\\right)',
+    'force:actuator': 'Fa',
+    'eom': '\\begin{aligned}m_{1}\\,\\ddot{z_{1}} &= Fa - c_{1} \\dot{z_{1}} + c_{1} \\dot{z_{2}} - k_{1} z_{1} + k_{1} z_{2} \\\\ m_{2}\\,\\ddot{z_{2}} &= - Fa + c_{1} \\dot{z_{1}} - c_{1} \\dot{z_{2}} + c_{2} \\dot{y} - c_{2} \\dot{z_{2}} + k_{1} z_{1} - k_{1} z_{2} + k_{2} y - k_{2} z_{2}\\end{aligned}',
+    'M': '\\left[\\begin{matrix}m_{1} & 0\\\\0 & m_{2}\\end{matrix}\\right]',
+    'C': '\\left[\\begin{matrix}c_{1} & - c_{1}\\\\- c_{1} & c_{1} + c_{2}\\end{matrix}\\right]',
+    'K': '\\left[\\begin{matrix}k_{1} & - k_{1}\\\\- k_{1} & k_{1} + k_{2}\\end{matrix}\\right]',
+    'F': '\\left[\\begin{matrix}Fa\\\\- Fa + c_{2} \\dot{y} + k_{2} y\\end{matrix}\\right]',
+    'A': '\\left[\\begin{matrix}0 & 0 & 1 & 0 & 0\\\\0 & 0 & 0 & 1 & 0\\\\- \\frac{k_{1}}{m_{1}} & \\frac{k_{1}}{m_{1}} & - \\frac{c_{1}}{m_{1}} & \\frac{c_{1}}{m_{1}} & \\frac{1}{m_{1}}\\\\\\frac{k_{1}}{m_{2}} & \\frac{- k_{1} - k_{2}}{m_{2}} & \\frac{c_{1}}{m_{2}} & \\frac{- c_{1} - c_{2}}{m_{2}} & - \\frac{1}{m_{2}}\\\\0 & 0 & 0 & 0 & - \\frac{1}{\\tau_{a}}\\end{matrix}\\right]',
+    'B': '\\left[\\begin{matrix}0 & 0 & 0\\\\0 & 0 & 0\\\\0 & 0 & 0\\\\\\frac{k_{2}}{m_{2}} & \\frac{c_{2}}{m_{2}} & 0\\\\0 & 0 & \\frac{\\theta\\left(Fa_{max} + u\\right) \\theta\\left(Fa_{max} - \\max\\left(- Fa_{max}, u\\right)\\right)}{\\tau_{a}}\\end{matrix}\\right]',
+}
 
 
 def build_dynamics():

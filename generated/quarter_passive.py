@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_passive
-# derivation-sha256: 842b3294b93db3b9dcfd9cdce10bcdf44f6949482b94dd6f45bb2cb2f08b3dfe
+# derivation-sha256: 109108a933503a9773288a33660fc64e27213b73a069296e629621681c557e9c
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
 """Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3).
 
@@ -41,7 +41,7 @@ import casadi as ca
 
 NAME = 'quarter_passive'
 TITLE = 'Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3)'
-DERIVATION_SHA256 = '842b3294b93db3b9dcfd9cdce10bcdf44f6949482b94dd6f45bb2cb2f08b3dfe'
+DERIVATION_SHA256 = '109108a933503a9773288a33660fc64e27213b73a069296e629621681c557e9c'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
@@ -72,6 +72,19 @@ OUTPUTS = (
     ('tyre_deflection', 'm', 'tyre deflection y - z2'),
 )
 EXTRA = {}
+#: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
+LATEX = {
+    'force:strut_spring': 'k_{1} \\left(- z_{1} + z_{2}\\right)',
+    'force:strut_damper': 'c_{1} \\left(- \\dot{z_{1}} + \\dot{z_{2}}\\right)',
+    'force:tyre': 'c_{2} \\left(\\dot{y} - \\dot{z_{2}}\\right) + k_{2} \\left(y - z_{2}\\right)',
+    'eom': '\\begin{aligned}m_{1}\\,\\ddot{z_{1}} &= - c_{1} \\dot{z_{1}} + c_{1} \\dot{z_{2}} - k_{1} z_{1} + k_{1} z_{2} \\\\ m_{2}\\,\\ddot{z_{2}} &= c_{1} \\dot{z_{1}} - c_{1} \\dot{z_{2}} + c_{2} \\dot{y} - c_{2} \\dot{z_{2}} + k_{1} z_{1} - k_{1} z_{2} + k_{2} y - k_{2} z_{2}\\end{aligned}',
+    'M': '\\left[\\begin{matrix}m_{1} & 0\\\\0 & m_{2}\\end{matrix}\\right]',
+    'C': '\\left[\\begin{matrix}c_{1} & - c_{1}\\\\- c_{1} & c_{1} + c_{2}\\end{matrix}\\right]',
+    'K': '\\left[\\begin{matrix}k_{1} & - k_{1}\\\\- k_{1} & k_{1} + k_{2}\\end{matrix}\\right]',
+    'F': '\\left[\\begin{matrix}0\\\\c_{2} \\dot{y} + k_{2} y\\end{matrix}\\right]',
+    'A': '\\left[\\begin{matrix}0 & 0 & 1 & 0\\\\0 & 0 & 0 & 1\\\\- \\frac{k_{1}}{m_{1}} & \\frac{k_{1}}{m_{1}} & - \\frac{c_{1}}{m_{1}} & \\frac{c_{1}}{m_{1}}\\\\\\frac{k_{1}}{m_{2}} & \\frac{- k_{1} - k_{2}}{m_{2}} & \\frac{c_{1}}{m_{2}} & \\frac{- c_{1} - c_{2}}{m_{2}}\\end{matrix}\\right]',
+    'B': '\\left[\\begin{matrix}0 & 0\\\\0 & 0\\\\0 & 0\\\\\\frac{k_{2}}{m_{2}} & \\frac{c_{2}}{m_{2}}\\end{matrix}\\right]',
+}
 
 
 def build_dynamics():

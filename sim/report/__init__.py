@@ -41,9 +41,13 @@ class ReportContext:
 
 
 def _sections():
-    from . import parametric
+    from . import model, parametric
 
-    return [("parametric", "Parametric study of the passive gear (seed §3.4)", parametric.section)]
+    return [
+        ("model", "The model and its derived equations", model.equations),
+        ("parameters", "Parameters and their sources", model.parameters),
+        ("parametric", "Parametric study of the passive gear (seed §3.4)", parametric.section),
+    ]
 
 
 def section_names() -> list[str]:
