@@ -117,7 +117,12 @@ def symbolic_simulator(model, ufun_key, n_steps: int, dt: float, method: str, su
     """The CasADi Function behind :func:`build_simulator`: ``(x0, p) -> (X, Y, U)``.
 
     It can be mapped over parameter variants (``.map(n, "thread", k)``), differentiated, or
-    embedded in an NLP.  Arguments as for :func:`build_simulator`.
+    embedded in an NLP.
+
+    Parameters
+    ----------
+    model, ufun_key, n_steps, dt, method, substeps, rtol, atol, max_step
+        As for :func:`build_simulator`.
 
     Returns
     -------

@@ -74,7 +74,16 @@ class StudyTable:
 
 
 def fmt(v) -> str:
-    """Table cell text: 6 significant digits, "did not settle" for None."""
+    """Table cell text: 6 significant digits, "did not settle" for None.
+
+    Parameters
+    ----------
+    v : float or None
+
+    Returns
+    -------
+    str
+    """
     return "did not settle" if v is None else f"{v:.6g}"
 
 

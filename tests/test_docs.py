@@ -1,0 +1,71 @@
+"""Documentation stays true: README example runs, CLI reference in sync, public API documented."""
+
+import importlib
+import inspect
+import pkgutil
+import re
+from pathlib import Path
+
+import pytest
+
+import sim
+from sim.cli.reference import END, START, reference
+
+ROOT = Path(__file__).resolve().parent.parent
+README = (ROOT / "README.md").read_text()
+
+
+def test_readme_shows_the_two_commands():
+    assert "pip install -e . && landing-gear report" in README
+    assert "pip install -e '.[test]' && pytest" in README
+
+
+def test_ci_runs_the_readme_test_command():
+    assert "pip install -e '.[test]' && pytest" in (ROOT / ".ci" / "run").read_text()
+
+
+def test_readme_python_example_runs(tmp_path, monkeypatch):
+    code = re.search(r"## Python in ten lines\n\n```python\n(.*?)```", README, re.S).group(1)
+    assert len(code.strip().splitlines()) <= 10
+    monkeypatch.chdir(tmp_path)
+    exec(compile(code, "README example", "exec"), {})  # our own README, not user input
+    assert (tmp_path / "passive.csv").is_file() and (tmp_path / "study" / "table_3_3.md").is_file()
+
+
+def test_cli_reference_in_readme_is_generated_from_help():
+    block = README.split(START, 1)[1].split(END, 1)[0].strip()
+    assert block == reference().strip(), "README CLI reference is stale: python -m sim.cli.reference --write README.md"
+
+
+def _public_callables():
+    for info in pkgutil.walk_packages(sim.__path__, "sim."):
+        if info.name.split(".")[-1].startswith("_"):
+            continue
+        mod = importlib.import_module(info.name)
+        for name, obj in vars(mod).items():
+            if name.startswith("_") or getattr(obj, "__module__", None) != mod.__name__:
+                continue
+            if inspect.isfunction(obj):
+                yield f"{mod.__name__}.{name}", obj
+            elif inspect.isclass(obj):
+                yield f"{mod.__name__}.{name}", obj
+                for mname, meth in vars(obj).items():
+                    if not mname.startswith("_") and inspect.isfunction(meth):
+                        yield f"{mod.__name__}.{name}.{mname}", getattr(obj, mname)
+
+
+def test_every_public_function_has_a_docstring():
+    # inspect.getdoc follows the MRO, so an override documented in its base class counts
+    missing = [name for name, obj in _public_callables() if not (inspect.getdoc(obj) or "").strip()]
+    assert not missing, f"public functions without a docstring: {missing}"
+
+
+def test_public_functions_with_arguments_document_them():
+    """numpydoc: a module-level public function taking arguments has a Parameters section."""
+    bad = []
+    for name, obj in _public_callables():
+        if inspect.isfunction(obj) and obj.__qualname__ == obj.__name__:
+            params = [p for p in inspect.signature(obj).parameters if p not in ("self", "cls", "args", "ctx")]
+            if params and "Parameters" not in (obj.__doc__ or "") and not name.startswith("sim.cli."):
+                bad.append(name)
+    assert not bad, f"public functions whose docstring lacks a numpydoc Parameters section: {bad}"
