@@ -64,9 +64,10 @@ def test_closed_loop_models_run_through_the_generic_batch_path(name):
     assert res.info["substeps"] == ref.info["substeps"], m
 
 
-def test_stiff_model_is_refused_with_a_clear_error():
+def test_stiff_model_is_refused_by_the_fixed_step_batch():
+    """The RK4 batch refuses CVODES models (monte_carlo() routes them to the per-sample path)."""
     with pytest.raises(InputError, match="integrates with fixed-step RK4 only, expected a model whose default"):
-        monte_carlo("nonlinear", samples=2, t_end=0.5, progress=False)
+        BatchSimulator(Model("nonlinear"), 100, 1e-3)
 
 
 def test_threads_and_chunking_do_not_change_results():

@@ -18,8 +18,9 @@ CasADi Function serves every realisation and parameter sample:
 The step is classical RK4, as in :func:`sim.integrate.build_simulator`; the step count per
 output interval is chosen by :func:`sim.integrate.rk4_substeps` (h·|λ|max ≤ 0.2) from the
 largest over all samples, so one Function fits the whole run.  Models that declare a stiff or
-switching integrator (``model.default_integrator == "cvodes"``) are refused: a fixed-step
-batch would be either wrong or very slow for them.
+switching integrator (``model.default_integrator == "cvodes"``) are refused here (a fixed-step
+batch would be either wrong or very slow for them); :func:`~sim.montecarlo.monte_carlo` runs
+them through :mod:`sim.montecarlo.cvodes_batch` instead.
 
 Evaluation: the Function is compiled to C through :class:`sim.compiled.CompiledFunction` (one
 instance per thread, each with its own work arrays) and samples are spread over a thread pool;
@@ -102,6 +103,8 @@ class BatchSimulator:
     function : casadi.Function
         ``F(x0, p, U, T) -> metrics`` (see the module docstring).
     """
+
+    kind = "rk4"
 
     def __init__(self, model, n_steps: int, dt: float, substeps: int = 1, t_skip: float = 0.0,
                  constants: dict | None = None, jit: bool = True, _function: ca.Function | None = None):

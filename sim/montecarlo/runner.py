@@ -131,10 +131,10 @@ def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads
     """
     from ..errors import IntegrationError
 
-    sim = BatchSimulator.from_spec(spec)
+    sim = simulator_from_spec(spec)
     cfg = MonteCarloConfig(**{k: v for k, v in config.items() if k != "format"})
     runways = [cfg.runway(i) for i in range(start, stop)]
-    x0 = np.zeros(len(sim.model.state_names))
+    x0 = None if sim.kind == "cvodes" else np.zeros(len(sim.model.state_names))  # cvodes: static equilibrium
     out = sim.evaluate_runways(x0, P, runways, n_threads)
     bad = ~np.all(np.isfinite(out), axis=1)
     if bad.any():
@@ -142,6 +142,26 @@ def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads
         raise IntegrationError(f"sample {i} (runway seed {sampling.runway_seed(cfg.seed, i)}) produced non-finite "
                                f"metrics; parameters {dict(zip(sim.model.parameter_names, P[i - start]))}")
     return out
+
+
+def simulator_from_spec(spec: dict):
+    """:class:`BatchSimulator` or :class:`~sim.montecarlo.cvodes_batch.CvodesBatchSimulator` from its spec."""
+    if spec.get("kind") == "cvodes":
+        from .cvodes_batch import CvodesBatchSimulator
+
+        return CvodesBatchSimulator.from_spec(spec)
+    return BatchSimulator.from_spec(spec)
+
+
+def _build_simulator(m, cfg: "MonteCarloConfig", n_steps: int):
+    """The simulator of a run: fixed-step RK4 batch, or per-sample CVODES for stiff models."""
+    if m.default_integrator == "cvodes":
+        from .cvodes_batch import CvodesBatchSimulator
+
+        rw = cfg.runway(0)
+        return CvodesBatchSimulator(m, n_steps, cfg.dt, cfg.t_skip, cfg.speed, rw.grid_spacing,
+                                    rw.realisation_length, cfg.constants)
+    return BatchSimulator(m, n_steps, cfg.dt, cfg.substeps, cfg.t_skip, cfg.constants)
 
 
 def _format_rows(config, start, stop, P, metrics, param_idx) -> str:
@@ -361,7 +381,10 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     Parameters
     ----------
     model : str or Model
-        Any non-stiff single-tyre model (``"passive"`` default, ``"active"`` ...).
+        Any single-tyre model: ``"passive"`` (default), ``"active"`` ... through the fixed-step
+        RK4 batch; models declaring CVODES (``"nonlinear"``) per sample through
+        :class:`~sim.montecarlo.cvodes_batch.CvodesBatchSimulator`, from their static
+        equilibrium (the nonlinear gear's lift ratio ``lam`` defaults to 0 as in ``taxi()``).
     samples : int
         Number of samples N, > 0.
     seed : int
@@ -408,7 +431,7 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     ------
     InputError
         Unknown class, non-positive speed/sample count/chunk size, unknown model/backend, a stiff
-        model, an output folder holding a different run.
+        model without a static-equilibrium initialiser, an output folder holding a different run.
     UnknownParameterError, ParameterError
         Bad overrides or uncertain parameter names, invalid drawn values.
     SchedulerError
@@ -420,7 +443,14 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     from ..simulate import get_model
 
     m = model if isinstance(model, Model) else get_model(model)
-    check_batchable(m)
+    stiff = m.default_integrator == "cvodes"
+    if stiff:
+        from .cvodes_batch import NOMINAL_DEFAULTS, check_cvodes_supported
+
+        check_cvodes_supported(m)
+        overrides = {**NOMINAL_DEFAULTS.get(m.name, {}), **overrides}
+    else:
+        check_batchable(m)
     samples = _check_count("sample count (samples)", samples)
     seed = sampling._check_seed(seed)
     roughness_gd_n0(runway_class)
@@ -438,13 +468,13 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     dists = sampling.parse_uncertainty(uncertainty, m.parameter_names)
     P = sampling.sample_parameters(base, dists, m.parameter_names, seed, range(samples))
     x0 = np.zeros(len(m.state_names))
-    substeps = choose_substeps(m, P, x0, dt)
+    substeps = 1 if stiff else choose_substeps(m, P, x0, dt)
     roughness = runway_class.strip().upper() if isinstance(runway_class, str) else float(runway_class)
     cfg = MonteCarloConfig(m.name, samples, seed, roughness, float(speed), float(t_end), float(dt),
                            float(t_skip), substeps, chunk_size, dict(sorted(overrides.items())),
                            {k: d.label() for k, d in dists.items()},
                            {k: float(v) for k, v in sorted((inputs or {}).items())})
-    sim = BatchSimulator(m, n_steps, dt, substeps, t_skip, cfg.constants)
+    sim = _build_simulator(m, cfg, n_steps)
     spec = sim.spec()
     config = cfg.to_dict()
     param_idx = [m.parameter_names.index(n) for n in dists]
@@ -506,6 +536,7 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
                            {"backend": backend, "chunks": len(cfg.chunks()), "chunks_computed": len(todo),
                             "chunks_reused": len(cfg.chunks()) - len(todo), "wall_time_s": wall,
                             "compiled": sim.jit, "substeps": substeps,
+                            "integrator": "cvodes" if stiff else "rk4",
                             "scheduler": scheduler, "workers": workers}, out)
     if out is not None:
         _atomic_write(out / "samples.csv", header + "\n" + text)
