@@ -106,13 +106,7 @@ def latex_summary(model: DerivedModel) -> dict[str, str]:
         ``"F"``, ``"A"``, ``"B"`` where available.
     """
     from .kinematics import Kinematics
-
-    def tex(e):
-        names = {}
-        for v in sp.sympify(e).free_symbols:
-            if v.name.endswith("_dot"):
-                names[v] = f"\\dot{{{sp.latex(sp.Symbol(v.name[:-4]))}}}"
-        return sp.latex(e, symbol_names=names)
+    from .latex import tex
 
     kin = Kinematics(model.description.bodies)
     out: dict[str, str] = {}
