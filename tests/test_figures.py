@@ -1,0 +1,62 @@
+"""Every figure the tool draws has a title, axis labels with units, a legend and the expected curves."""
+
+import re
+
+import matplotlib.pyplot as plt
+import pytest
+
+from sim import simulate
+from sim.runway import Bump
+from sim.study import STUDIES, figure, parametric_study
+
+UNIT = re.compile(r"\[[^\]]+\]")
+
+
+def check_axes(ax, n_curves, *, legend=True):
+    """One axes: labelled x and y with units, the expected number of curves, a legend naming them."""
+    assert UNIT.search(ax.get_xlabel()), f"x label without unit: {ax.get_xlabel()!r}"
+    assert UNIT.search(ax.get_ylabel()), f"y label without unit: {ax.get_ylabel()!r}"
+    lines = [ln for ln in ax.get_lines() if not ln.get_label().startswith("_")]
+    assert len(lines) == n_curves, f"{ax.get_title()!r}: {len(lines)} labelled curves, expected {n_curves}"
+    if legend:
+        leg = ax.get_legend()
+        assert leg is not None, f"{ax.get_title()!r}: no legend"
+        assert [t.get_text() for t in leg.get_texts()] == [ln.get_label() for ln in lines]
+
+
+def has_title(fig):
+    return bool(fig._suptitle and fig._suptitle.get_text()) or any(ax.get_title() for ax in fig.axes)
+
+
+@pytest.fixture(scope="module")
+def study():
+    return parametric_study()
+
+
+@pytest.mark.parametrize("name", list(STUDIES))
+@pytest.mark.parametrize("signal", ["body_acceleration", "z1"])
+def test_parametric_figures_3_6_to_3_11(study, name, signal):
+    number = STUDIES[name][1] if signal == "body_acceleration" else STUDIES[name][2]
+    fig = figure(study.tables[name], signal, number)
+    assert f"Figure {number}" in fig.axes[0].get_title()
+    check_axes(fig.axes[0], 3)
+    labels = [ln.get_label() for ln in fig.axes[0].get_lines()]
+    assert "baseline" in labels and any("50 %" in lb for lb in labels) and any("200 %" in lb for lb in labels)
+    plt.close(fig)
+
+
+def test_simulation_result_plot():
+    fig = simulate(label="baseline").plot()
+    assert has_title(fig) and len(fig.axes) == 3
+    for ax in fig.axes[:-1]:
+        assert UNIT.search(ax.get_ylabel())
+        assert len(ax.get_lines()) == 1 and ax.get_legend() is not None
+    check_axes(fig.axes[-1], 1)
+    plt.close(fig)
+
+
+def test_runway_plot():
+    ax = Bump().plot()
+    assert ax.get_title().startswith("Runway input")
+    check_axes(ax, 1)
+    plt.close(ax.figure)
