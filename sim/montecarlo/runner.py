@@ -312,31 +312,29 @@ class MonteCarloResult:
 
 
 # ---------------------------------------------------------------------------------- theory
-def frequency_domain_rms(model, params, roughness="C", speed: float = 55.0) -> dict:
-    """Stationary RMS of the monitored signals from :func:`sim.covariance.transfer_function_rms`.
-
-    Uses the band-limited ISO 8608 PSD on the band the random runways are generated on (SPEC
-    §4: 0.01–10 cycle/m), i.e. the method matching the realisations.  Output rows C, D are the
-    exact Jacobians of the model's outputs at rest.
+def linear_output_system(model, params):
+    """State space of a linear model from its runway input to the monitored signals.
 
     Parameters
     ----------
     model : sim.model.Model
-        A linear model (``model.linear``).
+        A linear model (``model.linear``) with one tyre input.
     params : ParameterGroup
-    roughness : str or float
-    speed : float
-        [m/s].
 
     Returns
     -------
-    dict
-        Signal name (``body_acceleration``, ``body_displacement``, ``stroke``, ``tyre_force``,
-        ``tyre_deflection``, those the model has) → RMS [SI].
+    A : numpy.ndarray, shape (n, n)
+    B : numpy.ndarray, shape (n, 2)
+        Columns of the runway inputs ``[y, y_dot]``.
+    C : numpy.ndarray, shape (m, n)
+    D : numpy.ndarray, shape (m, 2)
+        Exact Jacobians of the signals at rest.
+    names : list of str, length m
+        Signal names (``body_acceleration``, ``body_displacement``, ``stroke``,
+        ``tyre_force``, ``tyre_deflection``, those the model has).
     """
     import casadi as ca
 
-    from ..covariance import transfer_function_rms
     from .batch import SIGNALS
 
     if not model.linear:
@@ -360,7 +358,35 @@ def frequency_domain_rms(model, params, roughness="C", speed: float = 55.0) -> d
     A, B = model.linearise(params)
     g = [n for n in model.input_names if f"{n}_dot" in model.input_names][0]
     cols = [model.input_names.index(g), model.input_names.index(f"{g}_dot")]
-    res = transfer_function_rms(A, B[:, cols], C, D[:, cols], names, speed=speed, roughness=roughness, band=BAND)
+    return A, B[:, cols], C, D[:, cols], names
+
+
+def frequency_domain_rms(model, params, roughness="C", speed: float = 55.0) -> dict:
+    """Stationary RMS of the monitored signals from :func:`sim.covariance.transfer_function_rms`.
+
+    Uses the band-limited ISO 8608 PSD on the band the random runways are generated on (SPEC
+    §4: 0.01–10 cycle/m), i.e. the method matching the realisations.  Output rows C, D are the
+    exact Jacobians of the model's outputs at rest.
+
+    Parameters
+    ----------
+    model : sim.model.Model
+        A linear model (``model.linear``).
+    params : ParameterGroup
+    roughness : str or float
+    speed : float
+        [m/s].
+
+    Returns
+    -------
+    dict
+        Signal name (``body_acceleration``, ``body_displacement``, ``stroke``, ``tyre_force``,
+        ``tyre_deflection``, those the model has) → RMS [SI].
+    """
+    from ..covariance import transfer_function_rms
+
+    A, B, C, D, names = linear_output_system(model, params)
+    res = transfer_function_rms(A, B, C, D, names, speed=speed, roughness=roughness, band=BAND)
     return dict(res.rms)
 
 
