@@ -81,3 +81,43 @@ def test_simulate_random_runway_and_profile_options(tmp_path):
     r = subprocess.run([sys.executable, "-m", "sim.cli", "simulate", "--profile", str(prof), "--speed", "20",
                         "--t-end", "5"], capture_output=True, text=True, timeout=120)
     assert r.returncode == 1 and "needs" in r.stderr, r.stderr
+
+
+def test_worker_killed_part_way_run_completes_identically(tmp_path):
+    """SIGKILL one of 2 worker processes after the first chunk is on disk: Dask reschedules its
+    chunks, and the table holds every sample exactly once, identical to the local run."""
+    import os
+    import signal
+    import threading
+    import time
+
+    import distributed
+
+    kw = dict(samples=400, seed=12, t_end=4.0, t_skip=0.5, chunk_size=20, uncertainty={"k1": "normal:10%"},
+              progress=False)
+    local = monte_carlo(**kw)
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                                       silence_logs=50)
+    chunks, killed = tmp_path / "chunks", {}
+
+    def kill_after_first_chunk():
+        deadline = time.time() + 60
+        while time.time() < deadline and not (chunks.is_dir() and list(chunks.glob("chunk_*.csv"))):
+            time.sleep(0.005)
+        nanny = next(iter(cluster.workers.values()))
+        killed["pid"] = nanny.process.process.pid
+        killed["chunks_on_disk"] = len(list(chunks.glob("chunk_*.csv")))
+        os.kill(killed["pid"], signal.SIGKILL)
+
+    try:
+        watcher = threading.Thread(target=kill_after_first_chunk)
+        watcher.start()
+        dist = monte_carlo(scheduler=cluster.scheduler_address, out=tmp_path, **kw)
+        watcher.join()
+    finally:
+        cluster.close()
+    assert "pid" in killed, "the worker was not killed"
+    assert 1 <= killed["chunks_on_disk"] < 20, f"kill must land part-way: {killed['chunks_on_disk']} of 20 chunks"
+    lines = (tmp_path / "samples.csv").read_text().splitlines()
+    assert [int(x.split(",")[0]) for x in lines[1:]] == list(range(400)), "every sample exactly once"
+    assert np.array_equal(dist.table, local.table), "result after a killed worker must equal the local run"
