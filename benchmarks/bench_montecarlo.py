@@ -1,35 +1,100 @@
-"""Throughput of linear passive random-runway simulations (10 s at 1 ms), local and Dask.
+"""Throughput of linear passive random-runway simulations (10 s at 1 ms), local threads and Dask.
 
 Prints figures; not a test.  Run: ``python benchmarks/bench_montecarlo.py [--samples N]``.
+
+Reported separately:
+
+* warm-up: the first (compiling) run in this process, and for Dask the cluster start-up and the
+  first run on the fresh workers (scatter of the serialized Function, rebuild and load of the
+  compiled library in every worker);
+* steady state: samples per second of a run of N samples after warm-up (runway generation,
+  input sampling and integration, chunk bookkeeping);
+* a per-sample breakdown on one thread: runway realisation (FFT + spline), input sampling (NumPy),
+  integration (the compiled C call, which ctypes runs without the GIL);
+* the 1-minute load average before and after each measurement (the machine is shared).
 """
 
 import argparse
 import os
 import time
 
+import numpy as np
+
 from sim.montecarlo import monte_carlo
+from sim.montecarlo.runner import _build_simulator
+from sim.simulate import get_model
+
+CASE = dict(t_end=10.0, dt=1e-3, t_skip=1.0, progress=False, theory=False)
 
 
-def rate(**kw):
-    t0 = time.perf_counter()
-    res = monte_carlo("passive", t_end=10.0, dt=1e-3, progress=False, theory=False, **kw)
-    return res.table.shape[0] / (time.perf_counter() - t0)
+def load() -> float:
+    """1-minute load average."""
+    return os.getloadavg()[0]
+
+
+def timed(**kw):
+    l0, t0 = load(), time.perf_counter()
+    res = monte_carlo("passive", **CASE, **kw)
+    wall = time.perf_counter() - t0
+    return res, wall, (l0, load())
+
+
+def breakdown(n: int = 32):
+    """Mean time per sample [s] of runway generation, input sampling and the compiled integration."""
+    res = monte_carlo("passive", samples=1, seed=0, **CASE)
+    cfg = res.config
+    sim = _build_simulator(get_model("passive"), cfg, round(cfg.t_end / cfg.dt))
+    p = sim.model.parameter_vector(sim.model.params())
+    T = sim.time_input()
+    t_gen = t_in = t_int = 0.0
+    for i in range(n):
+        t0 = time.perf_counter()
+        rw = cfg.runway(i)
+        rw._spline  # noqa: B018  (realisation: FFT grid + spline coefficients)
+        t1 = time.perf_counter()
+        U = sim.input_sequence(rw)
+        t2 = time.perf_counter()
+        sim._call_compiled(np.zeros(4), p, U.reshape(sim.n_steps, -1).T, T)
+        t3 = time.perf_counter()
+        t_gen, t_in, t_int = t_gen + t1 - t0, t_in + t2 - t1, t_int + t3 - t2
+    return t_gen / n, t_in / n, t_int / n
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--samples", type=int, default=256)
+    ap.add_argument("--samples", type=int, default=1024)
+    ap.add_argument("--chunk-size", type=int, default=64)
+    ap.add_argument("--no-dask", action="store_true")
     a = ap.parse_args()
-    n = a.samples
-    rate(samples=8, seed=99)  # compile + warm the cache
-    print(f"CPUs available: {len(os.sched_getaffinity(0))}")
+    n, cs = a.samples, a.chunk_size
+    print(f"CPUs available: {len(os.sched_getaffinity(0))}; load average at start {os.getloadavg()}")
+    _, w, ld = timed(samples=8, seed=99)
+    print(f"warm-up (first run in this process, compile or cache load): {w:.2f} s, load {ld[0]:.2f}->{ld[1]:.2f}")
+    g, u, i = breakdown()
+    print(f"per sample on 1 thread: runway realisation {1e3 * g:.2f} ms, input sampling {1e3 * u:.2f} ms, "
+          f"compiled integration (GIL released) {1e3 * i:.2f} ms")
     for threads in (1, 2):
-        print(f"local, {threads} thread(s): {rate(samples=n, seed=1, workers=threads):8.1f} sims/s "
-              "(10 s at 1 ms, incl. runway generation)")
-    d1 = rate(samples=n, seed=1, backend="dask", workers=1, chunk_size=16)
-    d2 = rate(samples=n, seed=1, backend="dask", workers=2, chunk_size=16)
-    print(f"dask LocalCluster 1 worker: {d1:8.1f} sims/s (incl. cluster start-up)")
-    print(f"dask LocalCluster 2 workers: {d2:8.1f} sims/s; speedup 2 vs 1 = {d2 / d1:.2f}x")
+        res, w, ld = timed(samples=n, seed=1, workers=threads, chunk_size=cs)
+        print(f"local, {threads} thread(s): {n / w:8.1f} sims/s ({n} samples in {w:.2f} s, chunk {cs}; "
+              f"load {ld[0]:.2f}->{ld[1]:.2f})")
+    if a.no_dask:
+        return
+    import distributed
+
+    for workers in (1, 2):
+        t0 = time.perf_counter()
+        cluster = distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                           dashboard_address=None, silence_logs=40)
+        start = time.perf_counter() - t0
+        try:
+            addr = cluster.scheduler_address
+            _, warm, _ = timed(samples=2 * workers * 8, seed=98, scheduler=addr, chunk_size=8)
+            res, w, ld = timed(samples=n, seed=1, scheduler=addr, chunk_size=cs)
+        finally:
+            cluster.close()
+        print(f"dask LocalCluster {workers} worker(s): start-up {start:.2f} s, first run on fresh workers "
+              f"{warm:.2f} s; steady state {n / w:8.1f} sims/s ({n} samples in {w:.2f} s incl. client connect; "
+              f"load {ld[0]:.2f}->{ld[1]:.2f})")
 
 
 if __name__ == "__main__":
