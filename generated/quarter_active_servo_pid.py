@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_servo_pid
-# derivation-sha256: 109108a933503a9773288a33660fc64e27213b73a069296e629621681c557e9c
+# derivation-sha256: eb608f107ec8c8fee270ff5c4a3d07465f90909bd440d478c3319d7e3e32832b
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
 """Linear quarter aircraft with a servo-hydraulic series jack and PID control (SPEC §3.3 b, §3.4).
 
@@ -72,7 +72,7 @@ import casadi as ca
 
 NAME = 'quarter_active_servo_pid'
 TITLE = 'Linear quarter aircraft with a servo-hydraulic series jack and PID control (SPEC §3.3 b, §3.4)'
-DERIVATION_SHA256 = '109108a933503a9773288a33660fc64e27213b73a069296e629621681c557e9c'
+DERIVATION_SHA256 = 'eb608f107ec8c8fee270ff5c4a3d07465f90909bd440d478c3319d7e3e32832b'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_nonlinear
-# derivation-sha256: 109108a933503a9773288a33660fc64e27213b73a069296e629621681c557e9c
+# derivation-sha256: eb608f107ec8c8fee270ff5c4a3d07465f90909bd440d478c3319d7e3e32832b
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
 """Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift (SPEC §3.5).
 
@@ -84,7 +84,7 @@ import casadi as ca
 
 NAME = 'quarter_nonlinear'
 TITLE = 'Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift (SPEC §3.5)'
-DERIVATION_SHA256 = '109108a933503a9773288a33660fc64e27213b73a069296e629621681c557e9c'
+DERIVATION_SHA256 = 'eb608f107ec8c8fee270ff5c4a3d07465f90909bd440d478c3319d7e3e32832b'
 LINEAR = False
 INTEGRATOR = 'cvodes'
 COORDINATES = ('z1', 'z2')

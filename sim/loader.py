@@ -107,3 +107,39 @@ def load_module(name: str):
     """
     verify_module(name)
     return importlib.import_module(f"generated.{name}")
+
+
+def load_module_from(name: str, directory):
+    """Import model ``name`` from a folder with its own manifest (``landing-gear derive``).
+
+    The verified bytes are executed (never re-read from disk), as module
+    ``generated_user.<name>_<sha12>``.
+
+    Parameters
+    ----------
+    name : str
+        Model name in ``<directory>/manifest.json``.
+    directory : path-like
+        Folder written by ``landing-gear derive`` (default ``./generated_user``).
+
+    Returns
+    -------
+    module
+
+    Raises
+    ------
+    GeneratedCodeError
+        Unknown model, missing file, or content/hash mismatch.
+    """
+    import sys
+    import types
+
+    path = Path(directory).resolve()
+    data = verify_module(name, path)
+    key = f"generated_user.{name}_{hashlib.sha256(data).hexdigest()[:12]}"
+    if key not in sys.modules:
+        module = types.ModuleType(key)
+        module.__file__ = str(path / f"{name}.py")
+        exec(compile(data, module.__file__, "exec"), module.__dict__)  # verified generated code only
+        sys.modules[key] = module
+    return sys.modules[key]

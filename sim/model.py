@@ -10,6 +10,7 @@ import numpy as np
 
 from . import params as P
 from .active import params as _active_params
+from .aircraft import params as _aircraft_params
 from .errors import InputError, ParameterError
 from .loader import load_module
 from .oleo.params import OleoParams
@@ -21,6 +22,8 @@ MODELS: dict[str, tuple[str, type[P.ParameterGroup]]] = {
     "nonlinear": ("quarter_nonlinear", OleoParams),
     "active_servo_pid": ("quarter_active_servo_pid", _active_params.ServoPIDParams),
     "active_force_pid": ("quarter_active_force_pid", _active_params.ForcePIDParams),
+    "pitch": ("aircraft_pitch", _aircraft_params.PitchParams),
+    "full": ("aircraft_full", _aircraft_params.FullParams),
 }
 #: "active" is the closed-loop servo-hydraulic PID gear (SPEC §3.2-3.4, issue 3)
 ALIASES = {"active": "active_servo_pid"}
@@ -64,6 +67,12 @@ class Model:
     ----------
     name : str
         Alias (``"passive"``, ...) or generated model name (``"quarter_passive"``).
+    directory : path-like, optional
+        Load model ``name`` from this folder (written by ``landing-gear derive``, with its own
+        manifest) instead of ``generated/``.
+    params_class : type, optional
+        Parameter set of a model loaded from ``directory`` (default: built from the defaults the
+        description records, :func:`sim.aircraft.params.params_class_for`).
 
     Examples
     --------
@@ -72,7 +81,15 @@ class Model:
     ('z1', 'z2', 'z1_dot', 'z2_dot')
     """
 
-    def __init__(self, name: str):
+    def __init__(self, name: str, directory=None, params_class=None):
+        if directory is not None:
+            from .aircraft.params import params_class_for
+            from .loader import load_module_from
+
+            self.alias = self.name = name
+            self.module = load_module_from(name, directory)
+            self.params_class = params_class or params_class_for(self.module)
+            return
         alias = ALIASES.get(name, name)
         by_generated = {g: (a, cls) for a, (g, cls) in MODELS.items()}
         if alias in MODELS:

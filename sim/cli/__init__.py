@@ -8,10 +8,11 @@ import sys
 
 from ..errors import LandingGearError
 from . import simulate_runway  # noqa: F401  (adds --runway-class/--seed/--profile to simulate)
+from . import simulate_aircraft  # noqa: F401  (runway per gear for pitch/full; after simulate_runway)
 
 #: subcommand modules in help order; each defines register(subparsers) -> None and sets
 #: ``func(args) -> int`` on its parser with ``set_defaults(func=...)``.
-COMMANDS = ["regenerate", "simulate", "study", "report", "montecarlo", "tune", "optimise", "drop"]
+COMMANDS = ["regenerate", "derive", "simulate", "study", "report", "montecarlo", "tune", "optimise", "drop", "modes"]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,158 @@
+"""Modes of a multi-gear aircraft (heave, pitch, roll, wheel hop), classified by eigenvector.
+
+Eigenvalues of the linear state matrix as in SPEC §5 (ωn = |λ|, damped frequency Im λ,
+ζ = −Re λ/|λ|).  Each mode is named after the coordinate that holds the largest
+share of the mode's kinetic energy, ``m_j |v_j|²`` over the coordinate part v of the
+eigenvector (inertia-weighted, so metres and radians compare): ``z1`` → heave, ``theta`` →
+pitch, ``phi`` → roll, ``z2_<g>`` → wheel hop of gear g.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError
+
+_KINDS = {"z1": "heave", "theta": "pitch", "phi": "roll"}
+
+
+@dataclass(frozen=True)
+class AircraftMode:
+    """One mode: an oscillatory eigenvalue pair, or an overdamped pair of real eigenvalues.
+
+    Attributes
+    ----------
+    kind : str
+        ``"heave"``, ``"pitch"``, ``"roll"`` or ``"wheel hop"``.
+    gear : str or None
+        The gear(s) of a wheel-hop mode (``"left+right"`` when two wheels share it equally).
+    eigenvalues : tuple of complex
+        ``(λ,)`` with Im λ > 0 for an oscillatory mode; ``(λ1, λ2)`` (real, < 0) for an
+        overdamped one; ``(λ,)`` real for an unpaired first-order mode [rad/s].
+    shares : dict of str to float
+        Kinetic-energy share of every coordinate [-] (sum 1).
+    """
+
+    kind: str
+    gear: str | None
+    eigenvalues: tuple
+    shares: dict
+
+    @property
+    def name(self) -> str:
+        """``"pitch"``, ``"wheel hop (nose)"`` ..."""
+        return f"{self.kind} ({self.gear})" if self.gear else self.kind
+
+    @property
+    def oscillatory(self) -> bool:
+        """True for a complex pair (False: overdamped or first-order)."""
+        return len(self.eigenvalues) == 1 and self.eigenvalues[0].imag > 0
+
+    @property
+    def natural_frequency(self) -> float:
+        """ωn [rad/s]: |λ|, or √(λ1 λ2) for an overdamped pair."""
+        if len(self.eigenvalues) == 2:
+            a, b = (v.real for v in self.eigenvalues)
+            return float(np.sqrt(a * b))
+        return float(abs(self.eigenvalues[0]))
+
+    @property
+    def frequency_hz(self) -> float:
+        """ωn / 2π [Hz]."""
+        return self.natural_frequency / (2 * np.pi)
+
+    @property
+    def damped_frequency(self) -> float:
+        """Im λ [rad/s] (0 when overdamped)."""
+        return float(self.eigenvalues[0].imag) if self.oscillatory else 0.0
+
+    @property
+    def damping_ratio(self) -> float | None:
+        """ζ = −Re λ/|λ|, or −(λ1 + λ2)/(2 ωn) > 1 for an overdamped pair; None for first order."""
+        if len(self.eigenvalues) == 2:
+            return float(-(self.eigenvalues[0].real + self.eigenvalues[1].real) / (2 * self.natural_frequency))
+        if self.oscillatory:
+            return float(-self.eigenvalues[0].real / abs(self.eigenvalues[0]))
+        return None
+
+    def to_dict(self) -> dict:
+        """JSON-ready fields with units in the key names."""
+        return {"mode": self.name, "kind": self.kind, "gear": self.gear, "oscillatory": self.oscillatory,
+                "natural_frequency_rad_s": self.natural_frequency, "natural_frequency_hz": self.frequency_hz,
+                "damped_frequency_rad_s": self.damped_frequency, "damping_ratio": self.damping_ratio,
+                "eigenvalues_rad_s": [[v.real, v.imag] for v in self.eigenvalues],
+                "energy_shares": dict(self.shares)}
+
+
+def _label(coords, shares):
+    j = int(np.argmax(shares))
+    c = coords[j]
+    if c in _KINDS:
+        return _KINDS[c], None
+    wheels = [cc[len("z2_"):] for cc, s in zip(coords, shares) if cc.startswith("z2_") and s >= 0.25 * shares[j]]
+    return "wheel hop", "+".join(wheels)
+
+
+def aircraft_modes(model, params=None) -> list[AircraftMode]:
+    """Modes of an aircraft model at rest, sorted by natural frequency.
+
+    Oscillatory pairs are classified by their eigenvector.  Real eigenvalues (an overdamped
+    wheel hop: the quarter gear's c1 overdamps its wheel) are classified the same way and
+    paired within a class by the overlap of their eigenvectors into overdamped modes with
+    ωn = √(λ1 λ2) and ζ = −(λ1 + λ2)/(2 ωn) > 1.
+
+    Parameters
+    ----------
+    model : str or sim.model.Model
+        ``"pitch"``, ``"full"`` or a model loaded from a user folder.
+    params : AircraftParams, optional
+        Default: the model's defaults.
+
+    Returns
+    -------
+    list of AircraftMode
+
+    Raises
+    ------
+    InputError
+        For a model that is not a linear aircraft model (oleo gears have no rest state at zero).
+    """
+    from ..simulate import get_model
+
+    m = get_model(model) if isinstance(model, str) else model
+    info = getattr(m.module, "EXTRA", {}).get("aircraft")
+    if info is None:
+        raise InputError(f"model {m.alias!r} is not an aircraft model (no pitch/roll coordinates)")
+    if info["oleo"]:
+        raise InputError(f"model {m.alias!r} has oleo gears: its modes need a linearisation at the static "
+                         "equilibrium, which is not implemented for aircraft models")
+    prm = m.params(params)
+    A, _ = m.linearise(prm)
+    coords = list(m.module.COORDINATES)
+    nq = len(coords)
+    inertia = np.array([getattr(prm, info["coordinates"][c]) for c in coords])
+    lam, vec = np.linalg.eig(A)
+    out, real = [], {}
+    for k, v in enumerate(lam):
+        q = vec[:nq, k]
+        energy = inertia * np.abs(q) ** 2
+        shares = energy / energy.sum()
+        kind, gear = _label(coords, shares)
+        share_map = {cc: float(s) for cc, s in zip(coords, shares)}
+        if v.imag > 1e-9 * max(1.0, abs(v)):
+            out.append(AircraftMode(kind, gear, (complex(v),), share_map))
+        elif abs(v.imag) <= 1e-9 * max(1.0, abs(v)):
+            real.setdefault((kind, gear), []).append((complex(v.real, 0.0), np.real(q) / np.linalg.norm(q), share_map))
+    for (kind, gear), items in real.items():
+        while items:
+            a = items.pop(0)
+            if not items:
+                out.append(AircraftMode(kind, gear, (a[0],), a[2]))
+                break
+            j = int(np.argmax([abs(float(a[1] @ b[1])) for b in items]))
+            b = items.pop(j)
+            shares = {c: (a[2][c] + b[2][c]) / 2 for c in coords}
+            out.append(AircraftMode(kind, gear, tuple(sorted((a[0], b[0]), key=lambda z: z.real)), shares))
+    return sorted(out, key=lambda md: md.natural_frequency)
