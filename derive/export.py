@@ -24,7 +24,7 @@ GENERATED_DIR = Path(__file__).resolve().parent.parent / "generated"
 
 
 def derivation_hash() -> str:
-    """sha256 of every source file of the ``derive`` package (paths and contents, sorted).
+    """sha256 of every source file of the ``derive`` package: ``.py`` code and ``.toml`` descriptions.
 
     Returns
     -------
@@ -33,7 +33,7 @@ def derivation_hash() -> str:
     """
     root = Path(__file__).resolve().parent
     h = hashlib.sha256()
-    for path in sorted(root.rglob("*.py")):
+    for path in sorted([*root.rglob("*.py"), *root.rglob("*.toml")]):
         h.update(path.relative_to(root).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
     return h.hexdigest()
 
