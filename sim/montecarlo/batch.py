@@ -42,6 +42,7 @@ import numpy as np
 
 from ..compiled import CompiledFunction, compiler
 from ..errors import InputError
+from ..runway import RandomRunway
 
 #: monitored signals: (name, kind, source name, unit suffix of the metric keys)
 SIGNALS = (
@@ -126,6 +127,7 @@ class BatchSimulator:
                                   + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
         self.function = _function if _function is not None else self._build()
         self.jit = bool(jit) and compiler() is not None
+        self._plans: dict = {}  # runway spline sampling plans (see _spline_on_grid)
         self._pool: queue.SimpleQueue = queue.SimpleQueue()  # compiled instances, one per concurrent call
         if self.jit:
             self._pool.put(CompiledFunction(self.function))
@@ -218,7 +220,8 @@ class BatchSimulator:
         ----------
         runway : RunwayInput
             A :class:`~sim.runway.RandomRunway` is sampled by its NumPy spline (same spline
-            as its CasADi expression); any other input by :meth:`RunwayInput.sample`.
+            as its CasADi expression, through a cached per-grid plan); any other input by
+            :meth:`RunwayInput.elevation_on_grid` / :meth:`RunwayInput.sample`.
 
         Returns
         -------
@@ -226,20 +229,48 @@ class BatchSimulator:
         """
         t = self.fine_times()
         runway.check_covers(float(t[-1]))
-        if hasattr(runway, "elevation_on_grid"):
+        if isinstance(runway, RandomRunway):
+            y, yd = self._spline_on_grid(runway)
+        elif hasattr(runway, "elevation_on_grid"):
             y, yd = runway.elevation_on_grid(t)
         else:
             y, yd = runway.sample(t)
         m = self.model
         g = ground_inputs(m)[0]
-        fine = np.zeros((self.n_fine, len(m.input_names)))
-        fine[:, m.input_names.index(g)] = y
-        fine[:, m.input_names.index(f"{g}_dot")] = yd
-        for name, v in self.constants.items():
-            fine[:, m.input_names.index(name)] = v
         s2 = 2 * self.substeps
         idx = s2 * np.arange(self.n_steps)[:, None] + np.arange(s2 + 1)[None, :]
-        return fine[idx]
+        U = np.zeros((self.n_steps, s2 + 1, len(m.input_names)))
+        U[:, :, m.input_names.index(g)] = y[idx]
+        U[:, :, m.input_names.index(f"{g}_dot")] = yd[idx]
+        for name, v in self.constants.items():
+            U[:, :, m.input_names.index(name)] = v
+        return U
+
+    def _spline_on_grid(self, runway) -> tuple[np.ndarray, np.ndarray]:
+        """``runway.elevation_on_grid(fine_times())`` from a cached plan (same spline, fewer passes).
+
+        The knot interval and the B-spline basis weights of every fine time depend only on the
+        runway's speed, start, knot spacing and length, which all realisations of a run share;
+        they are computed once, and each realisation costs one gather of its coefficients and
+        two weighted sums (this NumPy work holds the GIL, unlike the compiled integration).
+        """
+        sp = runway._spline
+        key = (runway.speed, runway.start, sp.h, sp.n, runway.realisation_length)
+        plan = self._plans.get(key)
+        if plan is None:
+            x = runway.speed * (self.fine_times() - runway.start)
+            xc = np.clip(x, 0.0, sp.period)
+            j = np.clip(np.floor(xc / sp.h).astype(np.int64), 0, sp.n - 1)
+            u = xc / sp.h - j
+            u2, u3 = u * u, u * u * u
+            ws = np.stack([(1 - u) ** 3, 3 * u3 - 6 * u2 + 4, -3 * u3 + 3 * u2 + 3 * u + 1, u3], axis=1) / 6
+            wd = np.stack([-(1 - u) ** 2, 3 * u2 - 4 * u, -3 * u2 + 2 * u + 1, u2], axis=1) / (2 * sp.h)
+            inside = (x >= 0) & (x <= runway.realisation_length)
+            wd *= (runway.speed * inside)[:, None]
+            plan = self._plans[key] = (j[:, None] + np.arange(4)[None, :], ws, wd)
+        J, ws, wd = plan
+        c = sp._c[J]
+        return np.einsum("ij,ij->i", c, ws), np.einsum("ij,ij->i", c, wd)
 
     def time_input(self) -> np.ndarray:
         """The ``T`` argument, shape (2, n): interval starts [s] and RMS-window weights."""
