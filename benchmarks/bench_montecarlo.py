@@ -79,19 +79,18 @@ def main():
               f"load {ld[0]:.2f}->{ld[1]:.2f})")
     if a.no_dask:
         return
-    import distributed
+    from sim.montecarlo.dask_backend import close, connect
 
     for workers in (1, 2):
         t0 = time.perf_counter()
-        cluster = distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                           dashboard_address=None, silence_logs=40)
+        owner = connect(None, workers)  # the library's LocalCluster (worker environment included)
         start = time.perf_counter() - t0
         try:
-            addr = cluster.scheduler_address
+            addr = owner.scheduler.address
             _, warm, _ = timed(samples=2 * workers * 8, seed=98, scheduler=addr, chunk_size=8)
             res, w, ld = timed(samples=n, seed=1, scheduler=addr, chunk_size=cs)
         finally:
-            cluster.close()
+            close(owner)
         print(f"dask LocalCluster {workers} worker(s): start-up {start:.2f} s, first run on fresh workers "
               f"{warm:.2f} s; steady state {n / w:8.1f} sims/s ({n} samples in {w:.2f} s incl. client connect; "
               f"load {ld[0]:.2f}->{ld[1]:.2f})")

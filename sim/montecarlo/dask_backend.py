@@ -3,7 +3,8 @@
 * ``scheduler=None``: a :class:`distributed.LocalCluster` of ``workers`` processes (one thread
   each) is started and closed with the run;
 * ``scheduler="tcp://host:port"``: an existing cluster is used (the workers need this package
-  installed).
+  installed; start them with ``MALLOC_MMAP_THRESHOLD_=33554432`` for full speed, see
+  :data:`WORKER_ENV`).
 
 The CasADi Function travels as its ``Function.serialize()`` text inside the batch spec
 (scattered once to every worker) and is rebuilt with ``Function.deserialize`` and compiled in
@@ -18,6 +19,12 @@ from __future__ import annotations
 from ..errors import InputError, SchedulerError
 
 CONNECT_TIMEOUT_S = 10.0
+#: environment of LocalCluster worker processes.  Dask's nanny sets MALLOC_TRIM_THRESHOLD_=65536,
+#: which (as any explicit malloc tuning) freezes glibc's mmap threshold at 128 KiB, so every
+#: NumPy temporary of a 10 s run (0.3-1.3 MB) is mmapped and unmapped again: chunks ran 1.5-1.8x
+#: slower in workers than in the client.  A 32 MiB mmap threshold restores the local speed and
+#: keeps Dask's trimming of freed memory.
+WORKER_ENV = {"MALLOC_MMAP_THRESHOLD_": 32 * 1024 * 1024}
 
 
 def _distributed():
@@ -51,8 +58,9 @@ def connect(scheduler: str | None, workers: int = 2):
     import dask
 
     if scheduler is None:
-        cluster = distributed.LocalCluster(n_workers=int(workers), threads_per_worker=1, processes=True,
-                                           dashboard_address=None, silence_logs=40)
+        with dask.config.set({f"distributed.nanny.pre-spawn-environ.{k}": v for k, v in WORKER_ENV.items()}):
+            cluster = distributed.LocalCluster(n_workers=int(workers), threads_per_worker=1, processes=True,
+                                               dashboard_address=None, silence_logs=40)
         client = distributed.Client(cluster)
         client._lg_cluster = cluster
         return client
