@@ -33,12 +33,19 @@ def test_energy_balance_closes_with_everything_on(default_drop):
     assert default_drop.bottomed_out is False
 
 
-def _scipy_drop(p: OleoParams, v0: float, t_end=1.5, dt=1e-3):
-    """Independent implementation of SPEC §3.5 (constant orifice), LSODA at tight tolerance."""
+def scipy_drop(p: OleoParams, v0: float, t_end=1.5, dt=1e-3, table=None):
+    """Independent implementation of SPEC §3.5, LSODA at tight tolerance.
+
+    ``table = (strokes, net_areas)`` gives a metering-pin profile (linear between knots, constant
+    outside); default the constant orifice ``p.Ao``.
+    """
+    def area(s):
+        return p.Ao if table is None else float(np.interp(s, table[0], table[1]))
+
     def forces(z1, z2, v1, v2):
         s, sd = z2 - z1, v2 - v1
         fair = p.P0 * p.Aa * (p.V0 / (p.V0 - p.Aa * s)) ** p.n
-        fh = p.rho * p.Ah ** 3 * sd * abs(sd) / (2 * p.Cd ** 2 * p.Ao ** 2)
+        fh = p.rho * p.Ah ** 3 * sd * abs(sd) / (2 * p.Cd ** 2 * area(s) ** 2)
         ff = p.mu * fair * np.tanh(sd / p.v_eps)
         stop = p.kstop * s + p.cstop * sd if s < 0 else (p.kstop * (s - p.s_max) + p.cstop * sd if s > p.s_max else 0.0)
         d, dd = -z2, -v2
@@ -63,7 +70,7 @@ def _scipy_drop(p: OleoParams, v0: float, t_end=1.5, dt=1e-3):
 
 
 def test_default_drop_matches_independent_scipy_implementation(default_drop):
-    ref = _scipy_drop(OleoParams(), 3.05)
+    ref = scipy_drop(OleoParams(), 3.05)
     got = default_drop.figures()
     for k, v in ref.items():
         assert got[k] == pytest.approx(v, rel=1e-2), f"{k}: {got[k]} vs SciPy {v}"

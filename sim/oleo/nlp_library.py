@@ -1,0 +1,106 @@
+"""IPOPT on NLP functions compiled to C once and cached on disk by content hash.
+
+``nlpsol``'s own ``"jit"`` option recompiles in every process.  :func:`compiled_nlpsol` instead
+keys a shared library on the sha256 of the serialised NLP Function (with the CasADi version, the
+compiler flags and the AD batch width), generates the C code of the NLP oracle and of every
+derivative function IPOPT calls (``nlp_f``, ``nlp_g``, ``nlp_grad_f``, ``nlp_jac_g``,
+``nlp_grad``) with :class:`casadi.CodeGenerator`, compiles it into
+``<cache>/pinnlp_<name>_<hash>.so`` (the cache folder of :mod:`sim.compiled`:
+``$LANDING_GEAR_CACHE`` or ``~/.cache/landing-gear``) and builds the solver on that library
+(``nlpsol(name, "ipopt", "lib.so")``).  A later call, in any process, with the same graph loads the
+library without compiling.  Values that change between calls (parameters, scales, limits) must be
+NLP parameters ``p`` so that they do not change the hash.
+
+``max_num_dir`` is the number of AD directions CasADi evaluates together: 1 makes the C code of
+a long shooting chain several times shorter (it compiles in ~6 s instead of ~25 s at -O1 for the
+metering-pin problem) at a modest cost in evaluation speed.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+import casadi as ca
+
+from ..compiled import cache_dir, compiler
+from ..errors import LandingGearError
+
+#: C compiler flags of the NLP libraries
+FLAGS = ("-O1",)
+
+
+def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int = 1) -> Path:
+    """Cache path of the compiled library of ``oracle`` (content hash of the serialised graph)."""
+    key = hashlib.sha256()
+    for part in (ca.__version__, " ".join(flags), str(max_num_dir), oracle.serialize()):
+        key.update(part.encode())
+    return cache_dir() / f"pinnlp_{name}_{key.hexdigest()[:24]}.so"
+
+
+def _compile(oracle: ca.Function, opts: dict, lib: Path, cc: str, flags) -> None:
+    probe = ca.nlpsol("probe", "ipopt", oracle, opts)  # creates exactly the functions IPOPT will call
+    lib.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=lib.parent) as tmp:
+        cg = ca.CodeGenerator("nlp_src.c", {"with_header": False})
+        cg.add(oracle)
+        for fname in probe.get_function():
+            cg.add(probe.get_function(fname))
+        src = cg.generate(tmp + os.sep)
+        out = Path(tmp) / "nlp.so"
+        res = subprocess.run([cc, *flags, "-shared", "-fPIC", src, "-o", str(out), "-lm"],
+                             capture_output=True, text=True)
+        if res.returncode != 0:
+            raise LandingGearError(f"compiling the NLP library {lib.name} failed: {res.stderr[-2000:]}")
+        os.replace(out, lib)  # atomic: a concurrent process never loads a partial library
+
+
+def compiled_nlpsol(name: str, nlp: dict, opts: dict, *, compile: bool = True, flags=FLAGS,
+                    max_num_dir: int = 1):
+    """An IPOPT ``nlpsol`` on compiled, disk-cached NLP functions.
+
+    Parameters
+    ----------
+    name : str
+        Solver name (a C identifier; part of the cache file name).
+    nlp : dict
+        ``{"x": MX (nx, 1), "p": MX (np, 1), "f": MX (1, 1), "g": MX (ng, 1)}``.
+    opts : dict
+        ``nlpsol`` options (``ipopt.*`` and CasADi options).
+    compile : bool
+        False, or no C compiler found: CasADi's virtual machine (same results, much slower).
+    flags : sequence of str
+        C compiler flags.
+    max_num_dir : int
+        AD directions evaluated together (see the module docstring).
+
+    Returns
+    -------
+    solver : casadi.Function
+        The IPOPT solver (inputs x0, p, lbx, ubx, lbg, ubg).
+    info : dict
+        ``{"cache": "hit" | "miss" | "off", "compile_s": float, "library": str}``; ``"miss"``
+        means this call compiled the library (taking ``compile_s`` seconds).
+
+    Raises
+    ------
+    LandingGearError
+        If the C compiler fails.
+    """
+    oracle = ca.Function("nlp", [nlp["x"], nlp["p"]], [nlp["f"], nlp["g"]], ["x", "p"], ["f", "g"],
+                         {"max_num_dir": max_num_dir})
+    cc = compiler()
+    if not compile or cc is None:
+        return ca.nlpsol(name, "ipopt", oracle, opts), {"cache": "off", "compile_s": 0.0, "library": ""}
+    lib = library_path(oracle, name, flags, max_num_dir)
+    t0 = time.perf_counter()
+    state = "hit"
+    if not lib.is_file():
+        _compile(oracle, opts, lib, cc, flags)
+        state = "miss"
+    return (ca.nlpsol(name, "ipopt", str(lib), opts),
+            {"cache": state, "compile_s": time.perf_counter() - t0, "library": str(lib)})
