@@ -26,7 +26,9 @@ def register(sub) -> None:
                                    "statistics with 95%% confidence intervals. With --out the run is chunked to "
                                    "disk and a rerun resumes the missing chunks.")
     p.add_argument("--model", default="passive", choices=sorted({*MODELS, *ALIASES}),
-                   help="model (default: %(default)s)")
+                   help="model (default: %(default)s); 'nonlinear' runs sample by sample through CVODES from "
+                        "its static equilibrium (lift ratio lam = 0 unless --set lam=...), about 1 s of CPU per "
+                        "simulated second")
     p.add_argument("--runway-class", default="C", help="ISO 8608 roughness class A-H (default: %(default)s)")
     p.add_argument("--speed", type=float, default=55.0, help="ground speed [m/s] (default: %(default)s)")
     p.add_argument("--samples", type=int, default=100, help="number of samples N (default: %(default)s)")
