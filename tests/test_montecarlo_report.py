@@ -69,3 +69,12 @@ def test_figures_and_psd_check_written(report):
     chk = ctx.values["random_runway"]["psd_check"]
     assert chk["long_max_abs_error"] < 0.10, "the 20 km realisation matches the ISO PSD in every octave within 10 %"
     assert np.isfinite(chk["mean_abs_error"]) and f"{100 * chk['mean_abs_error']:.1f} %" in md
+
+
+def test_histograms_mark_the_frequency_domain_value_of_every_rms_signal():
+    res = monte_carlo("passive", samples=6, seed=1, t_end=1.0, t_skip=0.2, progress=False)
+    fig = res.plot_histograms()
+    for ax in fig.axes:
+        labels = [ln.get_label() for ln in ax.get_lines()]
+        assert "frequency domain" in labels, f"{ax.get_xlabel()}: no frequency-domain marker"
+        assert "[" in ax.get_xlabel(), "axis label needs a unit"

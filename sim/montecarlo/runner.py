@@ -35,7 +35,7 @@ from ..errors import InputError
 from ..runway import RandomRunway
 from ..runway.psd import BAND, roughness_gd_n0
 from . import sampling
-from .batch import BatchSimulator, check_batchable, choose_substeps, grid_steps
+from .batch import SIGNALS, BatchSimulator, check_batchable, choose_substeps, grid_steps
 from .stats import summarise
 
 DEFAULT_CHUNK = 64
@@ -278,10 +278,13 @@ class MonteCarloResult:
             ax.axvline(stats[m]["mean"], color="k", lw=1.2, label="mean")
             for v in stats[m]["ci95"]:
                 ax.axvline(v, color="k", ls=":", lw=1)
-            key = m[4:].rsplit("_", 1)[0] if m.startswith("rms_") else None
-            if self.theory and key in self.theory and math.isfinite(self.theory[key]):
-                ax.axvline(self.theory[key], color="C3", ls="--", lw=1.2, label="frequency domain")
-            ax.set_xlabel(m)
+            kind, sig = next(((k, s) for k in ("peak", "rms") for s in SIGNALS if m == f"{k}_{s[0]}_{s[3]}"),
+                             (None, None))
+            if kind == "rms" and self.theory and sig[0] in self.theory and math.isfinite(self.theory[sig[0]]):
+                ax.axvline(self.theory[sig[0]], color="C3", ls="--", lw=1.2, label="frequency domain")
+            unit = {"m_s2": "m/s²"}.get(sig[3], sig[3]) if sig else ""
+            ax.set_xlabel(f"{kind.upper() if kind == 'rms' else kind} {sig[0].replace('_', ' ')} [{unit}]"
+                          if sig else m)
             ax.set_ylabel("samples")
             ax.legend(fontsize=7)
         fig.suptitle(f"Monte Carlo, {self.config.model}, class {self.config.roughness}, "
@@ -334,8 +337,6 @@ def linear_output_system(model, params):
         ``tyre_force``, ``tyre_deflection``, those the model has).
     """
     import casadi as ca
-
-    from .batch import SIGNALS
 
     if not model.linear:
         raise InputError(f"frequency-domain RMS needs a linear model, {model.alias!r} is nonlinear")

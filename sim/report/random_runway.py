@@ -166,7 +166,8 @@ def section(ctx) -> str:
         f"ISO 8608 class {CLASS} runways (Gd(n0) = {ISO8608_CLASSES[CLASS]:.3g} m³ at n0 = 0.1 cycle/m, "
         f"waviness 2, band {BAND[0]:g}–{BAND[1]:g} cycle/m), each {T_END:g} s long; RMS values cover "
         f"{T_SKIP:g}–{T_END:g} s (the start from rest is excluded). Sample i's runway phases are seeded from "
-        f"(seed {SEED}, i).", "",
+        f"(seed {SEED}, i). The seed document only announces its random-runway chapter (Chapter 5), so no "
+        "figure or table here reproduces a seed number.", "",
         "### Monte Carlo vs frequency domain", "", *mc_lines, "",
         f"The frequency-domain body-acceleration RMS {acc['iso_band']:.5g} m/s² lies "
         f"{'inside' if acc['theory_inside_ci'] else 'OUTSIDE'} the Monte Carlo 95 % confidence interval "
