@@ -255,7 +255,7 @@ def optimise_pin(params: OleoParams | None = None, *, sink_speed: float = 3.05, 
     f0 = baseline.peak_strut_force
     opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.tol": 1e-8, "ipopt.acceptable_tol": 1e-6,
             "ipopt.max_iter": int(max_iter), "ipopt.print_level": 5 if verbose else 0, "print_time": bool(verbose),
-            "calc_lam_p": False}
+            "ipopt.sb": "yes", "calc_lam_p": False}
     solver, info = compiled_nlpsol(f"pin_{n_steps}", _pin_nlp(float(step), n_steps), opts, compile=compile)
     if verbose:
         print(f"optimise_pin: compiled NLP library {info['cache']} ({info['library']})")

@@ -50,7 +50,15 @@ def _sections():
         ("random_runway", "Random-runway statistics of the passive gear (issue 5)", random_runway.section),
         ("aircraft", "Pitch-plane and full aircraft: static gear loads, modes, bump response (SPEC §3.6)",
          aircraft.section),
+        ("drop", "Landing impact: drop test, metering-pin optimisation, static equilibrium (SPEC §3.5, issue 4)",
+         _drop_section),
     ]
+
+
+def _drop_section(ctx):
+    from . import drop
+
+    return drop.section(ctx)
 
 
 def section_names() -> list[str]:
