@@ -9,6 +9,7 @@ import sys
 from ..errors import LandingGearError
 from . import simulate_runway  # noqa: F401  (adds --runway-class/--seed/--profile to simulate)
 from . import simulate_aircraft  # noqa: F401  (runway per gear for pitch/full; after simulate_runway)
+from . import simulate_nonlinear  # noqa: F401  (nonlinear gear starts from static equilibrium; after the runway)
 
 #: subcommand modules in help order; each defines register(subparsers) -> None and sets
 #: ``func(args) -> int`` on its parser with ``set_defaults(func=...)``.

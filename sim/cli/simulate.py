@@ -11,6 +11,8 @@ from .common import add_json_option, add_set_option, parse_overrides, print_json
 EXTENSIONS: list = []
 #: hooks that turn parsed args into simulate() keyword arguments: callables (args, kwargs) -> None
 ARGUMENT_HOOKS: list = []
+#: hooks that add entries to the --json object: callables (result, out_dict) -> None
+OUTPUT_HOOKS: list = []
 
 
 def register(sub) -> None:
@@ -52,9 +54,12 @@ def run(args) -> int:
 
         save(result.plot(), args.plot)
     if args.json:
-        print_json({"model": result.model.alias, "metrics": metrics,
-                    "additional_metrics": result.extra_metrics().to_dict(),
-                    "parameters": result.params.as_dict(), "info": result.info})
+        out = {"model": result.model.alias, "metrics": metrics,
+               "additional_metrics": result.extra_metrics().to_dict(),
+               "parameters": result.params.as_dict(), "info": result.info}
+        for hook in OUTPUT_HOOKS:
+            hook(result, out)
+        print_json(out)
         return 0
     units = {"body_mode_natural_frequency_rad_s": "rad/s", "body_mode_damping_ratio": "",
              "settling_time_s": "s", "peak_body_displacement_m": "m", "peak_body_acceleration_m_s2": "m/s^2",
