@@ -39,7 +39,10 @@ def test_gradient_matches_central_differences():
 
 def test_converges_fast_and_beats_zn(result):
     assert result.success and result.status == "Solve_Succeeded"
-    assert result.wall_time_s <= 30.0, f"IPOPT took {result.wall_time_s:.1f} s"
+    # the whole call: ZN, graph, compilation (or cached library) and the IPOPT solve
+    t = result.timings
+    assert result.wall_time_s <= 30.0, f"optimise_pid took {result.wall_time_s:.1f} s ({t})"
+    assert t["setup_s"] + t["compile_s"] + t["solve_s"] + t["evaluate_s"] <= result.wall_time_s
     assert result.objective <= 0.8 * result.objective_zn, \
         f"optimised {result.objective:.4g} vs ZN {result.objective_zn:.4g}: less than 20 % better"
 
@@ -70,3 +73,16 @@ def test_local_optimum(result):
             feasible = umax <= 2e-3 * (1 + 1e-9) and rmin >= -1e-9
             assert J >= result.objective * (1 - 1e-7) or not feasible, \
                 f"gain {i} x{1 + s}: objective {J} < optimum {result.objective} at a feasible point"
+
+
+def test_cached_library_gives_the_same_optimum(result):
+    again = optimise_pid()
+    assert again.timings["cache"] == "hit" or again.timings["cache"] == "off", again.timings
+    assert again.values == result.values and again.objective == result.objective, "same NLP, same IPOPT path"
+
+
+def test_reported_stability_matches_eigenvalues(result):
+    from sim.active import closed_loop_eigenvalues
+
+    lam = closed_loop_eigenvalues(active_params("servo", Kp=result.kp, Ki=result.ki, Kd=result.kd))
+    assert result.constraints["max_real_eigenvalue_1_s"] == pytest.approx(lam.real.max(), abs=1e-9)

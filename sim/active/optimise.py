@@ -1,11 +1,9 @@
 """Gain and damping optimisation with IPOPT and exact derivatives (SPEC §6).
 
-The simulation is a CasADi graph: the generated closed-loop dynamics ``f(t, x, u, p)``,
-augmented with the running cost as a quadrature state, integrated by classical RK4 at a fixed
-step ``h`` (default 0.5 ms, i.e. h·|λ|max ≈ 0.25 for the fastest closed-loop pole, the 2 ms
-derivative filter) with ``mapaccum`` over the run (single shooting).  CasADi's algorithmic
-differentiation of that graph gives the exact gradient of the discrete objective (reverse mode)
-and the exact constraint Jacobian (forward mode); IPOPT uses them with a limited-memory Hessian.
+The simulation is the RK4 single-shooting graph of :class:`~.shooting.ShootingProblem`; CasADi's
+algorithmic differentiation of it gives the exact gradient of the discrete objective (reverse
+mode) and the exact constraint Jacobian (forward mode); IPOPT uses them with a limited-memory
+Hessian.  The NLP functions are compiled to C once and cached on disk (:mod:`.nlpcache`).
 
 Decision variables are the gains scaled by the Ziegler–Nichols gains (θ = K / K_ZN ≥ 0, IPOPT
 starts at θ = 1).  Constraints, each a real inequality in the NLP:
@@ -21,11 +19,14 @@ Objectives (``objective=``): ``"ise"`` ∫ z1''² dt (default), ``"rms"`` √(�
 ``"peak"`` max |z1''| in epigraph form (extra variable τ ≥ |z1''(t_k)|), ``"weighted"``
 ∫ (z1''² + w_d (ω_b² z1)²) dt (displacement weighted to acceleration units with the body-mode
 frequency ω_b, weight ``w_d``).
+
+:func:`optimise_damping` optimises the passive strut (c1, optionally k1) for the same objectives,
+or, with ``target="pin"``, dispatches to :func:`sim.oleo.pin.optimise_pin` (metering-pin profile
+minimising the drop-test peak strut force).
 """
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 
@@ -33,185 +34,13 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError, OptimisationError
-from ..compiled import compiler
-from ..loader import load_module
 from ..runway import Bump
-from .params import ACTUATORS, active_params
+from .nlpcache import cached_nlpsol
+from .params import active_params, closed_loop_eigenvalues
+from .shooting import OBJECTIVES, ROUTH_OMEGA0, ShootingProblem, charpoly, routh_first_column  # noqa: F401
 
-OBJECTIVES = ("ise", "rms", "peak", "weighted")
-ROUTH_OMEGA0 = 100.0
-
-
-class ShootingProblem:
-    """RK4 single-shooting graph of a generated model with some parameters as decision variables.
-
-    Parameters
-    ----------
-    generated : str
-        Generated model name (e.g. ``"quarter_active_servo_pid"``).
-    params : ParameterGroup
-        Base parameter values (decision parameters are replaced by ``θ·scale``).
-    decision : sequence of str
-        Parameter names optimised.
-    scale : array_like, shape (nθ,)
-        Value of each decision parameter at θ = 1.
-    runway : RunwayInput
-        Input under the tyre.
-    t_end : float
-        Run length [s].
-    h : float
-        RK4 step [s].
-    block : int
-        RK4 steps between output (constraint) nodes.
-    objective : str
-        One of :data:`OBJECTIVES`.
-    weight_displacement : float
-        ``w_d`` of the weighted objective.
-    """
-
-    def __init__(self, generated, params, decision, scale, runway, *, t_end=10.0, h=0.5e-3, block=4,
-                 objective="ise", weight_displacement=1.0):
-        if objective not in OBJECTIVES:
-            raise InputError(f"unknown objective {objective!r}; expected one of {', '.join(OBJECTIVES)}")
-        self.mod = load_module(generated)
-        self.params, self.objective = params, objective
-        names = [n for n, _, _ in self.mod.PARAMETERS]
-        self.names, self.decision = names, tuple(decision)
-        self.scale = np.asarray(scale, float)
-        outs = [n for n, _, _ in self.mod.OUTPUTS]
-        self.outputs = outs
-        f = self.mod.build_dynamics()
-        nx = len(self.mod.STATES)
-        self.nx = nx
-        n_steps = round(t_end / h)
-        if abs(n_steps * h - t_end) > 1e-9 or n_steps % block:
-            raise InputError(f"t_end = {t_end} s must be a whole number of blocks of {block} x h = {h} s")
-        self.n_nodes = n_steps // block
-        self.t_nodes = h * block * np.arange(self.n_nodes + 1)
-        self.t_end, self.h = t_end, h
-        # modes for the weighted objective
-        x = ca.SX.sym("x", nx + 1)
-        t = ca.SX.sym("t")
-        p = ca.SX.sym("p", len(names))
-        y, yd = runway.expr(t)
-        u = ca.vertcat(*[{"y": y, "y_dot": yd}.get(n, 0) for n, _, _ in self.mod.INPUTS])
-        res = f(t, x[:nx], u, p)
-        acc = res[1 + outs.index("body_acceleration")]
-        run = acc ** 2
-        if objective == "weighted":
-            wb = _body_frequency(self.mod, params)
-            run = run + weight_displacement * (wb ** 2 * x[0]) ** 2
-        ode = ca.Function("ode", [t, x, p], [ca.vertcat(res[0], run)])
-        xk = x
-        for i in range(block):
-            ti = t + i * h
-            k1 = ode(ti, xk, p)
-            k2 = ode(ti + h / 2, xk + h / 2 * k1, p)
-            k3 = ode(ti + h / 2, xk + h / 2 * k2, p)
-            k4 = ode(ti + h, xk + h * k3, p)
-            xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        step = ca.Function("rk4_block", [x, t, p], [xk])
-        out_fun = ca.Function("outs", [t, x, p], [ca.vertcat(*res[1:])])
-        self.theta = ca.MX.sym("theta", len(self.decision))
-        base = np.array([getattr(params, n) for n in names], float)
-        self.base = base
-        idx = {n: i for i, n in enumerate(self.decision)}
-        pvec = ca.vertcat(*[self.theta[idx[n]] * float(self.scale[idx[n]]) if n in idx else float(base[i])
-                            for i, n in enumerate(names)])
-        self.pvec = pvec
-        N = self.n_nodes
-        X = step.mapaccum("rk4_grid", N)(ca.DM.zeros(nx + 1), ca.DM(self.t_nodes[:-1]).T, ca.repmat(pvec, 1, N))
-        X = ca.horzcat(ca.DM.zeros(nx + 1), X)
-        Y = out_fun.map(N + 1)(ca.DM(self.t_nodes).T, X, ca.repmat(pvec, 1, N + 1))
-        self.X, self.Y = X, Y
-        self.ise = X[nx, -1]
-        self.acc = Y[outs.index("body_acceleration"), :]
-
-    def output(self, name):
-        """MX row (1, n_nodes+1) of a model output at the nodes."""
-        return self.Y[self.outputs.index(name), :]
-
-    def cost(self):
-        """MX objective (before the epigraph transformation of ``"peak"``)."""
-        if self.objective == "rms":
-            return ca.sqrt(self.ise / self.t_end)
-        return self.ise
-
-    def function(self, *exprs, name="f") -> ca.Function:
-        """``ca.Function(theta -> exprs)``."""
-        return ca.Function(name, [self.theta], list(exprs))
-
-    def routh(self, margin: float = 0.0):
-        """Routh first column (n,) of the characteristic polynomial of (A(θ) + margin·I)/ω0.
-
-        All entries ≥ 0 ⇔ every closed-loop eigenvalue has Re ≤ −margin [1/s].
-        """
-        J = self.mod.build_jacobians()
-        A = J(np.zeros(self.nx), np.zeros(len(self.mod.INPUTS)), self.pvec)[0]
-        A = (A + margin * ca.DM.eye(self.nx)) / ROUTH_OMEGA0
-        return routh_first_column(charpoly(A))
-
-
-def _body_frequency(mod, params) -> float:
-    names = [n for n, _, _ in mod.PARAMETERS]
-    p = np.array([getattr(params, n) for n in names])
-    p = np.where(np.isin(names, ["Kp", "Ki", "Kd"]), 0.0, p)
-    A = np.array(mod.build_jacobians()(np.zeros(len(mod.STATES)), np.zeros(len(mod.INPUTS)), p)[0])
-    lam = np.linalg.eigvals(A)
-    osc = lam[np.abs(lam.imag) > 1e-6]
-    return float(np.abs(osc).min())
-
-
-def charpoly(A):
-    """Characteristic polynomial coefficients [c0, ..., cn] (cn = 1) by Faddeev–LeVerrier.
-
-    Parameters
-    ----------
-    A : casadi.MX or SX or DM, shape (n, n)
-
-    Returns
-    -------
-    list
-        Coefficients, lowest degree first, as CasADi expressions.
-    """
-    n = A.shape[0]
-    c = [None] * (n + 1)
-    c[n] = 1.0
-    Mk = ca.DM.zeros(n, n)
-    eye = ca.DM.eye(n)
-    for k in range(1, n + 1):
-        Mk = ca.mtimes(A, Mk) + c[n - k + 1] * eye
-        c[n - k] = -ca.trace(ca.mtimes(A, Mk)) / k
-    return c
-
-
-def routh_first_column(c):
-    """First column of the Routh array of Σ c_k s^k (lowest degree first), entries 1..n.
-
-    The polynomial is Hurwitz iff every entry (and c_n) is > 0.
-
-    Parameters
-    ----------
-    c : list
-        Coefficients c0..cn.
-
-    Returns
-    -------
-    casadi expression, shape (n, 1)
-    """
-    n = len(c) - 1
-    hi = list(reversed(c))   # c_n, c_{n-1}, ..., c_0
-    r0 = hi[0::2]
-    r1 = hi[1::2]
-    width = len(r0)
-    r0 = r0 + [0.0] * (width - len(r0))
-    r1 = r1 + [0.0] * (width - len(r1))
-    col = [r1[0]]
-    for _ in range(n - 1):
-        r2 = [(r1[0] * r0[j + 1] - r0[0] * r1[j + 1]) / r1[0] for j in range(width - 1)] + [0.0]
-        col.append(r2[0])
-        r0, r1 = r1, r2
-    return ca.vertcat(*col)
+#: targets of optimise_damping
+DAMPING_TARGETS = ("strut", "pin")
 
 
 @dataclass(frozen=True)
@@ -223,21 +52,30 @@ class OptimisationResult:
     values : dict
         Optimised parameters by name (``Kp``, ``Ki``, ``Kd`` or ``c1`` [, ``k1``]).
     objective : float
-        Objective at the optimum (units: (m/s²)²·s for ``"ise"``, m/s² for ``"rms"``/``"peak"``).
+        Objective at the optimum (units: (m/s²)²·s for ``"ise"`` and ``"weighted"``, m/s² for
+        ``"rms"``/``"peak"``).
     objective_reference : dict
         The same objective at reference points: ``"zn"`` (Ziegler–Nichols gains) and
         ``"passive"`` (zero gains), or ``"initial"`` for damping.
     constraints : dict
         Constraint values at the optimum (peak stroke, its limit, peak raw command, its limit,
-        smallest Routh entry).
+        smallest Routh entry relative to its value at the start, largest real part of the
+        linearised loop's eigenvalues [1/s]).
     status : str
         IPOPT return status.
     success : bool
     iterations : int
     wall_time_s : float
+        Wall time of the whole call [s]: tuning, graph construction, compilation (or loading
+        the cached library) and the IPOPT solve.
     objective_name : str
     start : dict
         Starting values.
+    timings : dict
+        Breakdown [s]: ``setup_s`` (ZN + graph), ``compile_s``, ``solve_s``, ``evaluate_s``, and
+        ``cache`` ("hit", "miss" = compiled by this call, "off" = interpreted).
+    settings : dict
+        Discretisation: ``integrator``, ``step_s``, ``nodes``, ``t_end_s``.
     """
 
     values: dict
@@ -250,6 +88,8 @@ class OptimisationResult:
     wall_time_s: float
     objective_name: str
     start: dict = field(default_factory=dict)
+    timings: dict = field(default_factory=dict)
+    settings: dict = field(default_factory=dict)
 
     @property
     def kp(self):
@@ -278,12 +118,14 @@ class OptimisationResult:
                   "objective_zn": self.objective_zn, "objective_passive": self.objective_passive,
                   "objective_reference": self.objective_reference, "constraints": self.constraints,
                   "status": self.status, "success": self.success, "iterations": self.iterations,
-                  "wall_time_s": self.wall_time_s, "start": self.start})
+                  "wall_time_s": self.wall_time_s, "start": self.start, "timings": self.timings,
+                  "settings": self.settings})
         return d
 
 
-def _solve(prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, peak, max_iter, tol, print_level,
+def _solve(name, prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, peak, max_iter, tol, print_level,
            jit=True):
+    """Build (or load) the IPOPT solver and run it; returns x, status, success, iterations, timings."""
     theta = prob.theta
     if peak:
         tau = ca.MX.sym("tau")
@@ -294,20 +136,23 @@ def _solve(prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, peak, max_i
         ubg = ubg + [np.zeros(prob.n_nodes + 1)] * 2
     else:
         xvar, f = theta, prob.cost()
-    g = ca.vertcat(*g_list)
+    p, pval = prob.parameters()
     opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.max_iter": max_iter, "ipopt.tol": tol,
             "ipopt.acceptable_tol": 1e3 * tol, "ipopt.print_level": print_level, "print_time": False,
             "ipopt.sb": "yes", "ipopt.mu_strategy": "adaptive", "ipopt.nlp_scaling_method": "gradient-based"}
-    if jit and compiler() is not None:
-        opts.update({"jit": True, "compiler": "shell", "jit_cleanup": True,
-                     "jit_options": {"flags": ["-O1"], "compiler": compiler()}})
-    solver = ca.nlpsol("optimise", "ipopt", {"x": xvar, "f": f, "g": g}, opts)
+    solver, info = cached_nlpsol(name, {"x": xvar, "p": p, "f": f, "g": ca.vertcat(*g_list)}, opts, compile=jit)
     t0 = time.perf_counter()
-    sol = solver(x0=x0, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
-    wall = time.perf_counter() - t0
+    sol = solver(x0=x0, p=pval, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
+    solve_s = time.perf_counter() - t0
     st = solver.stats()
-    return np.array(sol["x"]).ravel(), float(sol["f"]), st["return_status"], bool(st["success"]), \
-        int(st.get("iter_count", -1)), wall
+    timings = {"compile_s": info["compile_s"], "solve_s": solve_s, "cache": info["cache"]}
+    return np.array(sol["x"]).ravel(), st["return_status"], bool(st["success"]), int(st.get("iter_count", -1)), \
+        timings
+
+
+def _settings(prob: ShootingProblem, block: int) -> dict:
+    return {"integrator": "classical RK4, fixed step, single shooting", "step_s": prob.h,
+            "constraint_node_interval_s": prob.h * block, "nodes": prob.n_nodes + 1, "t_end_s": prob.t_end}
 
 
 def optimise_pid(actuator: str = "servo", feedback: str = "body_displacement", *, objective: str = "ise",
@@ -347,7 +192,7 @@ def optimise_pid(actuator: str = "servo", feedback: str = "body_displacement", *
     block : int
         RK4 steps between constraint nodes (default 4: nodes every 2 ms).
     jit : bool
-        Compile the NLP functions to C when a compiler exists.
+        Compile the NLP functions to C (cached on disk by content hash) when a compiler exists.
     verbose : bool
         Print the IPOPT log.
 
@@ -364,6 +209,7 @@ def optimise_pid(actuator: str = "servo", feedback: str = "body_displacement", *
     """
     from .ziegler_nichols import ziegler_nichols
 
+    t_call = time.perf_counter()
     base = params if params is not None else active_params(actuator, feedback)
     zn = ziegler_nichols(actuator, feedback, base, confirm=False)
     zn_g = {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}
@@ -371,36 +217,47 @@ def optimise_pid(actuator: str = "servo", feedback: str = "body_displacement", *
     for k, v in st.items():
         if k not in zn_g or not (v >= 0):
             raise InputError(f"start gain {k} must be one of Kp, Ki, Kd and >= 0, got {v!r}")
-    generated = base._GENERATED
     limit_name = "xv_max" if actuator == "servo" else "Fa_max"
     ulim = getattr(base, limit_name)
     scale = np.array([zn_g[k] for k in ("Kp", "Ki", "Kd")])
-    prob = ShootingProblem(generated, base, ("Kp", "Ki", "Kd"), scale, Bump(bump_height), t_end=t_end, h=h,
-                           block=block, objective=objective, weight_displacement=weight_displacement)
+    prob = ShootingProblem(base._GENERATED, base, ("Kp", "Ki", "Kd"), scale, Bump(bump_height), t_end=t_end, h=h,
+                           block=block, objective=objective, weight_displacement=weight_displacement,
+                           margin=stability_margin)
     stroke, raw = prob.output("stroke").T, prob.output("control_raw").T
-    routh = prob.routh(stability_margin)
+    th0 = np.array([st[k] for k in ("Kp", "Ki", "Kd")]) / scale
+    # Routh entries scaled by their magnitude at the start: the entry carrying a slow real pole is
+    # O(1e-8) in absolute terms, so an unscaled 1e-8 "violation" would hide an unstable 0.07 1/s mode
+    r0 = np.abs(np.array(prob.function(prob.routh())(th0)).ravel())
+    routh = prob.routh() * prob.parameter("routh_scale", 1.0 / np.where(r0 > 1e-300, r0, 1.0))
     n = prob.n_nodes + 1
-    g = [stroke / stroke_limit, raw / ulim, routh]
+    g = [stroke * prob.parameter("inv_stroke_limit", 1.0 / stroke_limit),
+         raw * prob.parameter("inv_command_limit", 1.0 / ulim), routh]
     lbg = [-np.ones(n), -np.ones(n), np.zeros(routh.shape[0])]
     ubg = [np.ones(n), np.ones(n), np.inf * np.ones(routh.shape[0])]
-    th0 = np.array([st[k] for k in ("Kp", "Ki", "Kd")]) / scale
     peak = objective == "peak"
     evalf = prob.function(prob.cost() if not peak else ca.mmax(ca.fabs(prob.acc)),
                           ca.mmax(ca.fabs(stroke)), ca.mmax(ca.fabs(raw)), ca.mmin(routh), name="eval")
     x0 = np.append(th0, float(evalf(th0)[0])) if peak else th0
     lbx = np.zeros(len(x0))
     ubx = np.full(len(x0), np.inf)
-    x, fval, status, ok, iters, wall = _solve(prob, g, lbg, ubg, x0, lbx, ubx, peak=peak, max_iter=max_iter,
-                                              tol=tol, print_level=5 if verbose else 0, jit=jit)
+    setup_s = time.perf_counter() - t_call
+    x, status, ok, iters, timings = _solve(f"pid_{objective}", prob, g, lbg, ubg, x0, lbx, ubx, peak=peak,
+                                           max_iter=max_iter, tol=tol, print_level=5 if verbose else 0, jit=jit)
+    t_eval = time.perf_counter()
     th = x[:3]
     J, smax, umax, rmin = (float(v) for v in evalf(th))
     ref = {"zn": float(evalf(np.ones(3))[0]), "passive": float(evalf(np.zeros(3))[0])}
     values = dict(zip(("Kp", "Ki", "Kd"), (th * scale).tolist()))
+    lam = closed_loop_eigenvalues(base.replace(**values, require_stable=0.0))
+    wall = time.perf_counter() - t_call
+    timings.update(setup_s=setup_s, evaluate_s=time.perf_counter() - t_eval)
     res = OptimisationResult(values, J, ref,
                              {"peak_stroke_m": smax, "stroke_limit_m": stroke_limit,
-                              "peak_raw_command": umax, "command_limit": ulim, "routh_min": rmin,
+                              "peak_raw_command": umax, "command_limit": ulim, "routh_min_scaled": rmin,
+                              "max_real_eigenvalue_1_s": float(lam.real.max()),
                               "stability_margin_1_s": stability_margin},
-                             status, ok, iters, wall, objective, start=st)
+                             status, ok, iters, wall, objective, start=st, timings=timings,
+                             settings=_settings(prob, block))
     if not ok:
         raise OptimisationError(f"IPOPT did not converge for optimise_pid({actuator!r}, {feedback!r}, "
                                 f"objective={objective!r}): status {status!r} after {iters} iterations "
@@ -410,39 +267,73 @@ def optimise_pid(actuator: str = "servo", feedback: str = "body_displacement", *
     return res
 
 
-def optimise_damping(*, objective: str = "ise", optimise_k1: bool = False, bump_height: float = 0.10,
-                     t_end: float = 10.0, stroke_limit: float = 0.15, params=None, h: float = 0.5e-3,
-                     max_iter: int = 100, tol: float = 1e-8, weight_displacement: float = 1.0,
-                     verbose: bool = False) -> OptimisationResult:
-    """Optimise the passive strut damping c1 (and optionally stiffness k1) for the same objectives.
+def optimise_damping(target: str = "strut", *, objective: str = "ise", optimise_k1: bool = False,
+                     bump_height: float = 0.10, t_end: float = 10.0, stroke_limit: float | None = None,
+                     params=None, h: float = 0.5e-3, max_iter: int | None = None, tol: float = 1e-8,
+                     weight_displacement: float = 1.0,
+                     block: int = 4, jit: bool = True, verbose: bool = False, **pin_options):
+    """Optimise the passive damping: strut c1 (and optionally k1), or the metering-pin profile.
 
     Parameters
     ----------
+    target : {"strut", "pin"}
+        ``"strut"`` (default): the linear passive quarter model's c1 (optionally k1) for the
+        objectives of :func:`optimise_pid` on the bump.  ``"pin"``: the orifice / metering-pin
+        profile minimising the drop-test peak strut force with stroke ≤ limit, by
+        :func:`sim.oleo.pin.optimise_pin` (SPEC §6), called with ``params``, ``verbose`` and
+        ``**pin_options``; the bump arguments do not apply to it.
     objective : {"ise", "rms", "peak", "weighted"}
     optimise_k1 : bool
-        Also optimise k1 (bounded to [0.1, 10] × its default).
-    bump_height, t_end, stroke_limit, h, max_iter, tol, weight_displacement, verbose
-        As in :func:`optimise_pid`.
-    params : QuarterParams, optional
-        Base parameters (default SPEC §3.1).
+        Also optimise k1 (bounded to [0.1, 10] × its default; c1 likewise, else [0.01, 10] ×).
+    stroke_limit : float, optional
+        Strut: bound on |z1 − z2| [m] (default 0.15).  Pin: allowed max stroke as a fraction of
+        s_max (default that of ``optimise_pin``, 0.95).
+    max_iter : int, optional
+        IPOPT iteration limit (default 100 for the strut, ``optimise_pin``'s own for the pin).
+    bump_height, t_end, h, tol, weight_displacement, block, jit, verbose
+        As in :func:`optimise_pid` (``verbose`` also for the pin).
+    params : QuarterParams or OleoParams, optional
+        Base parameters (default SPEC §3.1, or §3.5 for the pin).
+    **pin_options
+        Keyword arguments of :func:`~sim.oleo.pin.optimise_pin` (``target="pin"`` only), e.g.
+        ``sink_speed``, ``stroke_limit`` (there: fraction of s_max), ``horizon``, ``step``.
 
     Returns
     -------
-    OptimisationResult
-        ``values`` = {"c1": [N·s/m] (, "k1": [N/m])}; ``objective_reference["initial"]``.
+    OptimisationResult or sim.oleo.pin.PinOptimum
+        Strut: ``values`` = {"c1": [N·s/m] (, "k1": [N/m])}, ``objective_reference["initial"]``
+        the objective at the defaults.  Pin: the :class:`~sim.oleo.pin.PinOptimum` (baseline and
+        optimised drop tests, efficiencies).
 
     Raises
     ------
+    InputError
+        Unknown target, or an argument that does not apply to the target.
     OptimisationError
         If IPOPT does not converge.
     """
+    if target not in DAMPING_TARGETS:
+        raise InputError(f"unknown optimise_damping target {target!r}; expected one of {', '.join(DAMPING_TARGETS)}")
+    if target == "pin":
+        if objective != "ise" or optimise_k1:
+            raise InputError("target='pin' minimises the drop-test peak strut force (SPEC §6); objective="
+                             f"{objective!r} / optimise_k1={optimise_k1!r} apply to target='strut' only")
+        from ..oleo import pin
+
+        given = {k: v for k, v in (("stroke_limit", stroke_limit), ("max_iter", max_iter)) if v is not None}
+        return pin.optimise_pin(params, verbose=verbose, **given, **pin_options)
+    if pin_options:
+        raise InputError(f"unknown optimise_damping argument(s) {sorted(pin_options)} for target='strut'")
+    stroke_limit = 0.15 if stroke_limit is None else stroke_limit
+    max_iter = 100 if max_iter is None else max_iter
     from ..params import QuarterParams
 
+    t_call = time.perf_counter()
     base = params if params is not None else QuarterParams()
     names = ("c1", "k1") if optimise_k1 else ("c1",)
     scale = np.array([getattr(base, n) for n in names])
     prob = ShootingProblem("quarter_passive", base, names, scale, Bump(bump_height), t_end=t_end, h=h,
-                           objective=objective, weight_displacement=weight_displacement)
+                           block=block, objective=objective, weight_displacement=weight_displacement)
     stroke = prob.output("stroke").T
     n = prob.n_nodes + 1
     peak = objective == "peak"
@@ -454,15 +345,20 @@ def optimise_damping(*, objective: str = "ise", optimise_k1: bool = False, bump_
     ubx = np.full(len(x0), 10.0)
     if peak:
         lbx[-1], ubx[-1] = 0.0, np.inf
-    x, fval, status, ok, iters, wall = _solve(prob, [stroke / stroke_limit], [-np.ones(n)], [np.ones(n)],
-                                              x0, lbx, ubx, peak=peak, max_iter=max_iter, tol=tol,
-                                              print_level=5 if verbose else 0)
+    g = [stroke * prob.parameter("inv_stroke_limit", 1.0 / stroke_limit)]
+    setup_s = time.perf_counter() - t_call
+    x, status, ok, iters, timings = _solve(f"damping_{objective}", prob, g, [-np.ones(n)], [np.ones(n)], x0,
+                                           lbx, ubx, peak=peak, max_iter=max_iter, tol=tol,
+                                           print_level=5 if verbose else 0, jit=jit)
+    t_eval = time.perf_counter()
     th = x[:len(names)]
     J, smax = (float(v) for v in evalf(th))
     values = dict(zip(names, (th * scale).tolist()))
-    res = OptimisationResult(values, J, {"initial": float(evalf(th0)[0])},
-                             {"peak_stroke_m": smax, "stroke_limit_m": stroke_limit}, status, ok, iters, wall,
-                             objective, start=dict(zip(names, scale.tolist())))
+    ref = {"initial": float(evalf(th0)[0])}
+    timings.update(setup_s=setup_s, evaluate_s=time.perf_counter() - t_eval)
+    res = OptimisationResult(values, J, ref, {"peak_stroke_m": smax, "stroke_limit_m": stroke_limit}, status, ok,
+                             iters, time.perf_counter() - t_call, objective, start=dict(zip(names, scale.tolist())),
+                             timings=timings, settings=_settings(prob, block))
     if not ok:
         raise OptimisationError(f"IPOPT did not converge for optimise_damping(objective={objective!r}): status "
                                 f"{status!r} after {iters} iterations (best point {values}, objective {J:.6g})",

@@ -41,12 +41,13 @@ class ReportContext:
 
 
 def _sections():
-    from . import aircraft, model, parametric, random_runway
+    from . import active, aircraft, model, parametric, random_runway
 
     return [
         ("model", "The model and its derived equations", model.equations),
         ("parameters", "Parameters and their sources", model.parameters),
         ("parametric", "Parametric study of the passive gear (seed §3.4)", parametric.section),
+        ("active", "Passive vs active gear: Ziegler–Nichols and optimised PID (seed §3.9–3.10)", active.section),
         ("random_runway", "Random-runway statistics of the passive gear (issue 5)", random_runway.section),
         ("aircraft", "Pitch-plane and full aircraft: static gear loads, modes, bump response (SPEC §3.6)",
          aircraft.section),
