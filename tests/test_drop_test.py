@@ -17,12 +17,71 @@ def default_drop():
     return drop_test()
 
 
-def test_conservative_drop_rebounds_at_sink_speed_and_keeps_energy():
-    r = drop_test(rho=0.0, mu=0.0, c2=0.0, cstop=0.0)
+#: the conservative gear: orifice, friction, tyre damping and end-stop damping switched off
+CONSERVATIVE = dict(rho=0.0, mu=0.0, c2=0.0, cstop=0.0)
+M1, M2, G, K2, P0, AA = 8800.0, 260.0, 9.81, 1.0e6, 2.5e6, 0.011310  # SPEC §3.1 / §3.5 defaults
+
+
+def test_conservative_drop_keeps_total_energy():
+    """Issue 4: with the dissipative terms off, total energy is constant to 1e-5 of the input."""
+    r = drop_test(**CONSERVATIVE)
     assert r.energy.relative_residual < 1e-5, f"total energy drift {r.energy.relative_residual:.2e} of input"
-    assert r.energy.dissipated[-1] == 0.0
-    v = r.rebound_speed_energy
-    assert v == pytest.approx(r.sink_speed, rel=1e-3), f"rebound speed {v} vs sink speed {r.sink_speed} m/s"
+    assert np.all(r.energy.dissipated == 0.0)
+
+
+def test_conservative_rebound_speed_equals_sink_speed_when_no_internal_energy_remains():
+    """Issue 4: rebound speed = sink speed to 1e-3, in a configuration where that is physics.
+
+    The rebound speed is the centre-of-mass velocity (m1 z1' + m2 z2')/(m1 + m2) at lift-off, taken
+    from the velocities (not from the energy bookkeeping, which would make the check a restatement
+    of energy conservation).  For the two-mass gear it equals the sink speed only if no energy is
+    left in the strut's internal motion at lift-off: the kinetic energy is ½ M v_cg² + ½ μ v_rel²,
+    and at the default 3.05 m/s the strut–wheel oscillation keeps ~15 % of it (next test).  At a
+    sink speed low enough that the peak tyre force stays below the gas preload P0·Aa, the strut
+    never leaves its top-out stop: the gear is a stiff link, its internal mode (~600 rad/s) is
+    driven quasi-statically by the ~10 rad/s tyre bounce and keeps a negligible energy (checked:
+    < 1e-3 of the impact energy), so the bounce of M = m1 + m2 on the conservative tyre must return
+    the sink speed.  The
+    contact time is checked against the single-mass solution with the wheel weight (λ = 1 cancels
+    the body weight): M δ'' = −k2 δ + m2 g, δ(0) = 0, δ'(0) = v0, lift-off when δ = 0 again, to 1 %
+    (the series compliance of the stop is 1 % of the tyre's).
+    """
+    v0 = 0.2
+    r = drop_test(sink_speed=v0, t_end=0.6, **CONSERVATIVE)
+    assert r.peak_tyre_force < P0 * AA, "precondition: the strut load must stay below the gas preload"
+    assert r.max_stroke <= 0.0, f"precondition: the strut must stay on its top-out stop, stroke {r.max_stroke} m"
+    assert r.rebound_speed == pytest.approx(v0, rel=1e-3), f"rebound CG speed {r.rebound_speed} m/s vs v0 = {v0}"
+    # the precondition of the claim: internal energy at lift-off < 1e-3 of the impact energy, i.e. a
+    # rebound-speed deficit < 5e-4 (measured: 1.6e-4 of the energy, 8.7e-5 of the speed)
+    assert abs(r.liftoff_internal_energy) < 1e-3 * 0.5 * (M1 + M2) * v0 ** 2
+    w = np.sqrt(K2 / (M1 + M2))
+    ds = M2 * G / K2
+    t_contact = (2 * np.pi - 2 * np.arctan(v0 / (w * ds))) / w
+    assert r.liftoff_time == pytest.approx(t_contact, rel=1e-2)
+
+
+def test_conservative_full_stroke_rebound_accounts_for_internal_strut_energy():
+    """At the default sink speed the rebound CG speed is below v0 by exactly the internal strut energy.
+
+    Momentum (independent of any energy bookkeeping): M (v_cg(t_lo) + v0) = ∫ (Ft − m2 g) dt over the
+    contact (λ = 1), trapezoid on the 1 ms grid, to 1e-4 of M v0.  Energy split at lift-off:
+    ½ M v_cg² + E_internal = ½ M v0² (implied by energy conservation; shown because it says where
+    the missing rebound speed is).  The internal share is large (v_cg/v0 ≈ 0.92), which is why the
+    issue's rebound-speed statement is tested in the configuration of the previous test instead.
+    """
+    r = drop_test(**CONSERVATIVE)
+    M, v0 = M1 + M2, r.sink_speed
+    t_lo, v_cg = r.liftoff_time, r.rebound_speed
+    assert 0.3 < t_lo < 1.0 and v_cg > 0
+    t, ft = r.t, r["tyre_force"]
+    keep = t <= t_lo
+    t_c, f_c = np.append(t[keep], t_lo), np.append(ft[keep], 0.0)
+    impulse = np.sum(0.5 * (f_c[1:] + f_c[:-1]) * np.diff(t_c)) - M2 * G * t_lo
+    assert M * (v_cg + v0) == pytest.approx(impulse, abs=1e-4 * M * v0)
+    e_int = r.liftoff_internal_energy
+    assert 0.5 * M * v_cg ** 2 + e_int == pytest.approx(0.5 * M * v0 ** 2, rel=1e-5)
+    assert v_cg / v0 < 0.99 and e_int > 0.05 * 0.5 * M * v0 ** 2, (
+        f"v_cg/v0 = {v_cg / v0:.4f}, internal energy {e_int:.0f} J: expected a substantial internal share")
 
 
 def test_energy_balance_closes_with_everything_on(default_drop):

@@ -6,7 +6,8 @@ from .common import add_json_option, add_set_option, parse_overrides, print_json
 
 UNITS = {"peak_strut_force_n": "N", "peak_tyre_force_n": "N", "load_factor": "", "max_stroke_m": "m",
          "strut_efficiency": "", "energy_balance_residual": "", "input_energy_j": "J", "bottomed_out": "",
-         "bottoming_time_s": "s", "liftoff_time_s": "s", "rebound_speed_m_s": "m/s"}
+         "bottoming_time_s": "s", "liftoff_time_s": "s", "rebound_speed_m_s": "m/s",
+         "liftoff_internal_energy_j": "J"}
 
 
 def register(sub) -> None:

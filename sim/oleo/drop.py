@@ -215,39 +215,58 @@ class DropResult:
         over = np.flatnonzero(self.outputs["stroke"] > self.params.s_max)
         return float(self.t[over[0]]) if over.size else None
 
-    @property
-    def liftoff_time(self) -> float | None:
-        """First time after touchdown the tyre leaves the runway [s], or None."""
+    def _liftoff(self) -> tuple[int, float] | None:
+        """(k, f): the tyre deflection crosses zero between samples k and k+1 at fraction f, or None."""
         d = self.outputs["tyre_deflection"]
         k = np.flatnonzero((d[:-1] > 0) & (d[1:] <= 0))
-        return float(self.t[k[0] + 1]) if k.size else None
+        if not k.size:
+            return None
+        k = int(k[0])
+        return k, float(d[k] / (d[k] - d[k + 1]))
+
+    def _at_liftoff(self, series: np.ndarray) -> float | None:
+        lo = self._liftoff()
+        if lo is None:
+            return None
+        k, f = lo
+        return float(series[k] + f * (series[k + 1] - series[k]))
+
+    @property
+    def liftoff_time(self) -> float | None:
+        """First time after touchdown the tyre leaves the runway [s] (zero crossing of the tyre
+        deflection, interpolated linearly between output samples), or None."""
+        return self._at_liftoff(self.t)
+
+    @property
+    def cg_velocity(self) -> np.ndarray:
+        """Centre-of-mass velocity (m1 z1' + m2 z2')/(m1 + m2) [m/s], shape (n,), up positive."""
+        m1, m2 = self.params.m1, self.params.m2
+        return (m1 * self.states["z1_dot"] + m2 * self.states["z2_dot"]) / (m1 + m2)
 
     @property
     def rebound_speed(self) -> float | None:
-        """Upward centre-of-mass speed at the first lift-off [m/s], or None if the tyre stays down."""
-        t = self.liftoff_time
-        if t is None:
-            return None
-        k = int(np.searchsorted(self.t, t))
-        m1, m2 = self.params.m1, self.params.m2
-        return float((m1 * self.states["z1_dot"][k] + m2 * self.states["z2_dot"][k]) / (m1 + m2))
+        """Upward centre-of-mass speed at the first lift-off [m/s] (interpolated to the zero crossing
+        of the tyre deflection), or None if the tyre stays down."""
+        return self._at_liftoff(self.cg_velocity)
 
     @property
-    def rebound_speed_energy(self) -> float | None:
-        """Energy-equivalent rebound speed at the first lift-off [m/s], or None.
+    def internal_energy(self) -> np.ndarray:
+        """Energy of the strut's internal (relative) motion [J], shape (n,), relative to t = 0.
 
-        sqrt(2 (KE + ΔV_gravity+lift + ΔE_gas + ΔE_stops) / (m1 + m2)) at lift-off: the speed the
-        two masses would have if the energy still in the strut's internal oscillation were
-        returned to the heave motion; equal to v0 when nothing is dissipated.
+        ½ μ (z2' − z1')² with the reduced mass μ = m1 m2/(m1 + m2), plus the gas and end-stop
+        energies.  The kinetic energy of the two masses is ½(m1 + m2) v_cg² + ½ μ (z2' − z1')², so
+        whatever this holds at lift-off is not in the rebound (centre-of-mass) motion.
         """
-        t = self.liftoff_time
-        if t is None:
-            return None
-        k = int(np.searchsorted(self.t, t))
-        e = self.energy
-        ke = 0.5 * (self.params.m1 + self.params.m2) * self.sink_speed ** 2 - e.kinetic_in[k]
-        total = ke - e.gravity_work[k] - e.lift_work[k] + e.gas[k] + e.stops[k] + e.tyre[k]
-        return math.sqrt(2 * total / (self.params.m1 + self.params.m2))
+        pr = self.params
+        mu = pr.m1 * pr.m2 / (pr.m1 + pr.m2)
+        v_rel = self.states["z2_dot"] - self.states["z1_dot"]
+        ke = 0.5 * mu * v_rel ** 2
+        return ke - ke[0] + self.energy.gas + self.energy.stops
+
+    @property
+    def liftoff_internal_energy(self) -> float | None:
+        """:attr:`internal_energy` at the first lift-off [J], or None."""
+        return self._at_liftoff(self.internal_energy)
 
     def figures(self) -> dict[str, float | bool | None]:
         """The SPEC §3.5 drop-test figures with units in the key names."""
@@ -263,6 +282,7 @@ class DropResult:
             "bottoming_time_s": self.bottoming_time,
             "liftoff_time_s": self.liftoff_time,
             "rebound_speed_m_s": self.rebound_speed,
+            "liftoff_internal_energy_j": self.liftoff_internal_energy,
         }
 
     # output -----------------------------------------------------------------------------------

@@ -167,7 +167,7 @@ def section(ctx) -> str:
     ps = pin.settings
     ctx.values["drop"] = {
         "sink_speed_m_s": SINK_SPEED, "lift_ratio": base.params.lam,
-        "drop_test": {**fb, "liftoff_time_s": base.liftoff_time, "rebound_speed_m_s": base.rebound_speed},
+        "drop_test": dict(fb),
         "energy": {**energy_vals, "input_energy_j": e_fin["input_energy_j"],
                    "relative_residual": e_fin["relative_residual"]},
         "pin": {"baseline": pin.baseline.figures(), "optimised": fo, "profile_stroke_m": pin.strokes.tolist(),
@@ -200,7 +200,8 @@ def section(ctx) -> str:
         "**Table.** Drop-test figures, constant orifice vs optimised metering pin", "",
         *_figures_table(base, opt), "",
         f"Strut efficiency η = ∫Fs ds / (Fs_max · s_reached) over the compression stroke. Baseline lift-off at "
-        f"t = {base.liftoff_time:.3f} s with an upward centre-of-mass speed of {base.rebound_speed:.3f} m/s. "
+        f"t = {base.liftoff_time:.3f} s with an upward centre-of-mass speed of {base.rebound_speed:.3f} m/s "
+        f"({base.liftoff_internal_energy:.0f} J still in the strut's internal motion and gas spring). "
         f"During the rebound the extending strut hits the top-out stop (strut force down to "
         f"{top_out_base / 1e3:.0f} kN for the baseline, {top_out_opt / 1e3:.0f} kN with the pin, for about a "
         "millisecond; off-scale in the force–stroke figure).", "",
