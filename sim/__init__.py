@@ -12,5 +12,8 @@ from .simulate import simulate
 from .oleo.drop import drop_test
 from .oleo.params import OleoParams
 from .oleo.pin import optimise_pin
+from .active.optimise import optimise_damping, optimise_pid
+from .active.study import active_study
+from .active.ziegler_nichols import ziegler_nichols
 
-__all__ = ["drop_test", "optimise_pin", "OleoParams", "monte_carlo", "Model", "QuarterParams", "ForceActuatorParams", "Bump", "simulate"]
+__all__ = ["drop_test", "optimise_pin", "optimise_pid", "optimise_damping", "ziegler_nichols", "active_study", "OleoParams", "monte_carlo", "Model", "QuarterParams", "ForceActuatorParams", "Bump", "simulate"]
