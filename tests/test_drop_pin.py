@@ -4,10 +4,13 @@ The default optimisation runs in the default suite: its NLP functions are compil
 cached on disk (~10-15 s cold including compilation, ~5 s warm).
 """
 
+import json
+
 import casadi as ca
 import numpy as np
 import pytest
 
+from sim.cli import main
 from sim.errors import InputError
 from sim.oleo.drop import drop_test
 from sim.oleo.nlp_library import compiled_nlpsol
@@ -104,3 +107,13 @@ def test_compiled_nlp_is_cached_and_matches_the_interpreted_solver(tmp_path, mon
 def test_optimise_pin_input_errors(kwargs, match):
     with pytest.raises(InputError, match=match):
         optimise_pin(**kwargs)
+
+
+def test_cli_optimise_drop_json(capsys, pin):
+    assert main(["optimise", "--drop", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["solver_status"] == "Solve_Succeeded"
+    np.testing.assert_allclose(d["profile_orifice_area_m2"], pin.areas, rtol=1e-9)
+    assert d["optimised"]["strut_efficiency"] == pytest.approx(pin.optimised.strut_efficiency, rel=1e-9)
+    assert d["baseline"]["strut_efficiency"] < 0.85 < d["optimised"]["strut_efficiency"]
+    assert d["settings"]["library_cache"] == "hit", "the fixture's run compiled the library already"

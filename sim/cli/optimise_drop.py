@@ -42,7 +42,10 @@ def run(args) -> int:
         return 0
     rows = [(k, s["baseline"][k], s["optimised"][k]) for k in
             ("peak_strut_force_n", "max_stroke_m", "strut_efficiency", "load_factor")]
-    print(f"Metering-pin optimisation: IPOPT {r.status}, {r.iterations} iterations, {r.wall_time_s:.0f} s")
+    st = r.settings
+    print(f"Metering-pin optimisation: IPOPT {r.status}, {r.iterations} iterations, {r.solve_time_s:.1f} s in IPOPT, "
+          f"{r.wall_time_s:.1f} s in total (compiled NLP library: {st['library_cache']}"
+          + (f", compiled in {st['compile_time_s']:.1f} s" if st["library_cache"] == "miss" else "") + ")")
     print_table([(f"{k} (baseline -> optimised)", f"{b:.6g} -> {o:.6g}", "") for k, b, o in rows])
     print_table([(f"stroke {a * 1e3:6.1f} mm", f"{v * 1e6:.1f}", "mm^2") for a, v in zip(r.strokes, r.areas)],
                 title="net orifice area profile")
