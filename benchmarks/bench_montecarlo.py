@@ -11,7 +11,8 @@ Reported separately:
   input sampling and integration, chunk bookkeeping);
 * a per-sample breakdown on one thread: runway realisation (FFT + spline), input sampling (NumPy),
   integration (the compiled C call, which ctypes runs without the GIL);
-* the 1-minute load average before and after each measurement (the machine is shared).
+* the 1-minute load average before and after each measurement, and the speed-up of 2 threads on
+  the GIL-free compiled call alone (the CPU the shared machine actually offers at that moment).
 """
 
 import argparse
@@ -57,7 +58,24 @@ def breakdown(n: int = 32):
         sim._call_compiled(np.zeros(4), p, U.reshape(sim.n_steps, -1).T, T)
         t3 = time.perf_counter()
         t_gen, t_in, t_int = t_gen + t1 - t0, t_in + t2 - t1, t_int + t3 - t2
-    return t_gen / n, t_in / n, t_int / n
+    return t_gen / n, t_in / n, t_int / n, _capacity(sim, p, U, T)
+
+
+def _capacity(sim, p, U, T, n: int = 64) -> float:
+    """Speed-up of 2 threads over 1 on the GIL-free compiled call alone: the CPU the machine
+    actually offers at the moment (2.0 on two idle cores)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    args = (np.zeros(4), p, U.reshape(sim.n_steps, -1).T, T)
+    with ThreadPoolExecutor(2) as pool:
+        list(pool.map(lambda _: sim._call_compiled(*args), range(4)))  # second compiled instance
+        t0 = time.perf_counter()
+        list(pool.map(lambda _: sim._call_compiled(*args), range(n)))
+        two = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    for _ in range(n):
+        sim._call_compiled(*args)
+    return (time.perf_counter() - t0) / two
 
 
 def main():
@@ -70,9 +88,11 @@ def main():
     print(f"CPUs available: {len(os.sched_getaffinity(0))}; load average at start {os.getloadavg()}")
     _, w, ld = timed(samples=8, seed=99)
     print(f"warm-up (first run in this process, compile or cache load): {w:.2f} s, load {ld[0]:.2f}->{ld[1]:.2f}")
-    g, u, i = breakdown()
+    g, u, i, cap = breakdown()
     print(f"per sample on 1 thread: runway realisation {1e3 * g:.2f} ms, input sampling {1e3 * u:.2f} ms, "
-          f"compiled integration (GIL released) {1e3 * i:.2f} ms")
+          f"compiled integration (GIL released) {1e3 * i:.2f} ms; GIL-free share {i / (g + u + i):.0%} -> "
+          f"2-thread bound {1 / (1 - i / (g + u + i) / 2):.2f}x")
+    print(f"machine capacity now: 2 threads on the GIL-free compiled call alone run {cap:.2f}x faster than 1")
     for threads in (1, 2):
         res, w, ld = timed(samples=n, seed=1, workers=threads, chunk_size=cs)
         print(f"local, {threads} thread(s): {n / w:8.1f} sims/s ({n} samples in {w:.2f} s, chunk {cs}; "

@@ -17,7 +17,6 @@ import os
 import sys
 import time
 
-import casadi as ca
 import numpy as np
 from scipy.integrate import solve_ivp
 

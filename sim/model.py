@@ -181,6 +181,21 @@ class Model:
         """Values of ``params`` in the model's parameter order, shape (np,)."""
         return np.asarray(params.vector(self.parameter_names), dtype=float)
 
+    def rests_at_zero(self, params: P.ParameterGroup | None = None) -> bool:
+        """True when x = 0, u = 0 is a rest point (xdot = 0), as for the small-motion models.
+
+        Parameters
+        ----------
+        params : ParameterGroup, optional
+
+        Returns
+        -------
+        bool
+        """
+        p = self.parameter_vector(self.params(params))
+        xdot = np.array(self.dynamics(0.0, np.zeros(len(self.state_names)), np.zeros(len(self.input_names)), p)[0])
+        return bool(np.all(np.abs(xdot) <= 1e-12))
+
     # linear analysis --------------------------------------------------------------------
     def linearise(self, params: P.ParameterGroup | None = None, x=None, u=None):
         """State-space matrices A = ∂f/∂x, B = ∂f/∂u at (x, u), default the rest state.
@@ -204,19 +219,22 @@ class Model:
         A, B = self.jacobians(x, u, p)
         return np.array(A), np.array(B)
 
-    def modes(self, params: P.ParameterGroup | None = None) -> list[Mode]:
-        """Oscillatory modes of the linearisation at rest, sorted by natural frequency.
+    def modes(self, params: P.ParameterGroup | None = None, x=None, u=None) -> list[Mode]:
+        """Oscillatory modes of the linearisation at a rest state, sorted by natural frequency.
 
         Parameters
         ----------
         params : ParameterGroup, optional
+        x, u : array_like, optional
+            Rest state and input (default zeros, the equilibrium of the small-motion models; a
+            nonlinear model is linearised at its solved static equilibrium).
 
         Returns
         -------
         list of Mode
             First is the body mode, last the wheel mode (SPEC §5).
         """
-        A, _ = self.linearise(params)
+        A, _ = self.linearise(params, x, u)
         lam = np.linalg.eigvals(A)
         pairs = [Mode(complex(v)) for v in lam if v.imag > 1e-9 * max(1.0, abs(v))]
         return sorted(pairs, key=lambda m: m.natural_frequency)

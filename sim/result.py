@@ -33,6 +33,11 @@ class SimulationResult:
         Every model input by name (runway ``y`` [m], ``y_dot`` [m/s], ...).
     excitation_start : float
         Time the excitation starts [s] (settling time is measured from it).
+    about_initial : bool
+        If True, displacement metrics are measured from the initial state and modes are those
+        of the linearisation there: used for models whose zero state is not a rest point (the
+        nonlinear gear, started from its solved static equilibrium).  False for the
+        small-motion models, whose metrics are about the equilibrium x = 0 (SPEC §5).
     info : dict
         How it was computed: method, steps, tolerances, wall time.
     """
@@ -45,6 +50,7 @@ class SimulationResult:
     inputs: dict
     excitation_start: float = 0.0
     info: dict = field(default_factory=dict)
+    about_initial: bool = False
     label: str = ""
 
     def __getitem__(self, name: str) -> np.ndarray:
@@ -61,17 +67,28 @@ class SimulationResult:
         -------
         Metrics
         """
-        modes = self.model.modes(self.params)
+        modes = self._modes()
         body = modes[0] if modes else None
+        z1 = self._deviation(self.states["z1"])
         return M.Metrics(
             body_mode_natural_frequency_rad_s=body.natural_frequency if body else None,
             body_mode_damping_ratio=body.damping_ratio if body else None,
-            settling_time_s=M.settling_time(self.t, self.states["z1"], self.excitation_start),
-            peak_body_displacement_m=M.peak(self.states["z1"]),
+            settling_time_s=M.settling_time(self.t, z1, self.excitation_start),
+            peak_body_displacement_m=M.peak(z1),
             peak_body_acceleration_m_s2=M.peak(self.outputs["body_acceleration"]),
-            peak_stroke_m=M.peak(self.outputs["stroke"]),
+            peak_stroke_m=M.peak(self._deviation(self.outputs["stroke"])),
             rms_body_acceleration_m_s2=M.rms(self.t, self.outputs["body_acceleration"]),
         )
+
+    def _deviation(self, series: np.ndarray) -> np.ndarray:
+        return series - series[0] if self.about_initial else series
+
+    def _modes(self):
+        if not self.about_initial:
+            return self.model.modes(self.params)
+        x0 = np.array([v[0] for v in self.states.values()])
+        u0 = np.array([self.inputs[n][0] for n in self.model.input_names])
+        return self.model.modes(self.params, x0, u0)
 
     def extra_metrics(self) -> M.ExtraMetrics:
         """Further SPEC §5 quantities: damped frequency, wheel mode, tyre deflection, ISO 2631 RMS.
@@ -80,13 +97,13 @@ class SimulationResult:
         -------
         ExtraMetrics
         """
-        modes = self.model.modes(self.params)
+        modes = self._modes()
         wheel = modes[-1] if len(modes) > 1 else None
         return M.ExtraMetrics(
             body_mode_damped_frequency_rad_s=modes[0].damped_frequency if modes else None,
             wheel_mode_natural_frequency_rad_s=wheel.natural_frequency if wheel else None,
             wheel_mode_damping_ratio=wheel.damping_ratio if wheel else None,
-            peak_tyre_deflection_m=M.peak(self.outputs["tyre_deflection"]),
+            peak_tyre_deflection_m=M.peak(self._deviation(self.outputs["tyre_deflection"])),
             rms_weighted_body_acceleration_m_s2=comfort.weighted_rms(self.t, self.outputs["body_acceleration"]),
         )
 

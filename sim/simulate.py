@@ -23,7 +23,25 @@ def get_model(name: str) -> Model:
     return Model(name)
 
 
-def _grid(t_end, dt) -> int:
+def grid_steps(t_end, dt) -> int:
+    """Number of output intervals of a run, ``t_end / dt``, validated.
+
+    Parameters
+    ----------
+    t_end : float
+        Run length [s], > 0.
+    dt : float
+        Output interval [s], > 0; ``t_end`` must be a whole number (>= 2) of it.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    InputError
+        Non-positive or non-finite values, or a run that is not a whole number of steps.
+    """
     for name, v in (("t_end", t_end), ("dt", dt)):
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < v < math.inf):
             raise InputError(f"{name} must be > 0 s and finite, got {v!r}")
@@ -75,6 +93,10 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     Returns
     -------
     SimulationResult
+        Its metrics are about the equilibrium x = 0 for the small-motion models; for a model
+        whose zero state is not a rest point (the nonlinear gear) they are about the initial
+        state, which should then be a rest point (e.g. :func:`sim.oleo.taxi` starts from the
+        solved static equilibrium).
 
     Raises
     ------
@@ -92,7 +114,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     m = model if isinstance(model, Model) else get_model(model)
     prm = m.params(params, **overrides)
     p = m.parameter_vector(prm)
-    n = _grid(t_end, dt)
+    n = grid_steps(t_end, dt)
     runway = Bump() if runway is None else runway
     ground = [name for name in m.input_names if f"{name}_dot" in m.input_names]
     if isinstance(runway, RunwayInput):
@@ -145,6 +167,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
         outputs=dict(zip(m.output_names, Y)),
         inputs=dict(zip(m.input_names, U)),
         excitation_start=min(starts) if starts else 0.0,
+        about_initial=not m.rests_at_zero(prm),
         info={"method": method, "substeps": substeps, "dt": dt, "rtol": rtol, "atol": atol,
               "wall_time_s": wall, "compiled": isinstance(sim, CompiledFunction)},
         label=label,

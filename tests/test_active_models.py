@@ -3,7 +3,6 @@
 import casadi as ca
 import numpy as np
 import pytest
-import sympy as sp
 
 from sim import simulate
 from sim.active.hydraulics import hydraulic_cost

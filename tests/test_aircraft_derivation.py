@@ -1,7 +1,6 @@
 """Derivation of the aircraft models from descriptions (issue 7): M, C, K by hand, timing, TOML, errors."""
 
 import time
-from pathlib import Path
 
 import pytest
 import sympy as sp

@@ -6,7 +6,6 @@ import pkgutil
 import re
 from pathlib import Path
 
-import pytest
 
 import sim
 from sim.cli.reference import END, START, reference

@@ -1,11 +1,9 @@
 """A Monte Carlo run killed part-way and resumed equals an uninterrupted run, byte for byte."""
 
-import os
 import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import pytest
 

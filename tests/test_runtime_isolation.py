@@ -46,6 +46,7 @@ def test_missing_module_is_refused(tmp_path):
 
 
 def test_regenerate_check_passes_on_committed_files():
+    """A fresh derivation reproduces every committed generated file byte for byte."""
     res = subprocess.run([sys.executable, "-m", "sim.cli", "regenerate", "--check"], capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
 
@@ -59,12 +60,3 @@ def test_regenerate_check_fails_on_stale_folder(tmp_path):
     res = subprocess.run([sys.executable, "-m", "derive", "--check", "--out", str(tmp_path / "g")],
                          capture_output=True, text=True)
     assert res.returncode == 1 and "quarter_passive.py" in res.stderr
-
-
-def test_regenerate_into_folder_reproduces_committed_files(tmp_path):
-    import generated
-
-    subprocess.run([sys.executable, "-m", "derive", "--out", str(tmp_path)], check=True, capture_output=True)
-    src = __import__("pathlib").Path(generated.__file__).parent
-    for f in sorted(tmp_path.iterdir()):
-        assert f.read_bytes() == (src / f.name).read_bytes(), f"{f.name} differs from a fresh derivation"

@@ -79,7 +79,17 @@ def case_values(result) -> dict:
 
 
 def percent_change(value: float, reference: float) -> float | None:
-    """100 (value − reference) / reference [%], or None when the reference is 0 (e.g. passive energy)."""
+    """100 (value − reference) / reference [%], or None when the reference is 0 (e.g. passive energy).
+
+    Parameters
+    ----------
+    value, reference : float
+        The quantity and its reference (same unit).
+
+    Returns
+    -------
+    float or None
+    """
     return None if reference == 0 else 100.0 * (value - reference) / reference
 
 

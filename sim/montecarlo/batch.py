@@ -32,7 +32,6 @@ Both give per-sample results that do not depend on the chunking or the number of
 from __future__ import annotations
 
 import hashlib
-import math
 import queue
 from concurrent.futures import ThreadPoolExecutor
 from functools import lru_cache
@@ -55,7 +54,16 @@ SIGNALS = (
 
 
 def ground_inputs(model) -> list[str]:
-    """Names of the model's runway inputs (``y`` with a ``y_dot`` partner)."""
+    """Names of the model's runway inputs (``y`` with a ``y_dot`` partner).
+
+    Parameters
+    ----------
+    model : sim.model.Model
+
+    Returns
+    -------
+    list of str
+    """
     return [n for n in model.input_names if f"{n}_dot" in model.input_names]
 
 
@@ -393,14 +401,3 @@ def choose_substeps(model, P, x0, dt: float) -> int:
     P = np.atleast_2d(P)
     # the bound is monotone in the fastest eigenvalue; evaluating every sample is cheap
     return max(rk4_substeps(model, p, x0, dt) for p in P) if len(P) else 1
-
-
-def grid_steps(t_end, dt) -> int:
-    """Output intervals of a run (``t_end / dt``, a whole number >= 2)."""
-    for name, v in (("t_end", t_end), ("dt", dt)):
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < v < math.inf):
-            raise InputError(f"{name} must be > 0 s and finite, got {v!r}")
-    n = round(t_end / dt)
-    if abs(n * dt - t_end) > 1e-9 * t_end or n < 2:
-        raise InputError(f"t_end must be a whole number (>= 2) of steps dt: {t_end!r} s / {dt!r} s")
-    return n

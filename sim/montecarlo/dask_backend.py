@@ -78,7 +78,12 @@ def connect(scheduler: str | None, workers: int = 2):
 
 
 def close(client) -> None:
-    """Close the client and the LocalCluster it owns (if any)."""
+    """Close the client and the LocalCluster it owns (if any).
+
+    Parameters
+    ----------
+    client : distributed.Client
+    """
     cluster = getattr(client, "_lg_cluster", None)
     try:
         client.close()

@@ -35,7 +35,8 @@ from ..errors import InputError
 from ..runway import RandomRunway
 from ..runway.psd import BAND, roughness_gd_n0
 from . import sampling
-from .batch import SIGNALS, BatchSimulator, check_batchable, choose_substeps, grid_steps
+from ..simulate import grid_steps
+from .batch import SIGNALS, BatchSimulator, check_batchable, choose_substeps
 from .stats import summarise
 
 DEFAULT_CHUNK = 64
@@ -105,7 +106,17 @@ class MonteCarloConfig:
 
 # ---------------------------------------------------------------------------------- chunks
 def chunk_columns(config: MonteCarloConfig, metric_names) -> list[str]:
-    """Column names of the sample table: index, runway seed, uncertain parameters, metrics."""
+    """Column names of the sample table: index, runway seed, uncertain parameters, metrics.
+
+    Parameters
+    ----------
+    config : MonteCarloConfig
+    metric_names : sequence of str
+
+    Returns
+    -------
+    list of str
+    """
     return ["sample", "runway_seed", *config.uncertainty, *metric_names]
 
 
@@ -145,7 +156,17 @@ def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads
 
 
 def simulator_from_spec(spec: dict):
-    """:class:`BatchSimulator` or :class:`~sim.montecarlo.cvodes_batch.CvodesBatchSimulator` from its spec."""
+    """:class:`BatchSimulator` or :class:`~sim.montecarlo.cvodes_batch.CvodesBatchSimulator` from its spec.
+
+    Parameters
+    ----------
+    spec : dict
+        As returned by the simulator's ``spec()``.
+
+    Returns
+    -------
+    BatchSimulator or CvodesBatchSimulator
+    """
     if spec.get("kind") == "cvodes":
         from .cvodes_batch import CvodesBatchSimulator
 

@@ -69,7 +69,19 @@ def _sink_speed(v) -> float:
 
 
 def gas_energy(params: OleoParams, s) -> np.ndarray:
-    """Polytropic gas energy ∫₀ˢ Fair ds [J] at strokes ``s`` [m] (negative for s < 0)."""
+    """Polytropic gas energy ∫₀ˢ Fair ds [J] at strokes ``s`` [m] (negative for s < 0).
+
+    Parameters
+    ----------
+    params : OleoParams
+    s : array_like
+        Strokes [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Stored gas energy [J], same shape as ``s``.
+    """
     s = np.asarray(s, float)
     P0, V0, Aa, n = params.P0, params.V0, params.Aa, params.n
     V = V0 - Aa * s
@@ -352,7 +364,19 @@ def _integrator(n_steps: int, dt: float, rtol: float, atol: float, max_step: flo
 
 
 def evaluate_outputs(X: np.ndarray, p: np.ndarray) -> dict[str, np.ndarray]:
-    """Model outputs along a flat-runway trajectory ``X`` (nx, n) for parameters ``p``."""
+    """Model outputs along a flat-runway trajectory ``X`` (nx, n) for parameters ``p``.
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (nx, n)
+        States along the run.
+    p : numpy.ndarray, shape (np,)
+        Parameters in the model's order.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray, shape (n,)
+    """
     m = nonlinear_model()
     n = X.shape[1]
     outs = m.dynamics.map(n)(0.0, X, ca.DM.zeros(len(m.input_names), n), ca.repmat(ca.DM(p), 1, n))
@@ -360,7 +384,22 @@ def evaluate_outputs(X: np.ndarray, p: np.ndarray) -> dict[str, np.ndarray]:
 
 
 def energy_balance(params: OleoParams, sink_speed: float, X: np.ndarray, outputs: dict) -> EnergyBalance:
-    """The :class:`EnergyBalance` of a drop trajectory ``X`` (states × times)."""
+    """The :class:`EnergyBalance` of a drop trajectory ``X`` (states × times).
+
+    Parameters
+    ----------
+    params : OleoParams
+    sink_speed : float
+        Initial descent speed [m/s].
+    X : numpy.ndarray, shape (nx, n)
+        States along the run.
+    outputs : dict
+        Model outputs along the run (:func:`evaluate_outputs`).
+
+    Returns
+    -------
+    EnergyBalance
+    """
     pr = params
     z1, z2, v1, v2 = X[0], X[1], X[2], X[3]
     ke = 0.5 * pr.m1 * v1 ** 2 + 0.5 * pr.m2 * v2 ** 2

@@ -35,7 +35,23 @@ FLAGS = ("-O1",)
 
 
 def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int = 1) -> Path:
-    """Cache path of the compiled library of ``oracle`` (content hash of the serialised graph)."""
+    """Cache path of the compiled library of ``oracle`` (content hash of the serialised graph).
+
+    Parameters
+    ----------
+    oracle : casadi.Function
+        The NLP oracle to compile.
+    name : str
+        Library name prefix.
+    flags : sequence of str
+        Compiler flags (part of the key).
+    max_num_dir : int
+        CasADi derivative directions (part of the key).
+
+    Returns
+    -------
+    pathlib.Path
+    """
     key = hashlib.sha256()
     for part in (ca.__version__, " ".join(flags), str(max_num_dir), oracle.serialize()):
         key.update(part.encode())

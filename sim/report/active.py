@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..active.study import CASES, PLOTS, ROWS, active_study
+from ..active.study import CASES, PLOTS, active_study
 
 
 def section(ctx) -> str:
