@@ -60,3 +60,59 @@ def test_runway_plot():
     assert ax.get_title().startswith("Runway input")
     check_axes(ax, 1)
     plt.close(ax.figure)
+
+
+@pytest.fixture(scope="module")
+def report_figures(tmp_path_factory):
+    """Every figure a quick `landing-gear report` draws, captured as it is saved."""
+    from matplotlib.figure import Figure
+
+    from sim.report import build_report
+
+    captured = []
+    original = Figure.savefig
+
+    def record(self, fname, *args, **kwargs):
+        captured.append(self)
+        return original(self, fname, *args, **kwargs)
+
+    Figure.savefig = record
+    try:
+        ctx = build_report(tmp_path_factory.mktemp("report"), quick=True, progress=False)
+    finally:
+        Figure.savefig = original
+    return ctx, captured
+
+
+EXPECTED_CURVES = {"Figure 3.": 3, "Active gear, 0.10 m bump": 3}
+
+
+def test_report_has_every_section_and_figure(report_figures):
+    ctx, figs = report_figures
+    text = (ctx.out / "README.md").read_text()
+    assert "_Omitted:" not in text, "a report section was omitted"
+    pngs = sorted(p.name for p in ctx.out.glob("*.png"))
+    assert len(figs) >= len(pngs) >= 15, pngs
+    for name in pngs:
+        assert name in text, f"{name} is written but not shown in README.md"
+
+
+def test_every_report_figure_is_titled_labelled_and_has_legends(report_figures):
+    _, figs = report_figures
+    for fig in figs:
+        title = (fig._suptitle.get_text() if fig._suptitle else "") or fig.axes[0].get_title()
+        assert title, "figure without a title"
+        bottom = max(fig.axes, key=lambda ax: -ax.get_position().y0)
+        ticks = [t.get_text() for t in bottom.get_xticklabels() if t.get_text()]
+        categorical = bool(ticks) and all(t.isalpha() for t in ticks)  # e.g. ISO 8608 classes A..E
+        assert bottom.get_xlabel() and (categorical or UNIT.search(bottom.get_xlabel())), (
+            f"{title}: x label without unit {bottom.get_xlabel()!r}")
+        for ax in fig.axes:
+            ylabel = ax.get_ylabel()
+            assert UNIT.search(ylabel) or ylabel == "samples", f"{title}: y label without unit {ylabel!r}"
+            lines = [ln for ln in ax.get_lines() if not ln.get_label().startswith("_")]
+            leg = ax.get_legend()
+            assert leg is not None and len(leg.get_texts()) >= 1, f"{title}: axes without legend"
+            for prefix, n in EXPECTED_CURVES.items():
+                if title.startswith(prefix):
+                    assert len(lines) == n, f"{title}: {len(lines)} curves, expected {n}"
