@@ -5,7 +5,7 @@ expressions of time:
 
 - ``"rk4"``: classical Runge–Kutta with a fixed step dt/substeps (``mapaccum`` over the grid),
   compiled to C through :mod:`sim.compiled` when a compiler exists.  The step count per output interval is chosen from the fastest
-  eigenvalue of the linearisation at the initial state so that h·|λ|max ≤ 0.1, which keeps the
+  eigenvalue of the linearisation at the initial state so that h·|λ|max ≤ 0.05, which keeps the
   global error at the level of an adaptive solver at rtol 1e-8 (shown in the tests against
   matrix-exponential and CVODES references).
 - ``"cvodes"``: SUNDIALS CVODES (BDF, adaptive) at rtol/atol, for stiff or switching models;
@@ -23,7 +23,9 @@ import numpy as np
 from .compiled import CompiledFunction, compiler
 from .errors import InputError
 
-_RK4_H_LAMBDA = 0.1
+#: RK4 accuracy rule: steps per output interval so that h·|λ|max ≤ RK4_H_LAMBDA at the initial
+#: state; 0.05 keeps the free-response error below 1e-8 against the matrix exponential (tests).
+RK4_H_LAMBDA = 0.05
 
 
 def input_function(model, runways: dict, constants: dict) -> ca.Function:
@@ -57,7 +59,7 @@ def input_function(model, runways: dict, constants: dict) -> ca.Function:
 
 
 def rk4_substeps(model, p, x0, dt: float) -> int:
-    """RK4 steps per output interval so that h·|λ|max ≤ 0.1 at the initial state.
+    """RK4 steps per output interval so that h·|λ|max ≤ 0.05 at the initial state.
 
     Parameters
     ----------
@@ -73,7 +75,7 @@ def rk4_substeps(model, p, x0, dt: float) -> int:
     """
     A, _ = model.jacobians(x0, np.zeros(len(model.input_names)), p)
     lam = np.abs(np.linalg.eigvals(np.array(A)))
-    return max(1, math.ceil(dt * float(lam.max(initial=0.0)) / _RK4_H_LAMBDA))
+    return max(1, math.ceil(dt * float(lam.max(initial=0.0)) / RK4_H_LAMBDA))
 
 
 @lru_cache(maxsize=64)

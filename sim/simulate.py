@@ -81,7 +81,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     rtol, atol : float
         CVODES tolerances (SPEC §5: 1e-8, 1e-10).
     substeps : int, optional
-        RK4 steps per output interval (default: chosen so that h·|λ|max ≤ 0.1 at x0).
+        RK4 steps per output interval (default: chosen so that h·|λ|max ≤ 0.05 at x0).
     jit : bool
         Compile the fixed-step simulator to C (needs a C compiler; interpreted by CasADi otherwise,
         ``info["compiled"]`` says which).

@@ -70,8 +70,8 @@ def test_free_response_matches_matrix_exponential(method, tol):
 
     far = Bump(start=100.0)  # input identically zero during the run
     r = simulate("passive", runway=far, x0=x0, t_end=3.0, method=method, **tol)
-    ref = np.array([expm(A * t) @ x0 for t in r.t[::50]])
-    got = np.column_stack([r.states[n] for n in ("z1", "z2", "z1_dot", "z2_dot")])[::50]
+    ref = np.array([expm(A * t) @ x0 for t in r.t])  # every output point, the fast start included
+    got = np.column_stack([r.states[n] for n in ("z1", "z2", "z1_dot", "z2_dot")])
     err = np.abs(got - ref).max()
     assert err < 1e-8, f"{method}: max state error {err:.3g} vs expm (m, m/s)"
 

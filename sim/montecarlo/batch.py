@@ -16,7 +16,7 @@ CasADi Function serves every realisation and parameter sample:
   over the window of every monitored signal (:data:`SIGNALS` that the model has).
 
 The step is classical RK4, as in :func:`sim.integrate.build_simulator`; the step count per
-output interval is chosen by :func:`sim.integrate.rk4_substeps` (h·|λ|max ≤ 0.2) from the
+output interval is chosen by :func:`sim.integrate.rk4_substeps` (h·|λ|max ≤ ``sim.integrate.RK4_H_LAMBDA``) from the
 largest over all samples, so one Function fits the whole run.  Models that declare a stiff or
 switching integrator (``model.default_integrator == "cvodes"``) are refused here (a fixed-step
 batch would be either wrong or very slow for them); :func:`~sim.montecarlo.monte_carlo` runs

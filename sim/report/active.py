@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from ..active.study import CASES, PLOTS, active_study
+from ..integrate import RK4_H_LAMBDA
 
 
 def section(ctx) -> str:
@@ -69,5 +70,5 @@ def _integrator(info: dict) -> str:
     if info.get("method") == "cvodes":
         return f"CVODES, rtol {info['rtol']:g} / atol {info['atol']:g}"
     return (f"classical RK4, {info['substeps']} fixed steps per {info['dt'] * 1e3:g} ms output interval, "
-            "chosen so h·|λ|max ≤ 0.1 (the accuracy rule verified against CVODES at rtol 1e-8 / atol 1e-10), "
+            f"chosen so h·|λ|max ≤ {RK4_H_LAMBDA:g} (the accuracy rule verified against CVODES at rtol 1e-8 / atol 1e-10), "
             f"{'compiled to C' if info.get('compiled') else 'CasADi virtual machine'}")

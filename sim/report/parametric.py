@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from ..integrate import RK4_H_LAMBDA
 from ..study import STUDIES, parametric_study
 
 
@@ -22,7 +23,7 @@ def section(ctx) -> str:
     parts += [
         "**How this was computed.** Equations of motion derived symbolically (free-body force balance, "
         "`derive/`), exported to CasADi (`generated/quarter_passive.py`); integration by classical RK4 "
-        f"with {r.info['substeps']} step(s) per 1 ms output interval (chosen so h·|λ|max ≤ 0.1, "
+        f"with {r.info['substeps']} step(s) per 1 ms output interval (chosen so h·|λ|max ≤ {RK4_H_LAMBDA:g}, "
         f"accuracy verified against matrix-exponential and CVODES references at rtol 1e-8), "
         f"{'compiled to C' if r.info.get('compiled') else 'CasADi virtual machine'}. Body-mode frequency from "
         "the eigenvalues of the linear state matrix; settling time = last time |z1| exceeds 2 % of max|z1|, "

@@ -15,6 +15,7 @@ import numpy as np
 
 from ..covariance import compare_methods
 from ..figures import save
+from ..integrate import RK4_H_LAMBDA
 from ..montecarlo import monte_carlo
 from ..montecarlo.runner import linear_output_system
 from ..runway import RandomRunway
@@ -210,7 +211,7 @@ def section(ctx) -> str:
         "![Runway profile](random_runway_profile.png)", "",
         f"**How this was computed.** `monte_carlo()` ({info['backend']} backend, {values['threads']} thread(s)): "
         f"one CasADi Function integrates classical RK4 with {info['substeps']} step(s) per {1e3 * DT:g} ms output "
-        f"interval (h·|λ|max ≤ 0.2), peaks and trapezoidal RMS accumulated inside the integration loop, "
+        f"interval (h·|λ|max ≤ {RK4_H_LAMBDA:g}), peaks and trapezoidal RMS accumulated inside the integration loop, "
         f"{'compiled to C' if info['compiled'] else 'CasADi virtual machine'}; runway inputs sampled from each "
         f"realisation's cubic B-spline at the RK4 stage times; {n} samples, seed {SEED}, {info['chunks']} chunks; "
         f"Monte Carlo wall time {info['wall_time_s']:.1f} s. Confidence intervals: Student t on the sample mean. "
