@@ -144,10 +144,19 @@ class ServoJack(Element):
     spool : str
         Spool-displacement state name.
 
+    area : Quantity, optional
+        Jack piston area [m²] (default the module's ``Aj``; a multi-gear model names one per gear).
+    valve_width : Quantity, optional
+        Valve area gradient [m] (default the module's ``w_v``).
+    suffix : str
+        Appended to the output names (``jack_flow<suffix>``, ...), one per jack in a multi-gear model.
+
     Notes
     -----
-    The attachment points must be body heave points (x = y = 0): the jack law needs the strut
-    compression and rate in ``states()``, which the element computes from its own points.
+    The jack law needs the strut compression and rate in ``states()``.  Called with the model's
+    :class:`~derive.kinematics.Kinematics` (the assembler passes it), the attachment points may
+    be anywhere on a pitching/rolling body (z_P = z + x θ − y φ); without it they must be body
+    heave points (x = y = 0), whose motion is the body coordinate itself.
     """
 
     k: Quantity = None
@@ -156,40 +165,62 @@ class ServoJack(Element):
     command: str = "u"
     state: str = "d"
     spool: str = "xv"
+    area: Quantity = None
+    valve_width: Quantity = None
+    suffix: str = ""
 
-    def _strut_f0(self) -> sp.Expr:
+    @property
+    def _aj(self) -> sp.Symbol:
+        return (self.area or Aj).symbol
+
+    @property
+    def _wv(self) -> sp.Symbol:
+        return (self.valve_width or w_v).symbol
+
+    def _strut_f0(self, kin=None) -> sp.Expr:
         """Strut force without the jack-rate term, F0 = k s + c (z_b' − z_t') [N]."""
+        if kin is not None:
+            s = kin.position(self.bottom) - kin.position(self.top) + sym(self.state)
+            sd = kin.velocity(self.bottom) - kin.velocity(self.top)
+            return self.k.symbol * s + self.c.symbol * sd
         for p in (self.top, self.bottom):
             if not isinstance(p, Point) or p.body is None or p.x != 0 or p.y != 0:
-                raise ValueError(f"{self.name}: jack ends must be body heave points, got {p}")
+                raise ValueError(f"{self.name}: jack ends must be body heave points without kinematics, got {p}")
         s = sym(self.bottom.body) - sym(self.top.body) + sym(self.state)
         sd = velocity_symbol(self.bottom.body) - velocity_symbol(self.top.body)
         return self.k.symbol * s + self.c.symbol * sd
 
     def static_pressure(self) -> sp.Expr:
         """Pj0 = m g / Aj [Pa]."""
-        return self.mass.symbol * g.symbol / Aj.symbol
+        return self.mass.symbol * g.symbol / self._aj
 
-    def flow(self) -> sp.Expr:
-        """Explicit valve flow Q [m³/s] in states and parameters (algebraic loop resolved)."""
+    def flow(self, kin=None) -> sp.Expr:
+        """Explicit valve flow Q [m³/s] in states and parameters (algebraic loop resolved).
+
+        Parameters
+        ----------
+        kin : Kinematics, optional
+            The model's kinematics (needed for ends off the body's heave point).
+        """
         flows, S = solve_flow()
         xv = sym(self.spool)
-        f0 = self._strut_f0()
+        aj = self._aj
+        f0 = self._strut_f0(kin)
         pj0 = self.static_pressure()
-        drop_supply = Ps.symbol - pj0 - f0 / Aj.symbol
-        drop_return = pj0 - Pr.symbol + f0 / Aj.symbol
-        a = Cd_v.symbol * w_v.symbol * xv * sp.sqrt(2 / rho_oil.symbol)
-        beta = self.c.symbol / Aj.symbol ** 2
+        drop_supply = Ps.symbol - pj0 - f0 / aj
+        drop_return = pj0 - Pr.symbol + f0 / aj
+        a = Cd_v.symbol * self._wv * xv * sp.sqrt(2 / rho_oil.symbol)
+        beta = self.c.symbol / aj ** 2
         eps = dp_eps.symbol
         common = {S["a"]: a, S["beta"]: beta}
         q_supply = flows["supply"].subs({**common, S["Delta"]: smooth_positive(drop_supply, eps)})
         q_return = flows["return"].subs({**common, S["Delta"]: smooth_positive(drop_return, eps)})
         return sp.Piecewise((q_supply, xv >= 0), (q_return, True))
 
-    def pressure(self) -> sp.Expr:
-        """Jack pressure Pj = Pj0 + Fs/Aj [Pa], Fs = F0 + c Q/Aj."""
-        fs = self._strut_f0() + self.c.symbol * self.flow() / Aj.symbol
-        return self.static_pressure() + fs / Aj.symbol
+    def pressure(self, kin=None) -> sp.Expr:
+        """Jack pressure Pj = Pj0 + Fs/Aj [Pa], Fs = F0 + c Q/Aj (``kin`` as in :meth:`flow`)."""
+        fs = self._strut_f0(kin) + self.c.symbol * self.flow(kin) / self._aj
+        return self.static_pressure() + fs / self._aj
 
     def force(self, kin):
         return sp.Integer(0)
@@ -197,24 +228,26 @@ class ServoJack(Element):
     def loads(self, kin):
         return []
 
-    def states(self):
+    def states(self, kin=None):
+        """Spool and jack-extension states with their derivatives (``kin`` as in :meth:`flow`)."""
         u, xm = sym(self.command), xv_max.symbol
         sat = sp.Min(sp.Max(u, -xm), xm)
         return [(Quantity(self.spool, "m", "servo-valve spool displacement"),
                  (sat - sym(self.spool)) / tau_v.symbol),
                 (Quantity(self.state, "m", "hydraulic jack extension (in series with the strut)"),
-                 self.flow() / Aj.symbol)]
+                 self.flow(kin) / self._aj)]
 
     def parameters(self):
-        return [Ps, Pr, rho_oil, Cd_v, w_v, xv_max, tau_v, Aj, g, dp_eps]
+        return [Ps, Pr, rho_oil, Cd_v, self.valve_width or w_v, xv_max, tau_v, self.area or Aj, g, dp_eps]
 
     def inputs(self):
         return [Quantity(self.command, "m", "spool displacement command")]
 
     def outputs(self, kin):
+        x = self.suffix
         return {
-            "jack_flow": (Quantity("jack_flow", "m^3/s", "valve flow into the jack Q"), self.flow()),
-            "jack_pressure": (Quantity("jack_pressure", "Pa", "jack pressure Pj"), self.pressure()),
-            "spool": (Quantity("spool", "m", "spool displacement xv"), sym(self.spool)),
-            "jack_extension": (Quantity("jack_extension", "m", "jack extension d"), sym(self.state)),
+            f"jack_flow{x}": (Quantity(f"jack_flow{x}", "m^3/s", "valve flow into the jack Q"), self.flow(kin)),
+            f"jack_pressure{x}": (Quantity(f"jack_pressure{x}", "Pa", "jack pressure Pj"), self.pressure(kin)),
+            f"spool{x}": (Quantity(f"spool{x}", "m", "spool displacement xv"), sym(self.spool)),
+            f"jack_extension{x}": (Quantity(f"jack_extension{x}", "m", "jack extension d"), sym(self.state)),
         }

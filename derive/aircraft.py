@@ -39,6 +39,8 @@ from pathlib import Path
 
 import sympy as sp
 
+from .actuators import ServoJack, xv_max
+from .controllers import PID
 from .description import ModelDescription, Output
 from .elements import Damper, ForceActuator, Ground, Spring, Tyre as TyreElement
 from .kinematics import Body, Kinematics, Point
@@ -82,6 +84,55 @@ class ActiveStrut:
     c: float
     tau: float = 0.010
     fmax: float = 20e3
+
+
+@dataclass(frozen=True)
+class ServoStrut:
+    """Linear strut in series with a servo-hydraulic jack (SPEC §3.3 b).
+
+    The spool command is the input ``u_<g>`` [m] unless the gear has a :class:`PIDControl`.
+    The jack carries the gear's static load (its static pressure is ``ms_<g> g / Aj_<g>`` with
+    ``ms_<g>`` the gear's share of the body mass from the moment balance); the hydraulic supply
+    (``Ps``, ``Pr``, ``rho_oil``, ``Cd_v``, ``xv_max``, ``tau_v``, ``dp_eps``) is shared by all gears
+    with the quarter model's defaults (SPEC §3.3).
+
+    Parameters
+    ----------
+    k, c : float
+        Strut stiffness [N/m] and damping [N·s/m].
+    Aj : float
+        Jack piston area [m²].
+    w_v : float
+        Servo-valve area gradient [m].
+    """
+
+    k: float
+    c: float
+    Aj: float
+    w_v: float
+
+
+@dataclass(frozen=True)
+class PIDControl:
+    """PID controller of one gear's actuator (SPEC §3.4), parameters ``Kp_<g>``, ``Ki_<g>`` ....
+
+    Parameters
+    ----------
+    feedback : str
+        Measured signal at the gear: ``"body_displacement"`` (vertical motion of the body point
+        above the gear, z_cg + x θ − y φ), ``"body_velocity"``, ``"stroke"`` (that point minus the
+        wheel) or ``"stroke_velocity"``.
+    Kp, Ki, Kd : float
+        Gains (≥ 0; command unit per measured unit, per second, times second).
+    tau_f : float
+        Derivative filter time constant [s].
+    """
+
+    feedback: str = "body_displacement"
+    Kp: float = 0.0
+    Ki: float = 0.0
+    Kd: float = 0.0
+    tau_f: float = 0.002
 
 
 @dataclass(frozen=True)
@@ -133,10 +184,12 @@ class Gear:
         Identifier (letters and digits), used in parameter and input names (``k1_<name>``).
     x, y : float
         Position of the axle [m] in the aircraft frame (x forward, y to the right).
-    strut : LinearStrut, OleoStrut or ActiveStrut
+    strut : LinearStrut, OleoStrut, ActiveStrut or ServoStrut
     unsprung_mass : float
         Wheel, axle and lower strut [kg].
     tyre : Tyre
+    controller : PIDControl, optional
+        Closed-loop control of an ActiveStrut (force command) or ServoStrut (spool command).
     """
 
     name: str
@@ -145,6 +198,7 @@ class Gear:
     strut: object
     unsprung_mass: float
     tyre: Tyre
+    controller: object = None
 
 
 @dataclass(frozen=True)
@@ -217,7 +271,31 @@ def _strut_units(strut) -> dict[str, str]:
     units = {"k": "N/m", "c": "N*s/m"}
     if isinstance(strut, ActiveStrut):
         units.update(tau="s", fmax="N")
+    if isinstance(strut, ServoStrut):
+        units.update(Aj="m^2", w_v="m")
     return units
+
+
+#: PID feedback signal -> selection-weight parameter (as derive.controllers.FEEDBACK_WEIGHTS)
+_FEEDBACK = ("body_displacement", "body_velocity", "stroke", "stroke_velocity")
+
+
+def _check_controller(entry: str, gear: Gear) -> None:
+    c = gear.controller
+    if c is None:
+        return
+    if not isinstance(c, PIDControl):
+        raise AircraftError(f"{entry}: controller must be a PIDControl, got {type(c).__name__}")
+    if not isinstance(gear.strut, (ActiveStrut, ServoStrut)):
+        raise AircraftError(f"{entry}: a controller needs an actuator (strut type 'active' or 'servo'), got a "
+                            f"{type(gear.strut).__name__}")
+    if c.feedback not in _FEEDBACK:
+        raise AircraftError(f"{entry}: controller.feedback must be one of {', '.join(_FEEDBACK)}, got {c.feedback!r}")
+    for k in ("Kp", "Ki", "Kd"):
+        v = getattr(c, k)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+            raise AircraftError(f"{entry}: controller.{k} must be >= 0 and finite, got {v!r}")
+    _positive(f"{entry}: controller.tau_f", c.tau_f, "s")
 
 
 def _hull(points):
@@ -288,11 +366,12 @@ def validate(aircraft: Aircraft) -> None:
         _finite(f"{entry}: x", g.x, "m")
         _finite(f"{entry}: y", g.y, "m")
         _positive(f"{entry}: unsprung_mass", g.unsprung_mass, "kg")
-        if not isinstance(g.strut, (LinearStrut, OleoStrut, ActiveStrut)):
-            raise AircraftError(f"{entry}: missing strut (LinearStrut, OleoStrut or ActiveStrut), "
+        if not isinstance(g.strut, (LinearStrut, OleoStrut, ActiveStrut, ServoStrut)):
+            raise AircraftError(f"{entry}: missing strut (LinearStrut, OleoStrut, ActiveStrut or ServoStrut), "
                                 f"got {type(g.strut).__name__}")
         for name, unit in _strut_units(g.strut).items():
             _positive(f"{entry}: strut.{name}", getattr(g.strut, name), unit)
+        _check_controller(entry, g)
         if not isinstance(g.tyre, Tyre):
             raise AircraftError(f"{entry}: missing tyre, got {type(g.tyre).__name__}")
         _positive(f"{entry}: tyre.k", g.tyre.k, "N/m")
@@ -417,12 +496,22 @@ def _gear_params(gear: Gear) -> dict[str, Quantity]:
         if isinstance(gear.strut, ActiveStrut):
             out["tau"] = param(f"tau_a_{n}", "s", f"force actuator lag of gear {n}")
             out["fmax"] = param(f"Fa_max_{n}", "N", f"force actuator limit of gear {n}")
+        if isinstance(gear.strut, ServoStrut):
+            out["Aj"] = param(f"Aj_{n}", "m^2", f"jack piston area of gear {n}")
+            out["w_v"] = param(f"w_v_{n}", "m", f"servo-valve area gradient of gear {n}")
+            out["ms"] = param(f"ms_{n}", "kg", f"body mass carried statically by gear {n} (jack static pressure)")
     return out
+
+
+#: shared hydraulic supply of servo gears: defaults of the quarter model (SPEC §3.3)
+_HYDRAULIC_DEFAULTS = {"Ps": 20.7e6, "Pr": 0.345e6, "rho_oil": 850.0, "Cd_v": 0.61, "xv_max": 2e-3,
+                       "tau_v": 5e-3, "g": G, "dp_eps": 1e3}
 
 
 @dataclass(frozen=True)
 class _Geometry:
-    """Signal block that only declares the position parameters (x_cg, xg_<g>, ...)."""
+    """Signal block that only declares parameters no element owns: positions (x_cg, xg_<g>, ...) and the
+    static mass share ms_<g> of servo gears."""
 
     quantities: tuple = field(default_factory=tuple)
 
@@ -457,6 +546,15 @@ def _defaults(aircraft: Aircraft) -> dict[str, float]:
             out[p["k1"].name], out[p["c1"].name] = gear.strut.k, gear.strut.c
             if isinstance(gear.strut, ActiveStrut):
                 out[p["tau"].name], out[p["fmax"].name] = gear.strut.tau, gear.strut.fmax
+            if isinstance(gear.strut, ServoStrut):
+                out[p["Aj"].name], out[p["w_v"].name] = gear.strut.Aj, gear.strut.w_v
+                out[p["ms"].name] = static_gear_loads(a)[gear.name] / G
+                out.update(_HYDRAULIC_DEFAULTS)
+        c = gear.controller
+        if c is not None:
+            n = gear.name
+            out.update({f"Kp_{n}": c.Kp, f"Ki_{n}": c.Ki, f"Kd_{n}": c.Kd, f"tau_f_{n}": c.tau_f})
+            out.update({f"{w}_{n}": float(f == c.feedback) for f, w in zip(_FEEDBACK, ("w_bd", "w_bv", "w_st", "w_sv"))})
     if a.oleo:
         out.update(g=G, lam=1.0)
     return {k: float(v) for k, v in out.items()}
@@ -496,7 +594,7 @@ def aircraft_description(aircraft: Aircraft) -> ModelDescription:
     x_cg, y_cg = param("x_cg", "m", "CG position, forward"), param("y_cg", "m", "CG position, to the right")
     geometry = [x_cg] + ([y_cg] if a.has_roll else [])
     bodies, elements, outputs = [body], [], []
-    per_gear = {}
+    per_gear, jacks, pids = {}, {}, {}
     for gear in a.gears:
         n, p = gear.name, _gear_params(gear)
         xg, yg = param(f"xg_{n}", "m", f"axle position of gear {n}, forward"), \
@@ -514,13 +612,24 @@ def aircraft_description(aircraft: Aircraft) -> ModelDescription:
             tyre = OneSidedTyre(f"tyre_{n}", wheel, Ground(f"y_{n}"), k=p["k2"], c=p["c2"])
             elements += [*strut, tyre, gravity(f"z2_{n}", p["m2"])]
         else:
-            strut = (Spring(f"strut_spring_{n}", top, wheel, k=p["k1"]),
-                     Damper(f"strut_damper_{n}", top, wheel, c=p["c1"]))
+            servo = isinstance(gear.strut, ServoStrut)
+            series = f"d_{n}" if servo else None
+            strut = (Spring(f"strut_spring_{n}", top, wheel, k=p["k1"], series=series),
+                     Damper(f"strut_damper_{n}", top, wheel, c=p["c1"], series=series))
             if isinstance(gear.strut, ActiveStrut):
                 strut += (ForceActuator(f"actuator_{n}", top, wheel, tau=p["tau"], fmax=p["fmax"],
                                         command=f"u_{n}", state=f"Fa_{n}"),)
+            if servo:
+                jack = ServoJack(f"jack_{n}", top, wheel, k=p["k1"], c=p["c1"], mass=p["ms"], command=f"u_{n}",
+                                 state=f"d_{n}", spool=f"xv_{n}", area=p["Aj"], valve_width=p["w_v"],
+                                 suffix=f"_{n}")
+                jacks[n] = jack
+                geometry.append(p["ms"])
             tyre = TyreElement(f"tyre_{n}", wheel, Ground(f"y_{n}"), k=p["k2"], c=p["c2"])
-            elements += [*strut, tyre]
+            elements += [*strut, *((jack,) if servo else ()), tyre]
+            if gear.controller is not None:
+                pids[n] = PID(top, wheel, limit=xv_max if servo else p["fmax"], output=f"u_{n}",
+                              integral=f"xi_{n}", filtered=f"ef_{n}", reference=f"r_{n}", suffix=f"_{n}")
         per_gear[n] = (top, wheel, strut, tyre, gear)
     if a.oleo:
         elements += [gravity("z1", m1), wing_lift("z1", m1)]
@@ -553,14 +662,33 @@ def aircraft_description(aircraft: Aircraft) -> ModelDescription:
         if isinstance(per_gear[n][4].strut, ActiveStrut):
             outputs.append(Output(f"actuator_force_{n}", "N", f"delivered actuator force of gear {n}",
                                   lambda s, k=f"Fa_{n}": s[k]))
+        if n in jacks:
+            jack = jacks[n]
+            outputs += [
+                Output(f"actuator_force_{n}", "N", f"dynamic jack force (Pj - Pj0) Aj of gear {n} = its strut force",
+                       lambda s, j=jack, k=f"Aj_{n}": (s[f"jack_pressure_{n}"] - j.static_pressure()) * s[k]),
+                Output(f"jack_flow_{n}", "m^3/s", f"valve flow into the jack of gear {n}",
+                       lambda s, k=f"jack_flow_{n}": s[k]),
+                Output(f"jack_pressure_{n}", "Pa", f"jack pressure of gear {n}", lambda s, k=f"jack_pressure_{n}": s[k]),
+                Output(f"spool_{n}", "m", f"spool displacement of gear {n}", lambda s, k=f"xv_{n}": s[k]),
+                Output(f"jack_extension_{n}", "m", f"jack extension of gear {n}", lambda s, k=f"d_{n}": s[k])]
+        if n in pids:
+            pid = pids[n]
+            outputs += [
+                Output(f"control_{n}", "u", f"PID command of gear {n} after saturation",
+                       lambda s, c=pid: c.command(kin)),
+                Output(f"control_raw_{n}", "u", f"PID command of gear {n} before saturation",
+                       lambda s, c=pid: c.raw_command(kin)),
+                Output(f"measured_{n}", "ym", f"measured (fed-back) signal of gear {n}",
+                       lambda s, c=pid: c.measured(kin))]
     ref = reference_gear(a)
     outputs += gear_outputs(ref, "", f"the reference gear {ref}")
 
     coordinates = {"z1": "m1", "theta": "I_pitch", **({"phi": "I_roll"} if a.has_roll else {}),
                    **{f"z2_{g.name}": f"m2_{g.name}" for g in a.gears}}
     extra = {"aircraft": {
-        "gears": [{"name": g.name, "strut": type(g.strut).__name__, "x": float(g.x), "y": float(g.y)}
-                  for g in a.gears],
+        "gears": [{"name": g.name, "strut": type(g.strut).__name__, "x": float(g.x), "y": float(g.y),
+                   "controller": None if g.controller is None else "pid"} for g in a.gears],
         "stations": [{"name": s.name, "x": float(s.x), "y": float(s.y)} for s in a.stations],
         "coordinates": coordinates,
         "reference_gear": ref,
@@ -576,7 +704,7 @@ def aircraft_description(aircraft: Aircraft) -> ModelDescription:
               f"{len(a.gears)} wheel{'s' if len(a.gears) > 1 else ''}; SPEC §3.6)",
         bodies=tuple(bodies),
         elements=tuple(elements),
-        blocks=(_Geometry(tuple(geometry)),),
+        blocks=(_Geometry(tuple(geometry)), *pids.values()),
         outputs=tuple(outputs),
         integrator="cvodes" if a.oleo else "rk4",
         extra=extra,
@@ -584,8 +712,8 @@ def aircraft_description(aircraft: Aircraft) -> ModelDescription:
 
 
 # -- TOML -----------------------------------------------------------------------------------
-_STRUTS = {"linear": LinearStrut, "oleo": OleoStrut, "active": ActiveStrut}
-_STRUT_DIMS = {"k": "stiffness", "c": "damping", "tau": "time", "fmax": "force", "P0": "pressure", "Aa": "area",
+_STRUTS = {"linear": LinearStrut, "oleo": OleoStrut, "active": ActiveStrut, "servo": ServoStrut}
+_STRUT_DIMS = {"k": "stiffness", "c": "damping", "tau": "time", "fmax": "force", "Aj": "area", "w_v": "length", "P0": "pressure", "Aa": "area",
                "V0": "volume", "n": "dimensionless", "rho": "density", "Ah": "area", "Cd": "dimensionless",
                "Ao": "area", "mu": "dimensionless", "v_eps": "velocity", "s_max": "length",
                "kstop": "stiffness", "cstop": "damping"}
@@ -609,6 +737,27 @@ def _q(data: dict, key: str, dimension: str, entry: str) -> float:
         return quantity(data[key], dimension, f"{entry}.{key}")
     except UnitError as exc:
         raise AircraftError(str(exc)) from None
+
+
+def _controller(data, entry: str):
+    """A :class:`PIDControl` from ``{type = "pid", feedback = ..., Kp, Ki, Kd (numbers), tau_f}``."""
+    if data is None:
+        return None
+    c = _table(data, entry, ("type",), ("feedback", "Kp", "Ki", "Kd", "tau_f"))
+    if c["type"] != "pid":
+        raise AircraftError(f"{entry}.type: expected 'pid', got {c['type']!r}")
+    values = {}
+    for k in ("Kp", "Ki", "Kd"):
+        if k in c:
+            v = c[k]
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                raise AircraftError(f"{entry}.{k}: expected a number (command unit per measured unit, SI), got {v!r}")
+            values[k] = float(v)
+    if "tau_f" in c:
+        values["tau_f"] = _q(c, "tau_f", "time", entry)
+    if "feedback" in c:
+        values["feedback"] = c["feedback"]
+    return PIDControl(**values)
 
 
 def aircraft_from_dict(data: dict, source: str = "<dict>") -> Aircraft:
@@ -638,18 +787,20 @@ def aircraft_from_dict(data: dict, source: str = "<dict>") -> Aircraft:
         raise AircraftError(f"{source}: 'gears' must be a table of [gears.<name>] tables, one per gear")
     for name, g in top["gears"].items():
         e = f"gears.{name}"
-        g = _table(g, e, ("x", "strut", "unsprung_mass", "tyre"), ("y",))
+        g = _table(g, e, ("x", "strut", "unsprung_mass", "tyre"), ("y", "controller"))
         s = _table(g["strut"], f"{e}.strut", ("type",), tuple(_STRUT_DIMS))
         cls = _STRUTS.get(s["type"])
         if cls is None:
             raise AircraftError(f"{e}.strut.type: expected one of {', '.join(_STRUTS)}, got {s['type']!r}")
         names = [f.name for f in fields(cls)]
-        _table(s, f"{e}.strut", ("type",) if cls is OleoStrut else ("type", "k", "c"), tuple(names))
+        required = {OleoStrut: ("type",), ServoStrut: ("type", "k", "c", "Aj", "w_v")}.get(cls, ("type", "k", "c"))
+        _table(s, f"{e}.strut", required, tuple(names))
         strut = cls(**{k: _q(s, k, _STRUT_DIMS[k], f"{e}.strut") for k in names if k in s})
         tyre = _table(g["tyre"], f"{e}.tyre", ("k", "c"))
         gears.append(Gear(name, _q(g, "x", "length", e), _q(g, "y", "length", e) if "y" in g else 0.0, strut,
                           _q(g, "unsprung_mass", "mass", e),
-                          Tyre(_q(tyre, "k", "stiffness", f"{e}.tyre"), _q(tyre, "c", "damping", f"{e}.tyre"))))
+                          Tyre(_q(tyre, "k", "stiffness", f"{e}.tyre"), _q(tyre, "c", "damping", f"{e}.tyre")),
+                          _controller(g.get("controller"), f"{e}.controller")))
     stations = []
     for name, s in (top.get("stations") or {}).items():
         s = _table(s, f"stations.{name}", ("x",), ("y",))
@@ -680,8 +831,10 @@ def load_aircraft(path) -> Aircraft:
         x = "9.72 m"
         y = "0 m"
         unsprung_mass = "90 kg"
-        strut = { type = "linear", k = "81.1 kN/m", c = "9352.75 N*s/m" }   # or "oleo", "active"
+        strut = { type = "linear", k = "81.1 kN/m", c = "9352.75 N*s/m" }   # or "oleo", "active", "servo"
         tyre = { k = "5e5 N/m", c = "1446 N*s/m" }
+        # servo jack + PID:  strut = { type = "servo", k = ..., c = ..., Aj = "2.05e-3 m^2", w_v = "2.5e-3 m" }
+        #                    controller = { type = "pid", feedback = "body_displacement", Kp = 0, Ki = 0, Kd = 0 }
         [stations.cockpit]              # optional fuselage stations
         x = "11.5 m"
 
@@ -712,5 +865,5 @@ def load_aircraft(path) -> Aircraft:
 
 
 def bundled(name: str) -> Aircraft:
-    """A bundled aircraft description, ``"pitch"`` or ``"full"`` (``derive/models/aircraft/<name>.toml``)."""
+    """A bundled aircraft description, ``"pitch"``, ``"full"`` or ``"pitch_active"`` (``derive/models/aircraft/<name>.toml``)."""
     return load_aircraft(BUNDLED_DIR / f"{name}.toml")

@@ -10,6 +10,7 @@ differentiation.  The state vector is x = [q, q', w] with w the element and bloc
 
 from __future__ import annotations
 
+import inspect
 from dataclasses import dataclass
 
 import sympy as sp
@@ -107,7 +108,7 @@ def assemble(desc: ModelDescription) -> DerivedModel:
         Q = Q.applyfunc(sp.expand)
 
     # internal states of elements and blocks, block substitutions (controller → command input)
-    internal = [st for e in (*desc.elements, *desc.blocks) for st in e.states()]
+    internal = [st for e in (*desc.elements, *desc.blocks) for st in _states(e, kin)]
     subs: dict[sp.Symbol, sp.Expr] = {}
     for block in desc.blocks:
         subs.update({sym(k): v for k, v in block.substitutions(kin).items()})
@@ -166,6 +167,18 @@ def assemble(desc: ModelDescription) -> DerivedModel:
                ((Quantity(o.name, o.unit, o.description), close(sp.sympify(o.expr(table)))) for o in desc.outputs)]
     return DerivedModel(desc, [c for c, _ in coords], states, inputs, parameters, xdot, outputs,
                         Mm, Cm, Km, Fm, Qc, A, B, bool(linear))
+
+
+def _states(part, kin: Kinematics) -> list:
+    """``part.states(kin)`` when the element or block takes the kinematics, else ``part.states()``.
+
+    Elements whose internal dynamics depend on the motion of their attachment points (the series
+    jack, the PID block's measured signal) accept the model's kinematics, so their points may be
+    anywhere on a pitching/rolling body.
+    """
+    if "kin" in inspect.signature(part.states).parameters:
+        return part.states(kin)
+    return part.states()
 
 
 def _rate_unit(unit: str) -> str:

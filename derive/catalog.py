@@ -15,4 +15,5 @@ MODELS = {
     # multi-gear aircraft from the bundled TOML descriptions (SPEC §3.6; derive/models/aircraft/)
     "aircraft_pitch": lambda: aircraft.aircraft_description(aircraft.bundled("pitch")),
     "aircraft_full": lambda: aircraft.aircraft_description(aircraft.bundled("full")),
+    "aircraft_pitch_active": lambda: aircraft.aircraft_description(aircraft.bundled("pitch_active")),
 }

@@ -60,6 +60,16 @@ class PID:
         State names of ∫e dt and of the filtered error.
     reference : str
         Input name of the reference r (same unit as ym).
+    suffix : str
+        Appended to every parameter name (``Kp<suffix>``, ``w_bd<suffix>`` ...) so that several
+        blocks (one per gear) have their own gains; default ``""`` (``Kp``, ``Ki``, ...).
+
+    Notes
+    -----
+    ``body`` may be any point of a pitching/rolling body (the attachment of a gear): the
+    measured z1 is then the vertical motion of that point, z = z_cg + x θ − y φ, as given by the
+    model's :class:`~derive.kinematics.Kinematics`, which the assembler passes to
+    :meth:`states` and :meth:`substitutions`.
     """
 
     body: Point
@@ -69,12 +79,23 @@ class PID:
     integral: str = "xi"
     filtered: str = "ef"
     reference: str = "r"
+    suffix: str = ""
+
+    def gain(self, base: Quantity) -> Quantity:
+        """The block's own parameter for a module-level one (``Kp`` → ``Kp<suffix>``)."""
+        if not self.suffix:
+            return base
+        return param(f"{base.name}{self.suffix}", base.unit, f"{base.description} ({self.suffix.lstrip('_')})")
+
+    def _s(self, base: Quantity) -> sp.Symbol:
+        return self.gain(base).symbol
 
     def measured(self, kin: Kinematics) -> sp.Expr:
         """ym: the selection-weighted measured signal."""
         z1, z2 = kin.position(self.body), kin.position(self.wheel)
         v1, v2 = kin.velocity(self.body), kin.velocity(self.wheel)
-        return w_bd.symbol * z1 + w_bv.symbol * v1 + w_st.symbol * (z1 - z2) + w_sv.symbol * (v1 - v2)
+        return (self._s(w_bd) * z1 + self._s(w_bv) * v1 + self._s(w_st) * (z1 - z2)
+                + self._s(w_sv) * (v1 - v2))
 
     def error(self, kin: Kinematics) -> sp.Expr:
         """e = r − ym."""
@@ -83,8 +104,8 @@ class PID:
     def raw_command(self, kin: Kinematics) -> sp.Expr:
         """u_raw = Kp e + Ki xi + Kd (e − ef)/τf (before saturation)."""
         e = self.error(kin)
-        return (Kp.symbol * e + Ki.symbol * sym(self.integral)
-                + Kd.symbol * (e - sym(self.filtered)) / tau_f.symbol)
+        return (self._s(Kp) * e + self._s(Ki) * sym(self.integral)
+                + self._s(Kd) * (e - sym(self.filtered)) / self._s(tau_f))
 
     def command(self, kin: Kinematics) -> sp.Expr:
         """u = sat(u_raw, ±limit)."""
@@ -99,14 +120,14 @@ class PID:
         return [(Quantity(self.integral, "ym*s", "PID integral of the error"),
                  sp.Piecewise((sp.Integer(0), clamp), (e, True))),
                 (Quantity(self.filtered, "ym", "PID filtered error (derivative filter state)"),
-                 (e - sym(self.filtered)) / tau_f.symbol)]
+                 (e - sym(self.filtered)) / self._s(tau_f))]
 
-    def states(self):
-        # the measured signals are heave points (x = y = 0), whose kinematics need no bodies
-        return self.states_with(_HeaveKinematics())
+    def states(self, kin: Kinematics | None = None):
+        """States and derivatives; without ``kin`` the measured points must be heave points."""
+        return self.states_with(_HeaveKinematics() if kin is None else kin)
 
     def parameters(self):
-        return [Kp, Ki, Kd, tau_f, w_bd, w_bv, w_st, w_sv]
+        return [self.gain(q) for q in (Kp, Ki, Kd, tau_f, w_bd, w_bv, w_st, w_sv)]
 
     def inputs(self):
         return [Quantity(self.reference, "ym", "PID reference r for the measured signal")]

@@ -92,6 +92,10 @@ def _function_body(name: str, model: DerivedModel, exprs: list[tuple[str, object
     return "\n".join(lines) + "\n"
 
 
+#: largest LaTeX of A and B [characters] recorded in a module's LATEX summary
+LATEX_JACOBIAN_LIMIT = 200_000
+
+
 def latex_summary(model: DerivedModel) -> dict[str, str]:
     """LaTeX of the element forces, the equations of motion and (if linear) M, C, K, F, A, B.
 
@@ -103,7 +107,8 @@ def latex_summary(model: DerivedModel) -> dict[str, str]:
     -------
     dict of str to str
         Keys ``"force:<element>"``, ``"eom"`` (aligned equations), ``"M"``, ``"C"``, ``"K"``,
-        ``"F"``, ``"A"``, ``"B"`` where available.
+        ``"F"``, ``"A"``, ``"B"`` where available (A and B only when their LaTeX is at most
+        :data:`LATEX_JACOBIAN_LIMIT` characters).
     """
     from .kinematics import Kinematics
     from .latex import tex
@@ -120,7 +125,11 @@ def latex_summary(model: DerivedModel) -> dict[str, str]:
         for k in ("M", "C", "K", "F"):
             out[k] = tex(getattr(model, k))
     if model.A is not None:
-        out["A"], out["B"] = tex(model.A), tex(model.B)
+        a, b = tex(model.A), tex(model.B)
+        # the Jacobians of nonlinear laws at every state (e.g. two series jacks on a pitching
+        # body: 0.8 MB) are not a readable summary; the code still carries them in build_jacobians
+        if len(a) + len(b) <= LATEX_JACOBIAN_LIMIT:
+            out["A"], out["B"] = a, b
     return out
 
 

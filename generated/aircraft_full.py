@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_full
-# derivation-sha256: 0feb8e284cc57e7b00bf659004c3e34cff6a774d2d8645dbe241b1d0b91be0a9
+# derivation-sha256: 0ff78544bcd3bc8328729999ce34ce7228380bec6a1140b222e2601385c102ca
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
 """Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels; SPEC §3.6).
 
@@ -89,7 +89,7 @@ import casadi as ca
 
 NAME = 'aircraft_full'
 TITLE = 'Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels; SPEC §3.6)'
-DERIVATION_SHA256 = '0feb8e284cc57e7b00bf659004c3e34cff6a774d2d8645dbe241b1d0b91be0a9'
+DERIVATION_SHA256 = '0ff78544bcd3bc8328729999ce34ce7228380bec6a1140b222e2601385c102ca'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'phi', 'z2_nose', 'z2_left', 'z2_right')
@@ -167,7 +167,7 @@ OUTPUTS = (
     ('tyre_force', 'N', 'tyre force of the reference gear left'),
     ('tyre_deflection', 'm', 'tyre deflection y - z2 of the reference gear left'),
 )
-EXTRA = {'aircraft': {'gears': [{'name': 'nose', 'strut': 'LinearStrut', 'x': 9.72, 'y': 0.0}, {'name': 'left', 'strut': 'LinearStrut', 'x': 0.0, 'y': -3.6}, {'name': 'right', 'strut': 'LinearStrut', 'x': 0.0, 'y': 3.6}], 'stations': [{'name': 'cockpit', 'x': 11.5, 'y': 0.0}, {'name': 'cg', 'x': 1.08, 'y': 0.0}, {'name': 'aft_cabin', 'x': -6.0, 'y': 0.0}], 'coordinates': {'z1': 'm1', 'theta': 'I_pitch', 'phi': 'I_roll', 'z2_nose': 'm2_nose', 'z2_left': 'm2_left', 'z2_right': 'm2_right'}, 'reference_gear': 'left', 'roll': True, 'oleo': False, 'defaults': {'m1': 19800.0, 'I_pitch': 410000.0, 'x_cg': 1.08, 'I_roll': 240000.0, 'y_cg': 0.0, 'xg_nose': 9.72, 'yg_nose': 0.0, 'm2_nose': 90.0, 'k2_nose': 500000.0, 'c2_nose': 1446.4, 'k1_nose': 81144.65, 'c1_nose': 9352.75, 'xg_left': 0.0, 'yg_left': -3.6, 'm2_left': 260.0, 'k2_left': 1000000.0, 'c2_left': 3711.6, 'k1_left': 324578.6, 'c1_left': 37411.0, 'xg_right': 0.0, 'yg_right': 3.6, 'm2_right': 260.0, 'k2_right': 1000000.0, 'c2_right': 3711.6, 'k1_right': 324578.6, 'c1_right': 37411.0}}}
+EXTRA = {'aircraft': {'gears': [{'name': 'nose', 'strut': 'LinearStrut', 'x': 9.72, 'y': 0.0, 'controller': None}, {'name': 'left', 'strut': 'LinearStrut', 'x': 0.0, 'y': -3.6, 'controller': None}, {'name': 'right', 'strut': 'LinearStrut', 'x': 0.0, 'y': 3.6, 'controller': None}], 'stations': [{'name': 'cockpit', 'x': 11.5, 'y': 0.0}, {'name': 'cg', 'x': 1.08, 'y': 0.0}, {'name': 'aft_cabin', 'x': -6.0, 'y': 0.0}], 'coordinates': {'z1': 'm1', 'theta': 'I_pitch', 'phi': 'I_roll', 'z2_nose': 'm2_nose', 'z2_left': 'm2_left', 'z2_right': 'm2_right'}, 'reference_gear': 'left', 'roll': True, 'oleo': False, 'defaults': {'m1': 19800.0, 'I_pitch': 410000.0, 'x_cg': 1.08, 'I_roll': 240000.0, 'y_cg': 0.0, 'xg_nose': 9.72, 'yg_nose': 0.0, 'm2_nose': 90.0, 'k2_nose': 500000.0, 'c2_nose': 1446.4, 'k1_nose': 81144.65, 'c1_nose': 9352.75, 'xg_left': 0.0, 'yg_left': -3.6, 'm2_left': 260.0, 'k2_left': 1000000.0, 'c2_left': 3711.6, 'k1_left': 324578.6, 'c1_left': 37411.0, 'xg_right': 0.0, 'yg_right': 3.6, 'm2_right': 260.0, 'k2_right': 1000000.0, 'c2_right': 3711.6, 'k1_right': 324578.6, 'c1_right': 37411.0}}}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {
     'force:strut_spring_nose': 'k_{1 nose} \\left(\\phi \\left(- y_{cg} + yg_{nose}\\right) - \\theta \\left(- x_{cg} + xg_{nose}\\right) - z_{1} + z_{2 nose}\\right)',

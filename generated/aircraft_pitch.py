@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch
-# derivation-sha256: 0feb8e284cc57e7b00bf659004c3e34cff6a774d2d8645dbe241b1d0b91be0a9
+# derivation-sha256: 0ff78544bcd3bc8328729999ce34ce7228380bec6a1140b222e2601385c102ca
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
 """Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6).
 
@@ -66,7 +66,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch'
 TITLE = 'Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6)'
-DERIVATION_SHA256 = '0feb8e284cc57e7b00bf659004c3e34cff6a774d2d8645dbe241b1d0b91be0a9'
+DERIVATION_SHA256 = '0ff78544bcd3bc8328729999ce34ce7228380bec6a1140b222e2601385c102ca'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')
@@ -121,7 +121,7 @@ OUTPUTS = (
     ('tyre_force', 'N', 'tyre force of the reference gear main'),
     ('tyre_deflection', 'm', 'tyre deflection y - z2 of the reference gear main'),
 )
-EXTRA = {'aircraft': {'gears': [{'name': 'nose', 'strut': 'LinearStrut', 'x': 9.72, 'y': 0.0}, {'name': 'main', 'strut': 'LinearStrut', 'x': 0.0, 'y': 0.0}], 'stations': [{'name': 'cockpit', 'x': 11.5, 'y': 0.0}, {'name': 'cg', 'x': 1.08, 'y': 0.0}, {'name': 'aft_cabin', 'x': -6.0, 'y': 0.0}], 'coordinates': {'z1': 'm1', 'theta': 'I_pitch', 'z2_nose': 'm2_nose', 'z2_main': 'm2_main'}, 'reference_gear': 'main', 'roll': False, 'oleo': False, 'defaults': {'m1': 19800.0, 'I_pitch': 410000.0, 'x_cg': 1.08, 'xg_nose': 9.72, 'm2_nose': 90.0, 'k2_nose': 500000.0, 'c2_nose': 1446.4, 'k1_nose': 81144.65, 'c1_nose': 9352.75, 'xg_main': 0.0, 'm2_main': 520.0, 'k2_main': 2000000.0, 'c2_main': 7423.2, 'k1_main': 649157.2, 'c1_main': 74822.0}}}
+EXTRA = {'aircraft': {'gears': [{'name': 'nose', 'strut': 'LinearStrut', 'x': 9.72, 'y': 0.0, 'controller': None}, {'name': 'main', 'strut': 'LinearStrut', 'x': 0.0, 'y': 0.0, 'controller': None}], 'stations': [{'name': 'cockpit', 'x': 11.5, 'y': 0.0}, {'name': 'cg', 'x': 1.08, 'y': 0.0}, {'name': 'aft_cabin', 'x': -6.0, 'y': 0.0}], 'coordinates': {'z1': 'm1', 'theta': 'I_pitch', 'z2_nose': 'm2_nose', 'z2_main': 'm2_main'}, 'reference_gear': 'main', 'roll': False, 'oleo': False, 'defaults': {'m1': 19800.0, 'I_pitch': 410000.0, 'x_cg': 1.08, 'xg_nose': 9.72, 'm2_nose': 90.0, 'k2_nose': 500000.0, 'c2_nose': 1446.4, 'k1_nose': 81144.65, 'c1_nose': 9352.75, 'xg_main': 0.0, 'm2_main': 520.0, 'k2_main': 2000000.0, 'c2_main': 7423.2, 'k1_main': 649157.2, 'c1_main': 74822.0}}}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {
     'force:strut_spring_nose': 'k_{1 nose} \\left(- \\theta \\left(- x_{cg} + xg_{nose}\\right) - z_{1} + z_{2 nose}\\right)',

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force_pid
-# derivation-sha256: 0feb8e284cc57e7b00bf659004c3e34cff6a774d2d8645dbe241b1d0b91be0a9
+# derivation-sha256: 0ff78544bcd3bc8328729999ce34ce7228380bec6a1140b222e2601385c102ca
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
 """Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4).
 
@@ -59,7 +59,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force_pid'
 TITLE = 'Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4)'
-DERIVATION_SHA256 = '0feb8e284cc57e7b00bf659004c3e34cff6a774d2d8645dbe241b1d0b91be0a9'
+DERIVATION_SHA256 = '0ff78544bcd3bc8328729999ce34ce7228380bec6a1140b222e2601385c102ca'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_nonlinear
-# derivation-sha256: 0feb8e284cc57e7b00bf659004c3e34cff6a774d2d8645dbe241b1d0b91be0a9
+# derivation-sha256: 0ff78544bcd3bc8328729999ce34ce7228380bec6a1140b222e2601385c102ca
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
 """Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift (SPEC §3.5).
 
@@ -84,7 +84,7 @@ import casadi as ca
 
 NAME = 'quarter_nonlinear'
 TITLE = 'Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift (SPEC §3.5)'
-DERIVATION_SHA256 = '0feb8e284cc57e7b00bf659004c3e34cff6a774d2d8645dbe241b1d0b91be0a9'
+DERIVATION_SHA256 = '0ff78544bcd3bc8328729999ce34ce7228380bec6a1140b222e2601385c102ca'
 LINEAR = False
 INTEGRATOR = 'cvodes'
 COORDINATES = ('z1', 'z2')

@@ -24,6 +24,7 @@ MODELS: dict[str, tuple[str, type[P.ParameterGroup]]] = {
     "active_force_pid": ("quarter_active_force_pid", _active_params.ForcePIDParams),
     "pitch": ("aircraft_pitch", _aircraft_params.PitchParams),
     "full": ("aircraft_full", _aircraft_params.FullParams),
+    "pitch_active": ("aircraft_pitch_active", _aircraft_params.PitchActiveParams),
 }
 #: "active" is the closed-loop servo-hydraulic PID gear (SPEC §3.2-3.4, issue 3)
 ALIASES = {"active": "active_servo_pid"}

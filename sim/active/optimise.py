@@ -159,8 +159,14 @@ def optimise_pid(actuator: str = "servo", feedback: str = "body_displacement", *
                  bump_height: float = 0.10, t_end: float = 10.0, stroke_limit: float = 0.15,
                  params=None, start=None, h: float = 0.5e-3, max_iter: int = 100, tol: float = 1e-8,
                  weight_displacement: float = 1.0, stability_margin: float = 0.1, block: int = 4,
-                 jit: bool = True, verbose: bool = False) -> OptimisationResult:
+                 jit: bool = True, verbose: bool = False, model=None, station=None) -> OptimisationResult:
     """Optimise the PID gains Kp, Ki, Kd ≥ 0 with IPOPT and exact derivatives (SPEC §6).
+
+    With ``model`` a multi-gear aircraft whose gears carry PID controllers (e.g.
+    ``"pitch_active"``), the gains of every controlled gear (``Kp_<g>``, ``Ki_<g>``, ``Kd_<g>``)
+    are tuned together on the bump reaching each gear with its delay: stroke ≤ limit and
+    |raw command| ≤ its limit at every gear, Routh–Hurwitz stability of the whole linearised
+    loop; see :func:`optimise_aircraft_pid`.
 
     Parameters
     ----------
@@ -195,6 +201,11 @@ def optimise_pid(actuator: str = "servo", feedback: str = "body_displacement", *
         Compile the NLP functions to C (cached on disk by content hash) when a compiler exists.
     verbose : bool
         Print the IPOPT log.
+    model : str or Model, optional
+        A multi-gear aircraft model with PID gears (default None: the quarter gear of ``actuator``).
+    station : str or (float, float), optional
+        Aircraft only: the objective's acceleration at this fuselage station (name, or (x, y) [m]);
+        default the CG heave acceleration z1''.
 
     Returns
     -------
@@ -209,6 +220,14 @@ def optimise_pid(actuator: str = "servo", feedback: str = "body_displacement", *
     """
     from .ziegler_nichols import ziegler_nichols
 
+    if model is not None:
+        return optimise_aircraft_pid(model, feedback, objective=objective, bump_height=bump_height, t_end=t_end,
+                                     stroke_limit=stroke_limit, params=params, start=start, h=h, max_iter=max_iter,
+                                     tol=tol, weight_displacement=weight_displacement,
+                                     stability_margin=stability_margin, block=block, jit=jit, verbose=verbose,
+                                     station=station)
+    if station is not None:
+        raise InputError("station= applies to aircraft models (model='pitch_active', ...), not the quarter gear")
     t_call = time.perf_counter()
     base = params if params is not None else active_params(actuator, feedback)
     zn = ziegler_nichols(actuator, feedback, base, confirm=False)
@@ -267,11 +286,185 @@ def optimise_pid(actuator: str = "servo", feedback: str = "body_displacement", *
     return res
 
 
+def station_signal(params, station=None) -> dict:
+    """Objective signal (output name → weight) of the vertical acceleration at a fuselage station.
+
+    a_z = z1'' + (x − x_cg) θ'' − (y − y_cg) φ'' (small angles), the quantity passengers feel.
+
+    Parameters
+    ----------
+    params : AircraftParams
+    station : str or (float, float), optional
+        A station of ``type(params).STATIONS`` by name, or its (x, y) [m] in the aircraft
+        frame; None: the CG heave acceleration.
+
+    Returns
+    -------
+    dict of str to float
+        Weights of ``body_acceleration``, ``pitch_acceleration`` [m/rad] (, ``roll_acceleration``).
+
+    Raises
+    ------
+    InputError
+        Unknown station name.
+    """
+    if station is None:
+        return {"body_acceleration": 1.0}
+    cls = type(params)
+    if isinstance(station, str):
+        known = {n: (x, y) for n, x, y in cls.STATIONS}
+        if station not in known:
+            raise InputError(f"unknown station {station!r}; expected one of {', '.join(known) or '(none declared)'}")
+        x, y = known[station]
+    else:
+        x, y = (float(v) for v in station)
+    sig = {"body_acceleration": 1.0, "pitch_acceleration": x - params.x_cg}
+    if cls.ROLL:
+        sig["roll_acceleration"] = -(y - params.y_cg)
+    return sig
+
+
+def _aircraft_setup(model, params, bump_height, station):
+    """(Model, parameters, per-gear bump runway, objective signal) of an aircraft model."""
+    from ..aircraft import AircraftParams, gear_runways
+    from ..model import Model
+    from ..simulate import get_model
+
+    m = model if isinstance(model, Model) else get_model(model)
+    if not issubclass(m.params_class, AircraftParams):
+        raise InputError(f"model {m.alias!r} is not a multi-gear aircraft model")
+    if m.module.EXTRA["aircraft"]["oleo"]:
+        raise InputError(f"model {m.alias!r} has oleo gears; the RK4 shooting problem needs a small-motion model")
+    base = m.params(params)
+    return m, base, gear_runways(base, Bump(bump_height)), station_signal(base, station)
+
+
+def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displacement", *, objective: str = "ise",
+                          bump_height: float = 0.10, t_end: float = 10.0, stroke_limit=0.15, params=None,
+                          start=None, h: float = 0.5e-3, max_iter: int = 100, tol: float = 1e-8,
+                          weight_displacement: float = 1.0, stability_margin: float = 0.1, block: int = 4,
+                          jit: bool = True, verbose: bool = False, station=None) -> OptimisationResult:
+    """Tune the PID gains of every controlled gear of an aircraft together (IPOPT, exact derivatives).
+
+    Decision variables ``Kp_<g>``, ``Ki_<g>``, ``Kd_<g>`` ≥ 0 of each gear with a controller,
+    scaled by the quarter gear's Ziegler–Nichols gains for the same actuator and feedback (each
+    bundled gear's jack and valve are scaled to its load, so the quarter tuning is the natural
+    unit).  Constraints at every output node, per gear: |stroke_<g>| ≤ limit and
+    |control_raw_<g>| ≤ the command limit (``xv_max`` or ``Fa_max_<g>``); Routh–Hurwitz
+    conditions of the whole linearised closed loop shifted by ``stability_margin`` (as
+    :func:`optimise_pid`).  The runway is the 1-cosine bump under the foremost gear, delayed by
+    distance / speed for the others.
+
+    Parameters
+    ----------
+    model : str or Model
+        Aircraft model with PID gears (default ``"pitch_active"``).
+    feedback : str
+        Measured signal of every gear's PID (at its attachment point), default body displacement.
+    stroke_limit : float or dict
+        Bound on |stroke| [m], one for all gears or gear name → bound.  Default 0.15.
+    start : dict, optional
+        Starting gains by parameter name; default half the quarter's ZN gains on every gear
+        (the full ZN gains on both gears of the pitch aircraft are slightly unstable: the loops
+        couple through pitch).
+    station : str or (float, float), optional
+        Objective acceleration at this fuselage station (:func:`station_signal`); default z1''.
+    objective, bump_height, t_end, params, h, max_iter, tol, weight_displacement, stability_margin, block, jit, verbose
+        As in :func:`optimise_pid`.
+
+    Returns
+    -------
+    OptimisationResult
+        ``values`` by parameter name; ``objective_reference`` at ``"start"`` and ``"passive"``
+        (zero gains); ``constraints`` with the peak stroke and raw command of every gear.
+
+    Raises
+    ------
+    InputError
+        A model without PID gears, an unknown start gain or station.
+    OptimisationError
+        IPOPT did not converge.
+    """
+    from .params import feedback_weights
+    from .ziegler_nichols import ziegler_nichols
+
+    t_call = time.perf_counter()
+    m, base, runway, signal = _aircraft_setup(model, params, bump_height, station)
+    info = m.module.EXTRA["aircraft"]
+    gears = [g["name"] for g in info["gears"] if g.get("controller") == "pid"]
+    if not gears:
+        raise InputError(f"model {m.alias!r} has no gear with a PID controller")
+    kinds = {g["name"]: g["strut"] for g in info["gears"]}
+    base = base.replace(**{f"{w}_{g}": v for g in gears for w, v in feedback_weights(feedback).items()})
+    actuators = {g: "servo" if kinds[g] == "ServoStrut" else "force" for g in gears}
+    zn = {a: ziegler_nichols(a, feedback, active_params(a, feedback), confirm=False) for a in set(actuators.values())}
+    names = [f"{k}_{g}" for g in gears for k in ("Kp", "Ki", "Kd")]
+    scale = np.array([getattr(zn[actuators[g]], k.lower()) for g in gears for k in ("Kp", "Ki", "Kd")])
+    st = dict(zip(names, (0.5 * scale).tolist())) if start is None else dict(start)
+    for k, v in st.items():
+        if k not in names or not (v >= 0):
+            raise InputError(f"start gain {k} must be one of {', '.join(names)} and >= 0, got {v!r}")
+    th0 = np.array([st.get(n, 0.5 * sc) for n, sc in zip(names, scale)]) / scale
+    limits = dict(stroke_limit) if isinstance(stroke_limit, dict) else \
+        {g["name"]: float(stroke_limit) for g in info["gears"]}
+    prob = ShootingProblem(m.name, base, names, scale, runway, t_end=t_end, h=h, block=block, objective=objective,
+                           weight_displacement=weight_displacement, margin=stability_margin, signal=signal)
+    n = prob.n_nodes + 1
+    r0 = np.abs(np.array(prob.function(prob.routh())(th0)).ravel())
+    routh = prob.routh() * prob.parameter("routh_scale", 1.0 / np.where(r0 > 1e-300, r0, 1.0))
+    g_list, lbg, ubg, peaks = [], [], [], []
+    for gname, lim in limits.items():
+        row = prob.output(f"stroke_{gname}").T
+        g_list.append(row * prob.parameter(f"inv_stroke_limit_{gname}", 1.0 / lim))
+        peaks.append(ca.mmax(ca.fabs(row)))
+    ulims = {g: base.xv_max if actuators[g] == "servo" else getattr(base, f"Fa_max_{g}") for g in gears}
+    for gname in gears:
+        row = prob.output(f"control_raw_{gname}").T
+        g_list.append(row * prob.parameter(f"inv_command_limit_{gname}", 1.0 / ulims[gname]))
+        peaks.append(ca.mmax(ca.fabs(row)))
+    lbg = [-np.ones(n)] * len(g_list) + [np.zeros(routh.shape[0])]
+    ubg = [np.ones(n)] * len(g_list) + [np.inf * np.ones(routh.shape[0])]
+    g_list.append(routh)
+    peak = objective == "peak"
+    evalf = prob.function(prob.cost() if not peak else ca.mmax(ca.fabs(prob.acc)), *peaks, ca.mmin(routh),
+                          name="eval")
+    x0 = np.append(th0, float(evalf(th0)[0])) if peak else th0
+    lbx, ubx = np.zeros(len(x0)), np.full(len(x0), np.inf)
+    setup_s = time.perf_counter() - t_call
+    x, status, ok, iters, timings = _solve(f"pid_{m.name}_{objective}", prob, g_list, lbg, ubg, x0, lbx, ubx,
+                                           peak=peak, max_iter=max_iter, tol=tol,
+                                           print_level=5 if verbose else 0, jit=jit)
+    t_eval = time.perf_counter()
+    th = x[:len(names)]
+    out = [float(v) for v in evalf(th)]
+    J, rmin = out[0], out[-1]
+    strokes = dict(zip(limits, out[1:1 + len(limits)]))
+    commands = dict(zip(gears, out[1 + len(limits):-1]))
+    values = dict(zip(names, (th * scale).tolist()))
+    A, _ = m.linearise(base.replace(**values))
+    ref = {"start": float(evalf(th0)[0]), "passive": float(evalf(np.zeros(len(names)))[0])}
+    cons = {"peak_stroke_m": strokes, "stroke_limit_m": dict(limits), "peak_raw_command": commands,
+            "command_limit": ulims, "routh_min_scaled": rmin,
+            "max_real_eigenvalue_1_s": float(np.linalg.eigvals(A).real.max()),
+            "stability_margin_1_s": stability_margin}
+    timings.update(setup_s=setup_s, evaluate_s=time.perf_counter() - t_eval)
+    res = OptimisationResult(values, J, ref, cons, status, ok, iters, time.perf_counter() - t_call, objective,
+                             start=dict(zip(names, (th0 * scale).tolist())), timings=timings,
+                             settings={**_settings(prob, block), "model": m.alias, "signal": signal,
+                                       "feedback": feedback})
+    if not ok:
+        raise OptimisationError(f"IPOPT did not converge for optimise_aircraft_pid({m.alias!r}, {feedback!r}, "
+                                f"objective={objective!r}): status {status!r} after {iters} iterations (best point "
+                                f"{values}, objective {J:.6g})", status=status, best=res)
+    return res
+
+
 def optimise_damping(target: str = "strut", *, objective: str = "ise", optimise_k1: bool = False,
                      bump_height: float = 0.10, t_end: float = 10.0, stroke_limit: float | None = None,
                      params=None, h: float = 0.5e-3, max_iter: int | None = None, tol: float = 1e-8,
                      weight_displacement: float = 1.0,
-                     block: int = 4, jit: bool = True, verbose: bool = False, **pin_options):
+                     block: int = 4, jit: bool = True, verbose: bool = False, model: str = "passive",
+                     decision=None, station=None, **pin_options):
     """Optimise the passive damping: strut c1 (and optionally k1), or the metering-pin profile.
 
     Parameters
@@ -294,6 +487,16 @@ def optimise_damping(target: str = "strut", *, objective: str = "ise", optimise_
         As in :func:`optimise_pid` (``verbose`` also for the pin).
     params : QuarterParams or OleoParams, optional
         Base parameters (default SPEC §3.1, or §3.5 for the pin).
+    model : str or Model
+        ``"passive"`` (default, the quarter gear) or a small-motion multi-gear aircraft model
+        (``"pitch"``, ``"full"``, ...): then the strut damping of every gear (``c1_<g>``, and
+        ``k1_<g>`` with ``optimise_k1``) on the bump reaching each gear with its delay, with
+        |stroke_<g>| ≤ ``stroke_limit`` (a float for all gears or gear name → bound [m]).
+    decision : sequence of str, optional
+        Aircraft: the parameters optimised (default every gear's ``c1_<g>``).
+    station : str or (float, float), optional
+        Aircraft: the objective's acceleration at this fuselage station (see
+        :func:`station_signal`); default the CG heave acceleration z1''.
     **pin_options
         Keyword arguments of :func:`~sim.oleo.pin.optimise_pin` (``target="pin"`` only), e.g.
         ``sink_speed``, ``stroke_limit`` (there: fraction of s_max), ``horizon``, ``step``.
@@ -329,36 +532,59 @@ def optimise_damping(target: str = "strut", *, objective: str = "ise", optimise_
     from ..params import QuarterParams
 
     t_call = time.perf_counter()
-    base = params if params is not None else QuarterParams()
-    names = ("c1", "k1") if optimise_k1 else ("c1",)
+    if model == "passive":
+        if decision is not None or station is not None:
+            raise InputError("decision= and station= apply to aircraft models (model='pitch', ...)")
+        base = params if params is not None else QuarterParams()
+        names = ("c1", "k1") if optimise_k1 else ("c1",)
+        generated, runway, signal, limits = "quarter_passive", Bump(bump_height), None, {"": stroke_limit}
+    else:
+        m, base, runway, signal = _aircraft_setup(model, params, bump_height, station)
+        gears = type(base).gear_names()
+        names = tuple(decision) if decision is not None else \
+            tuple(f"c1_{g}" for g in gears) + (tuple(f"k1_{g}" for g in gears) if optimise_k1 else ())
+        unknown = [n for n in names if n not in m.parameter_names]
+        if unknown:
+            raise InputError(f"decision parameter(s) {unknown} not in model {m.alias!r}")
+        generated = m.name
+        limits = {f"_{g}": v for g, v in (stroke_limit.items() if isinstance(stroke_limit, dict)
+                                          else ((g, stroke_limit) for g in gears))}
     scale = np.array([getattr(base, n) for n in names])
-    prob = ShootingProblem("quarter_passive", base, names, scale, Bump(bump_height), t_end=t_end, h=h,
-                           block=block, objective=objective, weight_displacement=weight_displacement)
-    stroke = prob.output("stroke").T
+    prob = ShootingProblem(generated, base, names, scale, runway, t_end=t_end, h=h,
+                           block=block, objective=objective, weight_displacement=weight_displacement, signal=signal)
+    strokes = {k: prob.output(f"stroke{k}").T for k in limits}
     n = prob.n_nodes + 1
     peak = objective == "peak"
-    evalf = prob.function(prob.cost() if not peak else ca.mmax(ca.fabs(prob.acc)), ca.mmax(ca.fabs(stroke)),
-                          name="eval")
+    evalf = prob.function(prob.cost() if not peak else ca.mmax(ca.fabs(prob.acc)),
+                          *[ca.mmax(ca.fabs(r)) for r in strokes.values()], name="eval")
     th0 = np.ones(len(names))
     x0 = np.append(th0, float(evalf(th0)[0])) if peak else th0
     lbx = np.full(len(x0), 0.01 if not optimise_k1 else 0.1)
     ubx = np.full(len(x0), 10.0)
     if peak:
         lbx[-1], ubx[-1] = 0.0, np.inf
-    g = [stroke * prob.parameter("inv_stroke_limit", 1.0 / stroke_limit)]
+    g = [row * prob.parameter(f"inv_stroke_limit{k}", 1.0 / limits[k]) for k, row in strokes.items()]
     setup_s = time.perf_counter() - t_call
-    x, status, ok, iters, timings = _solve(f"damping_{objective}", prob, g, [-np.ones(n)], [np.ones(n)], x0,
-                                           lbx, ubx, peak=peak, max_iter=max_iter, tol=tol,
-                                           print_level=5 if verbose else 0, jit=jit)
+    x, status, ok, iters, timings = _solve(f"damping_{objective}" if model == "passive" else
+                                           f"damping_{generated}_{objective}", prob, g, [-np.ones(n)] * len(g),
+                                           [np.ones(n)] * len(g), x0, lbx, ubx, peak=peak, max_iter=max_iter,
+                                           tol=tol, print_level=5 if verbose else 0, jit=jit)
     t_eval = time.perf_counter()
     th = x[:len(names)]
-    J, smax = (float(v) for v in evalf(th))
+    J, *smax = (float(v) for v in evalf(th))
     values = dict(zip(names, (th * scale).tolist()))
     ref = {"initial": float(evalf(th0)[0])}
     timings.update(setup_s=setup_s, evaluate_s=time.perf_counter() - t_eval)
-    res = OptimisationResult(values, J, ref, {"peak_stroke_m": smax, "stroke_limit_m": stroke_limit}, status, ok,
+    if model == "passive":
+        cons = {"peak_stroke_m": smax[0], "stroke_limit_m": stroke_limit}
+        settings = _settings(prob, block)
+    else:
+        cons = {"peak_stroke_m": {k[1:]: v for k, v in zip(limits, smax)},
+                "stroke_limit_m": {k[1:]: v for k, v in limits.items()}}
+        settings = {**_settings(prob, block), "model": m.alias, "signal": signal}
+    res = OptimisationResult(values, J, ref, cons, status, ok,
                              iters, time.perf_counter() - t_call, objective, start=dict(zip(names, scale.tolist())),
-                             timings=timings, settings=_settings(prob, block))
+                             timings=timings, settings=settings)
     if not ok:
         raise OptimisationError(f"IPOPT did not converge for optimise_damping(objective={objective!r}): status "
                                 f"{status!r} after {iters} iterations (best point {values}, objective {J:.6g})",

@@ -14,6 +14,8 @@ parameter set of the same structure (see :mod:`.nlpcache`).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import casadi as ca
 import numpy as np
 
@@ -38,8 +40,10 @@ class ShootingProblem:
         Parameter names optimised.
     scale : array_like, shape (nθ,)
         Value of each decision parameter at θ = 1.
-    runway : RunwayInput
-        Input under the tyre.
+    runway : RunwayInput or Mapping
+        Input under the tyre, or ground-input name → profile for a multi-gear model (e.g.
+        :func:`sim.aircraft.gear_runways`: ``{"y_nose": ..., "y_main": ...}``; the rate input
+        ``<name>_dot`` follows from the profile).  Other inputs are 0.
     t_end : float
         Run length [s].
     h : float
@@ -54,6 +58,11 @@ class ShootingProblem:
         ``w_d`` of the weighted objective.
     margin : float
         Stability margin σ [1/s] of :meth:`routh`.
+    signal : dict, optional
+        The acceleration a(t) the objectives integrate, as output name → weight (a linear
+        combination of model outputs, e.g. ``{"body_acceleration": 1, "pitch_acceleration": 10.4}``
+        for the vertical acceleration of a fuselage station 10.4 m ahead of the CG).  Default
+        ``{"body_acceleration": 1.0}`` (z1'').
 
     Attributes
     ----------
@@ -61,14 +70,16 @@ class ShootingProblem:
         Decision variables.
     X : casadi.MX, shape (nx + 1, n_nodes + 1)
         States and the running-cost quadrature at the nodes.
-    Y : casadi.MX, shape (ny, n_nodes + 1)
-        Model outputs at the nodes.
+    Y : casadi.MX, shape (ny (+ 1), n_nodes + 1)
+        Model outputs at the nodes (then the objective signal a(t) when it is not z1'').
+    acc : casadi.MX, shape (1, n_nodes + 1)
+        The objective signal a(t) at the nodes.
     t_nodes : numpy.ndarray, shape (n_nodes + 1,)
         Node times [s].
     """
 
     def __init__(self, generated, params, decision, scale, runway, *, t_end=10.0, h=0.5e-3, block=4,
-                 objective="ise", weight_displacement=1.0, margin=0.0):
+                 objective="ise", weight_displacement=1.0, margin=0.0, signal=None):
         if objective not in OBJECTIVES:
             raise InputError(f"unknown objective {objective!r}; expected one of {', '.join(OBJECTIVES)}")
         self.mod = load_module(generated)
@@ -77,7 +88,12 @@ class ShootingProblem:
         self.names, self.decision = names, tuple(decision)
         self.scale = np.asarray(scale, float)
         self.outputs = [n for n, _, _ in self.mod.OUTPUTS]
-        nx = self.nx = len(self.mod.STATES)
+        self.signal = dict(signal or {"body_acceleration": 1.0})
+        unknown = sorted(set(self.signal) - set(self.outputs))
+        if unknown:
+            raise InputError(f"signal output(s) {', '.join(map(repr, unknown))} not in model {generated!r}; "
+                             f"expected some of {', '.join(self.outputs)}")
+        self.nx = len(self.mod.STATES)
         n_steps = round(t_end / h)
         if abs(n_steps * h - t_end) > 1e-9 or n_steps % block:
             raise InputError(f"t_end = {t_end} s must be a whole number of blocks of {block} x h = {h} s")
@@ -105,10 +121,9 @@ class ShootingProblem:
         t = ca.SX.sym("t")
         p = ca.SX.sym("p", len(self.names))
         wd = ca.SX.sym("wd")
-        y, yd = runway.expr(t)
-        u = ca.vertcat(*[{"y": y, "y_dot": yd}.get(n, 0) for n, _, _ in self.mod.INPUTS])
+        u = ca.vertcat(*[_ground_inputs(runway, t).get(n, 0) for n, _, _ in self.mod.INPUTS])
         res = f(t, x[:nx], u, p)
-        acc = res[1 + self.outputs.index("body_acceleration")]
+        acc = sum(w * res[1 + self.outputs.index(n)] for n, w in self.signal.items())
         run = acc ** 2
         if objective == "weighted":
             run = run + wd * x[0] ** 2
@@ -122,7 +137,10 @@ class ShootingProblem:
             k4 = ode(ti + h, xk + h * k3, p, wd)
             xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         step = ca.Function("rk4_block", [x, t, p, wd], [xk])
-        out_fun = ca.Function("outs", [t, x, p], [ca.vertcat(*res[1:])])
+        # a signal other than z1'' is appended to the outputs (z1'' alone keeps the graph, and the
+        # content hash of compiled NLPs, of the single-output-signal problems)
+        self._extra_signal = self.signal != {"body_acceleration": 1.0}
+        out_fun = ca.Function("outs", [t, x, p], [ca.vertcat(*res[1:], *([acc] if self._extra_signal else []))])
         pv, w = self.pvec, self._p_sym["w_disp"]
         X = step.mapaccum("rk4_grid", N)(ca.DM.zeros(nx + 1), ca.DM(self.t_nodes[:-1]).T,
                                          ca.repmat(pv, 1, N), ca.repmat(w, 1, N))
@@ -130,7 +148,7 @@ class ShootingProblem:
         self.X = X
         self.Y = out_fun.map(N + 1)(ca.DM(self.t_nodes).T, X, ca.repmat(pv, 1, N + 1))
         self.ise = X[nx, -1]
-        self.acc = self.output("body_acceleration")
+        self.acc = self.Y[-1, :] if self._extra_signal else self.output("body_acceleration")
 
     def parameters(self) -> tuple[ca.MX, np.ndarray]:
         """The symbolic problem-parameter vector and its values.
@@ -190,11 +208,27 @@ class ShootingProblem:
         return routh_first_column(charpoly(A))
 
 
+def _ground_inputs(runway, t) -> dict:
+    """Input name → CasADi expression of the runway profile(s) at time ``t``."""
+    if isinstance(runway, Mapping):
+        out = {}
+        for name, profile in runway.items():
+            out[name], out[f"{name}_dot"] = profile.expr(t)
+        return out
+    y, yd = runway.expr(t)
+    return {"y": y, "y_dot": yd}
+
+
+def _is_gain(name: str) -> bool:
+    """``Kp``, ``Ki``, ``Kd`` or a per-gear gain ``Kp_<gear>`` ..."""
+    return name in ("Kp", "Ki", "Kd") or name.startswith(("Kp_", "Ki_", "Kd_"))
+
+
 def _body_frequency(mod, params) -> float:
     """|λ| [rad/s] of the slowest oscillatory pole of the loop with zero gains."""
     names = [n for n, _, _ in mod.PARAMETERS]
     p = np.array([getattr(params, n) for n in names])
-    p = np.where(np.isin(names, ["Kp", "Ki", "Kd"]), 0.0, p)
+    p = np.where([_is_gain(n) for n in names], 0.0, p)
     A = np.array(mod.build_jacobians()(np.zeros(len(mod.STATES)), np.zeros(len(mod.INPUTS)), p)[0])
     lam = np.linalg.eigvals(A)
     osc = lam[np.abs(lam.imag) > 1e-6]

@@ -5,11 +5,12 @@ uses the generated code.
 """
 
 from .modes import AircraftMode, aircraft_modes
-from .params import AircraftParams, FullParams, PitchParams, params_class_for
+from .params import AircraftParams, FullParams, PitchActiveParams, PitchParams, params_class_for
 from .response import gear_loads, station_acceleration, station_accelerations
 from .runway import GearRunways, gear_delays, gear_runways
 from .static import static_gear_loads
 
-__all__ = ["AircraftMode", "AircraftParams", "FullParams", "GearRunways", "PitchParams", "aircraft_modes",
+__all__ = ["AircraftMode", "AircraftParams", "FullParams", "GearRunways", "PitchActiveParams", "PitchParams",
+           "aircraft_modes",
            "gear_delays", "gear_loads", "gear_runways", "params_class_for", "static_gear_loads",
            "station_acceleration", "station_accelerations"]

@@ -4,7 +4,9 @@ Eigenvalues of the linear state matrix as in SPEC §5 (ωn = |λ|, damped freque
 ζ = −Re λ/|λ|).  Each mode is named after the coordinate that holds the largest
 share of the mode's kinetic energy, ``m_j |v_j|²`` over the coordinate part v of the
 eigenvector (inertia-weighted, so metres and radians compare): ``z1`` → heave, ``theta`` →
-pitch, ``phi`` → roll, ``z2_<g>`` → wheel hop of gear g.
+pitch, ``phi`` → roll, ``z2_<g>`` → wheel hop of gear g; an eigenvector that does not move the coordinates (an
+actuator or controller state of an active gear, e.g. the jack's integrator at zero gains) is an
+``"actuator"`` mode.
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ class AircraftMode:
     Attributes
     ----------
     kind : str
-        ``"heave"``, ``"pitch"``, ``"roll"`` or ``"wheel hop"``.
+        ``"heave"``, ``"pitch"``, ``"roll"``, ``"wheel hop"`` or ``"actuator"``.
     gear : str or None
         The gear(s) of a wheel-hop mode (``"left+right"`` when two wheels share it equally).
     eigenvalues : tuple of complex
@@ -138,6 +140,10 @@ def aircraft_modes(model, params=None) -> list[AircraftMode]:
     for k, v in enumerate(lam):
         q = vec[:nq, k]
         energy = inertia * np.abs(q) ** 2
+        if energy.sum() <= 1e-20 * float(inertia.max()):
+            # an actuator/controller state that does not move the airframe (e.g. a jack integrator)
+            out.append(AircraftMode("actuator", None, (complex(v),), {cc: 0.0 for cc in coords}))
+            continue
         shares = energy / energy.sum()
         kind, gear = _label(coords, shares)
         share_map = {cc: float(s) for cc, s in zip(coords, shares)}

@@ -145,8 +145,10 @@ class FullParams(AircraftParams):
 
 
 def _rule(name: str) -> str:
-    if name.startswith(("x_", "y_", "xg_", "yg_")):
+    if name.startswith(("x_", "y_", "xg_", "yg_", "w_bd_", "w_bv_", "w_st_", "w_sv_")):
         return "finite"
+    if name.startswith(("Kp_", "Ki_", "Kd_")):
+        return ">= 0"
     return "> 0"
 
 
@@ -183,3 +185,22 @@ def params_class_for(module) -> type[AircraftParams]:
     cls.REFERENCE_GEAR = info["reference_gear"]
     cls.__doc__ = f"Parameters of {module.NAME} (defaults from its description)."
     return cls
+
+
+def _bundled_class(generated: str, doc: str) -> type[AircraftParams]:
+    from ..loader import load_module
+
+    cls = params_class_for(load_module(generated))
+    cls.__doc__ = doc
+    return cls
+
+
+#: active pitch-plane aircraft (derive/models/aircraft/pitch_active.toml): the pitch aircraft with a
+#: servo-hydraulic series jack and a PID per gear (gains Kp_<g>, Ki_<g>, Kd_<g>, default 0 = passive)
+PitchActiveParams = _bundled_class(
+    "aircraft_pitch_active",
+    """Active pitch-plane aircraft: :class:`PitchParams` + a servo jack and PID per gear (defaults from
+    ``derive/models/aircraft/pitch_active.toml``; jack area Aj_<g> and valve width w_v_<g> scaled from the
+    quarter gear by the gear's static load, ms_<g> the static mass share, shared hydraulic supply of SPEC
+    §3.3; gains Kp_<g>, Ki_<g>, Kd_<g> default 0, i.e. the passive aircraft; feedback weights w_bd_<g> ...
+    select each gear's measured signal at its attachment point).""")

@@ -1,0 +1,102 @@
+"""Active gears on the pitch aircraft (issue 7): servo jack + PID per gear at the attachment point,
+and strut-damping optimisation on the aircraft (reusing the quarter's RK4 shooting/IPOPT machinery)."""
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from sim import Model, simulate
+from sim.active.optimise import optimise_damping, station_signal
+from sim.active.shooting import ShootingProblem
+from sim.aircraft import PitchActiveParams, PitchParams, gear_runways
+from sim.runway import Bump
+
+GAINS = {"Kp_nose": 7.4e-3, "Ki_nose": 1.4e-2, "Kd_nose": 9.6e-4,      # half the quarter ZN gains
+         "Kp_main": 7.4e-3, "Ki_main": 1.4e-2, "Kd_main": 9.6e-4}
+
+
+def _run(model, p, t_end=3.0):
+    return simulate(model, p, runway=gear_runways(p, Bump(0.10)), t_end=t_end, substeps=4)
+
+
+def test_zero_gains_reproduce_the_passive_pitch_aircraft():
+    ra, rp = _run("pitch_active", PitchActiveParams()), _run("pitch", PitchParams())
+    ma, mp = ra.metrics().to_dict(), rp.metrics().to_dict()
+    for k, v in mp.items():
+        if v is None:
+            assert ma[k] is None, k
+        else:
+            assert ma[k] == pytest.approx(v, rel=1e-12, abs=1e-15), f"{k}: active {ma[k]} vs passive {v}"
+    for s in ("z1", "theta", "z2_nose", "z2_main"):
+        assert np.max(np.abs(ra[s] - rp[s])) <= 1e-12 * np.max(np.abs(rp[s])), s
+    assert np.max(np.abs(ra["d_nose"])) == 0.0 and np.max(np.abs(ra["xv_main"])) == 0.0
+
+
+def test_pid_measures_the_body_point_above_its_gear():
+    p = PitchActiveParams().replace(**GAINS)
+    r = _run("pitch_active", p)
+    for g in ("nose", "main"):
+        # small-angle kinematics written here: z_P = z1 + (x_g - x_cg) theta
+        zp = r["z1"] + (getattr(p, f"xg_{g}") - p.x_cg) * r["theta"]
+        assert np.max(np.abs(r[f"measured_{g}"] - zp)) < 1e-12, g
+        assert np.max(np.abs(r[f"spool_{g}"])) > 1e-6, f"{g}: the PID must move the spool"
+    # the jack carries the strut force: (Pj - Pj0) Aj = k1 s + c1 s' (series compression incl. d)
+    f = r["actuator_force_main"]
+    assert np.max(np.abs(f - r["strut_force_main"])) < 1e-6 * np.max(np.abs(f))
+
+
+def test_closed_loop_linearises_and_is_stable_with_half_zn_gains():
+    m = Model("pitch_active")
+    p = PitchActiveParams().replace(**GAINS)
+    A, _ = m.linearise(p)
+    # independent check: central differences of the dynamics at rest
+    f, pv = m.dynamics, m.parameter_vector(p)
+    nx, nu = len(m.state_names), len(m.input_names)
+    eps = 1e-7
+    Afd = np.column_stack([(np.array(f(0, eps * e, np.zeros(nu), pv)[0]) - np.array(f(0, -eps * e, np.zeros(nu), pv)[0]))
+                           .ravel() / (2 * eps) for e in np.eye(nx)])
+    assert np.max(np.abs(A - Afd)) < 1e-5 * np.max(np.abs(A))
+    lam = np.linalg.eigvals(A)
+    assert lam.real.max() < -0.1, f"slowest closed-loop pole {lam[np.argmax(lam.real)]} should have Re < -0.1 1/s"
+    # the quarter's full ZN gains on both gears couple through pitch into a slightly unstable loop
+    lam_zn = np.linalg.eigvals(m.linearise(p.replace(**{k: 2 * v for k, v in GAINS.items()}))[0])
+    assert lam_zn.real.max() > 0
+
+
+def test_station_signal_is_the_small_angle_acceleration():
+    p = PitchParams()
+    assert station_signal(p, "cockpit") == {"body_acceleration": 1.0, "pitch_acceleration": pytest.approx(11.5 - 1.08)}
+    assert station_signal(p) == {"body_acceleration": 1.0}
+    with pytest.raises(Exception, match="unknown station 'galley'"):
+        station_signal(p, "galley")
+
+
+def test_damping_optimisation_on_the_pitch_aircraft():
+    limits = {"nose": 0.095, "main": 0.15}
+    r = optimise_damping(model="pitch", station="cockpit", t_end=3.0, stroke_limit=limits)
+    assert r.success and r.status == "Solve_Succeeded"
+    assert r.objective < 0.95 * r.objective_reference["initial"], "must beat the default struts"
+    # independent re-simulation at the optimum on the same RK4 grid
+    p = PitchParams().replace(**r.values)
+    res = simulate("pitch", p, runway=gear_runways(p, Bump(0.10)), t_end=3.0, dt=2e-3, method="rk4", substeps=4)
+    az = res.outputs["body_acceleration"] + (11.5 - p.x_cg) * res.outputs["pitch_acceleration"]
+    ise = float(np.sum((az[1:] ** 2 + az[:-1] ** 2) / 2) * 2e-3)
+    assert ise == pytest.approx(r.objective, rel=5e-3), "objective vs re-simulation (trapezoid on 2 ms nodes)"
+    for g, lim in limits.items():
+        assert np.max(np.abs(res[f"stroke_{g}"])) <= lim * (1 + 1e-6), f"stroke limit of gear {g}"
+    assert np.max(np.abs(res["stroke_nose"])) > 0.99 * limits["nose"], "the nose limit should be active"
+
+
+def test_shooting_gradient_matches_central_differences_on_the_aircraft():
+    p = PitchParams()
+    names = ("c1_nose", "c1_main")
+    scale = np.array([p.c1_nose, p.c1_main])
+    prob = ShootingProblem("aircraft_pitch", p, names, scale, gear_runways(p, Bump(0.10)), t_end=1.6,
+                           signal=station_signal(p, "aft_cabin"))
+    J = prob.function(prob.cost(), name="J")
+    G = prob.function(ca.gradient(prob.cost(), prob.theta), name="G")
+    th = np.array([1.2, 0.8])
+    g = np.array(G(th)).ravel()
+    d = 1e-5
+    fd = np.array([(float(J(th + d * e)) - float(J(th - d * e))) / (2 * d) for e in np.eye(2)])
+    assert np.allclose(g, fd, rtol=1e-5, atol=1e-9 * abs(float(J(th)))), f"AD {g} vs FD {fd}"
