@@ -18,7 +18,7 @@ from ..actuators import ServoJack, xv_max
 from ..controllers import PID
 from ..description import ModelDescription, Output
 from ..elements import ForceActuator
-from ..kinematics import Body, Kinematics, Point
+from ..kinematics import Kinematics, Point
 from .quarter import BODY, WHEEL, Fa_max, c1, k1, m1, quarter_outputs, strut_and_tyre, tau_a
 
 _KIN = Kinematics((BODY, WHEEL))

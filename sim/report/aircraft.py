@@ -39,7 +39,12 @@ def _figure(r, p, delay, path):
 
 def section(ctx) -> str:
     """Static gear loads and modes of ``pitch`` and ``full``, and the pitch model's bump response."""
-    from ..aircraft import aircraft_modes, gear_runways, static_gear_loads, station_accelerations
+    from ..aircraft import (
+        aircraft_modes,
+        gear_runways,
+        static_gear_loads,
+        station_accelerations,
+    )
     from ..runway import Bump
     from ..simulate import get_model, simulate
 
