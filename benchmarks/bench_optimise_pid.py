@@ -18,6 +18,7 @@ compared on equal terms.  Usage: ``python benchmarks/bench_optimise_pid.py [--ma
 from __future__ import annotations
 
 import argparse
+import os
 import math
 import time
 
@@ -108,6 +109,22 @@ def main(argv=None) -> int:
     from sim.active.optimise import optimise_pid
     from sim.active.ziegler_nichols import ziegler_nichols
 
+    # cold: an empty compiled-library cache, as on a fresh CI machine (SPEC target: <= 30 s)
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as cold_cache:
+        old = os.environ.get("LANDING_GEAR_CACHE")
+        os.environ["LANDING_GEAR_CACHE"] = cold_cache
+        try:
+            t0 = time.perf_counter()
+            r_cold = optimise_pid()
+            t_cold = time.perf_counter() - t0
+        finally:
+            if old is None:
+                os.environ.pop("LANDING_GEAR_CACHE")
+            else:
+                os.environ["LANDING_GEAR_CACHE"] = old
+    print(f"optimise_pid cold (empty cache): {t_cold:.1f} s total, timings {r_cold.timings}, {r_cold.status}")
     t0 = time.perf_counter()
     r = optimise_pid()
     t_ipopt = time.perf_counter() - t0
