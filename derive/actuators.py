@@ -114,10 +114,13 @@ def solve_flow() -> tuple[dict, dict]:
         # the physical root has the sign of a (checked at a sample point)
         sample = {ap: sp.Rational(3, 7), Dp: sp.Rational(5, 2), bp: sp.Rational(2, 3)}
         phys = [r for r in roots if sp.sign(r.subs(sample)) == sign]
-        assert len(phys) == 1, f"{branch}: expected one root of sign {sign}, got {roots}"
+        if len(phys) != 1:
+            raise ArithmeticError(f"{branch}: expected one root of sign {sign}, got {roots}")
         u = form.subs({a: aa, D: Dp, b: bp})
-        assert sp.simplify(sp.radsimp(u - phys[0])) == 0, f"{branch}: explicit flow differs from {phys[0]}"
-        assert sp.simplify(u ** 2 - aa ** 2 * drop_p.subs(Q, u)) == 0, f"{branch}: implicit residual != 0"
+        if sp.simplify(sp.radsimp(u - phys[0])) != 0:
+            raise ArithmeticError(f"{branch}: explicit flow {u} differs from the root {phys[0]}")
+        if sp.simplify(u ** 2 - aa ** 2 * drop_p.subs(Q, u)) != 0:
+            raise ArithmeticError(f"{branch}: explicit flow does not satisfy the implicit flow equation")
     return flows, {"a": a, "Delta": D, "beta": b}
 
 

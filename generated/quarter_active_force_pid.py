@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force_pid
-# derivation-sha256: 0ff78544bcd3bc8328729999ce34ce7228380bec6a1140b222e2601385c102ca
+# derivation-sha256: 8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
 """Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4).
 
@@ -59,7 +59,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force_pid'
 TITLE = 'Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4)'
-DERIVATION_SHA256 = '0ff78544bcd3bc8328729999ce34ce7228380bec6a1140b222e2601385c102ca'
+DERIVATION_SHA256 = '8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')

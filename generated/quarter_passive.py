@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_passive
-# derivation-sha256: 0ff78544bcd3bc8328729999ce34ce7228380bec6a1140b222e2601385c102ca
+# derivation-sha256: 8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
 """Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3).
 
@@ -41,7 +41,7 @@ import casadi as ca
 
 NAME = 'quarter_passive'
 TITLE = 'Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3)'
-DERIVATION_SHA256 = '0ff78544bcd3bc8328729999ce34ce7228380bec6a1140b222e2601385c102ca'
+DERIVATION_SHA256 = '8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
