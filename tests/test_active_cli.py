@@ -27,7 +27,8 @@ def test_active_run_matches_api_and_reports_hydraulics(capsys):
     assert set(d["metrics"]) == METRIC_KEYS, "the metrics key keeps exactly the seven SPEC §5 names"
     r = simulate("active", runway=Bump(0.10), t_end=10.0, **GAINS)
     for k, v in r.metrics().to_dict().items():
-        assert d["metrics"][k] == pytest.approx(v, rel=1e-12), k
+        # settling time is None ("did not settle") for this lightly damped closed loop in 10 s
+        assert d["metrics"][k] == (None if v is None else pytest.approx(v, rel=1e-12)), k
     assert d["parameters"]["Kp"] == 0.0028 and d["parameters"]["w_bd"] == 1.0
     q, xv = r.outputs["jack_flow"], r.outputs["spool"]
     h = d["hydraulics"]
