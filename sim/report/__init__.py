@@ -48,11 +48,11 @@ def _sections():
         ("parameters", "Parameters and their sources", model.parameters),
         ("parametric", "Parametric study of the passive gear (seed §3.4)", parametric.section),
         ("active", "Passive vs active gear: Ziegler–Nichols and optimised PID (seed §3.9–3.10)", active.section),
-        ("random_runway", "Random-runway statistics of the passive gear (issue 5)", random_runway.section),
+        ("drop", "Landing impact: drop test, metering-pin optimisation, static equilibrium (SPEC §3.5)",
+         _drop_section),
+        ("random_runway", "Random-runway statistics of the passive gear (SPEC §4, §6)", random_runway.section),
         ("aircraft", "Pitch-plane and full aircraft: static gear loads, modes, bump response (SPEC §3.6)",
          aircraft.section),
-        ("drop", "Landing impact: drop test, metering-pin optimisation, static equilibrium (SPEC §3.5, issue 4)",
-         _drop_section),
     ]
 
 
