@@ -86,3 +86,14 @@ def test_reported_stability_matches_eigenvalues(result):
 
     lam = closed_loop_eigenvalues(active_params("servo", Kp=result.kp, Ki=result.ki, Kd=result.kd))
     assert result.constraints["max_real_eigenvalue_1_s"] == pytest.approx(lam.real.max(), abs=1e-9)
+
+
+def test_infeasible_constraints_are_reported_not_presented_as_success():
+    """A stroke limit no gain can meet: IPOPT fails and the error carries its status and best point."""
+    from sim.errors import OptimisationError
+
+    with pytest.raises(OptimisationError, match="IPOPT did not converge") as info:
+        optimise_pid(stroke_limit=0.001, max_iter=15)
+    err = info.value
+    assert err.status and err.status != "Solve_Succeeded", err.status
+    assert err.best is not None, "the best point must be reported"
