@@ -13,7 +13,7 @@ import pytest
 from sim.cli import main
 from sim.errors import InputError
 from sim.oleo.drop import drop_test
-from sim.oleo.nlp_library import compiled_nlpsol
+from sim.nlpsol_cache import compiled_nlpsol
 from sim.oleo.params import OleoParams
 from sim.oleo.pin import optimise_pin
 from test_drop_test import scipy_drop
@@ -88,7 +88,7 @@ def test_compiled_nlp_is_cached_and_matches_the_interpreted_solver(tmp_path, mon
     s2, i2 = compiled_nlpsol("toy", nlp, opts)
     s3, i3 = compiled_nlpsol("toy", nlp, opts, compile=False)
     assert (i1["cache"], i2["cache"], i3["cache"]) == ("miss", "hit", "off")
-    assert len(list(tmp_path.glob("pinnlp_toy_*.so"))) == 1
+    assert len(list(tmp_path.glob("nlp_toy_*.so"))) == 1
     xs = [np.array(s(**args)["x"]).ravel() for s in (s1, s2, s3)]
     # Rosenbrock with x0 + x1 <= 1.5: the unconstrained optimum (1, 1) is cut off; all three agree
     np.testing.assert_allclose(xs[0], xs[2], atol=1e-6)

@@ -3,7 +3,7 @@
 The simulation is the RK4 single-shooting graph of :class:`~.shooting.ShootingProblem`; CasADi's
 algorithmic differentiation of it gives the exact gradient of the discrete objective (reverse
 mode) and the exact constraint Jacobian (forward mode); IPOPT uses them with a limited-memory
-Hessian.  The NLP functions are compiled to C once and cached on disk (:mod:`.nlpcache`).
+Hessian.  The NLP functions are compiled to C once and cached on disk (:mod:`sim.nlpsol_cache`).
 
 Decision variables are the gains scaled by the Ziegler–Nichols gains (θ = K / K_ZN ≥ 0, IPOPT
 starts at θ = 1).  Constraints, each a real inequality in the NLP:
@@ -35,7 +35,7 @@ import numpy as np
 
 from ..errors import InputError, OptimisationError
 from ..runway import Bump
-from .nlpcache import cached_nlpsol
+from ..nlpsol_cache import compiled_nlpsol
 from .params import active_params, closed_loop_eigenvalues
 from .shooting import OBJECTIVES, ROUTH_OMEGA0, ShootingProblem, charpoly, routh_first_column  # noqa: F401
 
@@ -140,7 +140,7 @@ def _solve(name, prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, peak,
     opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.max_iter": max_iter, "ipopt.tol": tol,
             "ipopt.acceptable_tol": 1e3 * tol, "ipopt.print_level": print_level, "print_time": False,
             "ipopt.sb": "yes", "ipopt.mu_strategy": "adaptive", "ipopt.nlp_scaling_method": "gradient-based"}
-    solver, info = cached_nlpsol(name, {"x": xvar, "p": p, "f": f, "g": ca.vertcat(*g_list)}, opts, compile=jit)
+    solver, info = compiled_nlpsol(name, {"x": xvar, "p": p, "f": f, "g": ca.vertcat(*g_list)}, opts, compile=jit)
     t0 = time.perf_counter()
     sol = solver(x0=x0, p=pval, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
     solve_s = time.perf_counter() - t0

@@ -9,7 +9,7 @@ the discrete objective and constraints.
 Every number that is not structure — the base parameter values, the scale of each decision
 variable, the Routh stability margin and the weight of the weighted objective — is a symbolic
 *problem parameter* (:meth:`ShootingProblem.parameters`), so one compiled NLP serves every
-parameter set of the same structure (see :mod:`.nlpcache`).
+parameter set of the same structure (see :mod:`sim.nlpsol_cache`).
 """
 
 from __future__ import annotations

@@ -22,7 +22,7 @@ between instants) and the profile wiggles; with it the optimum is a smooth, sing
 profile whose peak force is within ~3 % of the unregularised one.
 
 Speed: the NLP functions are compiled to C and cached on disk by content hash
-(:mod:`.nlp_library`); every number (gear parameters, sink speed, scales, weight, limits) is an
+(:mod:`sim.nlpsol_cache`); every number (gear parameters, sink speed, scales, weight, limits) is an
 NLP parameter, so one library serves every case of a given horizon and step.  Cold (compile
 included) the default case takes ~10–15 s on one core; warm ~5 s.
 
@@ -41,7 +41,7 @@ import numpy as np
 
 from ..errors import InputError, OptimisationError
 from .drop import DropResult, drop_test, nonlinear_model
-from .nlp_library import compiled_nlpsol
+from ..nlpsol_cache import compiled_nlpsol
 from .params import PIN_KNOTS, OleoParams
 
 #: mechanical states integrated by the shooting chain (z1, z2, z1', z2')
@@ -256,7 +256,8 @@ def optimise_pin(params: OleoParams | None = None, *, sink_speed: float = 3.05, 
     opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.tol": 1e-8, "ipopt.acceptable_tol": 1e-6,
             "ipopt.max_iter": int(max_iter), "ipopt.print_level": 5 if verbose else 0, "print_time": bool(verbose),
             "ipopt.sb": "yes", "calc_lam_p": False}
-    solver, info = compiled_nlpsol(f"pin_{n_steps}", _pin_nlp(float(step), n_steps), opts, compile=compile)
+    solver, info = compiled_nlpsol(f"pin_{n_steps}", _pin_nlp(float(step), n_steps), opts, compile=compile,
+                                   max_num_dir=1)
     if verbose:
         print(f"optimise_pin: compiled NLP library {info['cache']} ({info['library']})")
     p_nlp = np.concatenate([m.parameter_vector(base), [sink_speed, ao_ref, f0, curvature_weight]])

@@ -5,7 +5,7 @@ keys a shared library on the sha256 of the serialised NLP Function (with the Cas
 compiler flags and the AD batch width), generates the C code of the NLP oracle and of every
 derivative function IPOPT calls (``nlp_f``, ``nlp_g``, ``nlp_grad_f``, ``nlp_jac_g``,
 ``nlp_grad``) with :class:`casadi.CodeGenerator`, compiles it into
-``<cache>/pinnlp_<name>_<hash>.so`` (the cache folder of :mod:`sim.compiled`:
+``<cache>/nlp_<name>_<hash>.so`` (the cache folder of :mod:`sim.compiled`:
 ``$LANDING_GEAR_CACHE`` or ``~/.cache/landing-gear``) and builds the solver on that library
 (``nlpsol(name, "ipopt", "lib.so")``).  A later call, in any process, with the same graph loads the
 library without compiling.  Values that change between calls (parameters, scales, limits) must be
@@ -13,7 +13,9 @@ NLP parameters ``p`` so that they do not change the hash.
 
 ``max_num_dir`` is the number of AD directions CasADi evaluates together: 1 makes the C code of
 a long shooting chain several times shorter (it compiles in ~6 s instead of ~25 s at -O1 for the
-metering-pin problem) at a modest cost in evaluation speed.
+metering-pin problem) at a modest cost in evaluation speed; None keeps CasADi's default (used by
+the PID optimisation, whose solve is faster that way).  Used by :func:`sim.active.optimise_pid`,
+:func:`sim.active.optimise_damping` and :func:`sim.oleo.optimise_pin`.
 """
 
 from __future__ import annotations
@@ -27,14 +29,15 @@ from pathlib import Path
 
 import casadi as ca
 
-from ..compiled import cache_dir, compiler
-from ..errors import LandingGearError
+from .compiled import cache_dir, compiler
+from .errors import LandingGearError
 
-#: C compiler flags of the NLP libraries
+#: C compiler flags of the NLP libraries (-O1: ~15 s to compile the default PID problem, 4 s to
+#: solve; -O0 compiles in 7 s but solves in 12 s)
 FLAGS = ("-O1",)
 
 
-def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int = 1) -> Path:
+def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int | None = None) -> Path:
     """Cache path of the compiled library of ``oracle`` (content hash of the serialised graph).
 
     Parameters
@@ -45,8 +48,8 @@ def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int =
         Library name prefix.
     flags : sequence of str
         Compiler flags (part of the key).
-    max_num_dir : int
-        CasADi derivative directions (part of the key).
+    max_num_dir : int or None
+        CasADi derivative directions (part of the key; None: CasADi's default).
 
     Returns
     -------
@@ -55,7 +58,7 @@ def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int =
     key = hashlib.sha256()
     for part in (ca.__version__, " ".join(flags), str(max_num_dir), oracle.serialize()):
         key.update(part.encode())
-    return cache_dir() / f"pinnlp_{name}_{key.hexdigest()[:24]}.so"
+    return cache_dir() / f"nlp_{name}_{key.hexdigest()[:24]}.so"
 
 
 def _compile(oracle: ca.Function, opts: dict, lib: Path, cc: str, flags) -> None:
@@ -76,7 +79,7 @@ def _compile(oracle: ca.Function, opts: dict, lib: Path, cc: str, flags) -> None
 
 
 def compiled_nlpsol(name: str, nlp: dict, opts: dict, *, compile: bool = True, flags=FLAGS,
-                    max_num_dir: int = 1):
+                    max_num_dir: int | None = None):
     """An IPOPT ``nlpsol`` on compiled, disk-cached NLP functions.
 
     Parameters
@@ -91,8 +94,8 @@ def compiled_nlpsol(name: str, nlp: dict, opts: dict, *, compile: bool = True, f
         False, or no C compiler found: CasADi's virtual machine (same results, much slower).
     flags : sequence of str
         C compiler flags.
-    max_num_dir : int
-        AD directions evaluated together (see the module docstring).
+    max_num_dir : int or None
+        AD directions evaluated together (see the module docstring; None: CasADi's default).
 
     Returns
     -------
@@ -108,7 +111,7 @@ def compiled_nlpsol(name: str, nlp: dict, opts: dict, *, compile: bool = True, f
         If the C compiler fails.
     """
     oracle = ca.Function("nlp", [nlp["x"], nlp["p"]], [nlp["f"], nlp["g"]], ["x", "p"], ["f", "g"],
-                         {"max_num_dir": max_num_dir})
+                         {} if max_num_dir is None else {"max_num_dir": max_num_dir})
     cc = compiler()
     if not compile or cc is None:
         return ca.nlpsol(name, "ipopt", oracle, opts), {"cache": "off", "compile_s": 0.0, "library": ""}
