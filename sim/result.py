@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 import csv
-import os
-import tempfile
+import io
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from . import comfort
+from .atomic import write_text
 from . import metrics as M
 
 
@@ -127,17 +127,13 @@ class SimulationResult:
         -------
         pathlib.Path
         """
-        path = Path(path)
         cols = self.columns()
         data = np.column_stack(list(cols.values()))
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-        with os.fdopen(fd, "w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(cols.keys())
-            w.writerows([[f"{v:.12g}" for v in row] for row in data])
-        os.replace(tmp, path)
-        return path
+        buf = io.StringIO()
+        w = csv.writer(buf)
+        w.writerow(cols.keys())
+        w.writerows([[f"{v:.12g}" for v in row] for row in data])
+        return write_text(path, buf.getvalue())
 
     def plot(self, signals=("body_acceleration", "z1", "stroke"), *, fig=None):
         """Plot selected series against time, one axis each.

@@ -10,13 +10,12 @@ displacement against time, three curves each.
 from __future__ import annotations
 
 import csv
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from tqdm import tqdm
 
+from .atomic import write_text
 from .figures import save
 from .params import QuarterParams
 from .plotting import LABELS
@@ -103,12 +102,6 @@ class StudyResult:
     files: list = field(default_factory=list)
 
 
-def _write_text(path: Path, text: str) -> Path:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-    with os.fdopen(fd, "w", newline="") as fh:
-        fh.write(text)
-    os.replace(tmp, path)
-    return path
 
 
 def _write_csv(path: Path, table: StudyTable) -> Path:
@@ -119,7 +112,7 @@ def _write_csv(path: Path, table: StudyTable) -> Path:
     w.writerow(["characteristic", *[f"{f:g}x {table.parameter}" for f in FACTORS]])
     for key, _ in ROWS:
         w.writerow([key, *["" if v is None else repr(float(v)) for v in table.values[key]]])
-    return _write_text(path, buf.getvalue())
+    return write_text(path, buf.getvalue())
 
 
 def figure(table: StudyTable, signal: str, number: str):
@@ -201,7 +194,7 @@ def parametric_study(params: QuarterParams | None = None, runway: RunwayInput | 
             t = tables[name]
             stem = f"table_{number.replace('.', '_')}"
             study.files.append(_write_csv(out / f"{stem}.csv", t))
-            study.files.append(_write_text(out / f"{stem}.md", t.markdown()))
+            study.files.append(write_text(out / f"{stem}.md", t.markdown()))
             for signal, number_f in (("body_acceleration", fig_a), ("z1", fig_d)):
                 path = out / f"figure_{number_f.replace('.', '_')}.png"
                 study.files.append(save(figure(t, signal, number_f), path))

@@ -18,11 +18,10 @@ from __future__ import annotations
 
 import csv
 import io
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..atomic import write_text
 from .. import metrics as M
 from ..errors import InputError
 from ..runway import Bump
@@ -168,12 +167,6 @@ class ActiveStudy:
         return fig
 
 
-def _write_text(path: Path, text: str) -> Path:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-    with os.fdopen(fd, "w", newline="") as fh:
-        fh.write(text)
-    os.replace(tmp, path)
-    return path
 
 
 def active_study(*, bump_height: float = 0.10, t_end: float = 10.0, dt: float = 1e-3, actuator: str = "servo",
@@ -227,8 +220,8 @@ def active_study(*, bump_height: float = 0.10, t_end: float = 10.0, dt: float = 
 
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
-        study.files.append(_write_text(out / "table_active.csv", study.csv_text()))
-        study.files.append(_write_text(out / "table_active.md", study.markdown()))
+        study.files.append(write_text(out / "table_active.csv", study.csv_text()))
+        study.files.append(write_text(out / "table_active.md", study.markdown()))
         for signal, (stem, _) in PLOTS.items():
             study.files.append(save(study.figure(signal), out / f"{stem}.png"))
     return study

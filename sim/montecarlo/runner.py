@@ -25,12 +25,12 @@ import io
 import json
 import math
 import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from ..atomic import write_text
 from ..errors import InputError
 from ..runway import RandomRunway
 from ..runway.psd import BAND, roughness_gd_n0
@@ -194,20 +194,6 @@ def _format_rows(config, start, stop, P, metrics, param_idx) -> str:
     return buf.getvalue()
 
 
-def _atomic_write(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", newline="") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def _read_chunk(path: Path, header: str, start: int, stop: int) -> str | None:
     """The chunk's data lines if the file is complete and consistent, else None."""
     try:
@@ -331,7 +317,7 @@ class MonteCarloResult:
         w.writerow(self.columns)
         for row in self.table:
             w.writerow([int(row[0]), int(row[1]), *(repr(float(v)) for v in row[2:])])
-        _atomic_write(path, buf.getvalue())
+        write_text(path, buf.getvalue())
         return path
 
 
@@ -550,7 +536,7 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
         def store(c, s, e, metrics):
             text = _format_rows(cfg, s, e, P[s:e], metrics, param_idx)
             if chunk_dir is not None:
-                _atomic_write(chunk_dir / f"chunk_{c:06d}.csv", header + "\n" + text)
+                write_text(chunk_dir / f"chunk_{c:06d}.csv", header + "\n" + text)
             done[c] = text
 
         from tqdm import tqdm
@@ -587,8 +573,8 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
                             "integrator": "cvodes" if stiff else "rk4",
                             "scheduler": scheduler, "workers": workers}, out)
     if out is not None:
-        _atomic_write(out / "samples.csv", header + "\n" + text)
-        _atomic_write(out / "summary.json", json.dumps(_json_clean(res.summary()), indent=2) + "\n")
+        write_text(out / "samples.csv", header + "\n" + text)
+        write_text(out / "summary.json", json.dumps(_json_clean(res.summary()), indent=2) + "\n")
     return res
 
 
@@ -623,5 +609,5 @@ def _prepare_out(out: Path, config: dict, digest: str) -> Path:
     for stale in chunk_dir.glob(".*.tmp"):  # leftovers of a killed writer
         stale.unlink()
     if not path.exists():
-        _atomic_write(path, json.dumps(manifest, indent=2) + "\n")
+        write_text(path, json.dumps(manifest, indent=2) + "\n")
     return chunk_dir

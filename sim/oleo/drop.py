@@ -301,22 +301,19 @@ class DropResult:
     def to_csv(self, path):
         """Write every time series and energy term to ``path`` (atomically)."""
         import csv
-        import os
-        import tempfile
-        from pathlib import Path
+        import io
+
+        from ..atomic import write_text
 
         cols = {"t": self.t, **self.states, **self.outputs,
                 **{f"energy_{k}": getattr(self.energy, k) for k in
                    ("kinetic_in", "gravity_work", "lift_work", "gas", "tyre", "stops")},
                 "energy_residual": self.energy.residual}
-        path = Path(path)
-        fd, tmp = tempfile.mkstemp(dir=path.parent or ".", suffix=".csv")
-        with os.fdopen(fd, "w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(list(cols))
-            w.writerows(np.column_stack(list(cols.values())).tolist())
-        os.replace(tmp, path)
-        return path
+        buf = io.StringIO()
+        w = csv.writer(buf)
+        w.writerow(list(cols))
+        w.writerows(np.column_stack(list(cols.values())).tolist())
+        return write_text(path, buf.getvalue())
 
     def plot(self, *, fig=None):
         """Force–stroke loop and time histories (stroke, forces, energy) as a matplotlib Figure."""

@@ -8,13 +8,13 @@ Markdown of its part of ``README.md``; a section whose capability is not availab
 
 from __future__ import annotations
 
-import os
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from tqdm import tqdm
+
+from ..atomic import write_text
 
 
 class SectionUnavailable(Exception):
@@ -107,8 +107,5 @@ def build_report(out="report", *, quick: bool = False, only=None, progress: bool
         except SectionUnavailable as why:
             parts += [f"## {title}", "", f"_Omitted: {why}_", ""]
     text = "\n".join(parts) + "\n"
-    fd, tmp = tempfile.mkstemp(dir=ctx.out, suffix=".md")
-    with os.fdopen(fd, "w") as fh:
-        fh.write(text)
-    os.replace(tmp, ctx.out / "README.md")
+    write_text(ctx.out / "README.md", text)
     return ctx
