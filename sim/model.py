@@ -197,6 +197,36 @@ class Model:
         xdot = np.array(self.dynamics(0.0, np.zeros(len(self.state_names)), np.zeros(len(self.input_names)), p)[0])
         return bool(np.all(np.abs(xdot) <= 1e-12))
 
+    def initial_state(self, params: P.ParameterGroup | None = None, ground: dict | None = None) -> np.ndarray:
+        """Default initial state of :func:`sim.simulate.simulate`.
+
+        x = 0 for every model (the rest point of the small-motion models, the touchdown
+        configuration of the nonlinear quarter gear), except an aircraft on oleo gears, which
+        starts from its solved static equilibrium at ``params.lam``
+        (:func:`sim.aircraft.equilibrium.aircraft_equilibrium`).
+
+        Parameters
+        ----------
+        params : ParameterGroup, optional
+        ground : dict, optional
+            Runway under each gear by ground input name (``y_<gear>``): an elevation [m] or a
+            :class:`~sim.runway.RunwayInput` (its elevation at t = 0 is used); default 0.
+
+        Returns
+        -------
+        numpy.ndarray, shape (nx,)
+        """
+        info = getattr(self.module, "EXTRA", {}).get("aircraft")
+        if info is not None and info.get("oleo"):
+            from .aircraft.equilibrium import aircraft_equilibrium
+
+            def elevation(v):
+                return float(v.sample(np.zeros(1))[0][0]) if hasattr(v, "sample") else float(v)
+
+            y0 = {g["name"]: elevation((ground or {}).get(f"y_{g['name']}", 0.0)) for g in info["gears"]}
+            return aircraft_equilibrium(self, self.params(params), ground=y0).x.copy()
+        return np.zeros(len(self.state_names))
+
     # linear analysis --------------------------------------------------------------------
     def linearise(self, params: P.ParameterGroup | None = None, x=None, u=None):
         """State-space matrices A = ∂f/∂x, B = ∂f/∂u at (x, u), default the rest state.

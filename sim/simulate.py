@@ -73,7 +73,8 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     dt : float
         Output interval [s], default 1e-3.
     x0 : array_like, shape (nx,), optional
-        Initial state (default rest, zeros).
+        Initial state (default :meth:`Model.initial_state`: zeros, the rest point of the
+        small-motion models; the static equilibrium at ``lam`` for an aircraft on oleo gears).
     inputs : dict, optional
         Constant values of non-runway inputs (e.g. an open-loop command ``u`` [N]).
     method : {"rk4", "cvodes"}, optional
@@ -125,7 +126,9 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
         raise InputError(f"runway must be a RunwayInput or a dict of them, got {type(runway).__name__}")
     constants = {k: float(v) for k, v in (inputs or {}).items()}
     nx = len(m.state_names)
-    x0 = np.zeros(nx) if x0 is None else np.asarray(x0, dtype=float).ravel()
+    if x0 is None:  # rest (x = 0), or the static equilibrium of an aircraft on oleo gears on the runway at t = 0
+        x0 = m.initial_state(prm, runway)
+    x0 = np.asarray(x0, dtype=float).ravel()
     if x0.shape != (nx,) or not np.all(np.isfinite(x0)):
         raise InputError(f"x0 must be {nx} finite values ({', '.join(m.state_names)}), got {x0!r}")
     method = method or m.default_integrator

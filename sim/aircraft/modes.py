@@ -7,6 +7,10 @@ eigenvector (inertia-weighted, so metres and radians compare): ``z1`` → heave,
 pitch, ``phi`` → roll, ``z2_<g>`` → wheel hop of gear g; an eigenvector that does not move the coordinates (an
 actuator or controller state of an active gear, e.g. the jack's integrator at zero gains) is an
 ``"actuator"`` mode.
+
+An aircraft on oleo gears (absolute coordinates with gravity, SPEC §3.5) is linearised at its
+solved static equilibrium at the parameters' lift ratio λ (:func:`sim.aircraft.equilibrium.linearise_aircraft`),
+without the states that are pure integrators (dissipation meters: nothing depends on them).
 """
 
 from __future__ import annotations
@@ -105,6 +109,9 @@ def aircraft_modes(model, params=None) -> list[AircraftMode]:
     paired within a class by the overlap of their eigenvectors into overdamped modes with
     ωn = √(λ1 λ2) and ζ = −(λ1 + λ2)/(2 ωn) > 1.
 
+    A model on oleo gears is linearised at its static equilibrium at ``params.lam`` (lift ratio;
+    ``lam = 0`` puts the full weight on the gears) instead of at x = 0.
+
     Parameters
     ----------
     model : str or sim.model.Model
@@ -119,7 +126,9 @@ def aircraft_modes(model, params=None) -> list[AircraftMode]:
     Raises
     ------
     InputError
-        For a model that is not a linear aircraft model (oleo gears have no rest state at zero).
+        For a model that is not an aircraft model.
+    IntegrationError
+        For oleo gears whose static equilibrium cannot be solved (e.g. λ > 1: no tyre in contact).
     """
     from ..simulate import get_model
 
@@ -127,11 +136,13 @@ def aircraft_modes(model, params=None) -> list[AircraftMode]:
     info = getattr(m.module, "EXTRA", {}).get("aircraft")
     if info is None:
         raise InputError(f"model {m.alias!r} is not an aircraft model (no pitch/roll coordinates)")
-    if info["oleo"]:
-        raise InputError(f"model {m.alias!r} has oleo gears: its modes need a linearisation at the static "
-                         "equilibrium, which is not implemented for aircraft models")
     prm = m.params(params)
-    A, _ = m.linearise(prm)
+    if info["oleo"]:
+        from .equilibrium import linearise_aircraft
+
+        A = linearise_aircraft(m, prm).A_dynamic  # coordinates first, then rates: as the linear models
+    else:
+        A, _ = m.linearise(prm)
     coords = list(m.module.COORDINATES)
     nq = len(coords)
     inertia = np.array([getattr(prm, info["coordinates"][c]) for c in coords])

@@ -147,7 +147,7 @@ class FullParams(AircraftParams):
 def _rule(name: str) -> str:
     if name.startswith(("x_", "y_", "xg_", "yg_", "w_bd_", "w_bv_", "w_st_", "w_sv_")):
         return "finite"
-    if name.startswith(("Kp_", "Ki_", "Kd_")):
+    if name.startswith(("Kp_", "Ki_", "Kd_")) or name == "lam":  # lam = 0: no wing lift (taxi)
         return ">= 0"
     return "> 0"
 
