@@ -28,7 +28,12 @@ def register(sub) -> None:
     p.add_argument("--model", default="passive", choices=sorted({*MODELS, *ALIASES}),
                    help="model (default: %(default)s); 'nonlinear' runs sample by sample through CVODES from "
                         "its static equilibrium (lift ratio lam = 0 unless --set lam=...), about 1 s of CPU per "
-                        "simulated second")
+                        "simulated second; the aircraft models 'pitch', 'full' (and 'pitch_active') put every "
+                        "gear on the sample's runway at its own position (delay (x_front - x_g)/speed)")
+    p.add_argument("--tracks", choices=("same", "independent"),
+                   help="aircraft models: left/right runway tracks, the same profile (default) or independent "
+                        "seeded realisations per lateral gear position (seed + 0 nose/centreline, + 1 left, "
+                        "+ 2 right; 'full' only)")
     p.add_argument("--runway-class", default="C", help="ISO 8608 roughness class A-H (default: %(default)s)")
     p.add_argument("--speed", type=float, default=55.0, help="ground speed [m/s] (default: %(default)s)")
     p.add_argument("--samples", type=int, default=100, help="number of samples N (default: %(default)s)")
@@ -60,7 +65,8 @@ def run(args) -> int:
                       speed=args.speed, t_end=args.t_end, dt=args.dt, t_skip=args.t_skip,
                       uncertainty=_uncertainty(args.uncertain), chunk_size=args.chunk_size, out=args.out,
                       backend="dask" if (args.dask or args.scheduler) else "local", workers=args.workers,
-                      scheduler=args.scheduler, progress=not args.no_progress, **parse_overrides(args.overrides))
+                      scheduler=args.scheduler, progress=not args.no_progress, tracks=args.tracks,
+                      **parse_overrides(args.overrides))
     if args.out:
         from ..figures import save
 
@@ -74,6 +80,7 @@ def run(args) -> int:
             for m in res.metric_names]
     if res.theory:
         rows += [(f"frequency-domain rms {k}", v, "") for k, v in res.theory.items()]
+    tracks = f", {res.config.tracks} tracks" if res.config.tracks is not None else ""
     print_table(rows, title=f"Monte Carlo: {res.config.model}, class {res.config.roughness}, "
-                            f"{res.config.speed:g} m/s, N = {summary['samples']}, seed {res.config.seed}")
+                            f"{res.config.speed:g} m/s, N = {summary['samples']}, seed {res.config.seed}{tracks}")
     return 0

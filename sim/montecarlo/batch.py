@@ -13,7 +13,13 @@ CasADi Function serves every realisation and parameter sample:
   interval (1 inside ``[t_skip, t_end]``, 0 before);
 * ``metrics`` (m,) per-sample metrics, accumulated *inside* the RK4 ``mapaccum`` (running
   peaks and trapezoidal sums), so no time series is held: peak over the whole run and RMS
-  over the window of every monitored signal (:data:`SIGNALS` that the model has).
+  over the window of every monitored signal (:func:`monitored_signals`: :data:`SIGNALS` that a
+  quarter model has; for a multi-gear aircraft model :func:`aircraft_signals`).
+
+Multi-gear aircraft models (SPEC §3.6) have one runway input pair ``y_<g>``, ``y_<g>_dot`` per
+gear; the runway argument is then a mapping ground-input name → profile (as built by
+:func:`sim.aircraft.runway.gear_runways`: the same realisation delayed by each gear's
+``(x_front − x_g)/V``, or one realisation per track), each sampled on the same fine grid.
 
 The step is classical RK4, as in :func:`sim.integrate.build_simulator`; the step count per
 output interval is chosen by :func:`sim.integrate.rk4_substeps` (h·|λ|max ≤ ``sim.integrate.RK4_H_LAMBDA``) from the
@@ -34,6 +40,7 @@ from __future__ import annotations
 import hashlib
 import queue
 from concurrent.futures import ThreadPoolExecutor
+from collections.abc import Mapping
 from functools import lru_cache
 
 import casadi as ca
@@ -41,9 +48,10 @@ import numpy as np
 
 from ..compiled import CompiledFunction, compiler
 from ..errors import InputError
-from ..runway import RandomRunway
+from ..runway import RandomRunway, RunwayInput
+from ..runway.delayed import Delayed
 
-#: monitored signals: (name, kind, source name, unit suffix of the metric keys)
+#: monitored signals of quarter models: (name, kind, source name, unit suffix of the metric keys)
 SIGNALS = (
     ("body_acceleration", "output", "body_acceleration", "m_s2"),
     ("body_displacement", "state", "z1", "m"),
@@ -67,6 +75,119 @@ def ground_inputs(model) -> list[str]:
     return [n for n in model.input_names if f"{n}_dot" in model.input_names]
 
 
+def is_aircraft(model) -> bool:
+    """True for a multi-gear aircraft model (parameters an :class:`~sim.aircraft.AircraftParams`
+    with declared gears).
+
+    Parameters
+    ----------
+    model : sim.model.Model
+
+    Returns
+    -------
+    bool
+    """
+    from ..aircraft.params import AircraftParams
+
+    cls = getattr(model, "params_class", None)
+    return isinstance(cls, type) and issubclass(cls, AircraftParams) and bool(cls.GEARS)
+
+
+def aircraft_signals(model) -> list[tuple]:
+    """Monitored signals of a multi-gear aircraft model (peak and RMS of each become metrics).
+
+    In order: CG heave acceleration ``body_acceleration`` [m/s²], ``pitch_acceleration``
+    [rad/s²] (, ``roll_acceleration``), CG heave ``body_displacement`` [m], ``pitch_angle``
+    [rad] (, ``roll_angle``), the vertical acceleration at every declared fuselage station
+    (``station_<name>_acceleration`` [m/s²], a_z = z1'' + (x − x_cg) θ'' − (y − y_cg) φ'', the
+    quantity of :func:`sim.aircraft.response.station_acceleration`), then per gear g
+    ``stroke_<g>`` [m], ``strut_force_<g>`` [N] (the dynamic gear load on the airframe, about the
+    static load), ``tyre_force_<g>`` [N] and ``tyre_deflection_<g>`` [m] (dynamic, about
+    static equilibrium).
+
+    Parameters
+    ----------
+    model : sim.model.Model
+        An aircraft model (:func:`is_aircraft`).
+
+    Returns
+    -------
+    list of tuple
+        ``(name, kind, source, unit suffix)``; kind ``"output"`` / ``"state"`` with the source
+        name, or ``"station"`` with the source ``(x, y)`` [m].
+    """
+    cls = model.params_class
+    outs, states = model.output_names, model.state_names
+    sig = [("body_acceleration", "output", "body_acceleration", "m_s2"),
+           ("pitch_acceleration", "output", "pitch_acceleration", "rad_s2")]
+    if "roll_acceleration" in outs:
+        sig.append(("roll_acceleration", "output", "roll_acceleration", "rad_s2"))
+    sig.append(("body_displacement", "state", "z1", "m"))
+    sig.append(("pitch_angle", "state", "theta", "rad"))
+    if "phi" in states:
+        sig.append(("roll_angle", "state", "phi", "rad"))
+    for name, x, y in cls.STATIONS:
+        sig.append((f"station_{name}_acceleration", "station", (float(x), float(y)), "m_s2"))
+    for g in cls.gear_names():
+        for base, unit in (("stroke", "m"), ("strut_force", "N"), ("tyre_force", "N"), ("tyre_deflection", "m")):
+            if f"{base}_{g}" in outs:
+                sig.append((f"{base}_{g}", "output", f"{base}_{g}", unit))
+    return [s for s in sig if s[1] == "station" or s[2] in (outs if s[1] == "output" else states)]
+
+
+def monitored_signals(model) -> list[tuple]:
+    """The signals whose peak and RMS a Monte Carlo run records for ``model``.
+
+    Parameters
+    ----------
+    model : sim.model.Model
+
+    Returns
+    -------
+    list of tuple
+        ``(name, kind, source, unit suffix)``: :data:`SIGNALS` that a quarter model has, or
+        :func:`aircraft_signals` for an aircraft model.
+    """
+    if is_aircraft(model):
+        return aircraft_signals(model)
+    return [s for s in SIGNALS if (s[2] in model.output_names if s[1] == "output" else s[2] in model.state_names)]
+
+
+def signal_expressions(model, signals, x, outs, p):
+    """The monitored signals as one CasADi column from a state, the dynamics outputs and parameters.
+
+    Parameters
+    ----------
+    model : sim.model.Model
+    signals : sequence of tuple
+        From :func:`monitored_signals`.
+    x : casadi.SX or casadi.MX, shape (nx,)
+        State.
+    outs : sequence
+        ``model.dynamics(t, x, u, p)`` (``xdot`` first, then the outputs in model order).
+    p : casadi.SX, casadi.MX or casadi.DM, shape (np,)
+        Parameters (station accelerations use ``x_cg`` (, ``y_cg``)).
+
+    Returns
+    -------
+    casadi.SX or casadi.MX, shape (len(signals),)
+    """
+    vals = []
+    for _, kind, src, _ in signals:
+        if kind == "state":
+            vals.append(x[model.state_names.index(src)])
+        elif kind == "station":  # a_z = z1'' + (x - x_cg) theta'' - (y - y_cg) phi''
+            xs, ys = src
+            a = (outs[1 + model.output_names.index("body_acceleration")]
+                 + (xs - p[model.parameter_names.index("x_cg")]) * outs[1 + model.output_names.index("pitch_acceleration")])
+            if "roll_acceleration" in model.output_names:
+                a = a - (ys - p[model.parameter_names.index("y_cg")]) * outs[1 + model.output_names.index("roll_acceleration")]
+            vals.append(a)
+        else:
+            vals.append(outs[1 + model.output_names.index(src)])
+    return ca.vertcat(*vals)
+
+
 def check_batchable(model) -> None:
     """Raise :class:`InputError` unless ``model`` can run through the fixed-step batch path.
 
@@ -75,13 +196,26 @@ def check_batchable(model) -> None:
     model : sim.model.Model
     """
     if model.default_integrator != "rk4":
+        extra = (" (an aircraft model with oleo gears: per-gear delayed runways are implemented in the "
+                 "fixed-step RK4 batch only, the per-sample CVODES path handles one tyre)"
+                 if len(ground_inputs(model)) > 1 else "")
         raise InputError(
             f"model {model.alias!r} declares the {model.default_integrator!r} integrator (stiff or "
             "switching dynamics); the Monte Carlo batch path integrates with fixed-step RK4 only, "
-            "expected a model whose default integrator is 'rk4'")
-    if len(ground_inputs(model)) != 1:
-        raise InputError(f"Monte Carlo batch needs a model with exactly 1 tyre input, model "
-                         f"{model.alias!r} has {ground_inputs(model)}")
+            f"expected a model whose default integrator is 'rk4'{extra}")
+    ground = ground_inputs(model)
+    if not ground:
+        raise InputError(f"Monte Carlo batch needs a model with a tyre input (y with y_dot), model "
+                         f"{model.alias!r} has inputs {list(model.input_names)}")
+    if len(ground) > 1:
+        if not is_aircraft(model):
+            raise InputError(f"Monte Carlo batch of a model with {len(ground)} tyre inputs {ground} needs the "
+                             f"gear positions of an aircraft parameter class (AircraftParams), model "
+                             f"{model.alias!r} has {getattr(model.params_class, '__name__', model.params_class)}")
+        expected = [f"y_{g}" for g in model.params_class.gear_names()]
+        if sorted(ground) != sorted(expected):
+            raise InputError(f"aircraft model {model.alias!r}: expected tyre inputs {expected} (one per gear), "
+                             f"found {ground}")
 
 
 class BatchSimulator:
@@ -90,7 +224,8 @@ class BatchSimulator:
     Parameters
     ----------
     model : sim.model.Model
-        A non-stiff, single-tyre model (see :func:`check_batchable`).
+        A non-stiff model with one tyre input, or a multi-gear aircraft model (see
+        :func:`check_batchable`).
     n_steps : int
         Output intervals; the run is ``t_end = n_steps · dt``.
     dt : float
@@ -129,8 +264,7 @@ class BatchSimulator:
         if unknown or set(self.constants) & set(ground_inputs(model)):
             raise InputError(f"constant inputs {sorted(self.constants)} are not non-runway inputs of "
                              f"{model.alias!r}; inputs: {model.input_names}")
-        self.signals = [s for s in SIGNALS
-                        if (s[2] in model.output_names if s[1] == "output" else s[2] in model.state_names)]
+        self.signals = monitored_signals(model)
         self.metric_names = tuple([f"peak_{s[0]}_{s[3]}" for s in self.signals]
                                   + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
         self.function = _function if _function is not None else self._build()
@@ -141,14 +275,8 @@ class BatchSimulator:
             self._pool.put(CompiledFunction(self.function))
 
     # ------------------------------------------------------------------ construction
-    def _signals_of(self, xx, outs):
-        vals = []
-        for _, kind, src, _ in self.signals:
-            if kind == "state":
-                vals.append(xx[self.model.state_names.index(src)])
-            else:
-                vals.append(outs[1 + self.model.output_names.index(src)])
-        return ca.vertcat(*vals)
+    def _signals_of(self, xx, outs, p):
+        return signal_expressions(self.model, self.signals, xx, outs, p)
 
     def _build(self) -> ca.Function:
         m, s = self.model, self.substeps
@@ -172,7 +300,7 @@ class BatchSimulator:
             k3 = f(ti + h / 2, xk + h / 2 * k2, u_at(2 * i + 1), p)[0]
             k4 = f(ti + h, xk + h * k3, u_at(2 * i + 2), p)[0]
             xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        sig = self._signals_of(xk, f(tw[0] + self.dt, xk, u_at(2 * s), p))
+        sig = self._signals_of(xk, f(tw[0] + self.dt, xk, u_at(2 * s), p), p)
         sq = sig * sig
         state = ca.vertcat(x, peak, sumsq, prev)
         new = ca.vertcat(xk, ca.fmax(peak, ca.fabs(sig)), sumsq + tw[1] * (prev + sq) * (self.dt / 2), sq)
@@ -184,7 +312,7 @@ class BatchSimulator:
         U = ca.MX.sym("U", nu * (2 * s + 1), n)
         T = ca.MX.sym("T", 2, n)
         sig0 = ca.Function("mc_signals0", [x, tw, useq, p],
-                           [self._signals_of(x, f(tw[0], x, u_at(0), p))])(X0, T[:, 0], U[:, 0], P)
+                           [self._signals_of(x, f(tw[0], x, u_at(0), p), p)])(X0, T[:, 0], U[:, 0], P)
         init = ca.vertcat(X0, ca.fabs(sig0), ca.MX.zeros(ns), sig0 * sig0)
         final = step.mapaccum("mc_rk4_grid", n)(init, T, U, ca.repmat(P, 1, n))[:, -1]
         window = (n * self.dt - self.t_skip)
@@ -226,47 +354,76 @@ class BatchSimulator:
 
         Parameters
         ----------
-        runway : RunwayInput
-            A :class:`~sim.runway.RandomRunway` is sampled by its NumPy spline (same spline
-            as its CasADi expression, through a cached per-grid plan); any other input by
+        runway : RunwayInput or mapping of str to RunwayInput
+            The profile under the tyre of a single-tyre model, or ground-input name (``y_<g>``)
+            → profile for every tyre of an aircraft model (e.g.
+            :func:`sim.aircraft.runway.gear_runways`).  A :class:`~sim.runway.RandomRunway`,
+            also delayed (:meth:`RunwayInput.delayed`), is sampled by its NumPy spline (same
+            spline as its CasADi expression, through a cached per-grid plan); any other input by
             :meth:`RunwayInput.elevation_on_grid` / :meth:`RunwayInput.sample`.
 
         Returns
         -------
         numpy.ndarray, shape (n_steps, 2s+1, nu)
+
+        Raises
+        ------
+        InputError
+            A mapping whose keys are not exactly the model's tyre inputs, or a profile that does
+            not cover the run.
         """
-        t = self.fine_times()
-        runway.check_covers(float(t[-1]))
-        if isinstance(runway, RandomRunway):
-            y, yd = self._spline_on_grid(runway)
-        elif hasattr(runway, "elevation_on_grid"):
-            y, yd = runway.elevation_on_grid(t)
-        else:
-            y, yd = runway.sample(t)
         m = self.model
-        g = ground_inputs(m)[0]
+        ground = ground_inputs(m)
+        if isinstance(runway, RunwayInput):
+            if len(ground) != 1:
+                raise InputError(f"model {m.alias!r} has {len(ground)} tyre inputs {ground}; expected a mapping "
+                                 "ground-input name -> RunwayInput (see sim.aircraft.gear_runways), got one "
+                                 f"{type(runway).__name__}")
+            runway = {ground[0]: runway}
+        elif not isinstance(runway, Mapping) or sorted(runway) != sorted(ground) \
+                or not all(isinstance(r, RunwayInput) for r in runway.values()):
+            keys = sorted(runway) if isinstance(runway, Mapping) else type(runway).__name__
+            raise InputError(f"runway of model {m.alias!r} must map every tyre input {ground} to a RunwayInput, "
+                             f"got {keys}")
+        t = self.fine_times()
         s2 = 2 * self.substeps
         idx = s2 * np.arange(self.n_steps)[:, None] + np.arange(s2 + 1)[None, :]
         U = np.zeros((self.n_steps, s2 + 1, len(m.input_names)))
-        U[:, :, m.input_names.index(g)] = y[idx]
-        U[:, :, m.input_names.index(f"{g}_dot")] = yd[idx]
+        for g in ground:
+            y, yd = self._sample(runway[g], t)
+            U[:, :, m.input_names.index(g)] = y[idx]
+            U[:, :, m.input_names.index(f"{g}_dot")] = yd[idx]
         for name, v in self.constants.items():
             U[:, :, m.input_names.index(name)] = v
         return U
 
-    def _spline_on_grid(self, runway) -> tuple[np.ndarray, np.ndarray]:
-        """``runway.elevation_on_grid(fine_times())`` from a cached plan (same spline, fewer passes).
+    def _sample(self, runway, t) -> tuple[np.ndarray, np.ndarray]:
+        """Elevation and rate of one profile at the fine times ``t``."""
+        runway.check_covers(float(t[-1]))
+        inner, delay = runway, 0.0
+        while isinstance(inner, Delayed):  # the same realisation reaching a later gear
+            inner, delay = inner.inner, delay + inner.delay
+        if isinstance(inner, RandomRunway):
+            return self._spline_on_grid(inner, delay)
+        if hasattr(runway, "elevation_on_grid"):
+            return runway.elevation_on_grid(t)
+        return runway.sample(t)
+
+    def _spline_on_grid(self, runway, delay: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+        """``runway.elevation_on_grid(fine_times() − delay)`` from a cached plan (same spline, fewer passes).
 
         The knot interval and the B-spline basis weights of every fine time depend only on the
-        runway's speed, start, knot spacing and length, which all realisations of a run share;
-        they are computed once, and each realisation costs one gather of its coefficients and
-        two weighted sums (this NumPy work holds the GIL, unlike the compiled integration).
+        runway's speed, start, knot spacing and length (and the gear's delay), which all
+        realisations of a run share; they are computed once, and each realisation costs one
+        gather of its coefficients and two weighted sums (this NumPy work holds the GIL, unlike
+        the compiled integration).
         """
         sp = runway._spline
-        key = (runway.speed, runway.start, sp.h, sp.n, runway.realisation_length)
+        key = (runway.speed, runway.start, float(delay), sp.h, sp.n, runway.realisation_length)
         plan = self._plans.get(key)
         if plan is None:
-            x = runway.speed * (self.fine_times() - runway.start)
+            # same expression order as Delayed(RandomRunway).expr: V·((t − delay) − start)
+            x = runway.speed * ((self.fine_times() - float(delay)) - runway.start)
             xc = np.clip(x, 0.0, sp.period)
             j = np.clip(np.floor(xc / sp.h).astype(np.int64), 0, sp.n - 1)
             u = xc / sp.h - j
@@ -342,7 +499,8 @@ class BatchSimulator:
         x0 : array_like, shape (nx,)
         P : array_like, shape (k, np)
             Parameter vectors [SI].
-        runways : sequence of RunwayInput, length k
+        runways : sequence of RunwayInput or of mappings, length k
+            One per sample (see :meth:`input_sequence`).
         n_threads : int
             Threads (runway sampling and integration both run in the pool).
 

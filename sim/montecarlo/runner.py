@@ -16,6 +16,17 @@ A rerun with the same configuration and ``out`` skips the chunks already on disk
 checking them) and computes only the missing ones; the final ``samples.csv`` is byte-identical
 to an uninterrupted run (floats are written with ``repr``, i.e. round-trip exact).  A different
 configuration in an existing folder is refused.
+
+Aircraft models (SPEC §3.6: ``pitch``, ``full``, ``pitch_active``) have a tyre per gear.  Sample
+i's runway ``RandomRunway(seed=runway_seed(seed, i))`` is the profile under the foremost gear;
+gear g meets it ``(x_front − x_g)/V`` later (:func:`sim.aircraft.runway.gear_runways`, exactly as
+for :func:`sim.simulate`, with the gear positions of the sample's parameters).  With
+``tracks="independent"`` (models with roll) every distinct lateral gear position k = 0, 1, ...
+(in gear order) gets its own realisation with seed ``runway_seed(seed, i) + k``: for the full
+aircraft the nose gear on the centreline rides seed + 0, the left mains seed + 1, the right
+mains seed + 2 (the ``runway_seed`` column holds the base seed).  ``tracks="same"`` (default)
+gives every gear the same (delayed) profile.  The track choice is part of the run
+configuration (and so of ``montecarlo.json``); quarter-model runs record no ``tracks`` entry.
 """
 
 from __future__ import annotations
@@ -36,7 +47,8 @@ from ..runway import RandomRunway
 from ..runway.psd import BAND, roughness_gd_n0
 from . import sampling
 from ..simulate import grid_steps
-from .batch import SIGNALS, BatchSimulator, check_batchable, choose_substeps
+from .batch import (SIGNALS, BatchSimulator, check_batchable, choose_substeps, ground_inputs, is_aircraft,
+                    monitored_signals, signal_expressions)
 from .stats import summarise
 
 DEFAULT_CHUNK = 64
@@ -73,6 +85,9 @@ class MonteCarloConfig:
         Parameter name → ``"kind:spread"`` label.
     constants : dict
         Constant non-runway inputs.
+    tracks : {"same", "independent"} or None
+        Aircraft models: left/right runway tracks (see the module docstring); None for
+        single-tyre models (and then not written to the configuration).
     """
 
     model: str
@@ -88,10 +103,12 @@ class MonteCarloConfig:
     overrides: dict = field(default_factory=dict)
     uncertainty: dict = field(default_factory=dict)
     constants: dict = field(default_factory=dict)
+    tracks: str | None = None
 
     def to_dict(self) -> dict:
-        """JSON-ready dict."""
-        return {"format": FORMAT, **{k: getattr(self, k) for k in self.__dataclass_fields__}}
+        """JSON-ready dict (no ``tracks`` entry for single-tyre models)."""
+        return {"format": FORMAT, **{k: getattr(self, k) for k in self.__dataclass_fields__
+                                     if not (k == "tracks" and self.tracks is None)}}
 
     def chunks(self) -> list[tuple[int, int, int]]:
         """``(chunk index, first sample, stop)`` of every chunk."""
@@ -102,6 +119,28 @@ class MonteCarloConfig:
         """The random runway of sample ``i`` (seeded from ``(seed, i)``)."""
         return RandomRunway(self.roughness, self.speed, duration=self.t_end, seed=sampling.runway_seed(self.seed, i),
                             n_min=BAND[0], n_max=BAND[1])
+
+    def sample_runway(self, i: int, params=None):
+        """The runway argument of sample ``i``: :meth:`runway` for a single-tyre model, or for an
+        aircraft model (``tracks`` set) the per-gear profiles of
+        :func:`sim.aircraft.runway.gear_runways` (delays from ``params``' gear positions).
+
+        Parameters
+        ----------
+        i : int
+            Sample index.
+        params : AircraftParams, optional
+            The sample's parameters (needed when ``tracks`` is set).
+
+        Returns
+        -------
+        RandomRunway or GearRunways
+        """
+        if self.tracks is None:
+            return self.runway(i)
+        from ..aircraft.runway import gear_runways
+
+        return gear_runways(params, self.runway(i), speed=self.speed, tracks=self.tracks)
 
 
 # ---------------------------------------------------------------------------------- chunks
@@ -144,7 +183,12 @@ def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads
 
     sim = simulator_from_spec(spec)
     cfg = MonteCarloConfig(**{k: v for k, v in config.items() if k != "format"})
-    runways = [cfg.runway(i) for i in range(start, stop)]
+    if cfg.tracks is None:
+        runways = [cfg.runway(i) for i in range(start, stop)]
+    else:  # aircraft: the gear delays follow each sample's (possibly uncertain) gear positions
+        names = sim.model.parameter_names
+        runways = [cfg.sample_runway(i, sim.model.params(None, **dict(zip(names, map(float, P[i - start])))))
+                   for i in range(start, stop)]
     x0 = None if sim.kind == "cvodes" else np.zeros(len(sim.model.state_names))  # cvodes: static equilibrium
     out = sim.evaluate_runways(x0, P, runways, n_threads)
     bad = ~np.all(np.isfinite(out), axis=1)
@@ -212,6 +256,31 @@ def _read_chunk(path: Path, header: str, start: int, stop: int) -> str | None:
 
 
 # ---------------------------------------------------------------------------------- result
+#: unit suffixes of metric names (longest first) and their text in axis labels
+_UNITS = ("rad_s2", "m_s2", "rad", "m", "N")
+_UNIT_TEXT = {"m_s2": "m/s²", "rad_s2": "rad/s²"}
+
+
+def split_metric(name: str) -> tuple:
+    """``(kind, signal, unit suffix)`` of a metric name, e.g. ``("rms", "stroke_nose", "m")``.
+
+    Parameters
+    ----------
+    name : str
+        ``<peak|rms>_<signal>_<unit>``.
+
+    Returns
+    -------
+    tuple of (str or None)
+        ``(None, None, None)`` for a name of another form.
+    """
+    kind, _, rest = name.partition("_")
+    for unit in _UNITS:
+        if kind in ("peak", "rms") and rest.endswith(f"_{unit}") and len(rest) > len(unit) + 1:
+            return kind, rest[:-len(unit) - 1], unit
+    return None, None, None
+
+
 @dataclass(frozen=True)
 class MonteCarloResult:
     """Per-sample metrics and their statistics.
@@ -256,6 +325,8 @@ class MonteCarloResult:
                "runway_class": self.config.roughness, "speed_m_s": self.config.speed,
                "t_end_s": self.config.t_end, "dt_s": self.config.dt, "rms_window_start_s": self.config.t_skip,
                "uncertainty": dict(self.config.uncertainty)}
+        if self.config.tracks is not None:
+            out["tracks"] = self.config.tracks
         for m, st in self.statistics().items():
             for k in ("mean", "std", "ci95", "p05", "median", "p95", "min", "max"):
                 out[f"{m}_{k}"] = st[k]
@@ -277,25 +348,32 @@ class MonteCarloResult:
         """
         import matplotlib.pyplot as plt
 
-        metrics = list(metrics or [m for m in self.metric_names if m.startswith("rms_")])
-        fig, axes = plt.subplots(1, len(metrics), figsize=(3.6 * len(metrics), 3.2), squeeze=False)
+        if metrics is None:
+            metrics = [m for m in self.metric_names if m.startswith("rms_")]
+            if self.config.tracks is not None:  # aircraft: the passenger-comfort accelerations
+                metrics = [m for m in metrics if m.endswith(("_acceleration_m_s2", "_acceleration_rad_s2"))]
+        metrics = list(metrics)
+        ncol = len(metrics) if len(metrics) <= 5 else 4
+        nrow = -(-len(metrics) // ncol)
+        fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.2 * nrow), squeeze=False)
+        for ax in axes.ravel()[len(metrics):]:
+            ax.set_visible(False)
         stats = self.statistics()
-        for ax, m in zip(axes[0], metrics):
+        for ax, m in zip(axes.ravel(), metrics):
             ax.hist(self[m], bins=bins, color="C0", alpha=0.75)
             ax.axvline(stats[m]["mean"], color="k", lw=1.2, label="mean")
             for v in stats[m]["ci95"]:
                 ax.axvline(v, color="k", ls=":", lw=1)
-            kind, sig = next(((k, s) for k in ("peak", "rms") for s in SIGNALS if m == f"{k}_{s[0]}_{s[3]}"),
-                             (None, None))
-            if kind == "rms" and self.theory and sig[0] in self.theory and math.isfinite(self.theory[sig[0]]):
-                ax.axvline(self.theory[sig[0]], color="C3", ls="--", lw=1.2, label="frequency domain")
-            unit = {"m_s2": "m/s²"}.get(sig[3], sig[3]) if sig else ""
-            ax.set_xlabel(f"{kind.upper() if kind == 'rms' else kind} {sig[0].replace('_', ' ')} [{unit}]"
-                          if sig else m)
+            kind, sig, unit = split_metric(m)
+            if kind == "rms" and self.theory and sig in self.theory and math.isfinite(self.theory[sig]):
+                ax.axvline(self.theory[sig], color="C3", ls="--", lw=1.2, label="frequency domain")
+            ax.set_xlabel(f"{kind.upper() if kind == 'rms' else kind} {sig.replace('_', ' ')} "
+                          f"[{_UNIT_TEXT.get(unit, unit)}]" if sig else m)
             ax.set_ylabel("samples")
             ax.legend(fontsize=7)
-        fig.suptitle(f"Monte Carlo, {self.config.model}, class {self.config.roughness}, "
-                     f"{self.config.speed:g} m/s, N = {self.table.shape[0]}")
+        title = (f"Monte Carlo, {self.config.model}, class {self.config.roughness}, "
+                 f"{self.config.speed:g} m/s, N = {self.table.shape[0]}")
+        fig.suptitle(title + (f", {self.config.tracks} tracks" if self.config.tracks is not None else ""))
         fig.tight_layout()
         return fig
 
@@ -369,12 +447,145 @@ def linear_output_system(model, params):
     return A, B[:, cols], C, D[:, cols], names
 
 
-def frequency_domain_rms(model, params, roughness="C", speed: float = 55.0) -> dict:
+def aircraft_output_system(model, params):
+    """State space of a linear aircraft model from each gear's runway input to the monitored signals.
+
+    Parameters
+    ----------
+    model : sim.model.Model
+        A linear multi-gear aircraft model (``pitch``, ``full``).
+    params : AircraftParams
+
+    Returns
+    -------
+    A : numpy.ndarray, shape (n, n)
+    B : dict of str to numpy.ndarray, shape (n, 2)
+        Gear name → columns of its runway inputs ``[y_g, y_g_dot]``.
+    C : numpy.ndarray, shape (m, n)
+    D : dict of str to numpy.ndarray, shape (m, 2)
+        Gear name → feedthrough of ``[y_g, y_g_dot]``.
+    names : list of str, length m
+        Signal names of :func:`~sim.montecarlo.batch.aircraft_signals`.
+    """
+    import casadi as ca
+
+    if not model.linear:
+        raise InputError(f"frequency-domain RMS needs a linear model, {model.alias!r} is nonlinear")
+    nx, nu = len(model.state_names), len(model.input_names)
+    p = ca.DM(model.parameter_vector(params))
+    x, u = ca.SX.sym("x", nx), ca.SX.sym("u", nu)
+    signals = monitored_signals(model)
+    z = signal_expressions(model, signals, x, model.dynamics(0.0, x, u, p), p)
+    CD = ca.Function("cd", [x, u], [ca.jacobian(z, x), ca.jacobian(z, u)])
+    C, Dfull = (np.array(M) for M in CD(np.zeros(nx), np.zeros(nu)))
+    A, Bfull = model.linearise(params)
+    B, D = {}, {}
+    for g in model.params_class.gear_names():
+        cols = [model.input_names.index(f"y_{g}"), model.input_names.index(f"y_{g}_dot")]
+        B[g], D[g] = np.asarray(Bfull)[:, cols], Dfull[:, cols]
+    return np.asarray(A, float), B, C, D, [s[0] for s in signals]
+
+
+def track_groups(params, tracks: str) -> list[list[str]]:
+    """Gears riding one runway realisation: all gears (``"same"``), or one group per distinct
+    lateral position (``"independent"``, models with roll; as :func:`sim.aircraft.runway.gear_runways`).
+
+    Parameters
+    ----------
+    params : AircraftParams
+    tracks : {"same", "independent"}
+
+    Returns
+    -------
+    list of list of str
+        Gear names per track, in gear order.
+    """
+    cls = type(params)
+    gears = list(cls.gear_names())
+    if tracks != "independent" or not cls.ROLL:
+        return [gears]
+    groups: dict = {}
+    for g in gears:
+        groups.setdefault(round(getattr(params, f"yg_{g}"), 9), []).append(g)
+    return list(groups.values())
+
+
+def aircraft_frequency_domain_rms(model, params, roughness="C", speed: float = 55.0, tracks: str = "same",
+                                  points_per_decade: int = 4000) -> dict:
+    """Stationary RMS of an aircraft model's monitored signals under delayed per-gear runways.
+
+    Gear g sees the profile under the foremost gear delayed by ``τ_g = (x_front − x_g)/V``, so
+    the signals' transfer function from the profile Y(jω) of one track is
+
+        H(jω) = Σ_{g on the track} [C (jωI − A)⁻¹ (B_g,y + jω B_g,ẏ) + D_g,y + jω D_g,ẏ] e^{−jωτ_g},
+
+    and, the tracks being independent realisations (``tracks="independent"``) or one
+    (``"same"``), ``σ² = Σ_tracks ∫ |H_track(j2πf)|² G(f) df`` with the band-limited ISO 8608
+    PSD ``G(f) = Gd(f/V)/V`` on ``V·0.01 .. V·10`` Hz (the band the random runways are generated
+    on), integrated by Simpson's rule in ln f.  The grid has at least 20 points per period
+    ``1/τ_max`` of the delay factor at the top of the band.
+
+    Parameters
+    ----------
+    model : sim.model.Model
+        A linear aircraft model.
+    params : AircraftParams
+    roughness : str or float
+        ISO 8608 class or Gd(n0) [m³].
+    speed : float
+        Ground speed [m/s].
+    tracks : {"same", "independent"}
+    points_per_decade : int
+        Minimum integration points per decade.
+
+    Returns
+    -------
+    dict
+        Signal name → RMS [SI].
+
+    Raises
+    ------
+    UnstableError
+        The linearised model is not stable (no stationary response).
+    """
+    from ..aircraft.runway import gear_delays
+    from ..covariance import _log_grid, frequency_response
+    from ..errors import UnstableError
+    from ..runway import psd as _psd
+
+    A, B, C, D, names = aircraft_output_system(model, params)
+    lam = np.linalg.eigvals(A)
+    if np.any(lam.real >= 0):
+        raise UnstableError(f"stationary response needs a stable A (all Re(λ) < 0 1/s), got eigenvalue "
+                            f"{lam[np.argmax(lam.real)]:.6g}")
+    V = float(speed)
+    delays = gear_delays(params, V)
+    gd0 = _psd.roughness_gd_n0(roughness)
+    f_lo, f_hi = V * BAND[0], V * BAND[1]
+    ppd = max(int(points_per_decade), int(math.ceil(20 * math.log(10) * f_hi * max(delays.values()))))
+    f = _log_grid(f_lo, f_hi, ppd)
+    G = _psd.iso8608_psd(f / V, gd0, 2.0, _psd.N0) / V
+    h = math.log(f[1] / f[0])
+    wts = np.ones(f.size)
+    wts[1:-1:2], wts[2:-1:2] = 4.0, 2.0
+    wts *= h / 3.0 * f * G
+    var = np.zeros(len(names))
+    for group in track_groups(params, tracks):
+        for i in range(0, f.size, 20000):
+            sl = slice(i, i + 20000)
+            w = 2 * np.pi * f[sl]
+            H = sum(frequency_response(A, B[g], C, D[g], w) * np.exp(-1j * w * delays[g])[:, None] for g in group)
+            var += np.tensordot(wts[sl], np.abs(H) ** 2, axes=(0, 0))
+    return {n: float(math.sqrt(max(v, 0.0))) for n, v in zip(names, var)}
+
+
+def frequency_domain_rms(model, params, roughness="C", speed: float = 55.0, tracks: str | None = None) -> dict:
     """Stationary RMS of the monitored signals from :func:`sim.covariance.transfer_function_rms`.
 
     Uses the band-limited ISO 8608 PSD on the band the random runways are generated on (SPEC
     §4: 0.01–10 cycle/m), i.e. the method matching the realisations.  Output rows C, D are the
-    exact Jacobians of the model's outputs at rest.
+    exact Jacobians of the model's outputs at rest.  Aircraft models go through
+    :func:`aircraft_frequency_domain_rms` (per-gear delays, ``tracks``).
 
     Parameters
     ----------
@@ -384,15 +595,20 @@ def frequency_domain_rms(model, params, roughness="C", speed: float = 55.0) -> d
     roughness : str or float
     speed : float
         [m/s].
+    tracks : {"same", "independent"}, optional
+        Aircraft models only (default ``"same"``).
 
     Returns
     -------
     dict
         Signal name (``body_acceleration``, ``body_displacement``, ``stroke``, ``tyre_force``,
-        ``tyre_deflection``, those the model has) → RMS [SI].
+        ``tyre_deflection``, those the model has; for aircraft the names of
+        :func:`~sim.montecarlo.batch.aircraft_signals`) → RMS [SI].
     """
     from ..covariance import transfer_function_rms
 
+    if is_aircraft(model):
+        return aircraft_frequency_domain_rms(model, params, roughness, speed, tracks or "same")
     A, B, C, D, names = linear_output_system(model, params)
     res = transfer_function_rms(A, B, C, D, names, speed=speed, roughness=roughness, band=BAND)
     return dict(res.rms)
@@ -405,11 +621,27 @@ def _check_count(name, v, unit="") -> int:
     return int(v)
 
 
+def _check_tracks(m, tracks) -> str | None:
+    """The run's ``tracks``: None for single-tyre models, ``"same"``/``"independent"`` for aircraft."""
+    if tracks is not None and tracks not in ("same", "independent"):
+        raise InputError(f"tracks must be 'same' or 'independent', got {tracks!r}")
+    if not is_aircraft(m) or len(ground_inputs(m)) < 2:
+        if tracks not in (None, "same"):
+            raise InputError(f"tracks={tracks!r} needs a multi-gear aircraft model; model {m.alias!r} has one "
+                             "tyre (expected tracks=None)")
+        return None
+    if tracks == "independent" and not m.params_class.ROLL:
+        raise InputError(f"tracks='independent' needs an aircraft model with roll (left and right gears); model "
+                         f"{m.alias!r} lumps its mains on one track (expected tracks='same', or model 'full')")
+    return tracks or "same"
+
+
 def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_class="C", speed: float = 55.0,
                 t_end: float = 10.0, dt: float = 1e-3, t_skip: float = 1.0, uncertainty: dict | None = None,
                 params=None, inputs: dict | None = None, chunk_size: int | None = None, out=None,
                 backend: str = "local", workers: int | None = None, scheduler: str | None = None,
-                progress: bool = True, theory: bool = True, **overrides) -> MonteCarloResult:
+                progress: bool = True, theory: bool = True, tracks: str | None = None,
+                **overrides) -> MonteCarloResult:
     """Monte Carlo over random runways (and parameter uncertainty), chunked and resumable.
 
     Parameters
@@ -419,6 +651,9 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
         RK4 batch; models declaring CVODES (``"nonlinear"``) per sample through
         :class:`~sim.montecarlo.cvodes_batch.CvodesBatchSimulator`, from their static
         equilibrium (the nonlinear gear's lift ratio ``lam`` defaults to 0 as in ``taxi()``).
+        Multi-gear aircraft models (``"pitch"``, ``"full"``, ``"pitch_active"``) through the RK4
+        batch with every gear on the sample's runway at its own position (module docstring);
+        aircraft models with stiff (oleo) gears are refused.
     samples : int
         Number of samples N, > 0.
     seed : int
@@ -454,6 +689,10 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
         tqdm progress bar on stderr.
     theory : bool
         Add the frequency-domain RMS values (linear models).
+    tracks : {"same", "independent"}, optional
+        Aircraft models: every gear on the same (delayed) profile (default), or independent
+        realisations per lateral gear position (models with roll only).  Not for single-tyre
+        models.
     **overrides : float
         Nominal parameter overrides [SI]; unknown names are errors.
 
@@ -465,7 +704,8 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     ------
     InputError
         Unknown class, non-positive speed/sample count/chunk size, unknown model/backend, a stiff
-        model without a static-equilibrium initialiser, an output folder holding a different run.
+        model without a static-equilibrium initialiser or with several tyres, ``tracks`` not
+        applicable to the model, an output folder holding a different run.
     UnknownParameterError, ParameterError
         Bad overrides or uncertain parameter names, invalid drawn values.
     SchedulerError
@@ -478,6 +718,12 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
 
     m = model if isinstance(model, Model) else get_model(model)
     stiff = m.default_integrator == "cvodes"
+    tracks = _check_tracks(m, tracks)
+    if stiff and len(ground_inputs(m)) > 1:
+        raise InputError(f"Monte Carlo of model {m.alias!r} ({len(ground_inputs(m))} tyres, stiff "
+                         f"{m.default_integrator!r} dynamics, e.g. oleo gears) is not supported: the per-sample "
+                         "CVODES path drives one tyre and the multi-gear (delayed runways) path is fixed-step "
+                         "RK4; expected a single-tyre stiff model or an aircraft model with linear/active struts")
     if stiff:
         from .cvodes_batch import NOMINAL_DEFAULTS, check_cvodes_supported
 
@@ -507,7 +753,7 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     cfg = MonteCarloConfig(m.name, samples, seed, roughness, float(speed), float(t_end), float(dt),
                            float(t_skip), substeps, chunk_size, dict(sorted(overrides.items())),
                            {k: d.label() for k, d in dists.items()},
-                           {k: float(v) for k, v in sorted((inputs or {}).items())})
+                           {k: float(v) for k, v in sorted((inputs or {}).items())}, tracks)
     sim = _build_simulator(m, cfg, n_steps)
     spec = sim.spec()
     config = cfg.to_dict()
@@ -565,7 +811,7 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     wall = time.perf_counter() - t0
     text = "".join(done[c] for c, _, _ in cfg.chunks())
     table = np.array([[float(v) for v in line.split(",")] for line in text.splitlines()])
-    th = frequency_domain_rms(m, base, roughness, speed) if theory and m.linear else None
+    th = frequency_domain_rms(m, base, roughness, speed, tracks) if theory and m.linear else None
     res = MonteCarloResult(cfg, columns, table, sim.metric_names, th,
                            {"backend": backend, "chunks": len(cfg.chunks()), "chunks_computed": len(todo),
                             "chunks_reused": len(cfg.chunks()) - len(todo), "wall_time_s": wall,
