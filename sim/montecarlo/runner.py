@@ -291,7 +291,8 @@ class MonteCarloResult:
     columns : list of str
         Table columns (``sample``, ``runway_seed``, uncertain parameters, metrics).
     table : numpy.ndarray, shape (N, len(columns))
-        One row per sample, in index order.
+        One row per sample, in index order (floats: the ``runway_seed`` column is rounded to
+        53 bits; the exact seed is ``runway_seed(config.seed, i)``, as written by :meth:`to_csv`).
     metric_names : tuple of str
     theory : dict or None
         Frequency-domain stationary RMS values (linear models): output → RMS [SI].
@@ -393,8 +394,9 @@ class MonteCarloResult:
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")
         w.writerow(self.columns)
-        for row in self.table:
-            w.writerow([int(row[0]), int(row[1]), *(repr(float(v)) for v in row[2:])])
+        for row in self.table:  # the float table rounds 63-bit seeds: write the exact one of (seed, i)
+            w.writerow([int(row[0]), sampling.runway_seed(self.config.seed, int(row[0])),
+                        *(repr(float(v)) for v in row[2:])])
         write_text(path, buf.getvalue())
         return path
 
