@@ -14,6 +14,5 @@ from .static import static_gear_loads
 
 __all__ = ["AircraftEquilibrium", "AircraftLinearisation", "AircraftMode", "AircraftParams", "FullParams",
            "GearRunways", "PitchActiveParams", "PitchParams", "aircraft_equilibrium", "aircraft_modes",
-           "linearise_aircraft",
-           "gear_delays", "gear_loads", "gear_runways", "params_class_for", "static_gear_loads",
-           "station_acceleration", "station_accelerations"]
+           "gear_delays", "gear_loads", "gear_runways", "linearise_aircraft", "params_class_for",
+           "static_gear_loads", "station_acceleration", "station_accelerations"]
