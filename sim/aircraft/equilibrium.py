@@ -208,7 +208,8 @@ def aircraft_equilibrium(model, params=None, *, lift_ratio: float | None = None,
         bad = ", ".join(f"{c}: {v:.3g}" for c, v in zip(coords, r))
         raise IntegrationError(f"static equilibrium of {m.alias!r} at lambda = {prm.lam:g} did not converge: net "
                                f"generalised forces {bad} [N, N*m] (expected < {RESIDUAL_TOLERANCE:g}) at {where}")
-    other = [k for k in range(nx) if abs(xd[k]) > 1e-9 * max(1.0, float(np.max(np.abs(xd))))]
+    moving = set(iq) | {states.index(f"{c}_dot") for c in coords}
+    other = [k for k in range(nx) if k not in moving and abs(xd[k]) > 1e-9]
     if other:
         raise IntegrationError(f"static equilibrium of {m.alias!r}: state(s) {', '.join(states[k] for k in other)} "
                                "still change at the solved positions (expected a rest point with velocities 0)")
@@ -217,7 +218,7 @@ def aircraft_equilibrium(model, params=None, *, lift_ratio: float | None = None,
     if off:
         raise IntegrationError(f"static equilibrium of {m.alias!r} at lambda = {prm.lam:g}: gear(s) "
                                f"{', '.join(map(repr, off))} off the ground (tyre deflection <= 0 m) at {where}; "
-                               "expected every tyre in contact (lambda < 1)")
+                               "expected every tyre in contact (no static equilibrium: lift exceeds the weight)")
     return AircraftEquilibrium(
         model=m.name, state_names=states, params=prm, x=xs, u=u0, coordinates=coords,
         stroke={g: y[f"stroke_{g}"] for g in gears},
