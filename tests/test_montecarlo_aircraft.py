@@ -195,7 +195,7 @@ def test_full_same_tracks_no_roll_and_equal_to_pitch_model():
 def test_independent_tracks_roll_and_byte_identical_reruns(tmp_path):
     kw = dict(samples=6, seed=8, tracks="independent", **QUICK)
     a = monte_carlo("full", out=tmp_path / "a", chunk_size=6, workers=1, **kw)
-    b = monte_carlo("full", out=tmp_path / "b", chunk_size=4, workers=2, **kw)
+    monte_carlo("full", out=tmp_path / "b", chunk_size=4, workers=2, **kw)
     assert np.all(a["rms_roll_acceleration_rad_s2"] > 0.01), a["rms_roll_acceleration_rad_s2"]
     assert (tmp_path / "a" / "samples.csv").read_bytes() == (tmp_path / "b" / "samples.csv").read_bytes()
     assert a.to_csv(tmp_path / "a.csv").read_bytes() == (tmp_path / "a" / "samples.csv").read_bytes()
@@ -234,6 +234,10 @@ def test_stiff_aircraft_model_refused_with_reason(monkeypatch):
     m = Model("pitch")
     monkeypatch.setattr(m.module, "INTEGRATOR", "cvodes")
     with pytest.raises(InputError, match=r"2 tyres, stiff 'cvodes' dynamics, e\.g\. oleo gears\) is not supported"):
+        monte_carlo(m, samples=2, **QUICK)
+    monkeypatch.setattr(m.module, "INTEGRATOR", "rk4")
+    monkeypatch.setattr(m.module, "EXTRA", {"aircraft": {**m.module.EXTRA["aircraft"], "oleo": True}})
+    with pytest.raises(InputError, match=r"2 tyres, oleo gears\) is not supported: the per-sample CVODES"):
         monte_carlo(m, samples=2, **QUICK)
 
 

@@ -3,15 +3,19 @@
 :func:`monte_carlo` runs N samples (runway realisation i and parameter draw i seeded from
 ``(seed, i)``), batched through one CasADi Function (:class:`BatchSimulator`), chunked and
 resumable on disk, locally (threads) or on Dask distributed; stiff models (the nonlinear gear) run
-per sample through CVODES (:class:`CvodesBatchSimulator`).
+per sample through CVODES (:class:`CvodesBatchSimulator`).  Multi-gear aircraft models (``pitch``,
+``full``) run through the same batch with every gear on the sample's runway at its own position
+(``tracks="same"`` or ``"independent"``; :mod:`sim.montecarlo.runner`).
 """
 
-from .batch import SIGNALS, BatchSimulator, check_batchable
+from .batch import SIGNALS, BatchSimulator, check_batchable, monitored_signals
 from .cvodes_batch import CvodesBatchSimulator
-from .runner import MonteCarloConfig, MonteCarloResult, evaluate_chunk, frequency_domain_rms, monte_carlo
+from .runner import (MonteCarloConfig, MonteCarloResult, aircraft_frequency_domain_rms, evaluate_chunk,
+                     frequency_domain_rms, monte_carlo)
 from .sampling import Distribution, parse_distribution, parse_uncertainty, runway_seed, sample_parameters
 from .stats import summarise, t975
 
 __all__ = ["monte_carlo", "MonteCarloResult", "MonteCarloConfig", "BatchSimulator", "CvodesBatchSimulator",
-           "SIGNALS", "check_batchable", "evaluate_chunk", "frequency_domain_rms", "Distribution", "parse_distribution", "parse_uncertainty",
+           "SIGNALS", "check_batchable", "monitored_signals", "evaluate_chunk", "frequency_domain_rms",
+           "aircraft_frequency_domain_rms", "Distribution", "parse_distribution", "parse_uncertainty",
            "runway_seed", "sample_parameters", "summarise", "t975"]

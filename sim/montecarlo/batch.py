@@ -39,8 +39,8 @@ from __future__ import annotations
 
 import hashlib
 import queue
-from concurrent.futures import ThreadPoolExecutor
 from collections.abc import Mapping
+from concurrent.futures import ThreadPoolExecutor
 from functools import lru_cache
 
 import casadi as ca

@@ -721,11 +721,13 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     m = model if isinstance(model, Model) else get_model(model)
     stiff = m.default_integrator == "cvodes"
     tracks = _check_tracks(m, tracks)
-    if stiff and len(ground_inputs(m)) > 1:
-        raise InputError(f"Monte Carlo of model {m.alias!r} ({len(ground_inputs(m))} tyres, stiff "
-                         f"{m.default_integrator!r} dynamics, e.g. oleo gears) is not supported: the per-sample "
-                         "CVODES path drives one tyre and the multi-gear (delayed runways) path is fixed-step "
-                         "RK4; expected a single-tyre stiff model or an aircraft model with linear/active struts")
+    oleo = bool((getattr(m.module, "EXTRA", None) or {}).get("aircraft", {}).get("oleo"))
+    if (stiff or oleo) and len(ground_inputs(m)) > 1:
+        why = "oleo gears" if oleo else f"stiff {m.default_integrator!r} dynamics, e.g. oleo gears"
+        raise InputError(f"Monte Carlo of model {m.alias!r} ({len(ground_inputs(m))} tyres, {why}) is not supported: "
+                         "the per-sample CVODES path (from a static equilibrium) drives one tyre and the multi-gear "
+                         "(delayed runways) path is fixed-step RK4 from x = 0; expected a single-tyre stiff model "
+                         "or an aircraft model with linear/active struts")
     if stiff:
         from .cvodes_batch import NOMINAL_DEFAULTS, check_cvodes_supported
 
