@@ -168,6 +168,19 @@ def test_derive_a_user_description_and_simulate_it_without_sympy(tmp_path):
     assert res.returncode == 0, res.stderr
     m1, peak, bad = json.loads(res.stdout)
     assert m1 == 21000.0 and peak > 0.01 and bad == []
+    # the CLI runs it too: simulate --dir with the per-gear delayed bump, equal to the API run
+    res = _cli("simulate", "--dir", str(out), "--model", "my_pitch", "--t-end", "1.0", "--json")
+    assert res.returncode == 0, res.stderr
+    cli = json.loads(res.stdout)
+    m = Model("my_pitch", directory=out)
+    api = simulate(m, runway=gear_runways(m.params(), Bump()), t_end=1.0).metrics().to_dict()
+    assert cli["model"] == "my_pitch" and cli["parameters"]["m1"] == 21000.0
+    for k, v in api.items():
+        assert cli["metrics"][k] == pytest.approx(v, rel=1e-12, abs=1e-15), k
+    res = _cli("simulate", "--dir", str(out), "--model", "nope")
+    assert res.returncode == 1 and "nope" in res.stderr
+    res = _cli("simulate", "--model", "nope")
+    assert res.returncode == 1 and "unknown model 'nope'; expected one of" in res.stderr
     bad_toml = tmp_path / "bad.toml"
     bad_toml.write_text(src.replace('x = "9.72 m"', 'x = "9.72 kg"'))
     res = _cli("derive", str(bad_toml), "--out", str(tmp_path / "gen2"))

@@ -1,4 +1,4 @@
-"""Argument helpers shared by the subcommands: ``--set name=value``, ``--json`` output."""
+"""Argument helpers shared by the subcommands: ``--set name=value``, ``--json`` output, ``--dir``."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import json
 import math
 import sys
 
-from ..errors import ParameterError
+from ..errors import InputError, ParameterError
 
 
 def add_set_option(parser) -> None:
@@ -18,6 +18,41 @@ def add_set_option(parser) -> None:
 def add_json_option(parser) -> None:
     """Add ``--json`` (machine-readable output on stdout)."""
     parser.add_argument("--json", action="store_true", help="print a machine-readable JSON object")
+
+
+def add_dir_option(parser) -> None:
+    """Add ``--dir DIR`` (a model folder written by ``landing-gear derive``)."""
+    parser.add_argument("--dir", metavar="DIR", help="load --model from a folder written by `landing-gear derive` "
+                                                     "(default: the bundled models)")
+
+
+def resolve_model(args):
+    """The :class:`~sim.model.Model` named by ``args.model`` (in ``args.dir`` when given).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``model`` and optionally ``dir``.
+
+    Returns
+    -------
+    sim.model.Model
+
+    Raises
+    ------
+    InputError
+        Unknown bundled model (the message lists them), or a model the folder does not hold.
+    """
+    from ..model import ALIASES, MODELS, Model
+    from ..simulate import get_model
+
+    if getattr(args, "dir", None):
+        return Model(args.model, directory=args.dir)
+    known = sorted({*MODELS, *ALIASES})
+    if args.model not in known:
+        raise InputError(f"unknown model {args.model!r}; expected one of {', '.join(known)} "
+                         "(or a user model with --dir DIR)")
+    return get_model(args.model)
 
 
 def parse_overrides(items) -> dict[str, float]:

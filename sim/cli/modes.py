@@ -10,7 +10,7 @@ residuals).
 from __future__ import annotations
 
 from ..errors import InputError
-from .common import add_json_option, add_set_option, parse_overrides, print_json
+from .common import add_dir_option, add_json_option, add_set_option, parse_overrides, print_json, resolve_model
 
 
 def register(sub) -> None:
@@ -21,7 +21,7 @@ def register(sub) -> None:
                                    "and damping ratio (SPEC §5); static gear loads from the moment balance. "
                                    "A model on oleo gears is linearised at its solved static equilibrium.")
     p.add_argument("--model", default="pitch", help="pitch, full, or a model in --dir (default: %(default)s)")
-    p.add_argument("--dir", metavar="DIR", help="load the model from a folder written by `landing-gear derive`")
+    add_dir_option(p)
     p.add_argument("--lift-ratio", type=float, default=None,
                    help="oleo gears only: wing lift / weight lambda of the static equilibrium (default 0: full "
                         "weight on the gears; same as --set lam=...)")
@@ -34,10 +34,8 @@ def run(args) -> int:
     """Execute the subcommand."""
     from ..aircraft import aircraft_modes, static_gear_loads
     from ..aircraft.equilibrium import aircraft_equilibrium
-    from ..model import Model
-    from ..simulate import get_model
 
-    model = Model(args.model, directory=args.dir) if args.dir else get_model(args.model)
+    model = resolve_model(args)
     overrides = parse_overrides(args.overrides)
     oleo = bool(getattr(model.module, "EXTRA", {}).get("aircraft", {}).get("oleo"))
     if args.lift_ratio is not None and not oleo:

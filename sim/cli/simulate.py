@@ -5,7 +5,8 @@ from __future__ import annotations
 from ..model import ALIASES, MODELS
 from ..runway import Bump
 from ..simulate import simulate
-from .common import add_json_option, add_set_option, parse_overrides, print_json, print_table
+from .common import (add_dir_option, add_json_option, add_set_option, parse_overrides, print_json,
+                     print_table, resolve_model)
 
 #: extra option groups added by other capabilities: callables (parser) -> None
 EXTENSIONS: list = []
@@ -20,8 +21,10 @@ def register(sub) -> None:
     p = sub.add_parser("simulate", help="simulate one run and print its metrics",
                        description="Simulate a model over a 1-cosine runway bump (default: the passive study "
                                    "case, 0.06 m x 44 m at 55 m/s from 0.5 s, 5 s run, 1 ms grid).")
-    p.add_argument("--model", default="passive", choices=sorted({*MODELS, *ALIASES}),
-                   help="model to simulate (default: %(default)s)")
+    p.add_argument("--model", default="passive", metavar="MODEL",
+                   help=f"model to simulate: {', '.join(sorted({*MODELS, *ALIASES}))}, or a model in --dir "
+                        "(default: %(default)s)")
+    add_dir_option(p)
     p.add_argument("--bump-height", type=float, default=0.06, help="bump height h [m] (default: %(default)s)")
     p.add_argument("--bump-length", type=float, default=44.0, help="bump length L [m] (default: %(default)s)")
     p.add_argument("--speed", type=float, default=55.0, help="ground speed V [m/s] (default: %(default)s)")
@@ -43,9 +46,10 @@ def run(args) -> int:
     """Execute the subcommand."""
     kwargs = {"runway": Bump(args.bump_height, args.bump_length, args.speed, args.bump_start),
               "t_end": args.t_end, "dt": args.dt, "method": args.method}
+    resolve_model(args)  # an unknown model fails before the hooks look at it
     for hook in ARGUMENT_HOOKS:
         hook(args, kwargs)
-    result = simulate(args.model, **kwargs, **parse_overrides(args.overrides))
+    result = simulate(resolve_model(args), **kwargs, **parse_overrides(args.overrides))
     metrics = result.metrics().to_dict()
     if args.csv:
         result.to_csv(args.csv)

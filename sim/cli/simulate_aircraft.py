@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from ..errors import InputError
 from . import simulate as _simulate
-from .common import parse_overrides
+from .common import parse_overrides, resolve_model
 
 
 def add_options(parser) -> None:
@@ -24,9 +24,8 @@ def add_options(parser) -> None:
 def apply(args, kwargs) -> None:
     """Replace ``kwargs["runway"]`` by the per-gear mapping for aircraft models."""
     from ..aircraft import AircraftParams, gear_runways
-    from ..simulate import get_model
 
-    model = get_model(args.model)
+    model = resolve_model(args)
     if not issubclass(model.params_class, AircraftParams):
         if args.tracks is not None:
             raise InputError(f"--tracks applies to multi-gear aircraft models (pitch, full), not {args.model!r}")
