@@ -8,7 +8,7 @@ import pytest
 from sim import Model, simulate
 from sim.active.optimise import optimise_damping, station_signal
 from sim.active.shooting import ShootingProblem
-from sim.aircraft import PitchActiveParams, PitchParams, gear_runways
+from sim.aircraft import PitchActiveParams, PitchParams, aircraft_modes, gear_runways
 from sim.runway import Bump
 
 GAINS = {"Kp_nose": 7.4e-3, "Ki_nose": 1.4e-2, "Kd_nose": 9.6e-4,      # half the quarter ZN gains
@@ -30,6 +30,24 @@ def test_zero_gains_reproduce_the_passive_pitch_aircraft():
     for s in ("z1", "theta", "z2_nose", "z2_main"):
         assert np.max(np.abs(ra[s] - rp[s])) <= 1e-12 * np.max(np.abs(rp[s])), s
     assert np.max(np.abs(ra["d_nose"])) == 0.0 and np.max(np.abs(ra["xv_main"])) == 0.0
+
+
+def test_zero_gain_modes_are_the_passive_modes_plus_actuator_modes():
+    """With the spool closed the jacks are rigid: the airframe modes are the passive ones, and every
+    remaining eigenvalue (integrators 0, spool lag -1/tau_v, derivative filters -1/tau_f) is
+    an actuator mode — a spool-lag mode must not be paired into a wheel hop."""
+    p = PitchActiveParams()
+    active = aircraft_modes("pitch_active", p)
+    passive = aircraft_modes("pitch", PitchParams())
+    airframe = [m for m in active if m.kind != "actuator"]
+    assert [m.name for m in airframe] == [m.name for m in passive]
+    for a, b in zip(airframe, passive):
+        assert a.natural_frequency == pytest.approx(b.natural_frequency, rel=1e-9), a.name
+        assert a.damping_ratio == pytest.approx(b.damping_ratio, rel=1e-9), a.name
+    rates = sorted(round(-m.eigenvalues[0].real, 6) for m in active if m.kind == "actuator")
+    assert len(rates) == 8 and rates[:4] == [0.0] * 4, rates
+    assert rates[4:6] == pytest.approx([1 / p.tau_v] * 2, rel=1e-9), "spool lag"
+    assert rates[6:] == pytest.approx([1 / p.tau_f_nose, 1 / p.tau_f_main], rel=1e-9), "derivative filters"
 
 
 def test_pid_measures_the_body_point_above_its_gear():

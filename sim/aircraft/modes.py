@@ -4,9 +4,12 @@ Eigenvalues of the linear state matrix as in SPEC §5 (ωn = |λ|, damped freque
 ζ = −Re λ/|λ|).  Each mode is named after the coordinate that holds the largest
 share of the mode's kinetic energy, ``m_j |v_j|²`` over the coordinate part v of the
 eigenvector (inertia-weighted, so metres and radians compare): ``z1`` → heave, ``theta`` →
-pitch, ``phi`` → roll, ``z2_<g>`` → wheel hop of gear g; an eigenvector that does not move the coordinates (an
-actuator or controller state of an active gear, e.g. the jack's integrator at zero gains) is an
-``"actuator"`` mode.
+pitch, ``phi`` → roll, ``z2_<g>`` → wheel hop of gear g.  A mode that lives in the actuator or
+controller states of an active gear (spool lag, jack, PID integrator, derivative filter) is an
+``"actuator"`` mode: the participation factors p_ki = |r_ki l_ik| (right and left eigenvectors,
+Σ_k p_ki = 1; independent of the states' units) of the coordinates and their rates sum to < 1/2.
+A spool-lag mode at 200 rad/s still moves the wheels a little; without this test it would be
+named (and paired as) a wheel hop.
 
 An aircraft on oleo gears (absolute coordinates with gravity, SPEC §3.5) is linearised at its
 solved static equilibrium at the parameters' lift ratio λ (:func:`sim.aircraft.equilibrium.linearise_aircraft`),
@@ -101,6 +104,16 @@ def _label(coords, shares):
     return "wheel hop", "+".join(wheels)
 
 
+def _mechanical_participation(vec, n_mech: int) -> np.ndarray:
+    """Σ of the participation factors of the first ``n_mech`` states (coordinates, rates) per mode."""
+    try:
+        left = np.linalg.inv(vec)
+    except np.linalg.LinAlgError:  # defective eigenvalues: the pseudo-inverse still ranks the states
+        left = np.linalg.pinv(vec)
+    p = np.abs(vec * left.T)
+    return p[:n_mech].sum(axis=0) / np.maximum(p.sum(axis=0), 1e-300)
+
+
 def aircraft_modes(model, params=None) -> list[AircraftMode]:
     """Modes of an aircraft model at rest, sorted by natural frequency.
 
@@ -147,12 +160,12 @@ def aircraft_modes(model, params=None) -> list[AircraftMode]:
     nq = len(coords)
     inertia = np.array([getattr(prm, info["coordinates"][c]) for c in coords])
     lam, vec = np.linalg.eig(A)
+    mechanical = _mechanical_participation(vec, 2 * nq)
     out, real = [], {}
     for k, v in enumerate(lam):
         q = vec[:nq, k]
         energy = inertia * np.abs(q) ** 2
-        if energy.sum() <= 1e-20 * float(inertia.max()):
-            # an actuator/controller state that does not move the airframe (e.g. a jack integrator)
+        if mechanical[k] < 0.5 or energy.sum() <= 1e-20 * float(inertia.max()):
             out.append(AircraftMode("actuator", None, (complex(v),), {cc: 0.0 for cc in coords}))
             continue
         shares = energy / energy.sum()
