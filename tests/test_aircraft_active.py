@@ -118,3 +118,57 @@ def test_shooting_gradient_matches_central_differences_on_the_aircraft():
     d = 1e-5
     fd = np.array([(float(J(th + d * e)) - float(J(th - d * e))) / (2 * d) for e in np.eye(2)])
     assert np.allclose(g, fd, rtol=1e-5, atol=1e-9 * abs(float(J(th)))), f"AD {g} vs FD {fd}"
+
+
+def test_nose_and_main_pid_gains_are_tuned_together():
+    """optimise_aircraft_pid on the 16-state pitch_active loop (10 s, 0.10 m bump, ∫z1''² dt), checked
+    by independent re-simulation, eigenvalues and a gain-perturbation scan (~100 s cold, ~50 s cached)."""
+    from scipy import linalg
+
+    from sim.active.optimise import optimise_aircraft_pid
+    from sim.active.stability import OMEGA0, TRACE_RATIO
+    from sim.covariance import balance_scaling
+
+    r = optimise_aircraft_pid("pitch_active")
+    assert r.success and r.status in ("Solve_Succeeded", "Solved_To_Acceptable_Level"), r.status
+    assert r.objective < 0.7 * r.objective_reference["passive"], "tuned gears must beat the passive aircraft"
+    assert r.objective < 0.5 * r.objective_reference["start"], "and the half-ZN start"
+    p = PitchActiveParams().replace(**r.values)
+    # the NLP's stability constraint, from SciPy: trace of the Lyapunov solution of the 0.1 1/s-shifted
+    # loop (balanced at the start, time-scaled) at most TRACE_RATIO times its value at the start
+    A0 = np.array(Model("pitch_active").linearise(PitchActiveParams().replace(**r.start))[0])
+    t = balance_scaling(A0 + 0.1 * np.eye(16))
+
+    def trace_p(A):
+        at = (A + 0.1 * np.eye(16)) / t[:, None] * t[None, :] / OMEGA0
+        P = linalg.solve_continuous_lyapunov(at.T, -np.eye(16))
+        return np.trace(P) if np.linalg.eigvalsh(P).min() > 0 else np.inf
+
+    def trace_size(A):
+        return trace_p(A) / trace_p(A0)
+
+    def evaluate(prm):
+        res = simulate("pitch_active", prm, runway=gear_runways(prm, Bump(0.10)), t_end=10.0, dt=2e-3,
+                       method="rk4", substeps=4)
+        a = res.outputs["body_acceleration"]
+        ise = float(np.sum((a[1:] ** 2 + a[:-1] ** 2) / 2) * 2e-3)
+        A = np.array(Model("pitch_active").linearise(prm)[0])
+        lam = np.linalg.eigvals(A)
+        ok = lam.real.max() <= -0.1 and trace_size(A) <= TRACE_RATIO * (1 + 1e-6) and all(
+            np.max(np.abs(res[f"stroke_{g}"])) <= 0.15 and np.max(np.abs(res.outputs[f"control_raw_{g}"])) <= 2e-3 * (1 + 1e-4)
+            for g in ("nose", "main"))
+        return ise, ok, res, lam
+
+    ise, ok, res, lam = evaluate(p)
+    assert ise == pytest.approx(r.objective, rel=5e-3), "objective vs re-simulation (trapezoid on 2 ms nodes)"
+    assert ok, "re-simulated optimum must respect stroke, command and the 0.1 1/s stability margin"
+    assert trace_size(np.array(Model("pitch_active").linearise(p)[0])) == pytest.approx(TRACE_RATIO, rel=1e-4), \
+        "the Lyapunov size bound is the active stability constraint"
+    assert lam.real.max() == pytest.approx(r.constraints["max_real_eigenvalue_1_s"], abs=1e-9)
+    for g in ("nose", "main"):
+        assert np.max(np.abs(res.outputs[f"control_raw_{g}"])) > 0.99 * 2e-3, f"{g}: the spool limit should be active"
+    # no feasible ±2 % change of one gain lowers the objective by more than the IPOPT stopping tolerance
+    for name, v in r.values.items():
+        for f in (0.98, 1.02):
+            ise_f, ok_f, _, _ = evaluate(p.replace(**{name: v * f}))
+            assert not ok_f or ise_f > ise * (1 - 1e-3), f"{name} x {f}: {ise_f} < {ise} while feasible"

@@ -13,7 +13,9 @@ starts at θ = 1).  Constraints, each a real inequality in the NLP:
 - closed-loop stability of the linearised loop: the first column of the Routh array of the
   characteristic polynomial of A(K) (coefficients by the Faddeev–LeVerrier recursion on the
   symbolic Jacobian of the generated model, time-scaled by ω0 = 100 rad/s) is ≥ 0 — the Routh–
-  Hurwitz conditions, as CasADi expressions of the gains.
+  Hurwitz conditions, as CasADi expressions of the gains.  The 16-state loops of the aircraft
+  (:func:`optimise_aircraft_pid`) use the Lyapunov form instead (:mod:`.stability`): the Routh
+  array of a degree-16 polynomial with poles from 0.3 to 500 rad/s is numerically unusable.
 
 Objectives (``objective=``): ``"ise"`` ∫ z1''² dt (default), ``"rms"`` √(∫ z1''² dt / T),
 ``"peak"`` max |z1''| in epigraph form (extra variable τ ≥ |z1''(t_k)|), ``"weighted"``
@@ -37,6 +39,7 @@ from ..errors import InputError, OptimisationError
 from ..runway import Bump
 from ..nlpsol_cache import compiled_nlpsol
 from .params import active_params, closed_loop_eigenvalues
+from .stability import lyapunov_margin
 from .shooting import OBJECTIVES, ROUTH_OMEGA0, ShootingProblem, charpoly, routh_first_column  # noqa: F401
 
 #: targets of optimise_damping
@@ -59,8 +62,9 @@ class OptimisationResult:
         ``"passive"`` (zero gains), or ``"initial"`` for damping.
     constraints : dict
         Constraint values at the optimum (peak stroke, its limit, peak raw command, its limit,
-        smallest Routh entry relative to its value at the start, largest real part of the
-        linearised loop's eigenvalues [1/s]).
+        smallest Routh entry relative to its value at the start — for aircraft the smallest
+        Lyapunov margin constraint, :func:`.stability.lyapunov_margin` —, largest real part of
+        the linearised loop's eigenvalues [1/s]).
     status : str
         IPOPT return status.
     success : bool
@@ -124,8 +128,11 @@ class OptimisationResult:
 
 
 def _solve(name, prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, peak, max_iter, tol, print_level,
-           jit=True):
-    """Build (or load) the IPOPT solver and run it; returns x, status, success, iterations, timings."""
+           jit=True, ipopt=None):
+    """Build (or load) the IPOPT solver and run it; returns x, status, success, iterations, timings.
+
+    ``ipopt``: further IPOPT options (names without the ``ipopt.`` prefix).
+    """
     theta = prob.theta
     if peak:
         tau = ca.MX.sym("tau")
@@ -139,7 +146,8 @@ def _solve(name, prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, peak,
     p, pval = prob.parameters()
     opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.max_iter": max_iter, "ipopt.tol": tol,
             "ipopt.acceptable_tol": 1e3 * tol, "ipopt.print_level": print_level, "print_time": False,
-            "ipopt.sb": "yes", "ipopt.mu_strategy": "adaptive", "ipopt.nlp_scaling_method": "gradient-based"}
+            "ipopt.sb": "yes", "ipopt.mu_strategy": "adaptive", "ipopt.nlp_scaling_method": "gradient-based",
+            **{f"ipopt.{k}": v for k, v in (ipopt or {}).items()}}
     solver, info = compiled_nlpsol(name, {"x": xvar, "p": p, "f": f, "g": ca.vertcat(*g_list)}, opts, compile=jit)
     t0 = time.perf_counter()
     sol = solver(x0=x0, p=pval, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
@@ -165,8 +173,8 @@ def optimise_pid(actuator: str = "servo", feedback: str = "body_displacement", *
     With ``model`` a multi-gear aircraft whose gears carry PID controllers (e.g.
     ``"pitch_active"``), the gains of every controlled gear (``Kp_<g>``, ``Ki_<g>``, ``Kd_<g>``)
     are tuned together on the bump reaching each gear with its delay: stroke ≤ limit and
-    |raw command| ≤ its limit at every gear, Routh–Hurwitz stability of the whole linearised
-    loop; see :func:`optimise_aircraft_pid`.
+    |raw command| ≤ its limit at every gear, stability margin of the whole linearised loop
+    (Lyapunov form); see :func:`optimise_aircraft_pid`.
 
     Parameters
     ----------
@@ -339,9 +347,19 @@ def _aircraft_setup(model, params, bump_height, station):
     return m, base, gear_runways(base, Bump(bump_height)), station_signal(base, station)
 
 
+#: IPOPT's "acceptable level" for the aircraft PID problem: with the limited-memory Hessian its
+#: dual infeasibility stalls at 1e-2..1e-1 (the active command constraints move between output
+#: nodes) while the objective is already stationary (default case: 2.5907..2.5912 over 130
+#: iterations); stop when the objective changes < 1e-4 (relative) over 10 consecutive
+#: iterations with constraint violations < 1e-4 of their limits (0.2 µm of a 2 mm spool stroke)
+AIRCRAFT_ACCEPTABLE = {"acceptable_tol": 1.0, "acceptable_dual_inf_tol": 1.0, "acceptable_iter": 10,
+                       "acceptable_constr_viol_tol": 1e-4, "acceptable_compl_inf_tol": 1e-3,
+                       "acceptable_obj_change_tol": 1e-4}
+
+
 def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displacement", *, objective: str = "ise",
                           bump_height: float = 0.10, t_end: float = 10.0, stroke_limit=0.15, params=None,
-                          start=None, h: float = 0.5e-3, max_iter: int = 100, tol: float = 1e-8,
+                          start=None, h: float = 0.5e-3, max_iter: int = 200, tol: float = 1e-8,
                           weight_displacement: float = 1.0, stability_margin: float = 0.1, block: int = 4,
                           jit: bool = True, verbose: bool = False, station=None) -> OptimisationResult:
     """Tune the PID gains of every controlled gear of an aircraft together (IPOPT, exact derivatives).
@@ -350,9 +368,10 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     scaled by the quarter gear's Ziegler–Nichols gains for the same actuator and feedback (each
     bundled gear's jack and valve are scaled to its load, so the quarter tuning is the natural
     unit).  Constraints at every output node, per gear: |stroke_<g>| ≤ limit and
-    |control_raw_<g>| ≤ the command limit (``xv_max`` or ``Fa_max_<g>``); Routh–Hurwitz
-    conditions of the whole linearised closed loop shifted by ``stability_margin`` (as
-    :func:`optimise_pid`).  The runway is the 1-cosine bump under the foremost gear, delayed by
+    |control_raw_<g>| ≤ the command limit (``xv_max`` or ``Fa_max_<g>``); every eigenvalue of
+    the whole linearised closed loop with Re ≤ −``stability_margin``, as the Lyapunov-equation
+    constraints of :func:`.stability.lyapunov_margin` (smooth, exact; the Routh conditions of
+    :func:`optimise_pid` are numerically unusable at 16 states).  The runway is the 1-cosine bump under the foremost gear, delayed by
     distance / speed for the others.
 
     Parameters
@@ -410,8 +429,9 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     prob = ShootingProblem(m.name, base, names, scale, runway, t_end=t_end, h=h, block=block, objective=objective,
                            weight_displacement=weight_displacement, margin=stability_margin, signal=signal)
     n = prob.n_nodes + 1
-    r0 = np.abs(np.array(prob.function(prob.routh())(th0)).ravel())
-    routh = prob.routh() * prob.parameter("routh_scale", 1.0 / np.where(r0 > 1e-300, r0, 1.0))
+    A_theta = prob.state_matrix()
+    stab = lyapunov_margin(A_theta, prob.margin, np.array(prob.function(A_theta)(th0)), stability_margin,
+                           prob.parameter)
     g_list, lbg, ubg, peaks = [], [], [], []
     for gname, lim in limits.items():
         row = prob.output(f"stroke_{gname}").T
@@ -422,29 +442,29 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
         row = prob.output(f"control_raw_{gname}").T
         g_list.append(row * prob.parameter(f"inv_command_limit_{gname}", 1.0 / ulims[gname]))
         peaks.append(ca.mmax(ca.fabs(row)))
-    lbg = [-np.ones(n)] * len(g_list) + [np.zeros(routh.shape[0])]
-    ubg = [np.ones(n)] * len(g_list) + [np.inf * np.ones(routh.shape[0])]
-    g_list.append(routh)
+    lbg = [-np.ones(n)] * len(g_list) + [np.zeros(stab.shape[0])]
+    ubg = [np.ones(n)] * len(g_list) + [np.full(stab.shape[0], np.inf)]
+    g_list.append(stab)
     peak = objective == "peak"
-    evalf = prob.function(prob.cost() if not peak else ca.mmax(ca.fabs(prob.acc)), *peaks, ca.mmin(routh),
-                          name="eval")
+    evalf = prob.function(prob.cost() if not peak else ca.mmax(ca.fabs(prob.acc)), *peaks, ca.mmin(stab), name="eval")
     x0 = np.append(th0, float(evalf(th0)[0])) if peak else th0
     lbx, ubx = np.zeros(len(x0)), np.full(len(x0), np.inf)
     setup_s = time.perf_counter() - t_call
     x, status, ok, iters, timings = _solve(f"pid_{m.name}_{objective}", prob, g_list, lbg, ubg, x0, lbx, ubx,
                                            peak=peak, max_iter=max_iter, tol=tol,
-                                           print_level=5 if verbose else 0, jit=jit)
+                                           print_level=5 if verbose else 0, jit=jit, ipopt=AIRCRAFT_ACCEPTABLE)
     t_eval = time.perf_counter()
-    th = x[:len(names)]
+    th = np.maximum(x[:len(names)], 0.0)  # IPOPT may end 1e-10 outside its bounds
     out = [float(v) for v in evalf(th)]
-    J, rmin = out[0], out[-1]
+    J, gmin = out[0], out[-1]
     strokes = dict(zip(limits, out[1:1 + len(limits)]))
     commands = dict(zip(gears, out[1 + len(limits):-1]))
     values = dict(zip(names, (th * scale).tolist()))
     A, _ = m.linearise(base.replace(**values))
     ref = {"start": float(evalf(th0)[0]), "passive": float(evalf(np.zeros(len(names)))[0])}
     cons = {"peak_stroke_m": strokes, "stroke_limit_m": dict(limits), "peak_raw_command": commands,
-            "command_limit": ulims, "routh_min_scaled": rmin,
+            "command_limit": ulims,
+            "lyapunov_margin_scaled": gmin,
             "max_real_eigenvalue_1_s": float(np.linalg.eigvals(A).real.max()),
             "stability_margin_1_s": stability_margin}
     timings.update(setup_s=setup_s, evaluate_s=time.perf_counter() - t_eval)
@@ -452,6 +472,11 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
                              start=dict(zip(names, (th0 * scale).tolist())), timings=timings,
                              settings={**_settings(prob, block), "model": m.alias, "signal": signal,
                                        "feedback": feedback})
+    worst = cons["max_real_eigenvalue_1_s"]
+    if ok and worst > -stability_margin + 1e-9:  # see sim.active.stability: the guard's blind spot
+        raise OptimisationError(f"optimise_aircraft_pid({m.alias!r}) ended outside the stability margin: max "
+                                f"Re(eigenvalue) {worst:.6g} 1/s > {-stability_margin:g} 1/s (best point {values})",
+                                status=status, best=res)
     if not ok:
         raise OptimisationError(f"IPOPT did not converge for optimise_aircraft_pid({m.alias!r}, {feedback!r}, "
                                 f"objective={objective!r}): status {status!r} after {iters} iterations (best point "

@@ -201,11 +201,19 @@ class ShootingProblem:
         margin : float, optional
             σ [1/s]; default the symbolic problem parameter (value ``margin`` of the constructor).
         """
-        J = self.mod.build_jacobians()
-        A = J(np.zeros(self.nx), np.zeros(len(self.mod.INPUTS)), self.pvec)[0]
-        sigma = self._p_sym["margin"] if margin is None else float(margin)
-        A = (A + sigma * ca.DM.eye(self.nx)) / ROUTH_OMEGA0
+        sigma = self.margin if margin is None else float(margin)
+        A = (self.state_matrix() + sigma * ca.DM.eye(self.nx)) / ROUTH_OMEGA0
         return routh_first_column(charpoly(A))
+
+    @property
+    def margin(self) -> ca.MX:
+        """The symbolic stability margin σ [1/s] (value ``margin`` of the constructor)."""
+        return self._p_sym["margin"]
+
+    def state_matrix(self) -> ca.MX:
+        """A(θ) = ∂f/∂x at x = 0, u = 0 [1/s], shape (nx, nx), from the generated Jacobian."""
+        J = self.mod.build_jacobians()
+        return J(np.zeros(self.nx), np.zeros(len(self.mod.INPUTS)), self.pvec)[0]
 
 
 def _ground_inputs(runway, t) -> dict:

@@ -1,8 +1,11 @@
-"""`landing-gear optimise`: IPOPT optimisation of the active gear's PID gains (SPEC §6)."""
+"""`landing-gear optimise`: IPOPT optimisation of the active gear's PID gains (SPEC §6).
+
+``--model pitch_active`` (or a user aircraft in ``--dir`` with PID gears) tunes the nose and main
+gear controllers together (:func:`sim.active.optimise.optimise_aircraft_pid`)."""
 
 from __future__ import annotations
 
-from .common import add_json_option, print_json, print_table
+from .common import add_dir_option, add_json_option, print_json, print_table, resolve_model
 
 
 def register(sub) -> None:
@@ -15,19 +18,35 @@ def register(sub) -> None:
     p.add_argument("--actuator", default="servo", choices=["servo", "force"])
     p.add_argument("--feedback", default="body_displacement")
     p.add_argument("--stroke-limit", type=float, default=0.15, help="peak stroke bound [m]")
+    p.add_argument("--model", metavar="MODEL", help="an aircraft model with PID gears (e.g. pitch_active): tune "
+                   "every gear's gains together (default: the quarter gear of --actuator)")
+    add_dir_option(p)
+    p.add_argument("--station", metavar="NAME", help="aircraft: minimise the vertical acceleration at this "
+                   "fuselage station (e.g. cockpit) instead of the CG heave acceleration")
     add_json_option(p)
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
     """Execute the subcommand."""
-    from ..active.optimise import optimise_pid
+    from ..active.optimise import optimise_aircraft_pid, optimise_pid
+    from ..errors import InputError
 
-    r = optimise_pid(args.actuator, args.feedback, objective=args.objective, stroke_limit=args.stroke_limit)
+    if args.model is None:
+        if args.station is not None or args.dir is not None:
+            raise InputError("--station and --dir apply to aircraft models (--model pitch_active, ...)")
+        r = optimise_pid(args.actuator, args.feedback, objective=args.objective, stroke_limit=args.stroke_limit)
+        keys = ("kp", "ki", "kd", "objective", "objective_zn", "objective_passive")
+    else:
+        r = optimise_aircraft_pid(resolve_model(args), args.feedback, objective=args.objective,
+                                  stroke_limit=args.stroke_limit, station=args.station)
+        keys = tuple(k.lower() for k in r.values) + ("objective",)
     d = r.to_dict()
     if args.json:
         print_json(d)
         return 0
-    keys = ("kp", "ki", "kd", "objective", "objective_zn", "objective_passive", "status", "iterations", "wall_time_s")
-    print_table([(k, d[k], "") for k in keys], title=f"optimise_pid ({args.objective})")
+    rows = [(k, d[k], "") for k in keys]
+    rows += [(f"objective_{k}", v, "") for k, v in r.objective_reference.items() if args.model is not None]
+    rows += [(k, d[k], "") for k in ("status", "iterations", "wall_time_s")]
+    print_table(rows, title=f"optimise_pid ({args.objective}{', ' + r.settings['model'] if args.model else ''})")
     return 0

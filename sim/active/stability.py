@@ -1,0 +1,133 @@
+"""Stability-margin constraints of a linearised closed loop from its Lyapunov equation.
+
+The Routh–Hurwitz conditions (:func:`sim.active.shooting.routh_first_column`) are exact but
+numerically unusable beyond ~8 states: the characteristic polynomial of a 16-state aircraft loop
+with poles from 0.3 to 500 rad/s has coefficients over tens of decades.  The Lyapunov equation of
+the σ-shifted loop is well conditioned instead.  In balanced, time-scaled coordinates
+
+    Ã = T⁻¹ (A + σI) T / ω0,        Ãᵀ P + P Ã + I = 0
+
+(T = diag(t) fixed from :func:`sim.covariance.balance_scaling` at the start, ω0 = :data:`OMEGA0`),
+P is positive definite exactly when every eigenvalue of A has Re < −σ (Lyapunov's theorem), and
+approaching the margin (a pair or a real pole reaching Re = −σ) trace P → +∞.  The constraints:
+
+- **size**: trace P ≤ :data:`TRACE_RATIO` × its value at the start, written as the smooth
+  c0 = (R·tr0/trace P − 1)/(R − 1) ≥ 0 (1 at the start, 0 on the bound).  trace P is the energy
+  ∫ ‖exp(Ãs)‖²_F ds of the σ-shifted free response, so the bound keeps the slowest modes a
+  little inside the margin (about 0.01–0.03 1/s for the bundled aircraft with R = 10): close
+  enough to leave the optimum where it would be, far enough that IPOPT's steps past the active
+  constraint (an interior-point method's iterates are not feasible until it converges) do not
+  reach the guard below;
+- **definiteness guard**: trace P alone is not a certificate: with a pair past the margin,
+  P gets a negative direction whose share of trace P shrinks as the pair moves further out,
+  so trace P can be positive and small there.  The LDLᵀ pivots d_k of P (all > 0 ⇔ P ≻ 0)
+  enter c0 as the term 1e-12·Σ log(d_k / d_k0): negligible (< 1e-9) where P ≻ 0, NaN where P
+  is indefinite, so IPOPT rejects such a trial point and cuts its step back.  The pivots are
+  computed without pivoting, which is backward stable for a positive definite P, and the size
+  bound keeps cond P within a small factor of its start value, so their signs are reliable.
+
+P solves the n² × n² Kronecker-sum system inside the CasADi graph (sparse QR; exact derivatives
+by implicit differentiation).
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+
+from ..covariance import balance_scaling, solve_lyapunov
+from ..errors import InputError
+
+#: time scale of the Lyapunov equation [rad/s] (Ã has entries O(1) for poles ≲ ω0)
+OMEGA0 = 100.0
+#: largest trace P relative to the start (bounds cond P, see the module docstring)
+TRACE_RATIO = 10.0
+#: weight of the definiteness guard Σ log(d_k / d_k0) in the size constraint
+GUARD_WEIGHT = 1e-12
+
+
+def lyapunov_margin(A, margin, A0, margin_value: float, parameter):
+    """Stability-margin constraint c0(θ) ≥ 0 (⇒ every eigenvalue of A has Re < −σ).
+
+    Parameters
+    ----------
+    A : casadi.MX, shape (n, n)
+        Linearised closed-loop state matrix as a function of the decision variables [1/s].
+    margin : casadi.MX or float
+        σ [1/s] in the graph (a symbolic problem parameter keeps one compiled NLP for every σ).
+    A0 : array_like, shape (n, n)
+        Value of A at the start [1/s]; must satisfy the margin strictly.
+    margin_value : float
+        Value of σ [1/s].
+    parameter : callable
+        ``parameter(name, value) -> casadi.MX`` registering a symbolic problem parameter
+        (:meth:`~sim.active.shooting.ShootingProblem.parameter`): the balancing and the start's
+        values are parameters, so the compiled NLP does not depend on them.
+
+    Returns
+    -------
+    casadi.MX, shape (1, 1)
+        c0 (1 at the start); c0 ≥ 0 and finite ⇒ every eigenvalue of A has Re < −σ.
+
+    Raises
+    ------
+    InputError
+        The start is not σ-stable (max Re λ(A0) ≥ −σ).
+    """
+    A0 = np.asarray(A0, float)
+    n = A0.shape[0]
+    worst = float(np.linalg.eigvals(A0).real.max())
+    if not worst < -margin_value:
+        raise InputError(f"the starting gains must be stable with the margin: max Re(eigenvalue) must be "
+                         f"< {-margin_value:g} 1/s, got {worst:.6g} 1/s")
+    t = balance_scaling(A0 + margin_value * np.eye(n))
+    a0 = (A0 + margin_value * np.eye(n)) / t[:, None] * t[None, :] / OMEGA0
+    P0 = solve_lyapunov(a0.T, np.eye(n))
+    ts = parameter("lyapunov_scaling", t)
+    tr0 = parameter("lyapunov_trace_start", np.trace(P0))
+    inv_d0 = parameter("lyapunov_pivots_start", 1.0 / np.array(ldl_pivots(n)(P0)).ravel())
+    At = ca.mtimes([ca.diag(1.0 / ts), A + margin * ca.DM.eye(n), ca.diag(ts)]) / OMEGA0
+    P = lyapunov_solution(At)
+    size = (TRACE_RATIO * tr0 / ca.trace(P) - 1.0) / (TRACE_RATIO - 1.0)
+    return size + GUARD_WEIGHT * ca.sum1(ca.log(ldl_pivots(n)(P) * inv_d0))  # NaN unless P ≻ 0
+
+
+def lyapunov_solution(At):
+    """P of Ãᵀ P + P Ã + I = 0 (MX, exact derivatives through the sparse QR solve).
+
+    Parameters
+    ----------
+    At : casadi.MX or casadi.DM, shape (n, n)
+
+    Returns
+    -------
+    casadi.MX, shape (n, n)
+    """
+    n = At.shape[0]
+    eye = ca.DM.eye(n)
+    K = ca.kron(eye, At.T) + ca.kron(At.T, eye)
+    return ca.reshape(ca.solve(K, -ca.vec(eye), "qr"), n, n)
+
+
+def ldl_pivots(n: int) -> ca.Function:
+    """SX Function P (n × n, symmetric) -> the n pivots d of P = L D Lᵀ (no pivoting).
+
+    All d_k > 0 ⇔ P ≻ 0 (Sylvester: d_k = det P_k / det P_(k-1)).
+
+    Parameters
+    ----------
+    n : int
+
+    Returns
+    -------
+    casadi.Function
+    """
+    P = ca.SX.sym("P", n, n)
+    L = [[None] * n for _ in range(n)]
+    d = []
+    for j in range(n):
+        dj = P[j, j] - sum(L[j][k] ** 2 * d[k] for k in range(j))
+        d.append(dj)
+        for i in range(j + 1, n):
+            L[i][j] = (P[i, j] - sum(L[i][k] * L[j][k] * d[k] for k in range(j))) / dj
+    return ca.Function("ldl_pivots", [P], [ca.vertcat(*d)])
