@@ -175,8 +175,8 @@ def test_derive_a_user_description_and_simulate_it_without_sympy(tmp_path):
     m = Model("my_pitch", directory=out)
     api = simulate(m, runway=gear_runways(m.params(), Bump()), t_end=1.0).metrics().to_dict()
     assert cli["model"] == "my_pitch" and cli["parameters"]["m1"] == 21000.0
-    for k, v in api.items():
-        assert cli["metrics"][k] == pytest.approx(v, rel=1e-12, abs=1e-15), k
+    for k, v in api.items():  # settling time is None ("did not settle") in a 1 s run
+        assert cli["metrics"][k] == (v if v is None else pytest.approx(v, rel=1e-12, abs=1e-15)), k
     res = _cli("simulate", "--dir", str(out), "--model", "nope")
     assert res.returncode == 1 and "nope" in res.stderr
     res = _cli("simulate", "--model", "nope")
