@@ -369,9 +369,12 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     bundled gear's jack and valve are scaled to its load, so the quarter tuning is the natural
     unit).  Constraints at every output node, per gear: |stroke_<g>| ≤ limit and
     |control_raw_<g>| ≤ the command limit (``xv_max`` or ``Fa_max_<g>``); every eigenvalue of
-    the whole linearised closed loop with Re ≤ −``stability_margin``, as the Lyapunov-equation
-    constraints of :func:`.stability.lyapunov_margin` (smooth, exact; the Routh conditions of
-    :func:`optimise_pid` are numerically unusable at 16 states).  The runway is the 1-cosine bump under the foremost gear, delayed by
+    the whole linearised closed loop with Re < −``stability_margin``, through the Lyapunov
+    equation of the shifted loop (:func:`.stability.lyapunov_margin`: a smooth bound on its
+    solution's size, which holds the slowest poles slightly inside the margin, and a
+    definiteness guard; the Routh conditions of :func:`optimise_pid` are numerically unusable at
+    16 states).  IPOPT stops at the acceptable level :data:`AIRCRAFT_ACCEPTABLE`.  The runway
+    is the 1-cosine bump under the foremost gear, delayed by
     distance / speed for the others.
 
     Parameters
@@ -446,7 +449,8 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     ubg = [np.ones(n)] * len(g_list) + [np.full(stab.shape[0], np.inf)]
     g_list.append(stab)
     peak = objective == "peak"
-    evalf = prob.function(prob.cost() if not peak else ca.mmax(ca.fabs(prob.acc)), *peaks, ca.mmin(stab), name="eval")
+    evalf = prob.function(prob.cost() if not peak else ca.mmax(ca.fabs(prob.acc)), *peaks, ca.mmin(stab),
+                          name="eval")
     x0 = np.append(th0, float(evalf(th0)[0])) if peak else th0
     lbx, ubx = np.zeros(len(x0)), np.full(len(x0), np.inf)
     setup_s = time.perf_counter() - t_call
@@ -473,7 +477,7 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
                              settings={**_settings(prob, block), "model": m.alias, "signal": signal,
                                        "feedback": feedback})
     worst = cons["max_real_eigenvalue_1_s"]
-    if ok and worst > -stability_margin + 1e-9:  # see sim.active.stability: the guard's blind spot
+    if ok and worst > -stability_margin + 1e-9:  # the guard rules this out; checked, not assumed
         raise OptimisationError(f"optimise_aircraft_pid({m.alias!r}) ended outside the stability margin: max "
                                 f"Re(eigenvalue) {worst:.6g} 1/s > {-stability_margin:g} 1/s (best point {values})",
                                 status=status, best=res)

@@ -14,7 +14,7 @@ approaching the margin (a pair or a real pole reaching Re = −σ) trace P → +
 - **size**: trace P ≤ :data:`TRACE_RATIO` × its value at the start, written as the smooth
   c0 = (R·tr0/trace P − 1)/(R − 1) ≥ 0 (1 at the start, 0 on the bound).  trace P is the energy
   ∫ ‖exp(Ãs)‖²_F ds of the σ-shifted free response, so the bound keeps the slowest modes a
-  little inside the margin (about 0.01–0.03 1/s for the bundled aircraft with R = 10): close
+  little inside the margin (0.0046 1/s for the default pitch_active tuning, R = 10): close
   enough to leave the optimum where it would be, far enough that IPOPT's steps past the active
   constraint (an interior-point method's iterates are not feasible until it converges) do not
   reach the guard below;
@@ -23,8 +23,9 @@ approaching the margin (a pair or a real pole reaching Re = −σ) trace P → +
   so trace P can be positive and small there.  The LDLᵀ pivots d_k of P (all > 0 ⇔ P ≻ 0)
   enter c0 as the term 1e-12·Σ log(d_k / d_k0): negligible (< 1e-9) where P ≻ 0, NaN where P
   is indefinite, so IPOPT rejects such a trial point and cuts its step back.  The pivots are
-  computed without pivoting, which is backward stable for a positive definite P, and the size
-  bound keeps cond P within a small factor of its start value, so their signs are reliable.
+  computed without pivoting, which is backward stable for a positive definite P, and P is
+  well conditioned wherever the size bound holds (λmax ≤ trace P ≤ R·tr0 and, from the
+  equation, λmin ≥ 1/(2‖Ã‖)), so their signs are reliable.
 
 P solves the n² × n² Kronecker-sum system inside the CasADi graph (sparse QR; exact derivatives
 by implicit differentiation).
