@@ -192,9 +192,22 @@ def test_report_section_quotes_loads_modes_and_the_delay(tmp_path):
     from sim.report import ReportContext
     from sim.report.aircraft import section
 
-    ctx = ReportContext(tmp_path)
+    from sim.montecarlo import monte_carlo
+    from sim.report.aircraft import ROUGH, ROUGH_QUICK_SAMPLES
+
+    ctx = ReportContext(tmp_path, True)
     text = section(ctx)
     v = ctx.values["aircraft"]
     assert v["static_loads_full_n"]["left"] == pytest.approx(8800 * 9.81, rel=1e-12)
     assert v["pitch_bump"]["delay_s"] == pytest.approx(9.72 / 55.0, rel=1e-12)
     assert "| full | roll |" in text and (tmp_path / "figure_aircraft_pitch_bump.png").stat().st_size > 10_000
+    # the random-runway rows equal an independent monte_carlo() call of the same case
+    rough = v["random_runway"]
+    assert rough["samples"] == ROUGH_QUICK_SAMPLES
+    res = monte_carlo("full", samples=ROUGH_QUICK_SAMPLES, tracks="independent", progress=False, **ROUGH)
+    row = rough["cases"]["full_roll_acceleration"]
+    assert row["mean"] == res.statistics()["rms_roll_acceleration_rad_s2"]["mean"]
+    assert row["frequency_domain"] == res.summary()["frequency_domain"]["roll_acceleration"]
+    assert f"| full | independent | roll acceleration [rad/s²] | {row['mean']:.4g} |" in text
+    for case in rough["cases"].values():  # theory within 5 % of the 40-sample means
+        assert case["mean"] == pytest.approx(case["frequency_domain"], rel=0.05), case

@@ -85,6 +85,7 @@ def section(ctx) -> str:
     values["pitch_bump"] = {"delay_s": delay, "peak_pitch_rad": float(np.max(np.abs(r["theta"]))),
                             "peak_station_acceleration_m_s2": acc,
                             "peak_tyre_force_n": {g: float(np.max(np.abs(r[f"tyre_force_{g}"]))) for g in ("nose", "main")}}
+    rough_lines, values["random_runway"] = _random_runway(ctx)
     ctx.values["aircraft"] = values
     parts += ["", f"**Bump response of the pitch model** (0.06 m x 44 m 1-cosine bump at 55 m/s from 0.5 s under "
               f"the nose; the mains meet it {delay:.4f} s later = wheelbase 9.72 m / 55 m/s). Peak pitch angle "
@@ -93,7 +94,46 @@ def section(ctx) -> str:
               "![Pitch-plane aircraft bump response](figure_aircraft_pitch_bump.png)", "",
               "*Figure A.1 (beyond the seed): runway input under each tyre, pitch angle, and vertical acceleration "
               "at the cockpit, CG and aft-cabin stations, a_z = z1'' + (x − x_cg) θ''.*", "",
+              *rough_lines,
               f"**How this was computed.** `generated/aircraft_pitch.py`, `generated/aircraft_full.py`; RK4 with "
               f"{r.info['substeps']} step(s) per 1 ms output interval; `landing-gear modes --model pitch|full`, "
-              "`landing-gear simulate --model pitch|full` reproduce these numbers."]
+              "`landing-gear simulate --model pitch|full` and `landing-gear montecarlo --model pitch|full "
+              "[--tracks independent]` reproduce these numbers."]
     return "\n".join(parts)
+
+
+#: random-runway case of the aircraft models: ISO 8608 class, speed [m/s], samples (quick), seed
+ROUGH = {"runway_class": "C", "speed": 55.0, "seed": 7}
+ROUGH_SAMPLES, ROUGH_QUICK_SAMPLES = 200, 40
+#: (model, tracks, signals) of the table
+ROUGH_CASES = (("pitch", "same", ("body_acceleration", "pitch_acceleration", "station_cockpit_acceleration",
+                                  "station_aft_cabin_acceleration")),
+               ("full", "independent", ("body_acceleration", "pitch_acceleration", "roll_acceleration",
+                                        "station_cockpit_acceleration", "station_aft_cabin_acceleration")))
+
+
+def _random_runway(ctx):
+    """Monte Carlo on the pitch and full models vs the delayed cross-spectrum theory: (lines, values)."""
+    from ..montecarlo import monte_carlo
+
+    n = ROUGH_QUICK_SAMPLES if ctx.quick else ROUGH_SAMPLES
+    units = {"body": "m/s²", "pitch": "rad/s²", "roll": "rad/s²", "station": "m/s²"}
+    lines = ["", f"**Random runway** (ISO 8608 class {ROUGH['runway_class']}, {ROUGH['speed']:g} m/s, {n} "
+             "seeded realisations of 10 s, RMS over 1–10 s; every gear sees the realisation delayed by its "
+             "distance behind the nose gear / speed; the full model's left and right tracks are independent "
+             "realisations). Mean RMS with its 95 % confidence interval vs the frequency-domain value of the "
+             "same band-limited PSD through the delayed cross-spectrum:", "",
+             "| model | tracks | signal | MC mean RMS | 95 % CI | frequency domain | difference [%] |",
+             "|---|---|---|---|---|---|---|"]
+    values = {}
+    for model, tracks, signals in ROUGH_CASES:
+        res = monte_carlo(model, samples=n, tracks=tracks, progress=False, **ROUGH)
+        st, fd = res.statistics(), res.summary()["frequency_domain"]
+        for sig in signals:
+            unit = units[sig.split("_")[0]]
+            key = next(k for k in st if k.startswith(f"rms_{sig}_"))
+            mean, (lo, hi) = st[key]["mean"], st[key]["ci95"]
+            values[f"{model}_{sig}"] = {"mean": mean, "ci95": [lo, hi], "frequency_domain": fd[sig]}
+            lines.append(f"| {model} | {tracks} | {sig.replace('_', ' ')} [{unit}] | {mean:.4g} | {lo:.4g}–{hi:.4g} "
+                         f"| {fd[sig]:.4g} | {100 * (mean / fd[sig] - 1):+.2f} |")
+    return lines + [""], {"samples": n, **ROUGH, "cases": values}
