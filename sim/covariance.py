@@ -70,6 +70,7 @@ __all__ = [
     "CovarianceResult",
     "MethodComparison",
     "balance_scaling",
+    "log_simpson",
     "solve_lyapunov",
     "transfer_function_rms",
     "filter_transfer_function_rms",
@@ -147,28 +148,48 @@ def frequency_response(A, B, C, D, omega) -> np.ndarray:
     return X @ C.T + D[None, :, 0] + s[:, None] * D[None, :, 1]
 
 
-def _log_grid(f_lo, f_hi, points_per_decade):
-    decades = math.log10(f_hi / f_lo)
-    k = max(3, int(math.ceil(decades * points_per_decade)))
-    k += 1 - k % 2  # odd
-    return np.geomspace(f_lo, f_hi, k)
+def log_simpson(f_lo, f_hi, points_per_decade):
+    """Log-uniform frequency grid and Simpson weights for ∫ g(f) df = Σ w_i g(f_i).
+
+    Simpson's rule in u = ln f on an odd number of points (at least ``points_per_decade`` per
+    decade, at least 3): ∫ g df = ∫ f g(f) du, so the weights include the factor f.
+
+    Parameters
+    ----------
+    f_lo, f_hi : float
+        Band [Hz], 0 < f_lo < f_hi.
+    points_per_decade : int or float
+
+    Returns
+    -------
+    f : numpy.ndarray, shape (k,)
+        Frequencies [Hz].
+    w : numpy.ndarray, shape (k,)
+        Weights [Hz].
+
+    Examples
+    --------
+    >>> f, w = log_simpson(1.0, 100.0, 200)
+    >>> round(float(w @ f), 3)  # ∫ f df from 1 to 100 Hz = (100² − 1) / 2
+    4999.5
+    """
+    k = max(3, int(math.ceil(math.log10(f_hi / f_lo) * points_per_decade)))
+    f = np.geomspace(f_lo, f_hi, k + 1 - k % 2)  # odd count
+    u = np.log(f)
+    w = np.ones(f.size)
+    w[1:-1:2] = 4.0
+    w[2:-1:2] = 2.0
+    return f, w * (u[1] - u[0]) / 3.0 * f
 
 
 def _tf_integral(A, B, C, D, psd_fn, f_lo, f_hi, points_per_decade, chunk=20000):
-    f = _log_grid(f_lo, f_hi, points_per_decade)
-    G = psd_fn(f)
+    f, w = log_simpson(f_lo, f_hi, points_per_decade)
+    wG = w * psd_fn(f)
     out = np.zeros(C.shape[0])
-    # Simpson weights computed on the full grid, evaluated in chunks to bound memory
-    u = np.log(f)
-    h = u[1] - u[0]
-    wts = np.ones(f.size)
-    wts[1:-1:2] = 4.0
-    wts[2:-1:2] = 2.0
-    wts *= h / 3.0
-    for i in range(0, f.size, chunk):
+    for i in range(0, f.size, chunk):  # chunks bound the memory of H
         sl = slice(i, i + chunk)
         H = frequency_response(A, B, C, D, 2 * np.pi * f[sl])
-        out += np.tensordot(wts[sl] * f[sl] * G[sl], np.abs(H) ** 2, axes=(0, 0))
+        out += np.tensordot(wG[sl], np.abs(H) ** 2, axes=(0, 0))
     return out
 
 

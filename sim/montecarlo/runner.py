@@ -551,7 +551,7 @@ def aircraft_frequency_domain_rms(model, params, roughness="C", speed: float = 5
         The linearised model is not stable (no stationary response).
     """
     from ..aircraft.runway import gear_delays
-    from ..covariance import frequency_response
+    from ..covariance import frequency_response, log_simpson
     from ..errors import UnstableError
     from ..runway import psd as _psd
 
@@ -565,13 +565,8 @@ def aircraft_frequency_domain_rms(model, params, roughness="C", speed: float = 5
     gd0 = _psd.roughness_gd_n0(roughness)
     f_lo, f_hi = V * BAND[0], V * BAND[1]
     ppd = max(int(points_per_decade), int(math.ceil(20 * math.log(10) * f_hi * max(delays.values()))))
-    k = max(3, math.ceil(math.log10(f_hi / f_lo) * ppd))
-    f = np.geomspace(f_lo, f_hi, k + 1 - k % 2)  # odd count for Simpson's rule
-    G = _psd.iso8608_psd(f / V, gd0, 2.0, _psd.N0) / V
-    h = math.log(f[1] / f[0])
-    wts = np.ones(f.size)
-    wts[1:-1:2], wts[2:-1:2] = 4.0, 2.0
-    wts *= h / 3.0 * f * G
+    f, wts = log_simpson(f_lo, f_hi, ppd)
+    wts = wts * _psd.iso8608_psd(f / V, gd0, 2.0, _psd.N0) / V
     var = np.zeros(len(names))
     for group in track_groups(params, tracks):
         for i in range(0, f.size, 20000):
