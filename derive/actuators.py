@@ -47,16 +47,19 @@ from .elements import Element
 from .kinematics import Point, velocity_symbol
 from .symbols import Quantity, param, sym
 
-Ps = param("Ps", "Pa", "supply (accumulator) pressure")
-Pr = param("Pr", "Pa", "reservoir (return) pressure")
-rho_oil = param("rho_oil", "kg/m^3", "hydraulic oil density")
-Cd_v = param("Cd_v", "-", "servo-valve discharge coefficient")
-w_v = param("w_v", "m", "servo-valve area gradient (orifice width)")
-xv_max = param("xv_max", "m", "spool travel limit")
-tau_v = param("tau_v", "s", "spool time constant")
-Aj = param("Aj", "m^2", "jack piston area")
-g = param("g", "m/s^2", "gravitational acceleration (static jack pressure Pj0 = m1 g / Aj)")
-dp_eps = param("dp_eps", "Pa", "pressure smoothing of the valve's max(drop, 0) (regularised root)")
+Ps = param("Ps", "Pa", "supply (accumulator) pressure", 20.7e6, "seed: 3000 psi accumulator")
+Pr = param("Pr", "Pa", "reservoir (return) pressure", 0.345e6, "seed: 50 psi (10-90 psi range)")
+rho_oil = param("rho_oil", "kg/m^3", "hydraulic oil density", 850.0, "assumed: mineral hydraulic oil")
+Cd_v = param("Cd_v", "-", "servo-valve discharge coefficient", 0.61, "assumed: sharp-edged orifice")
+w_v = param("w_v", "m", "servo-valve area gradient (orifice width)", 1e-2, "assumed: servo-valve port width")
+xv_max = param("xv_max", "m", "spool travel limit", 2e-3, "assumed: servo-valve spool stroke")
+tau_v = param("tau_v", "s", "spool time constant", 5e-3, "assumed: servo-valve bandwidth about 30 Hz")
+Aj = param("Aj", "m^2", "jack piston area", 8.2041e-3,
+           "assumed: m1 g / ((Ps + Pr)/2), so the valve is centred at rest")
+g = param("g", "m/s^2", "gravitational acceleration (static jack pressure Pj0 = m1 g / Aj)", 9.81,
+          "assumed: standard gravity, rounded")
+dp_eps = param("dp_eps", "Pa", "pressure smoothing of the valve's max(drop, 0) (regularised root)", 1e3,
+               "assumed: numerical regularisation, 5e-5 Ps")
 
 
 def smooth_positive(x: sp.Expr, eps: sp.Expr) -> sp.Expr:

@@ -31,6 +31,7 @@ more gears than balance equations the rigid body on the gears' series spring rat
 
 from __future__ import annotations
 
+import fnmatch
 import math
 import re
 import tomllib
@@ -45,7 +46,7 @@ from .description import ModelDescription, Output
 from .elements import Damper, ForceActuator, Ground, Spring, Tyre as TyreElement
 from .kinematics import Body, Kinematics, Point
 from .oleo import AirSpring, EndStops, OneSidedTyre, OrificeDamper, StrutFriction, gravity, wing_lift
-from .symbols import Quantity, param
+from .symbols import SOURCE_CLASSES, Quantity, param
 from .toml_units import UnitError, quantity
 
 BUNDLED_DIR = Path(__file__).resolve().parent / "models" / "aircraft"
@@ -231,6 +232,11 @@ class Aircraft:
         Fuselage stations for acceleration outputs (analysis only).
     title : str
         One-line description.
+    sources : tuple of (str, str)
+        (parameter-name pattern, source) pairs: where each default comes from, ``"seed: ..."``,
+        ``"reconstructed: ..."`` or ``"assumed: ..."``; patterns are shell-style
+        (``"k1_*"``), the first match wins.  A parameter matched by none is
+        ``"assumed: value of the description <name>"``.
     """
 
     name: str
@@ -241,6 +247,7 @@ class Aircraft:
     gears: tuple = ()
     stations: tuple = ()
     title: str = ""
+    sources: tuple = ()
 
     @property
     def has_roll(self) -> bool:
@@ -560,6 +567,27 @@ def _defaults(aircraft: Aircraft) -> dict[str, float]:
     return {k: float(v) for k, v in out.items()}
 
 
+def _rule(name: str) -> str:
+    """Validation rule of an aircraft parameter by its name."""
+    if name.startswith(("x_", "y_", "xg_", "yg_", "w_bd_", "w_bv_", "w_st_", "w_sv_")):
+        return "finite"
+    if name.startswith(("Kp_", "Ki_", "Kd_")) or name == "lam":  # lam = 0: no wing lift (taxi)
+        return ">= 0"
+    return "> 0"
+
+
+def _source(aircraft: Aircraft, name: str) -> str:
+    for pattern, source in aircraft.sources:
+        if fnmatch.fnmatchcase(name, pattern):
+            return source
+    return f"assumed: value of the description {aircraft.name}"
+
+
+def parameter_overrides(aircraft: Aircraft) -> dict[str, dict]:
+    """Default, validation rule and source of every parameter of ``aircraft``'s model."""
+    return {n: {"default": v, "rule": _rule(n), "source": _source(aircraft, n)} for n, v in _defaults(aircraft).items()}
+
+
 def aircraft_description(aircraft: Aircraft) -> ModelDescription:
     """The model description of any aircraft (validated first).
 
@@ -694,7 +722,6 @@ def aircraft_description(aircraft: Aircraft) -> ModelDescription:
         "reference_gear": ref,
         "roll": a.has_roll,
         "oleo": a.oleo,
-        "defaults": _defaults(a),
     }}
     dof = len(coordinates)
     title = a.title or f"Aircraft {a.name}"
@@ -708,6 +735,9 @@ def aircraft_description(aircraft: Aircraft) -> ModelDescription:
         outputs=tuple(outputs),
         integrator="cvodes" if a.oleo else "rk4",
         extra=extra,
+        kind="aircraft",
+        traits=("aircraft",),
+        parameter_overrides=parameter_overrides(a),
     )
 
 
@@ -779,7 +809,15 @@ def aircraft_from_dict(data: dict, source: str = "<dict>") -> Aircraft:
     AircraftError
         Unknown or missing keys, non-numeric values, inconsistent units (naming the entry).
     """
-    top = _table(data, source, ("name", "body", "gears"), ("title", "stations"))
+    top = _table(data, source, ("name", "body", "gears"), ("title", "stations", "sources"))
+    sources = top.get("sources") or {}
+    if not isinstance(sources, dict) or not all(isinstance(v, str) for v in sources.values()):
+        raise AircraftError(f"{source}: [sources] must map parameter-name patterns to strings "
+                            "('k1_* = \"assumed: reason\"')")
+    for pattern, text in sources.items():
+        if text.split(":", 1)[0].strip() not in SOURCE_CLASSES:
+            raise AircraftError(f"sources.{pattern}: must start with one of {', '.join(SOURCE_CLASSES)} "
+                                f"('assumed: reason'), got {text!r}")
     body = _table(top["body"], "body", ("mass", "pitch_inertia", "cg"), ("roll_inertia",))
     cg = _table(body["cg"], "body.cg", ("x",), ("y",))
     gears = []
@@ -812,7 +850,8 @@ def aircraft_from_dict(data: dict, source: str = "<dict>") -> Aircraft:
         pitch_inertia=_q(body, "pitch_inertia", "inertia", "body"),
         roll_inertia=_q(body, "roll_inertia", "inertia", "body") if "roll_inertia" in body else None,
         cg=(_q(cg, "x", "length", "body.cg"), _q(cg, "y", "length", "body.cg") if "y" in cg else 0.0),
-        gears=tuple(gears), stations=tuple(stations), title=str(top.get("title", "")))
+        gears=tuple(gears), stations=tuple(stations), title=str(top.get("title", "")),
+        sources=tuple(sources.items()))
 
 
 def load_aircraft(path) -> Aircraft:

@@ -2,8 +2,15 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 from . import aircraft
 from .models import active, nonlinear, quarter
+
+
+def _bundled_aircraft(name: str, alias: str):
+    return lambda: dataclasses.replace(aircraft.aircraft_description(aircraft.bundled(name)), aliases=(alias,))
+
 
 #: name -> zero-argument builder of a ModelDescription; the order is the manifest order.
 MODELS = {
@@ -13,7 +20,7 @@ MODELS = {
     "quarter_active_servo_pid": active.servo_pid,
     "quarter_active_force_pid": active.force_pid,
     # multi-gear aircraft from the bundled TOML descriptions (SPEC §3.6; derive/models/aircraft/)
-    "aircraft_pitch": lambda: aircraft.aircraft_description(aircraft.bundled("pitch")),
-    "aircraft_full": lambda: aircraft.aircraft_description(aircraft.bundled("full")),
-    "aircraft_pitch_active": lambda: aircraft.aircraft_description(aircraft.bundled("pitch_active")),
+    "aircraft_pitch": _bundled_aircraft("pitch", "pitch"),
+    "aircraft_full": _bundled_aircraft("full", "full"),
+    "aircraft_pitch_active": _bundled_aircraft("pitch_active", "pitch_active"),
 }

@@ -30,14 +30,18 @@ import sympy as sp
 from .kinematics import Kinematics, Point
 from .symbols import Quantity, param, sym
 
-Kp = param("Kp", "u/ym", "PID proportional gain (command unit per measured-signal unit)")
-Ki = param("Ki", "u/(ym*s)", "PID integral gain")
-Kd = param("Kd", "u*s/ym", "PID derivative gain")
-tau_f = param("tau_f", "s", "PID derivative filter time constant")
-w_bd = param("w_bd", "-", "feedback selection weight: body displacement z1")
-w_bv = param("w_bv", "-", "feedback selection weight: body velocity z1'")
-w_st = param("w_st", "-", "feedback selection weight: stroke z1 - z2")
-w_sv = param("w_sv", "-", "feedback selection weight: stroke velocity z1' - z2'")
+Kp = param("Kp", "u/ym", "PID proportional gain (command unit per measured-signal unit)", 0.0,
+           "assumed: 0 = passive gear; tuned by ziegler_nichols / optimise_pid", ">= 0")
+Ki = param("Ki", "u/(ym*s)", "PID integral gain", 0.0, "assumed: 0 = passive gear", ">= 0")
+Kd = param("Kd", "u*s/ym", "PID derivative gain", 0.0, "assumed: 0 = passive gear", ">= 0")
+tau_f = param("tau_f", "s", "PID derivative filter time constant", 0.002,
+              "assumed: derivative filter 10x faster than the spool")
+w_bd = param("w_bd", "-", "feedback selection weight: body displacement z1", 1.0,
+             "assumed: the default feedback is the body displacement", "finite")
+w_bv = param("w_bv", "-", "feedback selection weight: body velocity z1'", 0.0, "assumed: off", "finite")
+w_st = param("w_st", "-", "feedback selection weight: stroke z1 - z2", 0.0, "assumed: off", "finite")
+w_sv = param("w_sv", "-", "feedback selection weight: stroke velocity z1' - z2'", 0.0, "assumed: off",
+             "finite")
 
 #: feedback signal name -> selection-weight parameter name (SPEC §3.4)
 FEEDBACK_WEIGHTS = {"body_displacement": "w_bd", "body_velocity": "w_bv", "stroke": "w_st",

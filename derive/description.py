@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Callable
 
 import sympy as sp
 
-from .symbols import Quantity
+from .symbols import Parameter, Quantity
 
 
 @dataclass(frozen=True)
@@ -55,6 +56,21 @@ class ModelDescription:
     integrator : str
         Default integration scheme in the runtime: ``"rk4"`` (fixed step; smooth, non-stiff
         models) or ``"cvodes"`` (adaptive BDF; stiff or switching models).
+    extra : dict
+        Further metadata the runtime reads (aircraft gears and stations, actuator kind ...).
+    aliases : tuple of str
+        Names the runtime accepts for this model besides ``name``; the first is its display
+        name (e.g. ``("passive",)``).
+    kind : {"quarter", "oleo", "aircraft"}
+        What the runtime can do with it: a small-motion quarter gear, the nonlinear oleo quarter
+        gear (drop test, equilibrium), or a multi-gear aircraft.
+    traits : tuple of str
+        Runtime behaviour of the parameter set: ``"pid"`` (gains, feedback weights, stability
+        check), ``"servo"`` (valve pressures), ``"oleo"`` (gas volume, metering pin),
+        ``"aircraft"`` (gears inside the support polygon).
+    parameter_overrides : dict
+        Parameter name → ``{"default": ..., "source": ..., "rule": ...}`` replacing what the
+        element declared (an aircraft's values come from its description file).
     """
 
     name: str
@@ -65,9 +81,14 @@ class ModelDescription:
     outputs: tuple = ()
     integrator: str = "rk4"
     extra: dict = field(default_factory=dict)
+    aliases: tuple = ()
+    kind: str = "quarter"
+    traits: tuple = ()
+    parameter_overrides: dict = field(default_factory=dict)
 
-    def parameters(self) -> list[Quantity]:
-        """All parameters in a fixed order: body masses/inertias, then elements, then blocks."""
+    def parameters(self) -> list[Parameter]:
+        """All parameters in a fixed order: body masses/inertias, then elements, then blocks,
+        with :attr:`parameter_overrides` applied."""
         seen: dict[str, Quantity] = {}
         for b in self.bodies:
             for _, inertia in b.coordinates():
@@ -75,4 +96,10 @@ class ModelDescription:
         for e in (*self.elements, *self.blocks):
             for q in e.parameters():
                 seen.setdefault(q.name, q)
-        return list(seen.values())
+        out = []
+        for name, q in seen.items():
+            q = q if isinstance(q, Parameter) else Parameter(q.name, q.unit, q.description)
+            if name in self.parameter_overrides:
+                q = dataclasses.replace(q, **self.parameter_overrides[name])
+            out.append(q)
+        return out

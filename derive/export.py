@@ -18,7 +18,7 @@ import sympy as sp
 from .assemble import DerivedModel, assemble
 from .casadi_printer import CasadiPrinter, identifier
 
-FORMAT = 1
+FORMAT = 2
 HEADER = "# generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)"
 GENERATED_DIR = Path(__file__).resolve().parent.parent / "generated"
 
@@ -45,6 +45,26 @@ def tool_versions() -> dict[str, str]:
 
 def _table(quantities) -> str:
     return "".join(f"    ({q.name!r}, {q.unit!r}, {q.description!r}),\n" for q in quantities)
+
+
+def _parameter_info(parameters) -> str:
+    rows = []
+    for q in parameters:
+        try:
+            q.check()
+        except (AttributeError, ValueError) as exc:
+            raise ValueError(f"cannot export: {exc}" if isinstance(exc, ValueError) else
+                             f"cannot export: parameter {q.name!r} is a plain Quantity without default, "
+                             "source and rule (declare it with derive.symbols.param)") from exc
+        rows.append(f"    {q.name!r}: ({float(q.default)!r}, {q.rule!r}, {q.source!r}, {q.table!r}),\n")
+    return "".join(rows)
+
+
+def registry_entry(model: DerivedModel) -> dict:
+    """What the runtime's model registry records of ``model`` (manifest entry, without hashes)."""
+    d = model.description
+    return {"title": d.title, "linear": model.linear, "aliases": list(d.aliases) or [d.name], "kind": d.kind,
+            "traits": list(d.traits), "integrator": d.integrator}
 
 
 def _doc_rows(quantities) -> str:
@@ -186,6 +206,11 @@ def render_module(model: DerivedModel, source_hash: str) -> str:
         "INPUTS = (\n" + _table(model.inputs) + ")",
         "PARAMETERS = (\n" + _table(model.parameters) + ")",
         "OUTPUTS = (\n" + _table(outputs) + ")",
+        "#: name -> (default [SI], validation rule, source, table name or None), from the description",
+        "PARAMETER_INFO = {\n" + _parameter_info(model.parameters) + "}",
+        f"ALIASES = {tuple(d.aliases) or (d.name,)!r}",
+        f"KIND = {d.kind!r}",
+        f"TRAITS = {tuple(d.traits)!r}",
         f"EXTRA = {dict(sorted(d.extra.items()))!r}",
         "#: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)",
         "LATEX = {\n" + "".join(f"    {k!r}: {v!r},\n" for k, v in latex_summary(model).items()) + "}",
@@ -235,16 +260,12 @@ def render_all() -> dict[str, str]:
     source_hash = derivation_hash()
     files: dict[str, str] = {}
     manifest = {"format": FORMAT, "derivation_sha256": source_hash, "tools": tool_versions(), "models": {}}
-    for name, builder in MODELS.items():
+    for order, (name, builder) in enumerate(MODELS.items()):
         model = assemble(builder())
         text = render_module(model, source_hash)
         files[f"{name}.py"] = text
-        manifest["models"][name] = {
-            "module": f"{name}.py",
-            "sha256": hashlib.sha256(text.encode()).hexdigest(),
-            "title": model.description.title,
-            "linear": model.linear,
-        }
+        manifest["models"][name] = {"module": f"{name}.py", "sha256": hashlib.sha256(text.encode()).hexdigest(),
+                                    **registry_entry(model), "order": order}
     files["manifest.json"] = json.dumps(manifest, indent=2, sort_keys=True) + "\n"
     files["__init__.py"] = HEADER + '\n"""Generated CasADi model modules; see manifest.json."""\n'
     return files

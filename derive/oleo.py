@@ -37,7 +37,7 @@ import sympy as sp
 
 from .elements import Element
 from .kinematics import Kinematics, Point
-from .symbols import Quantity, param, sym
+from .symbols import Quantity, param, sym, table
 
 #: number of metering-pin table knots in the generated nonlinear model (≥ 8, SPEC issue 4)
 PIN_KNOTS = 10
@@ -80,21 +80,24 @@ def table_interpolation(s: sp.Expr, strokes, values) -> sp.Expr:
 
 
 # -- parameters -----------------------------------------------------------------------------
-P0 = param("P0", "Pa", "gas pressure at full extension")
-Aa = param("Aa", "m^2", "air (pneumatic) piston area")
-V0 = param("V0", "m^3", "gas volume at full extension")
-n_poly = param("n", "1", "polytropic exponent")
-rho = param("rho", "kg/m^3", "oil density")
-Ah = param("Ah", "m^2", "hydraulic piston area")
-Cd = param("Cd", "1", "orifice discharge coefficient")
-Ao = param("Ao", "m^2", "orifice area without metering pin")
-mu = param("mu", "1", "strut friction coefficient (times air-spring force)")
-v_eps = param("v_eps", "m/s", "friction smoothing velocity")
-kstop = param("kstop", "N/m", "end-stop stiffness")
-cstop = param("cstop", "N*s/m", "end-stop damping")
-s_max = param("s_max", "m", "stroke at bottoming")
-g = param("g", "m/s^2", "gravitational acceleration")
-lam = param("lam", "1", "wing lift ratio lambda (lift = lam * m1 * g)")
+P0 = param("P0", "Pa", "gas pressure at full extension", 2.5e6, "assumed: typical oleo charge pressure")
+Aa = param("Aa", "m^2", "air (pneumatic) piston area", 0.011310, "assumed: 120 mm piston")
+V0 = param("V0", "m^3", "gas volume at full extension", 5.655e-3, "assumed: Aa x 0.5 m")
+n_poly = param("n", "1", "polytropic exponent", 1.1, "assumed: dynamic (fast) compression")
+rho = param("rho", "kg/m^3", "oil density (0 switches orifice damping off)", 850.0, "assumed: hydraulic oil",
+            ">= 0")
+Ah = param("Ah", "m^2", "hydraulic piston area", 0.011310, "assumed: Ah = Aa")
+Cd = param("Cd", "1", "orifice discharge coefficient", 0.6, "assumed: sharp-edged orifice")
+Ao = param("Ao", "m^2", "orifice area without metering pin", 4.0e-4, "assumed: constant-orifice baseline")
+mu = param("mu", "1", "strut friction coefficient (times air-spring force)", 0.05, "assumed: seal friction",
+           ">= 0")
+v_eps = param("v_eps", "m/s", "friction smoothing velocity", 0.01, "assumed: numerical smoothing")
+kstop = param("kstop", "N/m", "end-stop stiffness", 1e8, "assumed: near-rigid penalty stop")
+cstop = param("cstop", "N*s/m", "end-stop damping", 1e5, "assumed: penalty stop damping", ">= 0")
+s_max = param("s_max", "m", "stroke at bottoming", 0.40, "assumed: 0.40 m stroke")
+g = param("g", "m/s^2", "gravitational acceleration", 9.81, "assumed: standard gravity, rounded")
+lam = param("lam", "1", "wing lift ratio lambda (lift = lam * m1 * g)", 1.0,
+            "assumed: lift = weight, the certification drop-test condition", ">= 0")
 
 
 def pin_parameters(n: int = PIN_KNOTS) -> tuple[list[Quantity], list[Quantity]]:
@@ -109,8 +112,10 @@ def pin_parameters(n: int = PIN_KNOTS) -> tuple[list[Quantity], list[Quantity]]:
     -------
     (list of Quantity, list of Quantity)
     """
-    return ([param(f"pin_s{k}", "m", f"metering-pin table stroke {k}") for k in range(n)],
-            [param(f"pin_a{k}", "m^2", f"metering-pin cross-section area at pin_s{k}") for k in range(n)])
+    return (table("pin_s", "m", "metering-pin table stroke", [round(0.40 * k / (n - 1), 12) for k in range(n)],
+                  "assumed: uniform knots over [0, s_max]", "finite"),
+            table("pin_a", "m^2", "metering-pin cross-section area", [0.0] * n,
+                  "assumed: no pin (constant orifice)", ">= 0"))
 
 
 # -- elements -------------------------------------------------------------------------------

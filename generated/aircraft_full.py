@@ -1,7 +1,7 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_full
-# derivation-sha256: 8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a
-# tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
+# derivation-sha256: aefcee21fc0d31eb6b97146e4f62455ebfd9987f6ebf38efbd57eb4d25ae1836
+# tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels; SPEC §3.6).
 
 Derived by the free-body assembler in ``derive/`` from the description
@@ -89,7 +89,7 @@ import casadi as ca
 
 NAME = 'aircraft_full'
 TITLE = 'Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels; SPEC §3.6)'
-DERIVATION_SHA256 = '8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a'
+DERIVATION_SHA256 = 'aefcee21fc0d31eb6b97146e4f62455ebfd9987f6ebf38efbd57eb4d25ae1836'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'phi', 'z2_nose', 'z2_left', 'z2_right')
@@ -167,7 +167,39 @@ OUTPUTS = (
     ('tyre_force', 'N', 'tyre force of the reference gear left'),
     ('tyre_deflection', 'm', 'tyre deflection y - z2 of the reference gear left'),
 )
-EXTRA = {'aircraft': {'gears': [{'name': 'nose', 'strut': 'LinearStrut', 'x': 9.72, 'y': 0.0, 'controller': None}, {'name': 'left', 'strut': 'LinearStrut', 'x': 0.0, 'y': -3.6, 'controller': None}, {'name': 'right', 'strut': 'LinearStrut', 'x': 0.0, 'y': 3.6, 'controller': None}], 'stations': [{'name': 'cockpit', 'x': 11.5, 'y': 0.0}, {'name': 'cg', 'x': 1.08, 'y': 0.0}, {'name': 'aft_cabin', 'x': -6.0, 'y': 0.0}], 'coordinates': {'z1': 'm1', 'theta': 'I_pitch', 'phi': 'I_roll', 'z2_nose': 'm2_nose', 'z2_left': 'm2_left', 'z2_right': 'm2_right'}, 'reference_gear': 'left', 'roll': True, 'oleo': False, 'defaults': {'m1': 19800.0, 'I_pitch': 410000.0, 'x_cg': 1.08, 'I_roll': 240000.0, 'y_cg': 0.0, 'xg_nose': 9.72, 'yg_nose': 0.0, 'm2_nose': 90.0, 'k2_nose': 500000.0, 'c2_nose': 1446.4, 'k1_nose': 81144.65, 'c1_nose': 9352.75, 'xg_left': 0.0, 'yg_left': -3.6, 'm2_left': 260.0, 'k2_left': 1000000.0, 'c2_left': 3711.6, 'k1_left': 324578.6, 'c1_left': 37411.0, 'xg_right': 0.0, 'yg_right': 3.6, 'm2_right': 260.0, 'k2_right': 1000000.0, 'c2_right': 3711.6, 'k1_right': 324578.6, 'c1_right': 37411.0}}}
+#: name -> (default [SI], validation rule, source, table name or None), from the description
+PARAMETER_INFO = {
+    'm1': (19800.0, '> 0', 'assumed: Fokker 50 class, about the maximum landing weight', None),
+    'I_pitch': (410000.0, '> 0', 'assumed: Fokker 50 class, Roskam radius of gyration R_y = 0.36', None),
+    'I_roll': (240000.0, '> 0', 'assumed: Fokker 50 class, Roskam radius of gyration R_x = 0.24', None),
+    'm2_nose': (90.0, '> 0', 'assumed: nose wheel, axle and lower strut', None),
+    'm2_left': (260.0, '> 0', 'assumed: each main gear is the quarter gear', None),
+    'm2_right': (260.0, '> 0', 'assumed: each main gear is the quarter gear', None),
+    'k1_nose': (81144.65, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)', None),
+    'c1_nose': (9352.75, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)', None),
+    'k2_nose': (500000.0, '> 0', 'assumed: twin small nose tyres', None),
+    'c2_nose': (1446.4, '> 0', 'assumed: tyre damping ratio zeta2 = 0.10, as the quarter gear', None),
+    'k1_left': (324578.6, '> 0', 'assumed: each main gear is the quarter gear', None),
+    'c1_left': (37411.0, '> 0', 'assumed: each main gear is the quarter gear', None),
+    'k2_left': (1000000.0, '> 0', 'assumed: each main gear is the quarter gear', None),
+    'c2_left': (3711.6, '> 0', 'assumed: each main gear is the quarter gear', None),
+    'k1_right': (324578.6, '> 0', 'assumed: each main gear is the quarter gear', None),
+    'c1_right': (37411.0, '> 0', 'assumed: each main gear is the quarter gear', None),
+    'k2_right': (1000000.0, '> 0', 'assumed: each main gear is the quarter gear', None),
+    'c2_right': (3711.6, '> 0', 'assumed: each main gear is the quarter gear', None),
+    'x_cg': (1.08, 'finite', 'assumed: Fokker 50 class, nose share 1/9', None),
+    'y_cg': (0.0, 'finite', 'assumed: Fokker 50 class, centreline', None),
+    'xg_nose': (9.72, 'finite', 'assumed: Fokker 50 class, wheelbase 9.70 m rounded', None),
+    'yg_nose': (0.0, 'finite', 'assumed: Fokker 50 class, track 7.20 m', None),
+    'xg_left': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles', None),
+    'yg_left': (-3.6, 'finite', 'assumed: Fokker 50 class, track 7.20 m', None),
+    'xg_right': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles', None),
+    'yg_right': (3.6, 'finite', 'assumed: Fokker 50 class, track 7.20 m', None),
+}
+ALIASES = ('full',)
+KIND = 'aircraft'
+TRAITS = ('aircraft',)
+EXTRA = {'aircraft': {'gears': [{'name': 'nose', 'strut': 'LinearStrut', 'x': 9.72, 'y': 0.0, 'controller': None}, {'name': 'left', 'strut': 'LinearStrut', 'x': 0.0, 'y': -3.6, 'controller': None}, {'name': 'right', 'strut': 'LinearStrut', 'x': 0.0, 'y': 3.6, 'controller': None}], 'stations': [{'name': 'cockpit', 'x': 11.5, 'y': 0.0}, {'name': 'cg', 'x': 1.08, 'y': 0.0}, {'name': 'aft_cabin', 'x': -6.0, 'y': 0.0}], 'coordinates': {'z1': 'm1', 'theta': 'I_pitch', 'phi': 'I_roll', 'z2_nose': 'm2_nose', 'z2_left': 'm2_left', 'z2_right': 'm2_right'}, 'reference_gear': 'left', 'roll': True, 'oleo': False}}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {
     'force:strut_spring_nose': 'k_{1 nose} \\left(\\phi \\left(- y_{cg} + yg_{nose}\\right) - \\theta \\left(- x_{cg} + xg_{nose}\\right) - z_{1} + z_{2 nose}\\right)',

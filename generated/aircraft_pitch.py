@@ -1,7 +1,7 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch
-# derivation-sha256: 8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a
-# tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
+# derivation-sha256: aefcee21fc0d31eb6b97146e4f62455ebfd9987f6ebf38efbd57eb4d25ae1836
+# tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6).
 
 Derived by the free-body assembler in ``derive/`` from the description
@@ -66,7 +66,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch'
 TITLE = 'Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6)'
-DERIVATION_SHA256 = '8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a'
+DERIVATION_SHA256 = 'aefcee21fc0d31eb6b97146e4f62455ebfd9987f6ebf38efbd57eb4d25ae1836'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')
@@ -121,7 +121,28 @@ OUTPUTS = (
     ('tyre_force', 'N', 'tyre force of the reference gear main'),
     ('tyre_deflection', 'm', 'tyre deflection y - z2 of the reference gear main'),
 )
-EXTRA = {'aircraft': {'gears': [{'name': 'nose', 'strut': 'LinearStrut', 'x': 9.72, 'y': 0.0, 'controller': None}, {'name': 'main', 'strut': 'LinearStrut', 'x': 0.0, 'y': 0.0, 'controller': None}], 'stations': [{'name': 'cockpit', 'x': 11.5, 'y': 0.0}, {'name': 'cg', 'x': 1.08, 'y': 0.0}, {'name': 'aft_cabin', 'x': -6.0, 'y': 0.0}], 'coordinates': {'z1': 'm1', 'theta': 'I_pitch', 'z2_nose': 'm2_nose', 'z2_main': 'm2_main'}, 'reference_gear': 'main', 'roll': False, 'oleo': False, 'defaults': {'m1': 19800.0, 'I_pitch': 410000.0, 'x_cg': 1.08, 'xg_nose': 9.72, 'm2_nose': 90.0, 'k2_nose': 500000.0, 'c2_nose': 1446.4, 'k1_nose': 81144.65, 'c1_nose': 9352.75, 'xg_main': 0.0, 'm2_main': 520.0, 'k2_main': 2000000.0, 'c2_main': 7423.2, 'k1_main': 649157.2, 'c1_main': 74822.0}}}
+#: name -> (default [SI], validation rule, source, table name or None), from the description
+PARAMETER_INFO = {
+    'm1': (19800.0, '> 0', 'assumed: Fokker 50 class, about the maximum landing weight', None),
+    'I_pitch': (410000.0, '> 0', 'assumed: Fokker 50 class, Roskam radius of gyration R_y = 0.36', None),
+    'm2_nose': (90.0, '> 0', 'assumed: nose wheel, axle and lower strut', None),
+    'm2_main': (520.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
+    'k1_nose': (81144.65, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)', None),
+    'c1_nose': (9352.75, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)', None),
+    'k2_nose': (500000.0, '> 0', 'assumed: twin small nose tyres', None),
+    'c2_nose': (1446.4, '> 0', 'assumed: tyre damping ratio zeta2 = 0.10, as the quarter gear', None),
+    'k1_main': (649157.2, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
+    'c1_main': (74822.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
+    'k2_main': (2000000.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
+    'c2_main': (7423.2, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
+    'x_cg': (1.08, 'finite', 'assumed: Fokker 50 class, nose share 1/9', None),
+    'xg_nose': (9.72, 'finite', 'assumed: Fokker 50 class, wheelbase 9.70 m rounded', None),
+    'xg_main': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles', None),
+}
+ALIASES = ('pitch',)
+KIND = 'aircraft'
+TRAITS = ('aircraft',)
+EXTRA = {'aircraft': {'gears': [{'name': 'nose', 'strut': 'LinearStrut', 'x': 9.72, 'y': 0.0, 'controller': None}, {'name': 'main', 'strut': 'LinearStrut', 'x': 0.0, 'y': 0.0, 'controller': None}], 'stations': [{'name': 'cockpit', 'x': 11.5, 'y': 0.0}, {'name': 'cg', 'x': 1.08, 'y': 0.0}, {'name': 'aft_cabin', 'x': -6.0, 'y': 0.0}], 'coordinates': {'z1': 'm1', 'theta': 'I_pitch', 'z2_nose': 'm2_nose', 'z2_main': 'm2_main'}, 'reference_gear': 'main', 'roll': False, 'oleo': False}}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {
     'force:strut_spring_nose': 'k_{1 nose} \\left(- \\theta \\left(- x_{cg} + xg_{nose}\\right) - z_{1} + z_{2 nose}\\right)',

@@ -1,7 +1,7 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch_active
-# derivation-sha256: 8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a
-# tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
+# derivation-sha256: aefcee21fc0d31eb6b97146e4f62455ebfd9987f6ebf38efbd57eb4d25ae1836
+# tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6).
 
 Derived by the free-body assembler in ``derive/`` from the description
@@ -122,7 +122,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch_active'
 TITLE = 'Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6)'
-DERIVATION_SHA256 = '8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a'
+DERIVATION_SHA256 = 'aefcee21fc0d31eb6b97146e4f62455ebfd9987f6ebf38efbd57eb4d25ae1836'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')
@@ -233,7 +233,58 @@ OUTPUTS = (
     ('tyre_force', 'N', 'tyre force of the reference gear main'),
     ('tyre_deflection', 'm', 'tyre deflection y - z2 of the reference gear main'),
 )
-EXTRA = {'aircraft': {'gears': [{'name': 'nose', 'strut': 'ServoStrut', 'x': 9.72, 'y': 0.0, 'controller': 'pid'}, {'name': 'main', 'strut': 'ServoStrut', 'x': 0.0, 'y': 0.0, 'controller': 'pid'}], 'stations': [{'name': 'cockpit', 'x': 11.5, 'y': 0.0}, {'name': 'cg', 'x': 1.08, 'y': 0.0}, {'name': 'aft_cabin', 'x': -6.0, 'y': 0.0}], 'coordinates': {'z1': 'm1', 'theta': 'I_pitch', 'z2_nose': 'm2_nose', 'z2_main': 'm2_main'}, 'reference_gear': 'main', 'roll': False, 'oleo': False, 'defaults': {'m1': 19800.0, 'I_pitch': 410000.0, 'x_cg': 1.08, 'xg_nose': 9.72, 'm2_nose': 90.0, 'k2_nose': 500000.0, 'c2_nose': 1446.4, 'k1_nose': 81144.65, 'c1_nose': 9352.75, 'Aj_nose': 0.002051025, 'w_v_nose': 0.0025, 'ms_nose': 2200.0, 'Ps': 20700000.0, 'Pr': 345000.0, 'rho_oil': 850.0, 'Cd_v': 0.61, 'xv_max': 0.002, 'tau_v': 0.005, 'g': 9.81, 'dp_eps': 1000.0, 'Kp_nose': 0.0, 'Ki_nose': 0.0, 'Kd_nose': 0.0, 'tau_f_nose': 0.002, 'w_bd_nose': 1.0, 'w_bv_nose': 0.0, 'w_st_nose': 0.0, 'w_sv_nose': 0.0, 'xg_main': 0.0, 'm2_main': 520.0, 'k2_main': 2000000.0, 'c2_main': 7423.2, 'k1_main': 649157.2, 'c1_main': 74822.0, 'Aj_main': 0.0164082, 'w_v_main': 0.02, 'ms_main': 17600.0, 'Kp_main': 0.0, 'Ki_main': 0.0, 'Kd_main': 0.0, 'tau_f_main': 0.002, 'w_bd_main': 1.0, 'w_bv_main': 0.0, 'w_st_main': 0.0, 'w_sv_main': 0.0}}}
+#: name -> (default [SI], validation rule, source, table name or None), from the description
+PARAMETER_INFO = {
+    'm1': (19800.0, '> 0', 'assumed: Fokker 50 class, about the maximum landing weight', None),
+    'I_pitch': (410000.0, '> 0', 'assumed: Fokker 50 class, Roskam radius of gyration R_y = 0.36', None),
+    'm2_nose': (90.0, '> 0', 'assumed: nose wheel, axle and lower strut', None),
+    'm2_main': (520.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
+    'k1_nose': (81144.65, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)', None),
+    'c1_nose': (9352.75, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)', None),
+    'Ps': (20700000.0, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
+    'Pr': (345000.0, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
+    'rho_oil': (850.0, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
+    'Cd_v': (0.61, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
+    'w_v_nose': (0.0025, '> 0', 'assumed: quarter valve width scaled by the gear static load share', None),
+    'xv_max': (0.002, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
+    'tau_v': (0.005, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
+    'Aj_nose': (0.002051025, '> 0', 'assumed: quarter jack area scaled by the gear static load share', None),
+    'g': (9.81, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
+    'dp_eps': (1000.0, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
+    'k2_nose': (500000.0, '> 0', 'assumed: twin small nose tyres', None),
+    'c2_nose': (1446.4, '> 0', 'assumed: tyre damping ratio zeta2 = 0.10, as the quarter gear', None),
+    'k1_main': (649157.2, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
+    'c1_main': (74822.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
+    'w_v_main': (0.02, '> 0', 'assumed: quarter valve width scaled by the gear static load share', None),
+    'Aj_main': (0.0164082, '> 0', 'assumed: quarter jack area scaled by the gear static load share', None),
+    'k2_main': (2000000.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
+    'c2_main': (7423.2, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
+    'x_cg': (1.08, 'finite', 'assumed: Fokker 50 class, nose share 1/9', None),
+    'xg_nose': (9.72, 'finite', 'assumed: Fokker 50 class, wheelbase 9.70 m rounded', None),
+    'ms_nose': (2200.0, '> 0', 'assumed: static body mass share of the gear (moment balance)', None),
+    'xg_main': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles', None),
+    'ms_main': (17600.0, '> 0', 'assumed: static body mass share of the gear (moment balance)', None),
+    'Kp_nose': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid', None),
+    'Ki_nose': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid', None),
+    'Kd_nose': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid', None),
+    'tau_f_nose': (0.002, '> 0', 'assumed: derivative filter of the quarter PID', None),
+    'w_bd_nose': (1.0, 'finite', 'assumed: feedback selection of the description', None),
+    'w_bv_nose': (0.0, 'finite', 'assumed: feedback selection of the description', None),
+    'w_st_nose': (0.0, 'finite', 'assumed: feedback selection of the description', None),
+    'w_sv_nose': (0.0, 'finite', 'assumed: feedback selection of the description', None),
+    'Kp_main': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid', None),
+    'Ki_main': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid', None),
+    'Kd_main': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid', None),
+    'tau_f_main': (0.002, '> 0', 'assumed: derivative filter of the quarter PID', None),
+    'w_bd_main': (1.0, 'finite', 'assumed: feedback selection of the description', None),
+    'w_bv_main': (0.0, 'finite', 'assumed: feedback selection of the description', None),
+    'w_st_main': (0.0, 'finite', 'assumed: feedback selection of the description', None),
+    'w_sv_main': (0.0, 'finite', 'assumed: feedback selection of the description', None),
+}
+ALIASES = ('pitch_active',)
+KIND = 'aircraft'
+TRAITS = ('aircraft',)
+EXTRA = {'aircraft': {'gears': [{'name': 'nose', 'strut': 'ServoStrut', 'x': 9.72, 'y': 0.0, 'controller': 'pid'}, {'name': 'main', 'strut': 'ServoStrut', 'x': 0.0, 'y': 0.0, 'controller': 'pid'}], 'stations': [{'name': 'cockpit', 'x': 11.5, 'y': 0.0}, {'name': 'cg', 'x': 1.08, 'y': 0.0}, {'name': 'aft_cabin', 'x': -6.0, 'y': 0.0}], 'coordinates': {'z1': 'm1', 'theta': 'I_pitch', 'z2_nose': 'm2_nose', 'z2_main': 'm2_main'}, 'reference_gear': 'main', 'roll': False, 'oleo': False}}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {
     'force:strut_spring_nose': 'k_{1 nose} \\left(d_{nose} - \\theta \\left(- x_{cg} + xg_{nose}\\right) - z_{1} + z_{2 nose}\\right)',

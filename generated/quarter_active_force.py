@@ -1,7 +1,7 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force
-# derivation-sha256: 8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a
-# tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
+# derivation-sha256: aefcee21fc0d31eb6b97146e4f62455ebfd9987f6ebf38efbd57eb4d25ae1836
+# tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Linear quarter aircraft with a parallel force actuator, open loop (SPEC §3.2, §3.3 a).
 
 Derived by the free-body assembler in ``derive/`` from the description
@@ -46,7 +46,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force'
 TITLE = 'Linear quarter aircraft with a parallel force actuator, open loop (SPEC §3.2, §3.3 a)'
-DERIVATION_SHA256 = '8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a'
+DERIVATION_SHA256 = 'aefcee21fc0d31eb6b97146e4f62455ebfd9987f6ebf38efbd57eb4d25ae1836'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
@@ -81,6 +81,20 @@ OUTPUTS = (
     ('tyre_deflection', 'm', 'tyre deflection y - z2'),
     ('actuator_force', 'N', 'delivered actuator force Fa'),
 )
+#: name -> (default [SI], validation rule, source, table name or None), from the description
+PARAMETER_INFO = {
+    'm1': (8800.0, '> 0', 'seed: Table 3.1', None),
+    'm2': (260.0, '> 0', 'seed: Table 3.1', None),
+    'k1': (324578.6, '> 0', "reconstructed: k1 = (c1 / (2 zeta1))^2 / m1 with the seed's zeta1 = 0.35", None),
+    'c1': (37411.0, '> 0', 'seed: surviving figure (strut damping ratio zeta1 = 0.35)', None),
+    'k2': (1000000.0, '> 0', 'assumed: typical for a 9 t share on one gear', None),
+    'c2': (3711.6, '> 0', 'reconstructed: c2 = 2 zeta2 sqrt((k1 + k2) m2) with an assumed tyre damping ratio zeta2 = 0.10', None),
+    'tau_a': (0.01, '> 0', 'assumed: fast electro-hydraulic force loop', None),
+    'Fa_max': (20000.0, '> 0', 'assumed: about a quarter of the static gear load', None),
+}
+ALIASES = ('active_force_open_loop',)
+KIND = 'quarter'
+TRAITS = ()
 EXTRA = {}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {

@@ -1,7 +1,7 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_servo_pid
-# derivation-sha256: 8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a
-# tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
+# derivation-sha256: aefcee21fc0d31eb6b97146e4f62455ebfd9987f6ebf38efbd57eb4d25ae1836
+# tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Linear quarter aircraft with a servo-hydraulic series jack and PID control (SPEC §3.3 b, §3.4).
 
 Derived by the free-body assembler in ``derive/`` from the description
@@ -72,7 +72,7 @@ import casadi as ca
 
 NAME = 'quarter_active_servo_pid'
 TITLE = 'Linear quarter aircraft with a servo-hydraulic series jack and PID control (SPEC §3.3 b, §3.4)'
-DERIVATION_SHA256 = '8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a'
+DERIVATION_SHA256 = 'aefcee21fc0d31eb6b97146e4f62455ebfd9987f6ebf38efbd57eb4d25ae1836'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
@@ -133,6 +133,36 @@ OUTPUTS = (
     ('control_raw', 'u', 'PID command before saturation'),
     ('measured', 'ym', 'measured (fed-back) signal ym'),
 )
+#: name -> (default [SI], validation rule, source, table name or None), from the description
+PARAMETER_INFO = {
+    'm1': (8800.0, '> 0', 'seed: Table 3.1', None),
+    'm2': (260.0, '> 0', 'seed: Table 3.1', None),
+    'k1': (324578.6, '> 0', "reconstructed: k1 = (c1 / (2 zeta1))^2 / m1 with the seed's zeta1 = 0.35", None),
+    'c1': (37411.0, '> 0', 'seed: surviving figure (strut damping ratio zeta1 = 0.35)', None),
+    'k2': (1000000.0, '> 0', 'assumed: typical for a 9 t share on one gear', None),
+    'c2': (3711.6, '> 0', 'reconstructed: c2 = 2 zeta2 sqrt((k1 + k2) m2) with an assumed tyre damping ratio zeta2 = 0.10', None),
+    'Ps': (20700000.0, '> 0', 'seed: 3000 psi accumulator', None),
+    'Pr': (345000.0, '> 0', 'seed: 50 psi (10-90 psi range)', None),
+    'rho_oil': (850.0, '> 0', 'assumed: mineral hydraulic oil', None),
+    'Cd_v': (0.61, '> 0', 'assumed: sharp-edged orifice', None),
+    'w_v': (0.01, '> 0', 'assumed: servo-valve port width', None),
+    'xv_max': (0.002, '> 0', 'assumed: servo-valve spool stroke', None),
+    'tau_v': (0.005, '> 0', 'assumed: servo-valve bandwidth about 30 Hz', None),
+    'Aj': (0.0082041, '> 0', 'assumed: m1 g / ((Ps + Pr)/2), so the valve is centred at rest', None),
+    'g': (9.81, '> 0', 'assumed: standard gravity, rounded', None),
+    'dp_eps': (1000.0, '> 0', 'assumed: numerical regularisation, 5e-5 Ps', None),
+    'Kp': (0.0, '>= 0', 'assumed: 0 = passive gear; tuned by ziegler_nichols / optimise_pid', None),
+    'Ki': (0.0, '>= 0', 'assumed: 0 = passive gear', None),
+    'Kd': (0.0, '>= 0', 'assumed: 0 = passive gear', None),
+    'tau_f': (0.002, '> 0', 'assumed: derivative filter 10x faster than the spool', None),
+    'w_bd': (1.0, 'finite', 'assumed: the default feedback is the body displacement', None),
+    'w_bv': (0.0, 'finite', 'assumed: off', None),
+    'w_st': (0.0, 'finite', 'assumed: off', None),
+    'w_sv': (0.0, 'finite', 'assumed: off', None),
+}
+ALIASES = ('active_servo_pid', 'active')
+KIND = 'quarter'
+TRAITS = ('pid', 'servo')
 EXTRA = {'actuator': 'servo', 'command_unit': 'm', 'limit': 'xv_max'}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {

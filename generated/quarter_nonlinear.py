@@ -1,7 +1,7 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_nonlinear
-# derivation-sha256: 8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a
-# tools: sympy 1.14.0, casadi 3.8.2, exporter format 1
+# derivation-sha256: aefcee21fc0d31eb6b97146e4f62455ebfd9987f6ebf38efbd57eb4d25ae1836
+# tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift (SPEC §3.5).
 
 Derived by the free-body assembler in ``derive/`` from the description
@@ -29,30 +29,30 @@ Parameters p (39):
     3   Aa               [m^2]  air (pneumatic) piston area
     4   V0               [m^3]  gas volume at full extension
     5   n                [1]  polytropic exponent
-    6   rho              [kg/m^3]  oil density
+    6   rho              [kg/m^3]  oil density (0 switches orifice damping off)
     7   Ah               [m^2]  hydraulic piston area
     8   Cd               [1]  orifice discharge coefficient
     9   Ao               [m^2]  orifice area without metering pin
-    10  pin_s0           [m]  metering-pin table stroke 0
-    11  pin_s1           [m]  metering-pin table stroke 1
-    12  pin_s2           [m]  metering-pin table stroke 2
-    13  pin_s3           [m]  metering-pin table stroke 3
-    14  pin_s4           [m]  metering-pin table stroke 4
-    15  pin_s5           [m]  metering-pin table stroke 5
-    16  pin_s6           [m]  metering-pin table stroke 6
-    17  pin_s7           [m]  metering-pin table stroke 7
-    18  pin_s8           [m]  metering-pin table stroke 8
-    19  pin_s9           [m]  metering-pin table stroke 9
-    20  pin_a0           [m^2]  metering-pin cross-section area at pin_s0
-    21  pin_a1           [m^2]  metering-pin cross-section area at pin_s1
-    22  pin_a2           [m^2]  metering-pin cross-section area at pin_s2
-    23  pin_a3           [m^2]  metering-pin cross-section area at pin_s3
-    24  pin_a4           [m^2]  metering-pin cross-section area at pin_s4
-    25  pin_a5           [m^2]  metering-pin cross-section area at pin_s5
-    26  pin_a6           [m^2]  metering-pin cross-section area at pin_s6
-    27  pin_a7           [m^2]  metering-pin cross-section area at pin_s7
-    28  pin_a8           [m^2]  metering-pin cross-section area at pin_s8
-    29  pin_a9           [m^2]  metering-pin cross-section area at pin_s9
+    10  pin_s0           [m]  metering-pin table stroke [0]
+    11  pin_s1           [m]  metering-pin table stroke [1]
+    12  pin_s2           [m]  metering-pin table stroke [2]
+    13  pin_s3           [m]  metering-pin table stroke [3]
+    14  pin_s4           [m]  metering-pin table stroke [4]
+    15  pin_s5           [m]  metering-pin table stroke [5]
+    16  pin_s6           [m]  metering-pin table stroke [6]
+    17  pin_s7           [m]  metering-pin table stroke [7]
+    18  pin_s8           [m]  metering-pin table stroke [8]
+    19  pin_s9           [m]  metering-pin table stroke [9]
+    20  pin_a0           [m^2]  metering-pin cross-section area [0]
+    21  pin_a1           [m^2]  metering-pin cross-section area [1]
+    22  pin_a2           [m^2]  metering-pin cross-section area [2]
+    23  pin_a3           [m^2]  metering-pin cross-section area [3]
+    24  pin_a4           [m^2]  metering-pin cross-section area [4]
+    25  pin_a5           [m^2]  metering-pin cross-section area [5]
+    26  pin_a6           [m^2]  metering-pin cross-section area [6]
+    27  pin_a7           [m^2]  metering-pin cross-section area [7]
+    28  pin_a8           [m^2]  metering-pin cross-section area [8]
+    29  pin_a9           [m^2]  metering-pin cross-section area [9]
     30  mu               [1]  strut friction coefficient (times air-spring force)
     31  v_eps            [m/s]  friction smoothing velocity
     32  kstop            [N/m]  end-stop stiffness
@@ -84,7 +84,7 @@ import casadi as ca
 
 NAME = 'quarter_nonlinear'
 TITLE = 'Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift (SPEC §3.5)'
-DERIVATION_SHA256 = '8edda898976f01aa12aae499b0fd5e0ea511e5db4855e582a2f655a481a0042a'
+DERIVATION_SHA256 = 'aefcee21fc0d31eb6b97146e4f62455ebfd9987f6ebf38efbd57eb4d25ae1836'
 LINEAR = False
 INTEGRATOR = 'cvodes'
 COORDINATES = ('z1', 'z2')
@@ -109,30 +109,30 @@ PARAMETERS = (
     ('Aa', 'm^2', 'air (pneumatic) piston area'),
     ('V0', 'm^3', 'gas volume at full extension'),
     ('n', '1', 'polytropic exponent'),
-    ('rho', 'kg/m^3', 'oil density'),
+    ('rho', 'kg/m^3', 'oil density (0 switches orifice damping off)'),
     ('Ah', 'm^2', 'hydraulic piston area'),
     ('Cd', '1', 'orifice discharge coefficient'),
     ('Ao', 'm^2', 'orifice area without metering pin'),
-    ('pin_s0', 'm', 'metering-pin table stroke 0'),
-    ('pin_s1', 'm', 'metering-pin table stroke 1'),
-    ('pin_s2', 'm', 'metering-pin table stroke 2'),
-    ('pin_s3', 'm', 'metering-pin table stroke 3'),
-    ('pin_s4', 'm', 'metering-pin table stroke 4'),
-    ('pin_s5', 'm', 'metering-pin table stroke 5'),
-    ('pin_s6', 'm', 'metering-pin table stroke 6'),
-    ('pin_s7', 'm', 'metering-pin table stroke 7'),
-    ('pin_s8', 'm', 'metering-pin table stroke 8'),
-    ('pin_s9', 'm', 'metering-pin table stroke 9'),
-    ('pin_a0', 'm^2', 'metering-pin cross-section area at pin_s0'),
-    ('pin_a1', 'm^2', 'metering-pin cross-section area at pin_s1'),
-    ('pin_a2', 'm^2', 'metering-pin cross-section area at pin_s2'),
-    ('pin_a3', 'm^2', 'metering-pin cross-section area at pin_s3'),
-    ('pin_a4', 'm^2', 'metering-pin cross-section area at pin_s4'),
-    ('pin_a5', 'm^2', 'metering-pin cross-section area at pin_s5'),
-    ('pin_a6', 'm^2', 'metering-pin cross-section area at pin_s6'),
-    ('pin_a7', 'm^2', 'metering-pin cross-section area at pin_s7'),
-    ('pin_a8', 'm^2', 'metering-pin cross-section area at pin_s8'),
-    ('pin_a9', 'm^2', 'metering-pin cross-section area at pin_s9'),
+    ('pin_s0', 'm', 'metering-pin table stroke [0]'),
+    ('pin_s1', 'm', 'metering-pin table stroke [1]'),
+    ('pin_s2', 'm', 'metering-pin table stroke [2]'),
+    ('pin_s3', 'm', 'metering-pin table stroke [3]'),
+    ('pin_s4', 'm', 'metering-pin table stroke [4]'),
+    ('pin_s5', 'm', 'metering-pin table stroke [5]'),
+    ('pin_s6', 'm', 'metering-pin table stroke [6]'),
+    ('pin_s7', 'm', 'metering-pin table stroke [7]'),
+    ('pin_s8', 'm', 'metering-pin table stroke [8]'),
+    ('pin_s9', 'm', 'metering-pin table stroke [9]'),
+    ('pin_a0', 'm^2', 'metering-pin cross-section area [0]'),
+    ('pin_a1', 'm^2', 'metering-pin cross-section area [1]'),
+    ('pin_a2', 'm^2', 'metering-pin cross-section area [2]'),
+    ('pin_a3', 'm^2', 'metering-pin cross-section area [3]'),
+    ('pin_a4', 'm^2', 'metering-pin cross-section area [4]'),
+    ('pin_a5', 'm^2', 'metering-pin cross-section area [5]'),
+    ('pin_a6', 'm^2', 'metering-pin cross-section area [6]'),
+    ('pin_a7', 'm^2', 'metering-pin cross-section area [7]'),
+    ('pin_a8', 'm^2', 'metering-pin cross-section area [8]'),
+    ('pin_a9', 'm^2', 'metering-pin cross-section area [9]'),
     ('mu', '1', 'strut friction coefficient (times air-spring force)'),
     ('v_eps', 'm/s', 'friction smoothing velocity'),
     ('kstop', 'N/m', 'end-stop stiffness'),
@@ -157,6 +157,51 @@ OUTPUTS = (
     ('tyre_force', 'N', 'one-sided tyre force Ft >= 0'),
     ('tyre_deflection', 'm', 'tyre deflection y - z2 (negative: airborne)'),
 )
+#: name -> (default [SI], validation rule, source, table name or None), from the description
+PARAMETER_INFO = {
+    'm1': (8800.0, '> 0', 'seed: Table 3.1', None),
+    'm2': (260.0, '> 0', 'seed: Table 3.1', None),
+    'P0': (2500000.0, '> 0', 'assumed: typical oleo charge pressure', None),
+    'Aa': (0.01131, '> 0', 'assumed: 120 mm piston', None),
+    'V0': (0.005655, '> 0', 'assumed: Aa x 0.5 m', None),
+    'n': (1.1, '> 0', 'assumed: dynamic (fast) compression', None),
+    'rho': (850.0, '>= 0', 'assumed: hydraulic oil', None),
+    'Ah': (0.01131, '> 0', 'assumed: Ah = Aa', None),
+    'Cd': (0.6, '> 0', 'assumed: sharp-edged orifice', None),
+    'Ao': (0.0004, '> 0', 'assumed: constant-orifice baseline', None),
+    'pin_s0': (0.0, 'finite', 'assumed: uniform knots over [0, s_max]', 'pin_s'),
+    'pin_s1': (0.044444444444, 'finite', 'assumed: uniform knots over [0, s_max]', 'pin_s'),
+    'pin_s2': (0.088888888889, 'finite', 'assumed: uniform knots over [0, s_max]', 'pin_s'),
+    'pin_s3': (0.133333333333, 'finite', 'assumed: uniform knots over [0, s_max]', 'pin_s'),
+    'pin_s4': (0.177777777778, 'finite', 'assumed: uniform knots over [0, s_max]', 'pin_s'),
+    'pin_s5': (0.222222222222, 'finite', 'assumed: uniform knots over [0, s_max]', 'pin_s'),
+    'pin_s6': (0.266666666667, 'finite', 'assumed: uniform knots over [0, s_max]', 'pin_s'),
+    'pin_s7': (0.311111111111, 'finite', 'assumed: uniform knots over [0, s_max]', 'pin_s'),
+    'pin_s8': (0.355555555556, 'finite', 'assumed: uniform knots over [0, s_max]', 'pin_s'),
+    'pin_s9': (0.4, 'finite', 'assumed: uniform knots over [0, s_max]', 'pin_s'),
+    'pin_a0': (0.0, '>= 0', 'assumed: no pin (constant orifice)', 'pin_a'),
+    'pin_a1': (0.0, '>= 0', 'assumed: no pin (constant orifice)', 'pin_a'),
+    'pin_a2': (0.0, '>= 0', 'assumed: no pin (constant orifice)', 'pin_a'),
+    'pin_a3': (0.0, '>= 0', 'assumed: no pin (constant orifice)', 'pin_a'),
+    'pin_a4': (0.0, '>= 0', 'assumed: no pin (constant orifice)', 'pin_a'),
+    'pin_a5': (0.0, '>= 0', 'assumed: no pin (constant orifice)', 'pin_a'),
+    'pin_a6': (0.0, '>= 0', 'assumed: no pin (constant orifice)', 'pin_a'),
+    'pin_a7': (0.0, '>= 0', 'assumed: no pin (constant orifice)', 'pin_a'),
+    'pin_a8': (0.0, '>= 0', 'assumed: no pin (constant orifice)', 'pin_a'),
+    'pin_a9': (0.0, '>= 0', 'assumed: no pin (constant orifice)', 'pin_a'),
+    'mu': (0.05, '>= 0', 'assumed: seal friction', None),
+    'v_eps': (0.01, '> 0', 'assumed: numerical smoothing', None),
+    'kstop': (100000000.0, '> 0', 'assumed: near-rigid penalty stop', None),
+    'cstop': (100000.0, '>= 0', 'assumed: penalty stop damping', None),
+    's_max': (0.4, '> 0', 'assumed: 0.40 m stroke', None),
+    'k2': (1000000.0, '> 0', 'assumed: typical for a 9 t share on one gear', None),
+    'c2': (3711.6, '>= 0', 'reconstructed: c2 = 2 zeta2 sqrt((k1 + k2) m2) with an assumed tyre damping ratio zeta2 = 0.10', None),
+    'g': (9.81, '> 0', 'assumed: standard gravity, rounded', None),
+    'lam': (1.0, '>= 0', 'assumed: lift = weight, the certification drop-test condition', None),
+}
+ALIASES = ('nonlinear',)
+KIND = 'oleo'
+TRAITS = ('oleo',)
 EXTRA = {}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {

@@ -30,14 +30,45 @@ def manifest() -> dict:
     """
     try:
         text = resources.files("generated").joinpath("manifest.json").read_text()
-        return json.loads(text)
+        return _checked(json.loads(text), "generated/manifest.json", REGENERATE)
     except (FileNotFoundError, json.JSONDecodeError, ModuleNotFoundError) as exc:
         raise GeneratedCodeError(f"generated/manifest.json is missing or unreadable ({exc}); {REGENERATE}") from exc
 
 
+#: generated-module format this runtime reads (derive/export.py FORMAT)
+FORMAT = 2
+
+
+def _checked(man: dict, where: str, how: str) -> dict:
+    if not isinstance(man, dict) or not isinstance(man.get("models"), dict):
+        raise GeneratedCodeError(f"{where} is not a model manifest (no 'models' table); {how}")
+    if man.get("format") != FORMAT:
+        raise GeneratedCodeError(f"{where} has exporter format {man.get('format')!r}, this runtime reads format "
+                                 f"{FORMAT}; {how}")
+    return man
+
+
+def folder_manifest(directory) -> dict:
+    """The parsed, checked ``manifest.json`` of a folder written by ``landing-gear derive``.
+
+    Raises
+    ------
+    GeneratedCodeError
+        Missing, unreadable or of another format (the message names the file).
+    """
+    path = Path(directory) / "manifest.json"
+    how = f"derive the model again with `landing-gear derive FILE --out {directory}`"
+    try:
+        man = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise GeneratedCodeError(f"{path} is missing or unreadable ({exc}); {how}") from exc
+    return _checked(man, str(path), how)
+
+
 def available_models() -> list[str]:
-    """Names of the generated models, in manifest order."""
-    return list(manifest()["models"])
+    """Names of the generated models, in the order of the bundled catalogue."""
+    models = manifest()["models"]
+    return sorted(models, key=lambda n: (models[n].get("order", 0), n))
 
 
 def verify_module(name: str, directory=None) -> bytes:
@@ -64,10 +95,7 @@ def verify_module(name: str, directory=None) -> bytes:
         root, man = resources.files("generated"), manifest()
     else:
         root = Path(directory)
-        try:
-            man = json.loads((root / "manifest.json").read_text())
-        except (FileNotFoundError, json.JSONDecodeError) as exc:
-            raise GeneratedCodeError(f"{root}/manifest.json is missing or unreadable ({exc}); {REGENERATE}") from exc
+        man = folder_manifest(root)
     models = man["models"]
     if name not in models:
         raise GeneratedCodeError(f"no generated model {name!r}; available: {', '.join(models)}; {REGENERATE}")

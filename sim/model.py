@@ -1,64 +1,81 @@
-"""A generated model as the runtime sees it: metadata, CasADi Functions, parameters, modes."""
+"""A generated model as the runtime sees it: registry, metadata, CasADi Functions, parameters, modes.
+
+The model registry is the generated manifest: every model's name, aliases, title, kind and
+default integrator come from its description (``generated/manifest.json``, or the manifest of a
+folder written by ``landing-gear derive``).  Its parameter class is built from the defaults the
+description records (:func:`sim.params.params_class_for`).
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import casadi as ca
 import numpy as np
 
-from . import params as P
-from .active import params as _active_params
-from .aircraft import params as _aircraft_params
 from .errors import InputError, ParameterError
-from .loader import load_module
-from .oleo.params import OleoParams
-
-#: user-facing alias -> (generated model name, parameter class)
-MODELS: dict[str, tuple[str, type[P.ParameterGroup]]] = {
-    "passive": ("quarter_passive", P.QuarterParams),
-    "active_force_open_loop": ("quarter_active_force", P.ForceActuatorParams),
-    "nonlinear": ("quarter_nonlinear", OleoParams),
-    "active_servo_pid": ("quarter_active_servo_pid", _active_params.ServoPIDParams),
-    "active_force_pid": ("quarter_active_force_pid", _active_params.ForcePIDParams),
-    "pitch": ("aircraft_pitch", _aircraft_params.PitchParams),
-    "full": ("aircraft_full", _aircraft_params.FullParams),
-    "pitch_active": ("aircraft_pitch_active", _aircraft_params.PitchActiveParams),
-}
-#: "active" is the closed-loop servo-hydraulic PID gear (SPEC §3.2-3.4, issue 3)
-ALIASES = {"active": "active_servo_pid"}
+from .linear import LinearModel, Mode  # noqa: F401  (Mode is part of this module's API)
+from .loader import load_module, load_module_from, manifest
+from .params import ParameterGroup, params_class_for
 
 
-@dataclass(frozen=True)
-class Mode:
-    """One vibration mode from a complex-conjugate eigenvalue pair (SPEC §5).
+def registry(directory=None) -> dict[str, dict]:
+    """Model name → registry entry (title, aliases, kind, traits, integrator, linear).
 
-    Attributes
+    Parameters
     ----------
-    eigenvalue : complex
-        λ with Im λ > 0 [rad/s].
-    natural_frequency : float
-        ωn = |λ| [rad/s].
-    damped_frequency : float
-        Im λ [rad/s].
-    damping_ratio : float
-        ζ = −Re λ / |λ| [-].
+    directory : path-like, optional
+        A folder written by ``landing-gear derive`` (default: the bundled ``generated/``).
+
+    Returns
+    -------
+    dict
     """
+    from .loader import folder_manifest
 
-    eigenvalue: complex
+    man = manifest() if directory is None else folder_manifest(directory)
+    models = man["models"]
+    return {n: models[n] for n in sorted(models, key=lambda n: (models[n].get("order", 0), n))}
 
-    @property
-    def natural_frequency(self) -> float:
-        return float(abs(self.eigenvalue))
 
-    @property
-    def damped_frequency(self) -> float:
-        return float(self.eigenvalue.imag)
+def resolve(name: str, directory=None) -> str:
+    """The generated model name of ``name`` (a model name or one of its aliases).
 
-    @property
-    def damping_ratio(self) -> float:
-        return float(-self.eigenvalue.real / abs(self.eigenvalue))
+    Raises
+    ------
+    InputError
+        No model of that name or alias; the message lists the valid names.
+    """
+    models = registry(directory)
+    if name in models:
+        return name
+    for generated, entry in models.items():
+        if name in entry.get("aliases", ()):
+            return generated
+    valid = [a for g, e in models.items() for a in e.get("aliases", [g])]
+    where = "" if directory is None else f" in {directory}"
+    raise InputError(f"unknown model {name!r}{where}; expected one of {', '.join(valid)}")
+
+
+@lru_cache(maxsize=None)
+def get_model(name: str) -> "Model":
+    """The (cached) bundled :class:`Model` for a name or alias."""
+    return Model(name)
+
+
+def as_model(model) -> "Model":
+    """``model`` itself if it is a :class:`Model`, else the cached bundled model of that name.
+
+    Raises
+    ------
+    InputError
+        Neither a Model nor a known name.
+    """
+    if isinstance(model, Model):
+        return model
+    if not isinstance(model, str):
+        raise InputError(f"model must be a model name or a sim.Model, got {type(model).__name__}")
+    return get_model(model)
 
 
 class Model:
@@ -67,45 +84,55 @@ class Model:
     Parameters
     ----------
     name : str
-        Alias (``"passive"``, ...) or generated model name (``"quarter_passive"``).
+        Model name (``"quarter_passive"``) or alias (``"passive"``), as the registry lists.
     directory : path-like, optional
         Load model ``name`` from this folder (written by ``landing-gear derive``, with its own
         manifest) instead of ``generated/``.
-    params_class : type, optional
-        Parameter set of a model loaded from ``directory`` (default: built from the defaults the
-        description records, :func:`sim.aircraft.params.params_class_for`).
 
     Examples
     --------
     >>> m = Model("passive")
     >>> m.state_names
     ('z1', 'z2', 'z1_dot', 'z2_dot')
+    >>> m.params().k1
+    324578.6
     """
 
-    def __init__(self, name: str, directory=None, params_class=None):
-        if directory is not None:
-            from .aircraft.params import params_class_for
-            from .loader import load_module_from
-
-            self.alias = self.name = name
-            self.module = load_module_from(name, directory)
-            self.params_class = params_class or params_class_for(self.module)
-            return
-        alias = ALIASES.get(name, name)
-        by_generated = {g: (a, cls) for a, (g, cls) in MODELS.items()}
-        if alias in MODELS:
-            self.alias, (self.name, self.params_class) = alias, MODELS[alias]
-        elif alias in by_generated:
-            self.name = alias
-            self.alias, self.params_class = by_generated[alias]
-        else:
-            raise InputError(f"unknown model {name!r}; expected one of {', '.join([*MODELS, *ALIASES])}")
-        self.module = load_module(self.name)
+    def __init__(self, name: str, directory=None):
+        if not isinstance(name, str):
+            raise InputError(f"model name must be a string, got {type(name).__name__}")
+        self.directory = directory
+        self.name = resolve(name, directory)
+        entry = registry(directory)[self.name]
+        self.alias = (entry.get("aliases") or [self.name])[0]
+        self.module = load_module(self.name) if directory is None else load_module_from(self.name, directory)
+        self.params_class = params_class_for(self.module)
 
     def __repr__(self) -> str:
-        return f"Model({self.alias!r})"
+        return f"Model({self.alias!r})" if self.directory is None else \
+            f"Model({self.alias!r}, directory={str(self.directory)!r})"
 
     # metadata ---------------------------------------------------------------------------
+    @property
+    def title(self) -> str:
+        """One-line description of the model."""
+        return self.module.TITLE
+
+    @property
+    def kind(self) -> str:
+        """``"quarter"`` (small-motion quarter gear), ``"oleo"`` (nonlinear quarter gear) or ``"aircraft"``."""
+        return self.module.KIND
+
+    @property
+    def traits(self) -> tuple[str, ...]:
+        """Parameter-set traits (``"pid"``, ``"servo"``, ``"oleo"``, ``"aircraft"``)."""
+        return tuple(self.module.TRAITS)
+
+    @property
+    def oleo_aircraft(self) -> bool:
+        """True for a multi-gear aircraft on oleo-pneumatic gears."""
+        return self.kind == "aircraft" and bool(self.module.EXTRA["aircraft"].get("oleo"))
+
     @property
     def state_names(self) -> tuple[str, ...]:
         """State order of x."""
@@ -118,7 +145,7 @@ class Model:
 
     @property
     def parameter_names(self) -> tuple[str, ...]:
-        """Parameter order of p."""
+        """Scalar parameter order of p (table entries one by one)."""
         return tuple(s[0] for s in self.module.PARAMETERS)
 
     @property
@@ -154,12 +181,21 @@ class Model:
         return self.module.build_jacobians()
 
     @cached_property
+    def output_jacobians(self) -> ca.Function:
+        """CasADi Function ``(x, u, p) -> (C, D)``: every output differentiated by CasADi AD (exact)."""
+        f = self.dynamics
+        x, u, p = ca.SX.sym("x", f.size1_in(1)), ca.SX.sym("u", f.size1_in(2)), ca.SX.sym("p", f.size1_in(3))
+        y = ca.vertcat(*f(0, x, u, p)[1:]) if self.output_names else ca.SX(0, 1)
+        return ca.Function(f"{self.name}_output_jacobians", [x, u, p], [ca.jacobian(y, x), ca.jacobian(y, u)],
+                           ["x", "u", "p"], ["C", "D"])
+
+    @cached_property
     def mck(self) -> ca.Function | None:
         """CasADi Function ``(x, u, p) -> (M, C, K, F)``, or None for a nonlinear mechanism."""
         return self.module.build_mck() if hasattr(self.module, "build_mck") else None
 
     # parameters -------------------------------------------------------------------------
-    def params(self, params: P.ParameterGroup | None = None, **overrides) -> P.ParameterGroup:
+    def params(self, params: ParameterGroup | None = None, **overrides) -> ParameterGroup:
         """The model's parameter set: defaults, or ``params``, with ``overrides`` applied.
 
         Parameters
@@ -173,16 +209,21 @@ class Model:
         -------
         ParameterGroup
         """
-        base = self.params_class() if params is None else params
-        if not isinstance(base, P.ParameterGroup):
-            raise ParameterError(f"params must be a {self.params_class.__name__}, got {type(base).__name__}")
-        return base.replace(**overrides) if overrides else base
+        if params is None:
+            from .params import check_names
 
-    def parameter_vector(self, params: P.ParameterGroup) -> np.ndarray:
-        """Values of ``params`` in the model's parameter order, shape (np,)."""
+            check_names(self.params_class, overrides)
+            return self.params_class(**overrides)
+        if not isinstance(params, self.params_class):
+            raise ParameterError(f"params must be a parameter set of model {self.alias!r} "
+                                 f"({self.params_class.__name__}), got {type(params).__name__}")
+        return params.replace(**overrides) if overrides else params
+
+    def parameter_vector(self, params: ParameterGroup) -> np.ndarray:
+        """Values of ``params`` in the model's scalar parameter order, shape (np,)."""
         return np.asarray(params.vector(self.parameter_names), dtype=float)
 
-    def rests_at_zero(self, params: P.ParameterGroup | None = None) -> bool:
+    def rests_at_zero(self, params: ParameterGroup | None = None) -> bool:
         """True when x = 0, u = 0 is a rest point (xdot = 0), as for the small-motion models.
 
         Parameters
@@ -197,39 +238,9 @@ class Model:
         xdot = np.array(self.dynamics(0.0, np.zeros(len(self.state_names)), np.zeros(len(self.input_names)), p)[0])
         return bool(np.all(np.abs(xdot) <= 1e-12))
 
-    def initial_state(self, params: P.ParameterGroup | None = None, ground: dict | None = None) -> np.ndarray:
-        """Default initial state of :func:`sim.simulate.simulate`.
-
-        x = 0 for every model (the rest point of the small-motion models, the touchdown
-        configuration of the nonlinear quarter gear), except an aircraft on oleo gears, which
-        starts from its solved static equilibrium at ``params.lam``
-        (:func:`sim.aircraft.equilibrium.aircraft_equilibrium`).
-
-        Parameters
-        ----------
-        params : ParameterGroup, optional
-        ground : dict, optional
-            Runway under each gear by ground input name (``y_<gear>``): an elevation [m] or a
-            :class:`~sim.runway.RunwayInput` (its elevation at t = 0 is used); default 0.
-
-        Returns
-        -------
-        numpy.ndarray, shape (nx,)
-        """
-        info = getattr(self.module, "EXTRA", {}).get("aircraft")
-        if info is not None and info.get("oleo"):
-            from .aircraft.equilibrium import aircraft_equilibrium
-
-            def elevation(v):
-                return float(v.sample(np.zeros(1))[0][0]) if hasattr(v, "sample") else float(v)
-
-            y0 = {g["name"]: elevation((ground or {}).get(f"y_{g['name']}", 0.0)) for g in info["gears"]}
-            return aircraft_equilibrium(self, self.params(params), ground=y0).x.copy()
-        return np.zeros(len(self.state_names))
-
     # linear analysis --------------------------------------------------------------------
-    def linearise(self, params: P.ParameterGroup | None = None, x=None, u=None):
-        """State-space matrices A = ∂f/∂x, B = ∂f/∂u at (x, u), default the rest state.
+    def linearise(self, params: ParameterGroup | None = None, x=None, u=None, outputs=None) -> LinearModel:
+        """The linearisation at (x, u), default the rest state x = 0, u = 0.
 
         Parameters
         ----------
@@ -238,34 +249,60 @@ class Model:
             Operating state (default zeros).
         u : array_like, shape (nu,), optional
             Operating input (default zeros).
+        outputs : sequence of str, optional
+            Output rows of C and D: model outputs or state names (default: every model output).
 
         Returns
         -------
-        A : numpy.ndarray, shape (nx, nx)
-        B : numpy.ndarray, shape (nx, nu)
-        """
-        p = self.parameter_vector(self.params(params))
-        x = np.zeros(len(self.state_names)) if x is None else np.asarray(x, float)
-        u = np.zeros(len(self.input_names)) if u is None else np.asarray(u, float)
-        A, B = self.jacobians(x, u, p)
-        return np.array(A), np.array(B)
+        LinearModel
+            ``A = ∂f/∂x`` (nx, nx), ``B = ∂f/∂u`` (nx, nu), ``C`` (ny, nx), ``D`` (ny, nu) with
+            state, input and output names and units.
 
-    def modes(self, params: P.ParameterGroup | None = None, x=None, u=None) -> list[Mode]:
+        Examples
+        --------
+        >>> lin = Model("passive").linearise(outputs=["z1", "body_acceleration"])
+        >>> lin.C.shape, lin.D.shape
+        ((2, 4), (2, 2))
+        """
+        prm = self.params(params)
+        p = self.parameter_vector(prm)
+        nx, nu = len(self.state_names), len(self.input_names)
+        x = np.zeros(nx) if x is None else np.asarray(x, float).ravel()
+        u = np.zeros(nu) if u is None else np.asarray(u, float).ravel()
+        if x.shape != (nx,) or u.shape != (nu,):
+            raise InputError(f"x must have {nx} and u {nu} entries, got {x.size} and {u.size}")
+        A, B = (np.array(v) for v in self.jacobians(x, u, p))
+        Cy, Dy = (np.array(v) for v in self.output_jacobians(x, u, p))
+        names = list(self.output_names) if outputs is None else list(outputs)
+        rows_c, rows_d = [], []
+        for n in names:
+            if n in self.output_names:
+                k = self.output_names.index(n)
+                rows_c.append(Cy[k]), rows_d.append(Dy[k])
+            elif n in self.state_names:
+                rows_c.append(np.eye(nx)[self.state_names.index(n)]), rows_d.append(np.zeros(nu))
+            else:
+                raise InputError(f"unknown output {n!r} of model {self.alias!r}; outputs: "
+                                 f"{', '.join(self.output_names)}; states: {', '.join(self.state_names)}")
+        units = self.units
+        return LinearModel(A=A, B=B, C=np.array(rows_c).reshape(len(names), nx),
+                           D=np.array(rows_d).reshape(len(names), nu), state_names=self.state_names,
+                           input_names=self.input_names, output_names=tuple(names),
+                           units={n: units[n] for n in (*self.state_names, *self.input_names, *names)},
+                           name=self.alias, x0=x, u0=u)
+
+    def modes(self, params: ParameterGroup | None = None, x=None, u=None) -> list[Mode]:
         """Oscillatory modes of the linearisation at a rest state, sorted by natural frequency.
 
         Parameters
         ----------
         params : ParameterGroup, optional
         x, u : array_like, optional
-            Rest state and input (default zeros, the equilibrium of the small-motion models; a
-            nonlinear model is linearised at its solved static equilibrium).
+            Rest state and input (default zeros, the equilibrium of the small-motion models).
 
         Returns
         -------
         list of Mode
-            First is the body mode, last the wheel mode (SPEC §5).
+            First is the body mode, last the wheel mode.
         """
-        A, _ = self.linearise(params, x, u)
-        lam = np.linalg.eigvals(A)
-        pairs = [Mode(complex(v)) for v in lam if v.imag > 1e-9 * max(1.0, abs(v))]
-        return sorted(pairs, key=lambda m: m.natural_frequency)
+        return self.linearise(params, x, u, outputs=()).modes()

@@ -1,46 +1,59 @@
-"""Parameter sets as validated, frozen dataclasses (SPEC §3.1, §3.3).
+"""Parameter sets, built from what each model description records.
 
-Every default is a fixed number; overriding one parameter never recomputes another (e.g. a new
-k1 keeps c2 = 3711.6 N·s/m).  Where each default comes from is recorded in the field metadata
-(``source``): ``seed`` (the thesis chapter), ``reconstructed`` (recomputed from surviving seed
-figures) or ``assumed`` (chosen here, with the reason); :func:`parameter_table` lists them.
+A generated module carries, for every parameter, its default [SI], unit, description,
+validation rule and source (``PARAMETER_INFO``); :func:`params_class_for` turns that into a
+frozen, validated dataclass, the same way for every model — bundled or derived by a user with
+``landing-gear derive``.  ``sim`` holds no parameter numbers of its own.
 
-Reconstruction of the quarter-aircraft defaults (the seed's Table 3.1 lost its numbers):
+Every default is a fixed number: overriding one parameter never recomputes another (a new k1
+keeps c2 = 3711.6 N·s/m).  The source of a default is one of three classes — ``seed`` (the
+thesis chapter), ``reconstructed`` (recomputed from surviving seed figures) or ``assumed``
+(chosen here, with the reason) — and :func:`parameter_table` lists them.
 
-- k1 = (c1 / (2 ζ1))² / m1 with c1 = 37 411 N·s/m and ζ1 = 0.35 → 324 578.6 N/m;
-- c2 = 2 ζ2 √((k1 + k2) m2) with ζ2 = 0.10, k2 = 1.0e6 N/m → 3 711.6 N·s/m.
+Entries of a 1-D table (a metering-pin table ``pin_s0 … pin_s9``) are one field holding a
+tuple (``params.pin_s``); the model's code still sees the scalars.
+
+Examples
+--------
+>>> from sim import Model
+>>> P = Model("passive").params_class
+>>> P().replace(k1=2 * 324578.6).c2
+3711.6
 """
 
 from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+from functools import lru_cache
 
-from .errors import ParameterError, UnknownParameterError, check_finite
+from .errors import GeneratedCodeError, ParameterError, UnknownParameterError, check_finite
 
 
-def spec(default: float, unit: str, description: str, source: str, rule: str = "> 0"):
+def spec(default, unit: str, description: str, source: str, rule: str = "> 0", table: bool = False):
     """A dataclass field with unit, description, source and validation rule metadata.
 
     Parameters
     ----------
-    default : float
-        Default value in SI units.
+    default : float or tuple of float
+        Default value in SI units (a tuple for a table).
     unit : str
         SI unit.
     description : str
         Meaning.
     source : str
-        Where the default comes from (``"seed"``, ``"reconstructed: ..."``, ``"assumed: ..."``).
+        ``"seed: ..."``, ``"reconstructed: ..."`` or ``"assumed: ..."``.
     rule : str
-        ``"> 0"``, ``">= 0"``, ``"finite"`` or ``"0 <= x < 1"``.
+        ``"> 0"``, ``">= 0"``, ``"finite"``, ``"0 <= x < 1"`` or ``"0 or 1"``.
+    table : bool
+        The field is a 1-D table (tuple of floats).
 
     Returns
     -------
     dataclasses.Field
     """
     return field(default=default, metadata={"unit": unit, "description": description, "source": source,
-                                            "rule": rule})
+                                            "rule": rule, "table": table})
 
 
 _RULES = {
@@ -48,29 +61,55 @@ _RULES = {
     ">= 0": lambda v: v >= 0,
     "finite": lambda v: True,
     "0 <= x < 1": lambda v: 0 <= v < 1,
+    "0 or 1": lambda v: v in (0.0, 1.0),
 }
+
+
+def _check(name: str, value, unit: str, rule: str) -> float:
+    v = check_finite(name, value, unit)
+    if not _RULES[rule](v):
+        if rule == "0 <= x < 1":
+            raise ParameterError(f"{name} must satisfy 0 <= {name} < 1, got {v!r}")
+        if rule == "0 or 1":
+            raise ParameterError(f"{name} must be 0 or 1, got {v!r}")
+        raise ParameterError(f"{name} must be {rule} {unit}, got {v!r}")
+    return v
 
 
 @dataclass(frozen=True)
 class ParameterGroup:
-    """Base class: validation at construction, ``replace``, ``as_dict`` and field metadata."""
+    """Base class: validation at construction, ``replace``, ``as_dict`` and field metadata.
+
+    Subclasses are made by :func:`params_class_for`; cross-parameter checks are the
+    ``validate`` methods of the trait mixins (:mod:`sim.traits`).
+    """
 
     def __post_init__(self):
         for f in dataclasses.fields(self):
             unit, rule = f.metadata["unit"], f.metadata["rule"]
-            v = check_finite(f.name, getattr(self, f.name), unit)
-            if not _RULES[rule](v):
-                raise ParameterError(f"{f.name} must be {rule.replace('x', f.name)} {unit}, got {v!r}"
-                                     if rule != "0 <= x < 1" else f"{f.name} must satisfy 0 <= {f.name} < 1, got {v!r}")
+            value = getattr(self, f.name)
+            if f.metadata.get("table"):
+                try:
+                    entries = tuple(value)
+                except TypeError:
+                    raise ParameterError(f"{f.name} is a table: expected a sequence of numbers in {unit}, "
+                                         f"got {value!r}") from None
+                n = len(f.default)
+                if len(entries) != n:
+                    raise ParameterError(f"{f.name} must have {n} entries (the model's table size), got "
+                                         f"{len(entries)}")
+                v = tuple(_check(f"{f.name}[{k}]", e, unit, rule) for k, e in enumerate(entries))
+            else:
+                v = _check(f.name, value, unit, rule)
             object.__setattr__(self, f.name, v)
         self.validate()
 
     def validate(self) -> None:
-        """Cross-parameter checks of subclasses (none by default)."""
+        """Cross-parameter checks of the trait mixins (none by default)."""
 
     @classmethod
     def names(cls) -> tuple[str, ...]:
-        """Parameter names of this set, in declaration order."""
+        """Parameter names of this set, in declaration order (a table is one name)."""
         return tuple(f.name for f in dataclasses.fields(cls))
 
     def replace(self, **changes) -> "ParameterGroup":
@@ -78,8 +117,8 @@ class ParameterGroup:
 
         Parameters
         ----------
-        **changes : float
-            New values in SI units.
+        **changes : float or sequence of float
+            New values in SI units (a sequence for a table).
 
         Returns
         -------
@@ -91,22 +130,41 @@ class ParameterGroup:
         UnknownParameterError
             If a name is not a parameter of this set.
         """
-        unknown = sorted(set(changes) - set(self.names()))
-        if unknown:
-            raise UnknownParameterError(f"unknown parameter {', '.join(map(repr, unknown))} for "
-                                        f"{type(self).__name__}; valid names: {', '.join(self.names())}")
+        check_names(type(self), changes)
         return dataclasses.replace(self, **changes)
 
-    def as_dict(self) -> dict[str, float]:
-        """Parameter name → value [SI]."""
+    def as_dict(self) -> dict:
+        """Parameter name → value [SI] (a tuple for a table)."""
         return {n: getattr(self, n) for n in self.names()}
 
+    def scalar(self, name: str) -> float:
+        """The value of scalar parameter ``name``, or of table entry ``<table><k>`` (e.g. ``pin_s3``)."""
+        entry = self._entries().get(name)
+        if entry is None:
+            raise UnknownParameterError(f"{type(self).__name__} has no parameter {name!r}; valid names: "
+                                        f"{', '.join(self.names())}")
+        table, k = entry
+        v = getattr(self, table)
+        return v if k is None else v[k]
+
+    @classmethod
+    @lru_cache(maxsize=None)
+    def _entries(cls) -> dict:
+        out = {}
+        for f in dataclasses.fields(cls):
+            if f.metadata.get("table"):
+                out.update({f"{f.name}{k}": (f.name, k) for k in range(len(f.default))})
+            else:
+                out[f.name] = (f.name, None)
+        return out
+
     def vector(self, names) -> list[float]:
-        """Values in the order ``names`` (a generated model's parameter order).
+        """Values in the order ``names`` (a generated model's scalar parameter order).
 
         Parameters
         ----------
         names : sequence of str
+            Scalar names; a table contributes its entries ``<table>0``, ``<table>1``, ...
 
         Returns
         -------
@@ -117,83 +175,119 @@ class ParameterGroup:
         UnknownParameterError
             If the set lacks one of ``names``.
         """
-        missing = [n for n in names if n not in self.names()]
+        missing = [n for n in names if n not in self._entries()]
         if missing:
             raise UnknownParameterError(f"{type(self).__name__} lacks parameter(s) {', '.join(missing)} "
                                         "needed by the model")
-        return [getattr(self, n) for n in names]
+        return [self.scalar(n) for n in names]
 
     @classmethod
     def info(cls) -> list[dict]:
-        """Metadata rows: name, default, unit, description, source."""
+        """Metadata rows: name, default, unit, description, source, rule, table."""
         return [{"name": f.name, "default": f.default, **f.metadata} for f in dataclasses.fields(cls)]
 
 
-@dataclass(frozen=True)
-class QuarterParams(ParameterGroup):
-    """Linear quarter-aircraft parameters (SPEC §3.1).
+def check_names(cls, values: dict) -> None:
+    """Raise :class:`UnknownParameterError` naming every key of ``values`` that ``cls`` lacks.
 
     Parameters
     ----------
-    m1 : float
-        Sprung mass [kg]. Default 8800 (seed).
-    m2 : float
-        Unsprung mass [kg]. Default 260 (seed).
-    k1 : float
-        Strut stiffness [N/m]. Default 324 578.6 (reconstructed from c1, ζ1 = 0.35, m1).
-    c1 : float
-        Strut damping [N·s/m]. Default 37 411 (seed, surviving figure).
-    k2 : float
-        Tyre stiffness [N/m]. Default 1.0e6 (assumed).
-    c2 : float
-        Tyre damping [N·s/m]. Default 3 711.6 (from assumed ζ2 = 0.10).
+    cls : ParameterGroup subclass
+    values : dict
 
-    Examples
-    --------
-    >>> QuarterParams().replace(k1=2 * 324578.6).c2
-    3711.6
+    Raises
+    ------
+    UnknownParameterError
     """
-
-    m1: float = spec(8800.0, "kg", "sprung mass", "seed (Table 3.1)")
-    m2: float = spec(260.0, "kg", "unsprung mass", "seed (Table 3.1)")
-    k1: float = spec(324578.6, "N/m", "strut stiffness",
-                     "reconstructed: k1 = (c1 / (2 zeta1))^2 / m1 with zeta1 = 0.35 (seed)")
-    c1: float = spec(37411.0, "N*s/m", "strut damping", "seed (surviving figure, zeta1 = 0.35)")
-    k2: float = spec(1.0e6, "N/m", "tyre stiffness", "assumed (typical for a 9 t share on one gear)")
-    c2: float = spec(3711.6, "N*s/m", "tyre damping",
-                     "reconstructed: c2 = 2 zeta2 sqrt((k1 + k2) m2) with assumed zeta2 = 0.10")
+    unknown = sorted(set(values) - set(cls.names()))
+    if unknown:
+        raise UnknownParameterError(f"unknown parameter {', '.join(map(repr, unknown))} for "
+                                    f"{cls.__name__}; valid names: {', '.join(cls.names())}")
 
 
-@dataclass(frozen=True)
-class ForceActuatorParams(QuarterParams):
-    """Quarter aircraft with the ideal parallel force actuator (SPEC §3.3 a).
+def _fields(module) -> list[tuple]:
+    """Dataclass fields (scalars and tables, in model order) from a module's PARAMETER_INFO."""
+    info = getattr(module, "PARAMETER_INFO", None)
+    if info is None:
+        raise GeneratedCodeError(f"model {module.NAME!r} records no parameter defaults (PARAMETER_INFO); "
+                                 "regenerate it with this version (`landing-gear regenerate` / `landing-gear derive`)")
+    out, tables = [], {}
+    for name, unit, description in module.PARAMETERS:
+        default, rule, source, table = info[name]
+        if table is None:
+            out.append((name, float, spec(default, unit, description, source, rule)))
+        elif table not in tables:
+            tables[table] = [name]
+            out.append((table, tuple, (unit, description.rsplit(" [", 1)[0], source, rule)))
+        else:
+            tables[table].append(name)
+    fields = []
+    for name, typ, f in out:
+        if typ is tuple:
+            unit, description, source, rule = f
+            default = tuple(float(info[e][0]) for e in tables[name])
+            f = spec(default, unit, description, source, rule, table=True)
+        fields.append((name, typ, f))
+    return fields
+
+
+@lru_cache(maxsize=None)
+def _class_for(name: str, digest: str, module) -> type[ParameterGroup]:
+    from .traits import trait_bases
+
+    bases = (*trait_bases(module), ParameterGroup)
+    fields = _fields(module)
+    for base in bases:
+        for fname, default, unit, description, source, rule in getattr(base, "EXTRA_FIELDS", ()):
+            fields.append((fname, float, spec(default, unit, description, source, rule)))
+    cls = dataclasses.make_dataclass(f"{name}_params", fields, bases=bases, frozen=True)
+    for base in bases:
+        configure = getattr(base, "configure", None)
+        if configure is not None:
+            configure(cls, module)
+    cls.MODULE = module
+    cls.__doc__ = (f"Parameters of the model {module.NAME!r} ({module.TITLE}), built from the defaults, units, "
+                   "rules and sources its description records; see ``info()``.")
+    return cls
+
+
+def params_class_for(module) -> type[ParameterGroup]:
+    """The parameter class of a generated model module (cached per module content).
 
     Parameters
     ----------
-    tau_a : float
-        Actuator lag time constant [s]. Default 0.010 (SPEC, assumed).
-    Fa_max : float
-        Actuator force limit [N]. Default 20 000 (SPEC, assumed).
+    module : module
+        Generated module with ``PARAMETERS``, ``PARAMETER_INFO`` and ``TRAITS``.
+
+    Returns
+    -------
+    type
+        A frozen :class:`ParameterGroup` subclass with one validated field per parameter (one per
+        table), its defaults those of the description, plus the mixins of the model's traits.
+
+    Raises
+    ------
+    GeneratedCodeError
+        If the module predates parameter metadata.
     """
-
-    tau_a: float = spec(0.010, "s", "force actuator lag", "assumed (SPEC §3.3 a)")
-    Fa_max: float = spec(20e3, "N", "force actuator limit", "assumed (SPEC §3.3 a)")
+    return _class_for(module.NAME, getattr(module, "DERIVATION_SHA256", ""), module)
 
 
-def parameter_table(*groups: type[ParameterGroup]) -> list[dict]:
-    """Rows (name, default, unit, description, source) of the given parameter classes, unique by name.
+def parameter_table(*classes: type[ParameterGroup]) -> list[dict]:
+    """Rows (name, default, unit, description, source, rule) of the given classes, unique by name.
 
     Parameters
     ----------
-    *groups : ParameterGroup subclasses
+    *classes : ParameterGroup subclasses
+        E.g. ``Model(name).params_class`` for every model of the registry.
 
     Returns
     -------
     list of dict
+        The first class declaring a name gives its row.
     """
     rows: dict[str, dict] = {}
-    for g in groups:
-        for r in g.info():
+    for c in classes:
+        for r in c.info():
             rows.setdefault(r["name"], r)
     return list(rows.values())
-

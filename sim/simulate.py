@@ -4,23 +4,17 @@ from __future__ import annotations
 
 import math
 import time
-from functools import lru_cache
 
 import numpy as np
 
 from .compiled import CompiledFunction
 from .errors import InputError, IntegrationError
 from .integrate import build_simulator, locate_cvodes_failure, rk4_substeps
-from .model import Model
+from .aircraft.equilibrium import aircraft_equilibrium
+from .model import Model, as_model
 from .params import ParameterGroup
 from .result import SimulationResult
 from .runway import Bump, RunwayInput
-
-
-@lru_cache(maxsize=None)
-def get_model(name: str) -> Model:
-    """The (cached) :class:`~sim.model.Model` for a name or alias."""
-    return Model(name)
 
 
 def grid_steps(t_end, dt) -> int:
@@ -53,6 +47,36 @@ def grid_steps(t_end, dt) -> int:
     return n
 
 
+def initial_state(model: Model, params: ParameterGroup, runway: dict | None = None) -> np.ndarray:
+    """Default initial state of :func:`simulate`.
+
+    x = 0 for every model (the rest point of the small-motion models, the touchdown configuration
+    of the nonlinear quarter gear), except an aircraft on oleo gears, which starts from its solved
+    static equilibrium at ``params.lam`` (:func:`sim.aircraft.equilibrium.aircraft_equilibrium`).
+
+    Parameters
+    ----------
+    model : Model
+    params : ParameterGroup
+    runway : dict, optional
+        Runway under each gear by ground input name (``y_<gear>``): an elevation [m] or a
+        :class:`~sim.runway.RunwayInput` (its elevation at t = 0 is used); default 0.
+
+    Returns
+    -------
+    numpy.ndarray, shape (nx,)
+    """
+    if not model.oleo_aircraft:
+        return np.zeros(len(model.state_names))
+
+    def elevation(v):
+        return float(v.sample(np.zeros(1))[0][0]) if hasattr(v, "sample") else float(v)
+
+    gears = model.module.EXTRA["aircraft"]["gears"]
+    y0 = {g["name"]: elevation((runway or {}).get(f"y_{g['name']}", 0.0)) for g in gears}
+    return aircraft_equilibrium(model, params, ground=y0).x.copy()
+
+
 def simulate(model: str | Model = "passive", params: ParameterGroup | None = None,
              runway: RunwayInput | dict | None = None, *, t_end: float = 5.0, dt: float = 1e-3,
              x0=None, inputs: dict | None = None, method: str | None = None, rtol: float = 1e-8,
@@ -73,7 +97,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     dt : float
         Output interval [s], default 1e-3.
     x0 : array_like, shape (nx,), optional
-        Initial state (default :meth:`Model.initial_state`: zeros, the rest point of the
+        Initial state (default :func:`initial_state`: zeros, the rest point of the
         small-motion models; the static equilibrium at ``lam`` for an aircraft on oleo gears).
     inputs : dict, optional
         Constant values of non-runway inputs (e.g. an open-loop command ``u`` [N]).
@@ -112,7 +136,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     >>> round(r.metrics().peak_body_displacement_m, 4)
     0.078
     """
-    m = model if isinstance(model, Model) else get_model(model)
+    m = as_model(model)
     prm = m.params(params, **overrides)
     p = m.parameter_vector(prm)
     n = grid_steps(t_end, dt)
@@ -127,7 +151,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     constants = {k: float(v) for k, v in (inputs or {}).items()}
     nx = len(m.state_names)
     if x0 is None:  # rest (x = 0), or the static equilibrium of an aircraft on oleo gears on the runway at t = 0
-        x0 = m.initial_state(prm, runway)
+        x0 = initial_state(m, prm, runway)
     x0 = np.asarray(x0, dtype=float).ravel()
     if x0.shape != (nx,) or not np.all(np.isfinite(x0)):
         raise InputError(f"x0 must be {nx} finite values ({', '.join(m.state_names)}), got {x0!r}")

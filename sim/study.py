@@ -17,7 +17,7 @@ from tqdm import tqdm
 
 from .atomic import write_text
 from .figures import save
-from .params import QuarterParams
+from .model import as_model
 from .plotting import LABELS
 from .runway import Bump, RunwayInput
 from .simulate import simulate
@@ -145,14 +145,17 @@ def figure(table: StudyTable, signal: str, number: str):
     return fig
 
 
-def parametric_study(params: QuarterParams | None = None, runway: RunwayInput | None = None, *,
-                     t_end: float = 5.0, dt: float = 1e-3, out_dir=None, progress: bool = False) -> StudyResult:
-    """Run the seed's parametric study of the passive gear.
+def parametric_study(model="passive", params=None, runway: RunwayInput | None = None, *,
+                     t_end: float = 5.0, dt: float = 1e-3, out_dir=None, progress: bool = False,
+                     **overrides) -> StudyResult:
+    """Run the seed's parametric study (m2, k1, c1 at 50 %, 100 %, 200 %) of a quarter gear.
 
     Parameters
     ----------
-    params : QuarterParams, optional
-        Baseline (default SPEC §3.1 values).
+    model : str or Model
+        A small-motion quarter gear with parameters m2, k1, c1 (default ``"passive"``).
+    params : ParameterGroup, optional
+        Baseline (default the model's defaults).
     runway : RunwayInput, optional
         Excitation (default the 0.06 m × 44 m bump at 55 m/s from 0.5 s).
     t_end, dt : float
@@ -161,6 +164,8 @@ def parametric_study(params: QuarterParams | None = None, runway: RunwayInput | 
         If given, write ``table_3_3.csv``/``.md`` … and ``figure_3_6.png`` … there.
     progress : bool
         Show a progress bar.
+    **overrides : float
+        Parameter overrides of the baseline.
 
     Returns
     -------
@@ -172,14 +177,15 @@ def parametric_study(params: QuarterParams | None = None, runway: RunwayInput | 
     >>> round(s.tables["c1"].values["body_mode_natural_frequency_rad_s"][1], 3)
     5.462
     """
-    base = params or QuarterParams()
+    m = as_model(model)
+    base = m.params(params, **overrides)
     runway = runway or Bump()
     tables = {}
     bar = tqdm(total=3 * len(FACTORS), desc="parametric study", unit="run", disable=not progress)
     for name, (number, _, _, description) in STUDIES.items():
         results = []
         for f, label in zip(FACTORS, CASE_LABELS):
-            results.append(simulate("passive", base.replace(**{name: f * getattr(base, name)}), runway,
+            results.append(simulate(m, base.replace(**{name: f * getattr(base, name)}), runway,
                                     t_end=t_end, dt=dt, label=label))
             bar.update()
         metrics = [r.metrics().to_dict() for r in results]

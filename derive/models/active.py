@@ -38,6 +38,8 @@ def servo_pid() -> ModelDescription:
     jack = ServoJack("jack", Point("z1"), Point("z2"), k=k1, c=c1, mass=m1, command="u", state="d", spool="xv")
     return ModelDescription(
         name="quarter_active_servo_pid",
+        aliases=("active_servo_pid", "active"),
+        traits=("pid", "servo"),
         title="Linear quarter aircraft with a servo-hydraulic series jack and PID control (SPEC §3.3 b, §3.4)",
         bodies=(BODY, WHEEL),
         elements=(*strut_and_tyre(series="d"), jack),
@@ -59,6 +61,8 @@ def force_pid() -> ModelDescription:
     pid = PID(Point("z1"), Point("z2"), limit=Fa_max, output="u")
     return ModelDescription(
         name="quarter_active_force_pid",
+        aliases=("active_force_pid",),
+        traits=("pid",),
         title="Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4)",
         bodies=(BODY, WHEEL),
         elements=(*strut_and_tyre(), ForceActuator("actuator", Point("z1"), Point("z2"),

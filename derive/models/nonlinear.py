@@ -18,6 +18,8 @@ damping) for the drop-test energy balance.
 
 from __future__ import annotations
 
+import dataclasses
+
 from ..description import ModelDescription, Output
 from ..elements import Ground
 from ..kinematics import Body, Point
@@ -40,7 +42,7 @@ def strut_elements() -> tuple:
 def nonlinear() -> ModelDescription:
     """The nonlinear oleo-pneumatic quarter aircraft of SPEC §3.5 (default integrator CVODES)."""
     air, orifice, friction, stops = strut_elements()
-    tyre = OneSidedTyre("tyre", Point("z2"), Ground("y"), k=k2, c=c2)
+    tyre = OneSidedTyre("tyre", Point("z2"), Ground("y"), k=k2, c=dataclasses.replace(c2, rule=">= 0"))
 
     def rate(kin, e):
         return e.compression_rate(kin)
@@ -55,6 +57,9 @@ def nonlinear() -> ModelDescription:
     strut = ("air_spring_force", "orifice_force", "friction_force", "stops_force")
     return ModelDescription(
         name="quarter_nonlinear",
+        aliases=("nonlinear",),
+        kind="oleo",
+        traits=("oleo",),
         title="Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift (SPEC §3.5)",
         bodies=(BODY, WHEEL),
         elements=(air, orifice, friction, stops, tyre, gravity("z1", m1), wing_lift("z1", m1), gravity("z2", m2)),

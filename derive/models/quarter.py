@@ -7,14 +7,17 @@ from ..elements import Damper, ForceActuator, Ground, Spring, Tyre
 from ..kinematics import Body, Point
 from ..symbols import param
 
-m1 = param("m1", "kg", "sprung mass (aircraft body share)")
-m2 = param("m2", "kg", "unsprung mass (wheel, axle, lower strut)")
-k1 = param("k1", "N/m", "strut stiffness")
-c1 = param("c1", "N*s/m", "strut damping")
-k2 = param("k2", "N/m", "tyre stiffness")
-c2 = param("c2", "N*s/m", "tyre damping")
-tau_a = param("tau_a", "s", "force actuator lag time constant")
-Fa_max = param("Fa_max", "N", "force actuator saturation limit")
+m1 = param("m1", "kg", "sprung mass (aircraft body share)", 8800.0, "seed: Table 3.1")
+m2 = param("m2", "kg", "unsprung mass (wheel, axle, lower strut)", 260.0, "seed: Table 3.1")
+k1 = param("k1", "N/m", "strut stiffness", 324578.6,
+           "reconstructed: k1 = (c1 / (2 zeta1))^2 / m1 with the seed's zeta1 = 0.35")
+c1 = param("c1", "N*s/m", "strut damping", 37411.0, "seed: surviving figure (strut damping ratio zeta1 = 0.35)")
+k2 = param("k2", "N/m", "tyre stiffness", 1.0e6, "assumed: typical for a 9 t share on one gear")
+c2 = param("c2", "N*s/m", "tyre damping", 3711.6,
+           "reconstructed: c2 = 2 zeta2 sqrt((k1 + k2) m2) with an assumed tyre damping ratio zeta2 = 0.10")
+tau_a = param("tau_a", "s", "force actuator lag time constant", 0.010, "assumed: fast electro-hydraulic force loop")
+Fa_max = param("Fa_max", "N", "force actuator saturation limit", 20e3,
+               "assumed: about a quarter of the static gear load")
 
 BODY = Body("z1", m1, "sprung mass")
 WHEEL = Body("z2", m2, "unsprung mass")
@@ -66,6 +69,7 @@ def passive() -> ModelDescription:
     """Linear passive quarter aircraft, seed Eq. 3.1–3.3."""
     return ModelDescription(
         name="quarter_passive",
+        aliases=("passive",),
         title="Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3)",
         bodies=(BODY, WHEEL),
         elements=strut_and_tyre(),
@@ -77,6 +81,7 @@ def active_force() -> ModelDescription:
     """Passive quarter aircraft plus an ideal parallel force actuator (SPEC §3.2, §3.3 a), open loop."""
     return ModelDescription(
         name="quarter_active_force",
+        aliases=("active_force_open_loop",),
         title="Linear quarter aircraft with a parallel force actuator, open loop (SPEC §3.2, §3.3 a)",
         bodies=(BODY, WHEEL),
         elements=(*strut_and_tyre(), ForceActuator("actuator", Point("z1"), Point("z2"),

@@ -20,7 +20,6 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError
-from ..loader import load_module
 
 OBJECTIVES = ("ise", "rms", "peak", "weighted")
 #: time scale of the Routh array [rad/s] (keeps its entries O(1))
@@ -32,8 +31,8 @@ class ShootingProblem:
 
     Parameters
     ----------
-    generated : str
-        Generated model name (e.g. ``"quarter_active_servo_pid"``).
+    model : Model
+        The generated model (e.g. ``Model("active")``).
     params : ParameterGroup
         Base parameter values (decision parameters are replaced by ``θ·scale``).
     decision : sequence of str
@@ -78,11 +77,12 @@ class ShootingProblem:
         Node times [s].
     """
 
-    def __init__(self, generated, params, decision, scale, runway, *, t_end=10.0, h=0.5e-3, block=4,
+    def __init__(self, model, params, decision, scale, runway, *, t_end=10.0, h=0.5e-3, block=4,
                  objective="ise", weight_displacement=1.0, margin=0.0, signal=None):
         if objective not in OBJECTIVES:
             raise InputError(f"unknown objective {objective!r}; expected one of {', '.join(OBJECTIVES)}")
-        self.mod = load_module(generated)
+        self.model = model
+        self.mod = model.module
         self.params, self.objective = params, objective
         names = [n for n, _, _ in self.mod.PARAMETERS]
         self.names, self.decision = names, tuple(decision)
@@ -91,7 +91,7 @@ class ShootingProblem:
         self.signal = dict(signal or {"body_acceleration": 1.0})
         unknown = sorted(set(self.signal) - set(self.outputs))
         if unknown:
-            raise InputError(f"signal output(s) {', '.join(map(repr, unknown))} not in model {generated!r}; "
+            raise InputError(f"signal output(s) {', '.join(map(repr, unknown))} not in model {model.alias!r}; "
                              f"expected some of {', '.join(self.outputs)}")
         self.nx = len(self.mod.STATES)
         n_steps = round(t_end / h)
@@ -100,7 +100,7 @@ class ShootingProblem:
         self.n_nodes = n_steps // block
         self.t_nodes = h * block * np.arange(self.n_nodes + 1)
         self.t_end, self.h = t_end, h
-        self.base = np.array([getattr(params, n) for n in names], float)
+        self.base = np.asarray(params.vector(names), float)
         # symbolic problem parameters and their values
         self._p_sym = {"base": ca.MX.sym("base", len(names)), "scale": ca.MX.sym("scale", len(self.decision)),
                        "margin": ca.MX.sym("margin"), "w_disp": ca.MX.sym("w_disp")}
@@ -235,7 +235,7 @@ def _is_gain(name: str) -> bool:
 def _body_frequency(mod, params) -> float:
     """|λ| [rad/s] of the slowest oscillatory pole of the loop with zero gains."""
     names = [n for n, _, _ in mod.PARAMETERS]
-    p = np.array([getattr(params, n) for n in names])
+    p = np.asarray(params.vector(names), float)
     p = np.where([_is_gain(n) for n in names], 0.0, p)
     A = np.array(mod.build_jacobians()(np.zeros(len(mod.STATES)), np.zeros(len(mod.INPUTS)), p)[0])
     lam = np.linalg.eigvals(A)

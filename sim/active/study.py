@@ -24,12 +24,12 @@ from pathlib import Path
 from ..atomic import write_text
 from .. import metrics as M
 from ..errors import InputError
-from ..runway import Bump
+from ..runway import Bump, RunwayInput
 from ..simulate import simulate
+from ..traits import feedback_weights
 from .hydraulics import hydraulic_cost
 from .optimise import optimise_pid
-from .params import ACTUATORS, feedback_weights
-from .ziegler_nichols import ziegler_nichols
+from .ziegler_nichols import pid_model, ziegler_nichols
 
 #: case key -> legend / column label
 CASES = {"passive": "passive (zero gains)", "zn": "Ziegler-Nichols PID", "optimised": "optimised PID (IPOPT)"}
@@ -169,19 +169,20 @@ class ActiveStudy:
 
 
 
-def active_study(*, bump_height: float = 0.10, t_end: float = 10.0, dt: float = 1e-3, actuator: str = "servo",
+def active_study(model="active", *, runway: RunwayInput | None = None, t_end: float = 10.0, dt: float = 1e-3,
                  feedback: str = "body_displacement", confirm_zn: bool = True, optimiser_options=None,
                  out_dir=None) -> ActiveStudy:
     """Run the passive / ZN-PID / optimised-PID comparison.
 
     Parameters
     ----------
-    bump_height : float
-        1-cosine bump height [m] (44 m at 55 m/s from 0.5 s). Default 0.10.
+    model : str or Model
+        A quarter gear with a servo-hydraulic jack and a PID block (the table's hydraulic rows
+        need the jack). Default ``"active"``.
+    runway : RunwayInput, optional
+        Excitation (default ``Bump(height=0.10)``: 44 m at 55 m/s from 0.5 s).
     t_end, dt : float
         Run length and output interval [s]. Default 10, 1e-3.
-    actuator : {"servo"}
-        The servo-hydraulic jack (the table's hydraulic rows need it).
     feedback : str
         Measured signal. Default ``"body_displacement"``.
     confirm_zn : bool
@@ -199,18 +200,19 @@ def active_study(*, bump_height: float = 0.10, t_end: float = 10.0, dt: float = 
     Raises
     ------
     InputError
-        For an actuator other than ``"servo"``.
+        For a model without a servo jack and PID.
     OptimisationError
         If IPOPT does not converge (never reported as a result).
     """
-    if actuator != "servo":
-        raise InputError(f"the active study reports hydraulic cost and needs actuator 'servo', got {actuator!r}")
-    zn = ziegler_nichols(actuator, feedback, confirm=confirm_zn)
-    opt = optimise_pid(actuator, feedback, bump_height=bump_height, t_end=t_end, **(optimiser_options or {}))
+    m = pid_model(model)
+    if "servo" not in m.traits:
+        raise InputError(f"the active study reports hydraulic cost and needs a servo-jack model, got {m.alias!r}")
+    runway = Bump(height=0.10) if runway is None else runway
+    zn = ziegler_nichols(m, feedback, confirm=confirm_zn)
+    opt = optimise_pid(m, feedback, runway=runway, t_end=t_end, **(optimiser_options or {}))
     gains = {"passive": {"Kp": 0.0, "Ki": 0.0, "Kd": 0.0}, "zn": {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd},
              "optimised": {"Kp": opt.kp, "Ki": opt.ki, "Kd": opt.kd}}
-    runway = Bump(bump_height)
-    results = {c: simulate(ACTUATORS[actuator][0], runway=runway, t_end=t_end, dt=dt, label=CASES[c],
+    results = {c: simulate(m, runway=runway, t_end=t_end, dt=dt, label=CASES[c],
                            **feedback_weights(feedback), **g) for c, g in gains.items()}
     values = {c: case_values(r) for c, r in results.items()}
     change = {c: {k: percent_change(values[c][k], values["passive"][k]) for k in ROWS} for c in CASES}

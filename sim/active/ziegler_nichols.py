@@ -21,9 +21,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from ..errors import NoUltimateGainError
+from ..errors import InputError, NoUltimateGainError
+from ..model import Model, as_model, registry
 from ..runway import Bump
-from .params import ACTUATORS, active_params, closed_loop_eigenvalues
+from ..traits import closed_loop_eigenvalues, feedback_weights
 
 #: seed Table 3.7: controller -> (Kp/Ku, Ti/Tu, Td/Tu); None = no such term
 ZN_TABLE = {"P": (0.5, None, None), "PI": (1 / 2.2, 1 / 1.2, None), "PID": (0.6, 0.5, 0.125)}
@@ -35,7 +36,11 @@ class ZieglerNicholsResult:
 
     Attributes
     ----------
-    actuator, feedback : str
+    model : str
+        Alias of the closed-loop model.
+    actuator : str
+        ``"servo"`` or ``"force"`` (from the model description).
+    feedback : str
     ultimate_gain : float
         Ku [command unit per measured unit].
     ultimate_period_s : float
@@ -48,6 +53,7 @@ class ZieglerNicholsResult:
         Gain factor (0.9, 1.0, 1.1) → amplitude ratio over 10 periods (empty if not confirmed).
     """
 
+    model: str
     actuator: str
     feedback: str
     ultimate_gain: float
@@ -73,7 +79,7 @@ class ZieglerNicholsResult:
 
     def to_dict(self) -> dict:
         """JSON-ready dict (keys ``ultimate_gain``, ``ultimate_period_s``, ``kp``, ``ki``, ``kd``, ...)."""
-        return {"actuator": self.actuator, "feedback": self.feedback, "ultimate_gain": self.ultimate_gain,
+        return {"model": self.model, "actuator": self.actuator, "feedback": self.feedback, "ultimate_gain": self.ultimate_gain,
                 "ultimate_period_s": self.ultimate_period_s,
                 "crossing_frequency_rad_s": self.crossing_frequency_rad_s,
                 "kp": self.kp, "ki": self.ki, "kd": self.kd, "gains": self.gains,
@@ -112,17 +118,39 @@ def _oscillatory_abscissa(params) -> tuple[float, complex]:
     return float(osc.real[k]), complex(osc[k])
 
 
-def ultimate_gain(actuator: str = "servo", feedback: str = "body_displacement", params=None,
+def pid_model(model) -> Model:
+    """``model`` as a :class:`~sim.model.Model`, checked to be a quarter gear with a PID block.
+
+    Raises
+    ------
+    InputError
+        The model has no PID controller (the message lists the models that have one).
+    """
+    m = as_model(model)
+    if "pid" not in m.traits or m.kind != "quarter":
+        pids = [e["aliases"][0] for e in registry().values() if "pid" in e.get("traits", ()) and e["kind"] == "quarter"]
+        raise InputError(f"model {m.alias!r} is not a quarter gear with a PID controller; expected one of "
+                         f"{', '.join(pids)} (aircraft: optimise_aircraft_pid)")
+    return m
+
+
+def _p_only(model, feedback, params):
+    m = pid_model(model)
+    return m, m.params(params).replace(**feedback_weights(feedback), Ki=0.0, Kd=0.0, require_stable=0.0)
+
+
+def ultimate_gain(model="active", feedback: str = "body_displacement", params=None,
                   kp_range=(1e-6, 1e12), n_scan: int = 400) -> tuple[float, float, float]:
     """Ku, Tu and ω of the linearised P-only loop.
 
     Parameters
     ----------
-    actuator : {"servo", "force"}
+    model : str or Model
+        A quarter gear with a PID block (``"active"``: servo jack; ``"active_force_pid"``).
     feedback : str
-        Measured signal (SPEC §3.4).
-    params : ServoPIDParams or ForcePIDParams, optional
-        Base parameters (gains are replaced; default: the SPEC defaults).
+        Measured signal.
+    params : ParameterGroup, optional
+        Base parameters of ``model`` (gains are replaced; default: the model's defaults).
     kp_range : (float, float)
         Scan interval of Kp [command unit per measured unit].
     n_scan : int
@@ -141,8 +169,7 @@ def ultimate_gain(actuator: str = "servo", feedback: str = "body_displacement", 
     NoUltimateGainError
         If no oscillatory pole pair crosses into Re > 0 for Kp in ``kp_range``.
     """
-    base = params if params is not None else active_params(actuator, feedback)
-    base = base.replace(**_weights(feedback), Ki=0.0, Kd=0.0, require_stable=0.0)
+    m, base = _p_only(model, feedback, params)
 
     def g(kp):
         return _oscillatory_abscissa(base.replace(Kp=float(kp)))[0]
@@ -157,21 +184,14 @@ def ultimate_gain(actuator: str = "servo", feedback: str = "body_displacement", 
             omega = abs(lam.imag)
             return float(ku), 2 * math.pi / omega, omega
         prev_k, prev_g = k, gk
-    model = ACTUATORS[actuator][0]
     raise NoUltimateGainError(
-        f"the P-only loop of {model!r} with {feedback} feedback has no finite ultimate gain: no "
+        f"the P-only loop of {m.alias!r} with {feedback} feedback has no finite ultimate gain: no "
         f"closed-loop pole pair crosses the imaginary axis for Kp in [{kp_range[0]:g}, {kp_range[1]:g}] "
         f"(largest oscillatory real part at Kp = {kp_range[1]:g}: {prev_g:.4g} 1/s, expected a crossing "
         "to Re >= 0); Ziegler-Nichols tuning does not apply, choose another feedback signal")
 
 
-def _weights(feedback):
-    from .params import feedback_weights
-
-    return feedback_weights(feedback)
-
-
-def amplitude_ratio(actuator: str, feedback: str, kp: float, tu: float, *, params=None, periods: int = 10,
+def amplitude_ratio(model, feedback: str, kp: float, tu: float, *, params=None, periods: int = 10,
                     amplitude: float = 1e-4, critical_kp: float | None = None) -> float:
     """Amplitude growth over ``periods`` periods of the simulated P-only loop at gain ``kp``.
 
@@ -182,7 +202,9 @@ def amplitude_ratio(actuator: str, feedback: str, kp: float, tu: float, *, param
 
     Parameters
     ----------
-    actuator, feedback : str
+    model : str or Model
+        A quarter gear with a PID block.
+    feedback : str
     kp : float
         Proportional gain of the run.
     tu : float
@@ -203,17 +225,9 @@ def amplitude_ratio(actuator: str, feedback: str, kp: float, tu: float, *, param
     """
     from ..simulate import simulate
 
-    alias = ACTUATORS[actuator][0]
-    base = params if params is not None else active_params(actuator, feedback)
-    base = base.replace(**_weights(feedback), Ki=0.0, Kd=0.0, require_stable=0.0)
+    m, base = _p_only(model, feedback, params)
     lam_params = base.replace(Kp=float(critical_kp if critical_kp is not None else kp))
-    from .params import _jacobians
-    from ..loader import load_module
-
-    mod = load_module(lam_params._GENERATED)
-    p = np.array([getattr(lam_params, n) for n, _, _ in mod.PARAMETERS])
-    A = np.array(_jacobians(lam_params._GENERATED)(np.zeros(len(mod.STATES)), np.zeros(len(mod.INPUTS)), p)[0])
-    lam, vec = np.linalg.eig(A)
+    lam, vec = np.linalg.eig(m.linearise(lam_params, outputs=()).A)
     k = int(np.argmin(np.abs(lam.real) + 1e6 * (np.abs(lam.imag) < 1e-9)))
     v = vec[:, k] / vec[0, k]           # z1 component 1 (real)
     x0 = amplitude * np.real(v)
@@ -221,7 +235,7 @@ def amplitude_ratio(actuator: str, feedback: str, kp: float, tu: float, *, param
     n_period = tu / dt
     t_end = dt * math.ceil((periods + 2.2) * n_period)
     far = Bump(start=1e6)
-    r = simulate(alias, base.replace(Kp=float(kp)), far, t_end=t_end, dt=dt, x0=x0)
+    r = simulate(m, base.replace(Kp=float(kp)), far, t_end=t_end, dt=dt, x0=x0)
     z = np.abs(r.states["z1"])
     t = r.t
 
@@ -232,21 +246,24 @@ def amplitude_ratio(actuator: str, feedback: str, kp: float, tu: float, *, param
     return window((periods + 1) * tu) / window(tu)
 
 
-def ziegler_nichols(actuator: str = "servo", feedback: str = "body_displacement", params=None, *,
-                    confirm: bool = True, periods: int = 10) -> ZieglerNicholsResult:
+def ziegler_nichols(model="active", feedback: str = "body_displacement", params=None, *,
+                    confirm: bool = True, periods: int = 10, **overrides) -> ZieglerNicholsResult:
     """Ziegler–Nichols tuning from the ultimate gain and period of the P-only loop.
 
     Parameters
     ----------
-    actuator : {"servo", "force"}
-        Servo-hydraulic jack (command: spool travel [m]) or ideal force actuator (force [N]).
+    model : str or Model
+        A quarter gear with a PID block: ``"active"`` (servo-hydraulic jack, command: spool
+        travel [m]) or ``"active_force_pid"`` (ideal force actuator, command: force [N]).
     feedback : {"body_displacement", "body_velocity", "stroke", "stroke_velocity"}
-    params : ServoPIDParams or ForcePIDParams, optional
-        Base parameters (default SPEC §3 defaults).
+    params : ParameterGroup, optional
+        Base parameters of ``model`` (default: its defaults).
     confirm : bool
         Simulate at 0.9, 1.0 and 1.1 Ku and record the amplitude ratios over ``periods`` periods.
     periods : int
         Periods of the confirmation window.
+    **overrides : float
+        Parameter overrides (unknown names raise UnknownParameterError).
 
     Returns
     -------
@@ -257,19 +274,22 @@ def ziegler_nichols(actuator: str = "servo", feedback: str = "body_displacement"
     NoUltimateGainError
         If the P-only loop has no finite Ku (e.g. body-velocity feedback).
     InputError
-        Unknown actuator or feedback.
+        A model without a PID block, or an unknown feedback.
 
     Examples
     --------
-    >>> zn = ziegler_nichols("servo", confirm=False)
+    >>> zn = ziegler_nichols("active", confirm=False)
     >>> zn.ultimate_gain > 0
     True
     """
-    active_params(actuator, feedback)  # validates the names
-    ku, tu, omega = ultimate_gain(actuator, feedback, params)
+    m = pid_model(model)
+    feedback_weights(feedback)  # validates the name
+    params = m.params(params, **overrides)
+    ku, tu, omega = ultimate_gain(m, feedback, params)
     conf = {}
     if confirm:
         for f in (0.9, 1.0, 1.1):
-            conf[f] = amplitude_ratio(actuator, feedback, f * ku, tu, params=params, periods=periods,
+            conf[f] = amplitude_ratio(m, feedback, f * ku, tu, params=params, periods=periods,
                                       critical_kp=ku)
-    return ZieglerNicholsResult(actuator, feedback, ku, tu, omega, zn_gains(ku, tu), conf)
+    return ZieglerNicholsResult(m.alias, m.module.EXTRA.get("actuator", ""), feedback, ku, tu, omega,
+                                zn_gains(ku, tu), conf)

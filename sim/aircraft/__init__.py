@@ -1,18 +1,27 @@
-"""Multi-gear aircraft models at run time (SPEC §3.6): parameters, runway per gear, modes, responses,
-static equilibrium and linearisation of aircraft on oleo gears.
+"""Multi-gear aircraft models at run time: runway per gear, modes, responses, static equilibrium
+and linearisation of aircraft on oleo gears.
 
-The models are derived from declarative descriptions (``derive/aircraft.py``); this package only
-uses the generated code.
+The models are derived from declarative descriptions (``derive/aircraft``); this package only
+uses the generated code.  Names are imported lazily, so that low-level modules (the parameter
+traits) can use :mod:`sim.aircraft.static` without importing the simulator.
 """
 
-from .equilibrium import AircraftEquilibrium, AircraftLinearisation, aircraft_equilibrium, linearise_aircraft
-from .modes import AircraftMode, aircraft_modes
-from .params import AircraftParams, FullParams, PitchActiveParams, PitchParams, params_class_for
-from .response import gear_loads, station_acceleration, station_accelerations
-from .runway import GearRunways, gear_delays, gear_runways
-from .static import static_gear_loads
+from __future__ import annotations
 
-__all__ = ["AircraftEquilibrium", "AircraftLinearisation", "AircraftMode", "AircraftParams", "FullParams",
-           "GearRunways", "PitchActiveParams", "PitchParams", "aircraft_equilibrium", "aircraft_modes",
-           "gear_delays", "gear_loads", "gear_runways", "linearise_aircraft", "params_class_for",
-           "static_gear_loads", "station_acceleration", "station_accelerations"]
+import importlib
+
+_EXPORTS = {
+    "AircraftEquilibrium": "equilibrium", "AircraftLinearisation": "equilibrium",
+    "aircraft_equilibrium": "equilibrium", "linearise_aircraft": "equilibrium",
+    "AircraftMode": "modes", "aircraft_modes": "modes",
+    "gear_loads": "response", "station_acceleration": "response", "station_accelerations": "response",
+    "GearRunways": "runway", "gear_delays": "runway", "gear_runways": "runway",
+    "static_gear_loads": "static",
+}
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name):
+    if name in _EXPORTS:
+        return getattr(importlib.import_module(f"{__name__}.{_EXPORTS[name]}"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

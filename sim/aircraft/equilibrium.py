@@ -30,6 +30,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError, IntegrationError
+from ..model import as_model
 from .static import static_gear_loads
 
 #: largest accepted net generalised force at the solution [N, or N·m for rotations]
@@ -106,9 +107,7 @@ def _oleo_info(model):
 
 
 def _resolve(model):
-    from ..simulate import get_model
-
-    return get_model(model) if isinstance(model, str) else model
+    return as_model(model)
 
 
 def _stroke_guess(prm, gear: str, force: float) -> float:

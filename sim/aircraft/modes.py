@@ -143,9 +143,9 @@ def aircraft_modes(model, params=None) -> list[AircraftMode]:
     IntegrationError
         For oleo gears whose static equilibrium cannot be solved (e.g. λ > 1: no tyre in contact).
     """
-    from ..simulate import get_model
+    from ..model import as_model
 
-    m = get_model(model) if isinstance(model, str) else model
+    m = as_model(model)
     info = getattr(m.module, "EXTRA", {}).get("aircraft")
     if info is None:
         raise InputError(f"model {m.alias!r} is not an aircraft model (no pitch/roll coordinates)")
@@ -155,7 +155,7 @@ def aircraft_modes(model, params=None) -> list[AircraftMode]:
 
         A = linearise_aircraft(m, prm).A_dynamic  # coordinates first, then rates: as the linear models
     else:
-        A, _ = m.linearise(prm)
+        A = m.linearise(prm, outputs=()).A
     coords = list(m.module.COORDINATES)
     nq = len(coords)
     inertia = np.array([getattr(prm, info["coordinates"][c]) for c in coords])

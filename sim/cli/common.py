@@ -43,12 +43,11 @@ def resolve_model(args):
     InputError
         Unknown bundled model (the message lists them), or a model the folder does not hold.
     """
-    from ..model import ALIASES, MODELS, Model
-    from ..simulate import get_model
+    from ..model import Model, get_model, registry
 
     if getattr(args, "dir", None):
         return Model(args.model, directory=args.dir)
-    known = sorted({*MODELS, *ALIASES})
+    known = sorted({a for g, e in registry().items() for a in (g, *e.get("aliases", ()))})
     if args.model not in known:
         raise InputError(f"unknown model {args.model!r}; expected one of {', '.join(known)} "
                          "(or a user model with --dir DIR)")

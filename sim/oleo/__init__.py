@@ -1,6 +1,6 @@
 """Nonlinear oleo-pneumatic gear (SPEC §3.5): parameters, drop test, equilibrium, metering pin.
 
-Submodules: :mod:`~sim.oleo.params` (:class:`OleoParams`), :mod:`~sim.oleo.drop`
+Submodules: :mod:`~sim.oleo.drop`
 (:func:`drop_test`), :mod:`~sim.oleo.equilibrium` (:func:`static_equilibrium`, :func:`taxi`,
 :func:`linearise_at_equilibrium`), :mod:`~sim.oleo.pin` (:func:`optimise_pin`).  Names are
 imported lazily so that :mod:`sim.model` can use the parameter set without an import cycle.
@@ -11,7 +11,6 @@ from __future__ import annotations
 import importlib
 
 _EXPORTS = {
-    "OleoParams": "params", "PIN_KNOTS": "params",
     "drop_test": "drop", "DropResult": "drop", "drop_initial_state": "drop",
     "static_equilibrium": "equilibrium", "Equilibrium": "equilibrium", "taxi": "equilibrium",
     "linearise_at_equilibrium": "equilibrium", "LinearisedGear": "equilibrium",

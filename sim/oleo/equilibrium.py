@@ -16,8 +16,8 @@ import casadi as ca
 import numpy as np
 
 from ..errors import IntegrationError
-from .drop import nonlinear_model
-from .params import OleoParams
+from ..model import as_model
+from .drop import oleo_model
 
 
 @dataclass(frozen=True)
@@ -26,7 +26,7 @@ class Equilibrium:
 
     Attributes
     ----------
-    params : OleoParams
+    params : ParameterGroup
         Parameters (with the λ used).
     x : numpy.ndarray, shape (8,)
         Full equilibrium state (velocities and energies 0).
@@ -40,7 +40,7 @@ class Equilibrium:
         Net force on body and wheel [N] (m·z'' at the solution).
     """
 
-    params: OleoParams
+    params: object
     x: np.ndarray
     stroke: float
     tyre_deflection: float
@@ -49,13 +49,15 @@ class Equilibrium:
     residual_forces: np.ndarray
 
 
-def static_equilibrium(params: OleoParams | None = None, *, lift_ratio: float | None = None,
+def static_equilibrium(model="nonlinear", params=None, *, lift_ratio: float | None = None,
                        **overrides) -> Equilibrium:
     """Solve the static equilibrium at lift ratio λ with a CasADi Newton rootfinder.
 
     Parameters
     ----------
-    params : OleoParams, optional
+    model : str or Model
+        An oleo-pneumatic quarter gear (default ``"nonlinear"``).
+    params : ParameterGroup, optional
     lift_ratio : float, optional
         λ [-] (default ``params.lam``).
     **overrides : float
@@ -70,7 +72,7 @@ def static_equilibrium(params: OleoParams | None = None, *, lift_ratio: float | 
     IntegrationError
         If Newton does not converge to net forces below 1e-6 N.
     """
-    m = nonlinear_model()
+    m = oleo_model(model)
     prm = m.params(params, **overrides)
     if lift_ratio is not None:
         prm = prm.replace(lam=lift_ratio)
@@ -134,20 +136,20 @@ class LinearisedGear:
     K: np.ndarray
 
     def quarter_params(self, base=None):
-        """A :class:`sim.params.QuarterParams` with these k1, c1, k2, c2 (for the §3.1 model)."""
-        from ..params import QuarterParams
-
+        """Parameters of the linear ``"passive"`` quarter model with these k1, c1, k2, c2."""
         e = self.equilibrium.params
-        return QuarterParams(m1=e.m1, m2=e.m2, k1=self.k1, c1=self.c1, k2=self.k2, c2=self.c2)
+        return as_model("passive").params(m1=e.m1, m2=e.m2, k1=self.k1, c1=self.c1, k2=self.k2, c2=self.c2)
 
 
-def linearise_at_equilibrium(params: OleoParams | None = None, *, lift_ratio: float | None = None,
+def linearise_at_equilibrium(model="nonlinear", params=None, *, lift_ratio: float | None = None,
                              **overrides) -> LinearisedGear:
     """Linear quarter model (k1, c1, M, C, K) of the nonlinear gear at its static equilibrium.
 
     Parameters
     ----------
-    params : OleoParams, optional
+    model : str or Model
+        An oleo-pneumatic quarter gear (default ``"nonlinear"``).
+    params : ParameterGroup, optional
     lift_ratio : float, optional
         λ [-] (default ``params.lam``).
     **overrides : float
@@ -156,8 +158,8 @@ def linearise_at_equilibrium(params: OleoParams | None = None, *, lift_ratio: fl
     -------
     LinearisedGear
     """
-    eq = static_equilibrium(params, lift_ratio=lift_ratio, **overrides)
-    m = nonlinear_model()
+    m = oleo_model(model)
+    eq = static_equilibrium(m, params, lift_ratio=lift_ratio, **overrides)
     p = m.parameter_vector(eq.params)
     A, B = (np.array(v) for v in m.jacobians(eq.x, np.zeros(2), p))
     m1, m2 = eq.params.m1, eq.params.m2
@@ -170,13 +172,15 @@ def linearise_at_equilibrium(params: OleoParams | None = None, *, lift_ratio: fl
     return LinearisedGear(eq, A[:4, :4], A, B[:4], float(k1), float(c1), float(k2), float(c2), M, C, K)
 
 
-def taxi(params: OleoParams | None = None, runway=None, *, lift_ratio: float = 0.0, t_end: float = 5.0,
+def taxi(model="nonlinear", params=None, runway=None, *, lift_ratio: float = 0.0, t_end: float = 5.0,
          dt: float = 1e-3, **overrides):
     """Taxi of the nonlinear gear over a runway input, starting from the solved static equilibrium.
 
     Parameters
     ----------
-    params : OleoParams, optional
+    model : str or Model
+        An oleo-pneumatic quarter gear (default ``"nonlinear"``).
+    params : ParameterGroup, optional
     runway : sim.runway.RunwayInput, optional
         Default: the §4 bump (0.06 m × 44 m at 55 m/s from 0.5 s).
     lift_ratio : float
@@ -192,8 +196,9 @@ def taxi(params: OleoParams | None = None, runway=None, *, lift_ratio: float = 0
     """
     from ..simulate import simulate
 
-    eq = static_equilibrium(params, lift_ratio=lift_ratio, **overrides)
-    r = simulate(nonlinear_model(), eq.params, runway, t_end=t_end, dt=dt, x0=eq.x, method="cvodes")
+    m = oleo_model(model)
+    eq = static_equilibrium(m, params, lift_ratio=lift_ratio, **overrides)
+    r = simulate(m, eq.params, runway, t_end=t_end, dt=dt, x0=eq.x, method="cvodes")
     r.info["equilibrium"] = {"z1_m": float(eq.x[0]), "z2_m": float(eq.x[1]), "stroke_m": eq.stroke,
                              "lift_ratio": eq.params.lam}
     return r

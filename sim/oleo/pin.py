@@ -1,7 +1,7 @@
 """Metering-pin optimisation (SPEC §6 `optimise_damping()`, orifice part): minimise the peak strut
 force of the drop test subject to a stroke limit, with a smooth, bounded profile.
 
-Decision variables: the net orifice area ``a_k = Ao − Ap(s_k)`` at the :data:`PIN_KNOTS` table
+Decision variables: the net orifice area ``a_k = Ao − Ap(s_k)`` at the model's pin-table
 strokes (default uniform over [0, s_max]), scaled by the baseline orifice Ao, plus the epigraph
 variable F for the peak force, scaled by the baseline peak force F0.  The drop test (SPEC §3.5
 initial state) is discretised by classical RK4 with a fixed step (default 0.5 ms over 0.4 s,
@@ -40,9 +40,10 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError, OptimisationError
-from .drop import DropResult, drop_test, nonlinear_model
+from ..model import Model
 from ..nlpsol_cache import compiled_nlpsol
-from .params import PIN_KNOTS, OleoParams
+from .drop import drop_test, oleo_model
+from .drop_result import DropResult
 
 #: mechanical states integrated by the shooting chain (z1, z2, z1', z2')
 _N_MECH = 4
@@ -54,11 +55,11 @@ class PinOptimum:
 
     Attributes
     ----------
-    params : OleoParams
+    params : ParameterGroup
         Optimised parameter set (Ao and the pin table).
-    strokes : numpy.ndarray, shape (PIN_KNOTS,)
+    strokes : numpy.ndarray, shape (knots,)
         Table strokes [m].
-    areas : numpy.ndarray, shape (PIN_KNOTS,)
+    areas : numpy.ndarray, shape (knots,)
         Optimised net orifice areas [m²] at ``strokes``.
     baseline, optimised : DropResult
         CVODES drop tests of the base gear (constant orifice by default) and of the optimised
@@ -78,7 +79,7 @@ class PinOptimum:
         and the compiled-library cache state (``"hit"``, ``"miss"`` or ``"off"``) and compile time [s].
     """
 
-    params: OleoParams
+    params: object
     strokes: np.ndarray
     areas: np.ndarray
     baseline: DropResult
@@ -92,7 +93,7 @@ class PinOptimum:
 
     @property
     def relative_areas(self) -> np.ndarray:
-        """Optimised net orifice areas relative to the baseline Ao [-], shape (PIN_KNOTS,)."""
+        """Optimised net orifice areas relative to the baseline Ao [-], shape (knots,)."""
         return self.areas / self.baseline.params.Ao
 
     def summary(self) -> dict:
@@ -112,11 +113,13 @@ class PinOptimum:
 
 
 @lru_cache(maxsize=4)
-def rk4_drop(step: float, n_steps: int) -> ca.Function:
+def rk4_drop(m: Model, step: float, n_steps: int) -> ca.Function:
     """RK4 drop test as a CasADi Function ``(net_area, p, v0) -> (Fs, s)``.
 
     Parameters
     ----------
+    m : Model
+        An oleo gear with a metering-pin table (``pin_a0 …``).
     step : float
         RK4 step h [s].
     n_steps : int
@@ -125,7 +128,7 @@ def rk4_drop(step: float, n_steps: int) -> ca.Function:
     Returns
     -------
     casadi.Function
-        Inputs ``net_area`` (PIN_KNOTS, 1) [m²] (net orifice area at the pin-table strokes of
+        Inputs ``net_area`` (knots, 1) [m²] (net orifice area at the pin-table strokes of
         ``p``), ``p`` (n_par, 1) the model parameter vector (its ``Ao`` and ``pin_a*`` entries are
         ignored), ``v0`` [m/s] the sink speed; outputs ``Fs`` and ``s`` (1, N): strut force [N] and
         stroke [m] at t = 0, h, …, (N−1)·h from the SPEC §3.5 drop-test initial state.
@@ -135,13 +138,13 @@ def rk4_drop(step: float, n_steps: int) -> ca.Function:
     The net area ``Ao − Ap(s)`` is set by choosing ``pin_a_k = Ao − net_area_k``; linear
     interpolation of the pin table then gives exactly the interpolated net area, whatever Ao.
     """
-    m = nonlinear_model()
     names = m.parameter_names
+    knots = pin_knots(m)
     x = ca.SX.sym("x", _N_MECH)
-    area = ca.SX.sym("net_area", PIN_KNOTS)
+    area = ca.SX.sym("net_area", knots)
     q = ca.SX.sym("p", len(names))
     entries = [q[i] for i in range(len(names))]
-    for k in range(PIN_KNOTS):
+    for k in range(knots):
         entries[names.index(f"pin_a{k}")] = q[names.index("Ao")] - area[k]
     p = ca.vertcat(*entries)
     u = ca.DM.zeros(len(m.input_names))
@@ -160,7 +163,7 @@ def rk4_drop(step: float, n_steps: int) -> ca.Function:
     one = ca.Function("rk4_drop_step", [x, area, q], [xn, ca.vertcat(out[1 + i_fs], out[1 + i_s])],
                       {"max_num_dir": 1})
     chain = one.mapaccum("rk4_drop_chain", n_steps, {"max_num_dir": 1})
-    A, Q, v0 = ca.MX.sym("net_area", PIN_KNOTS), ca.MX.sym("p", len(names)), ca.MX.sym("v0")
+    A, Q, v0 = ca.MX.sym("net_area", knots), ca.MX.sym("p", len(names)), ca.MX.sym("v0")
     s0 = -Q[names.index("P0")] * Q[names.index("Aa")] / Q[names.index("kstop")]
     x0 = ca.vertcat(-s0, 0.0, -v0, -v0)
     _, Y = chain(x0, ca.repmat(A, 1, n_steps), ca.repmat(Q, 1, n_steps))
@@ -168,22 +171,27 @@ def rk4_drop(step: float, n_steps: int) -> ca.Function:
                        {"max_num_dir": 1})
 
 
+def pin_knots(m: Model) -> int:
+    """Number of metering-pin table knots of model ``m`` (0 if it has no table)."""
+    return sum(1 for n in m.parameter_names if n.startswith("pin_a"))
+
+
 @lru_cache(maxsize=4)
-def _pin_nlp(step: float, n_steps: int) -> dict:
+def _pin_nlp(m: Model, step: float, n_steps: int) -> dict:
     """The parametric metering-pin NLP (``x = [a/Ao, F/F0]``, ``p = [model p, v0, Ao, F0, w]``)."""
-    names = nonlinear_model().parameter_names
+    names = m.parameter_names
     npar = len(names)
-    a = ca.MX.sym("a", PIN_KNOTS)                  # net area / Ao_ref
+    a = ca.MX.sym("a", pin_knots(m))                  # net area / Ao_ref
     F = ca.MX.sym("F")                              # peak force / F0
     P = ca.MX.sym("P", npar + 4)                    # [model p, v0, Ao_ref, F0, w]
     q, v0, ao_ref, f0, w = P[:npar], P[npar], P[npar + 1], P[npar + 2], P[npar + 3]
-    Fs, s = rk4_drop(step, n_steps)(a * ao_ref, q, v0)
+    Fs, s = rk4_drop(m, step, n_steps)(a * ao_ref, q, v0)
     d2 = a[2:] - 2 * a[1:-1] + a[:-2]
     g = ca.vertcat(Fs.T / f0 - F, s.T / q[names.index("s_max")], d2)
     return {"x": ca.vertcat(a, F), "p": P, "f": F + w * ca.sumsqr(d2), "g": g}
 
 
-def optimise_pin(params: OleoParams | None = None, *, sink_speed: float = 3.05, stroke_limit: float = 0.95,
+def optimise_pin(model="nonlinear", params=None, *, sink_speed: float = 3.05, stroke_limit: float = 0.95,
                  area_bounds: tuple[float, float] = (0.05, 3.0), smoothness: float = 0.25,
                  curvature_weight: float = 0.1, horizon: float = 0.4, step: float = 5e-4, max_iter: int = 300,
                  compile: bool = True, verbose: bool = False, **overrides) -> PinOptimum:
@@ -191,8 +199,10 @@ def optimise_pin(params: OleoParams | None = None, *, sink_speed: float = 3.05, 
 
     Parameters
     ----------
-    params : OleoParams, optional
-        Base gear (default SPEC §3.5); its pin table strokes are the knot positions, its Ao the
+    model : str or Model
+        An oleo-pneumatic quarter gear with a metering-pin table (default ``"nonlinear"``).
+    params : ParameterGroup, optional
+        Base gear (default the model's); its pin table strokes are the knot positions, its Ao the
         area scale, and its own orifice profile the baseline and the starting point.
     sink_speed : float
         v0 [m/s], default 3.05.
@@ -229,7 +239,10 @@ def optimise_pin(params: OleoParams | None = None, *, sink_speed: float = 3.05, 
         the stroke limit, or its compression stroke outlasts the shooting horizon.
     """
     t_start = time.perf_counter()
-    m = nonlinear_model()
+    m = oleo_model(model)
+    knots = pin_knots(m)
+    if knots < 3:
+        raise InputError(f"model {m.alias!r} has no metering-pin table to optimise (pin_a0 ... entries)")
     base = m.params(params, **overrides)
     if not 0 < stroke_limit <= 1:
         raise InputError(f"stroke_limit must be in (0, 1] (fraction of s_max), got {stroke_limit!r}")
@@ -251,21 +264,21 @@ def optimise_pin(params: OleoParams | None = None, *, sink_speed: float = 3.05, 
     if np.any(a0 < lo) or np.any(a0 > hi):
         raise InputError(f"the base orifice profile {a0.round(4).tolist()} (relative to Ao) is outside "
                          f"area_bounds {area_bounds!r}")
-    baseline = drop_test(base, sink_speed=sink_speed)
+    baseline = drop_test(m, base, sink_speed=sink_speed)
     f0 = baseline.peak_strut_force
     opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.tol": 1e-8, "ipopt.acceptable_tol": 1e-6,
             "ipopt.max_iter": int(max_iter), "ipopt.print_level": 5 if verbose else 0, "print_time": bool(verbose),
             "ipopt.sb": "yes", "calc_lam_p": False}
-    solver, info = compiled_nlpsol(f"pin_{n_steps}", _pin_nlp(float(step), n_steps), opts, compile=compile,
+    solver, info = compiled_nlpsol(f"pin_{m.name}_{n_steps}", _pin_nlp(m, float(step), n_steps), opts, compile=compile,
                                    max_num_dir=1)
     if verbose:
         print(f"optimise_pin: compiled NLP library {info['cache']} ({info['library']})")
     p_nlp = np.concatenate([m.parameter_vector(base), [sink_speed, ao_ref, f0, curvature_weight]])
     n = n_steps
-    lbg = np.concatenate([-np.inf * np.ones(2 * n), -smoothness * np.ones(PIN_KNOTS - 2)])
-    ubg = np.concatenate([np.zeros(n), stroke_limit * np.ones(n), smoothness * np.ones(PIN_KNOTS - 2)])
-    lbx = np.concatenate([lo * np.ones(PIN_KNOTS), [0.0]])
-    ubx = np.concatenate([hi * np.ones(PIN_KNOTS), [np.inf]])
+    lbg = np.concatenate([-np.inf * np.ones(2 * n), -smoothness * np.ones(knots - 2)])
+    ubg = np.concatenate([np.zeros(n), stroke_limit * np.ones(n), smoothness * np.ones(knots - 2)])
+    lbx = np.concatenate([lo * np.ones(knots), [0.0]])
+    ubx = np.concatenate([hi * np.ones(knots), [np.inf]])
     x0 = np.concatenate([a0, [1.0]])  # the base profile and its (CVODES) peak force
     t0 = time.perf_counter()
     sol = solver(x0=x0, p=p_nlp, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
@@ -273,13 +286,13 @@ def optimise_pin(params: OleoParams | None = None, *, sink_speed: float = 3.05, 
     stats = solver.stats()
     status = stats["return_status"]
     wopt = np.array(sol["x"]).ravel()
-    areas = wopt[:PIN_KNOTS] * ao_ref
+    areas = wopt[:knots] * ao_ref
     if not stats["success"] and status not in ("Solved_To_Acceptable_Level",):
         raise OptimisationError(f"IPOPT did not converge: {status} after {stats['iter_count']} iterations",
                                 status=status, best=areas)
     strokes = base.pin_strokes
     opt_params = base.with_orifice_profile(strokes, areas)
-    optimised = drop_test(opt_params, sink_speed=sink_speed)
+    optimised = drop_test(m, opt_params, sink_speed=sink_speed)
     if optimised.max_stroke > stroke_limit * base.s_max * (1 + 1e-3):
         raise OptimisationError(
             f"the CVODES check of the optimised pin reaches a stroke of {optimised.max_stroke:.4f} m, above the "
@@ -289,7 +302,7 @@ def optimise_pin(params: OleoParams | None = None, *, sink_speed: float = 3.05, 
         raise OptimisationError(
             f"the compression stroke of the optimised pin ends at t = {t_comp:.3f} s, beyond the shooting horizon "
             f"{horizon:g} s; increase horizon", status=status, best=areas)
-    fs_rk4 = np.array(rk4_drop(float(step), n_steps)(areas, m.parameter_vector(opt_params), sink_speed)[0]).ravel()
+    fs_rk4 = np.array(rk4_drop(m, float(step), n_steps)(areas, m.parameter_vector(opt_params), sink_speed)[0]).ravel()
     settings = {"horizon_s": float(horizon), "step_s": float(step), "curvature_weight": float(curvature_weight),
                 "smoothness": float(smoothness), "area_bounds": [lo, hi], "stroke_limit": float(stroke_limit),
                 "sink_speed_m_s": float(sink_speed), "hessian": "limited-memory (L-BFGS)",

@@ -46,7 +46,8 @@ def section(ctx) -> str:
         station_accelerations,
     )
     from ..runway import Bump
-    from ..simulate import get_model, simulate
+    from ..model import get_model
+    from ..simulate import simulate
 
     values: dict = {}
     parts = ["Multi-gear models derived from the declarative descriptions `derive/models/aircraft/pitch.toml` "

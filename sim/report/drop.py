@@ -14,7 +14,7 @@ import numpy as np
 from ..figures import save
 from ..oleo.equilibrium import linearise_at_equilibrium
 from ..oleo.pin import optimise_pin
-from ..params import QuarterParams
+from ..model import as_model
 
 SINK_SPEED = 3.05
 #: lift ratios of the static-equilibrium table (taxi with full weight, partial lift)
@@ -156,7 +156,7 @@ def section(ctx) -> str:
     base = pin.baseline  # the default drop test (constant orifice)
     opt = pin.optimised
     lins = {lam: linearise_at_equilibrium(lift_ratio=lam) for lam in EQUILIBRIUM_LIFT}
-    ref = QuarterParams()
+    ref = as_model("passive").params()
     _force_stroke_figure(ctx, base, opt)
     _time_figure(ctx, base, opt)
     _profile_figure(ctx, pin)

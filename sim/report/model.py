@@ -45,14 +45,16 @@ def equations(ctx) -> str:
 
 def parameters(ctx) -> str:
     """Markdown table of every default parameter with unit and source."""
-    from ..model import MODELS
+    from ..model import get_model, registry
 
-    rows = parameter_table(*(cls for _, cls in MODELS.values()))
+    rows = parameter_table(*(get_model(n).params_class for n in registry()))
     ctx.values["parameters"] = {r["name"]: r["default"] for r in rows}
     lines = ["Sources: **seed** = the thesis chapter; **reconstructed** = recomputed from surviving seed figures; "
              "**assumed** = chosen here (SPEC §3). Every default is a fixed number: overriding one never "
              "recomputes another.", "",
              "| name | default | unit | meaning | source |", "|---|---:|---|---|---|"]
     for r in rows:
-        lines.append(f"| `{r['name']}` | {r['default']:.10g} | {r['unit']} | {r['description']} | {r['source']} |")
+        d = r["default"]
+        value = ", ".join(f"{v:.10g}" for v in d) if isinstance(d, tuple) else f"{d:.10g}"
+        lines.append(f"| `{r['name']}` | {value} | {r['unit']} | {r['description']} | {r['source']} |")
     return "\n".join(lines)

@@ -20,7 +20,7 @@ from ..montecarlo import monte_carlo
 from ..montecarlo.runner import linear_output_system
 from ..runway import RandomRunway
 from ..runway.psd import BAND, ISO8608_CLASSES
-from ..simulate import get_model
+from ..model import get_model
 
 MODEL, CLASS, SPEED = "passive", "C", 55.0
 T_END, DT, T_SKIP = 10.0, 1e-3, 1.0

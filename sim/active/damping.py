@@ -1,0 +1,150 @@
+"""Passive damping optimisation: the strut c1 (and k1) of a small-motion model on a runway input.
+
+Same single-shooting NLP as the PID tuning (:mod:`sim.active.optimise`); an oleo gear's
+metering pin is :func:`sim.oleo.pin.optimise_pin`, to which :func:`optimise_damping` dispatches.
+"""
+
+from __future__ import annotations
+
+import time
+
+import casadi as ca
+import numpy as np
+
+from ..errors import InputError, OptimisationError
+from ..model import as_model
+from ..runway import Bump, RunwayInput
+from .aircraft_pid import aircraft_setup
+from .result import OptimisationResult, shooting_settings, solve_nlp
+from .shooting import ShootingProblem
+
+
+def optimise_damping(model="passive", *, objective: str = "ise", optimise_k1: bool = False,
+                     runway: RunwayInput | None = None, t_end: float = 10.0, stroke_limit: float | None = None,
+                     params=None, h: float = 0.5e-3, max_iter: int | None = None, tol: float = 1e-8,
+                     weight_displacement: float = 1.0, block: int = 4, jit: bool = True, verbose: bool = False,
+                     decision=None, station=None, **overrides):
+    """Optimise the passive damping: strut c1 (and optionally k1), or the metering-pin profile.
+
+    Parameters
+    ----------
+    model : str or Model
+        ``"passive"`` (default): the linear quarter gear's c1 (optionally k1) for the objectives
+        of :func:`sim.active.optimise.optimise_pid` on the runway.  A small-motion multi-gear
+        aircraft (``"pitch"``, ``"full"``, ...): the strut damping of every gear (``c1_<g>``,
+        and ``k1_<g>`` with ``optimise_k1``) on the runway reaching each gear with its delay,
+        with |stroke_<g>| ≤ ``stroke_limit`` (a float for all gears or gear name → bound [m]).
+        ``"nonlinear"`` (an oleo gear): the orifice / metering-pin profile minimising the
+        drop-test peak strut force with stroke ≤ limit, by :func:`sim.oleo.pin.optimise_pin`,
+        called with ``params``, ``verbose``, ``stroke_limit``, ``max_iter`` and ``**overrides``
+        (its own options and parameter overrides); the runway arguments do not apply to it.
+    objective : {"ise", "rms", "peak", "weighted"}
+    optimise_k1 : bool
+        Also optimise k1 (bounded to [0.1, 10] × its default; c1 likewise, else [0.01, 10] ×).
+    stroke_limit : float, optional
+        Strut: bound on |z1 − z2| [m] (default 0.15).  Pin: allowed max stroke as a fraction of
+        s_max (default that of ``optimise_pin``, 0.95).
+    max_iter : int, optional
+        IPOPT iteration limit (default 100 for the strut, ``optimise_pin``'s own for the pin).
+    runway : RunwayInput, optional
+        Excitation (default ``Bump(height=0.10)``).
+    t_end, h, tol, weight_displacement, block, jit, verbose
+        As in :func:`sim.active.optimise.optimise_pid` (``verbose`` also for the pin).
+    params : ParameterGroup, optional
+        Base parameters of ``model`` (default its defaults).
+    decision : sequence of str, optional
+        Aircraft: the parameters optimised (default every gear's ``c1_<g>``).
+    station : str or (float, float), optional
+        Aircraft: the objective's acceleration at this fuselage station (see
+        :func:`station_signal`); default the CG heave acceleration z1''.
+    **overrides : float
+        Parameter overrides of ``model``; for an oleo gear also the options of
+        :func:`~sim.oleo.pin.optimise_pin` (``sink_speed``, ``horizon``, ``step`` ...).
+
+    Returns
+    -------
+    OptimisationResult or sim.oleo.pin.PinOptimum
+        Strut: ``values`` = {"c1": [N·s/m] (, "k1": [N/m])}, ``objective_reference["initial"]``
+        the objective at the defaults.  Pin: the :class:`~sim.oleo.pin.PinOptimum` (baseline and
+        optimised drop tests, efficiencies).
+
+    Raises
+    ------
+    InputError
+        A model of another kind, or an argument that does not apply to this model.
+    OptimisationError
+        If IPOPT does not converge.
+    """
+    m = as_model(model)
+    if m.kind == "oleo":
+        if objective != "ise" or optimise_k1 or runway is not None:
+            raise InputError(f"model {m.alias!r}: the pin optimisation minimises the drop-test peak strut force; "
+                             f"objective={objective!r} / optimise_k1={optimise_k1!r} / runway apply to small-motion "
+                             "models only")
+        from ..oleo.pin import optimise_pin
+
+        given = {k: v for k, v in (("stroke_limit", stroke_limit), ("max_iter", max_iter)) if v is not None}
+        return optimise_pin(m, params, verbose=verbose, **given, **overrides)
+    stroke_limit = 0.15 if stroke_limit is None else stroke_limit
+    max_iter = 100 if max_iter is None else max_iter
+    t_call = time.perf_counter()
+    quarter = m.kind == "quarter"
+    if quarter:
+        if decision is not None or station is not None:
+            raise InputError("decision= and station= apply to aircraft models (model='pitch', ...)")
+        if not {"c1", "k1"} <= set(m.parameter_names) or "pid" in m.traits:
+            raise InputError(f"model {m.alias!r} has no passive strut c1, k1 to optimise; use 'passive'")
+        base = m.params(params, **overrides)
+        names = ("c1", "k1") if optimise_k1 else ("c1",)
+        runway = Bump(height=0.10) if runway is None else runway
+        signal, limits = None, {"": stroke_limit}
+    else:
+        m, base, runway, signal = aircraft_setup(m, params, runway, station, overrides)
+        gears = type(base).gear_names()
+        names = tuple(decision) if decision is not None else \
+            tuple(f"c1_{g}" for g in gears) + (tuple(f"k1_{g}" for g in gears) if optimise_k1 else ())
+        unknown = [n for n in names if n not in m.parameter_names]
+        if unknown:
+            raise InputError(f"decision parameter(s) {unknown} not in model {m.alias!r}")
+        limits = {f"_{g}": v for g, v in (stroke_limit.items() if isinstance(stroke_limit, dict)
+                                          else ((g, stroke_limit) for g in gears))}
+    scale = np.array([getattr(base, n) for n in names])
+    prob = ShootingProblem(m, base, names, scale, runway, t_end=t_end, h=h,
+                           block=block, objective=objective, weight_displacement=weight_displacement, signal=signal)
+    strokes = {k: prob.output(f"stroke{k}").T for k in limits}
+    n = prob.n_nodes + 1
+    peak = objective == "peak"
+    evalf = prob.function(prob.cost() if not peak else ca.mmax(ca.fabs(prob.acc)),
+                          *[ca.mmax(ca.fabs(r)) for r in strokes.values()], name="eval")
+    th0 = np.ones(len(names))
+    x0 = np.append(th0, float(evalf(th0)[0])) if peak else th0
+    lbx = np.full(len(x0), 0.01 if not optimise_k1 else 0.1)
+    ubx = np.full(len(x0), 10.0)
+    if peak:
+        lbx[-1], ubx[-1] = 0.0, np.inf
+    g = [row * prob.parameter(f"inv_stroke_limit{k}", 1.0 / limits[k]) for k, row in strokes.items()]
+    setup_s = time.perf_counter() - t_call
+    x, status, ok, iters, timings = solve_nlp(f"damping_{m.name}_{objective}", prob, g, [-np.ones(n)] * len(g),
+                                           [np.ones(n)] * len(g), x0, lbx, ubx, peak=peak, max_iter=max_iter,
+                                           tol=tol, print_level=5 if verbose else 0, jit=jit)
+    t_eval = time.perf_counter()
+    th = x[:len(names)]
+    J, *smax = (float(v) for v in evalf(th))
+    values = dict(zip(names, (th * scale).tolist()))
+    ref = {"initial": float(evalf(th0)[0])}
+    timings.update(setup_s=setup_s, evaluate_s=time.perf_counter() - t_eval)
+    if quarter:
+        cons = {"peak_stroke_m": smax[0], "stroke_limit_m": stroke_limit}
+        settings = shooting_settings(prob, block)
+    else:
+        cons = {"peak_stroke_m": {k[1:]: v for k, v in zip(limits, smax)},
+                "stroke_limit_m": {k[1:]: v for k, v in limits.items()}}
+        settings = {**shooting_settings(prob, block), "model": m.alias, "signal": signal}
+    res = OptimisationResult(values, J, ref, cons, status, ok,
+                             iters, time.perf_counter() - t_call, objective, start=dict(zip(names, scale.tolist())),
+                             timings=timings, settings=settings)
+    if not ok:
+        raise OptimisationError(f"IPOPT did not converge for optimise_damping({m.alias!r}, objective={objective!r}): status "
+                                f"{status!r} after {iters} iterations (best point {values}, objective {J:.6g})",
+                                status=status, best=res)
+    return res

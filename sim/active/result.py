@@ -1,0 +1,129 @@
+"""The outcome of the IPOPT optimisations (:class:`OptimisationResult`) and the shared solve step."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+from ..nlpsol_cache import compiled_nlpsol
+from .shooting import ShootingProblem
+
+
+@dataclass(frozen=True)
+class OptimisationResult:
+    """Outcome of :func:`optimise_pid` or :func:`optimise_damping`.
+
+    Attributes
+    ----------
+    values : dict
+        Optimised parameters by name (``Kp``, ``Ki``, ``Kd`` or ``c1`` [, ``k1``]).
+    objective : float
+        Objective at the optimum (units: (m/s²)²·s for ``"ise"`` and ``"weighted"``, m/s² for
+        ``"rms"``/``"peak"``).
+    objective_reference : dict
+        The same objective at reference points: ``"zn"`` (Ziegler–Nichols gains) and
+        ``"passive"`` (zero gains), or ``"initial"`` for damping.
+    constraints : dict
+        Constraint values at the optimum (peak stroke, its limit, peak raw command, its limit,
+        smallest Routh entry relative to its value at the start — for aircraft the smallest
+        Lyapunov margin constraint, :func:`.stability.lyapunov_margin` —, largest real part of
+        the linearised loop's eigenvalues [1/s]).
+    status : str
+        IPOPT return status.
+    success : bool
+    iterations : int
+    wall_time_s : float
+        Wall time of the whole call [s]: tuning, graph construction, compilation (or loading
+        the cached library) and the IPOPT solve.
+    objective_name : str
+    start : dict
+        Starting values.
+    timings : dict
+        Breakdown [s]: ``setup_s`` (ZN + graph), ``compile_s``, ``solve_s``, ``evaluate_s``, and
+        ``cache`` ("hit", "miss" = compiled by this call, "off" = interpreted).
+    settings : dict
+        Discretisation: ``integrator``, ``step_s``, ``nodes``, ``t_end_s``.
+    """
+
+    values: dict
+    objective: float
+    objective_reference: dict
+    constraints: dict
+    status: str
+    success: bool
+    iterations: int
+    wall_time_s: float
+    objective_name: str
+    start: dict = field(default_factory=dict)
+    timings: dict = field(default_factory=dict)
+    settings: dict = field(default_factory=dict)
+
+    @property
+    def kp(self):
+        return self.values.get("Kp")
+
+    @property
+    def ki(self):
+        return self.values.get("Ki")
+
+    @property
+    def kd(self):
+        return self.values.get("Kd")
+
+    @property
+    def objective_zn(self):
+        return self.objective_reference.get("zn")
+
+    @property
+    def objective_passive(self):
+        return self.objective_reference.get("passive")
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict (keys ``kp``, ``ki``, ``kd``, ``objective``, ``objective_zn``, ...)."""
+        d = {k.lower(): v for k, v in self.values.items()}
+        d.update({"objective": self.objective, "objective_name": self.objective_name,
+                  "objective_zn": self.objective_zn, "objective_passive": self.objective_passive,
+                  "objective_reference": self.objective_reference, "constraints": self.constraints,
+                  "status": self.status, "success": self.success, "iterations": self.iterations,
+                  "wall_time_s": self.wall_time_s, "start": self.start, "timings": self.timings,
+                  "settings": self.settings})
+        return d
+
+
+def solve_nlp(name, prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, peak, max_iter, tol, print_level,
+           jit=True, ipopt=None):
+    """Build (or load) the IPOPT solver and run it; returns x, status, success, iterations, timings.
+
+    ``ipopt``: further IPOPT options (names without the ``ipopt.`` prefix).
+    """
+    theta = prob.theta
+    if peak:
+        tau = ca.MX.sym("tau")
+        xvar = ca.vertcat(theta, tau)
+        f = tau
+        g_list = g_list + [prob.acc.T - tau, -prob.acc.T - tau]
+        lbg = lbg + [-np.inf * np.ones(prob.n_nodes + 1)] * 2
+        ubg = ubg + [np.zeros(prob.n_nodes + 1)] * 2
+    else:
+        xvar, f = theta, prob.cost()
+    p, pval = prob.parameters()
+    opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.max_iter": max_iter, "ipopt.tol": tol,
+            "ipopt.acceptable_tol": 1e3 * tol, "ipopt.print_level": print_level, "print_time": False,
+            "ipopt.sb": "yes", "ipopt.mu_strategy": "adaptive", "ipopt.nlp_scaling_method": "gradient-based",
+            **{f"ipopt.{k}": v for k, v in (ipopt or {}).items()}}
+    solver, info = compiled_nlpsol(name, {"x": xvar, "p": p, "f": f, "g": ca.vertcat(*g_list)}, opts, compile=jit)
+    t0 = time.perf_counter()
+    sol = solver(x0=x0, p=pval, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
+    solve_s = time.perf_counter() - t0
+    st = solver.stats()
+    timings = {"compile_s": info["compile_s"], "solve_s": solve_s, "cache": info["cache"]}
+    return np.array(sol["x"]).ravel(), st["return_status"], bool(st["success"]), int(st.get("iter_count", -1)), \
+        timings
+
+
+def shooting_settings(prob: ShootingProblem, block: int) -> dict:
+    return {"integrator": "classical RK4, fixed step, single shooting", "step_s": prob.h,
+            "constraint_node_interval_s": prob.h * block, "nodes": prob.n_nodes + 1, "t_end_s": prob.t_end}

@@ -1,0 +1,206 @@
+"""The result of a drop test: time series, the landing-impact figures, energy balance, plots."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .energy import EnergyBalance
+
+
+@dataclass(frozen=True)
+class DropResult:
+    """A drop test: time series, SPEC §3.5 figures, energy balance, plots.
+
+    Attributes
+    ----------
+    params : ParameterGroup
+        Parameters of the oleo gear.
+    sink_speed : float
+        v0 [m/s].
+    t : numpy.ndarray, shape (n,)
+        Times [s].
+    states, outputs : dict of str to numpy.ndarray, shape (n,)
+        Model states and outputs (``stroke`` [m], ``strut_force`` [N], ``tyre_force`` [N], ...).
+    energy : EnergyBalance
+    info : dict
+        Integration settings and wall time.
+    """
+
+    params: object
+    sink_speed: float
+    t: np.ndarray
+    states: dict
+    outputs: dict
+    energy: EnergyBalance
+    info: dict = field(default_factory=dict)
+
+    def __getitem__(self, name):
+        return self.states[name] if name in self.states else self.outputs[name]
+
+    # SPEC §3.5 figures ------------------------------------------------------------------------
+    @property
+    def compression_end(self) -> int:
+        """Grid index of the maximum stroke (end of the compression stroke)."""
+        return int(np.argmax(self.outputs["stroke"]))
+
+    @property
+    def peak_strut_force(self) -> float:
+        """max Fs [N] over the run."""
+        return float(np.max(self.outputs["strut_force"]))
+
+    @property
+    def peak_tyre_force(self) -> float:
+        """max Ft [N] over the run."""
+        return float(np.max(self.outputs["tyre_force"]))
+
+    @property
+    def load_factor(self) -> float:
+        """Ft_max / (m1 g) [-]."""
+        return self.peak_tyre_force / (self.params.m1 * self.params.g)
+
+    @property
+    def max_stroke(self) -> float:
+        """max s [m]."""
+        return float(np.max(self.outputs["stroke"]))
+
+    @property
+    def strut_efficiency(self) -> float:
+        """η = ∫Fs ds / (Fs_max · s_max reached) over the compression stroke (t = 0 to max stroke)."""
+        k = self.compression_end + 1
+        s, F = self.outputs["stroke"][:k], self.outputs["strut_force"][:k]
+        work = float(np.sum(0.5 * (F[1:] + F[:-1]) * np.diff(s)))
+        return work / (float(np.max(F)) * float(s[-1]))
+
+    @property
+    def bottomed_out(self) -> bool:
+        """True when the stroke exceeded s_max (the bottoming stop was hit)."""
+        return self.max_stroke > self.params.s_max
+
+    @property
+    def bottoming_time(self) -> float | None:
+        """First time the stroke exceeds s_max [s], or None."""
+        over = np.flatnonzero(self.outputs["stroke"] > self.params.s_max)
+        return float(self.t[over[0]]) if over.size else None
+
+    def _liftoff(self) -> tuple[int, float] | None:
+        """(k, f): the tyre deflection crosses zero between samples k and k+1 at fraction f, or None."""
+        d = self.outputs["tyre_deflection"]
+        k = np.flatnonzero((d[:-1] > 0) & (d[1:] <= 0))
+        if not k.size:
+            return None
+        k = int(k[0])
+        return k, float(d[k] / (d[k] - d[k + 1]))
+
+    def _at_liftoff(self, series: np.ndarray) -> float | None:
+        lo = self._liftoff()
+        if lo is None:
+            return None
+        k, f = lo
+        return float(series[k] + f * (series[k + 1] - series[k]))
+
+    @property
+    def liftoff_time(self) -> float | None:
+        """First time after touchdown the tyre leaves the runway [s] (zero crossing of the tyre
+        deflection, interpolated linearly between output samples), or None."""
+        return self._at_liftoff(self.t)
+
+    @property
+    def cg_velocity(self) -> np.ndarray:
+        """Centre-of-mass velocity (m1 z1' + m2 z2')/(m1 + m2) [m/s], shape (n,), up positive."""
+        m1, m2 = self.params.m1, self.params.m2
+        return (m1 * self.states["z1_dot"] + m2 * self.states["z2_dot"]) / (m1 + m2)
+
+    @property
+    def rebound_speed(self) -> float | None:
+        """Upward centre-of-mass speed at the first lift-off [m/s] (interpolated to the zero crossing
+        of the tyre deflection), or None if the tyre stays down."""
+        return self._at_liftoff(self.cg_velocity)
+
+    @property
+    def internal_energy(self) -> np.ndarray:
+        """Energy of the strut's internal (relative) motion [J], shape (n,), relative to t = 0.
+
+        ½ μ (z2' − z1')² with the reduced mass μ = m1 m2/(m1 + m2), plus the gas and end-stop
+        energies.  The kinetic energy of the two masses is ½(m1 + m2) v_cg² + ½ μ (z2' − z1')², so
+        whatever this holds at lift-off is not in the rebound (centre-of-mass) motion.
+        """
+        pr = self.params
+        mu = pr.m1 * pr.m2 / (pr.m1 + pr.m2)
+        v_rel = self.states["z2_dot"] - self.states["z1_dot"]
+        ke = 0.5 * mu * v_rel ** 2
+        return ke - ke[0] + self.energy.gas + self.energy.stops
+
+    @property
+    def liftoff_internal_energy(self) -> float | None:
+        """:attr:`internal_energy` at the first lift-off [J], or None."""
+        return self._at_liftoff(self.internal_energy)
+
+    def figures(self) -> dict[str, float | bool | None]:
+        """The SPEC §3.5 drop-test figures with units in the key names."""
+        return {
+            "peak_strut_force_n": self.peak_strut_force,
+            "peak_tyre_force_n": self.peak_tyre_force,
+            "load_factor": self.load_factor,
+            "max_stroke_m": self.max_stroke,
+            "strut_efficiency": self.strut_efficiency,
+            "energy_balance_residual": self.energy.relative_residual,
+            "input_energy_j": self.energy.input_energy,
+            "bottomed_out": self.bottomed_out,
+            "bottoming_time_s": self.bottoming_time,
+            "liftoff_time_s": self.liftoff_time,
+            "rebound_speed_m_s": self.rebound_speed,
+            "liftoff_internal_energy_j": self.liftoff_internal_energy,
+        }
+
+    # output -----------------------------------------------------------------------------------
+    def to_csv(self, path):
+        """Write every time series and energy term to ``path`` (atomically)."""
+        import csv
+        import io
+
+        from ..atomic import write_text
+
+        cols = {"t": self.t, **self.states, **self.outputs,
+                **{f"energy_{k}": getattr(self.energy, k) for k in
+                   ("kinetic_in", "gravity_work", "lift_work", "gas", "tyre", "stops")},
+                "energy_residual": self.energy.residual}
+        buf = io.StringIO()
+        w = csv.writer(buf)
+        w.writerow(list(cols))
+        w.writerows(np.column_stack(list(cols.values())).tolist())
+        return write_text(path, buf.getvalue())
+
+    def plot(self, *, fig=None):
+        """Force–stroke loop and time histories (stroke, forces, energy) as a matplotlib Figure."""
+        import matplotlib
+
+        matplotlib.use("Agg", force=False)
+        import matplotlib.pyplot as plt
+
+        fig = fig or plt.figure(figsize=(11, 7))
+        ax = fig.subplots(2, 2)
+        s, o = self.outputs["stroke"], self.outputs
+        ax[0, 0].plot(s * 1e3, o["strut_force"] / 1e3, label="strut Fs")
+        ax[0, 0].plot(s * 1e3, o["air_spring_force"] / 1e3, "--", label="air spring")
+        ax[0, 0].axvline(self.params.s_max * 1e3, color="k", lw=0.8, ls=":", label="s_max")
+        ax[0, 0].set(xlabel="stroke s [mm]", ylabel="force [kN]", title="force-stroke")
+        ax[0, 1].plot(self.t, o["strut_force"] / 1e3, label="strut Fs")
+        ax[0, 1].plot(self.t, o["tyre_force"] / 1e3, label="tyre Ft")
+        ax[0, 1].set(xlabel="t [s]", ylabel="force [kN]", title="forces")
+        ax[1, 0].plot(self.t, s * 1e3, label="stroke")
+        ax[1, 0].plot(self.t, o["tyre_deflection"] * 1e3, label="tyre deflection")
+        ax[1, 0].set(xlabel="t [s]", ylabel="[mm]", title="stroke and tyre deflection")
+        e = self.energy
+        ax[1, 1].plot(self.t, e.energy_in / 1e3, label="input")
+        ax[1, 1].plot(self.t, e.dissipated / 1e3, label="dissipated")
+        ax[1, 1].plot(self.t, e.stored / 1e3, label="stored")
+        ax[1, 1].plot(self.t, e.residual / 1e3, label="residual")
+        ax[1, 1].set(xlabel="t [s]", ylabel="energy [kJ]", title="energy balance")
+        for a in ax.flat:
+            a.grid(True, alpha=0.3)
+            a.legend(fontsize=8)
+        fig.suptitle(f"Drop test, v0 = {self.sink_speed:g} m/s, lambda = {self.params.lam:g}")
+        fig.tight_layout()
+        return fig

@@ -1,0 +1,137 @@
+"""Energy bookkeeping of a drop test: stored gas, tyre and stop energies, dissipated and input energy.
+
+All terms [J] are relative to the initial state, at every output time; the residual
+``input − dissipated − stored`` is zero for an exact solution.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: model states that integrate the dissipated energies [J]
+DISSIPATION_STATES = ("E_orifice", "E_friction", "E_tyre_damping", "E_stop_damping")
+
+
+def gas_energy(params, s) -> np.ndarray:
+    """Polytropic gas energy ∫₀ˢ Fair ds [J] at strokes ``s`` [m] (negative for s < 0).
+
+    Parameters
+    ----------
+    params : ParameterGroup
+        Parameters of an oleo gear (P0, V0, Aa, n).
+    s : array_like
+        Strokes [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Stored gas energy [J], same shape as ``s``.
+    """
+    s = np.asarray(s, float)
+    P0, V0, Aa, n = params.P0, params.V0, params.Aa, params.n
+    V = V0 - Aa * s
+    if abs(n - 1.0) < 1e-12:
+        return P0 * V0 * np.log(V0 / V)
+    return P0 * V0 ** n * (V ** (1 - n) - V0 ** (1 - n)) / (n - 1)
+
+
+@dataclass(frozen=True)
+class EnergyBalance:
+    """Energy terms of a drop test [J] at every output time (arrays, shape (n,)).
+
+    Attributes
+    ----------
+    kinetic_in, gravity_work, lift_work : numpy.ndarray
+        Energy put in: kinetic energy released, work of gravity, work of the wing lift.
+    orifice, friction, tyre_damping, stop_damping : numpy.ndarray
+        Energy dissipated.
+    gas, tyre, stops : numpy.ndarray
+        Energy stored (change from the initial state).
+    input_energy : float
+        ½(m1+m2)v0² + max_t(gravity_work + lift_work) [J]: the normaliser of the residual.
+    """
+
+    kinetic_in: np.ndarray
+    gravity_work: np.ndarray
+    lift_work: np.ndarray
+    orifice: np.ndarray
+    friction: np.ndarray
+    tyre_damping: np.ndarray
+    stop_damping: np.ndarray
+    gas: np.ndarray
+    tyre: np.ndarray
+    stops: np.ndarray
+    input_energy: float
+
+    @property
+    def energy_in(self) -> np.ndarray:
+        """Kinetic + potential energy put in (lift work included) [J]."""
+        return self.kinetic_in + self.gravity_work + self.lift_work
+
+    @property
+    def dissipated(self) -> np.ndarray:
+        """Total dissipated energy [J]."""
+        return self.orifice + self.friction + self.tyre_damping + self.stop_damping
+
+    @property
+    def stored(self) -> np.ndarray:
+        """Total stored energy [J]."""
+        return self.gas + self.tyre + self.stops
+
+    @property
+    def residual(self) -> np.ndarray:
+        """energy_in − dissipated − stored [J] (0 for an exact solution)."""
+        return self.energy_in - self.dissipated - self.stored
+
+    @property
+    def relative_residual(self) -> float:
+        """max_t |residual| / input_energy [-]."""
+        return float(np.max(np.abs(self.residual)) / self.input_energy)
+
+    def final(self) -> dict[str, float]:
+        """Every term at the end of the run [J], plus the relative residual."""
+        keys = ("kinetic_in", "gravity_work", "lift_work", "orifice", "friction", "tyre_damping",
+                "stop_damping", "gas", "tyre", "stops")
+        out = {f"{k}_j": float(getattr(self, k)[-1]) for k in keys}
+        out.update(input_energy_j=self.input_energy, residual_j=float(self.residual[-1]),
+                   relative_residual=self.relative_residual)
+        return out
+
+
+def energy_balance(params, sink_speed: float, X: np.ndarray, outputs: dict, state_names) -> EnergyBalance:
+    """The :class:`EnergyBalance` of a drop trajectory ``X`` (states × times).
+
+    Parameters
+    ----------
+    params : ParameterGroup
+    sink_speed : float
+        Initial descent speed [m/s].
+    X : numpy.ndarray, shape (nx, n)
+        States along the run.
+    outputs : dict
+        Model outputs along the run (:func:`sim.oleo.drop.evaluate_outputs`).
+    state_names : sequence of str
+        The model's state order (the dissipated energies are states).
+
+    Returns
+    -------
+    EnergyBalance
+    """
+    pr = params
+    z1, z2, v1, v2 = X[0], X[1], X[2], X[3]
+    ke = 0.5 * pr.m1 * v1 ** 2 + 0.5 * pr.m2 * v2 ** 2
+    grav = pr.m1 * pr.g * (z1[0] - z1) + pr.m2 * pr.g * (z2[0] - z2)
+    lift = -pr.lam * pr.m1 * pr.g * (z1[0] - z1)
+    s = z2 - z1
+    d = outputs["tyre_deflection"]
+    tyre = np.where(d > 0, 0.5 * pr.k2 * d ** 2, 0.0)
+    over = np.where(s < 0, s, np.where(s > pr.s_max, s - pr.s_max, 0.0))
+    stops = 0.5 * pr.kstop * over ** 2
+    gas = gas_energy(pr, s)
+    names = list(state_names)
+    diss = {k: X[names.index(k)] for k in DISSIPATION_STATES}
+    e_in = 0.5 * (pr.m1 + pr.m2) * sink_speed ** 2 + float(np.max(grav + lift))
+    return EnergyBalance(ke[0] - ke, grav, lift, diss["E_orifice"], diss["E_friction"], diss["E_tyre_damping"],
+                         diss["E_stop_damping"], gas - gas[0], tyre - tyre[0], stops - stops[0], e_in)
