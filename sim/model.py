@@ -38,6 +38,11 @@ def registry(directory=None) -> dict[str, dict]:
     return {n: models[n] for n in sorted(models, key=lambda n: (models[n].get("order", 0), n))}
 
 
+def model_aliases(directory=None) -> list[str]:
+    """Every alias of the registry's models, sorted (what ``--model`` accepts besides module names)."""
+    return sorted({a for g, e in registry(directory).items() for a in (e.get("aliases") or [g])})
+
+
 def resolve(name: str, directory=None) -> str:
     """The generated model name of ``name`` (a model name or one of its aliases).
 

@@ -8,7 +8,7 @@ import sys
 
 from ..errors import LandingGearError
 from . import simulate_runway  # noqa: F401  (adds --runway-class/--seed/--profile to simulate)
-from . import simulate_active  # noqa: F401  (adds --kp/--ki/--kd/--feedback/--actuator to simulate)
+from . import simulate_active  # noqa: F401  (adds --kp/--ki/--kd/--feedback to simulate)
 from . import simulate_aircraft  # noqa: F401  (runway per gear for pitch/full; after simulate_runway)
 from . import simulate_nonlinear  # noqa: F401  (nonlinear gear starts from static equilibrium; after the runway)
 

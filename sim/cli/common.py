@@ -26,6 +26,13 @@ def add_dir_option(parser) -> None:
                                                      "(default: the bundled models)")
 
 
+def add_model_option(parser, default: str) -> None:
+    """Add ``--model NAME`` (default ``default``) and ``--dir DIR``."""
+    parser.add_argument("--model", default=default, metavar="MODEL",
+                        help="model name or alias (default: %(default)s; a user model with --dir)")
+    add_dir_option(parser)
+
+
 def resolve_model(args):
     """The :class:`~sim.model.Model` named by ``args.model`` (in ``args.dir`` when given).
 

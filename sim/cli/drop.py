@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from .common import add_json_option, add_set_option, parse_overrides, print_json, print_table
+from .common import (add_json_option, add_model_option, add_set_option, parse_overrides, print_json, print_table,
+                     resolve_model)
 
 UNITS = {"peak_strut_force_n": "N", "peak_tyre_force_n": "N", "load_factor": "", "max_stroke_m": "m",
          "strut_efficiency": "", "energy_balance_residual": "", "input_energy_j": "J", "bottomed_out": "",
@@ -15,6 +16,7 @@ def register(sub) -> None:
     p = sub.add_parser("drop", help="drop test of the nonlinear oleo-pneumatic gear",
                        description="Drop test (SPEC §3.5): tyre just touching, strut fully extended and preloaded, "
                                    "both masses descending at the sink speed; CVODES, 1 ms grid.")
+    add_model_option(p, "nonlinear")
     p.add_argument("--sink-speed", type=float, default=3.05, help="sink speed v0 [m/s] (default: %(default)s)")
     p.add_argument("--lift-ratio", type=float, default=None, help="wing lift / weight lambda (default: 1.0)")
     p.add_argument("--t-end", type=float, default=1.5, help="run length [s] (default: %(default)s)")
@@ -29,7 +31,7 @@ def run(args) -> int:
     """Execute the subcommand."""
     from ..oleo.drop import drop_test
 
-    r = drop_test(sink_speed=args.sink_speed, lift_ratio=args.lift_ratio, t_end=args.t_end,
+    r = drop_test(resolve_model(args), sink_speed=args.sink_speed, lift_ratio=args.lift_ratio, t_end=args.t_end,
                   **parse_overrides(args.overrides))
     if args.csv:
         r.to_csv(args.csv)
@@ -39,7 +41,7 @@ def run(args) -> int:
         save(r.plot(), args.plot)
     figs = r.figures()
     if args.json:
-        print_json({"model": "nonlinear", "metrics": figs, "energy": r.energy.final(),
+        print_json({"model": args.model, "metrics": figs, "energy": r.energy.final(),
                     "parameters": r.params.as_dict(), "info": r.info})
         return 0
     print_table([(k, v, UNITS.get(k, "")) for k, v in figs.items()],

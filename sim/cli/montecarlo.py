@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..model import ALIASES, MODELS
+from ..model import model_aliases
 from .common import add_json_option, add_set_option, parse_overrides, print_json, print_table
 
 
@@ -25,7 +25,7 @@ def register(sub) -> None:
                                    "per sample from --seed) with optional parameter uncertainty; print summary "
                                    "statistics with 95%% confidence intervals. With --out the run is chunked to "
                                    "disk and a rerun resumes the missing chunks.")
-    p.add_argument("--model", default="passive", choices=sorted({*MODELS, *ALIASES}),
+    p.add_argument("--model", default="passive", choices=model_aliases(),
                    help="model (default: %(default)s); 'nonlinear' runs sample by sample through CVODES from "
                         "its static equilibrium (lift ratio lam = 0 unless --set lam=...), about 1 s of CPU per "
                         "simulated second; the aircraft models 'pitch', 'full' (and 'pitch_active') put every "

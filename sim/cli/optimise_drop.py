@@ -7,7 +7,7 @@ so :func:`extend` adds the ``--drop`` option to its parser after registration an
 
 from __future__ import annotations
 
-from .common import add_set_option, parse_overrides, print_json, print_table
+from .common import add_set_option, parse_overrides, print_json, print_table, resolve_model
 
 
 def extend(sub) -> None:
@@ -35,7 +35,9 @@ def run(args) -> int:
     from ..oleo.pin import optimise_pin
 
     overrides = parse_overrides(getattr(args, "overrides", []) or [])
-    r = optimise_pin(sink_speed=args.sink_speed, stroke_limit=args.pin_stroke_limit, **overrides)
+    args.model = args.model or "nonlinear"
+    model = resolve_model(args)
+    r = optimise_pin(model, sink_speed=args.sink_speed, stroke_limit=args.pin_stroke_limit, **overrides)
     s = r.summary()
     if getattr(args, "json", False):
         print_json(s)

@@ -1,7 +1,7 @@
 """Active-gear options of `landing-gear simulate` (registered via its EXTENSIONS/ARGUMENT_HOOKS).
 
-``--model active --kp KP --ki KI --kd KD [--feedback SIGNAL] [--actuator servo|force]`` simulates
-the closed-loop PID gear (SPEC §3.2–3.4).  Gains must be ≥ 0 and the feedback one of the SPEC
+``--model active --kp KP --ki KI --kd KD [--feedback SIGNAL]`` simulates a closed-loop PID gear
+(``active`` = ``active_servo_pid``, the servo jack; ``active_force_pid``, the force actuator).  Gains must be ≥ 0 and the feedback one of the SPEC
 §3.4 signals (typed errors otherwise); an unstable linearised closed loop is refused by the
 parameter set (:class:`~sim.errors.UnstableError`, exit status 1 with the eigenvalue).  The JSON
 output of every servo-jack run gains a ``"hydraulics"`` key (supply energy ∫Ps·max(Q,0)dt [J],
@@ -13,13 +13,18 @@ from __future__ import annotations
 from ..errors import InputError, ParameterError
 from . import simulate as _simulate
 
-#: simulate --model names that are closed-loop PID gears
-ACTIVE_MODELS = ("active", "active_servo_pid", "active_force_pid")
+
+def active_models() -> tuple[str, ...]:
+    """``simulate --model`` names (aliases) of the bundled quarter gears with a PID block."""
+    from ..model import registry
+
+    return tuple(a for e in registry().values() if "pid" in e.get("traits", ()) and e["kind"] == "quarter"
+                 for a in e["aliases"])
 
 
 def add_options(parser) -> None:
-    """Add ``--kp``, ``--ki``, ``--kd``, ``--feedback`` and ``--actuator`` to the simulate parser."""
-    from ..active.params import FEEDBACK_WEIGHTS
+    """Add ``--kp``, ``--ki``, ``--kd`` and ``--feedback`` to the simulate parser."""
+    from ..traits import FEEDBACK_WEIGHTS
 
     g = parser.add_argument_group("active gear (--model active): PID on the servo jack or force actuator")
     g.add_argument("--kp", type=float, help="PID proportional gain (>= 0; command per measured unit)")
@@ -27,30 +32,21 @@ def add_options(parser) -> None:
     g.add_argument("--kd", type=float, help="PID derivative gain (>= 0; times s)")
     g.add_argument("--feedback", metavar="SIGNAL",
                    help=f"measured signal: one of {', '.join(FEEDBACK_WEIGHTS)} (default body_displacement)")
-    g.add_argument("--actuator", metavar="{servo,force}",
-                   help="servo-hydraulic series jack (default) or ideal parallel force actuator")
 
 
 def _requested(args) -> bool:
-    return any(getattr(args, k) is not None for k in ("kp", "ki", "kd", "feedback", "actuator"))
+    return any(getattr(args, k) is not None for k in ("kp", "ki", "kd", "feedback"))
 
 
 def apply(args, kwargs) -> None:
     """Validate the active options and put the gains/feedback into the simulate() keywords."""
-    from ..active.params import ACTUATORS, feedback_weights
+    from ..traits import feedback_weights
 
-    if args.model not in ACTIVE_MODELS:
+    if getattr(args, "dir", None) or args.model not in active_models():
         if _requested(args):
-            raise InputError(f"--kp/--ki/--kd/--feedback/--actuator need an active model (--model active), "
-                             f"got --model {args.model}")
+            raise InputError(f"--kp/--ki/--kd/--feedback need a model with a PID (--model active or "
+                             f"active_force_pid), got --model {args.model}")
         return
-    actuator = args.actuator or ("force" if args.model == "active_force_pid" else "servo")
-    if actuator not in ACTUATORS:
-        raise InputError(f"unknown actuator {actuator!r}; expected one of {', '.join(ACTUATORS)}")
-    model = ACTUATORS[actuator][0]
-    if args.model != "active" and model != args.model:
-        raise InputError(f"--actuator {actuator} contradicts --model {args.model}; use --model active")
-    args.model = model
     for flag in ("kp", "ki", "kd"):
         v = getattr(args, flag)
         if v is not None and not v >= 0:

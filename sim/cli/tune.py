@@ -7,13 +7,16 @@ from .common import add_json_option, print_json, print_table
 
 def register(sub) -> None:
     """Add the subcommand."""
-    from ..active.params import FEEDBACK_WEIGHTS
+    from ..model import registry
+    from ..traits import FEEDBACK_WEIGHTS
 
+    pid = [e["aliases"][0] for e in registry().values() if "pid" in e.get("traits", ()) and e["kind"] == "quarter"]
     p = sub.add_parser("tune", help="Ziegler-Nichols tuning of the active gear's PID",
                        description="Ultimate gain/period of the linearised P-only loop, confirmed by simulation; "
                                    "P/PI/PID gains per seed Table 3.7.")
     p.add_argument("--feedback", default="body_displacement", choices=list(FEEDBACK_WEIGHTS))
-    p.add_argument("--actuator", default="servo", choices=["servo", "force"])
+    p.add_argument("--model", default="active", choices=["active", *pid],
+                   help="quarter gear with a PID: active (= active_servo_pid, servo jack) or active_force_pid")
     p.add_argument("--no-confirm", action="store_true", help="skip the confirming simulations")
     add_json_option(p)
     p.set_defaults(func=run)
@@ -23,12 +26,12 @@ def run(args) -> int:
     """Execute the subcommand."""
     from ..active.ziegler_nichols import ziegler_nichols
 
-    zn = ziegler_nichols(args.actuator, args.feedback, confirm=not args.no_confirm)
+    zn = ziegler_nichols(args.model, args.feedback, confirm=not args.no_confirm)
     if args.json:
         print_json(zn.to_dict())
         return 0
     rows = [("ultimate_gain", zn.ultimate_gain, ""), ("ultimate_period_s", zn.ultimate_period_s, "s"),
             ("kp", zn.kp, ""), ("ki", zn.ki, "1/s"), ("kd", zn.kd, "s")]
     rows += [(f"amplitude_ratio_10_periods_{k:g}Ku", v, "") for k, v in zn.confirmation.items()]
-    print_table(rows, title=f"Ziegler-Nichols, {args.actuator} actuator, {args.feedback} feedback")
+    print_table(rows, title=f"Ziegler-Nichols, {zn.model} ({zn.actuator} actuator), {args.feedback} feedback")
     return 0
