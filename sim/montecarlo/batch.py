@@ -48,8 +48,7 @@ import numpy as np
 
 from ..compiled import CompiledFunction, compiler
 from ..errors import InputError
-from ..runway import RandomRunway, RunwayInput
-from ..runway.delayed import Delayed
+from ..runway import Delayed, RandomRunway, RunwayInput
 
 #: monitored signals of quarter models: (name, kind, source name, unit suffix of the metric keys)
 SIGNALS = (

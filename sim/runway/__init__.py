@@ -12,10 +12,9 @@
 =====================  ==========================================================
 """
 
-from .base import RunwayInput
+from .base import Delayed, RunwayInput
 from .bump import Bump
 from .combined import Superposition
-from .delayed import Delayed
 from .iso8608 import RandomRunway
 from .profile import MeasuredProfile, read_profile_csv
 from .psd import ISO8608_CLASSES, PsdCheck, iso8608_psd, iso8608_variance, roughness_gd_n0, welch_psd

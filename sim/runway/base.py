@@ -1,12 +1,16 @@
-"""The runway-input interface shared by every profile (bump, random, measured ...)."""
+"""The runway-input interface shared by every profile (bump, random, measured ...), and
+:class:`Delayed`, any profile reaching a later gear (:meth:`RunwayInput.delayed`)."""
 
 from __future__ import annotations
 
 import abc
+from dataclasses import dataclass
 from functools import cached_property
 
 import casadi as ca
 import numpy as np
+
+from ..errors import InputError
 
 
 class RunwayInput(abc.ABC):
@@ -104,8 +108,6 @@ class RunwayInput(abc.ABC):
         -------
         RunwayInput
         """
-        from .delayed import Delayed
-
         return Delayed(self, float(delay))
 
     def plot(self, ax=None, t=None, *, t_end: float = 5.0, dt: float = 1e-3):
@@ -154,3 +156,36 @@ class RunwayInput(abc.ABC):
     def label(self) -> str:
         """A short human-readable description used in legends and reports."""
         return type(self).__name__
+
+
+@dataclass(frozen=True)
+class Delayed(RunwayInput):
+    """``inner`` seen ``delay`` seconds later: y(t) = inner.y(t − delay).
+
+    Parameters
+    ----------
+    inner : RunwayInput
+        The undelayed profile.
+    delay : float
+        Delay [s], >= 0.
+    """
+
+    inner: RunwayInput
+    delay: float
+
+    def __post_init__(self):
+        if not (self.delay >= 0.0 and self.delay < float("inf")):
+            raise InputError(f"delay must be >= 0 s and finite, got {self.delay!r}")
+
+    def expr(self, t):
+        return self.inner.expr(t - self.delay)
+
+    def breakpoints(self):
+        return tuple(b + self.delay for b in self.inner.breakpoints())
+
+    def check_covers(self, t_end: float) -> None:
+        """Check that the undelayed profile reaches ``t_end − delay`` [s]."""
+        self.inner.check_covers(t_end - self.delay)
+
+    def label(self) -> str:
+        return f"{self.inner.label()} delayed {self.delay:.3f} s"
