@@ -8,11 +8,12 @@ per sample through CVODES (:class:`CvodesBatchSimulator`).  Multi-gear aircraft 
 (``tracks="same"`` or ``"independent"``; :mod:`sim.montecarlo.runner`).
 """
 
-from .batch import SIGNALS, BatchSimulator, check_batchable, monitored_signals
+from .batch import BatchSimulator
 from .cvodes_batch import CvodesBatchSimulator
 from .runner import (MonteCarloConfig, MonteCarloResult, aircraft_frequency_domain_rms, evaluate_chunk,
                      frequency_domain_rms, monte_carlo)
 from .sampling import Distribution, parse_distribution, parse_uncertainty, runway_seed, sample_parameters
+from .signals import SIGNALS, check_batchable, monitored_signals
 from .stats import summarise, t975
 
 __all__ = ["monte_carlo", "MonteCarloResult", "MonteCarloConfig", "BatchSimulator", "CvodesBatchSimulator",

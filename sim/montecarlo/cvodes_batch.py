@@ -40,7 +40,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError
-from .batch import SIGNALS, ground_inputs
+from .signals import SIGNALS, ground_inputs
 
 #: CVODES settings (SPEC §5, as simulate()): relative/absolute tolerance, max. step [s]
 RTOL, ATOL = 1e-8, 1e-10

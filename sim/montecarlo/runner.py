@@ -47,8 +47,8 @@ from ..runway import RandomRunway
 from ..runway.psd import BAND, roughness_gd_n0
 from . import sampling
 from ..simulate import grid_steps
-from .batch import (SIGNALS, BatchSimulator, check_batchable, choose_substeps, ground_inputs, is_aircraft,
-                    monitored_signals, signal_expressions)
+from .batch import BatchSimulator, choose_substeps
+from .signals import SIGNALS, check_batchable, ground_inputs, is_aircraft, monitored_signals, signal_expressions
 from .stats import summarise
 
 DEFAULT_CHUNK = 64
@@ -467,7 +467,7 @@ def aircraft_output_system(model, params):
     D : dict of str to numpy.ndarray, shape (m, 2)
         Gear name → feedthrough of ``[y_g, y_g_dot]``.
     names : list of str, length m
-        Signal names of :func:`~sim.montecarlo.batch.aircraft_signals`.
+        Signal names of :func:`~sim.montecarlo.signals.aircraft_signals`.
     """
     import casadi as ca
 
@@ -601,7 +601,7 @@ def frequency_domain_rms(model, params, roughness="C", speed: float = 55.0, trac
     dict
         Signal name (``body_acceleration``, ``body_displacement``, ``stroke``, ``tyre_force``,
         ``tyre_deflection``, those the model has; for aircraft the names of
-        :func:`~sim.montecarlo.batch.aircraft_signals`) → RMS [SI].
+        :func:`~sim.montecarlo.signals.aircraft_signals`) → RMS [SI].
     """
     from ..covariance import transfer_function_rms
 
