@@ -6,7 +6,7 @@ import pytest
 import sim.report.random_runway as rr
 from sim.covariance import lyapunov_rms, transfer_function_rms
 from sim.montecarlo import monte_carlo
-from sim.montecarlo.runner import linear_output_system
+from sim.montecarlo.theory import linear_output_system
 from sim.report import ReportContext, section_names
 from sim.simulate import get_model
 

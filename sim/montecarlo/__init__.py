@@ -9,12 +9,15 @@ per sample through CVODES (:class:`CvodesBatchSimulator`).  Multi-gear aircraft 
 """
 
 from .batch import BatchSimulator
+from .config import MonteCarloConfig
 from .cvodes_batch import CvodesBatchSimulator
-from .runner import (MonteCarloConfig, MonteCarloResult, aircraft_frequency_domain_rms, evaluate_chunk,
-                     frequency_domain_rms, monte_carlo)
+from .evaluate import evaluate_chunk
+from .result import MonteCarloResult
+from .runner import monte_carlo
 from .sampling import Distribution, parse_distribution, parse_uncertainty, runway_seed, sample_parameters
 from .signals import SIGNALS, check_batchable, monitored_signals
 from .stats import summarise, t975
+from .theory import aircraft_frequency_domain_rms, frequency_domain_rms
 
 __all__ = ["monte_carlo", "MonteCarloResult", "MonteCarloConfig", "BatchSimulator", "CvodesBatchSimulator",
            "SIGNALS", "check_batchable", "monitored_signals", "evaluate_chunk", "frequency_domain_rms",

@@ -9,7 +9,7 @@
 The CasADi Function travels as its ``Function.serialize()`` text inside the batch spec
 (scattered once to every worker) and is rebuilt with ``Function.deserialize`` and compiled in
 each worker (cached per process and on disk), so workers run exactly the numerics of the
-local path; chunks are computed by the same :func:`~sim.montecarlo.runner.evaluate_chunk`.
+local path; chunks are computed by the same :func:`~sim.montecarlo.evaluate.evaluate_chunk`.
 Completed chunks are yielded as they arrive (the caller writes them atomically and updates
 the progress bar).  A worker that dies has its chunks rescheduled by Dask.
 """
@@ -17,6 +17,7 @@ the progress bar).  A worker that dies has its chunks rescheduled by Dask.
 from __future__ import annotations
 
 from ..errors import InputError, SchedulerError
+from .evaluate import evaluate_chunk
 
 CONNECT_TIMEOUT_S = 10.0
 #: environment of LocalCluster worker processes.  Dask's nanny sets MALLOC_TRIM_THRESHOLD_=65536,
@@ -113,7 +114,6 @@ def run_chunks(client, spec: dict, config: dict, chunks, P):
         ``((c, start, stop), metrics (stop-start, m))``.
     """
     distributed = _distributed()
-    from .runner import evaluate_chunk
 
     if not chunks:
         return

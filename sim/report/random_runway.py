@@ -17,7 +17,7 @@ from ..covariance import compare_methods
 from ..figures import save
 from ..integrate import RK4_H_LAMBDA
 from ..montecarlo import monte_carlo
-from ..montecarlo.runner import linear_output_system
+from ..montecarlo.theory import linear_output_system
 from ..runway import RandomRunway
 from ..runway.psd import BAND, ISO8608_CLASSES
 from ..simulate import get_model

@@ -1,0 +1,80 @@
+"""Metrics of one chunk of samples (:func:`evaluate_chunk`), the same in this process and in Dask
+workers: the simulator is rebuilt from its plain-data spec (:func:`simulator_from_spec`)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import sampling
+from .batch import BatchSimulator
+from .config import MonteCarloConfig
+
+
+def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads: int = 1) -> np.ndarray:
+    """Metrics of samples ``start .. stop-1`` (top-level: runs in Dask workers too).
+
+    Parameters
+    ----------
+    spec : dict
+        :meth:`BatchSimulator.spec` (the serialized CasADi Function and grid).
+    config : dict
+        :meth:`MonteCarloConfig.to_dict`.
+    start, stop : int
+        Sample range.
+    P : array_like, shape (stop-start, np)
+        Parameter vectors [SI].
+    n_threads : int
+        Threads in this process.
+
+    Returns
+    -------
+    numpy.ndarray, shape (stop-start, m)
+    """
+    from ..errors import IntegrationError
+
+    sim = simulator_from_spec(spec)
+    cfg = MonteCarloConfig(**{k: v for k, v in config.items() if k != "format"})
+    if cfg.tracks is None:
+        runways = [cfg.runway(i) for i in range(start, stop)]
+    else:  # aircraft: the gear delays follow each sample's (possibly uncertain) gear positions
+        names = sim.model.parameter_names
+        runways = [cfg.sample_runway(i, sim.model.params(None, **dict(zip(names, map(float, P[i - start])))))
+                   for i in range(start, stop)]
+    x0 = None if sim.kind == "cvodes" else np.zeros(len(sim.model.state_names))  # cvodes: static equilibrium
+    out = sim.evaluate_runways(x0, P, runways, n_threads)
+    bad = ~np.all(np.isfinite(out), axis=1)
+    if bad.any():
+        i = start + int(np.argmax(bad))
+        raise IntegrationError(f"sample {i} (runway seed {sampling.runway_seed(cfg.seed, i)}) produced non-finite "
+                               f"metrics; parameters {dict(zip(sim.model.parameter_names, P[i - start]))}")
+    return out
+
+
+def simulator_from_spec(spec: dict):
+    """:class:`BatchSimulator` or :class:`~sim.montecarlo.cvodes_batch.CvodesBatchSimulator` from its spec.
+
+    Parameters
+    ----------
+    spec : dict
+        As returned by the simulator's ``spec()``.
+
+    Returns
+    -------
+    BatchSimulator or CvodesBatchSimulator
+    """
+    if spec.get("kind") == "cvodes":
+        from .cvodes_batch import CvodesBatchSimulator
+
+        return CvodesBatchSimulator.from_spec(spec)
+    return BatchSimulator.from_spec(spec)
+
+
+def _build_simulator(m, cfg: "MonteCarloConfig", n_steps: int):
+    """The simulator of a run: fixed-step RK4 batch, or per-sample CVODES for stiff models."""
+    if m.default_integrator == "cvodes":
+        from .cvodes_batch import CvodesBatchSimulator
+
+        rw = cfg.runway(0)
+        return CvodesBatchSimulator(m, n_steps, cfg.dt, cfg.t_skip, cfg.speed, rw.grid_spacing,
+                                    rw.realisation_length, cfg.constants)
+    return BatchSimulator(m, n_steps, cfg.dt, cfg.substeps, cfg.t_skip, cfg.constants)
