@@ -1,7 +1,7 @@
 """Multi-gear aircraft models at run time (SPEC §3.6): parameters, runway per gear, modes, responses,
 static equilibrium and linearisation of aircraft on oleo gears.
 
-The models are derived from declarative descriptions (``derive/aircraft.py``); this package only
+The models are derived from declarative descriptions (the ``derive.aircraft`` package); this package only
 uses the generated code.
 """
 
