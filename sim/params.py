@@ -182,6 +182,37 @@ class ParameterGroup:
         return [self.scalar(n) for n in names]
 
     @classmethod
+    def from_vector(cls, names, values, base=None) -> "ParameterGroup":
+        """A parameter set from scalar values in the order ``names`` (the inverse of :meth:`vector`).
+
+        Parameters
+        ----------
+        names : sequence of str
+            Scalar names (table entries ``<table><k>``).
+        values : sequence of float
+        base : ParameterGroup, optional
+            Values of the names not given (default the class defaults).
+
+        Returns
+        -------
+        ParameterGroup
+        """
+        entries = cls._entries()
+        out = {} if base is None else base.as_dict()
+        tables = {f.name: list(f.default if base is None else getattr(base, f.name))
+                  for f in dataclasses.fields(cls) if f.metadata.get("table")}
+        for n, v in zip(names, values):
+            if n not in entries:
+                raise UnknownParameterError(f"{cls.__name__} has no parameter {n!r}")
+            table, k = entries[n]
+            if k is None:
+                out[table] = float(v)
+            else:
+                tables[table][k] = float(v)
+        out.update({t: tuple(v) for t, v in tables.items()})
+        return cls(**out)
+
+    @classmethod
     def info(cls) -> list[dict]:
         """Metadata rows: name, default, unit, description, source, rule, table."""
         return [{"name": f.name, "default": f.default, **f.metadata} for f in dataclasses.fields(cls)]

@@ -1,7 +1,7 @@
 """Multi-gear aircraft models at run time: runway per gear, modes, responses, static equilibrium
 and linearisation of aircraft on oleo gears.
 
-The models are derived from declarative descriptions (``derive/aircraft``); this package only
+The models are derived from declarative descriptions (the ``derive.aircraft`` package); this package only
 uses the generated code.  Names are imported lazily, so that low-level modules (the parameter
 traits) can use :mod:`sim.aircraft.static` without importing the simulator.
 """

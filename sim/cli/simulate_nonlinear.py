@@ -25,7 +25,7 @@ import numpy as np
 
 from ..errors import InputError
 from . import simulate as _simulate
-from .common import parse_overrides
+from .common import parse_overrides, resolve_model
 
 #: simulate --model name of the nonlinear oleo-pneumatic gear
 MODEL = "nonlinear"
@@ -61,7 +61,7 @@ def apply(args, kwargs) -> None:
         return
     from ..oleo.equilibrium import static_equilibrium
 
-    eq = static_equilibrium(**{**overrides, "lam": overrides.get("lam", kwargs.get("lam"))})
+    eq = static_equilibrium(resolve_model(args), **{**overrides, "lam": overrides.get("lam", kwargs.get("lam"))})
     runway = kwargs.get("runway")
     y0 = float(np.ravel(runway.sample(np.array([0.0]))[0])[0]) if runway is not None else 0.0
     x0 = eq.x.copy()
@@ -89,7 +89,7 @@ def starting_point(result) -> dict:
     from .. import metrics as M
     from ..oleo.equilibrium import linearise_at_equilibrium
 
-    lin = linearise_at_equilibrium(result.params)
+    lin = linearise_at_equilibrium(result.model, result.params)
     eq = lin.equilibrium
     x_init = np.array([result.states[k][0] for k in result.model.state_names])
     y0 = float(result.inputs["y"][0])

@@ -40,7 +40,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError
-from .batch import SIGNALS, ground_inputs
+from .signals import SIGNALS, ground_inputs
 
 #: CVODES settings (SPEC §5, as simulate()): relative/absolute tolerance, max. step [s]
 RTOL, ATOL = 1e-8, 1e-10
@@ -51,8 +51,8 @@ SEGMENT_STEPS = 100
 def _equilibrium_oleo(model, p: np.ndarray) -> np.ndarray:
     from ..oleo.equilibrium import static_equilibrium
 
-    prm = model.params_class(**dict(zip(model.parameter_names, map(float, p))))
-    return static_equilibrium(prm).x
+    prm = model.params_class.from_vector(model.parameter_names, p)
+    return static_equilibrium(model, prm).x
 
 
 #: generated model name -> initial-state function (model, p) -> x0 for the CVODES path
