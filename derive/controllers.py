@@ -30,6 +30,8 @@ import sympy as sp
 from .kinematics import Kinematics, Point
 from .symbols import Quantity, param, sym
 
+#: source of the selection weights that are off by default
+_ONE_SIGNAL = "assumed: one measured signal at a time, body displacement by default"
 Kp = param("Kp", "u/ym", "PID proportional gain (command unit per measured-signal unit)", 0.0,
            "assumed: 0 = passive gear; tuned by ziegler_nichols / optimise_pid", ">= 0")
 Ki = param("Ki", "u/(ym*s)", "PID integral gain", 0.0, "assumed: 0 = passive gear", ">= 0")
@@ -38,9 +40,9 @@ tau_f = param("tau_f", "s", "PID derivative filter time constant", 0.002,
               "assumed: derivative filter 10x faster than the spool")
 w_bd = param("w_bd", "-", "feedback selection weight: body displacement z1", 1.0,
              "assumed: the default feedback is the body displacement", "finite")
-w_bv = param("w_bv", "-", "feedback selection weight: body velocity z1'", 0.0, "assumed: off", "finite")
-w_st = param("w_st", "-", "feedback selection weight: stroke z1 - z2", 0.0, "assumed: off", "finite")
-w_sv = param("w_sv", "-", "feedback selection weight: stroke velocity z1' - z2'", 0.0, "assumed: off",
+w_bv = param("w_bv", "-", "feedback selection weight: body velocity z1'", 0.0, _ONE_SIGNAL, "finite")
+w_st = param("w_st", "-", "feedback selection weight: stroke z1 - z2", 0.0, _ONE_SIGNAL, "finite")
+w_sv = param("w_sv", "-", "feedback selection weight: stroke velocity z1' - z2'", 0.0, _ONE_SIGNAL,
              "finite")
 
 #: feedback signal name -> selection-weight parameter name (SPEC §3.4)

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch_active
-# derivation-sha256: f74bd68526ffc8496a80719cbe9ea087bc9f86082999f10662eb80a8bcc8e09c
+# derivation-sha256: 61207b0c6ee971c2c81d15f66a91bd3926143bde045bcc61eeb9d01739d92aa0
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6).
 
@@ -122,7 +122,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch_active'
 TITLE = 'Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6)'
-DERIVATION_SHA256 = 'f74bd68526ffc8496a80719cbe9ea087bc9f86082999f10662eb80a8bcc8e09c'
+DERIVATION_SHA256 = '61207b0c6ee971c2c81d15f66a91bd3926143bde045bcc61eeb9d01739d92aa0'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force_pid
-# derivation-sha256: f74bd68526ffc8496a80719cbe9ea087bc9f86082999f10662eb80a8bcc8e09c
+# derivation-sha256: 61207b0c6ee971c2c81d15f66a91bd3926143bde045bcc61eeb9d01739d92aa0
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4).
 
@@ -59,7 +59,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force_pid'
 TITLE = 'Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4)'
-DERIVATION_SHA256 = 'f74bd68526ffc8496a80719cbe9ea087bc9f86082999f10662eb80a8bcc8e09c'
+DERIVATION_SHA256 = '61207b0c6ee971c2c81d15f66a91bd3926143bde045bcc61eeb9d01739d92aa0'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
@@ -122,9 +122,9 @@ PARAMETER_INFO = {
     'Kd': (0.0, '>= 0', 'assumed: 0 = passive gear', None),
     'tau_f': (0.002, '> 0', 'assumed: derivative filter 10x faster than the spool', None),
     'w_bd': (1.0, 'finite', 'assumed: the default feedback is the body displacement', None),
-    'w_bv': (0.0, 'finite', 'assumed: off', None),
-    'w_st': (0.0, 'finite', 'assumed: off', None),
-    'w_sv': (0.0, 'finite', 'assumed: off', None),
+    'w_bv': (0.0, 'finite', 'assumed: one measured signal at a time, body displacement by default', None),
+    'w_st': (0.0, 'finite', 'assumed: one measured signal at a time, body displacement by default', None),
+    'w_sv': (0.0, 'finite', 'assumed: one measured signal at a time, body displacement by default', None),
 }
 ALIASES = ('active_force_pid',)
 KIND = 'quarter'

@@ -80,7 +80,8 @@ def initial_state(model: Model, params: ParameterGroup, runway: dict | None = No
 def simulate(model: str | Model = "passive", params: ParameterGroup | None = None,
              runway: RunwayInput | dict | None = None, *, t_end: float = 5.0, dt: float = 1e-3,
              x0=None, inputs: dict | None = None, method: str | None = None, rtol: float = 1e-8,
-             atol: float = 1e-10, substeps: int | None = None, jit: bool = True, label: str = "", **overrides) -> SimulationResult:
+             atol: float = 1e-10, substeps: int | None = None, jit: bool = True, label: str = "",
+             **overrides) -> SimulationResult:
     """Simulate a model over a runway input.
 
     Parameters

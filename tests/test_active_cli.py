@@ -41,7 +41,7 @@ def test_active_run_matches_api_and_reports_hydraulics(capsys):
 
 
 def test_feedback_and_force_actuator_options(capsys):
-    d = _json(capsys, "--model", "active", "--actuator", "force", "--feedback", "stroke", "--kp", "1e5",
+    d = _json(capsys, "--model", "active_force_pid", "--feedback", "stroke", "--kp", "1e5",
               "--t-end", "2")
     assert d["model"] == "active_force_pid" and d["parameters"]["w_st"] == 1.0 and d["parameters"]["w_bd"] == 0.0
     r = simulate("active_force_pid", t_end=2.0, Kp=1e5, w_bd=0.0, w_st=1.0)
@@ -62,7 +62,7 @@ def test_passive_json_unchanged(capsys):
     (["--kp", "-0.001"], r"--kp \(PID gain Kp\) must be >= 0 and finite, got -0.001"),
     (["--kd", "nan"], r"--kd \(PID gain Kd\) must be >= 0 and finite, got nan"),
     (["--kp", "0.001", "--feedback", "accel"], "unknown feedback signal 'accel'; expected one of body_displacement"),
-    (["--actuator", "pneumatic"], "unknown actuator 'pneumatic'; expected one of servo, force"),
+    (["--model", "pneumatic"], r"unknown model 'pneumatic'; expected one of .*active, .*active_force_pid"),
     (["--kp", "1.0"], r"linearised closed loop at rest is unstable for Kp = 1.*Re > 0"),
 ])
 def test_errors_exit_non_zero_with_message(args, match, capsys):
@@ -73,4 +73,5 @@ def test_errors_exit_non_zero_with_message(args, match, capsys):
 
 def test_gains_need_an_active_model(capsys):
     assert main(["simulate", "--model", "passive", "--kp", "0.001"]) == 1
-    assert "need an active model (--model active), got --model passive" in capsys.readouterr().err
+    assert ("need a model with a PID (--model active or active_force_pid), got --model passive"
+            in capsys.readouterr().err)

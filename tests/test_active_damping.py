@@ -1,12 +1,17 @@
-"""optimise_damping(): passive c1 and c1+k1 on the default objective; target="pin" dispatch."""
+"""optimise_damping(): passive c1 and c1+k1 on the default objective; model "nonlinear" dispatches to the pin."""
 
 import casadi as ca
 import numpy as np
 import pytest
 
-from sim import Bump, QuarterParams, simulate
-from sim.active.optimise import ShootingProblem, optimise_damping
-from sim.errors import InputError
+from sim import Bump, Model, simulate
+from sim.active.damping import optimise_damping
+from sim.active.shooting import ShootingProblem
+from sim.errors import InputError, UnknownParameterError
+from sim.model import as_model
+
+PASSIVE = Model("passive")
+QuarterParams = PASSIVE.params_class
 
 C1, K1 = 37411.0, 324578.6  # SPEC §3.1 defaults
 
@@ -44,7 +49,7 @@ def test_local_optimum(result):
     with_k1, r = result
     names = ("c1", "k1") if with_k1 else ("c1",)
     scale = np.array([C1, K1][: len(names)])
-    prob = ShootingProblem("quarter_passive", QuarterParams(), names, scale, Bump(0.10))
+    prob = ShootingProblem(PASSIVE, QuarterParams(), names, scale, Bump(0.10))
     f = prob.function(prob.cost(), ca.mmax(ca.fabs(prob.output("stroke"))))
     th = np.array([r.values[n] for n in names]) / scale
     for i in range(len(names)):
@@ -61,7 +66,7 @@ def test_local_optimum(result):
                                           (("c1", "k1"), ([0.5, 1.0], [1.0, 1.0], [1.5, 0.6]))])
 def test_gradient_matches_central_differences(names, points):
     scale = np.array([C1, K1][: len(names)])
-    prob = ShootingProblem("quarter_passive", QuarterParams(), names, scale, Bump(0.10))
+    prob = ShootingProblem(PASSIVE, QuarterParams(), names, scale, Bump(0.10))
     J = prob.cost()
     fg = prob.function(J, ca.gradient(J, prob.theta))
     for th in points:
@@ -79,28 +84,31 @@ def test_pin_target_routes_to_optimise_pin(monkeypatch):
 
     calls = []
 
-    def spy(params=None, **kw):
-        calls.append((params, kw))
+    def spy(model="nonlinear", params=None, **kw):
+        calls.append((as_model(model).name, params, kw))
         return "pin-result"
 
     monkeypatch.setattr(pin, "optimise_pin", spy)
-    got = optimise_damping("pin", sink_speed=2.5, stroke_limit=0.9, horizon=0.4)
-    assert got == "pin-result", "optimise_damping(target='pin') must return optimise_pin's result unchanged"
-    assert calls == [(None, {"verbose": False, "sink_speed": 2.5, "stroke_limit": 0.9, "horizon": 0.4})]
+    got = optimise_damping("nonlinear", sink_speed=2.5, stroke_limit=0.9, horizon=0.4)
+    assert got == "pin-result", "optimise_damping('nonlinear') must return optimise_pin's result unchanged"
+    assert calls == [("quarter_nonlinear", None,
+                      {"verbose": False, "sink_speed": 2.5, "stroke_limit": 0.9, "horizon": 0.4})]
 
 
 def test_pin_target_reaches_the_real_optimiser():
     # a real call into optimise_pin, stopped by its own argument check (no 10-minute optimisation)
     with pytest.raises(InputError, match=r"stroke_limit must be in \(0, 1\] \(fraction of s_max\), got 1.5"):
-        optimise_damping("pin", stroke_limit=1.5)
+        optimise_damping("nonlinear", stroke_limit=1.5)
 
 
 def test_damping_argument_errors():
-    with pytest.raises(InputError, match="unknown optimise_damping target 'orifice'; expected one of strut, pin"):
+    with pytest.raises(InputError, match="unknown model 'orifice'; expected one of passive, .*nonlinear"):
         optimise_damping("orifice")
-    with pytest.raises(InputError, match="objective='rms' / optimise_k1=False apply to target='strut' only"):
-        optimise_damping("pin", objective="rms")
-    with pytest.raises(InputError, match=r"unknown optimise_damping argument\(s\) \['sink_speed'\]"):
+    with pytest.raises(InputError, match="model 'nonlinear': .*objective='rms' / optimise_k1=False / runway "
+                                         "apply to small-motion models only"):
+        optimise_damping("nonlinear", objective="rms")
+    # pin options are not parameters of the passive strut model
+    with pytest.raises(UnknownParameterError, match="unknown parameter 'sink_speed' for quarter_passive"):
         optimise_damping(sink_speed=3.0)
     with pytest.raises(InputError, match="unknown objective 'max'"):
         optimise_damping(objective="max")

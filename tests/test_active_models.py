@@ -32,10 +32,11 @@ def test_explicit_flow_solves_the_algebraic_loop():
 
 def _servo_fun():
     mod = load_module("quarter_active_servo_pid")
-    from sim.active import ServoPIDParams
+    from sim import Model
 
+    ServoPIDParams = Model("active").params_class
     P = ServoPIDParams(require_stable=0)
-    p = np.array([getattr(P, n) for n, _, _ in mod.PARAMETERS])
+    p = np.array(P.vector([n for n, _, _ in mod.PARAMETERS]))
     x = ca.SX.sym("x", len(mod.STATES))
     xd = mod.build_dynamics()(0, x, ca.DM.zeros(3), p)[0]
     return ca.Function("f", [x], [xd, ca.jacobian(xd, x)]), P

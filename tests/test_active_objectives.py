@@ -32,5 +32,5 @@ def test_objective_converges_and_beats_zn(objective):
     assert got == pytest.approx(r.objective, rel=5e-3), f"{objective}: NLP {r.objective} vs re-simulation {got}"
     assert np.abs(res.outputs["stroke"]).max() <= 0.15
     assert np.abs(res.outputs["control_raw"]).max() <= 2e-3 * 1.01, "spool command beyond xv_max"
-    lam = np.linalg.eigvals(res.model.linearise(res.params)[0])
+    lam = np.linalg.eigvals(res.model.linearise(res.params).A)
     assert lam.real.max() < -0.1 + 1e-4, f"{objective}: linearised loop margin violated: {lam.real.max()}"

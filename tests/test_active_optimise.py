@@ -3,12 +3,14 @@
 import numpy as np
 import pytest
 
-from sim import simulate
-from sim.active.optimise import ShootingProblem, optimise_pid
-from sim.active import active_params
+from sim import Model, simulate
+from sim.active.optimise import optimise_pid
+from sim.active.shooting import ShootingProblem
 from sim.active.ziegler_nichols import ziegler_nichols
 from sim.runway import Bump
 import casadi as ca
+
+ACTIVE = Model("active")  # the servo-jack PID gear (quarter_active_servo_pid)
 
 
 @pytest.fixture(scope="module")
@@ -19,7 +21,7 @@ def result():
 def test_gradient_matches_central_differences():
     zn = ziegler_nichols(confirm=False)
     scale = np.array([zn.kp, zn.ki, zn.kd])
-    prob = ShootingProblem("quarter_active_servo_pid", active_params("servo", require_stable=0),
+    prob = ShootingProblem(ACTIVE, ACTIVE.params(require_stable=0),
                            ("Kp", "Ki", "Kd"), scale, Bump(0.10))
     J = prob.cost()
     fg = prob.function(J, ca.gradient(J, prob.theta))
@@ -51,7 +53,7 @@ def test_constraints_hold_in_independent_resimulation(result):
     r = simulate("active", runway=Bump(0.10), t_end=10.0, Kp=result.kp, Ki=result.ki, Kd=result.kd)
     assert np.abs(r.outputs["stroke"]).max() <= 0.15
     assert np.abs(r.outputs["control_raw"]).max() <= 2e-3 * 1.01, "spool command beyond xv_max (1 % node tolerance)"
-    lam = np.linalg.eigvals(r.model.linearise(r.params)[0])
+    lam = np.linalg.eigvals(r.model.linearise(r.params).A)
     # IPOPT meets the Routh constraints to its constraint tolerance: 1e-4 1/s on the 0.1 1/s margin
     assert lam.real.max() < -0.1 + 1e-4, f"linearised loop margin violated: {lam.real.max()}"
     ise = np.trapezoid(r.outputs["body_acceleration"] ** 2, r.t)
@@ -61,7 +63,7 @@ def test_constraints_hold_in_independent_resimulation(result):
 def test_local_optimum(result):
     zn = ziegler_nichols(confirm=False)
     scale = np.array([zn.kp, zn.ki, zn.kd])
-    prob = ShootingProblem("quarter_active_servo_pid", active_params("servo", require_stable=0),
+    prob = ShootingProblem(ACTIVE, ACTIVE.params(require_stable=0),
                            ("Kp", "Ki", "Kd"), scale, Bump(0.10))
     f = prob.function(prob.cost(), ca.mmax(ca.fabs(prob.output("control_raw"))), ca.mmin(prob.routh(0.1)))
     th = np.array([result.kp, result.ki, result.kd]) / scale
@@ -82,9 +84,9 @@ def test_cached_library_gives_the_same_optimum(result):
 
 
 def test_reported_stability_matches_eigenvalues(result):
-    from sim.active import closed_loop_eigenvalues
+    from sim.traits import closed_loop_eigenvalues
 
-    lam = closed_loop_eigenvalues(active_params("servo", Kp=result.kp, Ki=result.ki, Kd=result.kd))
+    lam = closed_loop_eigenvalues(ACTIVE.params(Kp=result.kp, Ki=result.ki, Kd=result.kd))
     assert result.constraints["max_real_eigenvalue_1_s"] == pytest.approx(lam.real.max(), abs=1e-9)
 
 

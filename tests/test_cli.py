@@ -7,8 +7,10 @@ import sys
 
 import pytest
 
-from sim import Bump, QuarterParams, simulate
+from sim import Bump, Model, simulate
 from sim.cli import main
+
+QuarterParams = Model("passive").params_class
 
 METRIC_KEYS = {"body_mode_natural_frequency_rad_s", "body_mode_damping_ratio", "settling_time_s",
                "peak_body_displacement_m", "peak_body_acceleration_m_s2", "peak_stroke_m",

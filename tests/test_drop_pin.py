@@ -14,9 +14,11 @@ from sim.cli import main
 from sim.errors import InputError
 from sim.oleo.drop import drop_test
 from sim.nlpsol_cache import compiled_nlpsol
-from sim.oleo.params import OleoParams
+from sim.model import Model
 from sim.oleo.pin import optimise_pin
 from test_drop_test import scipy_drop
+
+OleoParams = Model("nonlinear").params_class
 
 SPEC = OleoParams()
 S_LIMIT = 0.95 * 0.40  # SPEC §3.5 s_max = 0.40 m, issue 4: stroke <= 0.95 s_max

@@ -9,7 +9,9 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from sim.oleo.drop import drop_test
-from sim.oleo.params import OleoParams
+from sim.model import Model
+
+OleoParams = Model("nonlinear").params_class
 
 
 @pytest.fixture(scope="module")

@@ -7,8 +7,10 @@ from sim import metrics as M
 from sim.errors import InputError
 from sim.montecarlo import monte_carlo, runway_seed
 from sim.oleo.equilibrium import static_equilibrium, taxi
-from sim.oleo.params import OleoParams
+from sim.model import Model
 from sim.runway import RandomRunway
+
+OleoParams = Model("nonlinear").params_class
 
 KW = dict(samples=3, seed=8, runway_class="C", speed=55.0, t_end=0.4, t_skip=0.1, chunk_size=2,
           uncertainty={"Ao": "normal:5%"}, progress=False)
@@ -29,8 +31,8 @@ def test_one_sample_matches_taxi_from_equilibrium(local):
     i = 1
     prm = OleoParams(lam=0.0).replace(Ao=float(local["Ao"][i]))
     rw = RandomRunway("C", 55.0, duration=0.4, seed=runway_seed(8, i))
-    ref = taxi(prm, rw, lift_ratio=0.0, t_end=0.4)
-    eq = static_equilibrium(prm)
+    ref = taxi("nonlinear", prm, rw, lift_ratio=0.0, t_end=0.4)
+    eq = static_equilibrium("nonlinear", prm)
     keep = ref.t >= 0.1 - 1e-12
     dev = {"body_acceleration_m_s2": ref["body_acceleration"], "body_displacement_m": ref["z1"] - eq.x[0],
            "stroke_m": ref["stroke"] - eq.stroke, "tyre_force_N": ref["tyre_force"] - eq.tyre_force,

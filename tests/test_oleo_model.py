@@ -4,11 +4,23 @@ import numpy as np
 import pytest
 
 from sim.errors import InputError, ParameterError
-from sim.oleo.drop import drop_test, evaluate_outputs, nonlinear_model
+from sim.model import Model
+from sim.oleo.drop import drop_test, evaluate_outputs
 from sim.oleo.equilibrium import linearise_at_equilibrium, static_equilibrium
-from sim.oleo.params import OleoParams
 
+OleoParams = Model("nonlinear").params_class
 P = OleoParams()
+
+
+def nonlinear_model():
+    return Model("nonlinear")
+
+
+def _entry(table, k, value):
+    """The default metering-pin table ``table`` with entry ``k`` replaced by ``value``."""
+    t = list(getattr(P, table))
+    t[k] = value
+    return tuple(t)
 
 
 def _state(s, sd, z2=-0.01, z2d=-0.2):
@@ -21,7 +33,7 @@ def _state(s, sd, z2=-0.01, z2d=-0.2):
 def test_strut_forces_match_spec_formulas(s, sd):
     prm = P.with_orifice_profile(P.pin_strokes, np.linspace(4e-4, 1.5e-4, 10))
     m = nonlinear_model()
-    out = evaluate_outputs(_state(s, sd)[:, None], m.parameter_vector(prm))
+    out = evaluate_outputs(m, _state(s, sd)[:, None], m.parameter_vector(prm))
     fair = prm.P0 * prm.Aa * (prm.V0 / (prm.V0 - prm.Aa * s)) ** prm.n
     ao = prm.Ao - np.interp(s, prm.pin_strokes, prm.pin_areas)
     fh = prm.rho * prm.Ah ** 3 * sd * abs(sd) / (2 * prm.Cd ** 2 * ao ** 2)
@@ -38,7 +50,7 @@ def test_one_sided_tyre_lifts_off():
     p = m.parameter_vector(P)
     X = np.stack([_state(0.1, 0.0, z2=-0.01, z2d=-0.5), _state(0.1, 0.0, z2=-0.01, z2d=+5.0),
                   _state(0.1, 0.0, z2=+0.02, z2d=-0.5)], axis=1)
-    ft = evaluate_outputs(X, p)["tyre_force"]
+    ft = evaluate_outputs(m, X, p)["tyre_force"]
     assert ft[0] == pytest.approx(P.k2 * 0.01 + P.c2 * 0.5, rel=1e-12)
     assert ft[1] == 0.0, "k2 d + c2 d' < 0 must give zero force, not pull"
     assert ft[2] == 0.0, "airborne tyre"
@@ -48,8 +60,8 @@ def test_one_sided_tyre_lifts_off():
     ({"V0": 0.011310 * 0.40}, r"V0 must be > Aa\*s_max"),
     ({"Aa": -0.01}, r"Aa must be > 0 m\^2"),
     ({"Ao": 0.0}, r"Ao must be > 0 m\^2"),
-    ({"pin_a3": 4.0e-4}, r"net orifice area Ao - pin_a3 must be > 0"),
-    ({"pin_s4": 0.1}, r"pin_s4 = 0.1 m is not > pin_s3"),
+    ({"pin_a": _entry("pin_a", 3, 4.0e-4)}, r"net orifice area Ao - pin_a\[3\] must be > 0"),
+    ({"pin_s": _entry("pin_s", 4, 0.1)}, r"pin_s\[4\] = 0.1 m is not > pin_s\[3\]"),
     ({"n": 0.9}, r"n \(polytropic exponent\) must be >= 1"),
 ])
 def test_parameter_errors(changes, match):

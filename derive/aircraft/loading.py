@@ -15,7 +15,8 @@ from .validation import validate
 
 BUNDLED_DIR = Path(__file__).resolve().parents[1] / "models" / "aircraft"
 _STRUTS = {"linear": LinearStrut, "oleo": OleoStrut, "active": ActiveStrut, "servo": ServoStrut}
-_STRUT_DIMS = {"k": "stiffness", "c": "damping", "tau": "time", "fmax": "force", "Aj": "area", "w_v": "length", "P0": "pressure", "Aa": "area",
+_STRUT_DIMS = {"k": "stiffness", "c": "damping", "tau": "time", "fmax": "force", "Aj": "area", "w_v": "length",
+               "P0": "pressure", "Aa": "area",
                "V0": "volume", "n": "dimensionless", "rho": "density", "Ah": "area", "Cd": "dimensionless",
                "Ao": "area", "mu": "dimensionless", "v_eps": "velocity", "s_max": "length",
                "kstop": "stiffness", "cstop": "damping"}

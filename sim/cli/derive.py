@@ -1,4 +1,4 @@
-"""`landing-gear derive FILE.toml [--out DIR]`: derive a user aircraft description into DIR.
+"""`landing-gear derive FILE [--out DIR]`: derive a user model description (aircraft TOML or Python) into DIR.
 
 The derivation runs in a child interpreter (``python -m derive.user``) so that the runtime never
 imports SymPy or derive; load the result with ``sim.Model(name, directory=DIR)``.
@@ -12,11 +12,12 @@ import sys
 
 def register(sub) -> None:
     """Add the subcommand."""
-    p = sub.add_parser("derive", help="derive a user aircraft description (TOML) into a folder",
-                       description="Validate an aircraft description (TOML: body, gears with strut, unsprung mass "
+    p = sub.add_parser("derive", help="derive a user model description (aircraft TOML or Python) into a folder",
+                       description="Derive a model description into DIR: an aircraft TOML (body, gears with strut, unsprung mass "
                                    "and tyre, stations; numbers in SI or with units), derive its equations with "
                                    "the free-body assembler and write the CasADi module and a manifest into DIR.")
-    p.add_argument("file", metavar="FILE.toml", help="aircraft description")
+    p.add_argument("file", metavar="FILE", help="model description: an aircraft TOML file, or a Python file "
+                   "defining description() (trusted code, run only in the derive child process)")
     p.add_argument("--out", default="generated_user", help="target folder (default: %(default)s)")
     p.set_defaults(func=run)
 

@@ -1,7 +1,8 @@
 """Active-gear options of `landing-gear simulate` (registered via its EXTENSIONS/ARGUMENT_HOOKS).
 
 ``--model active --kp KP --ki KI --kd KD [--feedback SIGNAL]`` simulates a closed-loop PID gear
-(``active`` = ``active_servo_pid``, the servo jack; ``active_force_pid``, the force actuator).  Gains must be ≥ 0 and the feedback one of the SPEC
+(``active`` = ``active_servo_pid``, the servo jack; ``active_force_pid``, the force actuator).
+Gains must be ≥ 0 and the feedback one of the SPEC
 §3.4 signals (typed errors otherwise); an unstable linearised closed loop is refused by the
 parameter set (:class:`~sim.errors.UnstableError`, exit status 1 with the eigenvalue).  The JSON
 output of every servo-jack run gains a ``"hydraulics"`` key (supply energy ∫Ps·max(Q,0)dt [J],

@@ -23,10 +23,10 @@ def add_options(parser) -> None:
 
 def apply(args, kwargs) -> None:
     """Replace ``kwargs["runway"]`` by the per-gear mapping for aircraft models."""
-    from ..aircraft import AircraftParams, gear_runways
+    from ..aircraft import gear_runways
 
     model = resolve_model(args)
-    if not issubclass(model.params_class, AircraftParams):
+    if model.kind != "aircraft":
         if args.tracks is not None:
             raise InputError(f"--tracks applies to multi-gear aircraft models (pitch, full), not {args.model!r}")
         return
