@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from sim.active import active_params
 from sim.active.ziegler_nichols import ziegler_nichols, zn_gains
 from sim.errors import InputError, NoUltimateGainError, ParameterError, UnstableError
-from sim import simulate
+from sim import Model, simulate
+from sim.traits import feedback_weights
 
 M1, M2, K1, C1, K2, C2 = 8800.0, 260.0, 324578.6, 37411.0, 1.0e6, 3711.6
 
@@ -51,11 +51,11 @@ def reference_ku(build, lo, hi):
     return ku, 2 * math.pi / abs(osc[np.argmax(osc.real)].imag)
 
 
-@pytest.mark.parametrize("actuator,build,bracket", [("servo", servo_matrix, (1e-3, 1.0)),
-                                                    ("force", force_matrix, (1e4, 5e6))])
-def test_ku_tu_match_hand_built_eigen_analysis(actuator, build, bracket):
+@pytest.mark.parametrize("model,build,bracket", [("active", servo_matrix, (1e-3, 1.0)),
+                                                 ("active_force_pid", force_matrix, (1e4, 5e6))])
+def test_ku_tu_match_hand_built_eigen_analysis(model, build, bracket):
     ku_ref, tu_ref = reference_ku(build, *bracket)
-    zn = ziegler_nichols(actuator, "body_displacement", confirm=True)
+    zn = ziegler_nichols(model, "body_displacement", confirm=True)
     assert zn.ultimate_gain == pytest.approx(ku_ref, rel=5e-3), f"Ku {zn.ultimate_gain} vs reference {ku_ref}"
     assert zn.ultimate_period_s == pytest.approx(tu_ref, rel=5e-3), f"Tu {zn.ultimate_period_s} vs {tu_ref}"
     r = zn.confirmation
@@ -70,10 +70,10 @@ def test_ku_tu_match_hand_built_eigen_analysis(actuator, build, bracket):
     assert g["P"]["kp"] == pytest.approx(0.5 * zn.ultimate_gain)
 
 
-@pytest.mark.parametrize("actuator", ["servo", "force"])
-def test_body_velocity_has_no_ultimate_gain(actuator):
+@pytest.mark.parametrize("model", ["active", "active_force_pid"])
+def test_body_velocity_has_no_ultimate_gain(model):
     with pytest.raises(NoUltimateGainError, match="no finite ultimate gain"):
-        ziegler_nichols(actuator, "body_velocity", confirm=False)
+        ziegler_nichols(model, "body_velocity", confirm=False)
 
 
 def test_zn_table():
@@ -83,10 +83,10 @@ def test_zn_table():
 
 def test_errors():
     with pytest.raises(ParameterError, match="Kp must be >= 0"):
-        active_params("servo", Kp=-1.0)
+        Model("active").params(Kp=-1.0)
     with pytest.raises(InputError, match="unknown feedback signal 'accel'"):
-        active_params("servo", "accel")
-    with pytest.raises(InputError, match="unknown actuator"):
-        active_params("hydraulic")
+        Model("active").params(**feedback_weights("accel"))
+    with pytest.raises(InputError, match="unknown model 'hydraulic'"):   # the actuator is chosen by the model
+        Model("hydraulic")
     with pytest.raises(UnstableError, match="unstable"):
         simulate("active", Kp=1.0, t_end=1.0)

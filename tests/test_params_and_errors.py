@@ -4,7 +4,9 @@ import math
 
 import pytest
 
-from sim import Bump, QuarterParams, simulate
+from sim import Bump, Model, simulate
+
+QuarterParams = Model("passive").params_class
 from sim.errors import InputError, IntegrationError, ParameterError, UnknownParameterError
 
 

@@ -6,7 +6,9 @@ from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
 from conftest import SPEC_DEFAULTS, bump, quarter_rhs, spec_matrices
-from sim import QuarterParams, simulate
+from sim import Model, simulate
+
+QuarterParams = Model("passive").params_class
 
 DT = 1e-3
 T = np.arange(0, 5.0 + DT / 2, DT)
