@@ -266,8 +266,9 @@ def render_all() -> dict[str, str]:
         files[f"{name}.py"] = text
         manifest["models"][name] = {"module": f"{name}.py", "sha256": hashlib.sha256(text.encode()).hexdigest(),
                                     **registry_entry(model), "order": order}
-    files["manifest.json"] = json.dumps(manifest, indent=2, sort_keys=True) + "\n"
     files["__init__.py"] = HEADER + '\n"""Generated CasADi model modules; see manifest.json."""\n'
+    manifest["package_init_sha256"] = hashlib.sha256(files["__init__.py"].encode()).hexdigest()
+    files["manifest.json"] = json.dumps(manifest, indent=2, sort_keys=True) + "\n"
     return files
 
 

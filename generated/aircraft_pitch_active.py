@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch_active
-# derivation-sha256: 61207b0c6ee971c2c81d15f66a91bd3926143bde045bcc61eeb9d01739d92aa0
+# derivation-sha256: 82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6).
 
@@ -122,7 +122,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch_active'
 TITLE = 'Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6)'
-DERIVATION_SHA256 = '61207b0c6ee971c2c81d15f66a91bd3926143bde045bcc61eeb9d01739d92aa0'
+DERIVATION_SHA256 = '82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force_pid
-# derivation-sha256: 61207b0c6ee971c2c81d15f66a91bd3926143bde045bcc61eeb9d01739d92aa0
+# derivation-sha256: 82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4).
 
@@ -59,7 +59,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force_pid'
 TITLE = 'Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4)'
-DERIVATION_SHA256 = '61207b0c6ee971c2c81d15f66a91bd3926143bde045bcc61eeb9d01739d92aa0'
+DERIVATION_SHA256 = '82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_passive
-# derivation-sha256: 61207b0c6ee971c2c81d15f66a91bd3926143bde045bcc61eeb9d01739d92aa0
+# derivation-sha256: 82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3).
 
@@ -41,7 +41,7 @@ import casadi as ca
 
 NAME = 'quarter_passive'
 TITLE = 'Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3)'
-DERIVATION_SHA256 = '61207b0c6ee971c2c81d15f66a91bd3926143bde045bcc61eeb9d01739d92aa0'
+DERIVATION_SHA256 = '82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')

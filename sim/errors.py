@@ -33,6 +33,10 @@ class GeneratedCodeError(LandingGearError, RuntimeError):
     """A generated model module is missing, stale or was edited by hand."""
 
 
+class OutputError(LandingGearError, OSError):
+    """An output path that must not be replaced (link, device, FIFO, directory) or cannot be written."""
+
+
 class IntegrationError(LandingGearError, RuntimeError):
     """The integrator failed, or produced non-finite values (reports time and state)."""
 

@@ -2,35 +2,43 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
+import io
 from pathlib import Path
 
 import matplotlib
 
+from .atomic import check_target, stream_name, write_bytes
+
 matplotlib.use("Agg")
 
 
-def save(fig, path, dpi: int = 120) -> Path:
-    """Write ``fig`` as PNG to ``path`` atomically and close it.
+def save(fig, path, dpi: int = 120) -> Path | None:
+    """Write ``fig`` as PNG to ``path`` atomically (or to a stream, ``"-"``) and close it.
 
     Parameters
     ----------
     fig : matplotlib.figure.Figure
     path : path-like
+        Target file; links, devices, FIFOs and directories are refused (:mod:`sim.atomic`).
     dpi : int
 
     Returns
     -------
-    pathlib.Path
+    pathlib.Path or None
+        The file written (None for a stream).
+
+    Raises
+    ------
+    OutputError
+        A target that is not a regular file.
     """
     import matplotlib.pyplot as plt
 
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".png")
-    os.close(fd)
-    fig.savefig(tmp, dpi=dpi, format="png")
-    plt.close(fig)
-    os.replace(tmp, path)
-    return path
+    if stream_name(path) is None:
+        check_target(path)  # before the (slow) rendering
+    buf = io.BytesIO()
+    try:
+        fig.savefig(buf, dpi=dpi, format="png")
+    finally:
+        plt.close(fig)
+    return write_bytes(path, buf.getvalue())

@@ -1,50 +1,92 @@
-"""Load generated model modules, refusing any whose content disagrees with the manifest."""
+"""Load generated model modules, refusing any whose content disagrees with the manifest.
+
+Only bytes whose sha256 was checked against the manifest are executed: a module is compiled from
+the verified bytes and run into a fresh module object (never imported from disk, so no stale or
+edited ``.pyc`` can run in its place).  The bundled folder ``generated/`` is located without
+importing it, and its ``__init__.py`` is covered by the manifest too.
+"""
 
 from __future__ import annotations
 
 import hashlib
-import importlib
+import importlib.util
 import json
+import sys
+import types
 from functools import lru_cache
-from importlib import resources
 from pathlib import Path
 
 from .errors import GeneratedCodeError
 
 REGENERATE = "run `landing-gear regenerate` (or `python -m derive`) to rebuild generated/"
-
-
-@lru_cache(maxsize=1)
-def manifest() -> dict:
-    """The parsed ``generated/manifest.json``.
-
-    Returns
-    -------
-    dict
-        ``{"format", "derivation_sha256", "tools", "models": {name: {...}}}``.
-
-    Raises
-    ------
-    GeneratedCodeError
-        If the manifest is missing or unreadable.
-    """
-    try:
-        text = resources.files("generated").joinpath("manifest.json").read_text()
-        return _checked(json.loads(text), "generated/manifest.json", REGENERATE)
-    except (FileNotFoundError, json.JSONDecodeError, ModuleNotFoundError) as exc:
-        raise GeneratedCodeError(f"generated/manifest.json is missing or unreadable ({exc}); {REGENERATE}") from exc
-
-
 #: generated-module format this runtime reads (derive/export.py FORMAT)
 FORMAT = 2
 
 
-def _checked(man: dict, where: str, how: str) -> dict:
+def generated_dir() -> Path:
+    """The folder of the bundled ``generated`` package (found without executing its ``__init__``).
+
+    Raises
+    ------
+    GeneratedCodeError
+        If the package is not installed.
+    """
+    spec = importlib.util.find_spec("generated")
+    if spec is None or not spec.submodule_search_locations:
+        raise GeneratedCodeError(f"the generated/ package is missing; {REGENERATE}")
+    return Path(list(spec.submodule_search_locations)[0])
+
+
+def _sha256(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def _checked(man, where: str, how: str) -> dict:
     if not isinstance(man, dict) or not isinstance(man.get("models"), dict):
         raise GeneratedCodeError(f"{where} is not a model manifest (no 'models' table); {how}")
     if man.get("format") != FORMAT:
         raise GeneratedCodeError(f"{where} has exporter format {man.get('format')!r}, this runtime reads format "
                                  f"{FORMAT}; {how}")
+    for name, entry in man["models"].items():
+        if not isinstance(entry, dict) or not all(isinstance(entry.get(k), str) for k in ("module", "sha256")):
+            raise GeneratedCodeError(f"{where}: entry {name!r} lacks its module file or sha256; {how}")
+        if Path(entry["module"]).name != entry["module"] or not entry["module"].endswith(".py"):
+            raise GeneratedCodeError(f"{where}: entry {name!r} names module {entry['module']!r}, expected a .py "
+                                     f"file in the same folder; {how}")
+    return man
+
+
+def _read_manifest(path: Path, how: str) -> dict:
+    try:
+        man = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise GeneratedCodeError(f"{path} is missing or unreadable ({exc}); {how}") from exc
+    return _checked(man, str(path), how)
+
+
+@lru_cache(maxsize=1)
+def manifest() -> dict:
+    """The parsed, checked ``generated/manifest.json`` (its ``__init__.py`` verified too).
+
+    Returns
+    -------
+    dict
+        ``{"format", "derivation_sha256", "tools", "package_init_sha256", "models": {name: {...}}}``.
+
+    Raises
+    ------
+    GeneratedCodeError
+        If the manifest is missing, unreadable or of another format, or ``__init__.py`` differs.
+    """
+    root = generated_dir()
+    man = _read_manifest(root / "manifest.json", REGENERATE)
+    try:
+        init = (root / "__init__.py").read_bytes()
+    except OSError as exc:
+        raise GeneratedCodeError(f"generated/__init__.py is missing ({exc}); {REGENERATE}") from exc
+    if _sha256(init) != man.get("package_init_sha256"):
+        raise GeneratedCodeError(f"generated/__init__.py does not match its manifest entry: it was edited by hand "
+                                 f"or is stale; {REGENERATE}")
     return man
 
 
@@ -56,13 +98,8 @@ def folder_manifest(directory) -> dict:
     GeneratedCodeError
         Missing, unreadable or of another format (the message names the file).
     """
-    path = Path(directory) / "manifest.json"
     how = f"derive the model again with `landing-gear derive FILE --out {directory}`"
-    try:
-        man = json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise GeneratedCodeError(f"{path} is missing or unreadable ({exc}); {how}") from exc
-    return _checked(man, str(path), how)
+    return _read_manifest(Path(directory) / "manifest.json", how)
 
 
 def available_models() -> list[str]:
@@ -92,32 +129,43 @@ def verify_module(name: str, directory=None) -> bytes:
         Unknown model, missing file, or content/hash mismatch (stale or hand-edited).
     """
     if directory is None:
-        root, man = resources.files("generated"), manifest()
+        root, man, where, how = generated_dir(), manifest(), "generated", REGENERATE
     else:
         root = Path(directory)
-        man = folder_manifest(root)
+        man, where = folder_manifest(root), str(root)
+        how = f"derive the model again with `landing-gear derive FILE --out {directory}`"
     models = man["models"]
     if name not in models:
-        raise GeneratedCodeError(f"no generated model {name!r}; available: {', '.join(models)}; {REGENERATE}")
+        raise GeneratedCodeError(f"no generated model {name!r} in {where}/; available: {', '.join(models)}; {how}")
     entry = models[name]
     try:
-        data = root.joinpath(entry["module"]).read_bytes()
-    except FileNotFoundError as exc:
-        raise GeneratedCodeError(f"generated/{entry['module']} is missing; {REGENERATE}") from exc
-    found = hashlib.sha256(data).hexdigest()
+        data = (root / entry["module"]).read_bytes()
+    except OSError as exc:
+        raise GeneratedCodeError(f"{where}/{entry['module']} is missing or unreadable ({exc}); {how}") from exc
+    found = _sha256(data)
     if found != entry["sha256"]:
         raise GeneratedCodeError(
-            f"generated/{entry['module']} does not match its manifest entry (sha256 {found[:12]}..., "
-            f"expected {entry['sha256'][:12]}...): it was edited by hand or is stale; {REGENERATE}")
+            f"{where}/{entry['module']} does not match its manifest entry (sha256 {found[:12]}..., "
+            f"expected {entry['sha256'][:12]}...): it was edited by hand or is stale; {how}")
     if f"# derivation-sha256: {man['derivation_sha256']}".encode() not in data:
-        raise GeneratedCodeError(f"generated/{entry['module']} was derived from other sources than the "
-                                 f"manifest records; {REGENERATE}")
+        raise GeneratedCodeError(f"{where}/{entry['module']} was derived from other sources than the "
+                                 f"manifest records; {how}")
     return data
+
+
+def _execute(key: str, data: bytes, filename: str):
+    """Run verified module source ``data`` into a new module registered as ``key``."""
+    if key not in sys.modules:
+        module = types.ModuleType(key)
+        module.__file__ = filename
+        exec(compile(data, filename, "exec"), module.__dict__)  # verified generated code only
+        sys.modules[key] = module
+    return sys.modules[key]
 
 
 @lru_cache(maxsize=None)
 def load_module(name: str):
-    """Import ``generated.<name>`` after :func:`verify_module` has accepted it.
+    """The bundled generated module ``name``, executed from the bytes :func:`verify_module` accepted.
 
     Parameters
     ----------
@@ -127,18 +175,19 @@ def load_module(name: str):
     Returns
     -------
     module
+        Registered as ``generated.<name>``.
 
     Raises
     ------
     GeneratedCodeError
         Unknown model, missing file, or content/hash mismatch (stale or hand-edited).
     """
-    verify_module(name)
-    return importlib.import_module(f"generated.{name}")
+    data = verify_module(name)
+    return _execute(f"generated.{name}", data, str(generated_dir() / f"{name}.py"))
 
 
 def load_module_from(name: str, directory):
-    """Import model ``name`` from a folder with its own manifest (``landing-gear derive``).
+    """Model ``name`` from a folder with its own manifest (``landing-gear derive``).
 
     The verified bytes are executed (never re-read from disk), as module
     ``generated_user.<name>_<sha12>``.
@@ -159,15 +208,6 @@ def load_module_from(name: str, directory):
     GeneratedCodeError
         Unknown model, missing file, or content/hash mismatch.
     """
-    import sys
-    import types
-
     path = Path(directory).resolve()
     data = verify_module(name, path)
-    key = f"generated_user.{name}_{hashlib.sha256(data).hexdigest()[:12]}"
-    if key not in sys.modules:
-        module = types.ModuleType(key)
-        module.__file__ = str(path / f"{name}.py")
-        exec(compile(data, module.__file__, "exec"), module.__dict__)  # verified generated code only
-        sys.modules[key] = module
-    return sys.modules[key]
+    return _execute(f"generated_user.{name}_{_sha256(data)[:12]}", data, str(path / f"{name}.py"))

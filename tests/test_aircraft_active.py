@@ -6,10 +6,14 @@ import numpy as np
 import pytest
 
 from sim import Model, simulate
-from sim.active.optimise import optimise_damping, station_signal
+from sim.active.aircraft_pid import station_signal
+from sim.active.damping import optimise_damping
 from sim.active.shooting import ShootingProblem
-from sim.aircraft import PitchActiveParams, PitchParams, aircraft_modes, gear_runways
+from sim.aircraft import aircraft_modes, gear_runways
 from sim.runway import Bump
+
+PitchParams = Model("pitch").params_class
+PitchActiveParams = Model("pitch_active").params_class
 
 GAINS = {"Kp_nose": 7.4e-3, "Ki_nose": 1.4e-2, "Kd_nose": 9.6e-4,      # half the quarter ZN gains
          "Kp_main": 7.4e-3, "Ki_main": 1.4e-2, "Kd_main": 9.6e-4}
@@ -66,7 +70,7 @@ def test_pid_measures_the_body_point_above_its_gear():
 def test_closed_loop_linearises_and_is_stable_with_half_zn_gains():
     m = Model("pitch_active")
     p = PitchActiveParams().replace(**GAINS)
-    A, _ = m.linearise(p)
+    A = m.linearise(p).A
     # independent check: central differences of the dynamics at rest
     f, pv = m.dynamics, m.parameter_vector(p)
     nx, nu = len(m.state_names), len(m.input_names)
@@ -77,7 +81,7 @@ def test_closed_loop_linearises_and_is_stable_with_half_zn_gains():
     lam = np.linalg.eigvals(A)
     assert lam.real.max() < -0.1, f"slowest closed-loop pole {lam[np.argmax(lam.real)]} should have Re < -0.1 1/s"
     # the quarter's full ZN gains on both gears couple through pitch into a slightly unstable loop
-    lam_zn = np.linalg.eigvals(m.linearise(p.replace(**{k: 2 * v for k, v in GAINS.items()}))[0])
+    lam_zn = np.linalg.eigvals(m.linearise(p.replace(**{k: 2 * v for k, v in GAINS.items()})).A)
     assert lam_zn.real.max() > 0
 
 
@@ -109,7 +113,7 @@ def test_shooting_gradient_matches_central_differences_on_the_aircraft():
     p = PitchParams()
     names = ("c1_nose", "c1_main")
     scale = np.array([p.c1_nose, p.c1_main])
-    prob = ShootingProblem("aircraft_pitch", p, names, scale, gear_runways(p, Bump(0.10)), t_end=1.6,
+    prob = ShootingProblem(Model("pitch"), p, names, scale, gear_runways(p, Bump(0.10)), t_end=1.6,
                            signal=station_signal(p, "aft_cabin"))
     J = prob.function(prob.cost(), name="J")
     G = prob.function(ca.gradient(prob.cost(), prob.theta), name="G")
@@ -125,7 +129,7 @@ def test_nose_and_main_pid_gains_are_tuned_together():
     by independent re-simulation, eigenvalues and a gain-perturbation scan (~100 s cold, ~50 s cached)."""
     from scipy import linalg
 
-    from sim.active.optimise import optimise_aircraft_pid
+    from sim.active.aircraft_pid import optimise_aircraft_pid
     from sim.active.stability import OMEGA0, TRACE_RATIO
     from sim.covariance import balance_scaling
 
@@ -136,7 +140,7 @@ def test_nose_and_main_pid_gains_are_tuned_together():
     p = PitchActiveParams().replace(**r.values)
     # the NLP's stability constraint, from SciPy: trace of the Lyapunov solution of the 0.1 1/s-shifted
     # loop (balanced at the start, time-scaled) at most TRACE_RATIO times its value at the start
-    A0 = np.array(Model("pitch_active").linearise(PitchActiveParams().replace(**r.start))[0])
+    A0 = np.array(Model("pitch_active").linearise(PitchActiveParams().replace(**r.start)).A)
     t = balance_scaling(A0 + 0.1 * np.eye(16))
 
     def trace_p(A):
@@ -152,7 +156,7 @@ def test_nose_and_main_pid_gains_are_tuned_together():
                        method="rk4", substeps=4)
         a = res.outputs["body_acceleration"]
         ise = float(np.sum((a[1:] ** 2 + a[:-1] ** 2) / 2) * 2e-3)
-        A = np.array(Model("pitch_active").linearise(prm)[0])
+        A = np.array(Model("pitch_active").linearise(prm).A)
         lam = np.linalg.eigvals(A)
         ok = lam.real.max() <= -0.1 and trace_size(A) <= TRACE_RATIO * (1 + 1e-6) and all(
             np.max(np.abs(res[f"stroke_{g}"])) <= 0.15 and np.max(np.abs(res.outputs[f"control_raw_{g}"])) <= 2e-3 * (1 + 1e-4)
@@ -162,7 +166,7 @@ def test_nose_and_main_pid_gains_are_tuned_together():
     ise, ok, res, lam = evaluate(p)
     assert ise == pytest.approx(r.objective, rel=5e-3), "objective vs re-simulation (trapezoid on 2 ms nodes)"
     assert ok, "re-simulated optimum must respect stroke, command and the 0.1 1/s stability margin"
-    assert trace_size(np.array(Model("pitch_active").linearise(p)[0])) == pytest.approx(TRACE_RATIO, rel=1e-4), \
+    assert trace_size(np.array(Model("pitch_active").linearise(p).A)) == pytest.approx(TRACE_RATIO, rel=1e-4), \
         "the Lyapunov size bound is the active stability constraint"
     assert lam.real.max() == pytest.approx(r.constraints["max_real_eigenvalue_1_s"], abs=1e-9)
     for g in ("nose", "main"):

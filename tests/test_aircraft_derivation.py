@@ -62,10 +62,13 @@ def test_full_model_derivation_and_export_take_under_30_s():
 
 
 def test_bundled_toml_records_the_runtime_defaults():
-    from sim.aircraft import FullParams, PitchParams
+    from sim import Model
 
-    for name, cls in (("pitch", PitchParams), ("full", FullParams)):
-        defaults = A.aircraft_description(A.bundled(name)).extra["aircraft"]["defaults"]
+    for name in ("pitch", "full"):
+        # the description carries every parameter's default (from the TOML); the runtime class is
+        # built from the generated module's PARAMETER_INFO
+        defaults = {q.name: q.default for q in A.aircraft_description(A.bundled(name)).parameters()}
+        cls = Model(name).params_class
         assert defaults == pytest.approx(cls().as_dict(), rel=1e-15), f"{name}.toml and {cls.__name__} disagree"
 
 

@@ -16,14 +16,16 @@ import numpy as np
 import pytest
 
 from sim import simulate
-from sim.aircraft import PitchParams, aircraft_equilibrium, aircraft_modes, linearise_aircraft
+from sim.aircraft import aircraft_equilibrium, aircraft_modes, linearise_aircraft
 from sim.cli import main
 from sim.errors import InputError, IntegrationError
-from sim.model import Model
-from sim.oleo import OleoParams
+from sim.model import Model, get_model
 from sim.oleo.equilibrium import linearise_at_equilibrium, static_equilibrium
 from sim.runway import Bump
-from sim.simulate import get_model
+from sim.simulate import initial_state
+
+PitchParams = Model("pitch").params_class
+OleoParams = Model("nonlinear").params_class
 
 NAME = "oleo_pitch_test"
 G = 9.81
@@ -106,12 +108,12 @@ def test_each_gear_reduces_to_the_quarter_gear(model, lam):
     m, _ = model
     eq = aircraft_equilibrium(m, lift_ratio=lam)
     for g in XG:
-        q = static_equilibrium(quarter_params(g, lam))
+        q = static_equilibrium("nonlinear", quarter_params(g, lam))
         assert abs(eq.stroke[g] - q.stroke) < 1e-6, f"{g}: stroke {eq.stroke[g]} vs quarter {q.stroke} m"
         assert abs(eq.tyre_deflection[g] - q.tyre_deflection) < 1e-6, g
         assert eq.strut_force[g] == pytest.approx(q.strut_force, rel=1e-9), g
     # scaled like the quarter strut, every gear sits at the quarter gear's stroke at 8800 kg
-    ref = static_equilibrium(OleoParams(lam=lam)).stroke
+    ref = static_equilibrium("nonlinear", OleoParams(lam=lam)).stroke
     assert eq.stroke["nose"] == pytest.approx(ref, abs=1e-9) and eq.stroke["main"] == pytest.approx(ref, abs=1e-9)
 
 
@@ -195,7 +197,7 @@ def _linear_pitch_params(lam):
     """PitchParams whose gears are the quarter linearisations (k1, c1, k2, c2) of the oleo gears."""
     over = {}
     for g in XG:
-        q = linearise_at_equilibrium(quarter_params(g, lam))
+        q = linearise_at_equilibrium("nonlinear", quarter_params(g, lam))
         over.update({f"k1_{g}": q.k1, f"c1_{g}": q.c1, f"k2_{g}": q.k2, f"c2_{g}": q.c2, f"m2_{g}": M2[g]})
     return PitchParams(m1=M1, x_cg=X_CG, xg_nose=XG["nose"], xg_main=XG["main"], **over), over
 
@@ -242,8 +244,9 @@ def test_simulate_starts_from_the_equilibrium_and_stays_at_rest(model):
     drift = np.max(np.abs(X - eq.x[:, None]))
     assert drift < 1e-8, f"|x(t) - x_eq| reached {drift:.2e} over 1 s on a flat runway"
     # the quarter models keep x0 = 0 (nonlinear: touchdown, as before)
-    assert not np.any(get_model("nonlinear").initial_state())
-    assert not np.any(get_model("pitch").initial_state())
+    for name in ("nonlinear", "pitch"):
+        q = get_model(name)
+        assert not np.any(initial_state(q, q.params())), name
 
 
 def test_cli_modes_for_the_user_oleo_model(model, capsys):
@@ -257,7 +260,8 @@ def test_cli_modes_for_the_user_oleo_model(model, capsys):
         assert d["natural_frequency_rad_s"] == pytest.approx(md.natural_frequency, rel=1e-12)
     e = data["equilibrium"]
     assert e["lift_ratio"] == 0.0 and e["max_residual"] < 1e-6
-    assert e["stroke_m"]["main"] == pytest.approx(static_equilibrium(quarter_params("main", 0.0)).stroke, abs=1e-9)
+    assert e["stroke_m"]["main"] == pytest.approx(static_equilibrium("nonlinear", quarter_params("main", 0.0)).stroke,
+                                                  abs=1e-9)
     assert main(["modes", "--dir", str(out), "--model", NAME, "--lift-ratio", "0.4", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["equilibrium"]["lift_ratio"] == 0.4
     assert main(["modes", "--dir", str(out), "--model", NAME, "--lift-ratio", "0.4", "--set", "lam=0.2"]) == 1

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 
 from ..errors import LandingGearError
@@ -42,6 +43,11 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print(f"landing-gear {args.command}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # the reader closed the pipe (``... --csv - | head -1``): stop quietly, and keep Python's
+        # final flush of stdout from raising again at exit
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
 
 
 if __name__ == "__main__":

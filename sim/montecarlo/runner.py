@@ -53,7 +53,7 @@ from .config import DEFAULT_CHUNK, MonteCarloConfig
 from .evaluate import _build_simulator, evaluate_chunk
 from .result import MonteCarloResult
 from .signals import check_batchable, ground_inputs, is_aircraft
-from .store import _format_rows, _json_clean, _prepare_out, _read_chunk, chunk_columns
+from .store import _format_rows, _json_clean, _prepare_out, _read_chunk, chunk_columns, chunk_text
 from .theory import frequency_domain_rms
 
 
@@ -217,7 +217,7 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
             out = Path(out)
             chunk_dir = _prepare_out(out, config, sim.digest)
             for c, s, e in cfg.chunks():
-                text = _read_chunk(chunk_dir / f"chunk_{c:06d}.csv", header, s, e)
+                text = _read_chunk(chunk_dir / f"chunk_{c:06d}.csv", header, s, e, cfg, P[s:e], param_idx)
                 if text is not None:
                     done[c] = text
         todo = [ch for ch in cfg.chunks() if ch[0] not in done]
@@ -225,7 +225,7 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
         def store(c, s, e, metrics):
             text = _format_rows(cfg, s, e, P[s:e], metrics, param_idx)
             if chunk_dir is not None:
-                write_text(chunk_dir / f"chunk_{c:06d}.csv", header + "\n" + text)
+                write_text(chunk_dir / f"chunk_{c:06d}.csv", chunk_text(header, text))
             done[c] = text
 
         from tqdm import tqdm

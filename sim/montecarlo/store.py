@@ -1,13 +1,22 @@
 """On-disk chunk store of a Monte Carlo run (layout in :mod:`sim.montecarlo.runner`): the output
 folder and its ``montecarlo.json`` manifest, chunk files written as round-trip exact CSV rows, and
-the check that lets a rerun reuse complete chunks."""
+the check that lets a rerun reuse complete chunks.
+
+Each chunk file ends with a trailer line ``# sha256 <hex>`` of the exact text before it.  On
+resume a chunk is reused only if the trailer matches, it has the expected header and rows, every
+row's sample index, runway seed and uncertain parameter values are the ones this run draws, and
+every metric cell is a number; otherwise a warning names the file and the chunk is recomputed —
+an edited or damaged chunk never reaches the summary.
+"""
 
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import json
 import math
+import warnings
 from pathlib import Path
 
 from ..atomic import write_text
@@ -31,30 +40,92 @@ def chunk_columns(config: MonteCarloConfig, metric_names) -> list[str]:
     return ["sample", "runway_seed", *config.uncertainty, *metric_names]
 
 
+class ChunkIntegrityWarning(UserWarning):
+    """A stored Monte Carlo chunk failed its integrity check and is recomputed."""
+
+
+TRAILER = "# sha256 "
+
+
+def _prefix(config, i: int, P_row, param_idx) -> list[str]:
+    return [str(i), str(sampling.runway_seed(config.seed, i)), *(repr(float(P_row[j])) for j in param_idx)]
+
+
 def _format_rows(config, start, stop, P, metrics, param_idx) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     for r, i in enumerate(range(start, stop)):
-        w.writerow([i, sampling.runway_seed(config.seed, i), *(repr(float(P[r, j])) for j in param_idx),
-                    *(repr(float(v)) for v in metrics[r])])
+        w.writerow([*_prefix(config, i, P[r], param_idx), *(repr(float(v)) for v in metrics[r])])
     return buf.getvalue()
 
 
-def _read_chunk(path: Path, header: str, start: int, stop: int) -> str | None:
-    """The chunk's data lines if the file is complete and consistent, else None."""
+def chunk_text(header: str, rows: str) -> str:
+    """The text of a chunk file: header, rows, and the sha256 trailer of the two."""
+    body = header + "\n" + rows
+    return body + TRAILER + hashlib.sha256(body.encode()).hexdigest() + "\n"
+
+
+def _chunk_problem(text: str, header: str, config, start: int, stop: int, P, param_idx) -> str | None:
+    """Why the chunk text cannot be reused (None if it can)."""
+    body, sep, trailer = text.rpartition(TRAILER)
+    if not sep or trailer.strip() != hashlib.sha256(body.encode()).hexdigest():
+        return "its sha256 trailer is missing or does not match its content"
+    lines = body.splitlines()
+    if not lines or lines[0] != header:
+        return "its header differs from this run's columns"
+    if len(lines) != 1 + stop - start:
+        return f"it has {len(lines) - 1} rows, expected {stop - start}"
+    n_prefix = 2 + len(param_idx)
+    for r, (i, line) in enumerate(zip(range(start, stop), lines[1:])):
+        cells = line.split(",")
+        if cells[:n_prefix] != _prefix(config, i, P[r], param_idx):
+            return f"row {r + 1} does not hold sample {i}'s index, runway seed and parameters"
+        if len(cells) != len(header.split(",")):
+            return f"row {r + 1} has {len(cells)} cells, expected {len(header.split(','))}"
+        for cell in cells[n_prefix:]:
+            try:
+                float(cell)
+            except ValueError:
+                return f"row {r + 1} has a non-numeric cell {cell!r}"
+    return None
+
+
+def _read_chunk(path: Path, header: str, start: int, stop: int, config=None, P=None, param_idx=()) -> str | None:
+    """The chunk's data lines if the file is complete and intact, else None (with a warning if it exists).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+    header : str
+        This run's CSV header.
+    start, stop : int
+        Sample range of the chunk.
+    config : MonteCarloConfig
+        The run (its seed gives each row's runway seed).
+    P : numpy.ndarray, shape (stop - start, n_par)
+        This run's parameter vectors of the chunk's samples.
+    param_idx : sequence of int
+        Columns of P that the table stores (the uncertain parameters).
+
+    Returns
+    -------
+    str or None
+    """
     try:
         text = path.read_text()
-    except OSError:
+    except FileNotFoundError:
         return None
-    lines = text.splitlines()
-    if not lines or lines[0] != header or len(lines) != 1 + stop - start:
+    except (OSError, UnicodeDecodeError) as exc:
+        warnings.warn(f"Monte Carlo chunk {path} is unreadable ({exc}); recomputing it", ChunkIntegrityWarning,
+                      stacklevel=3)
         return None
-    try:
-        if [int(line.split(",", 1)[0]) for line in lines[1:]] != list(range(start, stop)):
-            return None
-    except ValueError:
+    problem = _chunk_problem(text, header, config, start, stop, P, param_idx)
+    if problem is not None:
+        warnings.warn(f"Monte Carlo chunk {path} failed its integrity check ({problem}); recomputing it",
+                      ChunkIntegrityWarning, stacklevel=3)
         return None
-    return "\n".join(lines[1:]) + "\n"
+    body = text.rpartition(TRAILER)[0]
+    return "\n".join(body.splitlines()[1:]) + "\n"
 
 
 def _json_clean(obj):
