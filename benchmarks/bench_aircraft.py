@@ -13,9 +13,11 @@ import time
 
 import numpy as np
 
-from sim import simulate
-from sim.aircraft import FullParams, gear_delays, gear_runways
+from sim import Model, simulate
+from sim.aircraft import gear_delays, gear_runways
 from sim.runway import Bump
+
+FullParams = Model("full").params_class
 
 GEARS = ("nose", "left", "right")
 

@@ -23,7 +23,7 @@ import numpy as np
 
 from sim.montecarlo import monte_carlo
 from sim.montecarlo.evaluate import _build_simulator
-from sim.simulate import get_model
+from sim.model import get_model
 
 CASE = dict(t_end=10.0, dt=1e-3, t_skip=1.0, progress=False, theory=False)
 

@@ -117,7 +117,7 @@ def main(argv=None) -> int:
         os.environ["LANDING_GEAR_CACHE"] = cold_cache
         try:
             t0 = time.perf_counter()
-            r_cold = optimise_pid()
+            r_cold = optimise_pid("active")
             t_cold = time.perf_counter() - t0
         finally:
             if old is None:
@@ -126,9 +126,9 @@ def main(argv=None) -> int:
                 os.environ["LANDING_GEAR_CACHE"] = old
     print(f"optimise_pid cold (empty cache): {t_cold:.1f} s total, timings {r_cold.timings}, {r_cold.status}")
     t0 = time.perf_counter()
-    r = optimise_pid()
+    r = optimise_pid("active")
     t_ipopt = time.perf_counter() - t0
-    zn = ziegler_nichols(confirm=False)
+    zn = ziegler_nichols("active", confirm=False)
     scale = np.array([zn.kp, zn.ki, zn.kd])
     counter = [0]
     t0 = time.perf_counter()

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch
-# derivation-sha256: 82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821
+# derivation-sha256: 0148ef4e754affb673b96a0bf19e7ecc8c41c34e701f18ac1714cc76520b19f0
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6).
 
@@ -66,7 +66,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch'
 TITLE = 'Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6)'
-DERIVATION_SHA256 = '82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821'
+DERIVATION_SHA256 = '0148ef4e754affb673b96a0bf19e7ecc8c41c34e701f18ac1714cc76520b19f0'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')
@@ -142,7 +142,7 @@ PARAMETER_INFO = {
 ALIASES = ('pitch',)
 KIND = 'aircraft'
 TRAITS = ('aircraft',)
-EXTRA = {'aircraft': {'gears': [{'name': 'nose', 'strut': 'LinearStrut', 'x': 9.72, 'y': 0.0, 'controller': None}, {'name': 'main', 'strut': 'LinearStrut', 'x': 0.0, 'y': 0.0, 'controller': None}], 'stations': [{'name': 'cockpit', 'x': 11.5, 'y': 0.0}, {'name': 'cg', 'x': 1.08, 'y': 0.0}, {'name': 'aft_cabin', 'x': -6.0, 'y': 0.0}], 'coordinates': {'z1': 'm1', 'theta': 'I_pitch', 'z2_nose': 'm2_nose', 'z2_main': 'm2_main'}, 'reference_gear': 'main', 'roll': False, 'oleo': False}}
+EXTRA = {'aircraft': {'gears': [{'name': 'nose', 'strut': 'LinearStrut', 'x': 9.72, 'y': 0.0, 'controller': None}, {'name': 'main', 'strut': 'LinearStrut', 'x': 0.0, 'y': 0.0, 'controller': None}], 'stations': [{'name': 'cockpit', 'x': 11.5, 'y': 0.0}, {'name': 'cg', 'x': 1.08, 'y': 0.0}, {'name': 'aft_cabin', 'x': -6.0, 'y': 0.0}], 'coordinates': {'z1': 'm1', 'theta': 'I_pitch', 'z2_nose': 'm2_nose', 'z2_main': 'm2_main'}, 'reference_gear': 'main', 'roll': False, 'oleo': False}, 'limits': {'stroke_m': 0.4}}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {
     'force:strut_spring_nose': 'k_{1 nose} \\left(- \\theta \\left(- x_{cg} + xg_{nose}\\right) - z_{1} + z_{2 nose}\\right)',

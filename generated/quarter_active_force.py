@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force
-# derivation-sha256: 82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821
+# derivation-sha256: 0148ef4e754affb673b96a0bf19e7ecc8c41c34e701f18ac1714cc76520b19f0
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Linear quarter aircraft with a parallel force actuator, open loop (SPEC §3.2, §3.3 a).
 
@@ -46,7 +46,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force'
 TITLE = 'Linear quarter aircraft with a parallel force actuator, open loop (SPEC §3.2, §3.3 a)'
-DERIVATION_SHA256 = '82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821'
+DERIVATION_SHA256 = '0148ef4e754affb673b96a0bf19e7ecc8c41c34e701f18ac1714cc76520b19f0'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
@@ -95,7 +95,7 @@ PARAMETER_INFO = {
 ALIASES = ('active_force_open_loop',)
 KIND = 'quarter'
 TRAITS = ()
-EXTRA = {}
+EXTRA = {'limits': {'stroke_m': 0.4}}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {
     'force:strut_spring': 'k_{1} \\left(- z_{1} + z_{2}\\right)',

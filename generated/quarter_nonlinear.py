@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_nonlinear
-# derivation-sha256: 82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821
+# derivation-sha256: 0148ef4e754affb673b96a0bf19e7ecc8c41c34e701f18ac1714cc76520b19f0
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift (SPEC §3.5).
 
@@ -84,7 +84,7 @@ import casadi as ca
 
 NAME = 'quarter_nonlinear'
 TITLE = 'Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift (SPEC §3.5)'
-DERIVATION_SHA256 = '82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821'
+DERIVATION_SHA256 = '0148ef4e754affb673b96a0bf19e7ecc8c41c34e701f18ac1714cc76520b19f0'
 LINEAR = False
 INTEGRATOR = 'cvodes'
 COORDINATES = ('z1', 'z2')

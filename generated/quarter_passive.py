@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_passive
-# derivation-sha256: 82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821
+# derivation-sha256: 0148ef4e754affb673b96a0bf19e7ecc8c41c34e701f18ac1714cc76520b19f0
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3).
 
@@ -41,7 +41,7 @@ import casadi as ca
 
 NAME = 'quarter_passive'
 TITLE = 'Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3)'
-DERIVATION_SHA256 = '82b6e67adb4c1270060b12e80253c7b9496294957799cf7a9e288ecfd8f55821'
+DERIVATION_SHA256 = '0148ef4e754affb673b96a0bf19e7ecc8c41c34e701f18ac1714cc76520b19f0'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
@@ -83,7 +83,7 @@ PARAMETER_INFO = {
 ALIASES = ('passive',)
 KIND = 'quarter'
 TRAITS = ()
-EXTRA = {}
+EXTRA = {'limits': {'stroke_m': 0.4}}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {
     'force:strut_spring': 'k_{1} \\left(- z_{1} + z_{2}\\right)',

@@ -26,6 +26,10 @@ from .errors import InputError
 #: RK4 accuracy rule: steps per output interval so that h·|λ|max ≤ RK4_H_LAMBDA at the initial
 #: state; 0.05 keeps the free-response error below 1e-8 against the matrix exponential (tests).
 RK4_H_LAMBDA = 0.05
+#: largest fixed-step count per simulated second a run may need before it is refused (10 s of a
+#: 4-state model at this rate is 1e7 steps, about a minute interpreted): a stiffer parameter set
+#: belongs to the adaptive BDF integrator
+MAX_RK4_STEPS_PER_S = 1e6
 
 
 def input_function(model, runways: dict, constants: dict) -> ca.Function:
@@ -74,8 +78,19 @@ def rk4_substeps(model, p, x0, dt: float) -> int:
     int
     """
     A, _ = model.jacobians(x0, np.zeros(len(model.input_names)), p)
-    lam = np.abs(np.linalg.eigvals(np.array(A)))
-    return max(1, math.ceil(dt * float(lam.max(initial=0.0)) / RK4_H_LAMBDA))
+    A = np.array(A)
+    if not np.all(np.isfinite(A)):
+        raise InputError(f"the linearisation of {model.alias!r} at the initial state is not finite; check the "
+                         "parameters (a zero mass or area?)")
+    lam = np.abs(np.linalg.eigvals(A))
+    fastest = float(lam.max(initial=0.0))
+    per_second = fastest / RK4_H_LAMBDA
+    if per_second > MAX_RK4_STEPS_PER_S:
+        raise InputError(f"these parameters make {model.alias!r} too stiff for the fixed-step RK4: its fastest mode "
+                         f"|λ| = {fastest:.4g} 1/s needs {per_second:.3g} steps per simulated second (h·|λ| ≤ "
+                         f"{RK4_H_LAMBDA:g}), more than the limit {MAX_RK4_STEPS_PER_S:.0e}; use method='cvodes' "
+                         "(--method cvodes), or check the parameters")
+    return max(1, math.ceil(dt * fastest / RK4_H_LAMBDA))
 
 
 @lru_cache(maxsize=64)

@@ -65,8 +65,15 @@ _RULES = {
 }
 
 
+#: largest magnitude of any parameter [SI] (the largest default is 1e8): beyond it the value is no
+#: physical gear (a 1e300 kg aircraft) and the arithmetic overflows
+MAX_MAGNITUDE = 1e15
+
+
 def _check(name: str, value, unit: str, rule: str) -> float:
     v = check_finite(name, value, unit)
+    if abs(v) > MAX_MAGNITUDE:
+        raise ParameterError(f"{name} must be a physical magnitude, |{name}| <= {MAX_MAGNITUDE:g} {unit}, got {v!r}")
     if not _RULES[rule](v):
         if rule == "0 <= x < 1":
             raise ParameterError(f"{name} must satisfy 0 <= {name} < 1, got {v!r}")

@@ -13,7 +13,9 @@ from .integrate import build_simulator, locate_cvodes_failure, rk4_substeps
 from .aircraft.equilibrium import aircraft_equilibrium
 from .model import Model, as_model
 from .params import ParameterGroup
+from .resources import check_memory
 from .result import SimulationResult
+from .validity import warn_outside_limits
 from .runway import Bump, RunwayInput
 
 
@@ -141,6 +143,10 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     prm = m.params(params, **overrides)
     p = m.parameter_vector(prm)
     n = grid_steps(t_end, dt)
+    # states, outputs and inputs on the grid, about three copies while the result is assembled
+    rows = len(m.state_names) + len(m.output_names) + len(m.input_names)
+    check_memory(3 * 8.0 * (n + 1) * rows, f"a {t_end:g} s run at dt = {dt:g} s ({n + 1} output points)",
+                 "shorten t_end or use a larger dt")
     runway = Bump() if runway is None else runway
     ground = [name for name in m.input_names if f"{name}_dot" in m.input_names]
     if isinstance(runway, RunwayInput):
@@ -188,8 +194,14 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
         raise IntegrationError(f"{method} integration of {m.alias!r} produced non-finite states at "
                                f"t = {tgrid[k]:.6g} s (last finite state: {state}); check the parameters "
                                "or use method='cvodes'")
+    bad = ~np.all(np.isfinite(Y), axis=0) if Y.size else np.zeros(0, bool)
+    if bad.any():
+        k = int(np.argmax(bad))
+        names = [o for o, row in zip(m.output_names, Y[:, k]) if not np.isfinite(row)]
+        raise IntegrationError(f"{method} run of {m.alias!r} produced non-finite outputs {names} at t = {tgrid[k]:.6g} s; "
+                               "check the parameters")
     starts = [b for r in runway.values() for b in r.breakpoints()]
-    return SimulationResult(
+    result = SimulationResult(
         model=m, params=prm, t=tgrid,
         states=dict(zip(m.state_names, X)),
         outputs=dict(zip(m.output_names, Y)),
@@ -200,3 +212,5 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
               "wall_time_s": wall, "compiled": isinstance(sim, CompiledFunction)},
         label=label,
     )
+    warn_outside_limits(result)
+    return result

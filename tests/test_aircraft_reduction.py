@@ -5,10 +5,13 @@ import math
 import numpy as np
 import pytest
 
-from sim import simulate
-from sim.aircraft import FullParams, PitchParams, gear_runways, static_gear_loads
+from sim import Model, simulate
+from sim.aircraft import gear_runways, static_gear_loads
 from sim.errors import ParameterError
 from sim.runway import Bump
+
+PitchParams = Model("pitch").params_class
+FullParams = Model("full").params_class
 
 QUARTER = dict(k1=324578.6, c1=37411.0, m2=260.0, k2=1.0e6, c2=3711.6)
 

@@ -9,10 +9,12 @@ import numpy as np
 import pytest
 
 from sim import Model, simulate
-from sim.aircraft import (FullParams, PitchParams, aircraft_modes, gear_loads, gear_runways, static_gear_loads,
-                          station_accelerations)
+from sim.aircraft import aircraft_modes, gear_loads, gear_runways, static_gear_loads, station_accelerations
 from sim.errors import InputError
 from sim.runway import Bump, RandomRunway
+
+PitchParams = Model("pitch").params_class
+FullParams = Model("full").params_class
 
 GEARS = ("nose", "left", "right")
 
@@ -74,7 +76,7 @@ def test_modes_are_classified_and_match_the_eigenvalues():
     names = [m.name for m in modes]
     assert {"heave", "pitch", "roll", "wheel hop (nose)"} <= set(names)
     assert len(modes) == 6 and sum(m.kind == "wheel hop" for m in modes) == 3, names
-    A, _ = Model("full").linearise()
+    A = Model("full").linearise().A
     lam = np.linalg.eigvals(A)
     for m in modes:
         if m.oscillatory:

@@ -1,5 +1,6 @@
 """sim/ never imports sympy or derive (SPEC §2), and refuses edited generated code."""
 
+import re
 import shutil
 import subprocess
 import sys
@@ -30,7 +31,10 @@ def test_hand_edited_module_is_refused_with_regenerate_hint(tmp_path):
     shutil.copytree(src, dst)
     path = dst / "quarter_passive.py"
     path.write_text(path.read_text().replace("k1 = _p[2]", "k1 = 2 * _p[2]"))
-    with pytest.raises(GeneratedCodeError, match="edited by hand or is stale.*landing-gear regenerate"):
+    # a folder other than the bundled generated/ is rebuilt with `landing-gear derive ... --out DIR`
+    with pytest.raises(GeneratedCodeError, match=r"quarter_passive.py does not match its manifest entry .*edited by "
+                                                 r"hand or is stale; derive the model again with `landing-gear "
+                                                 rf"derive FILE --out {re.escape(str(dst))}`"):
         verify_module("quarter_passive", dst)
 
 

@@ -12,7 +12,7 @@ from ..controllers import PID
 from ..description import ModelDescription, Output
 from ..elements import Damper, ForceActuator, Ground, Spring, Tyre as TyreElement
 from ..kinematics import Body, Kinematics, Point
-from ..oleo import AirSpring, EndStops, OneSidedTyre, OrificeDamper, StrutFriction, gravity, wing_lift
+from ..oleo import AirSpring, EndStops, OneSidedTyre, OrificeDamper, StrutFriction, gravity, s_max, wing_lift
 from ..symbols import Quantity, param
 from .definition import ActiveStrut, Aircraft, Gear, OleoStrut, ServoStrut
 from .validation import _FEEDBACK, G, _strut_units, reference_gear, static_gear_loads, validate
@@ -257,6 +257,8 @@ def aircraft_description(aircraft: Aircraft) -> ModelDescription:
         "roll": a.has_roll,
         "oleo": a.oleo,
     }}
+    if not a.oleo:  # small-motion gears: the runtime warns past the oleo strut's travel (s_max)
+        extra["limits"] = {"stroke_m": s_max.default}
     dof = len(coordinates)
     title = a.title or f"Aircraft {a.name}"
     return ModelDescription(

@@ -19,7 +19,7 @@ from ..controllers import PID
 from ..description import ModelDescription, Output
 from ..elements import ForceActuator
 from ..kinematics import Kinematics, Point
-from .quarter import BODY, WHEEL, Fa_max, c1, k1, m1, quarter_outputs, strut_and_tyre, tau_a
+from .quarter import SMALL_MOTION_LIMITS, BODY, WHEEL, Fa_max, c1, k1, m1, quarter_outputs, strut_and_tyre, tau_a
 
 _KIN = Kinematics((BODY, WHEEL))
 
@@ -52,7 +52,7 @@ def servo_pid() -> ModelDescription:
             Output("spool", "m", "spool displacement xv", lambda s: s["xv"]),
             Output("jack_extension", "m", "jack extension d", lambda s: s["d"]),
             *_pid_outputs(pid)),
-        extra={"actuator": "servo", "command_unit": "m", "limit": "xv_max"},
+        extra={"actuator": "servo", "command_unit": "m", "limit": "xv_max", "limits": SMALL_MOTION_LIMITS},
     )
 
 
@@ -71,5 +71,5 @@ def force_pid() -> ModelDescription:
         outputs=quarter_outputs(
             Output("actuator_force", "N", "delivered actuator force Fa", lambda s: s["Fa"]),
             *_pid_outputs(pid)),
-        extra={"actuator": "force", "command_unit": "N", "limit": "Fa_max"},
+        extra={"actuator": "force", "command_unit": "N", "limit": "Fa_max", "limits": SMALL_MOTION_LIMITS},
     )

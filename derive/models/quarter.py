@@ -5,6 +5,7 @@ from __future__ import annotations
 from ..description import ModelDescription, Output
 from ..elements import Damper, ForceActuator, Ground, Spring, Tyre
 from ..kinematics import Body, Point
+from ..oleo import s_max
 from ..symbols import param
 
 m1 = param("m1", "kg", "sprung mass (aircraft body share)", 8800.0, "seed: Table 3.1")
@@ -18,6 +19,10 @@ c2 = param("c2", "N*s/m", "tyre damping", 3711.6,
 tau_a = param("tau_a", "s", "force actuator lag time constant", 0.010, "assumed: fast electro-hydraulic force loop")
 Fa_max = param("Fa_max", "N", "force actuator saturation limit", 20e3,
                "assumed: about a quarter of the static gear load")
+
+#: validity limits of the small-motion models the runtime checks after a run: the stroke may not
+#: exceed the strut travel of the oleo strut (its s_max); the tyre must stay in contact
+SMALL_MOTION_LIMITS = {"stroke_m": s_max.default}
 
 BODY = Body("z1", m1, "sprung mass")
 WHEEL = Body("z2", m2, "unsprung mass")
@@ -74,6 +79,7 @@ def passive() -> ModelDescription:
         bodies=(BODY, WHEEL),
         elements=strut_and_tyre(),
         outputs=quarter_outputs(),
+        extra={"limits": SMALL_MOTION_LIMITS},
     )
 
 
@@ -88,4 +94,5 @@ def active_force() -> ModelDescription:
                                                    tau=tau_a, fmax=Fa_max, command="u", state="Fa")),
         outputs=quarter_outputs(Output("actuator_force", "N", "delivered actuator force Fa",
                                        lambda s: s["Fa"])),
+        extra={"limits": SMALL_MOTION_LIMITS},
     )

@@ -17,7 +17,7 @@ from ..errors import InputError, OptimisationError
 from ..model import Model, as_model, registry
 from ..runway import Bump, RunwayInput
 from ..traits import feedback_weights
-from .result import OptimisationResult, shooting_settings, solve_nlp
+from .result import OptimisationResult, check_options, shooting_settings, solve_nlp
 from .shooting import ShootingProblem
 from .stability import lyapunov_margin
 from .ziegler_nichols import ziegler_nichols
@@ -159,6 +159,8 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     OptimisationError
         IPOPT did not converge.
     """
+    check_options(stroke_limit=stroke_limit, stability_margin=stability_margin, max_iter=max_iter, tol=tol,
+                  t_end=t_end, h=h, block=block)
     t_call = time.perf_counter()
     m, base, runway, signal = aircraft_setup(model, params, runway, station, overrides)
     info = m.module.EXTRA["aircraft"]

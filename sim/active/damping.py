@@ -15,7 +15,7 @@ from ..errors import InputError, OptimisationError
 from ..model import as_model
 from ..runway import Bump, RunwayInput
 from .aircraft_pid import aircraft_setup
-from .result import OptimisationResult, shooting_settings, solve_nlp
+from .result import OptimisationResult, check_options, shooting_settings, solve_nlp
 from .shooting import ShootingProblem
 
 
@@ -87,6 +87,7 @@ def optimise_damping(model="passive", *, objective: str = "ise", optimise_k1: bo
         return optimise_pin(m, params, verbose=verbose, **given, **overrides)
     stroke_limit = 0.15 if stroke_limit is None else stroke_limit
     max_iter = 100 if max_iter is None else max_iter
+    check_options(stroke_limit=stroke_limit, max_iter=max_iter, tol=tol, t_end=t_end, h=h, block=block)
     t_call = time.perf_counter()
     quarter = m.kind == "quarter"
     if quarter:

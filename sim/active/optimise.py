@@ -39,7 +39,7 @@ from ..model import as_model
 from ..runway import Bump, RunwayInput
 from ..traits import FEEDBACK_WEIGHTS, closed_loop_eigenvalues, feedback_weights
 from .aircraft_pid import optimise_aircraft_pid
-from .result import OptimisationResult, shooting_settings, solve_nlp
+from .result import OptimisationResult, check_options, shooting_settings, solve_nlp
 from .shooting import OBJECTIVES, ROUTH_OMEGA0, ShootingProblem, charpoly, routh_first_column  # noqa: F401
 from .ziegler_nichols import pid_model, ziegler_nichols
 
@@ -109,6 +109,8 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
         If no start is given and the loop has no ZN tuning.
     """
     m = as_model(model)
+    check_options(stroke_limit=stroke_limit, stability_margin=stability_margin, max_iter=max_iter, tol=tol,
+                  t_end=t_end, h=h, block=block)
     runway = Bump(height=0.10) if runway is None else runway
     if m.kind == "aircraft":
         return optimise_aircraft_pid(m, feedback, objective=objective, runway=runway, t_end=t_end,

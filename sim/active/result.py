@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from ..errors import InputError, check_finite
 from ..nlpsol_cache import compiled_nlpsol
 from .shooting import ShootingProblem
 
@@ -91,6 +92,48 @@ class OptimisationResult:
                   "wall_time_s": self.wall_time_s, "start": self.start, "timings": self.timings,
                   "settings": self.settings})
         return d
+
+
+def check_options(*, stroke_limit=None, stability_margin=None, max_iter=None, tol=None, t_end=None, h=None,
+                  block=None) -> None:
+    """Refuse optimiser settings that make no sense (before any work starts).
+
+    Parameters
+    ----------
+    stroke_limit : float or dict of str to float, optional
+        Bound(s) on |stroke| [m], each finite and > 0.
+    stability_margin : float, optional
+        Decay-rate margin σ [1/s], finite and ≥ 0.
+    max_iter : int, optional
+        IPOPT iteration limit, a whole number ≥ 1.
+    tol : float, optional
+        IPOPT tolerance, in (0, 1).
+    t_end, h : float, optional
+        Run length and RK4 step [s], finite and > 0.
+    block : int, optional
+        RK4 steps per constraint node, a whole number ≥ 1.
+
+    Raises
+    ------
+    InputError
+        Naming the setting, its value and the rule.
+    """
+    limits = stroke_limit.items() if isinstance(stroke_limit, dict) else \
+        [] if stroke_limit is None else [("", stroke_limit)]
+    for gear, v in limits:
+        name = f"stroke_limit[{gear!r}]" if gear else "stroke_limit"
+        if not check_finite(name, v, "m") > 0:
+            raise InputError(f"{name} must be > 0 m (a bound on |stroke|), got {v!r}")
+    if stability_margin is not None and not check_finite("stability_margin", stability_margin, "1/s") >= 0:
+        raise InputError(f"stability_margin must be >= 0 1/s, got {stability_margin!r}")
+    for name, v in (("max_iter", max_iter), ("block", block)):
+        if v is not None and (isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1):
+            raise InputError(f"{name} must be a whole number >= 1, got {v!r}")
+    if tol is not None and not 0 < check_finite("tol", tol, "-") < 1:
+        raise InputError(f"tol must be in (0, 1), got {tol!r}")
+    for name, v in (("t_end", t_end), ("h", h)):
+        if v is not None and not check_finite(name, v, "s") > 0:
+            raise InputError(f"{name} must be > 0 s, got {v!r}")
 
 
 def solve_nlp(name, prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, peak, max_iter, tol, print_level,

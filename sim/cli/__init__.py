@@ -6,6 +6,7 @@ import argparse
 import importlib
 import os
 import sys
+import warnings
 
 from ..errors import LandingGearError
 from . import simulate_runway  # noqa: F401  (adds --runway-class/--seed/--profile to simulate)
@@ -35,6 +36,8 @@ def main(argv=None) -> int:
     """Console-script entry point; returns the exit status (0 ok, 1 failure, 2 usage error)."""
     ap = build_parser()
     args = ap.parse_args(argv)
+    warnings.formatwarning = lambda message, category, *rest, **kw: (
+        f"landing-gear {args.command}: warning: {message}\n")
     try:
         return int(args.func(args) or 0)
     except LandingGearError as exc:

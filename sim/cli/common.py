@@ -78,14 +78,19 @@ def parse_overrides(items) -> dict[str, float]:
         On a malformed item or a non-numeric value.
     """
     out: dict[str, float] = {}
+    given: dict[str, str] = {}
     for item in items:
         name, sep, value = item.partition("=")
-        if not sep or not name.strip():
+        name = name.strip()
+        if not sep or not name:
             raise ParameterError(f"--set expects NAME=VALUE, got {item!r}")
+        if name in given:
+            raise ParameterError(f"--set {name} is given twice ({given[name]} and {value.strip()}); give it once")
         try:
-            out[name.strip()] = float(value)
+            out[name] = float(value)
         except ValueError:
-            raise ParameterError(f"--set {name.strip()} needs a number in SI units, got {value!r}") from None
+            raise ParameterError(f"--set {name} needs a number in SI units, got {value!r}") from None
+        given[name] = value.strip()
     return out
 
 

@@ -8,6 +8,8 @@ from ..simulate import simulate
 from .common import (add_dir_option, add_json_option, add_set_option, parse_overrides, print_json,
                      print_table, resolve_model)
 
+#: the 1-cosine bump of the passive study: height [m], length [m], start [s]
+BUMP_DEFAULTS = {"bump_height": 0.06, "bump_length": 44.0, "bump_start": 0.5}
 #: extra option groups added by other capabilities: callables (parser) -> None
 EXTENSIONS: list = []
 #: hooks that turn parsed args into simulate() keyword arguments: callables (args, kwargs) -> None
@@ -25,11 +27,11 @@ def register(sub) -> None:
                    help=f"model to simulate: {', '.join(model_aliases())}, or a model in --dir "
                         "(default: %(default)s)")
     add_dir_option(p)
-    p.add_argument("--bump-height", type=float, default=0.06, help="bump height h [m] (default: %(default)s)")
-    p.add_argument("--bump-length", type=float, default=44.0, help="bump length L [m] (default: %(default)s)")
+    p.add_argument("--bump-height", type=float, help=f"bump height h [m] (default: {BUMP_DEFAULTS['bump_height']})")
+    p.add_argument("--bump-length", type=float, help=f"bump length L [m] (default: {BUMP_DEFAULTS['bump_length']})")
     p.add_argument("--speed", type=float, default=55.0, help="ground speed V [m/s] (default: %(default)s)")
-    p.add_argument("--bump-start", type=float, default=0.5, help="time the tyre reaches the bump [s] "
-                   "(default: %(default)s)")
+    p.add_argument("--bump-start", type=float, help="time the tyre reaches the bump [s] "
+                   f"(default: {BUMP_DEFAULTS['bump_start']})")
     p.add_argument("--t-end", type=float, default=5.0, help="run length [s] (default: %(default)s)")
     p.add_argument("--dt", type=float, default=1e-3, help="output interval [s] (default: %(default)s)")
     p.add_argument("--method", choices=["rk4", "cvodes"], help="integrator (default: the model's own)")
@@ -44,7 +46,8 @@ def register(sub) -> None:
 
 def run(args) -> int:
     """Execute the subcommand."""
-    kwargs = {"runway": Bump(args.bump_height, args.bump_length, args.speed, args.bump_start),
+    bump = {k: BUMP_DEFAULTS[k] if getattr(args, k) is None else getattr(args, k) for k in BUMP_DEFAULTS}
+    kwargs = {"runway": Bump(bump["bump_height"], bump["bump_length"], args.speed, bump["bump_start"]),
               "t_end": args.t_end, "dt": args.dt, "method": args.method}
     resolve_model(args)  # an unknown model fails before the hooks look at it
     for hook in ARGUMENT_HOOKS:

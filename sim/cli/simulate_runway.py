@@ -27,6 +27,11 @@ def apply(args, kwargs) -> None:
         raise InputError("give either --runway-class or --profile, not both")
     if args.seed is not None and not args.runway_class:
         raise InputError("--seed selects a random runway realisation; it needs --runway-class")
+    bump = [f"--{k.replace('_', '-')}" for k in ("bump_height", "bump_length", "bump_start")
+            if getattr(args, k) is not None]
+    if bump and (args.runway_class or args.profile):
+        other = "--runway-class" if args.runway_class else "--profile"
+        raise InputError(f"{' '.join(bump)} and {other} both set the runway; give one of them")
     if args.runway_class:
         runway = RandomRunway(args.runway_class, args.speed, duration=args.t_end,
                               seed=0 if args.seed is None else args.seed)

@@ -45,6 +45,7 @@ import numpy as np
 
 from ..atomic import write_text
 from ..errors import InputError
+from ..resources import check_memory
 from ..runway.psd import roughness_gd_n0
 from . import sampling
 from ..simulate import grid_steps
@@ -181,6 +182,12 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
         raise InputError(f"speed must be > 0 m/s and finite, got {speed!r}")
     n_steps = grid_steps(t_end, dt)
     chunk_size = _check_count("chunk size", DEFAULT_CHUNK if chunk_size is None else chunk_size)
+    # parameter draws and the sample table, plus one chunk's runway inputs and signals on the grid
+    per_sample = 8.0 * (len(m.parameter_names) + 64)
+    per_chunk = 8.0 * min(chunk_size, samples) * (n_steps + 1) * 2 * (len(m.input_names) + 8)
+    check_memory(samples * per_sample + per_chunk,
+                 f"a Monte Carlo run of {samples} samples of {t_end:g} s at dt = {dt:g} s",
+                 "use fewer samples, a smaller chunk size, a shorter t_end or a larger dt")
     if scheduler is not None:
         backend = "dask"
     if backend not in ("local", "dask"):

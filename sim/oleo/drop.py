@@ -154,6 +154,8 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     """
     v0 = _sink_speed(sink_speed)
     m = oleo_model(model)
+    if lift_ratio is not None and "lam" in overrides:
+        raise InputError(f"give the lift ratio once: lift_ratio={lift_ratio!r} and lam={overrides['lam']!r} both set it")
     prm = m.params(params, **overrides)
     if lift_ratio is not None:
         prm = prm.replace(lam=lift_ratio)

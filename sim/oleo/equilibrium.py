@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from ..errors import IntegrationError
+from ..errors import InputError, IntegrationError
 from ..model import as_model
 from .drop import oleo_model
 
@@ -73,6 +73,8 @@ def static_equilibrium(model="nonlinear", params=None, *, lift_ratio: float | No
         If Newton does not converge to net forces below 1e-6 N.
     """
     m = oleo_model(model)
+    if lift_ratio is not None and "lam" in overrides:
+        raise InputError(f"give the lift ratio once: lift_ratio={lift_ratio!r} and lam={overrides['lam']!r} both set it")
     prm = m.params(params, **overrides)
     if lift_ratio is not None:
         prm = prm.replace(lam=lift_ratio)

@@ -7,6 +7,9 @@ import numbers
 
 from ..errors import InputError
 
+#: largest magnitude of a runway quantity [SI]: beyond it the numbers are no runway (1e300 m bumps)
+MAX_MAGNITUDE = 1e12
+
 
 def _real(what: str, name: str, value, unit: str) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
@@ -14,6 +17,9 @@ def _real(what: str, name: str, value, unit: str) -> float:
     v = float(value)
     if not math.isfinite(v):
         raise InputError(f"{what} {name} must be finite ({unit}), got {v!r}")
+    if abs(v) > MAX_MAGNITUDE:
+        raise InputError(f"{what} {name} must be a physical magnitude, |{name}| <= {MAX_MAGNITUDE:g} {unit}, "
+                         f"got {v!r}")
     return v
 
 

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from ..errors import InputError
+from . import _validate as v
 from .base import RunwayInput
 
 
@@ -43,11 +43,8 @@ class Bump(RunwayInput):
 
     def __post_init__(self):
         for name, unit in (("height", "m"), ("length", "m"), ("speed", "m/s")):
-            v = getattr(self, name)
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or not (0 < v < math.inf):
-                raise InputError(f"bump {name} must be > 0 {unit} and finite, got {v!r}")
-        if not isinstance(self.start, (int, float)) or not (0 <= self.start < math.inf):
-            raise InputError(f"bump start must be >= 0 s and finite, got {self.start!r}")
+            object.__setattr__(self, name, v.positive("bump", name, getattr(self, name), unit))
+        object.__setattr__(self, "start", v.nonnegative("bump", "start", self.start, "s"))
 
     @property
     def duration(self) -> float:

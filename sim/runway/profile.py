@@ -41,6 +41,11 @@ def _validate_arrays(distance, elevation, where):
         if bad.size:
             i = int(bad[0])
             raise ProfileError(f"{where(i)}: {name} must be finite ({unit}), got {float(arr[i])!r}")
+        bad = np.flatnonzero(np.abs(arr) > v.MAX_MAGNITUDE)
+        if bad.size:
+            i = int(bad[0])
+            raise ProfileError(f"{where(i)}: {name} must be a physical magnitude, |{name}| <= {v.MAX_MAGNITUDE:g} "
+                               f"{unit}, got {float(arr[i])!r}")
     steps = np.diff(distance)
     bad = np.flatnonzero(~(steps > 0))
     if bad.size:
@@ -58,13 +63,42 @@ def _detect_delimiter(line: str) -> str:
     return ","
 
 
+#: largest profile file [bytes] and row count read (larger inputs are refused, naming the limit)
+MAX_PROFILE_BYTES = 10 ** 9
+MAX_PROFILE_ROWS = 10 ** 7
+#: elevation/distance units a header may declare, in metres
+PROFILE_UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "km": 1e3}
+
+
+def _header_units(fields, name, lineno) -> list[float]:
+    """Scale to metres of each header column, from a unit in brackets (``elevation [mm]``)."""
+    scales = []
+    for f in fields:
+        unit = None
+        for open_, close in (("[", "]"), ("(", ")")):
+            if open_ in f and f.rstrip().endswith(close):
+                unit = f[f.rindex(open_) + 1:-1].strip()
+        if unit is None:
+            scales.append(1.0)
+        elif unit in PROFILE_UNITS:
+            scales.append(PROFILE_UNITS[unit])
+        else:
+            raise ProfileError(f"{name}, line {lineno}: unknown unit {unit!r} in header field {f!r}; expected one of "
+                               f"{', '.join(PROFILE_UNITS)} (values are converted to metres)")
+    return scales
+
+
 def read_profile_csv(path) -> tuple[np.ndarray, np.ndarray]:
     """Parse a (distance, elevation) CSV file safely.
+
+    A header line may declare units in brackets, ``distance [m], elevation [mm]``: values are
+    converted to metres (m, cm, mm, km; another unit is refused).
 
     Parameters
     ----------
     path : str or os.PathLike
-        CSV file, UTF-8 (a BOM is accepted).
+        CSV file, UTF-8 (a BOM is accepted), at most :data:`MAX_PROFILE_BYTES` bytes and
+        :data:`MAX_PROFILE_ROWS` rows.
 
     Returns
     -------
@@ -76,40 +110,58 @@ def read_profile_csv(path) -> tuple[np.ndarray, np.ndarray]:
     Raises
     ------
     ProfileError
-        Malformed content, with the file name and line number.
+        Malformed content, with the file name and line number; a file over the size limits.
     InputError
         The file cannot be read.
     """
     name = os.fspath(path)
     try:
-        fh = open(name, newline="", encoding="utf-8-sig")
+        fh = open(name, "rb")
     except OSError as exc:
         raise InputError(f"cannot read runway profile {name!r}: {exc.strerror or exc}") from None
-    dist, elev, lines = [], [], []
     with fh:
         try:
-            text = fh.read()
-        except UnicodeDecodeError as exc:
-            raise ProfileError(f"{name}: runway profile is not UTF-8 text ({exc.reason})") from None
+            data = fh.read(MAX_PROFILE_BYTES + 1)  # a device that never ends stops here
+        except OSError as exc:
+            raise InputError(f"cannot read runway profile {name!r}: {exc.strerror or exc}") from None
+    if len(data) > MAX_PROFILE_BYTES:
+        raise ProfileError(f"{name}: runway profile is larger than the limit of {MAX_PROFILE_BYTES:.0e} bytes")
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise ProfileError(f"{name}: runway profile is not UTF-8 text ({exc.reason})") from None
+    if "\0" in text:
+        raise ProfileError(f"{name}: runway profile is not text (it holds NUL bytes)")
     rows = text.splitlines()
+    if len(rows) > MAX_PROFILE_ROWS:
+        raise ProfileError(f"{name}: runway profile has {len(rows)} lines, more than the limit of "
+                           f"{MAX_PROFILE_ROWS:.0e} rows")
+    dist, elev, lines = [], [], []
+    scales = [1.0, 1.0]
     delim = None
-    seen_data = seen_any = False
+    seen_any = False
     for lineno, raw in enumerate(rows, start=1):
         line = raw.strip()
         if not line or line.startswith("#"):
             continue
         if delim is None:
             delim = _detect_delimiter(line)
-        fields = [f.strip() for f in next(csv.reader([line], delimiter=delim))]
+        parts = line.split(delim) if '"' not in line else next(csv.reader([line], delimiter=delim))
+        fields = [f.strip() for f in parts]
         first = not seen_any
         seen_any = True
-        values = []
-        for f in fields:
-            try:
-                values.append(float(f))
-            except ValueError:
-                values.append(None)
+        try:
+            values = [float(f) for f in fields]
+        except ValueError:
+            values = []
+            for f in fields:
+                try:
+                    values.append(float(f))
+                except ValueError:
+                    values.append(None)
         if first and fields and all(x is None for x in values):
+            if len(fields) == 2:
+                scales = _header_units(fields, name, lineno)
             continue  # header line
         if len(fields) != 2:
             raise ProfileError(
@@ -122,13 +174,11 @@ def read_profile_csv(path) -> tuple[np.ndarray, np.ndarray]:
         dist.append(values[0])
         elev.append(values[1])
         lines.append(lineno)
-        seen_data = True
-    if not seen_data or len(dist) < 2:
-        raise ProfileError(
-            f"{name}, line {len(rows)}: runway profile needs at least 2 data rows "
-            f"(distance m, elevation m), got {len(dist)} by the end of the file"
-        )
-    d, e = np.asarray(dist), np.asarray(elev)
+    if len(dist) < 2:
+        where = f"{name}: the file is empty" if not rows else f"{name}, line {len(rows)}"
+        raise ProfileError(f"{where}: runway profile needs at least 2 data rows (distance m, elevation m), got "
+                           f"{len(dist)} by the end of the file")
+    d, e = np.asarray(dist) * scales[0], np.asarray(elev) * scales[1]
     _validate_arrays(d, e, lambda i: f"{name}, line {lines[i]}")
     return d, e
 
