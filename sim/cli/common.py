@@ -20,6 +20,31 @@ def add_json_option(parser) -> None:
     parser.add_argument("--json", action="store_true", help="print a machine-readable JSON object")
 
 
+def help_models(select=None) -> str:
+    """The bundled model aliases for a help text, or why they cannot be listed.
+
+    Help and ``landing-gear regenerate`` must work while ``generated/`` is broken, so a manifest
+    that cannot be read gives a note instead of an error.
+
+    Parameters
+    ----------
+    select : callable, optional
+        ``select(entry) -> bool`` on registry entries (default: every model).
+
+    Returns
+    -------
+    str
+    """
+    from ..errors import GeneratedCodeError
+    from ..model import registry
+
+    try:
+        entries = registry().values()
+    except GeneratedCodeError:
+        return "(the bundled models cannot be listed: generated/ is unreadable; run `landing-gear regenerate`)"
+    return ", ".join(sorted({a for e in entries if select is None or select(e) for a in e.get("aliases", ())}))
+
+
 def add_dir_option(parser) -> None:
     """Add ``--dir DIR`` (a model folder written by ``landing-gear derive``)."""
     parser.add_argument("--dir", metavar="DIR", help="load --model from a folder written by `landing-gear derive` "

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from ..model import model_aliases
-from .common import add_json_option, add_set_option, parse_overrides, print_json, print_table
+from .common import (add_dir_option, add_json_option, add_set_option, help_models, parse_overrides, print_json,
+                     print_table, resolve_model)
 
 
 def _uncertainty(items) -> dict:
@@ -25,11 +25,12 @@ def register(sub) -> None:
                                    "per sample from --seed) with optional parameter uncertainty; print summary "
                                    "statistics with 95%% confidence intervals. With --out the run is chunked to "
                                    "disk and a rerun resumes the missing chunks.")
-    p.add_argument("--model", default="passive", choices=model_aliases(),
-                   help="model (default: %(default)s); 'nonlinear' runs sample by sample through CVODES from "
-                        "its static equilibrium (lift ratio lam = 0 unless --set lam=...), about 1 s of CPU per "
+    p.add_argument("--model", default="passive", metavar="MODEL",
+                   help=f"model: {help_models()}, or a model in --dir (default: %(default)s); 'nonlinear' runs "
+                        "sample by sample through CVODES from its static equilibrium (lift ratio lam = 0 unless --set lam=...), about 1 s of CPU per "
                         "simulated second; the aircraft models 'pitch', 'full' (and 'pitch_active') put every "
                         "gear on the sample's runway at its own position (delay (x_front - x_g)/speed)")
+    add_dir_option(p)
     p.add_argument("--tracks", choices=("same", "independent"),
                    help="aircraft models: left/right runway tracks, the same profile (default) or independent "
                         "seeded realisations per lateral gear position (seed + 0 nose/centreline, + 1 left, "
@@ -61,7 +62,7 @@ def run(args) -> int:
     """Execute the subcommand."""
     from ..montecarlo import monte_carlo
 
-    res = monte_carlo(args.model, samples=args.samples, seed=args.seed, runway_class=args.runway_class,
+    res = monte_carlo(resolve_model(args), samples=args.samples, seed=args.seed, runway_class=args.runway_class,
                       speed=args.speed, t_end=args.t_end, dt=args.dt, t_skip=args.t_skip,
                       uncertainty=_uncertainty(args.uncertain), chunk_size=args.chunk_size, out=args.out,
                       backend="dask" if (args.dask or args.scheduler) else "local", workers=args.workers,

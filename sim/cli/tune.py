@@ -7,16 +7,17 @@ from .common import add_json_option, print_json, print_table
 
 def register(sub) -> None:
     """Add the subcommand."""
-    from ..model import registry
     from ..traits import FEEDBACK_WEIGHTS
+    from .common import help_models
 
-    pid = [e["aliases"][0] for e in registry().values() if "pid" in e.get("traits", ()) and e["kind"] == "quarter"]
+    pid = help_models(lambda e: "pid" in e.get("traits", ()) and e["kind"] == "quarter")
     p = sub.add_parser("tune", help="Ziegler-Nichols tuning of the active gear's PID",
                        description="Ultimate gain/period of the linearised P-only loop, confirmed by simulation; "
                                    "P/PI/PID gains per seed Table 3.7.")
     p.add_argument("--feedback", default="body_displacement", choices=list(FEEDBACK_WEIGHTS))
-    p.add_argument("--model", default="active", choices=["active", *pid],
-                   help="quarter gear with a PID: active (= active_servo_pid, servo jack) or active_force_pid")
+    p.add_argument("--model", default="active", metavar="MODEL",
+                   help=f"a quarter gear with a PID: {pid} (active = active_servo_pid, the servo jack; default "
+                        "%(default)s)")
     p.add_argument("--no-confirm", action="store_true", help="skip the confirming simulations")
     add_json_option(p)
     p.set_defaults(func=run)
