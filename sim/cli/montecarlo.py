@@ -29,7 +29,8 @@ def register(sub) -> None:
                    help=f"model: {help_models()}, or a model in --dir (default: %(default)s); 'nonlinear' runs "
                         "sample by sample through CVODES from its static equilibrium (lift ratio lam = 0 unless "
                         "--set lam=...), about 1 s of CPU per simulated second; the aircraft models 'pitch', "
-                        "'full' (and 'pitch_active') put every gear on the sample's runway at its own position (delay (x_front - x_g)/speed)")
+                        "'full' (and 'pitch_active') put every gear on the sample's runway at its own position "
+                        "(delay (x_front - x_g)/speed)")
     add_dir_option(p)
     p.add_argument("--tracks", choices=("same", "independent"),
                    help="aircraft models: left/right runway tracks, the same profile (default) or independent "
