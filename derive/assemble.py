@@ -150,7 +150,8 @@ def assemble(desc: ModelDescription) -> DerivedModel:
         if all(sp.diff(e, v) == 0 for e in (*Kq, *Cq) for v in (*q, *qd)):
             Fq = (Q + Cq * qd + Kq * q).applyfunc(sp.expand)
             if all(not (Fq[j].free_symbols & set(q) | Fq[j].free_symbols & set(qd)) for j in range(len(coords))):
-                Mm, Cm, Km, Fm = M, Cq, Kq, Fq
+                # a series jack's rate d_dot in F is its state equation (as in xdot), not a free symbol
+                Mm, Cm, Km, Fm = M, Cq, Kq, Fq.applyfunc(close)
         A, B = xdot.jacobian(x), xdot.jacobian(u) if len(u) else sp.zeros(len(x), 0)
         linear = all(not (e.free_symbols & (set(x) | set(u))) for e in (*A, *B)) and \
             (xdot - A * x - B * u).applyfunc(sp.expand) == sp.zeros(len(x), 1)

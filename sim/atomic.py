@@ -25,7 +25,16 @@ STREAMS = {"-": "stdout", "/dev/stdout": "stdout", "/dev/stderr": "stderr"}
 
 
 def stream_name(path) -> str | None:
-    """``"stdout"`` or ``"stderr"`` if ``path`` names a standard stream, else None."""
+    """``"stdout"`` or ``"stderr"`` if ``path`` names a standard stream, else None.
+
+    Parameters
+    ----------
+    path : path-like
+
+    Returns
+    -------
+    str or None
+    """
     return STREAMS.get(os.fspath(path)) if isinstance(path, (str, os.PathLike)) else None
 
 

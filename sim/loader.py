@@ -93,6 +93,14 @@ def manifest() -> dict:
 def folder_manifest(directory) -> dict:
     """The parsed, checked ``manifest.json`` of a folder written by ``landing-gear derive``.
 
+    Parameters
+    ----------
+    directory : path-like
+
+    Returns
+    -------
+    dict
+
     Raises
     ------
     GeneratedCodeError

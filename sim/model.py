@@ -39,12 +39,31 @@ def registry(directory=None) -> dict[str, dict]:
 
 
 def model_aliases(directory=None) -> list[str]:
-    """Every alias of the registry's models, sorted (what ``--model`` accepts besides module names)."""
+    """Every alias of the registry's models, sorted (what ``--model`` accepts besides module names).
+
+    Parameters
+    ----------
+    directory : path-like, optional
+        A folder written by ``landing-gear derive`` (default: the bundled models).
+
+    Returns
+    -------
+    list of str
+    """
     return sorted({a for g, e in registry(directory).items() for a in (e.get("aliases") or [g])})
 
 
 def resolve(name: str, directory=None) -> str:
     """The generated model name of ``name`` (a model name or one of its aliases).
+
+    Parameters
+    ----------
+    name : str
+    directory : path-like, optional
+
+    Returns
+    -------
+    str
 
     Raises
     ------
@@ -64,12 +83,29 @@ def resolve(name: str, directory=None) -> str:
 
 @lru_cache(maxsize=None)
 def get_model(name: str) -> "Model":
-    """The (cached) bundled :class:`Model` for a name or alias."""
+    """The (cached) bundled :class:`Model` for a name or alias.
+
+    Parameters
+    ----------
+    name : str
+
+    Returns
+    -------
+    Model
+    """
     return Model(name)
 
 
 def as_model(model) -> "Model":
     """``model`` itself if it is a :class:`Model`, else the cached bundled model of that name.
+
+    Parameters
+    ----------
+    model : str or Model
+
+    Returns
+    -------
+    Model
 
     Raises
     ------

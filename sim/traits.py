@@ -249,6 +249,15 @@ TRAITS = {"oleo": OleoTraits, "servo": ServoTraits, "pid": PIDTraits, "aircraft"
 def trait_bases(module) -> tuple[type, ...]:
     """The mixin classes of a generated module's traits, in the order it lists them.
 
+    Parameters
+    ----------
+    module : module
+        Generated module with ``TRAITS``.
+
+    Returns
+    -------
+    tuple of type
+
     Raises
     ------
     GeneratedCodeError

@@ -45,11 +45,10 @@ Jacobians
     0.2 s for its 8 states, so no finite differences are needed; every other model, including the
     16-state active aircraft, carries its symbolic A and B.
 
-Known defect (xfail, strict)
-    ``build_mck()`` of the two series-jack models references the jack rate ``d_dot``
-    (``d_<gear>_dot``), which is not an argument of (x, u, p), so it raises NameError
-    (:data:`MCK_UNDEFINED_JACK_RATE`).  The reference F reads that rate as the derived xdot of the
-    jack extension (:func:`_closed`); generated code that defines it so passes.
+Series jacks
+    The reference F of the two series-jack models reads the jack rate ``d_dot`` (``d_<gear>_dot``)
+    as the derived xdot of the jack extension (:func:`_closed`), as the generated code does (it
+    once referenced the rate as an undefined name, which this test found).
 
 Cost (2 shared cores, ~40 s for the file): deriving the nonlinear oleo gear and the active pitch
 aircraft takes ~7 s each and lambdifying their expanded expressions another ~5-10 s; every model
@@ -82,11 +81,6 @@ AMPLITUDES = (1.0, 1.0, 1.0, 0.5, 0.5, 0.3, 0.3, 0.1, 0.1, 0.03, 0.01, 0.01)
 RTOL = 1e-12
 #: models whose cases are marked slow: none, the whole file takes ~40 s
 SLOW: set[str] = set()
-#: build_mck() of the series-jack models uses the jack rate ``d_dot`` (``d_<gear>_dot``), which is
-#: not an argument of (x, u, p): F is extracted from the generalised forces before the jack-rate
-#: substitution (derive/assemble.py), so calling build_mck() raises NameError
-MCK_UNDEFINED_JACK_RATE = {"quarter_active_servo_pid", "aircraft_pitch_active"}
-
 #: half-range of a state or input by unit (motions about rest)
 SCALE = {
     "m": 0.05,          # heave, wheel and runway displacements
@@ -166,13 +160,14 @@ def draw_parameters(runtime: sim.Model, rng: np.random.Generator) -> np.ndarray:
     base = runtime.params()
     extra = {"require_stable": 0.0} if "require_stable" in base.names() else {}  # any gains, stable or not
     for _ in range(1000):
-        values = {n: getattr(base, n) * rng.uniform(0.5, 1.5) for n in runtime.parameter_names}
+        values = {n: base.scalar(n) * rng.uniform(0.5, 1.5) for n in runtime.parameter_names}
         _fill_zero_defaults(values, rng)
         _pin_table(values, rng)
         if not _jacks_hold_static_load(values):
             continue
         try:
-            return runtime.parameter_vector(base.replace(**values, **extra))
+            drawn = type(base).from_vector(list(values), list(values.values()), base=base.replace(**extra))
+            return runtime.parameter_vector(drawn)
         except (ParameterError, InputError):
             continue                                           # inadmissible set: draw again
     raise RuntimeError(f"{runtime.name}: no admissible parameter set in 1000 draws")
@@ -420,9 +415,7 @@ def _params(extra_marks=None):
 
 
 MODEL_NAMES = _params()
-MCK_MODEL_NAMES = _params({n: [pytest.mark.xfail(strict=True, raises=NameError, reason=(
-    "build_mck() references the jack rate d_dot, which is not an argument of (x, u, p)"))]
-    for n in MCK_UNDEFINED_JACK_RATE})
+MCK_MODEL_NAMES = _params()
 
 
 # -- tests ------------------------------------------------------------------------------------

@@ -5,9 +5,9 @@ import math
 import pytest
 
 from sim import Bump, Model, simulate
+from sim.errors import InputError, IntegrationError, ParameterError, UnknownParameterError
 
 QuarterParams = Model("passive").params_class
-from sim.errors import InputError, IntegrationError, ParameterError, UnknownParameterError
 
 
 def test_defaults_are_the_spec_numbers():
@@ -45,9 +45,9 @@ def test_unknown_parameter_names_are_errors():
 
 
 @pytest.mark.parametrize("kwargs,match", [
-    ({"height": -0.06}, r"bump height must be > 0 m and finite, got -0.06"),
+    ({"height": -0.06}, r"bump height must be > 0 m, got -0.06"),
     ({"length": 0}, r"bump length must be > 0 m"),
-    ({"speed": float("nan")}, r"bump speed must be > 0 m/s"),
+    ({"speed": float("nan")}, r"bump speed must be finite \(m/s\), got nan"),
     ({"start": -1.0}, r"bump start must be >= 0 s"),
 ])
 def test_bad_bump_arguments(kwargs, match):

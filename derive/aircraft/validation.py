@@ -165,6 +165,10 @@ def _check_support(a: Aircraft) -> None:
         xs = [g.x for g in a.gears]
         fore = max(a.gears, key=lambda g: g.x)
         aft = min(a.gears, key=lambda g: g.x)
+        if fore.x == aft.x:
+            raise AircraftError(f"{a.name}: every gear ({', '.join(repr(g.name) for g in a.gears)}) is at x = "
+                                f"{fore.x:g} m; a pitch-plane model needs gears at two x positions with the CG "
+                                f"(x = {xc:g} m) strictly between them")
         if not (aft.x < xc < fore.x):
             raise AircraftError(f"{a.name}: CG x = {xc:g} m is outside the gear polygon: a pitch-plane model "
                                 f"needs it strictly between gear {aft.name!r} (x = {min(xs):g} m) and gear "

@@ -26,6 +26,14 @@ from .ziegler_nichols import ziegler_nichols
 def quarter_pid_model(actuator: str) -> Model:
     """The bundled quarter PID model whose actuator (``EXTRA["actuator"]``) is ``actuator``.
 
+    Parameters
+    ----------
+    actuator : {"servo", "force"}
+
+    Returns
+    -------
+    Model
+
     Raises
     ------
     InputError
@@ -79,6 +87,21 @@ def station_signal(params, station=None) -> dict:
 
 def aircraft_setup(model, params, runway, station, overrides=None):
     """(Model, parameters, per-gear runways, objective signal) of a small-motion aircraft model.
+
+    Parameters
+    ----------
+    model : str or Model
+    params : ParameterGroup or None
+    runway : RunwayInput or None
+        Default ``Bump(height=0.10)`` under the foremost gear.
+    station : str or (float, float) or None
+        See :func:`station_signal`.
+    overrides : dict, optional
+        Parameter overrides.
+
+    Returns
+    -------
+    (Model, ParameterGroup, dict, dict)
 
     Raises
     ------

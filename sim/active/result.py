@@ -138,9 +138,28 @@ def check_options(*, stroke_limit=None, stability_margin=None, max_iter=None, to
 
 def solve_nlp(name, prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, peak, max_iter, tol, print_level,
            jit=True, ipopt=None):
-    """Build (or load) the IPOPT solver and run it; returns x, status, success, iterations, timings.
+    """Build (or load) the IPOPT solver and run it.
 
-    ``ipopt``: further IPOPT options (names without the ``ipopt.`` prefix).
+    Parameters
+    ----------
+    name : str
+        Name of the compiled NLP library (cached by content hash).
+    prob : ShootingProblem
+    g_list, lbg, ubg : list
+        Constraint expressions and bounds.
+    x0, lbx, ubx : numpy.ndarray
+        Start and bounds of the decision variables.
+    peak : bool
+        Epigraph form of the peak objective (adds a variable τ ≥ |z1''|).
+    max_iter, tol, print_level : IPOPT options.
+    jit : bool
+        Compile to C.
+    ipopt : dict, optional
+        Further IPOPT options (names without the ``ipopt.`` prefix).
+
+    Returns
+    -------
+    x, status, success, iterations, timings
     """
     theta = prob.theta
     if peak:
@@ -168,5 +187,17 @@ def solve_nlp(name, prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, pe
 
 
 def shooting_settings(prob: ShootingProblem, block: int) -> dict:
+    """The discretisation of a shooting problem, for a result's ``settings``.
+
+    Parameters
+    ----------
+    prob : ShootingProblem
+    block : int
+        RK4 steps between constraint nodes.
+
+    Returns
+    -------
+    dict
+    """
     return {"integrator": "classical RK4, fixed step, single shooting", "step_s": prob.h,
             "constraint_node_interval_s": prob.h * block, "nodes": prob.n_nodes + 1, "t_end_s": prob.t_end}

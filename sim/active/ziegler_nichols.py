@@ -121,6 +121,14 @@ def _oscillatory_abscissa(params) -> tuple[float, complex]:
 def pid_model(model) -> Model:
     """``model`` as a :class:`~sim.model.Model`, checked to be a quarter gear with a PID block.
 
+    Parameters
+    ----------
+    model : str or Model
+
+    Returns
+    -------
+    Model
+
     Raises
     ------
     InputError

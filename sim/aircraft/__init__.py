@@ -15,6 +15,7 @@ _EXPORTS = {
     "aircraft_equilibrium": "equilibrium", "linearise_aircraft": "equilibrium",
     "AircraftMode": "modes", "aircraft_modes": "modes",
     "gear_loads": "response", "station_acceleration": "response", "station_accelerations": "response",
+    "aircraft_figures": "response",
     "GearRunways": "runway", "gear_delays": "runway", "gear_runways": "runway",
     "static_gear_loads": "static",
 }

@@ -66,3 +66,54 @@ def gear_loads(result, include_static: bool = True) -> dict[str, np.ndarray]:
     """
     static = static_gear_loads(result.params) if include_static else {}
     return {g: result.outputs[f"strut_force_{g}"] + static.get(g, 0.0) for g in type(result.params).gear_names()}
+
+
+def aircraft_figures(result) -> dict[str, float]:
+    """The aircraft's own figures of a run, units in the key names.
+
+    CG heave (displacement, acceleration), pitch (and roll) angle and angular acceleration
+    peaks and RMS; at every fuselage station the vertical acceleration's peak, RMS and ISO 2631-1
+    Wk-weighted RMS; per gear the peak total load (static + dynamic, for the small-motion models),
+    the peak dynamic load and the peak stroke.  RMS values are over the whole run.
+
+    Parameters
+    ----------
+    result : SimulationResult
+        A run of an aircraft model.
+
+    Returns
+    -------
+    dict of str to float
+        E.g. ``peak_cg_heave_m``, ``rms_pitch_acceleration_rad_s2``,
+        ``station_cockpit_weighted_rms_acceleration_m_s2``, ``gear_main_peak_total_load_n``.
+    """
+    from .. import metrics as M
+    from ..comfort import weighted_rms
+
+    t, s, o = result.t, result.states, result.outputs
+    z1 = s["z1"] - s["z1"][0]
+    out = {"peak_cg_heave_m": M.peak(z1), "rms_cg_heave_m": M.rms(t, z1),
+           "peak_cg_acceleration_m_s2": M.peak(o["body_acceleration"]),
+           "rms_cg_acceleration_m_s2": M.rms(t, o["body_acceleration"])}
+    for angle, acc in (("pitch", "pitch_acceleration"), ("roll", "roll_acceleration")):
+        coord = {"pitch": "theta", "roll": "phi"}[angle]
+        if coord in s:
+            a = s[coord] - s[coord][0]
+            out.update({f"peak_{angle}_rad": M.peak(a), f"rms_{angle}_rad": M.rms(t, a),
+                        f"peak_{angle}_acceleration_rad_s2": M.peak(o[acc]),
+                        f"rms_{angle}_acceleration_rad_s2": M.rms(t, o[acc])})
+    for name, a in station_accelerations(result).items():
+        out.update({f"station_{name}_peak_acceleration_m_s2": M.peak(a),
+                    f"station_{name}_rms_acceleration_m_s2": M.rms(t, a),
+                    f"station_{name}_weighted_rms_acceleration_m_s2": weighted_rms(t, a)})
+    oleo = result.model.oleo_aircraft
+    total = {g: result.outputs[f"strut_force_{g}"] for g in type(result.params).gear_names()} if oleo else \
+        gear_loads(result, include_static=True)
+    dynamic = gear_loads(result, include_static=False) if not oleo else \
+        {g: v - v[0] for g, v in total.items()}
+    for g in type(result.params).gear_names():
+        stroke = o[f"stroke_{g}"] - o[f"stroke_{g}"][0]
+        out.update({f"gear_{g}_peak_total_load_n": float(np.max(np.abs(total[g]))),
+                    f"gear_{g}_peak_dynamic_load_n": M.peak(dynamic[g]),
+                    f"gear_{g}_peak_stroke_m": M.peak(stroke)})
+    return out

@@ -137,11 +137,32 @@ def print_json(obj) -> None:
     sys.stdout.write("\n")
 
 
+def streamed_outputs(args) -> list[str]:
+    """The ``--csv``/``--plot`` options that write to standard output (``-`` or ``/dev/stdout``).
+
+    Raises
+    ------
+    InputError
+        Two outputs (or one and ``--json``) would share standard output.
+    """
+    from ..atomic import stream_name
+
+    on_stdout = [f"--{k}" for k in ("csv", "plot") if getattr(args, k, None) and stream_name(getattr(args, k)) == "stdout"]
+    if getattr(args, "json", False):
+        on_stdout.append("--json")
+    if len(on_stdout) > 1:
+        raise InputError(f"{' and '.join(on_stdout)} would both write to standard output; send one to a file")
+    return [o for o in on_stdout if o != "--json"]
+
+
 def print_table(rows, title: str = "") -> None:
     """Print ``(name, value, unit)`` rows aligned for a terminal."""
     if title:
         print(title)
     width = max((len(r[0]) for r in rows), default=0)
     for name, value, unit in rows:
-        v = "did not settle" if value is None else (f"{value:.6g}" if isinstance(value, float) else str(value))
+        if value is None:  # a time that never came: the settling time, or e.g. no bottoming / lift-off
+            v, unit = ("did not settle" if "settling" in name else "none"), ""
+        else:
+            v = f"{value:.6g}" if isinstance(value, float) else str(value)
         print(f"  {name:<{width}}  {v} {unit}".rstrip())

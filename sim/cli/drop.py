@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
+import sys
+
 from .common import (add_json_option, add_model_option, add_set_option, parse_overrides, print_json, print_table,
-                     resolve_model)
+                     resolve_model, streamed_outputs)
 
 UNITS = {"peak_strut_force_n": "N", "peak_tyre_force_n": "N", "load_factor": "", "max_stroke_m": "m",
          "strut_efficiency": "", "energy_balance_residual": "", "input_energy_j": "J", "bottomed_out": "",
@@ -31,6 +34,8 @@ def run(args) -> int:
     """Execute the subcommand."""
     from ..oleo.drop import drop_test
 
+    # the text report goes to stderr while a --csv/--plot stream holds stdout
+    report_to = sys.stderr if streamed_outputs(args) else sys.stdout
     r = drop_test(resolve_model(args), sink_speed=args.sink_speed, lift_ratio=args.lift_ratio, t_end=args.t_end,
                   **parse_overrides(args.overrides))
     if args.csv:
@@ -44,9 +49,10 @@ def run(args) -> int:
         print_json({"model": args.model, "metrics": figs, "energy": r.energy.final(),
                     "parameters": r.params.as_dict(), "info": r.info})
         return 0
-    print_table([(k, v, UNITS.get(k, "")) for k, v in figs.items()],
-                title=f"Drop test, v0 = {r.sink_speed:g} m/s, lambda = {r.params.lam:g}")
-    if r.bottomed_out:
-        print(f"  WARNING: the strut bottomed out (stroke > s_max = {r.params.s_max:g} m) at t = "
-              f"{r.bottoming_time:.4f} s")
+    with contextlib.redirect_stdout(report_to):
+        print_table([(k, v, UNITS.get(k, "")) for k, v in figs.items()],
+                    title=f"Drop test, v0 = {r.sink_speed:g} m/s, lambda = {r.params.lam:g}")
+        if r.bottomed_out:
+            print(f"  WARNING: the strut bottomed out (stroke > s_max = {r.params.s_max:g} m) at t = "
+                  f"{r.bottoming_time:.4f} s")
     return 0

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import contextlib
+import sys
+
 from ..runway import Bump
 from ..simulate import simulate
 from .common import (add_dir_option, add_json_option, add_set_option, help_models, parse_overrides, print_json,
-                     print_table, resolve_model)
+                     print_table, resolve_model, streamed_outputs)
 
 #: the 1-cosine bump of the passive study: height [m], length [m], start [s]
 BUMP_DEFAULTS = {"bump_height": 0.06, "bump_length": 44.0, "bump_start": 0.5}
@@ -15,6 +18,9 @@ EXTENSIONS: list = []
 ARGUMENT_HOOKS: list = []
 #: hooks that add entries to the --json object: callables (result, out_dict) -> None
 OUTPUT_HOOKS: list = []
+#: hooks that return further sections for the text output: callables (result) -> [(title, rows)] where
+#: rows are (name, value, unit) triples
+TEXT_HOOKS: list = []
 
 
 def register(sub) -> None:
@@ -51,6 +57,8 @@ def run(args) -> int:
     resolve_model(args)  # an unknown model fails before the hooks look at it
     for hook in ARGUMENT_HOOKS:
         hook(args, kwargs)
+    # the text report goes to stderr while a --csv/--plot stream holds stdout
+    report_to = sys.stderr if streamed_outputs(args) else sys.stdout
     result = simulate(resolve_model(args), **kwargs, **parse_overrides(args.overrides))
     metrics = result.metrics().to_dict()
     if args.csv:
@@ -70,6 +78,11 @@ def run(args) -> int:
     units = {"body_mode_natural_frequency_rad_s": "rad/s", "body_mode_damping_ratio": "",
              "settling_time_s": "s", "peak_body_displacement_m": "m", "peak_body_acceleration_m_s2": "m/s^2",
              "peak_stroke_m": "m", "rms_body_acceleration_m_s2": "m/s^2"}
-    print_table([(k, v, units.get(k, "")) for k, v in metrics.items()],
-                title=f"{result.model.module.TITLE}\n{kwargs['runway'].label()}, {args.t_end:g} s run")
+    with contextlib.redirect_stdout(report_to):
+        print_table([(k, v, units.get(k, "")) for k, v in metrics.items()],
+                    title=f"{result.model.module.TITLE}\n{kwargs['runway'].label()}, {args.t_end:g} s run")
+        for hook in TEXT_HOOKS:
+            for title, rows in hook(result):
+                print()
+                print_table(rows, title=title)
     return 0

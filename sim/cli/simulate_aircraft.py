@@ -34,6 +34,34 @@ def apply(args, kwargs) -> None:
     kwargs["runway"] = gear_runways(params, kwargs["runway"], speed=args.speed, tracks=args.tracks or "same")
 
 
+def _figures(result) -> dict | None:
+    if result.model.kind != "aircraft":
+        return None
+    from ..aircraft.response import aircraft_figures
+
+    return aircraft_figures(result)
+
+
+def report(result, out: dict) -> None:
+    """Add the aircraft's own figures to the JSON object (key ``"aircraft"``); quarter runs unchanged."""
+    figures = _figures(result)
+    if figures is not None:
+        out["aircraft"] = figures
+
+
+def sections(result) -> list:
+    """The aircraft's figures as a text table (none for other models)."""
+    figures = _figures(result)
+    if figures is None:
+        return []
+    unit = {"_m": "m", "_m_s2": "m/s^2", "_rad": "rad", "_rad_s2": "rad/s^2", "_n": "N"}
+    rows = [(k, v, next((u for suffix, u in sorted(unit.items(), key=lambda kv: -len(kv[0])) if k.endswith(suffix)), ""))
+            for k, v in figures.items()]
+    return [("aircraft: CG, attitude, fuselage stations (ISO 2631 Wk-weighted RMS), gear loads and strokes", rows)]
+
+
 if add_options not in _simulate.EXTENSIONS:
     _simulate.EXTENSIONS.append(add_options)
     _simulate.ARGUMENT_HOOKS.append(apply)
+    _simulate.OUTPUT_HOOKS.append(report)
+    _simulate.TEXT_HOOKS.append(sections)

@@ -200,20 +200,20 @@ def sample_parameters(base, uncertainty: dict[str, Distribution], parameter_name
         A drawn value breaks its parameter's rule (names the sample and the value).
     """
     seed = _check_seed(seed)
-    nominal = base.as_dict()
     names = list(parameter_names)
+    nominal = dict(zip(names, base.vector(names)))  # scalar names, table entries one by one
     out = np.empty((len(indices), len(names)))
     for row, i in enumerate(indices):
-        values = dict(nominal)
+        prm = base
         if uncertainty:
             rng = np.random.default_rng(np.random.SeedSequence([seed, _PARAMETER_STREAM, int(i)]))
+            drawn = {}
             for name, dist in uncertainty.items():  # fixed (parameter) order: reproducible
                 z = rng.uniform(-1.0, 1.0) if dist.kind == "uniform" else rng.standard_normal()
-                values[name] = dist.draw(nominal[name], z)
+                drawn[name] = dist.draw(nominal[name], z)
             try:
-                prm = base.replace(**{n: values[n] for n in uncertainty})
+                prm = type(base).from_vector(list(drawn), list(drawn.values()), base=base)
             except ParameterError as exc:
                 raise ParameterError(f"sample {i} (seed {seed}): drawn parameters are invalid: {exc}") from None
-            values = prm.as_dict()
-        out[row] = [values[n] for n in names]
+        out[row] = prm.vector(names)
     return out

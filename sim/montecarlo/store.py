@@ -60,7 +60,18 @@ def _format_rows(config, start, stop, P, metrics, param_idx) -> str:
 
 
 def chunk_text(header: str, rows: str) -> str:
-    """The text of a chunk file: header, rows, and the sha256 trailer of the two."""
+    """The text of a chunk file: header, rows, and the sha256 trailer of the two.
+
+    Parameters
+    ----------
+    header : str
+    rows : str
+        Data lines, each ending in a newline.
+
+    Returns
+    -------
+    str
+    """
     body = header + "\n" + rows
     return body + TRAILER + hashlib.sha256(body.encode()).hexdigest() + "\n"
 

@@ -36,6 +36,14 @@ from .energy import DISSIPATION_STATES, EnergyBalance, energy_balance, gas_energ
 def oleo_model(model) -> Model:
     """``model`` as a :class:`~sim.model.Model`, checked to be a nonlinear oleo quarter gear.
 
+    Parameters
+    ----------
+    model : str or Model
+
+    Returns
+    -------
+    Model
+
     Raises
     ------
     InputError

@@ -172,7 +172,16 @@ def rk4_drop(m: Model, step: float, n_steps: int) -> ca.Function:
 
 
 def pin_knots(m: Model) -> int:
-    """Number of metering-pin table knots of model ``m`` (0 if it has no table)."""
+    """Number of metering-pin table knots of model ``m`` (0 if it has no table).
+
+    Parameters
+    ----------
+    m : Model
+
+    Returns
+    -------
+    int
+    """
     return sum(1 for n in m.parameter_names if n.startswith("pin_a"))
 
 
