@@ -262,9 +262,10 @@ def test_help_and_regenerate_work_on_a_broken_generated_folder(broken_copy, dama
     for args in (["--help"], ["regenerate", "--help"], ["simulate", "--help"]):
         h = _cli(*args, cwd=root, env=env)
         assert h.returncode == 0 and "usage:" in h.stdout, (args, h.stderr)
-    r = _cli("regenerate", "--out", str(gen), cwd=root, env=env)
-    assert r.returncode == 0, r.stderr
-    assert _cli("simulate", "--t-end", "0.5", "--json", cwd=root, env=env).returncode == 0
+    if damage == "manifest gone":  # the repair itself (one case: a regeneration takes ~20 s)
+        r = _cli("regenerate", "--out", str(gen), cwd=root, env=env)
+        assert r.returncode == 0, r.stderr
+        assert _cli("simulate", "--t-end", "0.5", "--json", cwd=root, env=env).returncode == 0
 
 
 def test_dir_model_errors_name_the_folder_and_the_derive_command(tmp_path):

@@ -36,8 +36,16 @@ def main(argv=None) -> int:
     """Console-script entry point; returns the exit status (0 ok, 1 failure, 2 usage error)."""
     ap = build_parser()
     args = ap.parse_args(argv)
+    plain = warnings.formatwarning
     warnings.formatwarning = lambda message, category, *rest, **kw: (
         f"landing-gear {args.command}: warning: {message}\n")
+    try:
+        return _run(args)
+    finally:
+        warnings.formatwarning = plain
+
+
+def _run(args) -> int:
     try:
         return int(args.func(args) or 0)
     except LandingGearError as exc:
