@@ -5,6 +5,12 @@ dominates a 5000-step simulation.  Here a Function's generated C code is compile
 system C compiler into a shared library cached under ``~/.cache/landing-gear`` (or
 ``$LANDING_GEAR_CACHE``) by the sha256 of the C source, as opty/pydy cache generated code, and
 evaluated with pointers straight into NumPy arrays.  Only dense inputs/outputs are supported.
+
+What is read back is checked: every library is recorded at build with the sha256 of its bytes in
+a sidecar ``<library>.sha256``, and a library whose bytes do not match (truncated, edited, or
+without its record) is rebuilt.  A cache folder that cannot be used (not a directory, not
+writable) makes the runtime fall back to CasADi's interpreter with a one-line
+:class:`CompileCacheWarning` (:func:`jit_available`).
 """
 
 from __future__ import annotations
@@ -15,6 +21,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import warnings
 from pathlib import Path
 
 import casadi as ca
@@ -28,6 +35,84 @@ _real_p = ctypes.POINTER(ctypes.c_double)
 def cache_dir() -> Path:
     """Folder of compiled libraries (``$LANDING_GEAR_CACHE`` or ``~/.cache/landing-gear``)."""
     return Path(os.environ.get("LANDING_GEAR_CACHE", Path.home() / ".cache" / "landing-gear"))
+
+
+class CompileCacheWarning(UserWarning):
+    """The compile cache cannot be used; runs fall back to CasADi's interpreter (slower)."""
+
+
+_WARNED: set = set()
+
+
+def cache_usable() -> tuple[bool, str]:
+    """Whether the cache folder can hold libraries: (ok, reason when not)."""
+    folder = cache_dir()
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        fd, probe = tempfile.mkstemp(dir=folder, prefix=".probe.")
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        return False, f"{exc.strerror or exc}"
+    return True, ""
+
+
+def jit_available() -> bool:
+    """True when runs can be compiled to C: a C compiler exists and the cache folder is usable.
+
+    An unusable cache folder gives one :class:`CompileCacheWarning` per folder and process.
+
+    Returns
+    -------
+    bool
+    """
+    if compiler() is None:
+        return False
+    ok, why = cache_usable()
+    if not ok and str(cache_dir()) not in _WARNED:
+        _WARNED.add(str(cache_dir()))
+        warnings.warn(f"the compile cache {cache_dir()} is unusable ({why}); running CasADi's interpreter instead "
+                      "(slower); set LANDING_GEAR_CACHE to a writable folder", CompileCacheWarning, stacklevel=3)
+    return ok
+
+
+def _digest_file(lib: Path) -> Path:
+    return lib.with_name(lib.name + ".sha256")
+
+
+def library_intact(lib: Path) -> bool:
+    """True if ``lib`` exists and its bytes match the sha256 recorded when it was built.
+
+    Parameters
+    ----------
+    lib : pathlib.Path
+
+    Returns
+    -------
+    bool
+    """
+    try:
+        recorded = _digest_file(lib).read_text().strip()
+        return hashlib.sha256(lib.read_bytes()).hexdigest() == recorded
+    except OSError:
+        return False
+
+
+def record_library(built: Path, lib: Path) -> None:
+    """Move a freshly built library into place with its sha256 record (both atomically).
+
+    Parameters
+    ----------
+    built : pathlib.Path
+        The compiler's output, in the cache folder.
+    lib : pathlib.Path
+        Its cache path.
+    """
+    digest = hashlib.sha256(built.read_bytes()).hexdigest()
+    tmp = built.with_name(built.name + ".sha256")
+    tmp.write_text(digest + "\n")
+    os.replace(built, lib)  # atomic: concurrent processes never load a partial library
+    os.replace(tmp, _digest_file(lib))
 
 
 def compiler() -> str | None:
@@ -65,7 +150,7 @@ class CompiledFunction:
             text = src.read_bytes()
         digest = hashlib.sha256(text).hexdigest()[:24]
         lib = cache_dir() / f"{name}_{digest}.so"
-        if not lib.is_file():
+        if not library_intact(lib):
             lib.parent.mkdir(parents=True, exist_ok=True)
             with tempfile.TemporaryDirectory(dir=lib.parent) as tmp:
                 c = Path(tmp) / "f.c"
@@ -75,7 +160,7 @@ class CompiledFunction:
                                      capture_output=True, text=True)
                 if res.returncode != 0:
                     raise LandingGearError(f"compiling {name} failed: {res.stderr[-2000:]}")
-                os.replace(out, lib)  # atomic: concurrent processes never load a partial library
+                record_library(out, lib)
         self._lib = ctypes.CDLL(str(lib))
         self._f = getattr(self._lib, name)
         self._f.restype = ctypes.c_int

@@ -20,7 +20,7 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
-from .compiled import CompiledFunction, compiler
+from .compiled import CompiledFunction, jit_available
 from .errors import InputError
 
 #: RK4 accuracy rule: steps per output interval so that h·|λ|max ≤ RK4_H_LAMBDA at the initial
@@ -124,7 +124,7 @@ def build_simulator(model, ufun_key, n_steps: int, dt: float, method: str, subst
         n_steps+1) in ``model.output_names`` order, ``U`` (nu, n_steps+1).
     """
     fun = symbolic_simulator(model, ufun_key, n_steps, dt, method, substeps, rtol, atol, max_step)
-    if jit and method == "rk4" and compiler() is not None:
+    if jit and method == "rk4" and jit_available():
         return CompiledFunction(fun)
     return lambda x0, p: [np.array(v) for v in fun(x0, p)]
 

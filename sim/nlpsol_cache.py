@@ -29,7 +29,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from .compiled import cache_dir, compiler
+from .compiled import cache_dir, compiler, jit_available, library_intact, record_library
 from .errors import LandingGearError
 
 #: C compiler flags of the NLP libraries (-O1: ~15 s to compile the default PID problem, 4 s to
@@ -75,7 +75,7 @@ def _compile(oracle: ca.Function, opts: dict, lib: Path, cc: str, flags) -> None
                              capture_output=True, text=True)
         if res.returncode != 0:
             raise LandingGearError(f"compiling the NLP library {lib.name} failed: {res.stderr[-2000:]}")
-        os.replace(out, lib)  # atomic: a concurrent process never loads a partial library
+        record_library(out, lib)
 
 
 def compiled_nlpsol(name: str, nlp: dict, opts: dict, *, compile: bool = True, flags=FLAGS,
@@ -113,12 +113,12 @@ def compiled_nlpsol(name: str, nlp: dict, opts: dict, *, compile: bool = True, f
     oracle = ca.Function("nlp", [nlp["x"], nlp["p"]], [nlp["f"], nlp["g"]], ["x", "p"], ["f", "g"],
                          {} if max_num_dir is None else {"max_num_dir": max_num_dir})
     cc = compiler()
-    if not compile or cc is None:
+    if not compile or cc is None or not jit_available():
         return ca.nlpsol(name, "ipopt", oracle, opts), {"cache": "off", "compile_s": 0.0, "library": ""}
     lib = library_path(oracle, name, flags, max_num_dir)
     t0 = time.perf_counter()
     state = "hit"
-    if not lib.is_file():
+    if not library_intact(lib):
         _compile(oracle, opts, lib, cc, flags)
         state = "miss"
     return (ca.nlpsol(name, "ipopt", str(lib), opts),

@@ -17,7 +17,7 @@ CasADi Function serves every realisation and parameter sample:
   :data:`~sim.montecarlo.signals.SIGNALS` that a quarter model has; for a multi-gear aircraft
   model :func:`~sim.montecarlo.signals.aircraft_signals`).
 
-Multi-gear aircraft models (SPEC §3.6) have one runway input pair ``y_<g>``, ``y_<g>_dot`` per
+Multi-gear aircraft models (docs/guide/aircraft.md) have one runway input pair ``y_<g>``, ``y_<g>_dot`` per
 gear; the runway argument is then a mapping ground-input name → profile (as built by
 :func:`sim.aircraft.runway.gear_runways`: the same realisation delayed by each gear's
 ``(x_front − x_g)/V``, or one realisation per track), each sampled on the same fine grid.
@@ -47,7 +47,7 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
-from ..compiled import CompiledFunction, compiler
+from ..compiled import CompiledFunction, jit_available
 from ..errors import InputError
 from ..runway import Delayed, RandomRunway, RunwayInput
 from .signals import check_batchable, ground_inputs, monitored_signals, signal_expressions
@@ -103,7 +103,7 @@ class BatchSimulator:
         self.metric_names = tuple([f"peak_{s[0]}_{s[3]}" for s in self.signals]
                                   + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
         self.function = _function if _function is not None else self._build()
-        self.jit = bool(jit) and compiler() is not None
+        self.jit = bool(jit) and jit_available()
         self._plans: dict = {}  # runway spline sampling plans (see _spline_on_grid)
         self._pool: queue.SimpleQueue = queue.SimpleQueue()  # compiled instances, one per concurrent call
         if self.jit:
