@@ -119,6 +119,36 @@ def as_model(model) -> "Model":
     return get_model(model)
 
 
+def require_model(model, accepts, what: str, hint: str = "") -> "Model":
+    """``model`` as a :class:`Model`, refused unless ``accepts(kind, traits)`` holds for it.
+
+    Parameters
+    ----------
+    model : str or Model
+    accepts : callable
+        ``accepts(kind: str, traits: tuple) -> bool``.
+    what : str
+        What the caller needs, for the message (``"an oleo-pneumatic quarter gear"``).
+    hint : str, optional
+        Appended to the message.
+
+    Returns
+    -------
+    Model
+
+    Raises
+    ------
+    InputError
+        The model is of another kind; the message lists the bundled models that would do.
+    """
+    m = as_model(model)
+    if not accepts(m.kind, m.traits):
+        ok = [e["aliases"][0] for e in registry().values() if accepts(e["kind"], tuple(e.get("traits", ())))]
+        raise InputError(f"model {m.alias!r} (kind {m.kind!r}) is not {what}; expected one of {', '.join(ok)}"
+                         + (f" {hint}" if hint else ""))
+    return m
+
+
 class Model:
     """A generated model: ``f(t, x, u, p)`` plus metadata (state, input, parameter order, units).
 

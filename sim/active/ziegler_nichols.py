@@ -1,4 +1,4 @@
-"""Ziegler–Nichols tuning of the active gear's PID (SPEC §3.4, seed Table 3.7).
+"""Ziegler–Nichols tuning of the active gear's PID (docs/theory/ziegler-nichols.md, seed Table 3.7).
 
 The ultimate gain Ku is the smallest proportional gain at which a complex pole pair of the
 P-only closed loop, linearised at rest (the generated symbolic Jacobian of the closed-loop
@@ -21,8 +21,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from ..errors import InputError, NoUltimateGainError
-from ..model import Model, as_model, registry
+from ..errors import NoUltimateGainError
+from ..model import Model, require_model
 from ..runway import Bump
 from ..traits import closed_loop_eigenvalues, feedback_weights
 
@@ -134,12 +134,8 @@ def pid_model(model) -> Model:
     InputError
         The model has no PID controller (the message lists the models that have one).
     """
-    m = as_model(model)
-    if "pid" not in m.traits or m.kind != "quarter":
-        pids = [e["aliases"][0] for e in registry().values() if "pid" in e.get("traits", ()) and e["kind"] == "quarter"]
-        raise InputError(f"model {m.alias!r} is not a quarter gear with a PID controller; expected one of "
-                         f"{', '.join(pids)} (aircraft: optimise_aircraft_pid)")
-    return m
+    return require_model(model, lambda kind, traits: kind == "quarter" and "pid" in traits,
+                         "a quarter gear with a PID controller", "(aircraft: optimise_aircraft_pid)")
 
 
 def _p_only(model, feedback, params):

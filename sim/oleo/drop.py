@@ -28,7 +28,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError, IntegrationError, check_finite
-from ..model import Model, as_model, registry
+from ..model import Model, as_model, require_model
 from .drop_result import DropResult
 from .energy import DISSIPATION_STATES, EnergyBalance, energy_balance, gas_energy  # noqa: F401  (re-exported)
 
@@ -49,12 +49,7 @@ def oleo_model(model) -> Model:
     InputError
         A model of another kind (the message lists the oleo models).
     """
-    m = as_model(model)
-    if m.kind != "oleo":
-        oleo = [e["aliases"][0] for e in registry().values() if e["kind"] == "oleo"]
-        raise InputError(f"model {m.alias!r} is not an oleo-pneumatic quarter gear (kind {m.kind!r}); "
-                         f"expected one of {', '.join(oleo)}")
-    return m
+    return require_model(model, lambda kind, traits: kind == "oleo", "an oleo-pneumatic quarter gear")
 
 
 def drop_initial_state(params, sink_speed: float) -> np.ndarray:
@@ -118,7 +113,7 @@ def evaluate_outputs(model, X: np.ndarray, p: np.ndarray) -> dict[str, np.ndarra
 def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_ratio: float | None = None,
               t_end: float = 1.5, dt: float = 1e-3, rtol: float = 1e-8, atol: float = 1e-10,
               max_step: float = 5e-4, **overrides) -> DropResult:
-    """Drop test of the nonlinear gear (SPEC §3.5).
+    """Drop test of the nonlinear gear (docs/theory/drop-test.md).
 
     Parameters
     ----------
