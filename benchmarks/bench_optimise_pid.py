@@ -1,7 +1,7 @@
 """Benchmark: optimise_pid() vs the peer approach (SciPy Nelder–Mead over solve_ivp).
 
 The peer approach is what a Python user would write without this package: the servo-jack PID
-closed loop as a NumPy right-hand side written here from SPEC §3.3/§3.4 (jack in series with the
+closed loop as a NumPy right-hand side written here from docs/theory/gear-models.md (jack in series with the
 strut, explicit valve flow from the quadratic the algebraic jack-pressure loop gives, spool lag
 and saturation, PID with 2 ms filtered derivative and clamping anti-windup), the objective
 ∫ z1''² dt over the 0.10 m bump for 10 s by ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-6,
@@ -26,7 +26,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import minimize
 
-# SPEC §3.1 / §3.3 / §3.4 defaults
+# defaults (docs: theory/gear-models, passive gear, actuators, PID controller)
 M1, M2, K1, C1, K2, C2 = 8800.0, 260.0, 324578.6, 37411.0, 1.0e6, 3711.6
 PS, PR, RHO, CD, W, XV_MAX, TAU_V, AJ, G = 20.7e6, 0.345e6, 850.0, 0.61, 1e-2, 2e-3, 5e-3, 8.2041e-3, 9.81
 TAU_F = 2e-3
@@ -36,7 +36,7 @@ MARGIN = 0.1      # 1/s: optimise_pid's default stability margin, Re λ ≤ −0
 
 
 def bump(t):
-    """SPEC §4 1-cosine bump y, y' [m, m/s]."""
+    """1-cosine bump y, y' [m, m/s] (docs/theory/runway.md)."""
     w = 2 * math.pi * V / L
     if T0 <= t <= T0 + L / V:
         return H / 2 * (1 - math.cos(w * (t - T0))), H / 2 * w * math.sin(w * (t - T0))
@@ -109,7 +109,7 @@ def main(argv=None) -> int:
     from sim.active.optimise import optimise_pid
     from sim.active.ziegler_nichols import ziegler_nichols
 
-    # cold: an empty compiled-library cache, as on a fresh CI machine (SPEC target: <= 30 s)
+    # cold: an empty compiled-library cache, as on a fresh CI machine (design target: <= 30 s)
     import tempfile
 
     with tempfile.TemporaryDirectory() as cold_cache:

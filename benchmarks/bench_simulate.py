@@ -2,8 +2,8 @@
 
 Run: ``python benchmarks/bench_simulate.py``.  Prints timings and ratios (not a test).
 
-1. One run (5 s, 1 ms grid, SPEC §4 bump) with ``sim.simulate`` (compiled RK4) against
-   ``scipy.integrate.solve_ivp`` (RK45 and DOP853, NumPy right-hand side written from SPEC §3.1)
+1. One run (5 s, 1 ms grid, the bump of docs/theory/runway.md) with ``sim.simulate`` (compiled RK4) against
+   ``scipy.integrate.solve_ivp`` (RK45 and DOP853, NumPy right-hand side written from docs/theory/gear-models.md)
    at *matched accuracy*: each SciPy method's rtol is tightened until its max state error against a
    very tight reference is no worse than ours.
 2. A batch of 10 000 parameter variants (k1, c1, m2 scattered ±20 %) through the Monte Carlo
@@ -21,7 +21,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests"))
-from conftest import SPEC_DEFAULTS, quarter_rhs  # noqa: E402
+from conftest import PASSIVE_DEFAULTS, quarter_rhs  # noqa: E402
 
 from sim import simulate  # noqa: E402
 from sim.runway import Bump  # noqa: E402
@@ -40,7 +40,7 @@ def best_of(fn, n=7):
 
 
 def main():
-    rhs = quarter_rhs(SPEC_DEFAULTS)
+    rhs = quarter_rhs(PASSIVE_DEFAULTS)
     ref = solve_ivp(rhs, (0, 5), [0, 0, 0, 0], t_eval=T, method="DOP853", rtol=1e-13, atol=1e-15, max_step=2e-3).y
     simulate()  # build + compile once (cached on disk afterwards)
     t_ours, r = best_of(lambda: simulate())

@@ -1,7 +1,7 @@
-"""The servo-hydraulic series jack (SPEC §3.3 b), with its algebraic loop solved symbolically.
+"""The servo-hydraulic series jack (docs/theory/gear-models.md, actuators), with its algebraic loop solved symbolically.
 
 A hydraulic jack of extension ``d`` sits in series with the linear strut, so the strut
-compression is ``s = z2 − z1 + d`` and the strut force ``Fs = k1 s + c1 s'`` (SPEC §3.3 b).  A
+compression is ``s = z2 − z1 + d`` and the strut force ``Fs = k1 s + c1 s'``.  A
 3-way servo valve with spool travel ``xv`` meters oil into the jack (xv ≥ 0, from the supply at
 ``Ps``) or out of it (xv < 0, to the reservoir at ``Pr``); the jack pressure is
 ``Pj = Pj0 + Fs/Aj`` with the static pressure ``Pj0 = m1 g / Aj``, and ``Aj d' = Q``.
@@ -129,7 +129,7 @@ def solve_flow() -> tuple[dict, dict]:
 
 @dataclass(frozen=True)
 class ServoJack(Element):
-    """Servo-valve-driven hydraulic jack in series with a linear strut (SPEC §3.3 b).
+    """Servo-valve-driven hydraulic jack in series with a linear strut (docs/theory/gear-models.md, actuators).
 
     The jack carries the strut force (it adds no loads of its own: the strut spring and damper,
     declared with ``series=<state>``, act through it).  States: spool ``xv`` [m] with

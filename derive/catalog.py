@@ -19,7 +19,7 @@ MODELS = {
     "quarter_nonlinear": nonlinear.nonlinear,
     "quarter_active_servo_pid": active.servo_pid,
     "quarter_active_force_pid": active.force_pid,
-    # multi-gear aircraft from the bundled TOML descriptions (SPEC §3.6; derive/models/aircraft/)
+    # multi-gear aircraft from the bundled TOML descriptions (docs/guide/aircraft.md; derive/models/aircraft/)
     "aircraft_pitch": _bundled_aircraft("pitch", "pitch"),
     "aircraft_full": _bundled_aircraft("full", "full"),
     "aircraft_pitch_active": _bundled_aircraft("pitch_active", "pitch_active"),

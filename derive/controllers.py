@@ -1,4 +1,4 @@
-"""Controller blocks composed symbolically with a plant (SPEC §3.4).
+"""Controller blocks composed symbolically with a plant (docs/theory/gear-models.md, PID controller).
 
 A block has ``states()``, ``parameters()``, ``inputs()`` and ``substitutions(kin)``; the
 assembler replaces the block's output input symbol (an actuator command, e.g. ``u``) by the
@@ -7,7 +7,7 @@ other model.
 
 PID (seed Eq. 3.12–3.18)
 ------------------------
-Measured signal, a *selection vector* over the four signals of SPEC §3.4 (parameters, so one
+Measured signal, a *selection vector* over the four feedback signals of the PID controller (parameters, so one
 generated module per actuator serves every feedback choice; exactly one weight is 1 in normal
 use, :mod:`sim.active` sets them by name)::
 
@@ -45,7 +45,7 @@ w_st = param("w_st", "-", "feedback selection weight: stroke z1 - z2", 0.0, _ONE
 w_sv = param("w_sv", "-", "feedback selection weight: stroke velocity z1' - z2'", 0.0, _ONE_SIGNAL,
              "finite")
 
-#: feedback signal name -> selection-weight parameter name (SPEC §3.4)
+#: feedback signal name -> selection-weight parameter name
 FEEDBACK_WEIGHTS = {"body_displacement": "w_bd", "body_velocity": "w_bv", "stroke": "w_st",
                     "stroke_velocity": "w_sv"}
 

@@ -196,7 +196,7 @@ class ForceActuator(Element):
     """Ideal force actuator in parallel with the strut, with a first-order lag and saturation.
 
     τa·dFa/dt = sat(u, ±Fa_max) − Fa; +Fa acts on ``top`` (the body), −Fa on ``bottom``
-    (SPEC §3.3 a).  The command ``u`` [N] is the input ``command``; a controller block replaces it.
+    (docs/theory/gear-models.md, actuators).  The command ``u`` [N] is the input ``command``; a controller block replaces it.
 
     Parameters
     ----------

@@ -1,8 +1,8 @@
-"""Nonlinear oleo-pneumatic strut, one-sided tyre and body loads (SPEC §3.5, seed Eq. 3.9–3.11).
+"""Nonlinear oleo-pneumatic strut, one-sided tyre and body loads (docs/theory/gear-models.md, seed Eq. 3.9–3.11).
 
 Every force law is an :class:`~derive.elements.Element` between a top point (the body) and a
 bottom point (the wheel, or the runway for the tyre), so the one free-body assembler derives the
-nonlinear quarter model like any other.  With the stroke ``s = z_bottom − z_top`` (SPEC: s = z2 − z1,
+nonlinear quarter model like any other.  With the stroke ``s = z_bottom − z_top`` (quarter model: s = z2 − z1,
 measured from full extension, s ≥ 0 compresses) the compressive force laws are
 
 =====================  =========================================================================
@@ -39,7 +39,7 @@ from .elements import Element
 from .kinematics import Kinematics, Point
 from .symbols import Quantity, param, sym, table
 
-#: number of metering-pin table knots in the generated nonlinear model (≥ 8, SPEC issue 4)
+#: number of metering-pin table knots in the generated nonlinear model (≥ 8, issue 4)
 PIN_KNOTS = 10
 
 

@@ -1,8 +1,8 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_full
-# derivation-sha256: 7890e57b6768a98541bc5cd56bab81c0b965ab271b98c48a36e7a9657f7d4a46
+# derivation-sha256: 155f7cc3a8c21fe6711982d2c9120eb4e6ce681e2fe52e405a50bc486ded2f2f
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
-"""Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels; SPEC §3.6).
+"""Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels).
 
 Derived by the free-body assembler in ``derive/`` from the description
 ``derive.catalog.MODELS['aircraft_full']``.  Every model function has the signature
@@ -88,8 +88,8 @@ Linear (xdot = A x + B u exactly): True.
 import casadi as ca
 
 NAME = 'aircraft_full'
-TITLE = 'Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels; SPEC §3.6)'
-DERIVATION_SHA256 = '7890e57b6768a98541bc5cd56bab81c0b965ab271b98c48a36e7a9657f7d4a46'
+TITLE = 'Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels)'
+DERIVATION_SHA256 = '155f7cc3a8c21fe6711982d2c9120eb4e6ce681e2fe52e405a50bc486ded2f2f'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'phi', 'z2_nose', 'z2_left', 'z2_right')

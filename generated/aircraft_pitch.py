@@ -1,8 +1,8 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch
-# derivation-sha256: 7890e57b6768a98541bc5cd56bab81c0b965ab271b98c48a36e7a9657f7d4a46
+# derivation-sha256: 155f7cc3a8c21fe6711982d2c9120eb4e6ce681e2fe52e405a50bc486ded2f2f
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
-"""Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6).
+"""Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels).
 
 Derived by the free-body assembler in ``derive/`` from the description
 ``derive.catalog.MODELS['aircraft_pitch']``.  Every model function has the signature
@@ -65,8 +65,8 @@ Linear (xdot = A x + B u exactly): True.
 import casadi as ca
 
 NAME = 'aircraft_pitch'
-TITLE = 'Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6)'
-DERIVATION_SHA256 = '7890e57b6768a98541bc5cd56bab81c0b965ab271b98c48a36e7a9657f7d4a46'
+TITLE = 'Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels)'
+DERIVATION_SHA256 = '155f7cc3a8c21fe6711982d2c9120eb4e6ce681e2fe52e405a50bc486ded2f2f'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')

@@ -1,8 +1,8 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch_active
-# derivation-sha256: 7890e57b6768a98541bc5cd56bab81c0b965ab271b98c48a36e7a9657f7d4a46
+# derivation-sha256: 155f7cc3a8c21fe6711982d2c9120eb4e6ce681e2fe52e405a50bc486ded2f2f
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
-"""Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6).
+"""Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels).
 
 Derived by the free-body assembler in ``derive/`` from the description
 ``derive.catalog.MODELS['aircraft_pitch_active']``.  Every model function has the signature
@@ -121,8 +121,8 @@ Linear (xdot = A x + B u exactly): False.
 import casadi as ca
 
 NAME = 'aircraft_pitch_active'
-TITLE = 'Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels; SPEC §3.6)'
-DERIVATION_SHA256 = '7890e57b6768a98541bc5cd56bab81c0b965ab271b98c48a36e7a9657f7d4a46'
+TITLE = 'Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels)'
+DERIVATION_SHA256 = '155f7cc3a8c21fe6711982d2c9120eb4e6ce681e2fe52e405a50bc486ded2f2f'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')

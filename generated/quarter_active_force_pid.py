@@ -1,8 +1,8 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force_pid
-# derivation-sha256: 7890e57b6768a98541bc5cd56bab81c0b965ab271b98c48a36e7a9657f7d4a46
+# derivation-sha256: 155f7cc3a8c21fe6711982d2c9120eb4e6ce681e2fe52e405a50bc486ded2f2f
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
-"""Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4).
+"""Linear quarter aircraft with a parallel force actuator and PID control.
 
 Derived by the free-body assembler in ``derive/`` from the description
 ``derive.catalog.MODELS['quarter_active_force_pid']``.  Every model function has the signature
@@ -58,8 +58,8 @@ Linear (xdot = A x + B u exactly): False.
 import casadi as ca
 
 NAME = 'quarter_active_force_pid'
-TITLE = 'Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4)'
-DERIVATION_SHA256 = '7890e57b6768a98541bc5cd56bab81c0b965ab271b98c48a36e7a9657f7d4a46'
+TITLE = 'Linear quarter aircraft with a parallel force actuator and PID control'
+DERIVATION_SHA256 = '155f7cc3a8c21fe6711982d2c9120eb4e6ce681e2fe52e405a50bc486ded2f2f'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')

@@ -1,8 +1,8 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_passive
-# derivation-sha256: 7890e57b6768a98541bc5cd56bab81c0b965ab271b98c48a36e7a9657f7d4a46
+# derivation-sha256: 155f7cc3a8c21fe6711982d2c9120eb4e6ce681e2fe52e405a50bc486ded2f2f
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
-"""Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3).
+"""Linear passive quarter aircraft (seed Eq. 3.1-3.3).
 
 Derived by the free-body assembler in ``derive/`` from the description
 ``derive.catalog.MODELS['quarter_passive']``.  Every model function has the signature
@@ -40,8 +40,8 @@ Linear (xdot = A x + B u exactly): True.
 import casadi as ca
 
 NAME = 'quarter_passive'
-TITLE = 'Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3)'
-DERIVATION_SHA256 = '7890e57b6768a98541bc5cd56bab81c0b965ab271b98c48a36e7a9657f7d4a46'
+TITLE = 'Linear passive quarter aircraft (seed Eq. 3.1-3.3)'
+DERIVATION_SHA256 = '155f7cc3a8c21fe6711982d2c9120eb4e6ce681e2fe52e405a50bc486ded2f2f'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')

@@ -1,4 +1,4 @@
-"""ISO 2631-1 frequency weighting Wk for vertical whole-body vibration (SPEC §5 ride comfort).
+"""ISO 2631-1 frequency weighting Wk for vertical whole-body vibration (docs/theory/metrics.md, ride comfort).
 
 The weighting is the product of the standard's band-limiting high-pass (f1 = 0.4 Hz) and
 low-pass (f2 = 100 Hz), both second-order Butterworth (Q = 1/√2), the acceleration–velocity

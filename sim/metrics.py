@@ -1,4 +1,4 @@
-"""Response metrics, exactly as defined in SPEC §5."""
+"""Response metrics, exactly as defined in docs/theory/metrics.md."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-SETTLING_BAND = 0.02  # settling band: 2 % of the peak body displacement (SPEC §5)
+SETTLING_BAND = 0.02  # settling band: 2 % of the peak body displacement (docs/theory/metrics.md)
 
 
 def peak(x) -> float:
@@ -74,7 +74,7 @@ def settling_time(t, z, t0: float) -> float | None:
 
 @dataclass(frozen=True)
 class Metrics:
-    """The SPEC §5 metrics of one run (units in the field names, as in ``--json``).
+    """The metrics (docs/theory/metrics.md) of one run (units in the field names, as in ``--json``).
 
     Attributes
     ----------
@@ -103,7 +103,7 @@ class Metrics:
 
 @dataclass(frozen=True)
 class ExtraMetrics:
-    """Further SPEC §5 quantities reported beside :class:`Metrics`.
+    """Further quantities of docs/theory/metrics.md reported beside :class:`Metrics`.
 
     Attributes
     ----------

@@ -37,7 +37,7 @@ class SimulationResult:
         If True, displacement metrics are measured from the initial state and modes are those
         of the linearisation there: used for models whose zero state is not a rest point (the
         nonlinear gear, started from its solved static equilibrium).  False for the
-        small-motion models, whose metrics are about the equilibrium x = 0 (SPEC §5).
+        small-motion models, whose metrics are about the equilibrium x = 0 (docs/theory/metrics.md).
     info : dict
         How it was computed: method, steps, tolerances, wall time.
     """
@@ -61,7 +61,7 @@ class SimulationResult:
         raise KeyError(f"no series {name!r}; have {', '.join([*self.states, *self.outputs, *self.inputs])}")
 
     def metrics(self) -> M.Metrics:
-        """The SPEC §5 metrics of this run.
+        """The metrics of this run (docs/theory/metrics.md).
 
         Returns
         -------
@@ -91,7 +91,7 @@ class SimulationResult:
         return self.model.modes(self.params, x0, u0)
 
     def extra_metrics(self) -> M.ExtraMetrics:
-        """Further SPEC §5 quantities: damped frequency, wheel mode, tyre deflection, ISO 2631 RMS.
+        """Further quantities of docs/theory/metrics.md: damped frequency, wheel mode, tyre deflection, ISO 2631 RMS.
 
         Returns
         -------

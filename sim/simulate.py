@@ -91,7 +91,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     model : str or Model
         ``"passive"`` (default), ``"active"``, or any generated model name.
     params : ParameterGroup, optional
-        Parameter set (default: the model's defaults, SPEC §3).
+        Parameter set (default: the model's defaults).
     runway : RunwayInput or dict, optional
         Profile under the tyre (default :class:`~sim.runway.Bump`: 0.06 m × 44 m at 55 m/s from
         0.5 s), or ground-input name → profile for multi-tyre models.
@@ -107,7 +107,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     method : {"rk4", "cvodes"}, optional
         Integration scheme; default is the model's declared scheme.
     rtol, atol : float
-        CVODES tolerances (SPEC §5: 1e-8, 1e-10).
+        CVODES tolerances (docs/theory/metrics.md: 1e-8, 1e-10).
     substeps : int, optional
         RK4 steps per output interval (default: chosen so that h·|λ|max ≤ 0.05 at x0).
     jit : bool

@@ -1,4 +1,4 @@
-"""`parametric_study()`: the seed's passive parametric analysis (seed §3.4, SPEC §6).
+"""`parametric_study()`: the seed's passive parametric analysis (seed §3.4, docs/guide/study.md).
 
 m2, k1 and c1 are each set to 50 %, 100 % and 200 % of their defaults (one at a time, the
 others at their defaults — nothing is recomputed), and each case is simulated over the 0.06 m

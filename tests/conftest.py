@@ -1,4 +1,4 @@
-"""Shared fixtures: SPEC §3.1 defaults and an independent SciPy reference of the quarter model."""
+"""Shared fixtures: the passive quarter defaults (docs/theory/gear-models.md) and an independent SciPy reference of the quarter model."""
 
 import matplotlib
 import numpy as np
@@ -6,12 +6,12 @@ import pytest
 
 matplotlib.use("Agg")
 
-#: SPEC §3.1 defaults, written out independently of sim.params
-SPEC_DEFAULTS = dict(m1=8800.0, m2=260.0, k1=324578.6, c1=37411.0, k2=1.0e6, c2=3711.6)
+#: passive quarter defaults (docs/theory/gear-models.md), written out independently of sim.params
+PASSIVE_DEFAULTS = dict(m1=8800.0, m2=260.0, k1=324578.6, c1=37411.0, k2=1.0e6, c2=3711.6)
 
 
 def bump(t, h=0.06, L=44.0, V=55.0, t0=0.5):
-    """SPEC §4 1-cosine bump and its rate, numpy."""
+    """1-cosine bump (docs/theory/runway.md) and its rate, numpy."""
     t = np.asarray(t, float)
     w = 2 * np.pi * V / L
     on = (t >= t0) & (t <= t0 + L / V)
@@ -19,7 +19,7 @@ def bump(t, h=0.06, L=44.0, V=55.0, t0=0.5):
 
 
 def quarter_rhs(p):
-    """SPEC §3.1 equations of motion, written directly from the text."""
+    """Equations of motion of docs/theory/gear-models.md (linear passive quarter gear), written directly from the text."""
     m1, m2, k1, c1, k2, c2 = (p[k] for k in ("m1", "m2", "k1", "c1", "k2", "c2"))
 
     def rhs(t, x):
@@ -33,7 +33,7 @@ def quarter_rhs(p):
 
 
 def spec_matrices(p):
-    """A (4x4) and the body-acceleration row from SPEC §3.1."""
+    """A (4x4) and the body-acceleration row from docs/theory/gear-models.md."""
     m1, m2, k1, c1, k2, c2 = (p[k] for k in ("m1", "m2", "k1", "c1", "k2", "c2"))
     M = np.diag([m1, m2])
     C = np.array([[c1, -c1], [-c1, c1 + c2]])
@@ -45,4 +45,4 @@ def spec_matrices(p):
 
 @pytest.fixture
 def spec_defaults():
-    return dict(SPEC_DEFAULTS)
+    return dict(PASSIVE_DEFAULTS)

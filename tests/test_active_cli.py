@@ -13,7 +13,7 @@ METRIC_KEYS = {"body_mode_natural_frequency_rad_s", "body_mode_damping_ratio", "
                "peak_body_displacement_m", "peak_body_acceleration_m_s2", "peak_stroke_m",
                "rms_body_acceleration_m_s2"}
 GAINS = dict(Kp=0.0028, Ki=0.0265, Kd=0.0057)   # near the optimised gains: the spool saturates
-PS = 20.7e6                                      # SPEC §3.3 supply pressure [Pa]
+PS = 20.7e6                                      # supply pressure [Pa] (docs: theory/gear-models, actuators)
 
 
 def _json(capsys, *args):
@@ -24,7 +24,7 @@ def _json(capsys, *args):
 def test_active_run_matches_api_and_reports_hydraulics(capsys):
     d = _json(capsys, "--model", "active", "--kp", "0.0028", "--ki", "0.0265", "--kd", "0.0057",
               "--bump-height", "0.1", "--t-end", "10")
-    assert set(d["metrics"]) == METRIC_KEYS, "the metrics key keeps exactly the seven SPEC §5 names"
+    assert set(d["metrics"]) == METRIC_KEYS, "the metrics key keeps exactly the seven names of docs/theory/metrics.md"
     r = simulate("active", runway=Bump(0.10), t_end=10.0, **GAINS)
     for k, v in r.metrics().to_dict().items():
         # settling time is None ("did not settle") for this lightly damped closed loop in 10 s

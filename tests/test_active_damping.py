@@ -13,7 +13,7 @@ from sim.model import as_model
 PASSIVE = Model("passive")
 QuarterParams = PASSIVE.params_class
 
-C1, K1 = 37411.0, 324578.6  # SPEC §3.1 defaults
+C1, K1 = 37411.0, 324578.6  # passive quarter defaults
 
 
 @pytest.fixture(scope="module", params=[False, True], ids=["c1", "c1+k1"])

@@ -12,7 +12,7 @@ from sim.active.ziegler_nichols import ziegler_nichols
 from sim.report import ReportContext
 from sim.report import active as active_section
 
-PS = 20.7e6  # SPEC §3.3 supply pressure [Pa]
+PS = 20.7e6  # supply pressure [Pa] (docs: theory/gear-models, actuators)
 
 
 @pytest.fixture(scope="module")
@@ -23,7 +23,7 @@ def report(tmp_path_factory):
 
 
 def _independent(r):
-    """Every table row computed here from the time series (SPEC §3.3, §5 definitions)."""
+    """Every table row computed here from the time series (docs/theory/gear-models.md and docs/theory/metrics.md definitions)."""
     z1, acc, q = r.states["z1"], r.outputs["body_acceleration"], r.outputs["jack_flow"]
     T = r.t[-1] - r.t[0]
     return {"peak_body_displacement_m": np.abs(z1).max(),

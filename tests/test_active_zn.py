@@ -1,4 +1,4 @@
-"""Ziegler–Nichols vs an independent eigen-analysis of hand-built SPEC §3.3 matrices."""
+"""Ziegler–Nichols vs an independent eigen-analysis of hand-built matrices of docs/theory/gear-models.md."""
 
 import math
 

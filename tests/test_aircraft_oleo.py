@@ -1,9 +1,9 @@
-"""Aircraft on oleo-pneumatic gears at run time (issue 7, SPEC §3.5/§3.6): static equilibrium,
+"""Aircraft on oleo-pneumatic gears at run time (issue 7, docs/guide/aircraft.md): static equilibrium,
 linearisation, modes, simulate() from rest and `landing-gear modes` for a user model.
 
 One user model is derived per module (through `landing-gear derive`, i.e. the child-process
 derivation of ``derive.user``): the bundled pitch aircraft with both struts replaced by oleo
-struts.  The struts are the SPEC §3.5 quarter strut scaled to the gear's static load share
+struts.  The struts are the quarter model's oleo strut scaled to the gear's static load share
 (areas and gas volume × load share / 8800 kg: nose × 1/4, lumped mains × 2), so each gear is the
 quarter gear's gas spring at the same pressure and stroke; the defaults of ``OleoStrut`` itself
 (sized for 8800 kg) would leave the nose on its top-out stop and bottom the mains, which is
@@ -29,7 +29,7 @@ OleoParams = Model("nonlinear").params_class
 
 NAME = "oleo_pitch_test"
 G = 9.81
-#: SPEC §3.5 strut table, written out independently of derive/ and sim/
+#: oleo strut table of docs/theory/gear-models.md, written out independently of derive/ and sim/
 QUARTER_STRUT = {"P0": 2.5e6, "Aa": 0.011310, "V0": 5.655e-3, "n": 1.1, "rho": 850.0, "Ah": 0.011310, "Cd": 0.6,
                  "Ao": 4.0e-4, "mu": 0.05, "v_eps": 0.01, "s_max": 0.40, "kstop": 1e8, "cstop": 1e5}
 #: load share of each gear relative to the 8800 kg quarter gear (pitch.toml: nose 2200 kg, mains 17 600 kg)

@@ -1,4 +1,4 @@
-"""Frequency-domain / covariance analysis of linear models under a random runway (SPEC §4, issue 5)."""
+"""Frequency-domain / covariance analysis of linear models under a random runway (docs/theory/runway.md, issue 5)."""
 
 import math
 
@@ -21,7 +21,7 @@ NAMES = ["body_acceleration", "body_displacement", "stroke", "tyre_load"]
 
 
 def quarter_model(m1=8800.0, m2=260.0, c1=37411.0, k1=324578.6, k2=1.0e6, c2=3711.6):
-    """Passive quarter aircraft of SPEC §3.1, x = [z1, z2, z1', z2'], u = [y, y']."""
+    """Passive quarter aircraft of docs/theory/gear-models.md, x = [z1, z2, z1', z2'], u = [y, y']."""
     A = np.array(
         [
             [0, 0, 1, 0],

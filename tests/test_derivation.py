@@ -1,4 +1,4 @@
-"""The derived M, C, K, F and state space equal SPEC §3.1/§3.2 exactly (symbolic identities)."""
+"""The derived M, C, K, F and state space equal docs/theory/gear-models.md exactly (symbolic identities)."""
 
 import sympy as sp
 

@@ -1,4 +1,4 @@
-"""Metering-pin optimisation (SPEC §6, issue 4): IPOPT over the RK4 drop test, CVODES check.
+"""Metering-pin optimisation (docs/guide/drop.md, issue 4): IPOPT over the RK4 drop test, CVODES check.
 
 The default optimisation runs in the default suite: its NLP functions are compiled to C and
 cached on disk (~10-15 s cold including compilation, ~5 s warm).
@@ -20,8 +20,8 @@ from test_drop_test import scipy_drop
 
 OleoParams = Model("nonlinear").params_class
 
-SPEC = OleoParams()
-S_LIMIT = 0.95 * 0.40  # SPEC §3.5 s_max = 0.40 m, issue 4: stroke <= 0.95 s_max
+DEFAULTS = OleoParams()
+S_LIMIT = 0.95 * 0.40  # default s_max = 0.40 m, issue 4: stroke <= 0.95 s_max
 
 
 @pytest.fixture(scope="module")
@@ -33,7 +33,7 @@ def test_optimised_pin_limits_stroke_and_raises_efficiency(pin):
     base, opt = pin.baseline, pin.optimised
     assert pin.status == "Solve_Succeeded", pin.status
     assert len(pin.areas) >= 8
-    rel = pin.areas / SPEC.Ao
+    rel = pin.areas / DEFAULTS.Ao
     assert np.all(rel >= 0.05 - 1e-9) and np.all(rel <= 3.0 + 1e-9), f"areas / Ao outside the bounds: {rel}"
     assert opt.max_stroke <= S_LIMIT, f"CVODES stroke {opt.max_stroke:.4f} m > 0.95 s_max"
     assert not opt.bottomed_out
@@ -49,7 +49,7 @@ def test_optimised_pin_limits_stroke_and_raises_efficiency(pin):
 
 
 def test_optimised_profile_is_smooth_and_single_humped(pin):
-    rel = pin.areas / SPEC.Ao
+    rel = pin.areas / DEFAULTS.Ao
     d2 = np.diff(rel, 2)
     assert np.max(np.abs(d2)) <= 0.25 + 1e-6, f"second differences {d2} exceed 0.25 Ao"
     # no wiggles: the slope of the profile changes sign at most once (rises, then falls)
@@ -59,9 +59,9 @@ def test_optimised_profile_is_smooth_and_single_humped(pin):
 
 
 def test_optimised_figures_match_independent_scipy_drop(pin):
-    """The optimised gear re-simulated by the SciPy implementation of SPEC §3.5 (pin table by np.interp)."""
+    """The optimised gear re-simulated by the SciPy implementation of docs/theory/drop-test.md (pin table by np.interp)."""
     opt = pin.optimised
-    ref = scipy_drop(SPEC, 3.05, table=(SPEC.pin_strokes, pin.areas))
+    ref = scipy_drop(DEFAULTS, 3.05, table=(DEFAULTS.pin_strokes, pin.areas))
     got = opt.figures()
     for k, v in ref.items():
         assert got[k] == pytest.approx(v, rel=1e-2), f"{k}: {got[k]} vs SciPy {v}"
@@ -71,7 +71,7 @@ def test_optimum_beats_every_constant_orifice_within_the_stroke_limit(pin):
     """The best constant orifice (scanned by CVODES) has a higher peak strut force than the pin."""
     peaks = {}
     for ratio in (0.8, 0.9, 1.0, 1.1, 1.2, 1.4):
-        r = drop_test(Ao=ratio * SPEC.Ao, t_end=0.5)
+        r = drop_test(Ao=ratio * DEFAULTS.Ao, t_end=0.5)
         if r.max_stroke <= S_LIMIT:
             peaks[ratio] = r.peak_strut_force
     assert peaks, "no constant orifice met the stroke limit"

@@ -9,8 +9,8 @@ from sim.oleo.pin import optimise_pin
 from sim.report import ReportContext, section_names
 from sim.report import drop as drop_report
 
-#: SPEC §3.1 linear defaults, written out independently of sim.params
-SPEC_K1, SPEC_C1 = 324578.6, 37411.0
+#: linear passive quarter defaults, written out independently of sim.params
+LINEAR_K1, LINEAR_C1 = 324578.6, 37411.0
 
 
 @pytest.fixture(scope="module")
@@ -63,7 +63,7 @@ def test_pin_numbers_equal_an_independent_optimise_pin(report):
 def test_equilibrium_and_linear_equivalents(report):
     ctx, md = report
     v = ctx.values["drop"]
-    assert v["linear_defaults"]["k1_n_m"] == SPEC_K1 and v["linear_defaults"]["c1_n_s_m"] == SPEC_C1
+    assert v["linear_defaults"]["k1_n_m"] == LINEAR_K1 and v["linear_defaults"]["c1_n_s_m"] == LINEAR_C1
     for lam in drop_report.EQUILIBRIUM_LIFT:
         L = linearise_at_equilibrium(lift_ratio=lam)
         e = v["equilibrium"][f"lambda_{lam:g}"]

@@ -1,4 +1,4 @@
-"""Drop test (SPEC §3.5): conservative case, energy balance, independent SciPy reference, CLI."""
+"""Drop test (docs/theory/drop-test.md): conservative case, energy balance, independent SciPy reference, CLI."""
 
 import json
 import subprocess
@@ -21,7 +21,7 @@ def default_drop():
 
 #: the conservative gear: orifice, friction, tyre damping and end-stop damping switched off
 CONSERVATIVE = dict(rho=0.0, mu=0.0, c2=0.0, cstop=0.0)
-M1, M2, G, K2, P0, AA = 8800.0, 260.0, 9.81, 1.0e6, 2.5e6, 0.011310  # SPEC §3.1 / §3.5 defaults
+M1, M2, G, K2, P0, AA = 8800.0, 260.0, 9.81, 1.0e6, 2.5e6, 0.011310  # defaults of docs/theory/gear-models.md
 
 
 def test_conservative_drop_keeps_total_energy():
@@ -95,7 +95,7 @@ def test_energy_balance_closes_with_everything_on(default_drop):
 
 
 def scipy_drop(p: OleoParams, v0: float, t_end=1.5, dt=1e-3, table=None):
-    """Independent implementation of SPEC §3.5, LSODA at tight tolerance.
+    """Independent implementation of docs/theory/drop-test.md, LSODA at tight tolerance.
 
     ``table = (strokes, net_areas)`` gives a metering-pin profile (linear between knots, constant
     outside); default the constant orifice ``p.Ao``.
@@ -135,7 +135,7 @@ def test_default_drop_matches_independent_scipy_implementation(default_drop):
     got = default_drop.figures()
     for k, v in ref.items():
         assert got[k] == pytest.approx(v, rel=1e-2), f"{k}: {got[k]} vs SciPy {v}"
-    # and the reference figures themselves (SPEC defaults): stroke below s_max, 1.3 < n_z < 1.6
+    # and the reference figures themselves (default parameters): stroke below s_max, 1.3 < n_z < 1.6
     assert 0.3 < ref["max_stroke_m"] < 0.4 and 1.3 < ref["load_factor"] < 1.6
 
 

@@ -1,7 +1,7 @@
-"""Monte Carlo on the multi-gear aircraft models (SPEC §3.6, issue 7).
+"""Monte Carlo on the multi-gear aircraft models (docs/guide/aircraft.md, issue 7).
 
 References: simulate() with the per-gear delayed runways of sim.aircraft.gear_runways (same RK4
-step) for single samples; a frequency-domain integral written here from the SPEC §3.6 equations
+step) for single samples; a frequency-domain integral written here from the equations of docs/guide/aircraft.md
 of motion (hand-assembled M, C, K, delayed cross-spectrum) for the mean RMS.
 """
 
@@ -79,7 +79,7 @@ def test_sample_equals_simulate_on_delayed_gear_runways(model, tracks, uncertain
 
 # ------------------------------------------------------------------------------ theory
 def _mck(prm):
-    """M, C, K and the tyre force vectors of the SPEC §3.6 aircraft, coordinates
+    """M, C, K and the tyre force vectors of the docs/guide/aircraft.md aircraft, coordinates
     [z1, theta, (phi), z2_g ...]; attachment z1 + (x_g - x_cg) theta - (y_g - y_cg) phi."""
     cls = type(prm)
     gears = cls.gear_names()

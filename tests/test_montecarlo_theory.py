@@ -33,7 +33,7 @@ def test_mc_vs_theory_long_run_tighter():
 
 
 def test_frequency_domain_value_against_direct_mck_integral():
-    """Independent reference: |H(jω)|² from the SPEC §3.1 M, C, K matrices times the ISO PSD,
+    """Independent reference: |H(jω)|² from the M, C, K matrices of docs/theory/gear-models.md times the ISO PSD,
     integrated by the trapezoidal rule on a dense log grid over the band 0.01..10 cycle/m."""
     m = Model("passive")
     prm = m.params()

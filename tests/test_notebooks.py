@@ -1,4 +1,4 @@
-"""The notebooks execute top to bottom without error, each within 2 minutes (SPEC §1, issue 6)."""
+"""The notebooks execute top to bottom without error, each within 2 minutes (docs/index.md, issue 6)."""
 
 import time
 from pathlib import Path

@@ -1,4 +1,4 @@
-"""Nonlinear oleo gear: force laws vs SPEC §3.5, parameter errors, equilibrium, linearisation."""
+"""Nonlinear oleo gear: force laws vs docs/theory/gear-models.md, parameter errors, equilibrium, linearisation."""
 
 import numpy as np
 import pytest

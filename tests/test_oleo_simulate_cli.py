@@ -9,13 +9,13 @@ import pytest
 from sim.cli import main
 from sim.oleo.equilibrium import taxi
 
-# SPEC §3.5 / §3.1 defaults, written out independently of the code
+# defaults of docs/theory/gear-models.md, written out independently of the code
 M1, M2, G, K2 = 8800.0, 260.0, 9.81, 1.0e6
 P0, AA, V0, N = 2.5e6, 0.011310, 5.655e-3, 1.1
 
 
 def spec_equilibrium(lam, y0=0.0):
-    """Static equilibrium from SPEC §3.5 by hand: gas force carries (1 − λ) m1 g, the tyre the rest."""
+    """Static equilibrium from docs/theory/gear-models.md by hand: gas force carries (1 − λ) m1 g, the tyre the rest."""
     w = (1 - lam) * M1 * G
     s = (V0 - V0 * (P0 * AA / w) ** (1 / N)) / AA  # Fair(s) = w
     d = (w + M2 * G) / K2
@@ -45,7 +45,7 @@ def test_default_run_starts_at_equilibrium_and_stays_there_until_the_bump(capsys
     assert st["equilibrium"]["max_residual_force_n"] < 1e-6
     assert out["parameters"]["lam"] == 0.0
     ts = read_csv(tmp_path / "run.csv")
-    before = ts["t"] < 0.5  # the SPEC §4 bump reaches the tyre at t0 = 0.5 s
+    before = ts["t"] < 0.5  # the default bump reaches the tyre at t0 = 0.5 s
     drift = np.max(np.abs(ts["z1"][before] - z1)) + np.max(np.abs(ts["z2"][before] - z2))
     assert drift < 1e-9, f"the gear moved {drift:.2e} m before the bump: not started at rest"
     assert np.max(np.abs(ts["z1"] - z1)) > 1e-3, "the bump must move the body"

@@ -1,4 +1,4 @@
-"""Parameter validation, overrides and the typed errors of SPEC §8 for the spine."""
+"""Parameter validation, overrides and the typed errors of docs/reliability.md for the spine."""
 
 import math
 
@@ -13,7 +13,7 @@ QuarterParams = Model("passive").params_class
 def test_defaults_are_the_spec_numbers():
     p = QuarterParams()
     assert p.as_dict() == {"m1": 8800.0, "m2": 260.0, "k1": 324578.6, "c1": 37411.0, "k2": 1.0e6, "c2": 3711.6}
-    # the reconstruction documented in SPEC §3.1 holds for the fixed numbers
+    # the reconstruction documented in docs/theory/gear-models.md holds for the fixed numbers
     assert math.isclose((p.c1 / (2 * 0.35)) ** 2 / p.m1, p.k1, rel_tol=1e-6)
     assert math.isclose(2 * 0.10 * math.sqrt((p.k1 + p.k2) * p.m2), p.c2, rel_tol=1e-4)
 

@@ -1,4 +1,4 @@
-"""sim/ never imports sympy or derive (SPEC §2), and refuses edited generated code."""
+"""sim/ never imports sympy or derive (docs/index.md), and refuses edited generated code."""
 
 import re
 import shutil

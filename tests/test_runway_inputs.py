@@ -1,4 +1,4 @@
-"""Deterministic runway inputs: repeated bumps, steps, ramps, superposition (SPEC §4, §8)."""
+"""Deterministic runway inputs: repeated bumps, steps, ramps, superposition (docs/theory/runway.md, docs/reliability.md)."""
 
 import math
 

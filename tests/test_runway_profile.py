@@ -1,4 +1,4 @@
-"""Measured runway profile from CSV: safe parsing, line-numbered errors, interpolant (SPEC §4, §8)."""
+"""Measured runway profile from CSV: safe parsing, line-numbered errors, interpolant (docs/theory/runway.md, docs/reliability.md)."""
 
 import casadi as ca
 import matplotlib

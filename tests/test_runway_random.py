@@ -1,4 +1,4 @@
-"""ISO 8608 random runway: reproducibility, PSD, spline/time mapping, validation (SPEC §4)."""
+"""ISO 8608 random runway: reproducibility, PSD, spline/time mapping, validation (docs/theory/runway.md)."""
 
 import casadi as ca
 import matplotlib

@@ -1,11 +1,11 @@
-"""simulate() against an independent SciPy implementation of SPEC §3.1/§4/§5, and expm."""
+"""simulate() against an independent SciPy implementation of docs/theory (gear models, runway, metrics), and expm."""
 
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
-from conftest import SPEC_DEFAULTS, bump, quarter_rhs, spec_matrices
+from conftest import PASSIVE_DEFAULTS, bump, quarter_rhs, spec_matrices
 from sim import Model, simulate
 
 QuarterParams = Model("passive").params_class
@@ -15,7 +15,7 @@ T = np.arange(0, 5.0 + DT / 2, DT)
 
 
 def reference_metrics(p):
-    """SPEC §5 metrics computed here from a tight solve_ivp run and SPEC §3.1 matrices."""
+    """Metrics (docs/theory/metrics.md) computed here from a tight solve_ivp run and the matrices of docs/theory/gear-models.md."""
     # integrate piecewise so the solver cannot step over the bump edges
     rhs = quarter_rhs(p)
     sol = solve_ivp(rhs, (0, 5.0), [0, 0, 0, 0], t_eval=T, method="DOP853", rtol=1e-11, atol=1e-13, max_step=5e-3)
@@ -39,12 +39,12 @@ def reference_metrics(p):
     }
 
 
-CASES = [("baseline", {})] + [(f"{n}x{f}", {n: f * SPEC_DEFAULTS[n]}) for n in ("m2", "k1", "c1") for f in (0.5, 2.0)]
+CASES = [("baseline", {})] + [(f"{n}x{f}", {n: f * PASSIVE_DEFAULTS[n]}) for n in ("m2", "k1", "c1") for f in (0.5, 2.0)]
 
 
 @pytest.mark.parametrize("name,change", CASES, ids=[c[0] for c in CASES])
 def test_metrics_match_scipy_reference(name, change):
-    p = {**SPEC_DEFAULTS, **change}
+    p = {**PASSIVE_DEFAULTS, **change}
     ref = reference_metrics(p)
     got = simulate("passive", QuarterParams(**p)).metrics().to_dict()
     assert set(got) == set(ref)
@@ -63,10 +63,10 @@ def test_metrics_match_scipy_reference(name, change):
 def test_free_response_matches_matrix_exponential(method, tol):
     """From z1 = 0.05 m at rest, no runway input: x(t) = expm(A t) x0 to 1e-8 (m, m/s).
 
-    The default RK4 meets it as is; CVODES at the SPEC §5 tolerances (1e-8/1e-10) reaches about
+    The default RK4 meets it as is; CVODES at the default tolerances (1e-8/1e-10) reaches about
     2e-8 here, so it is checked at 1e-10/1e-12.
     """
-    A = spec_matrices(SPEC_DEFAULTS)
+    A = spec_matrices(PASSIVE_DEFAULTS)
     x0 = np.array([0.05, 0.0, 0.0, 0.0])
     from sim.runway import Bump
 

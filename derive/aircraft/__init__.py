@@ -1,4 +1,4 @@
-"""Multi-gear aircraft as declarative descriptions (SPEC §2 design intent, §3.6).
+"""Multi-gear aircraft as declarative descriptions (design: docs/index.md; docs/guide/aircraft.md).
 
 An :class:`Aircraft` is a rigid body (mass, pitch inertia, optional roll inertia, centre of
 gravity) standing on :class:`Gear` s at (x, y) positions, each with its own strut
@@ -20,9 +20,10 @@ shift is a parameter change, not a regeneration.  Parameters are named per gear:
 ``c1_<g>`` (strut), ``m2_<g>`` (unsprung mass), ``k2_<g>``, ``c2_<g>`` (tyre); the body has
 ``m1``, ``I_pitch`` and ``I_roll``.  Ground inputs are ``y_<g>`` [m] and ``y_<g>_dot`` [m/s].
 
-Linear and active gears are small motions about static equilibrium with gravity omitted (as
-SPEC §3.1); oleo gears use absolute positions from touchdown with gravity and wing lift (as
-SPEC §3.5), so one aircraft's gears are either all small-motion or all oleo.
+Linear and active gears are small motions about static equilibrium with gravity omitted (as the
+linear quarter gear of docs/theory/gear-models.md); oleo gears use absolute positions from touchdown
+with gravity and wing lift (as the oleo-pneumatic quarter gear), so one aircraft's gears are either
+all small-motion or all oleo.
 
 Static gear loads (:func:`static_gear_loads`) follow from the force and moment balance; with
 more gears than balance equations the rigid body on the gears' series spring rates decides

@@ -44,7 +44,7 @@ def _gear_params(gear: Gear) -> dict[str, Quantity]:
     return out
 
 
-#: shared hydraulic supply of servo gears: defaults of the quarter model (SPEC §3.3)
+#: shared hydraulic supply of servo gears: defaults of the quarter model (docs: theory/gear-models, actuators)
 _HYDRAULIC_DEFAULTS = {"Ps": 20.7e6, "Pr": 0.345e6, "rho_oil": 850.0, "Cd_v": 0.61, "xv_max": 2e-3,
                        "tau_v": 5e-3, "g": G, "dp_eps": 1e3}
 
@@ -264,7 +264,7 @@ def aircraft_description(aircraft: Aircraft) -> ModelDescription:
     return ModelDescription(
         name=a.name,
         title=f"{title} ({dof} DOF: heave, pitch{', roll' if a.has_roll else ''}, "
-              f"{len(a.gears)} wheel{'s' if len(a.gears) > 1 else ''}; SPEC §3.6)",
+              f"{len(a.gears)} wheel{'s' if len(a.gears) > 1 else ''})",
         bodies=tuple(bodies),
         elements=tuple(elements),
         blocks=(_Geometry(tuple(geometry)), *pids.values()),

@@ -14,7 +14,7 @@ class AircraftError(ValueError):
 # -- description dataclasses ------------------------------------------------------------------
 @dataclass(frozen=True)
 class LinearStrut:
-    """Linear strut: spring k [N/m] and damper c [N·s/m] in parallel (SPEC §3.1)."""
+    """Linear strut: spring k [N/m] and damper c [N·s/m] in parallel (docs/theory/gear-models.md, linear passive quarter gear)."""
 
     k: float
     c: float
@@ -22,7 +22,7 @@ class LinearStrut:
 
 @dataclass(frozen=True)
 class ActiveStrut:
-    """Linear strut plus an ideal parallel force actuator (SPEC §3.3 a), open-loop command ``u_<g>`` [N].
+    """Linear strut plus an ideal parallel force actuator (docs: theory/gear-models, actuators), open-loop command ``u_<g>`` [N].
 
     Parameters
     ----------
@@ -42,13 +42,13 @@ class ActiveStrut:
 
 @dataclass(frozen=True)
 class ServoStrut:
-    """Linear strut in series with a servo-hydraulic jack (SPEC §3.3 b).
+    """Linear strut in series with a servo-hydraulic jack (docs/theory/gear-models.md, actuators).
 
     The spool command is the input ``u_<g>`` [m] unless the gear has a :class:`PIDControl`.
     The jack carries the gear's static load (its static pressure is ``ms_<g> g / Aj_<g>`` with
     ``ms_<g>`` the gear's share of the body mass from the moment balance); the hydraulic supply
     (``Ps``, ``Pr``, ``rho_oil``, ``Cd_v``, ``xv_max``, ``tau_v``, ``dp_eps``) is shared by all gears
-    with the quarter model's defaults (SPEC §3.3).
+    with the quarter model's defaults (docs/theory/gear-models.md, actuators).
 
     Parameters
     ----------
@@ -68,7 +68,7 @@ class ServoStrut:
 
 @dataclass(frozen=True)
 class PIDControl:
-    """PID controller of one gear's actuator (SPEC §3.4), parameters ``Kp_<g>``, ``Ki_<g>`` ....
+    """PID controller of one gear's actuator (docs/theory/gear-models.md, PID controller), parameters ``Kp_<g>``, ``Ki_<g>`` ....
 
     Parameters
     ----------
@@ -91,7 +91,7 @@ class PIDControl:
 
 @dataclass(frozen=True)
 class OleoStrut:
-    """Oleo-pneumatic strut of SPEC §3.5 (constant orifice), defaults from the SPEC table.
+    """Oleo-pneumatic strut with a constant orifice, defaults from the table of docs/theory/gear-models.md (oleo-pneumatic gear).
 
     Parameters
     ----------

@@ -1,13 +1,13 @@
-"""Closed-loop active quarter aircraft (SPEC §3.2–3.4): plant + actuator + PID block.
+"""Closed-loop active quarter aircraft (docs/theory/gear-models.md): plant + actuator + PID block.
 
 Two generated modules, one per actuator; the measured signal is selected at run time by the
 PID's selection-weight parameters (``w_bd``, ``w_bv``, ``w_st``, ``w_sv``; see
-:mod:`derive.controllers`), so every feedback choice of SPEC §3.4 is served without one module
+:mod:`derive.controllers`), so every feedback choice of the PID controller is served without one module
 per signal:
 
-- ``quarter_active_servo_pid``: servo-hydraulic jack in series with the strut (SPEC §3.3 b),
+- ``quarter_active_servo_pid``: servo-hydraulic jack in series with the strut (docs: theory/gear-models, actuators),
   PID command = spool displacement [m];
-- ``quarter_active_force_pid``: ideal parallel force actuator (SPEC §3.3 a), PID command = force [N].
+- ``quarter_active_force_pid``: ideal parallel force actuator (docs: theory/gear-models, actuators), PID command = force [N].
 
 With zero gains the command is 0 and each reproduces the passive model exactly.
 """
@@ -40,7 +40,7 @@ def servo_pid() -> ModelDescription:
         name="quarter_active_servo_pid",
         aliases=("active_servo_pid", "active"),
         traits=("pid", "servo"),
-        title="Linear quarter aircraft with a servo-hydraulic series jack and PID control (SPEC §3.3 b, §3.4)",
+        title="Linear quarter aircraft with a servo-hydraulic series jack and PID control",
         bodies=(BODY, WHEEL),
         elements=(*strut_and_tyre(series="d"), jack),
         blocks=(pid,),
@@ -63,7 +63,7 @@ def force_pid() -> ModelDescription:
         name="quarter_active_force_pid",
         aliases=("active_force_pid",),
         traits=("pid",),
-        title="Linear quarter aircraft with a parallel force actuator and PID control (SPEC §3.3 a, §3.4)",
+        title="Linear quarter aircraft with a parallel force actuator and PID control",
         bodies=(BODY, WHEEL),
         elements=(*strut_and_tyre(), ForceActuator("actuator", Point("z1"), Point("z2"),
                                                    tau=tau_a, fmax=Fa_max, command="u", state="Fa")),

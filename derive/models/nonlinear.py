@@ -1,9 +1,9 @@
-"""Nonlinear quarter aircraft with an oleo-pneumatic strut and a one-sided tyre (SPEC §3.5).
+"""Nonlinear quarter aircraft with an oleo-pneumatic strut and a one-sided tyre (docs/theory/gear-models.md, oleo-pneumatic gear).
 
 Coordinates: z1 (body) and z2 (wheel) are **absolute** vertical positions [m], up positive,
 measured from the touchdown configuration (strut fully extended, s = 0; tyre just touching
 the runway, z2 = y = 0).  They are *not* small motions about the static equilibrium as in the
-linear models of §3.1: gravity and lift act explicitly, and the static equilibrium is solved
+linear quarter models: gravity and lift act explicitly, and the static equilibrium is solved
 by the runtime (:mod:`sim.oleo.equilibrium`).  The stroke is s = z2 − z1 (compression
 positive, the opposite sign of the linear models' "gear travel" z1 − z2).
 
@@ -40,7 +40,7 @@ def strut_elements() -> tuple:
 
 
 def nonlinear() -> ModelDescription:
-    """The nonlinear oleo-pneumatic quarter aircraft of SPEC §3.5 (default integrator CVODES)."""
+    """The nonlinear oleo-pneumatic quarter aircraft of docs/theory/gear-models.md (default integrator CVODES)."""
     air, orifice, friction, stops = strut_elements()
     tyre = OneSidedTyre("tyre", Point("z2"), Ground("y"), k=k2, c=dataclasses.replace(c2, rule=">= 0"))
 
@@ -60,7 +60,7 @@ def nonlinear() -> ModelDescription:
         aliases=("nonlinear",),
         kind="oleo",
         traits=("oleo",),
-        title="Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift (SPEC §3.5)",
+        title="Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift",
         bodies=(BODY, WHEEL),
         elements=(air, orifice, friction, stops, tyre, gravity("z1", m1), wing_lift("z1", m1), gravity("z2", m2)),
         blocks=(meter,),

@@ -1,4 +1,4 @@
-"""Linear quarter-aircraft descriptions (SPEC §3.1, §3.2): passive, and with a force actuator."""
+"""Linear quarter-aircraft descriptions (docs/theory/gear-models.md): passive, and with a force actuator."""
 
 from __future__ import annotations
 
@@ -48,7 +48,7 @@ def strut_and_tyre(series: str | None = None) -> tuple:
 
 
 def quarter_outputs(*extra: Output) -> tuple:
-    """The outputs every quarter model exposes (SPEC §5), plus ``extra``.
+    """The outputs every quarter model exposes (docs/theory/metrics.md), plus ``extra``.
 
     Parameters
     ----------
@@ -75,7 +75,7 @@ def passive() -> ModelDescription:
     return ModelDescription(
         name="quarter_passive",
         aliases=("passive",),
-        title="Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3)",
+        title="Linear passive quarter aircraft (seed Eq. 3.1-3.3)",
         bodies=(BODY, WHEEL),
         elements=strut_and_tyre(),
         outputs=quarter_outputs(),
@@ -84,11 +84,11 @@ def passive() -> ModelDescription:
 
 
 def active_force() -> ModelDescription:
-    """Passive quarter aircraft plus an ideal parallel force actuator (SPEC §3.2, §3.3 a), open loop."""
+    """Passive quarter aircraft plus an ideal parallel force actuator (docs: theory/gear-models, actuators), open loop."""
     return ModelDescription(
         name="quarter_active_force",
         aliases=("active_force_open_loop",),
-        title="Linear quarter aircraft with a parallel force actuator, open loop (SPEC §3.2, §3.3 a)",
+        title="Linear quarter aircraft with a parallel force actuator, open loop",
         bodies=(BODY, WHEEL),
         elements=(*strut_and_tyre(), ForceActuator("actuator", Point("z1"), Point("z2"),
                                                    tau=tau_a, fmax=Fa_max, command="u", state="Fa")),

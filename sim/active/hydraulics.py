@@ -1,4 +1,4 @@
-"""Cost of activity (SPEC §3.3): hydraulic energy from the supply, peak flow, peak spool travel."""
+"""Cost of activity (docs/theory/gear-models.md, actuators): hydraulic energy from the supply, peak flow, peak spool travel."""
 
 from __future__ import annotations
 

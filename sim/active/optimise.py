@@ -1,4 +1,4 @@
-"""Gain and damping optimisation with IPOPT and exact derivatives (SPEC §6).
+"""Gain and damping optimisation with IPOPT and exact derivatives (docs/guide/active.md).
 
 The simulation is the RK4 single-shooting graph of :class:`~.shooting.ShootingProblem`; CasADi's
 algorithmic differentiation of it gives the exact gradient of the discrete objective (reverse
@@ -49,7 +49,7 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
                  params=None, start=None, h: float = 0.5e-3, max_iter: int = 100, tol: float = 1e-8,
                  weight_displacement: float = 1.0, stability_margin: float = 0.1, block: int = 4,
                  jit: bool = True, verbose: bool = False, station=None, **overrides) -> OptimisationResult:
-    """Optimise the PID gains Kp, Ki, Kd ≥ 0 with IPOPT and exact derivatives (SPEC §6).
+    """Optimise the PID gains Kp, Ki, Kd ≥ 0 with IPOPT and exact derivatives (docs/guide/active.md).
 
     With ``model`` a multi-gear aircraft whose gears carry PID controllers (e.g.
     ``"pitch_active"``), the gains of every controlled gear (``Kp_<g>``, ``Ki_<g>``, ``Kd_<g>``)

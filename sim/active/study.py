@@ -1,4 +1,4 @@
-"""Passive vs Ziegler–Nichols PID vs optimised PID on the 0.10 m bump (seed §3.9–3.10, SPEC §6).
+"""Passive vs Ziegler–Nichols PID vs optimised PID on the 0.10 m bump (seed §3.9–3.10, docs/guide/active.md).
 
 Three runs of the closed-loop servo-jack model (``"active"``) over the 0.10 m × 44 m 1-cosine
 bump at 55 m/s (from 0.5 s), 10 s, 1 ms output grid, body-displacement feedback:

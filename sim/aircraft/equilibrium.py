@@ -1,4 +1,4 @@
-"""Static equilibrium and linearisation of an aircraft on oleo-pneumatic gears (SPEC §3.5, §3.6).
+"""Static equilibrium and linearisation of an aircraft on oleo-pneumatic gears (docs/guide/aircraft.md).
 
 An aircraft whose gears are oleo struts is written, like the nonlinear quarter gear, in absolute
 coordinates from the touchdown configuration with gravity and wing lift λ·m1·g, so its zero state

@@ -1,6 +1,6 @@
 """Modes of a multi-gear aircraft (heave, pitch, roll, wheel hop), classified by eigenvector.
 
-Eigenvalues of the linear state matrix as in SPEC §5 (ωn = |λ|, damped frequency Im λ,
+Eigenvalues of the linear state matrix as in docs/theory/metrics.md (ωn = |λ|, damped frequency Im λ,
 ζ = −Re λ/|λ|).  Each mode is named after the coordinate that holds the largest
 share of the mode's kinetic energy, ``m_j |v_j|²`` over the coordinate part v of the
 eigenvector (inertia-weighted, so metres and radians compare): ``z1`` → heave, ``theta`` →
@@ -11,7 +11,7 @@ controller states of an active gear (spool lag, jack, PID integrator, derivative
 A spool-lag mode at 200 rad/s still moves the wheels a little; without this test it would be
 named (and paired as) a wheel hop.
 
-An aircraft on oleo gears (absolute coordinates with gravity, SPEC §3.5) is linearised at its
+An aircraft on oleo gears (absolute coordinates with gravity, docs/theory/gear-models.md) is linearised at its
 solved static equilibrium at the parameters' lift ratio λ (:func:`sim.aircraft.equilibrium.linearise_aircraft`),
 without the states that are pure integrators (dissipation meters: nothing depends on them).
 """

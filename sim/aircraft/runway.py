@@ -1,4 +1,4 @@
-"""The runway under every tyre: the same profile reaching each gear with its own delay (SPEC §3.6).
+"""The runway under every tyre: the same profile reaching each gear with its own delay (docs/guide/aircraft.md).
 
 The profile given is the one under the foremost gear; gear g meets it
 ``delay_g = (x_front − x_g) / V`` later (V the ground speed).  For a model with roll, the

@@ -1,4 +1,4 @@
-"""`landing-gear drop`: drop test of the nonlinear oleo-pneumatic gear (SPEC §3.5)."""
+"""`landing-gear drop`: drop test of the nonlinear oleo-pneumatic gear (docs/theory/drop-test.md)."""
 
 from __future__ import annotations
 
@@ -17,8 +17,8 @@ UNITS = {"peak_strut_force_n": "N", "peak_tyre_force_n": "N", "load_factor": "",
 def register(sub) -> None:
     """Add the subcommand."""
     p = sub.add_parser("drop", help="drop test of the nonlinear oleo-pneumatic gear",
-                       description="Drop test (SPEC §3.5): tyre just touching, strut fully extended and preloaded, "
-                                   "both masses descending at the sink speed; CVODES, 1 ms grid.")
+                       description="Drop test (docs/theory/drop-test.md): tyre just touching, strut fully extended and "
+                                   "preloaded, both masses descending at the sink speed; CVODES, 1 ms grid.")
     add_model_option(p, "nonlinear")
     p.add_argument("--sink-speed", type=float, default=3.05, help="sink speed v0 [m/s] (default: %(default)s)")
     p.add_argument("--lift-ratio", type=float, default=None, help="wing lift / weight lambda (default: 1.0)")

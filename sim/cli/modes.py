@@ -18,7 +18,7 @@ def register(sub) -> None:
     p = sub.add_parser("modes", help="modes of an aircraft model (frequencies, damping ratios)",
                        description="Eigen-analysis of the linear aircraft model at rest: every mode classified "
                                    "by its eigenvector (heave, pitch, roll, wheel hop), with natural frequency "
-                                   "and damping ratio (SPEC §5); static gear loads from the moment balance. "
+                                   "and damping ratio (docs/theory/metrics.md); static gear loads from the moment balance. "
                                    "A model on oleo gears is linearised at its solved static equilibrium.")
     p.add_argument("--model", default="pitch", help="pitch, full, or a model in --dir (default: %(default)s)")
     add_dir_option(p)

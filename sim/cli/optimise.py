@@ -1,4 +1,4 @@
-"""`landing-gear optimise`: IPOPT optimisation of the active gear's PID gains (SPEC §6).
+"""`landing-gear optimise`: IPOPT optimisation of the active gear's PID gains (docs/guide/active.md).
 
 ``--model active`` (default; ``active_force_pid``) tunes the quarter gear's PID; ``--model
 pitch_active`` (or a user aircraft in ``--dir`` with PID gears) tunes the nose and main gear

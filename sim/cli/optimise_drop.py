@@ -1,4 +1,4 @@
-"""`landing-gear optimise --drop`: metering-pin optimisation (SPEC §6), grafted onto `optimise`.
+"""`landing-gear optimise --drop`: metering-pin optimisation (docs/guide/drop.md), grafted onto `optimise`.
 
 ``sim/cli/optimise.py`` (PID optimisation) is another team's module without an extension hook,
 so :func:`extend` adds the ``--drop`` option to its parser after registration and dispatches to

@@ -2,8 +2,8 @@
 
 ``--model active --kp KP --ki KI --kd KD [--feedback SIGNAL]`` simulates a closed-loop PID gear
 (``active`` = ``active_servo_pid``, the servo jack; ``active_force_pid``, the force actuator).
-Gains must be ≥ 0 and the feedback one of the SPEC
-§3.4 signals (typed errors otherwise); an unstable linearised closed loop is refused by the
+Gains must be ≥ 0 and the feedback one of the PID
+controller's feedback signals (typed errors otherwise); an unstable linearised closed loop is refused by the
 parameter set (:class:`~sim.errors.UnstableError`, exit status 1 with the eigenvalue).  The JSON
 output of every servo-jack run gains a ``"hydraulics"`` key (supply energy ∫Ps·max(Q,0)dt [J],
 peak flow [m³/s], peak spool travel [m], peak actuator force [N]); ``"metrics"`` is unchanged.

@@ -1,8 +1,8 @@
 """Nonlinear-gear options of `landing-gear simulate` (registered via its EXTENSIONS/ARGUMENT_HOOKS).
 
-The nonlinear model (SPEC §3.5) is written in absolute coordinates from the touchdown
+The nonlinear model (docs/theory/gear-models.md, oleo-pneumatic gear) is written in absolute coordinates from the touchdown
 configuration (strut fully extended, tyre just touching), so its zero state is not a rest point.
-SPEC §3.5: "Taxi with this model starts from static equilibrium (solved, not guessed) at lift λ".
+Taxi with this model starts from static equilibrium (solved, not guessed) at lift λ.
 For ``--model nonlinear`` the hook therefore solves the static equilibrium
 (:func:`sim.oleo.equilibrium.static_equilibrium`, with every ``--set`` override) at the lift ratio
 of the run — ``--lift-ratio`` (default 0: the full weight on the gear), or ``--set lam=...`` —
@@ -84,7 +84,7 @@ def starting_point(result) -> dict:
         the runway elevation at t = 0, to 1e-12 m), ``"touchdown"`` (x0 = 0) or ``"other"``; the lift
         ratio, the equilibrium (positions [m], stroke [m], forces [N], largest residual force [N]),
         and ``metrics_about_start``: peak |z1 − z1(0)| [m], its settling time [s] and the body mode of
-        the linearisation at the equilibrium (SPEC §5 definitions).
+        the linearisation at the equilibrium (docs/theory/metrics.md definitions).
     """
     from .. import metrics as M
     from ..oleo.equilibrium import linearise_at_equilibrium

@@ -1,4 +1,4 @@
-"""`landing-gear tune`: Ziegler–Nichols Ku, Tu and PID gains of the active gear (SPEC §3.4)."""
+"""`landing-gear tune`: Ziegler–Nichols Ku, Tu and PID gains of the active gear (docs/theory/ziegler-nichols.md)."""
 
 from __future__ import annotations
 

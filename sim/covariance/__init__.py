@@ -30,7 +30,7 @@ and beyond the band edges (see :class:`ShapingFilter`).
 The shaping filter
 ------------------
 For w = 2 the temporal PSD of the ISO law is ``G(f) = Gd(n0) n0² V / f²`` (ẏ is white).  The
-SPEC's first-order filter ``y' = −ω_c y + g w`` (ω_c = 2π V n_low) reproduces it above
+first-order filter of docs/theory/runway.md ``y' = −ω_c y + g w`` (ω_c = 2π V n_low) reproduces it above
 ω_c but makes ẏ = −ω_c y + g w contain white noise: any output with a ẏ feedthrough (e.g. the
 tyre load, which has a ``c2 ẏ`` term) then has *infinite* variance; the tyre load's RMS under
 this runway model is finite only band-limited.  The default filter therefore adds an upper

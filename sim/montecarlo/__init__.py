@@ -1,4 +1,4 @@
-"""Monte Carlo over random runways and parameter uncertainty (SPEC §6).
+"""Monte Carlo over random runways and parameter uncertainty (docs/guide/montecarlo.md).
 
 :func:`monte_carlo` runs N samples (runway realisation i and parameter draw i seeded from
 ``(seed, i)``), batched through one CasADi Function (:class:`BatchSimulator`), chunked and

@@ -42,7 +42,7 @@ import numpy as np
 from ..errors import InputError
 from .signals import SIGNALS, ground_inputs
 
-#: CVODES settings (SPEC §5, as simulate()): relative/absolute tolerance, max. step [s]
+#: CVODES settings (docs/theory/metrics.md, as simulate()): relative/absolute tolerance, max. step [s]
 RTOL, ATOL = 1e-8, 1e-10
 #: target segment length in output intervals (the largest divisor of n_steps not above it is used)
 SEGMENT_STEPS = 100

@@ -17,7 +17,7 @@ checking them) and computes only the missing ones; the final ``samples.csv`` is 
 to an uninterrupted run (floats are written with ``repr``, i.e. round-trip exact).  A different
 configuration in an existing folder is refused.
 
-Aircraft models (SPEC §3.6: ``pitch``, ``full``, ``pitch_active``) have a tyre per gear.  Sample
+Aircraft models (docs/guide/aircraft.md: ``pitch``, ``full``, ``pitch_active``) have a tyre per gear.  Sample
 i's runway ``RandomRunway(seed=runway_seed(seed, i))`` is the profile under the foremost gear;
 gear g meets it ``(x_front − x_g)/V`` later (:func:`sim.aircraft.runway.gear_runways`, exactly as
 for :func:`sim.simulate`, with the gear positions of the sample's parameters).  With

@@ -175,8 +175,8 @@ def aircraft_frequency_domain_rms(model, params, roughness="C", speed: float = 5
 def frequency_domain_rms(model, params, roughness="C", speed: float = 55.0, tracks: str | None = None) -> dict:
     """Stationary RMS of the monitored signals from :func:`sim.covariance.transfer_function_rms`.
 
-    Uses the band-limited ISO 8608 PSD on the band the random runways are generated on (SPEC
-    §4: 0.01–10 cycle/m), i.e. the method matching the realisations.  Output rows C, D are the
+    Uses the band-limited ISO 8608 PSD on the band the random runways are generated on (docs/theory/runway.md:
+    0.01–10 cycle/m), i.e. the method matching the realisations.  Output rows C, D are the
     exact Jacobians of the model's outputs at rest.  Aircraft models go through
     :func:`aircraft_frequency_domain_rms` (per-gear delays, ``tracks``).
 

@@ -1,4 +1,4 @@
-"""Nonlinear oleo-pneumatic gear (SPEC §3.5): parameters, drop test, equilibrium, metering pin.
+"""Nonlinear oleo-pneumatic gear (docs/theory/gear-models.md): parameters, drop test, equilibrium, metering pin.
 
 Submodules: :mod:`~sim.oleo.drop`
 (:func:`drop_test`), :mod:`~sim.oleo.equilibrium` (:func:`static_equilibrium`, :func:`taxi`,

@@ -11,7 +11,7 @@ from .energy import EnergyBalance
 
 @dataclass(frozen=True)
 class DropResult:
-    """A drop test: time series, SPEC §3.5 figures, energy balance, plots.
+    """A drop test: time series, the figures of docs/theory/drop-test.md, energy balance, plots.
 
     Attributes
     ----------
@@ -39,7 +39,7 @@ class DropResult:
     def __getitem__(self, name):
         return self.states[name] if name in self.states else self.outputs[name]
 
-    # SPEC §3.5 figures ------------------------------------------------------------------------
+    # drop-test figures ------------------------------------------------------------------------
     @property
     def compression_end(self) -> int:
         """Grid index of the maximum stroke (end of the compression stroke)."""
@@ -138,7 +138,7 @@ class DropResult:
         return self._at_liftoff(self.internal_energy)
 
     def figures(self) -> dict[str, float | bool | None]:
-        """The SPEC §3.5 drop-test figures with units in the key names."""
+        """The drop-test figures (docs/theory/drop-test.md) with units in the key names."""
         return {
             "peak_strut_force_n": self.peak_strut_force,
             "peak_tyre_force_n": self.peak_tyre_force,

@@ -1,11 +1,11 @@
-"""Static equilibrium, taxi and linearisation of the nonlinear gear (SPEC §3.5).
+"""Static equilibrium, taxi and linearisation of the nonlinear gear (docs/theory/gear-models.md, oleo-pneumatic gear).
 
 The static equilibrium at lift ratio λ solves the two force balances (body and wheel, velocities
 zero, flat runway y = 0) for (z1, z2) with a CasADi Newton ``rootfinder`` on the generated
 dynamics, started from a physically motivated guess (the stroke where the gas force carries
 (1 − λ)·m1·g and the tyre deflection that carries the rest).  The linearisation at that point
 uses the generated symbolic Jacobian A = ∂f/∂x and expresses it as a linear quarter model
-(SPEC §3.1): k1 = −m1·∂z1''/∂z1, c1 = −m1·∂z1''/∂z1', k2, c2 from the wheel row, and M, C, K.
+(docs/theory/gear-models.md): k1 = −m1·∂z1''/∂z1, c1 = −m1·∂z1''/∂z1', k2, c2 from the wheel row, and M, C, K.
 """
 
 from __future__ import annotations
@@ -108,7 +108,7 @@ def static_equilibrium(model="nonlinear", params=None, *, lift_ratio: float | No
 
 @dataclass(frozen=True)
 class LinearisedGear:
-    """Linearisation of the nonlinear gear at a static equilibrium (comparable with SPEC §3.1).
+    """Linearisation of the nonlinear gear at a static equilibrium (comparable with the linear passive quarter gear).
 
     Attributes
     ----------
@@ -184,7 +184,7 @@ def taxi(model="nonlinear", params=None, runway=None, *, lift_ratio: float = 0.0
         An oleo-pneumatic quarter gear (default ``"nonlinear"``).
     params : ParameterGroup, optional
     runway : sim.runway.RunwayInput, optional
-        Default: the §4 bump (0.06 m × 44 m at 55 m/s from 0.5 s).
+        Default: the study bump (0.06 m × 44 m at 55 m/s from 0.5 s).
     lift_ratio : float
         λ during the taxi run [-], default 0 (full weight on the gear).
     t_end, dt : float

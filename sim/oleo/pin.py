@@ -1,16 +1,16 @@
-"""Metering-pin optimisation (SPEC §6 `optimise_damping()`, orifice part): minimise the peak strut
+"""Metering-pin optimisation (docs/guide/drop.md, `optimise_damping()`, orifice part): minimise the peak strut
 force of the drop test subject to a stroke limit, with a smooth, bounded profile.
 
 Decision variables: the net orifice area ``a_k = Ao − Ap(s_k)`` at the model's pin-table
 strokes (default uniform over [0, s_max]), scaled by the baseline orifice Ao, plus the epigraph
-variable F for the peak force, scaled by the baseline peak force F0.  The drop test (SPEC §3.5
+variable F for the peak force, scaled by the baseline peak force F0.  The drop test (docs/theory/drop-test.md
 initial state) is discretised by classical RK4 with a fixed step (default 0.5 ms over 0.4 s,
 which covers the compression stroke; the optimum is re-checked by CVODES, and a compression
 stroke that outlasts the horizon is an error) on the four mechanical states (the dissipation
 meters do not feed back), by single shooting.  IPOPT gets exact first derivatives of every
 constraint by CasADi's algorithmic differentiation through the whole shooting chain; the
 Hessian is approximated by L-BFGS (the exact Hessian was measured to need more iterations and
-4x the time).  The NLP is
+4x the time).  The NLP is::
 
     min  F/F0 + w·Σ_k (Δ²a_k/Ao)²
     s.t. Fs(t_k)/F0 ≤ F,  s(t_k) ≤ stroke_limit·s_max    at every RK4 step k,
@@ -131,7 +131,7 @@ def rk4_drop(m: Model, step: float, n_steps: int) -> ca.Function:
         Inputs ``net_area`` (knots, 1) [m²] (net orifice area at the pin-table strokes of
         ``p``), ``p`` (n_par, 1) the model parameter vector (its ``Ao`` and ``pin_a*`` entries are
         ignored), ``v0`` [m/s] the sink speed; outputs ``Fs`` and ``s`` (1, N): strut force [N] and
-        stroke [m] at t = 0, h, …, (N−1)·h from the SPEC §3.5 drop-test initial state.
+        stroke [m] at t = 0, h, …, (N−1)·h from the drop-test initial state (docs/theory/drop-test.md).
 
     Notes
     -----

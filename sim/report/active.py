@@ -33,7 +33,7 @@ def section(ctx) -> str:
             + ", ".join(f"{k:g} Ku: {v:.3f}" for k, v in zn.confirmation.items())) if zn.confirmation else ""
     parts = [
         "The closed-loop servo-hydraulic gear (jack in series with the strut, PID on the spool, "
-        "body-displacement feedback, SPEC §3.3 b / §3.4) crosses the 0.10 m × 44 m 1-cosine bump at 55 m/s "
+        "body-displacement feedback; docs/theory/gear-models.md) crosses the 0.10 m × 44 m 1-cosine bump at 55 m/s "
         "(from t0 = 0.5 s, 10 s run, 1 ms output grid). Three cases: zero gains (valve closed: the passive "
         f"gear); the Ziegler–Nichols PID gains from Ku = {zn.ultimate_gain:.6g} m/m, Tu = "
         f"{zn.ultimate_period_s:.6g} s{conf}; and the gains of `optimise_pid()` (objective ∫ z1''² dt). "

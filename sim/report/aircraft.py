@@ -1,4 +1,4 @@
-"""Report section: pitch-plane and full aircraft (SPEC §3.6) — static gear loads, modes, bump response."""
+"""Report section: pitch-plane and full aircraft (docs/guide/aircraft.md) — static gear loads, modes, bump response."""
 
 from __future__ import annotations
 

@@ -1,8 +1,8 @@
 """Report section: drop test of the nonlinear oleo-pneumatic gear, metering-pin optimisation,
-static equilibrium and linearisation (SPEC §3.5, §6; issue 4).
+static equilibrium and linearisation (docs/guide/drop.md; issue 4).
 
 The seed's linear model could not study landing impact, so no figure or table here reproduces a
-seed number; the force laws are the seed's Eq. 3.9–3.11 with the SPEC §3.5 defaults.
+seed number; the force laws are the seed's Eq. 3.9–3.11 with the defaults of docs/theory/gear-models.md.
 ``ctx.values["drop"]`` holds every number quoted.  ``--quick`` does not reduce this section: the
 full metering-pin optimisation takes seconds (compiled NLP), so quick and full reports agree.
 """
@@ -132,7 +132,7 @@ def _energy_table(base) -> tuple[list[str], dict]:
 
 
 def _linear_table(lins, ref) -> list[str]:
-    lines = ["| quantity | unit | " + " | ".join(f"λ = {lam:g}" for lam in lins) + " | §3.1 linear default |",
+    lines = ["| quantity | unit | " + " | ".join(f"λ = {lam:g}" for lam in lins) + " | linear passive default |",
              "|---|---|" + "---|" * (len(lins) + 1)]
     rows = (("static stroke s", "mm", lambda L: L.equilibrium.stroke * 1e3, None, ".1f"),
             ("static tyre deflection", "mm", lambda L: L.equilibrium.tyre_deflection * 1e3, None, ".2f"),
@@ -193,9 +193,9 @@ def section(ctx) -> str:
     gas_at_end = p.P0 * p.Aa * (p.V0 / (p.V0 - p.Aa * fo["max_stroke_m"])) ** p.n
     ctx.values["drop"]["pin"]["gas_force_at_max_stroke_n"] = gas_at_end
     parts = [
-        f"Drop test (SPEC §3.5): tyre just touching, strut fully extended and preloaded against the top-out stop, "
+        f"Drop test (docs/theory/drop-test.md): tyre just touching, strut fully extended and preloaded against the top-out stop, "
         f"both masses descending at v0 = {SINK_SPEED:g} m/s, wing lift λ = {p.lam:g} (lift = weight), "
-        f"{base.t[-1]:g} s run; SPEC §3.5 defaults (constant orifice Ao = {p.Ao * 1e6:.0f} mm², "
+        f"{base.t[-1]:g} s run; defaults of docs/theory/gear-models.md (constant orifice Ao = {p.Ao * 1e6:.0f} mm², "
         f"P0 = {p.P0 / 1e6:g} MPa, V0 = {p.V0 * 1e3:.3f} L, s_max = {p.s_max * 1e3:.0f} mm).", "",
         "**Table.** Drop-test figures, constant orifice vs optimised metering pin", "",
         *_figures_table(base, opt), "",
@@ -230,15 +230,15 @@ def section(ctx) -> str:
         "![Net orifice area vs stroke, constant orifice vs optimised pin](drop_pin_profile.png)", "",
         "### Static equilibrium and linearisation", "",
         "Static equilibrium solved by a CasADi Newton rootfinder on the generated dynamics (flat runway, zero "
-        "velocities), and the generated Jacobian at that point expressed as a §3.1-like linear quarter model.", "",
+        "velocities), and the generated Jacobian at that point expressed as a linear quarter model like the passive one.", "",
         *_linear_table(lins, ref), "",
         f"k1 is the polytropic gas stiffness n·Aa·Fair/(V0 − Aa·s) at the static stroke — larger than the "
-        f"§3.1 default because the SPEC gas charge puts the static point deep in the stroke "
+        f"linear quarter default because the default gas charge puts the static point deep in the stroke "
         f"({L0.equilibrium.stroke * 1e3:.0f} mm of {p.s_max * 1e3:.0f} mm at λ = {EQUILIBRIUM_LIFT[0]:g}). "
         f"The orifice force is quadratic in s' and contributes nothing to c1 at rest; c1 is the slope "
         f"μ·Fair/vε of the smoothed seal friction ({p.mu:g} × {fair_eq / 1e3:.2f} kN / {p.v_eps:g} m/s), which "
-        "describes a strut that is effectively locked by friction for small motions, not the §3.1 viscous "
-        "damper. The tyre terms equal the §3.1 values while the tyre is in contact.", "",
+        "describes a strut that is effectively locked by friction for small motions, not the linear model's viscous "
+        "damper. The tyre terms equal the linear model's values while the tyre is in contact.", "",
         "**How this was computed.** Force laws derived symbolically (`derive/oleo.py`, seed Eq. 3.9–3.11) and "
         "exported to `generated/quarter_nonlinear.py`. Drop tests: CVODES (BDF) with "
         f"rtol {info['rtol']:g}, atol {info['atol']:g}, max step {info['max_step'] * 1e3:g} ms, "

@@ -7,7 +7,7 @@ from ..model import Model
 from ..params import parameter_table
 
 #: generated models shown in the equations section: (alias, heading)
-SHOWN = (("passive", "Linear passive quarter aircraft (SPEC §3.1, seed Eq. 3.1-3.3)"),)
+SHOWN = (("passive", "Linear passive quarter aircraft (seed Eq. 3.1-3.3)"),)
 
 
 def _math(tex: str) -> str:
@@ -50,7 +50,7 @@ def parameters(ctx) -> str:
     rows = parameter_table(*(get_model(n).params_class for n in registry()))
     ctx.values["parameters"] = {r["name"]: r["default"] for r in rows}
     lines = ["Sources: **seed** = the thesis chapter; **reconstructed** = recomputed from surviving seed figures; "
-             "**assumed** = chosen here (SPEC §3). Every default is a fixed number: overriding one never "
+             "**assumed** = chosen here (docs/theory/gear-models.md). Every default is a fixed number: overriding one never "
              "recomputes another.", "",
              "| name | default | unit | meaning | source |", "|---|---:|---|---|---|"]
     for r in rows:

@@ -27,6 +27,6 @@ def section(ctx) -> str:
         f"accuracy verified against matrix-exponential and CVODES references at rtol 1e-8), "
         f"{'compiled to C' if r.info.get('compiled') else 'CasADi virtual machine'}. Body-mode frequency from "
         "the eigenvalues of the linear state matrix; settling time = last time |z1| exceeds 2 % of max|z1|, "
-        "minus t0 (SPEC §5).",
+        "minus t0 (docs/theory/metrics.md).",
     ]
     return "\n".join(parts)

@@ -1,4 +1,4 @@
-"""Report section: random-runway statistics of the linear passive gear (SPEC §4, §6; issue 5).
+"""Report section: random-runway statistics of the linear passive gear (docs/theory/runway.md, docs/guide/montecarlo.md; issue 5).
 
 Monte Carlo over ISO 8608 class C realisations at 55 m/s (:func:`sim.montecarlo.monte_carlo`)
 against the frequency-domain values (:mod:`sim.covariance`), the PSD check of one realisation,
@@ -163,7 +163,7 @@ def section(ctx) -> str:
     class_rows += [f"| {c} | {r['gd_n0_m3']:.3g} | {r['iso_band']:.4g} | {r['lyapunov']:.4g} |"
                    for c, r in classes.items()]
     parts = [
-        f"The linear passive quarter model (SPEC §3.1 defaults) rolls at {SPEED:g} m/s over {n} independent "
+        f"The linear passive quarter model (docs/theory/gear-models.md defaults) rolls at {SPEED:g} m/s over {n} independent "
         f"ISO 8608 class {CLASS} runways (Gd(n0) = {ISO8608_CLASSES[CLASS]:.3g} m³ at n0 = 0.1 cycle/m, "
         f"waviness 2, band {BAND[0]:g}–{BAND[1]:g} cycle/m), each {T_END:g} s long; RMS values cover "
         f"{T_SKIP:g}–{T_END:g} s (the start from rest is excluded). Sample i's runway phases are seeded from "

@@ -1,15 +1,15 @@
-"""Runway inputs (SPEC §4): each is a frozen value object exposing CasADi expressions of time.
+"""Runway inputs (docs/theory/runway.md): each is a frozen value object exposing CasADi expressions of time.
 
-=====================  ==========================================================
-:class:`Bump`          single 1-cosine bump (seed Eq. 3.21)
-:class:`RepeatedBumps` ``count`` 1-cosine bumps at a fixed pitch
-:class:`Step`          step of given rise length (1-cosine or linear rise)
-:class:`Ramp`          linear ramp of given length, then level
-:class:`RandomRunway`  ISO 8608 random runway (classes A–H or Gd(n0), exponent w)
-:class:`MeasuredProfile` measured (distance, elevation) profile, e.g. from CSV
-:class:`Superposition` sum of inputs
-:class:`Delayed`       an input reaching a later gear
-=====================  ==========================================================
+========================  ==========================================================
+:class:`Bump`             single 1-cosine bump (seed Eq. 3.21)
+:class:`RepeatedBumps`    ``count`` 1-cosine bumps at a fixed pitch
+:class:`Step`             step of given rise length (1-cosine or linear rise)
+:class:`Ramp`             linear ramp of given length, then level
+:class:`RandomRunway`     ISO 8608 random runway (classes A–H or Gd(n0), exponent w)
+:class:`MeasuredProfile`  measured (distance, elevation) profile, e.g. from CSV
+:class:`Superposition`    sum of inputs
+:class:`Delayed`          an input reaching a later gear
+========================  ==========================================================
 """
 
 from .base import Delayed, RunwayInput

@@ -1,4 +1,4 @@
-"""The 1-cosine runway bump of SPEC §4 (seed Eq. 3.21)."""
+"""The 1-cosine runway bump (docs/theory/runway.md, seed Eq. 3.21)."""
 
 from __future__ import annotations
 

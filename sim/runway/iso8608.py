@@ -1,4 +1,4 @@
-"""Random runway from the ISO 8608 roughness PSD (SPEC §4).
+"""Random runway from the ISO 8608 roughness PSD (docs/theory/runway.md).
 
 A realisation is a harmonic superposition with deterministic amplitudes and random phases,
 

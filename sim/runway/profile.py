@@ -1,4 +1,4 @@
-"""Measured runway profile from a CSV file (SPEC §4, §8).
+"""Measured runway profile from a CSV file (docs/theory/runway.md, docs/reliability.md).
 
 File format: two columns, distance [m] and elevation [m], one row per line, separated by a
 comma (``;`` and tab are accepted too).  An optional header line (every field non-numeric)

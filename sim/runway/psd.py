@@ -1,7 +1,7 @@
 """Runway roughness spectra (ISO 8608) and PSD estimation written with NumPy only.
 
-Conventions (SPEC §4)
----------------------
+Conventions (docs/theory/runway.md)
+-----------------------------------
 * Spatial frequency ``n`` in cycle/m; one-sided displacement PSD ``Gd(n)`` in m³
   (m² per cycle/m), so the elevation variance is ``∫ Gd(n) dn`` over ``n > 0``.
 * ISO 8608 law: ``Gd(n) = Gd(n0) (n / n0)^(-w)`` with ``n0 = 0.1`` cycle/m, ``w = 2`` by
@@ -33,7 +33,7 @@ ISO8608_CLASSES: dict[str, float] = {
 
 #: Reference spatial frequency n0 [cycle/m].
 N0 = 0.1
-#: Default band [cycle/m] of the random runway (SPEC §4).
+#: Default band [cycle/m] of the random runway (docs/theory/runway.md).
 BAND = (0.01, 10.0)
 
 

@@ -1,4 +1,4 @@
-"""Repeated 1-cosine bumps (SPEC §4): ``count`` identical bumps at a fixed pitch."""
+"""Repeated 1-cosine bumps (docs/theory/runway.md): ``count`` identical bumps at a fixed pitch."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Steps and ramps of given rise length (SPEC §4).
+"""Steps and ramps of given rise length (docs/theory/runway.md).
 
 A mathematically sharp step cannot be integrated (ẏ would be a Dirac impulse), so every step
 here rises over a given length ``Lr`` [m], crossed at speed V in ``Lr / V`` seconds:
