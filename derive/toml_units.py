@@ -1,89 +1,82 @@
 """Numbers with units in TOML descriptions: ``8800``, ``"8800 kg"``, ``"0.35 m"``, ``"324.6 kN/m"``.
 
 A numeric field is either a bare number (taken as SI) or a string ``"<number> <unit>"`` whose
-unit must have the dimension the field expects.  Units are products and quotients of the
-prefixed symbols below with integer powers (``kg*m^2``, ``N·s/m``, ``kN/m``, ``m**3``); the
-dimension is a vector of exponents of (mass, length, time).  Angles (``rad``, ``deg``) are
-dimensionless.
+unit must have the dimension the field expects.  Units are parsed by pint (its own unit grammar:
+products, quotients and powers of prefixed units, ``kg*m^2``, ``N·s/m``, ``kN/m``, ``m**3``; it
+does not evaluate the text); the number is read separately and never evaluated.  Angles
+(``rad``, ``deg``) are dimensionless.
 """
 
 from __future__ import annotations
 
-import math
 import re
+from functools import lru_cache
 
-#: dimension vectors (M, L, T) of the named dimensions used by descriptions
-DIMENSIONS: dict[str, tuple[int, int, int]] = {
-    "mass": (1, 0, 0),
-    "length": (0, 1, 0),
-    "time": (0, 0, 1),
-    "inertia": (1, 2, 0),
-    "stiffness": (1, 0, -2),
-    "damping": (1, 0, -1),
-    "force": (1, 1, -2),
-    "pressure": (1, -1, -2),
-    "area": (0, 2, 0),
-    "volume": (0, 3, 0),
-    "density": (1, -3, 0),
-    "velocity": (0, 1, -1),
-    "dimensionless": (0, 0, 0),
-}
+import pint
 
-#: unit symbol -> (factor to SI, dimension)
-_BASE: dict[str, tuple[float, tuple[int, int, int]]] = {
-    "kg": (1.0, (1, 0, 0)), "g": (1e-3, (1, 0, 0)), "t": (1e3, (1, 0, 0)),
-    "m": (1.0, (0, 1, 0)), "mm": (1e-3, (0, 1, 0)), "cm": (1e-2, (0, 1, 0)), "km": (1e3, (0, 1, 0)),
-    "s": (1.0, (0, 0, 1)), "ms": (1e-3, (0, 0, 1)),
-    "N": (1.0, (1, 1, -2)), "kN": (1e3, (1, 1, -2)), "MN": (1e6, (1, 1, -2)),
-    "Pa": (1.0, (1, -1, -2)), "kPa": (1e3, (1, -1, -2)), "MPa": (1e6, (1, -1, -2)),
-    "bar": (1e5, (1, -1, -2)),
-    "rad": (1.0, (0, 0, 0)), "deg": (math.pi / 180, (0, 0, 0)), "1": (1.0, (0, 0, 0)), "-": (1.0, (0, 0, 0)),
+#: dimension (pint dimensionality of base dimensions) of the named dimensions used by descriptions
+DIMENSIONS: dict[str, dict[str, int]] = {
+    "mass": {"[mass]": 1},
+    "length": {"[length]": 1},
+    "time": {"[time]": 1},
+    "inertia": {"[mass]": 1, "[length]": 2},
+    "stiffness": {"[mass]": 1, "[time]": -2},
+    "damping": {"[mass]": 1, "[time]": -1},
+    "force": {"[mass]": 1, "[length]": 1, "[time]": -2},
+    "pressure": {"[mass]": 1, "[length]": -1, "[time]": -2},
+    "area": {"[length]": 2},
+    "volume": {"[length]": 3},
+    "density": {"[mass]": 1, "[length]": -3},
+    "velocity": {"[length]": 1, "[time]": -1},
+    "dimensionless": {},
 }
 
 _NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
-_FACTOR = re.compile(r"^([A-Za-z]+|1|-)(?:(?:\^|\*\*)([-+]?\d+))?$")
+_UNIT_TEXT = re.compile(r"^[A-Za-z0-9_*/^ .()+-]*$")
+
+
+@lru_cache(maxsize=1)
+def _registry() -> pint.UnitRegistry:
+    return pint.UnitRegistry()
 
 
 class UnitError(ValueError):
     """A quantity whose unit is unknown, malformed or of the wrong dimension."""
 
 
-def parse_unit(unit: str) -> tuple[float, tuple[int, int, int]]:
+def parse_unit(unit: str) -> tuple[float, dict[str, int]]:
     """Factor to SI and dimension of a unit expression.
 
     Parameters
     ----------
     unit : str
-        E.g. ``"kN/m"``, ``"N*s/m"``, ``"kg m^2"``; ``""`` is dimensionless.
+        E.g. ``"kN/m"``, ``"N*s/m"``, ``"kg m^2"``; ``""``, ``"1"`` and ``"-"`` are dimensionless.
 
     Returns
     -------
-    (float, tuple of int)
-        SI factor and (M, L, T) exponents.
+    (float, dict)
+        SI factor and the dimension as {base dimension: exponent} (``{"[mass]": 1, ...}``).
 
     Raises
     ------
     UnitError
-        On an unknown symbol or a malformed expression.
+        On an unknown unit or a malformed expression.
     """
-    factor, dim = 1.0, [0, 0, 0]
     text = unit.replace("·", "*").replace("⋅", "*").strip()
-    if not text:
-        return 1.0, (0, 0, 0)
-    parts = text.split("/")
-    for k, part in enumerate(parts):
-        sign = 1 if k == 0 else -1
-        for token in re.split(r"[*\s]+", part.strip()):
-            if not token:
-                raise UnitError(f"malformed unit {unit!r}")
-            m = _FACTOR.match(token)
-            if not m or m.group(1) not in _BASE:
-                raise UnitError(f"unknown unit {token!r} in {unit!r}; known: {', '.join(sorted(_BASE))}")
-            f, d = _BASE[m.group(1)]
-            power = sign * int(m.group(2) or 1)
-            factor *= f ** power
-            dim = [a + power * b for a, b in zip(dim, d)]
-    return factor, tuple(dim)
+    if text in ("", "1", "-"):
+        return 1.0, {}
+    if not _UNIT_TEXT.match(text):
+        raise UnitError(f"malformed unit {unit!r}")
+    ureg = _registry()
+    try:
+        units = ureg.parse_units(text)
+    except pint.UndefinedUnitError as exc:
+        raise UnitError(f"unknown unit {exc.unit_names if isinstance(exc.unit_names, str) else exc.unit_names[0]!r} "
+                        f"in {unit!r}") from None
+    except Exception as exc:  # pint's parser raises several types for malformed text
+        raise UnitError(f"malformed unit {unit!r} ({exc})") from None
+    q = ureg.Quantity(1.0, units).to_base_units()
+    return float(q.magnitude), {k: int(v) for k, v in q.dimensionality.items()}
 
 
 _SI = {"mass": "kg", "length": "m", "time": "s", "inertia": "kg*m^2", "stiffness": "N/m", "damping": "N*s/m",
@@ -91,9 +84,12 @@ _SI = {"mass": "kg", "length": "m", "time": "s", "inertia": "kg*m^2", "stiffness
        "dimensionless": "1"}
 
 
-def _dimension_name(dim: tuple[int, int, int]) -> str:
+def _dimension_name(dim: dict[str, int]) -> str:
     names = [n for n, d in DIMENSIONS.items() if d == dim]
-    return f"{names[0]} [{_SI[names[0]]}]" if names else f"[kg^{dim[0]} m^{dim[1]} s^{dim[2]}]"
+    if names:
+        return f"{names[0]} [{_SI[names[0]]}]"
+    si = {"[mass]": "kg", "[length]": "m", "[time]": "s"}
+    return "[" + " ".join(f"{si.get(k, k)}^{v}" for k, v in sorted(dim.items())) + "]"
 
 
 def quantity(value, dimension: str, entry: str) -> float:

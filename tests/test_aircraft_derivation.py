@@ -93,7 +93,7 @@ def _write(tmp_path, old, new):
 @pytest.mark.parametrize("old, new, message", [
     ('mass = "19800 kg"', 'mass = "19800 m"', r"body\.mass: inconsistent unit in '19800 m': expected mass \[kg\], found length \[m\]"),
     ('k = "1.0e6 N/m"', 'k = "1.0e6 N*s/m"', r"gears\.left\.tyre\.k: inconsistent unit .*expected stiffness \[N/m\], found damping"),
-    ('x = "9.72 m"', 'x = "9.72 furlong"', r"gears\.nose\.x: unknown unit 'furlong'"),
+    ('x = "9.72 m"', 'x = "9.72 blorp"', r"gears\.nose\.x: unknown unit 'blorp'"),
     ('cg = { x = "1.08 m", y = "0 m" }', 'cg = { x = "1.08 m", y = "5 m" }', r"CG .* outside the gear polygon .*'right'"),
     ('cg = { x = "1.08 m", y = "0 m" }', 'cg = { x = "-1 m", y = "0 m" }', r"CG .* outside the gear polygon .*'left', 'right'"),
     ('[gears.right]', '[gears.nose2]\nx = "0 m"\n[gears.right]', r"gears\.nose2: missing 'strut', 'unsprung_mass', 'tyre'"),

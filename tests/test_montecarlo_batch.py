@@ -125,4 +125,4 @@ def test_input_errors(kwargs, match):
 def test_t_quantile_against_scipy():
     stats = pytest.importorskip("scipy.stats")
     for df in (1, 2, 4, 5, 9, 30, 199, 5000):
-        assert t975(df) == pytest.approx(stats.t.ppf(0.975, df), abs=3e-4), df
+        assert t975(df) == pytest.approx(stats.t.ppf(0.975, df), rel=1e-15), df

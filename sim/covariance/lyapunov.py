@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+from scipy.linalg import solve_continuous_lyapunov
 
 from ..errors import InputError
 
@@ -48,11 +49,12 @@ def balance_scaling(A) -> np.ndarray:
 
 
 def solve_lyapunov(A, Q) -> np.ndarray:
-    """Solve the continuous Lyapunov equation ``A P + P Aᵀ + Q = 0`` with NumPy.
+    """Solve the continuous Lyapunov equation ``A P + P Aᵀ + Q = 0``.
 
-    Vectorisation: ``(I ⊗ A + A ⊗ I) vec(P) = −vec(Q)`` (column-major vec), solved by LU
-    after a diagonal balancing of A (improves conditioning for mixed units/time scales).
-    Cost O(n⁶): intended for n up to a few tens of states.
+    Bartels–Stewart (``scipy.linalg.solve_continuous_lyapunov``, O(n³)) after a diagonal
+    balancing of A (:func:`balance_scaling`; improves conditioning for mixed units and time
+    scales).  The stability-margin constraint of the aircraft PID tuning needs derivatives and
+    solves its Lyapunov equation inside the CasADi graph instead (:mod:`sim.active.stability`).
 
     Parameters
     ----------
@@ -81,9 +83,6 @@ def solve_lyapunov(A, Q) -> np.ndarray:
     t = balance_scaling(A)
     Ab = A / t[:, None] * t[None, :]
     Qb = Q / t[:, None] / t[None, :]
-    eye = np.eye(n)
-    K = np.kron(eye, Ab) + np.kron(Ab, eye)
-    vecP = np.linalg.solve(K, -Qb.reshape(-1, order="F"))
-    Pb = vecP.reshape(n, n, order="F")
+    Pb = solve_continuous_lyapunov(Ab, -Qb)
     P = Pb * t[:, None] * t[None, :]
     return 0.5 * (P + P.T)

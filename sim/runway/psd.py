@@ -23,6 +23,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.signal import welch
 
 from ..errors import InputError
 
@@ -44,12 +45,6 @@ def _finite_positive(name: str, value, unit: str) -> float:
     if not (math.isfinite(v) and v > 0):
         raise InputError(f"{name} must be > 0 {unit} and finite, got {v!r}")
     return v
-
-
-def _trapz(y, x) -> float:
-    """Trapezoidal integral (NumPy-version independent)."""
-    y, x = np.asarray(y, dtype=float), np.asarray(x, dtype=float)
-    return float(np.sum(np.diff(x) * (y[1:] + y[:-1]) * 0.5))
 
 
 def roughness_gd_n0(roughness) -> float:
@@ -159,9 +154,8 @@ def iso8608_variance(roughness="C", waviness: float = 2.0, n0: float = N0, band=
 def welch_psd(y, dx: float, segment_length: float | None = None, overlap: float = 0.5):
     """One-sided PSD of an evenly sampled signal by Welch's averaged periodogram (Hann window).
 
-    Written with NumPy only (SciPy is a test-only dependency); it matches
-    ``scipy.signal.welch(y, fs=1/dx, window="hann", nperseg=m, noverlap=m*overlap,
-    detrend="constant", scaling="density")``.
+    ``scipy.signal.welch(y, fs=1/dx, window="hann", nperseg=m, noverlap=m - step,
+    detrend="constant", scaling="density")`` with the segment length m and step chosen here.
 
     Parameters
     ----------
@@ -200,19 +194,9 @@ def welch_psd(y, dx: float, segment_length: float | None = None, overlap: float 
             f"Welch segment must hold 8 .. {y.size} samples (the record), got {m} samples"
         )
     step = max(1, int(round(m * (1.0 - overlap))))
-    starts = np.arange(0, y.size - m + 1, step)
-    win = 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(m) / m)  # periodic Hann (scipy default)
-    scale = 1.0 / (np.sum(win**2) / dx)
-    acc = np.zeros(m // 2 + 1)
-    for s in starts:
-        seg = y[s : s + m]
-        seg = (seg - seg.mean()) * win
-        acc += np.abs(np.fft.rfft(seg)) ** 2
-    G = acc * scale / starts.size
-    G[1:] *= 2.0
-    if m % 2 == 0:
-        G[-1] /= 2.0  # Nyquist bin is not doubled
-    return np.fft.rfftfreq(m, dx), G
+    f, G = welch(y, fs=1.0 / dx, window="hann", nperseg=m, noverlap=m - step, detrend="constant",
+                 scaling="density")
+    return f, G
 
 
 def octave_bands(n_min: float, n_max: float) -> np.ndarray:
@@ -325,8 +309,8 @@ def compare_psd(n, G, target, band) -> PsdCheck:
     est, tgt = np.asarray(est), np.asarray(tgt)
     err = est / tgt - 1.0
     inband = (n >= band[0]) & (n <= band[1])
-    var_est = _trapz(G[inband], n[inband])
-    var_tgt = _trapz(target(n[inband]), n[inband])
+    var_est = float(np.trapezoid(G[inband], n[inband]))
+    var_tgt = float(np.trapezoid(target(n[inband]), n[inband]))
     return PsdCheck(
         band_edges=edges,
         estimated=est,
