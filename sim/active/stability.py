@@ -29,6 +29,16 @@ approaching the margin (a pair or a real pole reaching Re = −σ) trace P → +
 
 P solves the n² × n² Kronecker-sum system inside the CasADi graph (sparse QR; exact derivatives
 by implicit differentiation).
+
+**Damping sector.**  Every eigenvalue λ of A has damping ratio ζ(λ) = −Re λ/|λ| > ζmin exactly
+when the real 2n × 2n matrix
+
+    S(A) = [[sin θ · A,  cos θ · A], [−cos θ · A,  sin θ · A]],     cos θ = ζmin,
+
+is Hurwitz (its eigenvalues are λ·e^{±i(π/2 − θ)}: λ rotated towards the imaginary axis by the
+complement of the sector's half-angle θ; Gutman and Jury's D-stability of a conic sector), so the
+same Lyapunov construction on S(A) (:func:`sector_matrix`, with σ = 0) constrains the
+closed-loop damping smoothly and with exact derivatives.
 """
 
 from __future__ import annotations
@@ -91,6 +101,39 @@ def lyapunov_margin(A, margin, A0, margin_value: float, parameter):
     P = lyapunov_solution(At)
     size = (TRACE_RATIO * tr0 / ca.trace(P) - 1.0) / (TRACE_RATIO - 1.0)
     return size + GUARD_WEIGHT * ca.sum1(ca.log(ldl_pivots(n)(P) * inv_d0))  # NaN unless P ≻ 0
+
+
+def sector_matrix(A, zeta_min: float):
+    """The real 2n × 2n matrix S(A) that is Hurwitz exactly when every eigenvalue of A has ζ > ζmin.
+
+    Parameters
+    ----------
+    A : numpy.ndarray or casadi.MX/SX, shape (n, n)
+        State matrix [1/s].
+    zeta_min : float
+        Damping-ratio floor, 0 ≤ ζmin < 1.
+
+    Returns
+    -------
+    same type as ``A``, shape (2n, 2n)
+
+    Raises
+    ------
+    InputError
+        ζmin outside [0, 1).
+
+    Examples
+    --------
+    >>> lam = np.linalg.eigvals(sector_matrix(np.array([[0.0, 1.0], [-1.0, -0.2]]), 0.25))
+    >>> bool(lam.real.max() > 0)  # ζ = 0.1 < 0.25: outside the sector
+    True
+    """
+    if not 0.0 <= zeta_min < 1.0:
+        raise InputError(f"damping-ratio floor zeta_min must satisfy 0 <= zeta_min < 1, got {zeta_min!r}")
+    s, c = float(np.sqrt(1.0 - zeta_min ** 2)), float(zeta_min)  # sin θ, cos θ with cos θ = ζmin
+    if isinstance(A, np.ndarray):
+        return np.block([[s * A, c * A], [-c * A, s * A]])
+    return ca.vertcat(ca.horzcat(s * A, c * A), ca.horzcat(-c * A, s * A))
 
 
 def lyapunov_solution(At):
