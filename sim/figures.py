@@ -5,11 +5,9 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
-import matplotlib
-
 from .atomic import check_target, stream_name, write_bytes
 
-matplotlib.use("Agg")
+# the backend is matplotlib's choice (Agg without a display; the inline backend in notebooks)
 
 
 def save(fig, path, dpi: int = 120) -> Path | None:

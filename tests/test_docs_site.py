@@ -101,7 +101,6 @@ def test_plain_text_bars_are_escaped_outside_literals():
                                   "    |a| ≤ 1", "after \\|b\\|", ">>> 1 | 2", "| a line block"]
 
 
-@pytest.mark.xfail(strict=False, reason="references being replaced")
 def test_no_design_file_references_in_tracked_files():
     if shutil.which("git") is None or not (ROOT / ".git").exists():
         pytest.skip("not a git work tree")

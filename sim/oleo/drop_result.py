@@ -174,9 +174,6 @@ class DropResult:
 
     def plot(self, *, fig=None):
         """Force–stroke loop and time histories (stroke, forces, energy) as a matplotlib Figure."""
-        import matplotlib
-
-        matplotlib.use("Agg", force=False)
         import matplotlib.pyplot as plt
 
         fig = fig or plt.figure(figsize=(11, 7))

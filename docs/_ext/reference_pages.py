@@ -1,0 +1,78 @@
+"""CLI and API reference pages, generated at build time (no Sphinx import here).
+
+* ``cli.md`` from :func:`sim.cli.reference.reference` (the Markdown of every ``--help``).
+* ``api.md`` (grouped list and toctree) and one ``api/<module>.rst`` autodoc page per public module
+  in :data:`API_GROUPS`.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import re
+
+#: heading -> public modules documented by the API reference, in reading order
+API_GROUPS = {
+    "Models, parameters, simulation": ["sim", "sim.model", "sim.params", "sim.simulate", "sim.result", "sim.linear",
+                                       "sim.runway", "sim.study"],
+    "Active gear": ["sim.active.optimise", "sim.active.aircraft_pid", "sim.active.damping",
+                    "sim.active.ziegler_nichols", "sim.active.study"],
+    "Oleo-pneumatic gear": ["sim.oleo.drop", "sim.oleo.pin", "sim.oleo.equilibrium"],
+    "Random runways and statistics": ["sim.montecarlo", "sim.covariance"],
+    "Errors, traits, files": ["sim.errors", "sim.traits", "sim.atomic"],
+    "Derivation (SymPy)": ["derive.symbols", "derive.description", "derive.elements"],
+}
+API_MODULES = [m for mods in API_GROUPS.values() for m in mods]
+
+
+def cli_page() -> str:
+    """The MyST Markdown of ``cli.md``: ``landing-gear --help`` and every subcommand's help."""
+    from sim.cli.reference import reference
+
+    body = re.sub(r"^#### ", "## ", reference(), flags=re.M)
+    return ("# Command-line reference\n\n"
+            "The help of `landing-gear` and of each of its commands, as `--help` prints it "
+            "(generated from the argument parser when the site is built).\n\n" + body.rstrip() + "\n")
+
+
+def _summary(modname: str) -> str:
+    """First sentence of a module docstring, with RST roles and literals turned into Markdown code."""
+    doc = inspect.getdoc(importlib.import_module(modname)) or ""
+    first = doc.strip().split("\n\n", 1)[0].replace("\n", " ")
+    first = re.sub(r":[\w:.]+:`~?([^`]+)`", r"`\1`", first)
+    first = first.replace("``", "`")
+    return first
+
+
+def api_page() -> str:
+    """The MyST Markdown of ``api.md``: the public modules, grouped, with a hidden toctree."""
+    lines = ["# API reference", "",
+             "The public Python API, from the docstrings (numpydoc). Every public function takes the model first "
+             "(a name such as `\"passive\"` or a `sim.Model`), then `params=` or keyword overrides.", ""]
+    for heading, mods in API_GROUPS.items():
+        lines += [f"## {heading}", ""]
+        lines += [f"- {{doc}}`{m} <api/{m}>`: {_summary(m)}" for m in mods]
+        lines += [""]
+    lines += ["```{toctree}", ":hidden:", ":maxdepth: 1", ""] + [f"api/{m}" for m in API_MODULES] + ["```", ""]
+    return "\n".join(lines)
+
+
+def _canonical(obj) -> str:
+    return f"{obj.__module__}.{obj.__qualname__}"
+
+
+def api_module_page(modname: str) -> str:
+    """The reStructuredText of ``api/<modname>.rst`` (one autodoc page).
+
+    The package ``sim`` re-exports names from its modules: its page lists them with links to
+    their own modules instead of documenting them twice.
+    """
+    lines = [modname, "=" * len(modname), ""]
+    if modname == "sim":
+        mod = importlib.import_module(modname)
+        lines += [".. automodule:: sim", "   :no-members:", "", ".. py:currentmodule:: None", "",
+                  ".. rubric:: Names exported by ``sim``", "", ".. autosummary::", "   :nosignatures:", ""]
+        lines += [f"   ~{_canonical(getattr(mod, n))}" for n in mod.__all__]
+        return "\n".join(lines) + "\n"
+    lines += [f".. automodule:: {modname}", ""]
+    return "\n".join(lines)
