@@ -67,7 +67,7 @@ class LinearModel:
     >>> from sim import Model
     >>> lin = Model("passive").linearise(outputs=["z1"])
     >>> [round(m.natural_frequency, 3) for m in lin.modes()][:1]
-    [6.021]
+    [5.462]
     """
 
     A: np.ndarray

@@ -129,7 +129,7 @@ def optimise_damping(model="passive", *, objective: str = "ise", optimise_k1: bo
                                            [np.ones(n)] * len(g), x0, lbx, ubx, peak=peak, max_iter=max_iter,
                                            tol=tol, print_level=5 if verbose else 0, jit=jit)
     t_eval = time.perf_counter()
-    th = x[:len(names)]
+    th = np.clip(x[:len(names)], lbx[:len(names)], ubx[:len(names)])  # IPOPT may end 1e-10 outside its bounds
     J, *smax = (float(v) for v in evalf(th))
     values = dict(zip(names, (th * scale).tolist()))
     ref = {"initial": float(evalf(th0)[0])}

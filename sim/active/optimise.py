@@ -159,7 +159,7 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     x, status, ok, iters, timings = solve_nlp(f"pid_{m.name}_{objective}", prob, g, lbg, ubg, x0, lbx, ubx, peak=peak,
                                            max_iter=max_iter, tol=tol, print_level=5 if verbose else 0, jit=jit)
     t_eval = time.perf_counter()
-    th = x[:3]
+    th = np.maximum(x[:3], 0.0)  # IPOPT may end 1e-10 outside its bounds (gains are >= 0)
     J, smax, umax, rmin = (float(v) for v in evalf(th))
     ref = {"zn": float(evalf(np.ones(3))[0]), "passive": float(evalf(np.zeros(3))[0])}
     values = dict(zip(("Kp", "Ki", "Kd"), (th * scale).tolist()))

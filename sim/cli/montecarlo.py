@@ -23,7 +23,7 @@ def register(sub) -> None:
     p = sub.add_parser("montecarlo", help="Monte Carlo over random ISO 8608 runways and parameter uncertainty",
                        description="Run N simulations over independent random runways (ISO 8608 class, seeded "
                                    "per sample from --seed) with optional parameter uncertainty; print summary "
-                                   "statistics with 95%% confidence intervals. With --out the run is chunked to "
+                                   "statistics with 95 % confidence intervals. With --out the run is chunked to "
                                    "disk and a rerun resumes the missing chunks.")
     p.add_argument("--model", default="passive", metavar="MODEL",
                    help=f"model: {help_models()}, or a model in --dir (default: %(default)s); 'nonlinear' runs "
