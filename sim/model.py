@@ -9,6 +9,7 @@ description records (:func:`sim.params.params_class_for`).
 from __future__ import annotations
 
 from functools import cached_property, lru_cache
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -172,7 +173,7 @@ class Model:
     def __init__(self, name: str, directory=None):
         if not isinstance(name, str):
             raise InputError(f"model name must be a string, got {type(name).__name__}")
-        self.directory = directory
+        self.directory = None if directory is None else Path(directory).resolve()
         self.name = resolve(name, directory)
         entry = registry(directory)[self.name]
         self.alias = (entry.get("aliases") or [self.name])[0]

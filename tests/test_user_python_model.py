@@ -148,6 +148,14 @@ def test_cli_simulation_matches_an_independent_scipy_solution(derived):
     assert got["settling_time_s"] == pytest.approx(t[outside[-1]] - T0, abs=DT + 1e-12)
 
 
+def test_the_user_model_runs_in_monte_carlo_and_modes_too(derived):
+    r = _cli("montecarlo", "--dir", "models", "--model", "progressive_quarter", "--samples", "4", "--t-end", "1",
+             "--t-skip", "0.2", "--no-progress", "--json", cwd=derived)
+    assert r.returncode == 0, r.stderr
+    summary = json.loads(r.stdout)
+    assert summary["model"] == "progressive_quarter" and summary["samples"] == 4
+
+
 def test_a_description_without_defaults_is_refused_naming_the_file(tmp_path):
     bad = textwrap.dedent(DESCRIPTION).replace(
         'param("k3", "N/m^3", "cubic tyre stiffness", 5.0e10, "assumed: progressive tyre, +19 % force at 6 cm")',

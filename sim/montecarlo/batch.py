@@ -159,8 +159,9 @@ class BatchSimulator:
     # ------------------------------------------------------------------ serialisation
     def spec(self) -> dict:
         """Plain-data description (for shipping to workers with :meth:`from_spec`)."""
-        return {"model": self.model.name, "n_steps": self.n_steps, "dt": self.dt, "substeps": self.substeps,
-                "t_skip": self.t_skip, "constants": dict(self.constants), "jit": self.jit,
+        directory = None if self.model.directory is None else str(self.model.directory)
+        return {"model": self.model.name, "directory": directory, "n_steps": self.n_steps, "dt": self.dt,
+                "substeps": self.substeps, "t_skip": self.t_skip, "constants": dict(self.constants), "jit": self.jit,
                 "function": self.function.serialize()}
 
     @classmethod
@@ -369,7 +370,8 @@ def _from_spec_cached(frozen) -> BatchSimulator:
 
     spec = dict(frozen)
     fun = ca.Function.deserialize(spec["function"])
-    return BatchSimulator(Model(spec["model"]), spec["n_steps"], spec["dt"], spec["substeps"], spec["t_skip"],
+    model = Model(spec["model"], directory=spec.get("directory"))
+    return BatchSimulator(model, spec["n_steps"], spec["dt"], spec["substeps"], spec["t_skip"],
                           dict(spec["constants"]), spec["jit"], _function=fun)
 
 
