@@ -88,21 +88,33 @@ def test_linear_models_many_draws(name):
     _linear_property(name, FULL)()
 
 
-DROP_NAMES = ("m1", "m2", "P0", "Ao", "k2", "c2", "mu", "n", "V0")
+DROP_NAMES = ("m1", "m2", "P0", "Ao", "k2", "c2", "mu")
 
 
 @pytest.mark.slow
-@settings(max_examples=DROPS, deadline=None, derandomize=True, database=None,
-          suppress_health_check=[HealthCheck.too_slow])
-@given(_params_strategy(Model("nonlinear"), DROP_NAMES), st.floats(0.5, 5.0))
-def test_drop_tests_close_their_energy_balance_or_raise_typed_errors(overrides, sink_speed):
-    try:
-        r = drop_test("nonlinear", sink_speed=sink_speed, t_end=0.6, **overrides)
-    except LandingGearError:
-        return
-    figures = r.figures()
-    assert all(v is None or isinstance(v, bool) or math.isfinite(v) for v in figures.values()), figures
-    assert r.energy.relative_residual < 1e-6, (overrides, sink_speed, r.energy.relative_residual)
+def test_drop_tests_close_their_energy_balance_or_raise_typed_errors():
+    """200 drop tests: masses, gas charge, orifice, tyre and friction within a factor of 10 of the
+    defaults, polytropic exponent 1..1.4, gas volume 1..10 x its default, sink speed 0.5..5 m/s."""
+    outcome = {"returned": 0, "refused": 0}
+
+    @settings(max_examples=DROPS, deadline=None, derandomize=True, database=None,
+              suppress_health_check=[HealthCheck.too_slow])
+    @given(_params_strategy(Model("nonlinear"), DROP_NAMES), st.floats(1.0, 1.4), st.floats(1.0, 10.0),
+           st.floats(0.5, 5.0))
+    def prop(overrides, n, v0_factor, sink_speed):
+        try:
+            r = drop_test("nonlinear", sink_speed=sink_speed, t_end=0.6, n=n, V0=5.655e-3 * v0_factor, **overrides)
+        except LandingGearError:
+            outcome["refused"] += 1
+            return
+        outcome["returned"] += 1
+        figures = r.figures()
+        assert all(v is None or isinstance(v, bool) or math.isfinite(v) for v in figures.values()), figures
+        assert r.energy.relative_residual < 1e-6, (overrides, sink_speed, r.energy.relative_residual)
+
+    prop()
+    # the property must have been exercised, not only refused
+    assert outcome["returned"] >= DROPS // 2, outcome
 
 
 def test_one_drop_draw_in_the_default_suite():
