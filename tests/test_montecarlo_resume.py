@@ -9,6 +9,7 @@ import pytest
 
 from sim.errors import InputError
 from sim.montecarlo import monte_carlo
+from sim.montecarlo.store import ChunkIntegrityWarning
 
 ARGS = ["--samples", "320", "--seed", "9", "--t-end", "4", "--t-skip", "0.5", "--chunk-size", "16", "--workers", "1",
         "--uncertain", "k1=normal:10%", "--no-progress"]
@@ -73,7 +74,8 @@ def test_corrupt_chunk_is_recomputed_and_other_run_refused(tmp_path):
     good = (tmp_path / "samples.csv").read_bytes()
     chunk = tmp_path / "chunks" / "chunk_000001.csv"
     chunk.write_text(chunk.read_text()[:40])  # truncated, as by a non-atomic writer
-    again = monte_carlo(out=tmp_path, **kw)
+    with pytest.warns(ChunkIntegrityWarning, match="chunk_000001.csv failed its integrity check"):
+        again = monte_carlo(out=tmp_path, **kw)
     assert again.info["chunks_computed"] == 1
     assert (tmp_path / "samples.csv").read_bytes() == good
     with pytest.raises(InputError, match=r"holds a different Monte Carlo run \(differs in: seed\)"):
