@@ -23,6 +23,20 @@ HEADER = "# generated, do not edit; regenerate with `landing-gear regenerate` (o
 GENERATED_DIR = Path(__file__).resolve().parent.parent / "generated"
 
 
+def write_atomic(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file in its folder and a rename, so a reader
+    never sees a half-written module or manifest.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+    text : str
+    """
+    with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False, suffix=".tmp") as fh:
+        fh.write(text)
+    Path(fh.name).replace(path)
+
+
 def derivation_hash() -> str:
     """sha256 of every source file of the ``derive`` package: ``.py`` code and ``.toml`` descriptions.
 
@@ -300,8 +314,5 @@ def regenerate(out_dir: Path | str = GENERATED_DIR, *, check: bool = False) -> l
         if p.name not in files:
             p.unlink()
     for name, text in files.items():
-        # atomic replace: a reader never sees a half-written module
-        with tempfile.NamedTemporaryFile("w", dir=out, delete=False, suffix=".tmp") as fh:
-            fh.write(text)
-        Path(fh.name).replace(out / name)
+        write_atomic(out / name, text)
     return sorted(files)

@@ -24,26 +24,19 @@ import hashlib
 import json
 import runpy
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 from .aircraft import AircraftError, aircraft_description, load_aircraft
 from .assemble import assemble
 from .description import ModelDescription
-from .export import FORMAT, derivation_hash, registry_entry, render_module, tool_versions
+from .export import FORMAT, derivation_hash, registry_entry, render_module, tool_versions, write_atomic
 
 DEFAULT_OUT = Path("generated_user")
 
 
 class DescriptionError(ValueError):
     """A user description file that cannot be derived (the message names the file)."""
-
-
-def _write(path: Path, text: str) -> None:
-    with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False, suffix=".tmp") as fh:
-        fh.write(text)
-    Path(fh.name).replace(path)
 
 
 def load_description(path) -> ModelDescription:
@@ -142,8 +135,8 @@ def derive_file(path, out=DEFAULT_OUT) -> str:
         "source_sha256": hashlib.sha256(Path(path).read_bytes()).hexdigest(),
     }
     manifest = {"format": FORMAT, "derivation_sha256": source_hash, "tools": tool_versions(), "models": models}
-    _write(out / f"{model.name}.py", text)
-    _write(man_path, json.dumps(manifest, indent=2, sort_keys=True) + "\n")
+    write_atomic(out / f"{model.name}.py", text)
+    write_atomic(man_path, json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     return model.name
 
 

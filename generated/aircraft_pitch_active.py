@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch_active
-# derivation-sha256: bfbac2252a22ca1b7908494ef83913fd7dd627d0b7b64096f7082c8fe5d2c0d0
+# derivation-sha256: 750066e714a960ccea9800b072325a0fe8dbeda2d040cb5413b7999c76a03bb9
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels).
 
@@ -122,7 +122,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch_active'
 TITLE = 'Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels)'
-DERIVATION_SHA256 = 'bfbac2252a22ca1b7908494ef83913fd7dd627d0b7b64096f7082c8fe5d2c0d0'
+DERIVATION_SHA256 = '750066e714a960ccea9800b072325a0fe8dbeda2d040cb5413b7999c76a03bb9'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')

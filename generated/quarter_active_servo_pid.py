@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_servo_pid
-# derivation-sha256: bfbac2252a22ca1b7908494ef83913fd7dd627d0b7b64096f7082c8fe5d2c0d0
+# derivation-sha256: 750066e714a960ccea9800b072325a0fe8dbeda2d040cb5413b7999c76a03bb9
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
 """Linear quarter aircraft with a servo-hydraulic series jack and PID control.
 
@@ -72,7 +72,7 @@ import casadi as ca
 
 NAME = 'quarter_active_servo_pid'
 TITLE = 'Linear quarter aircraft with a servo-hydraulic series jack and PID control'
-DERIVATION_SHA256 = 'bfbac2252a22ca1b7908494ef83913fd7dd627d0b7b64096f7082c8fe5d2c0d0'
+DERIVATION_SHA256 = '750066e714a960ccea9800b072325a0fe8dbeda2d040cb5413b7999c76a03bb9'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')

@@ -16,7 +16,7 @@ import numpy as np
 
 from .errors import InputError, ParameterError
 from .linear import LinearModel, Mode  # noqa: F401  (Mode is part of this module's API)
-from .loader import load_module, load_module_from, manifest
+from .loader import folder_manifest, load_module, load_module_from, manifest
 from .params import ParameterGroup, params_class_for
 
 
@@ -32,26 +32,27 @@ def registry(directory=None) -> dict[str, dict]:
     -------
     dict
     """
-    from .loader import folder_manifest
-
     man = manifest() if directory is None else folder_manifest(directory)
     models = man["models"]
     return {n: models[n] for n in sorted(models, key=lambda n: (models[n].get("order", 0), n))}
 
 
-def model_aliases(directory=None) -> list[str]:
-    """Every alias of the registry's models, sorted (what ``--model`` accepts besides module names).
+def model_aliases(directory=None, select=None) -> list[str]:
+    """The aliases of the registry's models, in registry order (what ``--model`` accepts besides module names).
 
     Parameters
     ----------
     directory : path-like, optional
         A folder written by ``landing-gear derive`` (default: the bundled models).
+    select : callable, optional
+        ``select(entry) -> bool`` on registry entries (default: every model).
 
     Returns
     -------
     list of str
     """
-    return sorted({a for g, e in registry(directory).items() for a in (e.get("aliases") or [g])})
+    return [a for g, e in registry(directory).items() if select is None or select(e)
+            for a in (e.get("aliases") or [g])]
 
 
 def resolve(name: str, directory=None) -> str:
@@ -77,7 +78,7 @@ def resolve(name: str, directory=None) -> str:
     for generated, entry in models.items():
         if name in entry.get("aliases", ()):
             return generated
-    valid = [a for g, e in models.items() for a in e.get("aliases", [g])]
+    valid = model_aliases(directory)
     where = "" if directory is None else f" in {directory}"
     raise InputError(f"unknown model {name!r}{where}; expected one of {', '.join(valid)}")
 

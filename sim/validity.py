@@ -15,8 +15,7 @@ import warnings
 
 import numpy as np
 
-#: standard gravity [m/s²] for the static loads of models that do not carry g as a parameter
-G = 9.81
+from .aircraft.static import G, static_gear_loads  # G: standard gravity [m/s²] of the static loads
 
 
 class ModelLimitWarning(UserWarning):
@@ -27,8 +26,6 @@ def _static_tyre_loads(result) -> dict[str, float]:
     """Static tyre load [N] under each tyre output suffix ('' for a quarter gear)."""
     m, p = result.model, result.params
     if m.kind == "aircraft":
-        from .aircraft.static import static_gear_loads
-
         return {f"_{g}": load + p.scalar(f"m2_{g}") * G for g, load in static_gear_loads(p).items()}
     return {"": (p.m1 + p.m2) * G}
 

@@ -36,13 +36,12 @@ def help_models(select=None) -> str:
     str
     """
     from ..errors import GeneratedCodeError
-    from ..model import registry
+    from ..model import model_aliases
 
     try:
-        entries = registry().values()
+        return ", ".join(sorted(model_aliases(select=select)))
     except GeneratedCodeError:
         return "(the bundled models cannot be listed: generated/ is unreadable; run `landing-gear regenerate`)"
-    return ", ".join(sorted({a for e in entries if select is None or select(e) for a in e.get("aliases", ())}))
 
 
 def add_dir_option(parser) -> None:
@@ -75,15 +74,14 @@ def resolve_model(args):
     InputError
         Unknown bundled model (the message lists them), or a model the folder does not hold.
     """
-    from ..model import Model, get_model, registry
+    from ..model import Model, get_model
 
     if getattr(args, "dir", None):
         return Model(args.model, directory=args.dir)
-    known = sorted({a for g, e in registry().items() for a in (g, *e.get("aliases", ()))})
-    if args.model not in known:
-        raise InputError(f"unknown model {args.model!r}; expected one of {', '.join(known)} "
-                         "(or a user model with --dir DIR)")
-    return get_model(args.model)
+    try:
+        return get_model(args.model)
+    except InputError as exc:
+        raise InputError(f"{exc} (or a user model with --dir DIR)") from None
 
 
 def parse_overrides(items) -> dict[str, float]:

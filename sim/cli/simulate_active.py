@@ -17,10 +17,9 @@ from . import simulate as _simulate
 
 def active_models() -> tuple[str, ...]:
     """``simulate --model`` names (aliases) of the bundled quarter gears with a PID block."""
-    from ..model import registry
+    from ..model import model_aliases
 
-    return tuple(a for e in registry().values() if "pid" in e.get("traits", ()) and e["kind"] == "quarter"
-                 for a in e["aliases"])
+    return tuple(model_aliases(select=lambda e: "pid" in e.get("traits", ()) and e["kind"] == "quarter"))
 
 
 def add_options(parser) -> None:
