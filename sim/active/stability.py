@@ -136,12 +136,17 @@ def sector_matrix(A, zeta_min: float):
     return ca.vertcat(ca.horzcat(s * A, c * A), ca.horzcat(-c * A, s * A))
 
 
-def lyapunov_solution(At):
-    """P of Ãᵀ P + P Ã + I = 0 (MX, exact derivatives through the sparse QR solve).
+def lyapunov_solution(At, Q=None):
+    """P of Ãᵀ P + P Ã + Q = 0 (MX, exact derivatives through the sparse QR solve).
+
+    The n² × n² Kronecker-sum system ``(I ⊗ Ãᵀ + Ãᵀ ⊗ I) vec P = −vec Q`` is solved by sparse QR.
+    A covariance ``A P + P Aᵀ + B Bᵀ = 0`` is ``lyapunov_solution(A.T, B @ B.T)``.
 
     Parameters
     ----------
     At : casadi.MX or casadi.DM, shape (n, n)
+    Q : casadi.MX or casadi.DM or array_like, shape (n, n), optional
+        Symmetric right-hand side (default the identity).
 
     Returns
     -------
@@ -149,8 +154,9 @@ def lyapunov_solution(At):
     """
     n = At.shape[0]
     eye = ca.DM.eye(n)
+    Q = eye if Q is None else Q
     K = ca.kron(eye, At.T) + ca.kron(At.T, eye)
-    return ca.reshape(ca.solve(K, -ca.vec(eye), "qr"), n, n)
+    return ca.reshape(ca.solve(K, -ca.vec(Q), "qr"), n, n)
 
 
 def ldl_pivots(n: int) -> ca.Function:
