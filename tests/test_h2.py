@@ -167,3 +167,22 @@ def test_feedthrough_and_shapes_are_refused(setup):
         wk_rms_expression(ca.DM(A), ca.DM(B), ca.DM(c), sf, (A, B, c, [[1.0, 0.0]]))
     with pytest.raises(InputError, match=r"B must have shape \(8, 2\)"):
         stationary_wk_rms(A, B[:, :1], c, shaping=sf)
+
+
+def test_balancing_as_a_problem_parameter_gives_the_same_value(setup):
+    m, base, _, g0, f, sf = setup
+    registered = {}
+
+    def parameter(name, value):  # what ShootingProblem.parameter does: a symbol with a recorded value
+        registered[name] = np.asarray(value, dtype=float)
+        return ca.MX.sym(name, registered[name].size)
+
+    ref = tuple(np.array(M) for M in closed_loop_matrices(m, base, g0))
+    g = ca.MX.sym("g", 3)
+    A, B, c, _ = closed_loop_matrices(m, base, g)
+    expr = wk_rms_expression(A, B, c, sf, ref, parameter=parameter)
+    assert list(registered) == ["h2_balancing"]
+    symbols = [s for s in ca.symvar(expr) if s.name() == "h2_balancing"]
+    fp = ca.Function("fp", [g, *symbols], [expr])
+    g1 = g0 * OTHER
+    assert float(fp(g1, registered["h2_balancing"])) == pytest.approx(float(f(g1)), rel=1e-12)
