@@ -136,3 +136,7 @@ def check_finite(name: str, value, unit: str) -> float:
     if v != v or v in (float("inf"), float("-inf")):
         raise ParameterError(f"{name} must be finite ({unit}), got {v!r}")
     return v
+
+
+class LoopStructureError(LandingGearError, ValueError):
+    """A controller's gains do not enter the linearised loop through a single (rank-one) command channel."""

@@ -1,0 +1,460 @@
+"""Loop figures of PID-controlled gears: margins at the command, sensitivity peak, closed-loop poles.
+
+The loop is broken at the PID command (spool travel of a servo jack [m], force of a force
+actuator [N]) of one gear at a time, the other gears' loops staying closed.  There is no
+open-loop model with the command as an input, so the loop is extracted from the linearised
+closed loop at rest: the PID output enters the dynamics only through the command, so
+A(K) is affine in the gear's gains and
+
+    ΔA = A(K) − A0 = b cᵀ,        A0 = A(K with this gear's Kp = Ki = Kd = 0),
+
+is rank one (checked: σ₂/σ₁ ≤ :data:`RANK_TOLERANCE`, else :class:`~sim.errors.LoopStructureError`).
+b is the command's column (nonzero on the actuator state's row only: xv, Fa), cᵀ the PID row.
+With u the command at the break, x' = A0 x + b u and the controller returns u = cᵀ x, so the
+loop transfer in the negative-feedback convention is
+
+    L(s) = −cᵀ (sI − A0)⁻¹ b,        det(sI − A0 − b cᵀ) = det(sI − A0) (1 + L(s)),
+
+independent of how ΔA is split into b and cᵀ.  A0 has exact zero eigenvalues (the jack's
+d' = Q/Aj and the PID integral xi), so L is only evaluated at ω > 0.
+
+Margins.  python-control's ``stability_margins`` finds crossings of a state-space system as roots
+of polynomials in ω (after conversion to a transfer function; the 16-state aircraft loop has
+poles from 0 to 500 rad/s, coefficients over tens of decades) or on an interpolated frequency
+response, so instead L(jω) is evaluated exactly (a complex linear solve per ω) on a log grid
+from 1/100 of the slowest to 100 × the fastest nonzero pole of A0 and A(K) (:data:`POINTS_PER_DECADE`),
+and every sign change of Im L (with Re L < 0: phase crossover) or of log|L| (gain crossover) is
+refined with Brent's method to ~1e-14 relative.  The gain margin reported is the one with the
+smallest |log GM| and the phase margin the one with the smallest |PM| (python-control's choice
+with ``returnall=False``).  Ms = max_ω |S(jω)| with S = 1/(1 + L) = 1 + cᵀ (sI − A(K))⁻¹ b
+(the closed loop's poles only, finite at ω → 0): grid maximum refined by a bounded scalar search
+in log ω.  Delay margin: min over gain crossovers of PM (wrapped to [0°, 360°)) / ω_gc.
+
+Poles: eigenvalues λ of A(K), one per conjugate pair (Im λ ≥ 0), ζ = −Re λ/|λ|, ωn = |λ|, labelled
+by the state with the largest participation factor |v_k w_k| (right and left eigenvectors:
+independent of the states' units).
+
+Examples
+--------
+>>> from sim.active.ziegler_nichols import ziegler_nichols
+>>> zn = ziegler_nichols("active", "body_displacement", confirm=False)
+>>> res = loop_figures("active", Kp=zn.kp, Ki=zn.ki, Kd=zn.kd)
+>>> res.loops[0].gear is None, res.loops[0].gain_margin > 1, res.poles.min_damping > 0
+(True, True, True)
+
+Run ``python -m sim.active.loop`` for the quarter gear at its Ziegler–Nichols gains.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq, minimize_scalar
+
+from ..errors import GeneratedCodeError, InputError, LoopStructureError
+from ..model import Model, as_model, registry, require_model
+
+#: largest σ₂/σ₁ of ΔA accepted as rank one [-] (the bundled models give exactly 0)
+RANK_TOLERANCE = 1e-12
+#: frequency-grid density [points per decade]: spacing 0.58 % in ω resolves peaks of ζ ≳ 0.003
+POINTS_PER_DECADE = 400
+#: the grid extends this factor below the slowest and above the fastest nonzero pole [-]
+GRID_EXTENSION = 100.0
+
+
+@dataclass(frozen=True)
+class PIDLoop:
+    """Names of one gear's PID block: ``gear`` (None for the quarter gear), its gain parameters
+    (Kp, Ki, Kd), the raw-command output and the derivative-filter time-constant parameter."""
+
+    gear: str | None
+    gains: tuple[str, str, str]
+    command: str
+    filter_time: str
+
+
+def pid_loops(model) -> tuple[Model, list[PIDLoop]]:
+    """The model and its PID blocks (one for a quarter gear, one per PID gear of an aircraft).
+
+    Parameters
+    ----------
+    model : str or Model
+
+    Returns
+    -------
+    (Model, list of PIDLoop)
+
+    Raises
+    ------
+    InputError
+        The model has no PID controller (the message names the models that have one).
+    """
+    m = as_model(model)
+    if m.kind == "aircraft":
+        gears = _pid_gears(m)
+        if not gears:
+            raise InputError(f"model {m.alias!r} has no gear with a PID controller; expected an aircraft with PID "
+                             f"gears ({', '.join(_pid_aircraft())}) or a quarter gear with a PID block")
+        loops = [PIDLoop(g, (f"Kp_{g}", f"Ki_{g}", f"Kd_{g}"), f"control_raw_{g}", f"tau_f_{g}") for g in gears]
+    else:
+        m = require_model(m, lambda kind, traits: kind == "quarter" and "pid" in traits,
+                          "a quarter gear with a PID controller",
+                          f"(or an aircraft with PID gears: {', '.join(_pid_aircraft())})")
+        loops = [PIDLoop(None, ("Kp", "Ki", "Kd"), "control_raw", "tau_f")]
+    for lp in loops:
+        missing = [n for n in (*lp.gains, lp.filter_time) if n not in m.parameter_names]
+        if missing or lp.command not in m.output_names:
+            raise GeneratedCodeError(f"model {m.alias!r} declares a PID block without parameters {missing} "
+                                     f"or output {lp.command!r}")
+    return m, loops
+
+
+def _pid_gears(m: Model) -> list[str]:
+    return [g["name"] for g in m.module.EXTRA["aircraft"]["gears"] if g.get("controller") == "pid"]
+
+
+def _pid_aircraft() -> list[str]:
+    return [e["aliases"][0] for n, e in registry().items() if e["kind"] == "aircraft" and _pid_gears(as_model(n))]
+
+
+@dataclass(frozen=True, eq=False)
+class BrokenLoop:
+    """One gear's loop broken at its command: x' = A0 x + b u, u = cᵀ x closes it.
+
+    Attributes
+    ----------
+    gear : str or None
+    A0 : numpy.ndarray, shape (n, n)
+        Linearised closed loop with this gear's gains zeroed [1/s].
+    b : numpy.ndarray, shape (n,)
+        Command column [state unit / (s · command unit)].
+    c : numpy.ndarray, shape (n,)
+        PID row [command unit / state unit].
+    state_names : tuple of str
+    rank_ratio : float
+        σ₂/σ₁ of ΔA = b cᵀ [-].
+    """
+
+    gear: str | None
+    A0: np.ndarray
+    b: np.ndarray
+    c: np.ndarray
+    state_names: tuple
+    rank_ratio: float
+
+    @property
+    def closed(self) -> np.ndarray:
+        """A(K) = A0 + b cᵀ [1/s], shape (n, n)."""
+        return self.A0 + np.outer(self.b, self.c)
+
+    @property
+    def command_state(self) -> str:
+        """The state whose equation the command drives (largest |b| entry): ``xv``/``Fa`` (+ ``_<gear>``)."""
+        return self.state_names[int(np.argmax(np.abs(self.b)))]
+
+    def _resolvent(self, A, omega) -> np.ndarray:
+        w = np.atleast_1d(np.asarray(omega, float))
+        n, out = A.shape[0], np.empty(w.shape, complex)
+        for k in range(0, w.size, 20000):  # chunks bound the (N, n, n) stack to ~80 MB at n = 16
+            M = 1j * w[k:k + 20000, None, None] * np.eye(n) - A
+            out[k:k + 20000] = np.linalg.solve(M, np.broadcast_to(self.b, (len(M), n))[..., None])[..., 0] @ self.c
+        return out
+
+    def transfer(self, omega) -> np.ndarray:
+        """L(jω) = −cᵀ (jωI − A0)⁻¹ b [-] at ω > 0 [rad/s], shape like ``omega`` (1-d)."""
+        return -self._resolvent(self.A0, omega)
+
+    def sensitivity(self, omega) -> np.ndarray:
+        """S(jω) = 1/(1 + L(jω)) = 1 + cᵀ (jωI − A(K))⁻¹ b [-] at ω ≥ 0 [rad/s]."""
+        return 1.0 + self._resolvent(self.closed, omega)
+
+    def to_control(self):
+        """L as a python-control ``StateSpace`` (A0, b, −cᵀ, 0), states named."""
+        import control
+
+        return control.ss(self.A0, self.b[:, None], -self.c[None, :], 0.0, states=list(self.state_names),
+                          inputs=["command"], outputs=["loop_return"], name=f"L_{self.gear or 'quarter'}")
+
+
+def broken_loop(model, params=None, gear: str | None = None, **overrides) -> BrokenLoop:
+    """Break one gear's PID loop at its command (see the module docstring).
+
+    Parameters
+    ----------
+    model : str or Model
+        A quarter gear with a PID block or an aircraft with PID gears.
+    params : ParameterGroup, optional
+    gear : str, optional
+        Gear name (aircraft); None: the quarter gear's loop.
+    **overrides : float
+        Parameter overrides (unknown names raise UnknownParameterError).
+
+    Returns
+    -------
+    BrokenLoop
+
+    Raises
+    ------
+    InputError
+        No PID block, an unknown gear, or all of the gear's gains zero (no loop to break).
+    LoopStructureError
+        ΔA is not rank one.
+    """
+    m, loops = pid_loops(model)
+    by_gear = {lp.gear: lp for lp in loops}
+    if gear not in by_gear:
+        raise InputError(f"model {m.alias!r} has no PID loop for gear {gear!r}; expected one of {list(by_gear)}")
+    return _break(m, m.parameter_vector(m.params(params, **overrides)), by_gear[gear])
+
+
+def _state_matrix(m: Model, p: np.ndarray) -> np.ndarray:
+    return np.array(m.jacobians(np.zeros(len(m.state_names)), np.zeros(len(m.input_names)), p)[0])
+
+
+def _break(m: Model, p: np.ndarray, lp: PIDLoop) -> BrokenLoop:
+    idx = [m.parameter_names.index(n) for n in lp.gains]
+    if not np.any(p[idx]):
+        raise InputError(f"gear {lp.gear or 'quarter'}: {' = '.join(lp.gains)} = 0, its loop is open and there is no "
+                         "loop to break; set its gains (e.g. the Ziegler–Nichols gains)")
+    p0 = p.copy()
+    p0[idx] = 0.0
+    A, A0 = _state_matrix(m, p), _state_matrix(m, p0)
+    U, s, Vt = np.linalg.svd(A - A0)
+    ratio = float(s[1] / s[0])
+    if not ratio <= RANK_TOLERANCE:
+        raise LoopStructureError(f"the gains {', '.join(lp.gains)} of model {m.alias!r} do not enter through a single "
+                                 f"command: ΔA has σ2/σ1 = {ratio:.3g}, expected <= {RANK_TOLERANCE:g} (rank one)")
+    return BrokenLoop(lp.gear, A0, U[:, 0] * math.sqrt(s[0]), Vt[0] * math.sqrt(s[0]), m.state_names, ratio)
+
+
+def _num(v):
+    """JSON value of a float: None for ±inf and nan (no crossing: infinite margin, undefined frequency)."""
+    return float(v) if np.isfinite(v) else None
+
+
+@dataclass(frozen=True)
+class LoopFigures:
+    """Margins of one loop broken at the command; ``inf`` margins and ``nan`` frequencies: no crossing.
+
+    Attributes
+    ----------
+    gear : str or None
+        Gear name, None for the quarter gear.
+    gain_margin : float
+        GM = 1/|L(jω_pc)| [-] (the crossing with the smallest |log GM|); inf if the phase never crosses −180°.
+    gain_margin_db : float
+        20 log10 GM [dB].
+    phase_crossover_rad_s : float
+        ω_pc [rad/s] (nan without a crossing).
+    phase_margin_deg : float
+        PM = ∠L(jω_gc) + 180° in [−180°, 180°) [deg] (smallest |PM|); inf if |L| never crosses 1.
+    gain_crossover_rad_s : float
+        ω_gc [rad/s] (nan without a crossing).
+    sensitivity_peak : float
+        Ms = max_ω |1/(1 + L(jω))| [-].
+    sensitivity_peak_rad_s : float
+        ω of Ms [rad/s].
+    delay_margin_s : float
+        Smallest pure delay that destabilises the loop [s]; 0 if the closed loop is unstable, inf without
+        a gain crossover.
+    stable : bool
+        Every closed-loop eigenvalue has Re < 0.
+    gain_margins, phase_crossovers_rad_s, phase_margins_deg, gain_crossovers_rad_s : tuple of float
+        Every crossing found, by increasing frequency.
+    """
+
+    gear: str | None
+    gain_margin: float
+    gain_margin_db: float
+    phase_crossover_rad_s: float
+    phase_margin_deg: float
+    gain_crossover_rad_s: float
+    sensitivity_peak: float
+    sensitivity_peak_rad_s: float
+    delay_margin_s: float
+    stable: bool
+    gain_margins: tuple = ()
+    phase_crossovers_rad_s: tuple = ()
+    phase_margins_deg: tuple = ()
+    gain_crossovers_rad_s: tuple = ()
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict; infinite margins and undefined frequencies are None."""
+        return {k: (v if isinstance(v, (str, bool)) or v is None else
+                    [_num(x) for x in v] if isinstance(v, tuple) else _num(v)) for k, v in self.__dict__.items()}
+
+    def summary(self) -> str:
+        """One line: GM, PM, Ms and delay margin with their frequencies."""
+        gm = "GM inf (phase never crosses -180 deg)" if not np.isfinite(self.gain_margin) else \
+            f"GM {self.gain_margin:.4g} ({self.gain_margin_db:.3g} dB) at {self.phase_crossover_rad_s:.4g} rad/s"
+        pm = "PM inf (|L| never crosses 1)" if not np.isfinite(self.phase_margin_deg) else \
+            f"PM {self.phase_margin_deg:.4g} deg at {self.gain_crossover_rad_s:.4g} rad/s"
+        return (f"{'gear ' + self.gear if self.gear else 'quarter gear'}: {gm}, {pm}, Ms {self.sensitivity_peak:.4g} at "
+                f"{self.sensitivity_peak_rad_s:.4g} rad/s, delay margin {self.delay_margin_s:.4g} s"
+                + ("" if self.stable else " (closed loop UNSTABLE)"))
+
+
+def _grid(*mats) -> np.ndarray:
+    mag = np.abs(np.concatenate([np.linalg.eigvals(a) for a in mats]))
+    nz = mag[mag > 1e-9 * mag.max()]
+    lo, hi = nz.min() / GRID_EXTENSION, nz.max() * GRID_EXTENSION
+    return np.logspace(np.log10(lo), np.log10(hi), int(np.ceil(np.log10(hi / lo) * POINTS_PER_DECADE)) + 1)
+
+
+def _crossings(f, w, values) -> list[float]:
+    """Brent-refined roots of the real function f(ω) in every grid cell where ``values`` change sign."""
+    cells = np.flatnonzero(np.signbit(values[:-1]) != np.signbit(values[1:]))
+    return [float(brentq(f, w[i], w[i + 1], xtol=1e-15 * w[i], rtol=4 * np.finfo(float).eps)) for i in cells]
+
+
+def figures_of(loop: BrokenLoop) -> LoopFigures:
+    """Margins, crossovers, Ms and delay margin of a broken loop (see the module docstring).
+
+    Parameters
+    ----------
+    loop : BrokenLoop
+
+    Returns
+    -------
+    LoopFigures
+    """
+    Acl = loop.closed
+    w = _grid(loop.A0, Acl)
+    L = loop.transfer(w)
+    one = lambda x: loop.transfer(x)[0]  # noqa: E731
+    wpc = [x for x in _crossings(lambda x: one(x).imag, w, L.imag) if one(x).real < 0]
+    wgc = _crossings(lambda x: math.log(abs(one(x))), w, np.log(np.abs(L)))
+    gms = [float(1.0 / abs(one(x))) for x in wpc]
+    pms = [float(np.remainder(np.angle(one(x), deg=True), 360.0) - 180.0) for x in wgc]
+    stable = bool(np.linalg.eigvals(Acl).real.max() < 0)
+    k = int(np.argmin(np.abs(np.log(gms)))) if gms else None
+    j = int(np.argmin(np.abs(pms))) if pms else None
+    gm = gms[k] if gms else math.inf
+    S = np.abs(loop.sensitivity(w))
+    i = int(np.argmax(S))
+    lo, hi = math.log(w[max(i - 1, 0)]), math.log(w[min(i + 1, w.size - 1)])
+    opt = minimize_scalar(lambda t: -abs(loop.sensitivity(math.exp(t))[0]), bounds=(lo, hi), method="bounded",
+                          options={"xatol": 1e-12})
+    ms, wms = (-opt.fun, math.exp(opt.x)) if -opt.fun > S[i] else (S[i], w[i])
+    delays = [math.radians(np.remainder(pm, 360.0)) / x for pm, x in zip(pms, wgc)]
+    dm = (min(delays) if delays else math.inf) if stable else 0.0
+    return LoopFigures(loop.gear, gm, 20 * math.log10(gm), wpc[k] if gms else math.nan,
+                       pms[j] if pms else math.inf, wgc[j] if pms else math.nan, float(ms), float(wms), dm, stable,
+                       tuple(gms), tuple(wpc), tuple(pms), tuple(wgc))
+
+
+@dataclass(frozen=True, eq=False)
+class ClosedLoopPoles:
+    """Closed-loop poles, one per conjugate pair (Im λ ≥ 0), sorted by natural frequency.
+
+    Attributes
+    ----------
+    eigenvalues : numpy.ndarray of complex, shape (m,)
+        λ [1/s].
+    damping_ratio : numpy.ndarray, shape (m,)
+        ζ = −Re λ/|λ| [-] (±1 for real poles, nan at λ = 0).
+    natural_frequency_rad_s : numpy.ndarray, shape (m,)
+        ωn = |λ| [rad/s].
+    dominant_state : tuple of str, length m
+        State with the largest participation factor in the pole.
+    """
+
+    eigenvalues: np.ndarray
+    damping_ratio: np.ndarray
+    natural_frequency_rad_s: np.ndarray
+    dominant_state: tuple
+
+    @classmethod
+    def of(cls, A, state_names) -> "ClosedLoopPoles":
+        """The poles of the state matrix ``A`` (n, n) [1/s] with states ``state_names``."""
+        lam, V = np.linalg.eig(np.asarray(A, float))
+        part = np.abs(V * np.linalg.inv(V).T)  # participation factor of state k in pole i: |V[k, i] W[i, k]|
+        keep = np.flatnonzero(lam.imag >= 0)
+        keep = keep[np.argsort(np.abs(lam[keep]), kind="stable")]
+        wn = np.abs(lam[keep])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            zeta = np.where(wn > 0, -lam[keep].real / wn, np.nan)
+        return cls(lam[keep], zeta, wn, tuple(state_names[int(np.argmax(part[:, i]))] for i in keep))
+
+    @property
+    def min_damping(self) -> float:
+        """Smallest ζ over the poles [-] (poles at the origin ignored)."""
+        return float(np.nanmin(self.damping_ratio))
+
+    def rows(self) -> list[dict]:
+        """One dict per pole: real [1/s], imag [rad/s], damping_ratio, natural_frequency_rad_s, dominant_state."""
+        return [{"real_1_s": float(v.real), "imag_rad_s": float(v.imag), "damping_ratio": _num(z),
+                 "natural_frequency_rad_s": float(w), "dominant_state": s}
+                for v, z, w, s in zip(self.eigenvalues, self.damping_ratio, self.natural_frequency_rad_s,
+                                      self.dominant_state)]
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict: ``min_damping`` and ``poles`` (:meth:`rows`)."""
+        return {"min_damping": _num(self.min_damping), "poles": self.rows()}
+
+
+@dataclass(frozen=True)
+class LoopAnalysis:
+    """Result of :func:`loop_figures`: ``model`` alias, ``gains`` [command unit per measured unit (·s, /s)],
+    ``loops`` (one :class:`LoopFigures` per PID gear) and the closed-loop ``poles``."""
+
+    model: str
+    gains: dict
+    loops: list
+    poles: ClosedLoopPoles
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict (infinite margins and undefined frequencies as None)."""
+        return {"model": self.model, "gains": dict(self.gains), "loops": [lp.to_dict() for lp in self.loops],
+                "poles": self.poles.to_dict()}
+
+    def summary(self) -> str:
+        """Readable lines: one per loop, then the least damped pole."""
+        k = int(np.nanargmin(self.poles.damping_ratio))
+        lam = self.poles.eigenvalues[k]
+        return "\n".join([f"{self.model}: " + ", ".join(f"{n} = {v:.4g}" for n, v in self.gains.items()),
+                          *("  " + lp.summary() for lp in self.loops),
+                          f"  least damped pole {lam.real:.4g}{lam.imag:+.4g}j 1/s: zeta {self.poles.min_damping:.4g}, "
+                          f"wn {abs(lam):.4g} rad/s ({self.poles.dominant_state[k]})"])
+
+
+def loop_figures(model, params=None, **overrides) -> LoopAnalysis:
+    """Margins at each PID gear's command (others closed) and the closed-loop poles, linearised at rest.
+
+    Parameters
+    ----------
+    model : str or Model
+        A quarter gear with a PID block (``"active"``, ``"active_force_pid"``) or an aircraft with PID
+        gears (``"pitch_active"``).
+    params : ParameterGroup, optional
+        Parameters of ``model`` (default its defaults, whose gains are 0: pass gains).
+    **overrides : float
+        Parameter overrides, e.g. ``Kp=..., Ki=..., Kd=...`` (unknown names raise UnknownParameterError).
+
+    Returns
+    -------
+    LoopAnalysis
+
+    Raises
+    ------
+    InputError
+        No PID block, or a gear whose gains are all zero.
+    LoopStructureError
+        A gear's gains do not enter through a single command.
+    """
+    m, loops = pid_loops(model)
+    prm = m.params(params, **overrides)
+    p = m.parameter_vector(prm)
+    broken = [_break(m, p, lp) for lp in loops]
+    gains = {n: float(getattr(prm, n)) for lp in loops for n in lp.gains}
+    return LoopAnalysis(m.alias, gains, [figures_of(b) for b in broken],
+                        ClosedLoopPoles.of(_state_matrix(m, p), m.state_names))
+
+
+if __name__ == "__main__":
+    from .ziegler_nichols import ziegler_nichols
+
+    zn = ziegler_nichols("active", "body_displacement", confirm=False)
+    print(loop_figures("active", Kp=zn.kp, Ki=zn.ki, Kd=zn.kd).summary())
