@@ -1,38 +1,26 @@
 """Loop figures of PID-controlled gears: margins at the command, sensitivity peak, closed-loop poles.
 
-The loop is broken at the PID command (spool travel of a servo jack [m], force of a force
-actuator [N]) of one gear at a time, the other gears' loops staying closed.  There is no
-open-loop model with the command as an input, so the loop is extracted from the linearised
-closed loop at rest: the PID output enters the dynamics only through the command, so
-A(K) is affine in the gear's gains and
-
-    ΔA = A(K) − A0 = b cᵀ,        A0 = A(K with this gear's Kp = Ki = Kd = 0),
-
-is rank one (checked: σ₂/σ₁ ≤ :data:`RANK_TOLERANCE`, else :class:`~sim.errors.LoopStructureError`).
-b is the command's column (nonzero on the actuator state's row only: xv, Fa), cᵀ the PID row.
-With u the command at the break, x' = A0 x + b u and the controller returns u = cᵀ x, so the
-loop transfer in the negative-feedback convention is
+Each gear's loop is broken at its PID command (spool travel [m] of a servo jack, force [N] of a
+force actuator), the other gears' loops staying closed.  No model has the command as an input, so
+the loop is extracted from the linearised closed loop at rest: the PID output enters only through
+the command, so A(K) is affine in the gear's gains and ΔA = A(K) − A0 = b cᵀ is rank one, with
+A0 = A(this gear's Kp = Ki = Kd = 0) (checked: σ₂/σ₁ ≤ :data:`RANK_TOLERANCE`, else
+:class:`~sim.errors.LoopStructureError`); b is the command column (actuator row xv or Fa only),
+cᵀ the PID row.  x' = A0 x + b u with u = cᵀ x closing it gives, in the negative-feedback convention,
 
     L(s) = −cᵀ (sI − A0)⁻¹ b,        det(sI − A0 − b cᵀ) = det(sI − A0) (1 + L(s)),
 
-independent of how ΔA is split into b and cᵀ.  A0 has exact zero eigenvalues (the jack's
-d' = Q/Aj and the PID integral xi), so L is only evaluated at ω > 0.
+independent of the split of ΔA.  A0 has exact zero eigenvalues (the jack's d' = Q/Aj, the PID
+integral xi), so L is evaluated at ω > 0 only.
 
-Margins.  python-control's ``stability_margins`` finds crossings of a state-space system as roots
-of polynomials in ω (after conversion to a transfer function; the 16-state aircraft loop has
-poles from 0 to 500 rad/s, coefficients over tens of decades) or on an interpolated frequency
-response, so instead L(jω) is evaluated exactly (a complex linear solve per ω) on a log grid
-from 1/100 of the slowest to 100 × the fastest nonzero pole of A0 and A(K) (:data:`POINTS_PER_DECADE`),
-and every sign change of Im L (with Re L < 0: phase crossover) or of log|L| (gain crossover) is
-refined with Brent's method to ~1e-14 relative.  The gain margin reported is the one with the
-smallest |log GM| and the phase margin the one with the smallest |PM| (python-control's choice
-with ``returnall=False``).  Ms = max_ω |S(jω)| with S = 1/(1 + L) = 1 + cᵀ (sI − A(K))⁻¹ b
-(the closed loop's poles only, finite at ω → 0): grid maximum refined by a bounded scalar search
-in log ω.  Delay margin: min over gain crossovers of PM (wrapped to [0°, 360°)) / ω_gc.
-
-Poles: eigenvalues λ of A(K), one per conjugate pair (Im λ ≥ 0), ζ = −Re λ/|λ|, ωn = |λ|, labelled
-by the state with the largest participation factor |v_k w_k| (right and left eigenvectors:
-independent of the states' units).
+Margins: python-control's ``stability_margins`` roots polynomials in ω (ill-conditioned for the
+16-state aircraft loop) or interpolates a response; here L(jω) is evaluated exactly (a complex solve
+per ω) on a log grid from 1/100 of the slowest to 100 × the fastest nonzero pole of A0 and A(K), and
+each sign change of Im L with Re L < 0 (phase crossover) or of log|L| (gain crossover) is refined by
+Brent's method.  Reported: the GM of smallest |log GM|, the PM of smallest |PM| (python-control's
+choice); Ms = max |S(jω)|, S = 1/(1 + L) = 1 + cᵀ (jωI − A(K))⁻¹ b (finite at ω → 0), grid maximum
+refined by a bounded search in log ω; delay margin min PM (in [0°, 360°)) / ω_gc.  Poles: eigenvalues
+of A(K), labelled by the state of largest participation factor |v_k w_k| (unit-independent).
 
 Examples
 --------
@@ -41,8 +29,6 @@ Examples
 >>> res = loop_figures("active", Kp=zn.kp, Ki=zn.ki, Kd=zn.kd)
 >>> res.loops[0].gear is None, res.loops[0].gain_margin > 1, res.poles.min_damping > 0
 (True, True, True)
-
-Run ``python -m sim.active.loop`` for the quarter gear at its Ziegler–Nichols gains.
 """
 
 from __future__ import annotations
@@ -64,27 +50,13 @@ POINTS_PER_DECADE = 400
 GRID_EXTENSION = 100.0
 
 
-@dataclass(frozen=True)
-class PIDLoop:
-    """Names of one gear's PID block: ``gear`` (None for the quarter gear), its gain parameters
-    (Kp, Ki, Kd), the raw-command output and the derivative-filter time-constant parameter."""
-
-    gear: str | None
-    gains: tuple[str, str, str]
-    command: str
-    filter_time: str
-
-
-def pid_loops(model) -> tuple[Model, list[PIDLoop]]:
-    """The model and its PID blocks (one for a quarter gear, one per PID gear of an aircraft).
-
-    Parameters
-    ----------
-    model : str or Model
+def pid_loops(model) -> tuple[Model, dict]:
+    """The model (str or Model) and its PID blocks: one for a quarter gear, one per PID gear of an aircraft.
 
     Returns
     -------
-    (Model, list of PIDLoop)
+    (Model, dict)
+        The model and gear name (None for the quarter gear) → its gain parameter names (Kp, Ki, Kd).
 
     Raises
     ------
@@ -97,17 +69,15 @@ def pid_loops(model) -> tuple[Model, list[PIDLoop]]:
         if not gears:
             raise InputError(f"model {m.alias!r} has no gear with a PID controller; expected an aircraft with PID "
                              f"gears ({', '.join(_pid_aircraft())}) or a quarter gear with a PID block")
-        loops = [PIDLoop(g, (f"Kp_{g}", f"Ki_{g}", f"Kd_{g}"), f"control_raw_{g}", f"tau_f_{g}") for g in gears]
+        loops = {g: (f"Kp_{g}", f"Ki_{g}", f"Kd_{g}") for g in gears}
     else:
         m = require_model(m, lambda kind, traits: kind == "quarter" and "pid" in traits,
                           "a quarter gear with a PID controller",
                           f"(or an aircraft with PID gears: {', '.join(_pid_aircraft())})")
-        loops = [PIDLoop(None, ("Kp", "Ki", "Kd"), "control_raw", "tau_f")]
-    for lp in loops:
-        missing = [n for n in (*lp.gains, lp.filter_time) if n not in m.parameter_names]
-        if missing or lp.command not in m.output_names:
-            raise GeneratedCodeError(f"model {m.alias!r} declares a PID block without parameters {missing} "
-                                     f"or output {lp.command!r}")
+        loops = {None: ("Kp", "Ki", "Kd")}
+    missing = [n for gains in loops.values() for n in gains if n not in m.parameter_names]
+    if missing:
+        raise GeneratedCodeError(f"model {m.alias!r} declares PID control without the gain parameters {missing}")
     return m, loops
 
 
@@ -128,10 +98,8 @@ class BrokenLoop:
     gear : str or None
     A0 : numpy.ndarray, shape (n, n)
         Linearised closed loop with this gear's gains zeroed [1/s].
-    b : numpy.ndarray, shape (n,)
-        Command column [state unit / (s · command unit)].
-    c : numpy.ndarray, shape (n,)
-        PID row [command unit / state unit].
+    b, c : numpy.ndarray, shape (n,)
+        Command column [state unit / (s · command unit)] and PID row [command unit / state unit].
     state_names : tuple of str
     rank_ratio : float
         σ₂/σ₁ of ΔA = b cᵀ [-].
@@ -154,7 +122,7 @@ class BrokenLoop:
         """The state whose equation the command drives (largest |b| entry): ``xv``/``Fa`` (+ ``_<gear>``)."""
         return self.state_names[int(np.argmax(np.abs(self.b)))]
 
-    def _resolvent(self, A, omega) -> np.ndarray:
+    def _resolvent(self, A, omega) -> np.ndarray:  # cᵀ (jωI − A)⁻¹ b, shape (N,)
         w = np.atleast_1d(np.asarray(omega, float))
         n, out = A.shape[0], np.empty(w.shape, complex)
         for k in range(0, w.size, 20000):  # chunks bound the (N, n, n) stack to ~80 MB at n = 16
@@ -183,13 +151,10 @@ def broken_loop(model, params=None, gear: str | None = None, **overrides) -> Bro
 
     Parameters
     ----------
-    model : str or Model
-        A quarter gear with a PID block or an aircraft with PID gears.
-    params : ParameterGroup, optional
+    model, params, **overrides
+        As in :func:`loop_figures`.
     gear : str, optional
         Gear name (aircraft); None: the quarter gear's loop.
-    **overrides : float
-        Parameter overrides (unknown names raise UnknownParameterError).
 
     Returns
     -------
@@ -197,26 +162,23 @@ def broken_loop(model, params=None, gear: str | None = None, **overrides) -> Bro
 
     Raises
     ------
-    InputError
-        No PID block, an unknown gear, or all of the gear's gains zero (no loop to break).
-    LoopStructureError
-        ΔA is not rank one.
+    InputError, LoopStructureError
+        As :func:`loop_figures`, or an unknown gear.
     """
     m, loops = pid_loops(model)
-    by_gear = {lp.gear: lp for lp in loops}
-    if gear not in by_gear:
-        raise InputError(f"model {m.alias!r} has no PID loop for gear {gear!r}; expected one of {list(by_gear)}")
-    return _break(m, m.parameter_vector(m.params(params, **overrides)), by_gear[gear])
+    if gear not in loops:
+        raise InputError(f"model {m.alias!r} has no PID loop for gear {gear!r}; expected one of {list(loops)}")
+    return _break(m, m.parameter_vector(m.params(params, **overrides)), gear, loops[gear])
 
 
-def _state_matrix(m: Model, p: np.ndarray) -> np.ndarray:
+def _state_matrix(m: Model, p: np.ndarray) -> np.ndarray:  # A at rest (x = 0, u = 0) [1/s], shape (n, n)
     return np.array(m.jacobians(np.zeros(len(m.state_names)), np.zeros(len(m.input_names)), p)[0])
 
 
-def _break(m: Model, p: np.ndarray, lp: PIDLoop) -> BrokenLoop:
-    idx = [m.parameter_names.index(n) for n in lp.gains]
+def _break(m: Model, p: np.ndarray, gear, gains) -> BrokenLoop:
+    idx = [m.parameter_names.index(n) for n in gains]
     if not np.any(p[idx]):
-        raise InputError(f"gear {lp.gear or 'quarter'}: {' = '.join(lp.gains)} = 0, its loop is open and there is no "
+        raise InputError(f"gear {gear or 'quarter'}: {' = '.join(gains)} = 0, its loop is open and there is no "
                          "loop to break; set its gains (e.g. the Ziegler–Nichols gains)")
     p0 = p.copy()
     p0[idx] = 0.0
@@ -224,9 +186,9 @@ def _break(m: Model, p: np.ndarray, lp: PIDLoop) -> BrokenLoop:
     U, s, Vt = np.linalg.svd(A - A0)
     ratio = float(s[1] / s[0])
     if not ratio <= RANK_TOLERANCE:
-        raise LoopStructureError(f"the gains {', '.join(lp.gains)} of model {m.alias!r} do not enter through a single "
+        raise LoopStructureError(f"the gains {', '.join(gains)} of model {m.alias!r} do not enter through a single "
                                  f"command: ΔA has σ2/σ1 = {ratio:.3g}, expected <= {RANK_TOLERANCE:g} (rank one)")
-    return BrokenLoop(lp.gear, A0, U[:, 0] * math.sqrt(s[0]), Vt[0] * math.sqrt(s[0]), m.state_names, ratio)
+    return BrokenLoop(gear, A0, U[:, 0] * math.sqrt(s[0]), Vt[0] * math.sqrt(s[0]), m.state_names, ratio)
 
 
 def _num(v):
@@ -241,24 +203,17 @@ class LoopFigures:
     Attributes
     ----------
     gear : str or None
-        Gear name, None for the quarter gear.
-    gain_margin : float
-        GM = 1/|L(jω_pc)| [-] (the crossing with the smallest |log GM|); inf if the phase never crosses −180°.
-    gain_margin_db : float
-        20 log10 GM [dB].
-    phase_crossover_rad_s : float
-        ω_pc [rad/s] (nan without a crossing).
-    phase_margin_deg : float
-        PM = ∠L(jω_gc) + 180° in [−180°, 180°) [deg] (smallest |PM|); inf if |L| never crosses 1.
-    gain_crossover_rad_s : float
-        ω_gc [rad/s] (nan without a crossing).
-    sensitivity_peak : float
-        Ms = max_ω |1/(1 + L(jω))| [-].
-    sensitivity_peak_rad_s : float
-        ω of Ms [rad/s].
+        None for the quarter gear.
+    gain_margin, gain_margin_db, phase_crossover_rad_s : float
+        GM = 1/|L(jω_pc)| [-] (the crossing of smallest |log GM|), 20 log10 GM [dB] and ω_pc [rad/s];
+        inf, inf and nan if the phase never crosses −180°.
+    phase_margin_deg, gain_crossover_rad_s : float
+        PM = ∠L(jω_gc) + 180° in [−180°, 180°) [deg] (smallest |PM|) and ω_gc [rad/s]; inf and nan if |L|
+        never crosses 1.
+    sensitivity_peak, sensitivity_peak_rad_s : float
+        Ms = max_ω |1/(1 + L(jω))| [-] and its ω [rad/s].
     delay_margin_s : float
-        Smallest pure delay that destabilises the loop [s]; 0 if the closed loop is unstable, inf without
-        a gain crossover.
+        Smallest destabilising pure delay [s]; 0 for an unstable closed loop, inf without a gain crossover.
     stable : bool
         Every closed-loop eigenvalue has Re < 0.
     gain_margins, phase_crossovers_rad_s, phase_margins_deg, gain_crossovers_rad_s : tuple of float
@@ -298,7 +253,7 @@ class LoopFigures:
 
 def _grid(*mats) -> np.ndarray:
     mag = np.abs(np.concatenate([np.linalg.eigvals(a) for a in mats]))
-    nz = mag[mag > 1e-9 * mag.max()]
+    nz = mag[mag > 1e-9 * mag.max()]  # |λ| below 1e-9 of the fastest: the exact integrators of A0
     lo, hi = nz.min() / GRID_EXTENSION, nz.max() * GRID_EXTENSION
     return np.logspace(np.log10(lo), np.log10(hi), int(np.ceil(np.log10(hi / lo) * POINTS_PER_DECADE)) + 1)
 
@@ -310,16 +265,7 @@ def _crossings(f, w, values) -> list[float]:
 
 
 def figures_of(loop: BrokenLoop) -> LoopFigures:
-    """Margins, crossovers, Ms and delay margin of a broken loop (see the module docstring).
-
-    Parameters
-    ----------
-    loop : BrokenLoop
-
-    Returns
-    -------
-    LoopFigures
-    """
+    """Margins, crossovers, Ms and delay margin (:class:`LoopFigures`) of a :class:`BrokenLoop`."""
     Acl = loop.closed
     w = _grid(loop.A0, Acl)
     L = loop.transfer(w)
@@ -329,9 +275,8 @@ def figures_of(loop: BrokenLoop) -> LoopFigures:
     gms = [float(1.0 / abs(one(x))) for x in wpc]
     pms = [float(np.remainder(np.angle(one(x), deg=True), 360.0) - 180.0) for x in wgc]
     stable = bool(np.linalg.eigvals(Acl).real.max() < 0)
-    k = int(np.argmin(np.abs(np.log(gms)))) if gms else None
-    j = int(np.argmin(np.abs(pms))) if pms else None
-    gm = gms[k] if gms else math.inf
+    gm, pc = min(zip(gms, wpc), key=lambda v: abs(math.log(v[0]))) if gms else (math.inf, math.nan)
+    pm, gc = min(zip(pms, wgc), key=lambda v: abs(v[0])) if pms else (math.inf, math.nan)
     S = np.abs(loop.sensitivity(w))
     i = int(np.argmax(S))
     lo, hi = math.log(w[max(i - 1, 0)]), math.log(w[min(i + 1, w.size - 1)])
@@ -340,8 +285,7 @@ def figures_of(loop: BrokenLoop) -> LoopFigures:
     ms, wms = (-opt.fun, math.exp(opt.x)) if -opt.fun > S[i] else (S[i], w[i])
     delays = [math.radians(np.remainder(pm, 360.0)) / x for pm, x in zip(pms, wgc)]
     dm = (min(delays) if delays else math.inf) if stable else 0.0
-    return LoopFigures(loop.gear, gm, 20 * math.log10(gm), wpc[k] if gms else math.nan,
-                       pms[j] if pms else math.inf, wgc[j] if pms else math.nan, float(ms), float(wms), dm, stable,
+    return LoopFigures(loop.gear, gm, 20 * math.log10(gm), pc, pm, gc, float(ms), float(wms), dm, stable,
                        tuple(gms), tuple(wpc), tuple(pms), tuple(wgc))
 
 
@@ -353,10 +297,8 @@ class ClosedLoopPoles:
     ----------
     eigenvalues : numpy.ndarray of complex, shape (m,)
         λ [1/s].
-    damping_ratio : numpy.ndarray, shape (m,)
-        ζ = −Re λ/|λ| [-] (±1 for real poles, nan at λ = 0).
-    natural_frequency_rad_s : numpy.ndarray, shape (m,)
-        ωn = |λ| [rad/s].
+    damping_ratio, natural_frequency_rad_s : numpy.ndarray, shape (m,)
+        ζ = −Re λ/|λ| [-] (±1 for real poles, nan at λ = 0) and ωn = |λ| [rad/s].
     dominant_state : tuple of str, length m
         State with the largest participation factor in the pole.
     """
@@ -386,9 +328,8 @@ class ClosedLoopPoles:
     def rows(self) -> list[dict]:
         """One dict per pole: real [1/s], imag [rad/s], damping_ratio, natural_frequency_rad_s, dominant_state."""
         return [{"real_1_s": float(v.real), "imag_rad_s": float(v.imag), "damping_ratio": _num(z),
-                 "natural_frequency_rad_s": float(w), "dominant_state": s}
-                for v, z, w, s in zip(self.eigenvalues, self.damping_ratio, self.natural_frequency_rad_s,
-                                      self.dominant_state)]
+                 "natural_frequency_rad_s": float(w), "dominant_state": s} for v, z, w, s in
+                zip(self.eigenvalues, self.damping_ratio, self.natural_frequency_rad_s, self.dominant_state)]
 
     def to_dict(self) -> dict:
         """JSON-ready dict: ``min_damping`` and ``poles`` (:meth:`rows`)."""
@@ -442,19 +383,17 @@ def loop_figures(model, params=None, **overrides) -> LoopAnalysis:
     InputError
         No PID block, or a gear whose gains are all zero.
     LoopStructureError
-        A gear's gains do not enter through a single command.
+        A gear's gains do not enter through a single command (ΔA not rank one).
     """
     m, loops = pid_loops(model)
     prm = m.params(params, **overrides)
     p = m.parameter_vector(prm)
-    broken = [_break(m, p, lp) for lp in loops]
-    gains = {n: float(getattr(prm, n)) for lp in loops for n in lp.gains}
-    return LoopAnalysis(m.alias, gains, [figures_of(b) for b in broken],
+    return LoopAnalysis(m.alias, {n: float(getattr(prm, n)) for gains in loops.values() for n in gains},
+                        [figures_of(_break(m, p, g, gains)) for g, gains in loops.items()],
                         ClosedLoopPoles.of(_state_matrix(m, p), m.state_names))
 
 
-if __name__ == "__main__":
+if __name__ == "__main__":  # python -m sim.active.loop: the quarter gear at its Ziegler–Nichols gains
     from .ziegler_nichols import ziegler_nichols
-
     zn = ziegler_nichols("active", "body_displacement", confirm=False)
     print(loop_figures("active", Kp=zn.kp, Ki=zn.ki, Kd=zn.kd).summary())
