@@ -50,19 +50,8 @@ POINTS_PER_DECADE = 400
 GRID_EXTENSION = 100.0
 
 
-def pid_loops(model) -> tuple[Model, dict]:
-    """The model (str or Model) and its PID blocks: one for a quarter gear, one per PID gear of an aircraft.
-
-    Returns
-    -------
-    (Model, dict)
-        The model and gear name (None for the quarter gear) → its gain parameter names (Kp, Ki, Kd).
-
-    Raises
-    ------
-    InputError
-        The model has no PID controller (the message names the models that have one).
-    """
+def _pid_loops(model) -> tuple[Model, dict]:
+    """(Model, gear name or None → its (Kp, Ki, Kd) parameter names); InputError without a PID block."""
     m = as_model(model)
     if m.kind == "aircraft":
         gears = _pid_gears(m)
@@ -165,7 +154,7 @@ def broken_loop(model, params=None, gear: str | None = None, **overrides) -> Bro
     InputError, LoopStructureError
         As :func:`loop_figures`, or an unknown gear.
     """
-    m, loops = pid_loops(model)
+    m, loops = _pid_loops(model)
     if gear not in loops:
         raise InputError(f"model {m.alias!r} has no PID loop for gear {gear!r}; expected one of {list(loops)}")
     return _break(m, m.parameter_vector(m.params(params, **overrides)), gear, loops[gear])
@@ -265,7 +254,16 @@ def _crossings(f, w, values) -> list[float]:
 
 
 def figures_of(loop: BrokenLoop) -> LoopFigures:
-    """Margins, crossovers, Ms and delay margin (:class:`LoopFigures`) of a :class:`BrokenLoop`."""
+    """Margins, crossovers, Ms and delay margin of a broken loop (method: the module docstring).
+
+    Parameters
+    ----------
+    loop : BrokenLoop
+
+    Returns
+    -------
+    LoopFigures
+    """
     Acl = loop.closed
     w = _grid(loop.A0, Acl)
     L = loop.transfer(w)
@@ -385,7 +383,7 @@ def loop_figures(model, params=None, **overrides) -> LoopAnalysis:
     LoopStructureError
         A gear's gains do not enter through a single command (ΔA not rank one).
     """
-    m, loops = pid_loops(model)
+    m, loops = _pid_loops(model)
     prm = m.params(params, **overrides)
     p = m.parameter_vector(prm)
     return LoopAnalysis(m.alias, {n: float(getattr(prm, n)) for gains in loops.values() for n in gains},
