@@ -1,4 +1,5 @@
-"""optimise_pid with the RMS, peak (epigraph) and weighted objectives: convergence and gain over ZN."""
+"""optimise_pid with the RMS, peak (epigraph) and weighted objectives (the seed's constraint set: decay
+margin only, never-saturating command): convergence and gain over ZN."""
 
 import numpy as np
 import pytest
@@ -19,7 +20,7 @@ def _independent(objective, r, wd):
 
 @pytest.mark.parametrize("objective", ["rms", "peak", "weighted"])
 def test_objective_converges_and_beats_zn(objective):
-    r = optimise_pid(objective=objective)
+    r = optimise_pid(objective=objective, damping_floor=None, settle_window=None, command_headroom=1.0)
     assert r.success and r.status == "Solve_Succeeded", f"{objective}: {r.status}"
     assert r.objective_name == objective
     assert r.objective < r.objective_zn * (1 - 0.05), \

@@ -1,4 +1,8 @@
-"""optimise_pid: exact gradient, convergence, constraints by independent re-simulation, optimality."""
+"""optimise_pid with the seed's objective (∫ z1''² dt, decay margin only, never-saturating command):
+exact gradient, convergence, constraints by independent re-simulation, optimality.
+
+The default design (Wk objective, damping floor, settling band) is tested in test_pid_design.py.
+"""
 
 import numpy as np
 import pytest
@@ -11,11 +15,13 @@ from sim.runway import Bump
 import casadi as ca
 
 ACTIVE = Model("active")  # the servo-jack PID gear (quarter_active_servo_pid)
+#: the seed's tuning: ∫ z1''² dt, decay margin 0.1 1/s only, |raw command| <= xv_max
+LEGACY = dict(objective="ise", damping_floor=None, settle_window=None, command_headroom=1.0)
 
 
 @pytest.fixture(scope="module")
 def result():
-    return optimise_pid()
+    return optimise_pid(**LEGACY)
 
 
 def test_gradient_matches_central_differences():
@@ -78,7 +84,7 @@ def test_local_optimum(result):
 
 
 def test_cached_library_gives_the_same_optimum(result):
-    again = optimise_pid()
+    again = optimise_pid(**LEGACY)
     assert again.timings["cache"] == "hit" or again.timings["cache"] == "off", again.timings
     assert again.values == result.values and again.objective == result.objective, "same NLP, same IPOPT path"
 
@@ -95,7 +101,7 @@ def test_infeasible_constraints_are_reported_not_presented_as_success():
     from sim.errors import OptimisationError
 
     with pytest.raises(OptimisationError, match="IPOPT did not converge") as info:
-        optimise_pid(stroke_limit=0.001, max_iter=15)
+        optimise_pid(stroke_limit=0.001, max_iter=15, **LEGACY)
     err = info.value
     assert err.status and err.status != "Solve_Succeeded", err.status
     assert err.best is not None, "the best point must be reported"

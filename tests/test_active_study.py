@@ -23,7 +23,7 @@ def report(tmp_path_factory):
 
 
 def _independent(r):
-    """Every table row computed here from the time series (docs/theory/gear-models.md and docs/theory/metrics.md definitions)."""
+    """The bump rows computed here from the time series (docs/theory/gear-models.md and docs/theory/metrics.md definitions)."""
     z1, acc, q = r.states["z1"], r.outputs["body_acceleration"], r.outputs["jack_flow"]
     T = r.t[-1] - r.t[0]
     return {"peak_body_displacement_m": np.abs(z1).max(),
@@ -44,11 +44,14 @@ def test_table_matches_api(report):
     opt = optimise_pid()
     assert vals["gains"]["zn"] == {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}
     assert vals["gains"]["optimised"] == {"Kp": opt.kp, "Ki": opt.ki, "Kd": opt.kd}
-    assert vals["optimisation"]["objective"] == opt.objective and vals["optimisation"]["status"] == "Solve_Succeeded"
+    o = vals["optimisation"]["optimised"]
+    assert o["objective"] == opt.objective and o["status"] == "Solve_Succeeded"
     rows = {r[0]: r[1:] for r in csv.reader(open(ctx.out / "table_active.csv"))}
     assert set(rows) - {"quantity"} == set(ROWS)
+    cases = list(vals["table"])
+    assert cases == ["passive", "zn", "seed", "optimised", "h2"], "quick mode: every case but the robust one"
     md = (ctx.out / "table_active.md").read_text()
-    for i, case in enumerate(("passive", "zn", "optimised")):
+    for i, case in enumerate(cases):
         r = simulate("active", runway=Bump(0.10), t_end=10.0, **vals["gains"][case])
         ref = _independent(r)
         for key, want in ref.items():
@@ -56,14 +59,14 @@ def test_table_matches_api(report):
             assert vals["table"][case][key] == float(rows[key][i]), (case, key, "ctx.values vs CSV")
             assert f"{vals['table'][case][key]:.4g}" in md, (case, key, "Markdown cell")
     # % change vs passive, recomputed
-    for i, case in ((3, "zn"), (4, "optimised")):
+    for i, case in enumerate(cases[1:]):
         for key in ROWS:
-            p = vals["table"]["passive"][key]
-            cell = rows[key][i]
-            if p == 0:
+            p, v = vals["table"]["passive"][key], vals["table"][case][key]
+            cell = rows[key][len(cases) + i]
+            if not p or v is None:
                 assert cell == "" and vals["change_percent"][case][key] is None, key
             else:
-                assert float(cell) == pytest.approx(100 * (vals["table"][case][key] - p) / p, rel=1e-12), key
+                assert float(cell) == pytest.approx(100 * (v - p) / p, rel=1e-12), key
 
 
 def test_passive_column_is_the_passive_gear(report):
@@ -77,13 +80,20 @@ def test_passive_column_is_the_passive_gear(report):
 def test_optimised_beats_passive_and_text_quotes_the_values(report):
     ctx, text = report
     v = ctx.values["active"]
-    # RMS² · T = ∫ z1''² dt: the table's RMS ratio must follow from the NLP's objective values
-    ratio = v["table"]["optimised"]["rms_body_acceleration_m_s2"] / v["table"]["passive"]["rms_body_acceleration_m_s2"]
-    want = np.sqrt(v["optimisation"]["objective"] / v["optimisation"]["objective_passive"])
-    assert ratio == pytest.approx(want, rel=2e-3), "RMS ratio of the re-simulations vs the NLP's ISE ratio"
-    assert ratio < 1, "the optimised PID must lower the RMS body acceleration"
+    # the table's Wk RMS (FFT weighting of the re-simulation) is the NLP's objective (Wk filter states)
+    o = v["optimisation"]["optimised"]
+    t = v["table"]
+    assert t["optimised"]["rms_weighted_body_acceleration_m_s2"] == pytest.approx(o["objective"], rel=1e-3)
+    assert t["passive"]["rms_weighted_body_acceleration_m_s2"] == pytest.approx(o["objective_reference"]["passive"],
+                                                                                rel=1e-3)
+    assert t["optimised"]["rms_weighted_body_acceleration_m_s2"] < t["passive"]["rms_weighted_body_acceleration_m_s2"]
+    assert t["optimised"]["settling_time_s"] is not None and t["seed"]["settling_time_s"] is None, \
+        "the default design settles within the run, the seed objective's optimum does not"
+    assert t["optimised"]["min_damping_ratio"] >= 0.25 - 1e-6 > t["seed"]["min_damping_ratio"]
+    # the stationary value of the H2 case is its NLP objective
+    assert t["h2"]["stationary_wk_rms_m_s2"] == pytest.approx(v["optimisation"]["h2"]["objective"], rel=1e-8)
     for stem in ("active_body_acceleration", "active_body_displacement", "active_stroke", "active_actuator_force"):
         assert (ctx.out / f"{stem}.png").stat().st_size > 10_000, stem
         assert f"{stem}.png" in text
-    assert f"{v['optimisation']['iterations']} iterations" in text and "How this was computed" in text
+    assert f"{o['iterations']} iterations" in text and "How this was computed" in text
     assert f"{v['zn']['ultimate_gain']:.6g}" in text

@@ -7,19 +7,19 @@ The 16-state loops use the Lyapunov form of the stability-margin constraint
 
 from __future__ import annotations
 
+import dataclasses
 import time
+from collections.abc import Mapping
 
-import casadi as ca
 import numpy as np
 
 from ..aircraft.runway import gear_runways
-from ..errors import InputError, OptimisationError
+from ..errors import InputError
 from ..model import Model, as_model, registry
 from ..runway import Bump, RunwayInput
 from ..traits import feedback_weights
-from .result import OptimisationResult, check_options, shooting_settings, solve_nlp
-from .shooting import ShootingProblem
-from .stability import lyapunov_margin
+from .result import OptimisationResult, check_options
+from .tuning import GainSetup, condition_set, pid_result, tune
 from .ziegler_nichols import ziegler_nichols
 
 
@@ -130,11 +130,14 @@ AIRCRAFT_ACCEPTABLE = {"acceptable_tol": 1.0, "acceptable_dual_inf_tol": 1.0, "a
                        "acceptable_obj_change_tol": 1e-4}
 
 
-def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displacement", *, objective: str = "ise",
+def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displacement", *, objective: str = "wk",
                           runway: RunwayInput | None = None, t_end: float = 10.0, stroke_limit=0.15, params=None,
                           start=None, h: float = 0.5e-3, max_iter: int = 200, tol: float = 1e-8,
-                          weight_displacement: float = 1.0, stability_margin: float = 0.1, block: int = 4,
-                          jit: bool = True, verbose: bool = False, station=None, **overrides) -> OptimisationResult:
+                          weight_displacement: float = 1.0, stability_margin: float = 0.1,
+                          damping_floor: float | None = 0.25, roughness="C", speed=None, settle_window=2.0,
+                          command_headroom: float = 2.0, conditions=None,
+                          robust: str = "worst", block: int = 4, jit: bool = True, verbose: bool = False, station=None,
+                          **overrides) -> OptimisationResult:
     """Tune the PID gains of every controlled gear of an aircraft together (IPOPT, exact derivatives).
 
     Decision variables ``Kp_<g>``, ``Ki_<g>``, ``Kd_<g>`` ≥ 0 of each gear with a controller,
@@ -146,7 +149,8 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     equation of the shifted loop (:func:`.stability.lyapunov_margin`: a smooth bound on its
     solution's size, which holds the slowest poles slightly inside the margin, and a
     definiteness guard; the Routh conditions of :func:`optimise_pid` are numerically unusable at
-    16 states).  IPOPT stops at the acceptable level :data:`AIRCRAFT_ACCEPTABLE`.  The runway
+    16 states), and damping ratio ≥ ``damping_floor`` (the same form on the sector matrix,
+    :func:`.stability.sector_margin`).  IPOPT stops at the acceptable level :data:`AIRCRAFT_ACCEPTABLE`.  The runway
     (default the 0.10 m 1-cosine bump) is under the foremost gear, delayed by distance / speed for
     the others.
 
@@ -164,8 +168,13 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
         couple through pitch).
     station : str or (float, float), optional
         Objective acceleration at this fuselage station (:func:`station_signal`); default z1''.
-    objective, runway, t_end, params, h, max_iter, tol, weight_displacement, stability_margin, block, jit, verbose
+    objective, runway, t_end, params, h, max_iter, tol, weight_displacement, stability_margin, damping_floor,
+    settle_window, command_headroom
+        As in :func:`sim.active.optimise.optimise_pid` (``"h2"`` needs one ground input: not for aircraft).
+    conditions, robust, block, jit, verbose
         As in :func:`sim.active.optimise.optimise_pid`.
+    roughness, speed
+        Unused (the stationary objective is for the quarter gear); accepted for one signature.
     **overrides : float
         Parameter overrides of ``model``.
 
@@ -183,9 +192,10 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
         IPOPT did not converge.
     """
     check_options(stroke_limit=stroke_limit, stability_margin=stability_margin, max_iter=max_iter, tol=tol,
-                  t_end=t_end, h=h, block=block)
+                  t_end=t_end, h=h, block=block, command_headroom=command_headroom)
     t_call = time.perf_counter()
-    m, base, runway, signal = aircraft_setup(model, params, runway, station, overrides)
+    runway = Bump(height=0.10) if runway is None else runway
+    m, base, _, signal = aircraft_setup(model, params, runway, station, overrides)
     info = m.module.EXTRA["aircraft"]
     gears = [g["name"] for g in info["gears"] if g.get("controller") == "pid"]
     if not gears:
@@ -194,7 +204,7 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     base = base.replace(**{f"{w}_{g}": v for g in gears for w, v in feedback_weights(feedback).items()})
     actuators = {g: "servo" if kinds[g] == "ServoStrut" else "force" for g in gears}
     zn = {a: ziegler_nichols(quarter_pid_model(a), feedback, confirm=False) for a in set(actuators.values())}
-    names = [f"{k}_{g}" for g in gears for k in ("Kp", "Ki", "Kd")]
+    names = tuple(f"{k}_{g}" for g in gears for k in ("Kp", "Ki", "Kd"))
     scale = np.array([getattr(zn[actuators[g]], k.lower()) for g in gears for k in ("Kp", "Ki", "Kd")])
     st = dict(zip(names, (0.5 * scale).tolist())) if start is None else dict(start)
     for k, v in st.items():
@@ -203,60 +213,23 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     th0 = np.array([st.get(n, 0.5 * sc) for n, sc in zip(names, scale)]) / scale
     limits = dict(stroke_limit) if isinstance(stroke_limit, dict) else \
         {g["name"]: float(stroke_limit) for g in info["gears"]}
-    prob = ShootingProblem(m, base, names, scale, runway, t_end=t_end, h=h, block=block, objective=objective,
-                           weight_displacement=weight_displacement, margin=stability_margin, signal=signal)
-    n = prob.n_nodes + 1
-    A_theta = prob.state_matrix()
-    stab = lyapunov_margin(A_theta, prob.margin, np.array(prob.function(A_theta)(th0)), stability_margin,
-                           prob.parameter)
-    g_list, lbg, ubg, peaks = [], [], [], []
-    for gname, lim in limits.items():
-        row = prob.output(f"stroke_{gname}").T
-        g_list.append(row * prob.parameter(f"inv_stroke_limit_{gname}", 1.0 / lim))
-        peaks.append(ca.mmax(ca.fabs(row)))
     ulims = {g: base.xv_max if actuators[g] == "servo" else getattr(base, f"Fa_max_{g}") for g in gears}
-    for gname in gears:
-        row = prob.output(f"control_raw_{gname}").T
-        g_list.append(row * prob.parameter(f"inv_command_limit_{gname}", 1.0 / ulims[gname]))
-        peaks.append(ca.mmax(ca.fabs(row)))
-    lbg = [-np.ones(n)] * len(g_list) + [np.zeros(stab.shape[0])]
-    ubg = [np.ones(n)] * len(g_list) + [np.full(stab.shape[0], np.inf)]
-    g_list.append(stab)
-    peak = objective == "peak"
-    evalf = prob.function(prob.cost() if not peak else ca.mmax(ca.fabs(prob.acc)), *peaks, ca.mmin(stab),
-                          name="eval")
-    x0 = np.append(th0, float(evalf(th0)[0])) if peak else th0
-    lbx, ubx = np.zeros(len(x0)), np.full(len(x0), np.inf)
-    setup_s = time.perf_counter() - t_call
-    x, status, ok, iters, timings = solve_nlp(f"pid_{m.name}_{objective}", prob, g_list, lbg, ubg, x0, lbx, ubx,
-                                           peak=peak, max_iter=max_iter, tol=tol,
-                                           print_level=5 if verbose else 0, jit=jit, ipopt=AIRCRAFT_ACCEPTABLE)
-    t_eval = time.perf_counter()
-    th = np.maximum(x[:len(names)], 0.0)  # IPOPT may end 1e-10 outside its bounds
-    out = [float(v) for v in evalf(th)]
-    J, gmin = out[0], out[-1]
-    strokes = dict(zip(limits, out[1:1 + len(limits)]))
-    commands = dict(zip(gears, out[1 + len(limits):-1]))
-    values = dict(zip(names, (th * scale).tolist()))
-    A = m.linearise(base.replace(**values), outputs=()).A
-    ref = {"start": float(evalf(th0)[0]), "passive": float(evalf(np.zeros(len(names)))[0])}
-    cons = {"peak_stroke_m": strokes, "stroke_limit_m": dict(limits), "peak_raw_command": commands,
-            "command_limit": ulims,
-            "lyapunov_margin_scaled": gmin,
-            "max_real_eigenvalue_1_s": float(np.linalg.eigvals(A).real.max()),
-            "stability_margin_1_s": stability_margin}
-    timings.update(setup_s=setup_s, evaluate_s=time.perf_counter() - t_eval)
-    res = OptimisationResult(values, J, ref, cons, status, ok, iters, time.perf_counter() - t_call, objective,
-                             start=dict(zip(names, (th0 * scale).tolist())), timings=timings,
-                             settings={**shooting_settings(prob, block), "model": m.alias, "signal": signal,
-                                       "feedback": feedback})
-    worst = cons["max_real_eigenvalue_1_s"]
-    if ok and worst > -stability_margin + 1e-9:  # the guard rules this out; checked, not assumed
-        raise OptimisationError(f"optimise_aircraft_pid({m.alias!r}) ended outside the stability margin: max "
-                                f"Re(eigenvalue) {worst:.6g} 1/s > {-stability_margin:g} 1/s (best point {values})",
-                                status=status, best=res)
-    if not ok:
-        raise OptimisationError(f"IPOPT did not converge for optimise_aircraft_pid({m.alias!r}, {feedback!r}, "
-                                f"objective={objective!r}): status {status!r} after {iters} iterations (best point "
-                                f"{values}, objective {J:.6g})", status=status, best=res)
-    return res
+    setup = GainSetup(m, base, names, scale, th0, {f"stroke_{g}": v for g, v in limits.items()},
+                      {f"control_raw_{g}": command_headroom * v for g, v in ulims.items()}, "lyapunov", signal)
+    conds = tuple(_gear_condition(c, base) for c in condition_set(conditions, runway))
+    tuned = tune(setup, conds, objective=objective, robust=robust, margin=stability_margin,
+                 damping_floor=damping_floor, roughness=roughness, speed=speed, settle_window=settle_window,
+                 t_end=t_end, h=h, block=block,
+                 weight_displacement=weight_displacement, max_iter=max_iter, tol=tol, jit=jit, verbose=verbose,
+                 ipopt=AIRCRAFT_ACCEPTABLE,
+                 label=f"pid_{m.name}_{objective}" + (f"_{robust}{len(conds)}" if len(conds) > 1 else ""))
+    return pid_result(tuned, setup, conds, objective, f"optimise_aircraft_pid({m.alias!r}, {feedback!r}, "
+                      f"objective={objective!r})", t_call, zn_reference=False,
+                      extra_settings={"signal": signal, "feedback": feedback})
+
+
+def _gear_condition(c, params):
+    """A condition with its runway under the foremost gear mapped to every gear (delayed)."""
+    if c.runway is None or isinstance(c.runway, Mapping):
+        return c
+    return dataclasses.replace(c, runway=gear_runways(params, c.runway))

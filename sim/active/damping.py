@@ -15,7 +15,7 @@ from ..errors import InputError, OptimisationError
 from ..model import as_model
 from ..runway import Bump, RunwayInput
 from .aircraft_pid import aircraft_setup
-from .result import OptimisationResult, check_options, shooting_settings, solve_nlp
+from .result import OptimisationResult, check_options, peak_epigraph, shooting_settings, solve_nlp
 from .shooting import ShootingProblem
 
 
@@ -124,10 +124,15 @@ def optimise_damping(model="passive", *, objective: str = "ise", optimise_k1: bo
     if peak:
         lbx[-1], ubx[-1] = 0.0, np.inf
     g = [row * prob.parameter(f"inv_stroke_limit{k}", 1.0 / limits[k]) for k, row in strokes.items()]
+    lbg, ubg = [-np.ones(n)] * len(g), [np.ones(n)] * len(g)
+    xvar, f = prob.theta, prob.cost()
+    if peak:
+        tau, g_pk, lb_pk, ub_pk = peak_epigraph(prob.acc)
+        xvar, f, g, lbg, ubg = ca.vertcat(prob.theta, tau), tau, g + g_pk, lbg + lb_pk, ubg + ub_pk
     setup_s = time.perf_counter() - t_call
-    x, status, ok, iters, timings = solve_nlp(f"damping_{m.name}_{objective}", prob, g, [-np.ones(n)] * len(g),
-                                           [np.ones(n)] * len(g), x0, lbx, ubx, peak=peak, max_iter=max_iter,
-                                           tol=tol, print_level=5 if verbose else 0, jit=jit)
+    x, status, ok, iters, timings = solve_nlp(f"damping_{m.name}_{objective}", xvar, f, *prob.parameters(), g, lbg,
+                                              ubg, x0, lbx, ubx, max_iter=max_iter, tol=tol,
+                                              print_level=5 if verbose else 0, jit=jit)
     t_eval = time.perf_counter()
     th = np.clip(x[:len(names)], lbx[:len(names)], ubx[:len(names)])  # IPOPT may end 1e-10 outside its bounds
     J, *smax = (float(v) for v in evalf(th))

@@ -48,12 +48,14 @@ import casadi as ca
 import numpy as np
 
 from ..comfort import wk_state_space
-from ..covariance import ShapingFilter, balance_scaling, solve_lyapunov
+from ..covariance import ShapingFilter, balance_scaling, frequency_response, log_simpson, solve_lyapunov
 from ..errors import InputError, UnstableError
 from ..linear import LinearModel
 from .stability import OMEGA0, lyapunov_solution
 from .ziegler_nichols import pid_model
 
+#: frequency-domain integral of :func:`wk_rms_by_frequency`: points per decade, decades beyond the corners
+POINTS_PER_DECADE, DECADES_BEYOND = 2000, 6.0
 #: gain parameters of the PID block, in the order of the gain vector
 GAINS = ("Kp", "Ki", "Kd")
 
@@ -74,7 +76,7 @@ def _mx_block(rows):
     return ca.vertcat(*[ca.horzcat(*[ca.DM(b) if isinstance(b, np.ndarray) else b for b in r]) for r in rows])
 
 
-def _check_loop(A, B, c, d, what: str):
+def _check_loop(A, B, c, d, what: str, require_stable: bool = True):
     """Numeric loop matrices as float arrays ((n, n), (n, 2), (1, n), (1, 2)); typed errors otherwise."""
     try:
         A, B, c = (np.atleast_2d(np.asarray(M, dtype=float)) for M in (A, B, c))
@@ -94,7 +96,7 @@ def _check_loop(A, B, c, d, what: str):
                          f"got d = {d.ravel().tolist()}")
     lam = np.linalg.eigvals(A)
     worst = lam[np.argmax(lam.real)]
-    if not worst.real < 0.0:
+    if require_stable and not worst.real < 0.0:
         raise UnstableError(f"{what}: a stationary RMS needs a stable closed loop: expected every eigenvalue of A "
                             f"with Re < 0 1/s, found {worst:.6g} 1/s")
     return A, B, c
@@ -217,6 +219,43 @@ def stationary_wk_rms(A, B=None, c=None, d=None, *, shaping: ShapingFilter, outp
     Aa, Ba, Ca = _augment(A, B, c, shaping, np.block)
     P = solve_lyapunov(Aa, Ba @ Ba.T)
     return math.sqrt(max(float((Ca @ P @ Ca.T)[0, 0]), 0.0))
+
+
+def wk_rms_by_frequency(A, B, c, *, shaping: ShapingFilter) -> float:
+    """The same σ_w [m/s²] as :func:`stationary_wk_rms`, by the frequency-domain integral.
+
+    ``σ_w² = ∫ |Wk(jω) c (jωI − A)⁻¹ (B₁ + jω B₂)|² G(f) df`` over the shaping filter's PSD
+    (the method of :func:`sim.covariance.filter_transfer_function_rms`, on the loop followed by
+    the Wk filter: Simpson's rule in log f, :data:`POINTS_PER_DECADE`, :data:`DECADES_BEYOND`
+    decades beyond the shaping filter's corners and the fastest pole).
+    It needs A only at ω > 0, so it also holds for a loop whose modes at s = 0 are neither
+    excited nor seen by the runway (the zero-gain loop, whose jack and PID integral are pure
+    integrators: the passive reference of a tuning), where the Lyapunov equation is singular.
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+    B : array_like, shape (n, 2)
+    c : array_like, shape (1, n)
+    shaping : ShapingFilter
+
+    Returns
+    -------
+    float
+        σ_w [m/s²].
+    """
+    A, B, c = _check_loop(A, B, c, None, what="wk_rms_by_frequency", require_stable=False)
+    Aw, Bw, Cw, _ = wk_state_space()
+    n, q = A.shape[0], Aw.shape[0]
+    Al = np.block([[A, np.zeros((n, q))], [Bw @ c, Aw]])
+    Bl = np.vstack([B, np.zeros((q, 2))])
+    Cl = np.hstack([np.zeros((1, n)), Cw])
+    lam = np.abs(np.linalg.eigvals(Al))
+    f_lo = shaping.omega_c / (2 * math.pi) * 10.0 ** -DECADES_BEYOND
+    f_hi = max(shaping.omega_h or shaping.omega_c, lam.max()) / (2 * math.pi) * 10.0 ** DECADES_BEYOND
+    f, w = log_simpson(f_lo, f_hi, POINTS_PER_DECADE)
+    H = frequency_response(Al, Bl, Cl, np.zeros((1, 2)), 2 * math.pi * f)[:, 0]
+    return math.sqrt(float(w @ (np.abs(H) ** 2 * shaping.psd(f))))
 
 
 def _linear_model_loop(lin: LinearModel, output: str):

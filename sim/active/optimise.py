@@ -31,31 +31,50 @@ from __future__ import annotations
 
 import time
 
-import casadi as ca
 import numpy as np
 
-from ..errors import InputError, OptimisationError
+from ..errors import InputError
 from ..model import as_model
 from ..runway import Bump, RunwayInput
-from ..traits import FEEDBACK_WEIGHTS, closed_loop_eigenvalues, feedback_weights
+from ..traits import FEEDBACK_WEIGHTS, feedback_weights
 from .aircraft_pid import optimise_aircraft_pid
-from .result import OptimisationResult, check_options, shooting_settings, solve_nlp
-from .shooting import OBJECTIVES, ROUTH_OMEGA0, ShootingProblem, charpoly, routh_first_column  # noqa: F401
+from .shooting import OBJECTIVES
+from .result import OptimisationResult, check_options
+from .tuning import GainSetup, condition_set, pid_result, tune
 from .ziegler_nichols import pid_model, ziegler_nichols
 
+#: the quarter gear's gains
+GAINS = ("Kp", "Ki", "Kd")
+#: objectives of optimise_pid: the shooting problem's, the stationary random-runway RMS, the damping floor
+PID_OBJECTIVES = OBJECTIVES + ("h2", "damping")
+#: objective name -> unit of its value
+OBJECTIVE_UNITS = {"ise": "(m/s²)²·s", "rms": "m/s²", "peak": "m/s²", "weighted": "(m/s²)²·s", "wk": "m/s²",
+                   "settling": "m²·s²", "h2": "m/s²", "damping": "- (minus the floor ζ)"}
+#: IPOPT's "acceptable level" for the quarter tuning: where the Lyapunov-form constraints are active,
+#: trial steps past them evaluate to NaN and IPOPT's line search cuts its steps, so the dual
+#: infeasibility can stall at 1e-3..1e-2 with the objective stationary (the H2 tuning: 0.7033562
+#: ± 3e-7 over 20 iterations); stop when the objective changes < 1e-6 (relative) over 10
+#: iterations with the constraints met to 1e-6 of their limits
+QUARTER_ACCEPTABLE = {"acceptable_tol": 1e-2, "acceptable_dual_inf_tol": 1e-1, "acceptable_iter": 10,
+                      "acceptable_constr_viol_tol": 1e-6, "acceptable_compl_inf_tol": 1e-3,
+                      "acceptable_obj_change_tol": 1e-6}
 
-def optimise_pid(model="active", feedback: str = "body_displacement", *, objective: str = "ise",
+
+def optimise_pid(model="active", feedback: str = "body_displacement", *, objective: str = "wk",
                  runway: RunwayInput | None = None, t_end: float = 10.0, stroke_limit: float = 0.15,
                  params=None, start=None, h: float = 0.5e-3, max_iter: int = 100, tol: float = 1e-8,
-                 weight_displacement: float = 1.0, stability_margin: float = 0.1, block: int = 4,
+                 weight_displacement: float = 1.0, stability_margin: float = 0.1, damping_floor: float | None = 0.25,
+                 roughness="C", speed: float | None = None,
+                 settle_window: float | None = 2.0, command_headroom: float = 2.0, conditions=None,
+                 robust: str = "worst", block: int = 4,
                  jit: bool = True, verbose: bool = False, station=None, **overrides) -> OptimisationResult:
     """Optimise the PID gains Kp, Ki, Kd ≥ 0 with IPOPT and exact derivatives (docs/guide/active.md).
 
     With ``model`` a multi-gear aircraft whose gears carry PID controllers (e.g.
     ``"pitch_active"``), the gains of every controlled gear (``Kp_<g>``, ``Ki_<g>``, ``Kd_<g>``)
     are tuned together on the bump reaching each gear with its delay: stroke ≤ limit and
-    |raw command| ≤ its limit at every gear, stability margin of the whole linearised loop
-    (Lyapunov form); see :func:`optimise_aircraft_pid`.
+    |raw command| ≤ its limit at every gear, decay margin and damping floor of the whole
+    linearised loop (Lyapunov forms); see :func:`optimise_aircraft_pid`.
 
     Parameters
     ----------
@@ -64,8 +83,9 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
         ``"active_force_pid"``), or an aircraft with PID gears.
     feedback : str
         Measured signal, default ``"body_displacement"``.
-    objective : {"ise", "rms", "peak", "weighted"}
-        See the module docstring. Default ∫ z1''² dt [(m/s²)²·s].
+    objective : {"wk", "ise", "rms", "peak", "weighted", "settling", "h2"}
+        Default ``"wk"``: the RMS of the ISO 2631-1 Wk-weighted body acceleration over the run
+        [m/s²].  See the module docstring.
     runway : RunwayInput, optional
         Excitation (default ``Bump(height=0.10)``: the 1-cosine bump, 44 m at 55 m/s from 0.5 s).
     t_end : float
@@ -75,7 +95,8 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     params : ParameterGroup, optional
         Base parameters of ``model``.
     start : dict, optional
-        Starting gains ``{"Kp", "Ki", "Kd"}`` (default: Ziegler–Nichols PID gains).
+        Starting gains ``{"Kp", "Ki", "Kd"}`` (default: Ziegler–Nichols PID gains; for a robust
+        tuning the nominal optimum, found first).
     h : float
         RK4 step [s].
     max_iter, tol : IPOPT options.
@@ -85,6 +106,32 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
         σ [1/s]: the linearised loop's eigenvalues must have Re ≤ −σ (Routh–Hurwitz on A + σI).
         Default 0.1 (time constant ≤ 10 s, the run length: without a margin the optimiser
         drives a slow integrator mode to the stability boundary, where a 10 s run cannot see it).
+    damping_floor : float or None
+        ζmin [-]: every eigenvalue of the linearised loop must have damping ratio ζ ≥ ζmin
+        (a conic sector of the left half-plane, :func:`.stability.sector_margin`).  Default 0.25;
+        None: no floor (the decay margin alone, as before version 0.2).
+    roughness, speed
+        ISO 8608 class (default ``"C"``) and ground speed [m/s] (default the runway's) of the
+        ``"h2"`` objective: the stationary RMS of the Wk-weighted body acceleration of the
+        linearised loop on that random runway.
+    settle_window : float or None
+        Terminal band [s] (default 2): over the last ``settle_window`` seconds of the run, |z1|
+        within 2 % of its peak (the settling criterion of the metrics), so the response has
+        settled before them; None: no band (see :func:`.tuning.tune`).
+    command_headroom : float
+        Bound on the unsaturated PID command relative to the valve's travel, ≥ 1 (default 2):
+        |u_raw| ≤ headroom · xv_max at every node.  The spool itself never leaves ±xv_max (the
+        model saturates it; the anti-windup clamps the integral), so above 1 the valve may
+        saturate at the bump's peak.  At 1 (never saturate) the servo jack cannot give ζ ≥ 0.25
+        and a response settled within the 10 s run together (largest reachable ζ 0.226).
+    conditions : sequence of Condition or "default", optional
+        Robust tuning: one set of gains for every condition (:class:`~.conditions.Condition`:
+        runway, parameter changes, or a stationary random runway); ``"default"`` is
+        :func:`~.conditions.robust_conditions` around ``runway``.  Every constraint holds in
+        every condition; the objective combines each condition's objective divided by its value
+        at the start.
+    robust : {"worst", "mean"}
+        Combination over ``conditions``: the worst ratio (epigraph, default) or the mean.
     block : int
         RK4 steps between constraint nodes (default 4: nodes every 2 ms).
     jit : bool
@@ -100,24 +147,30 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     Returns
     -------
     OptimisationResult
+        With ``conditions`` (each condition's objective at the start, the optimum and zero
+        gains; peaks; least damping ratio) and ``constraints`` of the nominal condition.
 
     Raises
     ------
     OptimisationError
-        IPOPT did not converge (message carries the status; ``.best`` the last point's result).
+        IPOPT did not converge, or ended outside the decay margin or below the damping floor
+        (checked with NumPy eigenvalues; ``.best`` carries the last point).
     NoUltimateGainError
         If no start is given and the loop has no ZN tuning.
     """
     m = as_model(model)
     check_options(stroke_limit=stroke_limit, stability_margin=stability_margin, max_iter=max_iter, tol=tol,
-                  t_end=t_end, h=h, block=block)
+                  t_end=t_end, h=h, block=block, command_headroom=command_headroom)
+    if objective not in PID_OBJECTIVES:
+        raise InputError(f"unknown objective {objective!r}; expected one of {', '.join(PID_OBJECTIVES)}")
     runway = Bump(height=0.10) if runway is None else runway
+    tuning = dict(objective=objective, runway=runway, t_end=t_end, stroke_limit=stroke_limit, params=params,
+                  start=start, h=h, max_iter=max_iter, tol=tol, weight_displacement=weight_displacement,
+                  stability_margin=stability_margin, damping_floor=damping_floor, roughness=roughness, speed=speed,
+                  settle_window=settle_window, command_headroom=command_headroom, conditions=conditions,
+                  robust=robust, block=block, jit=jit, verbose=verbose)
     if m.kind == "aircraft":
-        return optimise_aircraft_pid(m, feedback, objective=objective, runway=runway, t_end=t_end,
-                                     stroke_limit=stroke_limit, params=params, start=start, h=h, max_iter=max_iter,
-                                     tol=tol, weight_displacement=weight_displacement,
-                                     stability_margin=stability_margin, block=block, jit=jit, verbose=verbose,
-                                     station=station, **overrides)
+        return optimise_aircraft_pid(m, feedback, station=station, **tuning, **overrides)
     if station is not None:
         raise InputError("station= applies to aircraft models (model='pitch_active', ...), not the quarter gear")
     if not isinstance(runway, RunwayInput):
@@ -127,56 +180,25 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     base = m.params(params, **overrides)
     if params is None and not any(k in overrides for k in FEEDBACK_WEIGHTS.values()):
         base = base.replace(**feedback_weights(feedback))
+    base = base.replace(require_stable=0.0)  # intermediate gains are checked by the NLP's constraints
     zn = ziegler_nichols(m, feedback, base, confirm=False)
     zn_g = {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}
+    conds = condition_set(conditions, runway)
+    if start is None and len(conds) > 1:  # robust: from the nominal optimum (feasible on the nominal run)
+        start = optimise_pid(m, feedback, **{**tuning, "conditions": None, "params": base, "start": None}).values
     st = dict(zn_g if start is None else start)
     for k, v in st.items():
         if k not in zn_g or not (v >= 0):
             raise InputError(f"start gain {k} must be one of Kp, Ki, Kd and >= 0, got {v!r}")
-    ulim = getattr(base, m.module.EXTRA["limit"])
-    scale = np.array([zn_g[k] for k in ("Kp", "Ki", "Kd")])
-    prob = ShootingProblem(m, base, ("Kp", "Ki", "Kd"), scale, runway, t_end=t_end, h=h,
-                           block=block, objective=objective, weight_displacement=weight_displacement,
-                           margin=stability_margin)
-    stroke, raw = prob.output("stroke").T, prob.output("control_raw").T
-    th0 = np.array([st[k] for k in ("Kp", "Ki", "Kd")]) / scale
-    # Routh entries scaled by their magnitude at the start: the entry carrying a slow real pole is
-    # O(1e-8) in absolute terms, so an unscaled 1e-8 "violation" would hide an unstable 0.07 1/s mode
-    r0 = np.abs(np.array(prob.function(prob.routh())(th0)).ravel())
-    routh = prob.routh() * prob.parameter("routh_scale", 1.0 / np.where(r0 > 1e-300, r0, 1.0))
-    n = prob.n_nodes + 1
-    g = [stroke * prob.parameter("inv_stroke_limit", 1.0 / stroke_limit),
-         raw * prob.parameter("inv_command_limit", 1.0 / ulim), routh]
-    lbg = [-np.ones(n), -np.ones(n), np.zeros(routh.shape[0])]
-    ubg = [np.ones(n), np.ones(n), np.inf * np.ones(routh.shape[0])]
-    peak = objective == "peak"
-    evalf = prob.function(prob.cost() if not peak else ca.mmax(ca.fabs(prob.acc)),
-                          ca.mmax(ca.fabs(stroke)), ca.mmax(ca.fabs(raw)), ca.mmin(routh), name="eval")
-    x0 = np.append(th0, float(evalf(th0)[0])) if peak else th0
-    lbx = np.zeros(len(x0))
-    ubx = np.full(len(x0), np.inf)
-    setup_s = time.perf_counter() - t_call
-    x, status, ok, iters, timings = solve_nlp(f"pid_{m.name}_{objective}", prob, g, lbg, ubg, x0, lbx, ubx, peak=peak,
-                                           max_iter=max_iter, tol=tol, print_level=5 if verbose else 0, jit=jit)
-    t_eval = time.perf_counter()
-    th = np.maximum(x[:3], 0.0)  # IPOPT may end 1e-10 outside its bounds (gains are >= 0)
-    J, smax, umax, rmin = (float(v) for v in evalf(th))
-    ref = {"zn": float(evalf(np.ones(3))[0]), "passive": float(evalf(np.zeros(3))[0])}
-    values = dict(zip(("Kp", "Ki", "Kd"), (th * scale).tolist()))
-    lam = closed_loop_eigenvalues(base.replace(**values, require_stable=0.0))
-    wall = time.perf_counter() - t_call
-    timings.update(setup_s=setup_s, evaluate_s=time.perf_counter() - t_eval)
-    res = OptimisationResult(values, J, ref,
-                             {"peak_stroke_m": smax, "stroke_limit_m": stroke_limit,
-                              "peak_raw_command": umax, "command_limit": ulim, "routh_min_scaled": rmin,
-                              "max_real_eigenvalue_1_s": float(lam.real.max()),
-                              "stability_margin_1_s": stability_margin},
-                             status, ok, iters, wall, objective, start=st, timings=timings,
-                             settings=shooting_settings(prob, block))
-    if not ok:
-        raise OptimisationError(f"IPOPT did not converge for optimise_pid({m.alias!r}, {feedback!r}, "
-                                f"objective={objective!r}): status {status!r} after {iters} iterations "
-                                f"(best point Kp = {values['Kp']:.6g}, Ki = {values['Ki']:.6g}, Kd = {values['Kd']:.6g}, "
-                                f"objective {J:.6g}; peak stroke {smax:.4g} m vs limit {stroke_limit:g} m)",
-                                status=status, best=res)
-    return res
+    st = {**zn_g, **st}
+    scale = np.array([zn_g[k] for k in GAINS])
+    setup = GainSetup(m, base, GAINS, scale, np.array([st[k] for k in GAINS]) / scale, {"stroke": stroke_limit},
+                      {"control_raw": command_headroom * getattr(base, m.module.EXTRA["limit"])}, "routh")
+    tuned = tune(setup, conds, objective=objective, robust=robust, margin=stability_margin,
+                 damping_floor=damping_floor, roughness=roughness, speed=speed, settle_window=settle_window,
+                 t_end=t_end, h=h, block=block,
+                 weight_displacement=weight_displacement, max_iter=max_iter, tol=tol, jit=jit, verbose=verbose,
+                 ipopt=QUARTER_ACCEPTABLE,
+                 label=f"pid_{m.name}_{objective}" + (f"_{robust}{len(conds)}" if len(conds) > 1 else ""))
+    return pid_result(tuned, setup, conds, objective, f"optimise_pid({m.alias!r}, {feedback!r}, objective={objective!r})",
+                      t_call, zn_reference=True, extra_settings={"feedback": feedback, "runway": runway.label()})

@@ -10,7 +10,6 @@ import numpy as np
 
 from ..errors import InputError, check_finite
 from ..nlpsol_cache import compiled_nlpsol
-from .shooting import ShootingProblem
 
 
 @dataclass(frozen=True)
@@ -47,6 +46,12 @@ class OptimisationResult:
         ``cache`` ("hit", "miss" = compiled by this call, "off" = interpreted).
     settings : dict
         Discretisation: ``integrator``, ``step_s``, ``nodes``, ``t_end_s``.
+    conditions : dict
+        Gain tuning: condition name → its figures (objective at the optimum, the start and zero
+        gains; peak stroke and command; least closed-loop damping ratio; largest real part).
+    loop : dict
+        Gain tuning: loop figures of the optimum (margins, sensitivity peak, closed-loop poles,
+        hydraulic cost on the nominal run), when computed.
     """
 
     values: dict
@@ -61,6 +66,8 @@ class OptimisationResult:
     start: dict = field(default_factory=dict)
     timings: dict = field(default_factory=dict)
     settings: dict = field(default_factory=dict)
+    conditions: dict = field(default_factory=dict)
+    loop: dict = field(default_factory=dict)
 
     @property
     def kp(self):
@@ -90,12 +97,12 @@ class OptimisationResult:
                   "objective_reference": self.objective_reference, "constraints": self.constraints,
                   "status": self.status, "success": self.success, "iterations": self.iterations,
                   "wall_time_s": self.wall_time_s, "start": self.start, "timings": self.timings,
-                  "settings": self.settings})
+                  "settings": self.settings, "conditions": self.conditions, "loop": self.loop})
         return d
 
 
 def check_options(*, stroke_limit=None, stability_margin=None, max_iter=None, tol=None, t_end=None, h=None,
-                  block=None) -> None:
+                  block=None, command_headroom=None) -> None:
     """Refuse optimiser settings that make no sense (before any work starts).
 
     Parameters
@@ -112,6 +119,8 @@ def check_options(*, stroke_limit=None, stability_margin=None, max_iter=None, to
         Run length and RK4 step [s], finite and > 0.
     block : int, optional
         RK4 steps per constraint node, a whole number ≥ 1.
+    command_headroom : float, optional
+        Bound on the unsaturated command relative to its limit, finite and ≥ 1.
 
     Raises
     ------
@@ -129,6 +138,8 @@ def check_options(*, stroke_limit=None, stability_margin=None, max_iter=None, to
     for name, v in (("max_iter", max_iter), ("block", block)):
         if v is not None and (isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1):
             raise InputError(f"{name} must be a whole number >= 1, got {v!r}")
+    if command_headroom is not None and not check_finite("command_headroom", command_headroom, "-") >= 1:
+        raise InputError(f"command_headroom must be >= 1 (a multiple of the command limit), got {command_headroom!r}")
     if tol is not None and not 0 < check_finite("tol", tol, "-") < 1:
         raise InputError(f"tol must be in (0, 1), got {tol!r}")
     for name, v in (("t_end", t_end), ("h", h)):
@@ -136,21 +147,44 @@ def check_options(*, stroke_limit=None, stability_margin=None, max_iter=None, to
             raise InputError(f"{name} must be > 0 s, got {v!r}")
 
 
-def solve_nlp(name, prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, peak, max_iter, tol, print_level,
-           jit=True, ipopt=None):
+def peak_epigraph(acc):
+    """Epigraph form of max |a(t_k)|: a variable τ and the constraints ±a(t_k) − τ ≤ 0.
+
+    Parameters
+    ----------
+    acc : casadi.MX, shape (1, N)
+        The signal at the nodes.
+
+    Returns
+    -------
+    tau : casadi.MX
+        The new decision variable (the objective).
+    g, lbg, ubg : list
+        Two constraint blocks and their bounds.
+    """
+    tau = ca.MX.sym("tau")
+    n = acc.shape[1]
+    return tau, [acc.T - tau, -acc.T - tau], [np.full(n, -np.inf)] * 2, [np.zeros(n)] * 2
+
+
+def solve_nlp(name, x, f, p, pval, g_list, lbg, ubg, x0, lbx, ubx, *, max_iter, tol, print_level, jit=True,
+              ipopt=None):
     """Build (or load) the IPOPT solver and run it.
 
     Parameters
     ----------
     name : str
         Name of the compiled NLP library (cached by content hash).
-    prob : ShootingProblem
+    x : casadi.MX, shape (nx, 1)
+        Decision variables.
+    f : casadi.MX, shape (1, 1)
+        Objective.
+    p : casadi.MX, shape (np, 1)
+        Problem parameters, with values ``pval`` (shape (np,)).
     g_list, lbg, ubg : list
         Constraint expressions and bounds.
     x0, lbx, ubx : numpy.ndarray
         Start and bounds of the decision variables.
-    peak : bool
-        Epigraph form of the peak objective (adds a variable τ ≥ |z1''|).
     max_iter, tol, print_level : IPOPT options.
     jit : bool
         Compile to C.
@@ -161,22 +195,13 @@ def solve_nlp(name, prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, pe
     -------
     x, status, success, iterations, timings
     """
-    theta = prob.theta
-    if peak:
-        tau = ca.MX.sym("tau")
-        xvar = ca.vertcat(theta, tau)
-        f = tau
-        g_list = g_list + [prob.acc.T - tau, -prob.acc.T - tau]
-        lbg = lbg + [-np.inf * np.ones(prob.n_nodes + 1)] * 2
-        ubg = ubg + [np.zeros(prob.n_nodes + 1)] * 2
-    else:
-        xvar, f = theta, prob.cost()
-    p, pval = prob.parameters()
     opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.max_iter": max_iter, "ipopt.tol": tol,
             "ipopt.acceptable_tol": 1e3 * tol, "ipopt.print_level": print_level, "print_time": False,
-            "ipopt.sb": "yes", "ipopt.mu_strategy": "adaptive", "ipopt.nlp_scaling_method": "gradient-based",
+            "ipopt.sb": "yes", "ipopt.mu_strategy": "adaptive",
+            # trial points past a Lyapunov-form constraint evaluate to NaN by design (IPOPT cuts the step)
+            "show_eval_warnings": False, "ipopt.nlp_scaling_method": "gradient-based",
             **{f"ipopt.{k}": v for k, v in (ipopt or {}).items()}}
-    solver, info = compiled_nlpsol(name, {"x": xvar, "p": p, "f": f, "g": ca.vertcat(*g_list)}, opts, compile=jit)
+    solver, info = compiled_nlpsol(name, {"x": x, "p": p, "f": f, "g": ca.vertcat(*g_list)}, opts, compile=jit)
     t0 = time.perf_counter()
     sol = solver(x0=x0, p=pval, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
     solve_s = time.perf_counter() - t0
@@ -186,7 +211,7 @@ def solve_nlp(name, prob: ShootingProblem, g_list, lbg, ubg, x0, lbx, ubx, *, pe
         timings
 
 
-def shooting_settings(prob: ShootingProblem, block: int) -> dict:
+def shooting_settings(prob, block: int) -> dict:
     """The discretisation of a shooting problem, for a result's ``settings``.
 
     Parameters

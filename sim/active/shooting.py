@@ -1,4 +1,5 @@
-"""RK4 single-shooting graph of a generated model, and Routh–Hurwitz stability conditions.
+"""RK4 single-shooting graph of a generated model, its linearisation in the decision variables, and
+Routh–Hurwitz stability conditions.
 
 The generated closed-loop dynamics ``f(t, x, u, p)``, augmented with the running cost as a
 quadrature state, are integrated by classical RK4 at a fixed step ``h`` (default 0.5 ms, i.e.
@@ -19,15 +20,22 @@ from collections.abc import Mapping
 import casadi as ca
 import numpy as np
 
+from ..comfort import wk_state_space
 from ..errors import InputError
 
-OBJECTIVES = ("ise", "rms", "peak", "weighted")
+OBJECTIVES = ("ise", "rms", "peak", "weighted", "wk", "settling")
 #: time scale of the Routh array [rad/s] (keeps its entries O(1))
 ROUTH_OMEGA0 = 100.0
+#: built RK4 grids and output maps by structure (one compiled function serves every condition)
+_GRIDS: dict = {}
 
 
-class ShootingProblem:
-    """RK4 single-shooting graph of a generated model with some parameters as decision variables.
+class GainProblem:
+    """Decision variables θ of a generated model (parameters θ·scale) and its linearised loop in θ.
+
+    Every number that is not structure (the base parameter values, the scales) is a symbolic
+    *problem parameter* (:meth:`parameters`), so one compiled NLP serves every parameter set of
+    the same structure (see :mod:`sim.nlpsol_cache`).
 
     Parameters
     ----------
@@ -39,116 +47,39 @@ class ShootingProblem:
         Parameter names optimised.
     scale : array_like, shape (nθ,)
         Value of each decision parameter at θ = 1.
-    runway : RunwayInput or Mapping
-        Input under the tyre, or ground-input name → profile for a multi-gear model (e.g.
-        :func:`sim.aircraft.gear_runways`: ``{"y_nose": ..., "y_main": ...}``; the rate input
-        ``<name>_dot`` follows from the profile).  Other inputs are 0.
-    t_end : float
-        Run length [s].
-    h : float
-        RK4 step [s].
-    block : int
-        RK4 steps between output (constraint) nodes.
-    objective : str
-        One of :data:`OBJECTIVES`: ``"ise"`` ∫ z1''² dt, ``"rms"`` √(∫ z1''² dt / T), ``"peak"``
-        max |z1''| (epigraph form, set up by the optimiser), ``"weighted"``
-        ∫ (z1''² + w_d (ω_b² z1)²) dt with ω_b the passive body-mode frequency.
-    weight_displacement : float
-        ``w_d`` of the weighted objective.
+    theta : casadi.MX, shape (nθ, 1), optional
+        The decision variables, shared by several problems (robust tuning over conditions);
+        default a new symbol.
     margin : float
-        Stability margin σ [1/s] of :meth:`routh`.
-    signal : dict, optional
-        The acceleration a(t) the objectives integrate, as output name → weight (a linear
-        combination of model outputs, e.g. ``{"body_acceleration": 1, "pitch_acceleration": 10.4}``
-        for the vertical acceleration of a fuselage station 10.4 m ahead of the CG).  Default
-        ``{"body_acceleration": 1.0}`` (z1'').
+        Stability margin σ [1/s] of :meth:`routh` (a problem parameter).
 
     Attributes
     ----------
     theta : casadi.MX, shape (nθ, 1)
-        Decision variables.
-    X : casadi.MX, shape (nx + 1, n_nodes + 1)
-        States and the running-cost quadrature at the nodes.
-    Y : casadi.MX, shape (ny (+ 1), n_nodes + 1)
-        Model outputs at the nodes (then the objective signal a(t) when it is not z1'').
-    acc : casadi.MX, shape (1, n_nodes + 1)
-        The objective signal a(t) at the nodes.
-    t_nodes : numpy.ndarray, shape (n_nodes + 1,)
-        Node times [s].
+    pvec : casadi.MX, shape (np, 1)
+        The model's parameter vector as a function of θ and the problem parameters.
     """
 
-    def __init__(self, model, params, decision, scale, runway, *, t_end=10.0, h=0.5e-3, block=4,
-                 objective="ise", weight_displacement=1.0, margin=0.0, signal=None):
-        if objective not in OBJECTIVES:
-            raise InputError(f"unknown objective {objective!r}; expected one of {', '.join(OBJECTIVES)}")
+    def __init__(self, model, params, decision, scale, *, theta=None, margin=0.0):
         self.model = model
         self.mod = model.module
-        self.params, self.objective = params, objective
+        self.params = params
         names = [n for n, _, _ in self.mod.PARAMETERS]
         self.names, self.decision = names, tuple(decision)
+        unknown = sorted(set(self.decision) - set(names))
+        if unknown:
+            raise InputError(f"decision parameter(s) {', '.join(map(repr, unknown))} not in model {model.alias!r}")
         self.scale = np.asarray(scale, float)
         self.outputs = [n for n, _, _ in self.mod.OUTPUTS]
-        self.signal = dict(signal or {"body_acceleration": 1.0})
-        unknown = sorted(set(self.signal) - set(self.outputs))
-        if unknown:
-            raise InputError(f"signal output(s) {', '.join(map(repr, unknown))} not in model {model.alias!r}; "
-                             f"expected some of {', '.join(self.outputs)}")
         self.nx = len(self.mod.STATES)
-        n_steps = round(t_end / h)
-        if abs(n_steps * h - t_end) > 1e-9 or n_steps % block:
-            raise InputError(f"t_end = {t_end} s must be a whole number of blocks of {block} x h = {h} s")
-        self.n_nodes = n_steps // block
-        self.t_nodes = h * block * np.arange(self.n_nodes + 1)
-        self.t_end, self.h = t_end, h
         self.base = np.asarray(params.vector(names), float)
-        # symbolic problem parameters and their values
-        self._p_sym = {"base": ca.MX.sym("base", len(names)), "scale": ca.MX.sym("scale", len(self.decision)),
-                       "margin": ca.MX.sym("margin"), "w_disp": ca.MX.sym("w_disp")}
-        w_disp = weight_displacement * _body_frequency(self.mod, params) ** 4 if objective == "weighted" else 0.0
-        self._p_val = {"base": self.base, "scale": self.scale, "margin": np.array([margin]),
-                       "w_disp": np.array([w_disp])}
-        self.theta = ca.MX.sym("theta", len(self.decision))
+        self._p_sym, self._p_val = {}, {}
+        base, sc = self.parameter("base", self.base), self.parameter("scale", self.scale)
+        self.theta = ca.MX.sym("theta", len(self.decision)) if theta is None else theta
         idx = {n: i for i, n in enumerate(self.decision)}
-        base, sc = self._p_sym["base"], self._p_sym["scale"]
         self.pvec = ca.vertcat(*[self.theta[idx[n]] * sc[idx[n]] if n in idx else base[i]
                                  for i, n in enumerate(names)])
-        self._build(runway, block, objective)
-
-    def _build(self, runway, block, objective):
-        nx, h, N = self.nx, self.h, self.n_nodes
-        f = self.mod.build_dynamics()
-        x = ca.SX.sym("x", nx + 1)
-        t = ca.SX.sym("t")
-        p = ca.SX.sym("p", len(self.names))
-        wd = ca.SX.sym("wd")
-        u = ca.vertcat(*[_ground_inputs(runway, t).get(n, 0) for n, _, _ in self.mod.INPUTS])
-        res = f(t, x[:nx], u, p)
-        acc = sum(w * res[1 + self.outputs.index(n)] for n, w in self.signal.items())
-        run = acc ** 2
-        if objective == "weighted":
-            run = run + wd * x[0] ** 2
-        ode = ca.Function("ode", [t, x, p, wd], [ca.vertcat(res[0], run)])
-        xk = x
-        for i in range(block):
-            ti = t + i * h
-            k1 = ode(ti, xk, p, wd)
-            k2 = ode(ti + h / 2, xk + h / 2 * k1, p, wd)
-            k3 = ode(ti + h / 2, xk + h / 2 * k2, p, wd)
-            k4 = ode(ti + h, xk + h * k3, p, wd)
-            xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        step = ca.Function("rk4_block", [x, t, p, wd], [xk])
-        # a signal other than z1'' is appended to the outputs (z1'' alone keeps the graph, and the
-        # content hash of compiled NLPs, of the single-output-signal problems)
-        self._extra_signal = self.signal != {"body_acceleration": 1.0}
-        out_fun = ca.Function("outs", [t, x, p], [ca.vertcat(*res[1:], *([acc] if self._extra_signal else []))])
-        pv, w = self.pvec, self._p_sym["w_disp"]
-        X = step.mapaccum("rk4_grid", N)(ca.DM.zeros(nx + 1), ca.DM(self.t_nodes[:-1]).T,
-                                         ca.repmat(pv, 1, N), ca.repmat(w, 1, N))
-        X = ca.horzcat(ca.DM.zeros(nx + 1), X)
-        self.X = X
-        self.Y = out_fun.map(N + 1)(ca.DM(self.t_nodes).T, X, ca.repmat(pv, 1, N + 1))
-        self.ise = X[nx, -1]
-        self.acc = self.Y[-1, :] if self._extra_signal else self.output("body_acceleration")
+        self._margin = self.parameter("margin", margin)
 
     def parameters(self) -> tuple[ca.MX, np.ndarray]:
         """The symbolic problem-parameter vector and its values.
@@ -174,22 +105,29 @@ class ShootingProblem:
         self._p_val[name] = value
         return self._p_sym[name]
 
-    def output(self, name):
-        """MX row (1, n_nodes+1) of a model output at the nodes."""
-        return self.Y[self.outputs.index(name), :]
-
-    def cost(self):
-        """MX objective (before the epigraph transformation of ``"peak"``)."""
-        if self.objective == "rms":
-            return ca.sqrt(self.ise / self.t_end)
-        return self.ise
-
     def function(self, *exprs, name="f") -> ca.Function:
         """``ca.Function(theta -> exprs)`` with the problem parameters at their values."""
         p, pval = self.parameters()
         full = ca.Function(name + "_p", [self.theta, p], list(exprs))
         th = ca.MX.sym("theta", self.theta.shape[0])
         return ca.Function(name, [th], full.call([th, ca.DM(pval)]))
+
+    def state_matrix(self) -> ca.MX:
+        """A(θ) = ∂f/∂x at x = 0, u = 0 [1/s], shape (nx, nx), from the generated Jacobian."""
+        return self._jacobians()[0]
+
+    def input_matrix(self) -> ca.MX:
+        """B(θ) = ∂f/∂u at x = 0, u = 0, shape (nx, nu), from the generated Jacobian."""
+        return self._jacobians()[1]
+
+    def output_rows(self, name: str) -> tuple[ca.MX, ca.MX]:
+        """(C, D) rows of output ``name`` at x = 0, u = 0, shapes (1, nx), (1, nu) (CasADi AD)."""
+        if name not in self.outputs:
+            raise InputError(f"unknown output {name!r} of model {self.model.alias!r}; expected one of "
+                             f"{', '.join(self.outputs)}")
+        k = self.outputs.index(name)
+        C, D = self.model.output_jacobians(np.zeros(self.nx), np.zeros(len(self.mod.INPUTS)), self.pvec)
+        return C[k, :], D[k, :]
 
     def routh(self, margin: float | None = None):
         """Routh first column (n,) of the characteristic polynomial of (A(θ) + σ·I)/ω0.
@@ -208,23 +146,168 @@ class ShootingProblem:
     @property
     def margin(self) -> ca.MX:
         """The symbolic stability margin σ [1/s] (value ``margin`` of the constructor)."""
-        return self._p_sym["margin"]
+        return self._margin
 
-    def state_matrix(self) -> ca.MX:
-        """A(θ) = ∂f/∂x at x = 0, u = 0 [1/s], shape (nx, nx), from the generated Jacobian."""
+    def _jacobians(self):
         J = self.mod.build_jacobians()
-        return J(np.zeros(self.nx), np.zeros(len(self.mod.INPUTS)), self.pvec)[0]
+        return J(np.zeros(self.nx), np.zeros(len(self.mod.INPUTS)), self.pvec)
 
 
-def _ground_inputs(runway, t) -> dict:
-    """Input name → CasADi expression of the runway profile(s) at time ``t``."""
-    if isinstance(runway, Mapping):
-        out = {}
-        for name, profile in runway.items():
-            out[name], out[f"{name}_dot"] = profile.expr(t)
-        return out
-    y, yd = runway.expr(t)
-    return {"y": y, "y_dot": yd}
+class ShootingProblem(GainProblem):
+    """RK4 single-shooting graph of a generated model with some parameters as decision variables.
+
+    Parameters
+    ----------
+    model, params, decision, scale, theta
+        As in :class:`GainProblem`.
+    runway : RunwayInput or Mapping
+        Input under the tyre, or ground-input name → profile for a multi-gear model (e.g.
+        :func:`sim.aircraft.gear_runways`: ``{"y_nose": ..., "y_main": ...}``; the rate input
+        ``<name>_dot`` follows from the profile).  Other inputs are 0.  Profiles with a
+        parametric form (:meth:`~sim.runway.RunwayInput.shape_values`: bumps, delayed bumps)
+        enter through problem parameters, so problems that differ only in them share one graph.
+    t_end : float
+        Run length [s].
+    h : float
+        RK4 step [s].
+    block : int
+        RK4 steps between output (constraint) nodes.
+    objective : str
+        One of :data:`OBJECTIVES`: ``"ise"`` ∫ a² dt [(m/s²)²·s], ``"rms"`` √(∫ a² dt / T)
+        [m/s²], ``"peak"`` max |a| (epigraph form, set up by the optimiser), ``"weighted"``
+        ∫ (a² + w_d (ω_b² z1)²) dt with ω_b the passive body-mode frequency, ``"wk"`` the RMS
+        of the ISO 2631-1 Wk-weighted a over the run [m/s²] (the weighting filter's eight
+        states integrated with the model, from rest), ``"settling"`` ∫ t·z1² dt [m²·s²] (late
+        motion weighted by its time).
+    weight_displacement : float
+        ``w_d`` of the weighted objective.
+    margin : float
+        Stability margin σ [1/s] of :meth:`routh`.
+    signal : dict, optional
+        The acceleration a(t) the objectives integrate, as output name → weight (a linear
+        combination of model outputs, e.g. ``{"body_acceleration": 1, "pitch_acceleration": 10.4}``
+        for the vertical acceleration of a fuselage station 10.4 m ahead of the CG).  Default
+        ``{"body_acceleration": 1.0}`` (z1'').
+
+    Attributes
+    ----------
+    X : casadi.MX, shape (nx + 1 (+ 8), n_nodes + 1)
+        States, the running-cost quadrature (and the Wk filter's states) at the nodes.
+    Y : casadi.MX, shape (ny (+ 1), n_nodes + 1)
+        Model outputs at the nodes (then the objective signal a(t) when it is not z1'').
+    acc : casadi.MX, shape (1, n_nodes + 1)
+        The objective signal a(t) at the nodes.
+    t_nodes : numpy.ndarray, shape (n_nodes + 1,)
+        Node times [s].
+    """
+
+    def __init__(self, model, params, decision, scale, runway, *, t_end=10.0, h=0.5e-3, block=4,
+                 objective="ise", weight_displacement=1.0, margin=0.0, signal=None, theta=None):
+        if objective not in OBJECTIVES:
+            raise InputError(f"unknown objective {objective!r}; expected one of {', '.join(OBJECTIVES)}")
+        super().__init__(model, params, decision, scale, theta=theta, margin=margin)
+        self.objective = objective
+        self.signal = dict(signal or {"body_acceleration": 1.0})
+        unknown = sorted(set(self.signal) - set(self.outputs))
+        if unknown:
+            raise InputError(f"signal output(s) {', '.join(map(repr, unknown))} not in model {model.alias!r}; "
+                             f"expected some of {', '.join(self.outputs)}")
+        n_steps = round(t_end / h)
+        if abs(n_steps * h - t_end) > 1e-9 or n_steps % block:
+            raise InputError(f"t_end = {t_end} s must be a whole number of blocks of {block} x h = {h} s")
+        self.n_nodes = n_steps // block
+        self.t_nodes = h * block * np.arange(self.n_nodes + 1)
+        self.t_end, self.h, self.block = t_end, h, block
+        w_disp = weight_displacement * _body_frequency(self.mod, params) ** 4 if objective == "weighted" else 0.0
+        w = self.parameter("w_disp", w_disp)
+        profiles = dict(runway) if isinstance(runway, Mapping) else {"y": runway}
+        shapes = {k: v.shape_values() for k, v in profiles.items()}
+        parametric = all(q is not None for q in shapes.values())
+        q_val = np.concatenate([shapes[k] for k in profiles]) if parametric else np.zeros(0)
+        q = self.parameter("runway_shape", q_val) if parametric else ca.MX(0, 1)
+        grid, outs = self._grids(profiles, shapes if parametric else None, block)
+        N, nw = self.n_nodes, grid.size1_out(0)
+        pv = self.pvec
+        X = grid(ca.DM.zeros(nw), ca.DM(self.t_nodes[:-1]).T, ca.repmat(pv, 1, N), ca.repmat(w, 1, N),
+                 ca.repmat(q, 1, N))
+        self.X = ca.horzcat(ca.DM.zeros(nw), X)
+        self.Y = outs(ca.DM(self.t_nodes).T, self.X, ca.repmat(pv, 1, N + 1), ca.repmat(q, 1, N + 1))
+        self.ise = self.X[self.nx, -1]
+        self.acc = self.Y[-1, :] if self._extra_signal else self.output("body_acceleration")
+
+    def _grids(self, profiles, shapes, block):
+        """The RK4 grid (mapaccum over the nodes) and the output map, shared by problems of one structure."""
+        self._extra_signal = self.signal != {"body_acceleration": 1.0}
+        key = None if shapes is None else (
+            self.model.directory, self.model.name, id(self.mod), self.h, block, self.n_nodes, self.objective,
+            tuple(sorted(self.signal.items())), tuple((k, type(profiles[k]).__name__, len(q)) for k, q in shapes.items()))
+        if key is not None and key in _GRIDS:
+            return _GRIDS[key]
+        nx, h, N = self.nx, self.h, self.n_nodes
+        nw = nx + 1 + (8 if self.objective == "wk" else 0)
+        f = self.mod.build_dynamics()
+        x = ca.SX.sym("x", nw)
+        t = ca.SX.sym("t")
+        p = ca.SX.sym("p", len(self.names))
+        wd = ca.SX.sym("wd")
+        q = ca.SX.sym("q", 0 if shapes is None else sum(len(v) for v in shapes.values()))
+        u = ca.vertcat(*[_ground_inputs(profiles, t, shapes, q).get(n, 0) for n, _, _ in self.mod.INPUTS])
+        res = f(t, x[:nx], u, p)
+        acc = sum(w * res[1 + self.outputs.index(n)] for n, w in self.signal.items())
+        extra = []
+        if self.objective == "wk":
+            Aw, Bw, Cw, _ = wk_state_space()
+            xw = x[nx + 1:]
+            run = ca.mtimes(ca.DM(Cw), xw) ** 2
+            extra = [ca.mtimes(ca.DM(Aw), xw) + ca.DM(Bw) * acc]
+        elif self.objective == "settling":
+            run = t * x[0] ** 2
+        else:
+            run = acc ** 2 + (wd * x[0] ** 2 if self.objective == "weighted" else 0)
+        ode = ca.Function("ode", [t, x, p, wd, q], [ca.vertcat(res[0], run, *extra)])
+        xk = x
+        for i in range(block):
+            ti = t + i * h
+            k1 = ode(ti, xk, p, wd, q)
+            k2 = ode(ti + h / 2, xk + h / 2 * k1, p, wd, q)
+            k3 = ode(ti + h / 2, xk + h / 2 * k2, p, wd, q)
+            k4 = ode(ti + h, xk + h * k3, p, wd, q)
+            xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        step = ca.Function("rk4_block", [x, t, p, wd, q], [xk])
+        # a signal other than z1'' is appended to the outputs
+        out_fun = ca.Function("outs", [t, x, p, q], [ca.vertcat(*res[1:], *([acc] if self._extra_signal else []))])
+        built = (step.mapaccum("rk4_grid", N), out_fun.map(N + 1))
+        if key is not None:
+            _GRIDS[key] = built
+        return built
+
+    def output(self, name):
+        """MX row (1, n_nodes+1) of a model output at the nodes."""
+        return self.Y[self.outputs.index(name), :]
+
+    def cost(self):
+        """MX objective (before the epigraph transformation of ``"peak"``)."""
+        if self.objective in ("rms", "wk"):
+            return ca.sqrt(self.ise / self.t_end)
+        return self.ise
+
+
+def _ground_inputs(profiles, t, shapes=None, q=None) -> dict:
+    """Input name → CasADi expression of the runway profile(s) at time ``t``.
+
+    With ``shapes`` (name → the profile's :meth:`shape_values`), the profiles' numbers are read
+    from the symbolic vector ``q`` (their concatenation) instead.
+    """
+    out, i = {}, 0
+    for name, profile in profiles.items():
+        if shapes is None:
+            y, yd = profile.expr(t)
+        else:
+            k = len(shapes[name])
+            y, yd = profile.shape_expr(t, q[i:i + k])
+            i += k
+        out[name], out[f"{name}_dot"] = y, yd
+    return out
 
 
 def _is_gain(name: str) -> bool:

@@ -53,11 +53,16 @@ from ..errors import InputError
 OMEGA0 = 100.0
 #: largest trace P relative to the start (bounds cond P, see the module docstring)
 TRACE_RATIO = 10.0
+#: largest trace P of the sector form relative to the start: the trace is dominated by the slow
+#: modes, so the R of the decay form would hold the least damped mode ~0.014 inside the floor
+#: (measured on the default quarter tuning at ζmin = 0.25); at 1e4 the gap is below 1e-3
+SECTOR_TRACE_RATIO = 1e4
 #: weight of the definiteness guard Σ log(d_k / d_k0) in the size constraint
 GUARD_WEIGHT = 1e-12
 
 
-def lyapunov_margin(A, margin, A0, margin_value: float, parameter):
+def lyapunov_margin(A, margin, A0, margin_value: float, parameter, *, name: str = "lyapunov",
+                    trace_ratio: float = TRACE_RATIO):
     """Stability-margin constraint c0(θ) ≥ 0 (⇒ every eigenvalue of A has Re < −σ).
 
     Parameters
@@ -74,6 +79,10 @@ def lyapunov_margin(A, margin, A0, margin_value: float, parameter):
         ``parameter(name, value) -> casadi.MX`` registering a symbolic problem parameter
         (:meth:`~sim.active.shooting.ShootingProblem.parameter`): the balancing and the start's
         values are parameters, so the compiled NLP does not depend on them.
+    name : str
+        Prefix of the problem parameters registered (two constraints in one problem need two).
+    trace_ratio : float
+        R, the largest trace P relative to the start (> 1).
 
     Returns
     -------
@@ -94,12 +103,12 @@ def lyapunov_margin(A, margin, A0, margin_value: float, parameter):
     t = balance_scaling(A0 + margin_value * np.eye(n))
     a0 = (A0 + margin_value * np.eye(n)) / t[:, None] * t[None, :] / OMEGA0
     P0 = solve_lyapunov(a0.T, np.eye(n))
-    ts = parameter("lyapunov_scaling", t)
-    tr0 = parameter("lyapunov_trace_start", np.trace(P0))
-    inv_d0 = parameter("lyapunov_pivots_start", 1.0 / np.array(ldl_pivots(n)(P0)).ravel())
+    ts = parameter(f"{name}_scaling", t)
+    tr0 = parameter(f"{name}_trace_start", np.trace(P0))
+    inv_d0 = parameter(f"{name}_pivots_start", 1.0 / np.array(ldl_pivots(n)(P0)).ravel())
     At = ca.mtimes([ca.diag(1.0 / ts), A + margin * ca.DM.eye(n), ca.diag(ts)]) / OMEGA0
     P = lyapunov_solution(At)
-    size = (TRACE_RATIO * tr0 / ca.trace(P) - 1.0) / (TRACE_RATIO - 1.0)
+    size = (trace_ratio * tr0 / ca.trace(P) - 1.0) / (trace_ratio - 1.0)
     return size + GUARD_WEIGHT * ca.sum1(ca.log(ldl_pivots(n)(P) * inv_d0))  # NaN unless P ≻ 0
 
 
@@ -110,8 +119,9 @@ def sector_matrix(A, zeta_min: float):
     ----------
     A : numpy.ndarray or casadi.MX/SX, shape (n, n)
         State matrix [1/s].
-    zeta_min : float
-        Damping-ratio floor, 0 ≤ ζmin < 1.
+    zeta_min : float or casadi.MX
+        Damping-ratio floor, 0 ≤ ζmin < 1 (checked when a number; symbolic for a floor that is a
+        decision variable or a problem parameter).
 
     Returns
     -------
@@ -128,12 +138,74 @@ def sector_matrix(A, zeta_min: float):
     >>> bool(lam.real.max() > 0)  # ζ = 0.1 < 0.25: outside the sector
     True
     """
-    if not 0.0 <= zeta_min < 1.0:
-        raise InputError(f"damping-ratio floor zeta_min must satisfy 0 <= zeta_min < 1, got {zeta_min!r}")
-    s, c = float(np.sqrt(1.0 - zeta_min ** 2)), float(zeta_min)  # sin θ, cos θ with cos θ = ζmin
+    if isinstance(zeta_min, (ca.MX, ca.SX)):
+        s, c = ca.sqrt(1.0 - zeta_min ** 2), zeta_min
+    else:
+        if not 0.0 <= zeta_min < 1.0:
+            raise InputError(f"damping-ratio floor zeta_min must satisfy 0 <= zeta_min < 1, got {zeta_min!r}")
+        s, c = float(np.sqrt(1.0 - zeta_min ** 2)), float(zeta_min)  # sin θ, cos θ with cos θ = ζmin
     if isinstance(A, np.ndarray):
         return np.block([[s * A, c * A], [-c * A, s * A]])
     return ca.vertcat(ca.horzcat(s * A, c * A), ca.horzcat(-c * A, s * A))
+
+
+def damping_ratios(A) -> np.ndarray:
+    """Damping ratio ζ = −Re λ / |λ| of every eigenvalue λ of A (ζ = 0 for λ = 0: the edge of every sector).
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        State matrix [1/s].
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+        ζ [-] in the order of ``numpy.linalg.eigvals``.
+    """
+    lam = np.linalg.eigvals(np.asarray(A, float))
+    mag = np.abs(lam)
+    return np.where(mag > 0, -lam.real / np.where(mag > 0, mag, 1.0), 0.0)
+
+
+def sector_margin(A, zeta, A0, zeta_value: float, parameter, *, name: str = "sector",
+                  trace_ratio: float = SECTOR_TRACE_RATIO):
+    """Damping constraint c(θ) ≥ 0 (⇒ every eigenvalue of A has ζ > ζmin): :func:`lyapunov_margin`
+    of the sector matrix S(A) (:func:`sector_matrix`) with σ = 0.
+
+    Parameters
+    ----------
+    A : casadi.MX, shape (n, n)
+        Linearised closed-loop state matrix as a function of the decision variables [1/s].
+    zeta : casadi.MX or float
+        The floor ζmin in the graph (a decision variable or a problem parameter).
+    A0 : array_like, shape (n, n)
+        Value of A at the start [1/s]; its eigenvalues must all have ζ > ``zeta_value``.
+    zeta_value : float
+        Value of the floor at the start, 0 ≤ ζ < 1.
+    parameter : callable
+        As in :func:`lyapunov_margin`.
+    name : str
+        Prefix of the problem parameters registered.
+    trace_ratio : float
+        As in :func:`lyapunov_margin`.
+
+    Returns
+    -------
+    casadi.MX, shape (1, 1)
+        1 at the start; ≥ 0 and finite ⇒ every eigenvalue of A has ζ > ζmin.
+
+    Raises
+    ------
+    InputError
+        The start is not inside the sector.
+    """
+    A0 = np.asarray(A0, float)
+    worst = float(damping_ratios(A0).min())
+    if not worst > zeta_value:
+        raise InputError(f"the start must be inside the damping sector: every closed-loop damping ratio must be "
+                         f"> {zeta_value:g}, got {worst:.6g}")
+    return lyapunov_margin(sector_matrix(A, zeta), 0.0, sector_matrix(A0, zeta_value), 0.0, parameter, name=name,
+                           trace_ratio=trace_ratio)
 
 
 def lyapunov_solution(At, Q=None):

@@ -1,17 +1,25 @@
-"""Passive vs Ziegler–Nichols PID vs optimised PID on the 0.10 m bump (seed §3.9–3.10, docs/guide/active.md).
+"""Passive vs Ziegler–Nichols PID vs optimised PIDs on the 0.10 m bump and a random runway
+(seed §3.9–3.10, docs/guide/active.md).
 
-Three runs of the closed-loop servo-jack model (``"active"``) over the 0.10 m × 44 m 1-cosine
-bump at 55 m/s (from 0.5 s), 10 s, 1 ms output grid, body-displacement feedback:
+Runs of the closed-loop servo-jack model (``"active"``) over the 0.10 m × 44 m 1-cosine bump at
+55 m/s (from 0.5 s), 10 s, 1 ms output grid, body-displacement feedback, for the gain sets:
 
 - ``passive``: zero gains — the valve stays closed and the jack is a rigid link, which
   reproduces the passive gear exactly (tested in ``tests/test_active_models.py``);
 - ``zn``: the Ziegler–Nichols PID gains (seed Table 3.7) of :func:`.ziegler_nichols.ziegler_nichols`;
-- ``optimised``: the gains of :func:`.optimise.optimise_pid` (default objective ∫ z1''² dt).
+- ``seed``: :func:`.optimise.optimise_pid` with the seed's objective ∫ z1''² dt, the decay margin
+  only and a command that never saturates (the default before the damping floor);
+- ``optimised``: the default :func:`.optimise.optimise_pid` (Wk RMS, ζ ≥ 0.25, settled);
+- ``h2``: the H2-optimal PID (stationary Wk RMS on a class-C runway at 55 m/s);
+- ``robust``: one set of gains for the default robust conditions (worst ratio to passive).
 
-Every run is an independent :func:`sim.simulate` of the full nonlinear closed loop; the table
-(:data:`ROWS`) lists peak / RMS body displacement and acceleration, peak stroke, peak actuator
-(jack) force, the hydraulic energy drawn from the supply ∫ Ps·max(Q, 0) dt, peak flow and peak
-spool travel, and the % change of each against the passive case.
+Every bump row is an independent :func:`sim.simulate` of the full nonlinear closed loop; the table
+(:data:`ROWS`) lists peak / RMS body displacement and acceleration, the Wk RMS, the settling
+time, peak stroke, peak actuator (jack) force, the hydraulic energy drawn from the supply
+∫ Ps·max(Q, 0) dt, peak flow and peak spool travel; then the random runway (Wk RMS of a
+simulated class-C run, and the stationary value of the linearised loop) and the loop figures
+(least closed-loop ζ, gain and phase margins at the spool command, sensitivity peak).  The %
+change of each against the passive case.
 """
 
 from __future__ import annotations
@@ -21,10 +29,12 @@ import io
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from ..atomic import write_text
 from .. import metrics as M
 from ..errors import InputError
-from ..runway import Bump, RunwayInput
+from ..runway import Bump, RandomRunway, RunwayInput
 from ..simulate import simulate
 from ..traits import feedback_weights
 from .hydraulics import hydraulic_cost
@@ -32,7 +42,14 @@ from .optimise import optimise_pid
 from .ziegler_nichols import pid_model, ziegler_nichols
 
 #: case key -> legend / column label
-CASES = {"passive": "passive (zero gains)", "zn": "Ziegler-Nichols PID", "optimised": "optimised PID (IPOPT)"}
+CASES = {"passive": "passive (zero gains)", "zn": "Ziegler-Nichols PID",
+         "seed": "seed objective (ISE, decay margin only)", "optimised": "default (Wk, zeta >= 0.25, settled)",
+         "h2": "H2 (class C, 55 m/s)", "robust": "robust (7 conditions)"}
+#: optimise_pid settings of the optimised cases (the robust one adds conditions="default")
+CASE_SETTINGS = {"seed": dict(objective="ise", damping_floor=None, settle_window=None, command_headroom=1.0),
+                 "optimised": {}, "h2": dict(objective="h2"), "robust": dict(conditions="default")}
+#: the random runway of the comparison: ISO 8608 class, speed [m/s], duration [s], seed
+RANDOM = {"roughness": "C", "speed": 55.0, "duration": 30.0, "seed": 1}
 #: table row key -> (label, unit)
 ROWS = {
     "peak_body_displacement_m": ("Peak body displacement", "m"),
@@ -44,6 +61,14 @@ ROWS = {
     "supply_energy_J": ("Hydraulic energy from the supply", "J"),
     "peak_flow_m3_s": ("Peak valve flow", "m³/s"),
     "peak_spool_travel_m": ("Peak spool travel", "m"),
+    "rms_weighted_body_acceleration_m_s2": ("Wk-weighted RMS body acceleration (ISO 2631-1)", "m/s²"),
+    "settling_time_s": ("Settling time (2 % band, from the bump)", "s"),
+    "random_wk_rms_m_s2": ("Random runway: Wk RMS, simulated 30 s class C at 55 m/s", "m/s²"),
+    "stationary_wk_rms_m_s2": ("Random runway: stationary Wk RMS of the linearised loop", "m/s²"),
+    "min_damping_ratio": ("Least closed-loop damping ratio", "-"),
+    "gain_margin_db": ("Gain margin at the spool command", "dB"),
+    "phase_margin_deg": ("Phase margin at the spool command", "deg"),
+    "sensitivity_peak": ("Sensitivity peak Ms", "-"),
 }
 #: time-plot series -> (file stem, y label)
 PLOTS = {
@@ -54,18 +79,44 @@ PLOTS = {
 }
 
 
-def case_values(result) -> dict:
-    """The :data:`ROWS` quantities of one run of the servo closed-loop model.
+def case_values(result, random_result=None, t0: float = 0.5) -> dict:
+    """The :data:`ROWS` quantities of one bump run of the servo closed-loop model (and a random-runway run).
 
     Parameters
     ----------
     result : SimulationResult
+        The bump run.
+    random_result : SimulationResult, optional
+        The same gains on the random runway.
+    t0 : float
+        Start of the bump [s] (the settling time is counted from it).
 
     Returns
     -------
-    dict of str to float
+    dict of str to float (None where not defined: not settled, no loop to break)
     """
+    from ..comfort import weighted
+    from ..covariance import ShapingFilter
+    from .h2 import closed_loop_matrices, stationary_wk_rms, wk_rms_by_frequency
+    from .loop import loop_figures
+    from .stability import damping_ratios
+
     cost = hydraulic_cost(result)
+    p = result.params
+    gains = [p.Kp, p.Ki, p.Kd]
+    A, B, c, _ = (np.array(v) for v in closed_loop_matrices(result.model, p, gains))
+    shaping = ShapingFilter(RANDOM["speed"], RANDOM["roughness"])
+    passive = not any(gains)
+    lp = None if passive else loop_figures(result.model, p).loops[0]
+    wk = lambda r: float(np.sqrt(np.mean(weighted(r.t, r.outputs["body_acceleration"]) ** 2)))  # noqa: E731
+    extra = {"rms_weighted_body_acceleration_m_s2": wk(result),
+             "settling_time_s": M.settling_time(result.t, result.states["z1"], t0),
+             "random_wk_rms_m_s2": None if random_result is None else wk(random_result),
+             "stationary_wk_rms_m_s2": (wk_rms_by_frequency if passive else stationary_wk_rms)(A, B, c, shaping=shaping),
+             "min_damping_ratio": float(damping_ratios(result.model.linearise(p, outputs=()).A).min()),
+             "gain_margin_db": None if lp is None else lp.gain_margin_db,
+             "phase_margin_deg": None if lp is None else lp.phase_margin_deg,
+             "sensitivity_peak": None if lp is None else lp.sensitivity_peak}
     return {"peak_body_displacement_m": M.peak(result.states["z1"]),
             "rms_body_displacement_m": M.rms(result.t, result.states["z1"]),
             "peak_body_acceleration_m_s2": M.peak(result.outputs["body_acceleration"]),
@@ -74,7 +125,8 @@ def case_values(result) -> dict:
             "peak_actuator_force_N": cost.peak_actuator_force_N,
             "supply_energy_J": cost.supply_energy_J,
             "peak_flow_m3_s": cost.peak_flow_m3_s,
-            "peak_spool_travel_m": cost.peak_spool_travel_m}
+            "peak_spool_travel_m": cost.peak_spool_travel_m, **extra}
+
 
 
 def percent_change(value: float, reference: float) -> float | None:
@@ -89,7 +141,7 @@ def percent_change(value: float, reference: float) -> float | None:
     -------
     float or None
     """
-    return None if reference == 0 else 100.0 * (value - reference) / reference
+    return None if value is None or not reference else 100.0 * (value - reference) / reference
 
 
 @dataclass
@@ -100,6 +152,8 @@ class ActiveStudy:
     ----------
     gains : dict
         Case → {"Kp", "Ki", "Kd"}.
+    optimisations : dict
+        Optimised case → OptimisationResult.
     values : dict
         Case → :func:`case_values` dict.
     change_percent : dict
@@ -120,29 +174,33 @@ class ActiveStudy:
     zn: object
     optimisation: object
     simulation_info: dict
+    optimisations: dict = field(default_factory=dict)
     files: list = field(default_factory=list)
 
     def markdown(self) -> str:
-        """The comparison table as GitHub Markdown (values and % change vs passive)."""
-        head = ("| Quantity | " + " | ".join(CASES.values()) + " | "
-                + " | ".join(f"{CASES[c]}: change vs passive" for c in ("zn", "optimised")) + " |")
-        lines = [head, "|---|" + "---:|" * (len(CASES) + 2)]
+        """The comparison table as GitHub Markdown (values, and % change vs passive in brackets)."""
+        cases = list(self.values)
+        lines = ["| Quantity | " + " | ".join(CASES[c] for c in cases) + " |", "|---|" + "---:|" * len(cases)]
         for key, (label, unit) in ROWS.items():
-            cells = [f"{self.values[c][key]:.4g}" for c in CASES]
-            cells += ["n/a" if self.change_percent[c][key] is None else f"{self.change_percent[c][key]:+.1f} %"
-                      for c in ("zn", "optimised")]
+            cells = []
+            for c in cases:
+                v, pct = self.values[c][key], self.change_percent[c][key]
+                cells.append(("n/a" if v is None else f"{v:.4g}") + ("" if c == "passive" or pct is None
+                                                                     else f" ({pct:+.1f} %)"))
             lines.append(f"| {label} [{unit}] | " + " | ".join(cells) + " |")
         return "\n".join(lines) + "\n"
 
     def csv_text(self) -> str:
-        """The table as CSV: quantity, one column per case, then % change columns (full precision)."""
+        """The table as CSV: quantity, one column per case, then % change columns (full precision; empty = n/a)."""
+        cases = list(self.values)
+        others = [c for c in cases if c != "passive"]
         buf = io.StringIO()
         w = csv.writer(buf)
-        w.writerow(["quantity", *CASES, "zn_change_percent", "optimised_change_percent"])
+        w.writerow(["quantity", *cases, *[f"{c}_change_percent" for c in others]])
         for key in ROWS:
-            pct = [self.change_percent[c][key] for c in ("zn", "optimised")]
-            w.writerow([key, *[repr(float(self.values[c][key])) for c in CASES],
-                        *["" if p is None else repr(float(p)) for p in pct]])
+            cell = lambda v: "" if v is None else repr(float(v))  # noqa: E731
+            w.writerow([key, *[cell(self.values[c][key]) for c in cases],
+                        *[cell(self.change_percent[c][key]) for c in others]])
         return buf.getvalue()
 
     def figure(self, signal: str):
@@ -155,8 +213,8 @@ class ActiveStudy:
         import matplotlib.pyplot as plt
 
         fig, ax = plt.subplots(figsize=(8, 4))
-        for case, label in CASES.items():
-            r = self.results[case]
+        for case in self.results:
+            r, label = self.results[case], CASES[case]
             ax.plot(r.t, r[signal], label=label, lw=1.2)
         ax.set_title(f"Active gear, 0.10 m bump: {PLOTS[signal][1].split(' [')[0]}")
         ax.set_xlabel("time [s]")
@@ -171,7 +229,7 @@ class ActiveStudy:
 
 def active_study(model="active", *, runway: RunwayInput | None = None, t_end: float = 10.0, dt: float = 1e-3,
                  feedback: str = "body_displacement", confirm_zn: bool = True, optimiser_options=None,
-                 out_dir=None) -> ActiveStudy:
+                 cases=tuple(CASES), out_dir=None) -> ActiveStudy:
     """Run the passive / ZN-PID / optimised-PID comparison.
 
     Parameters
@@ -188,7 +246,9 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
     confirm_zn : bool
         Confirm Ku by the simulations of :func:`.ziegler_nichols.ziegler_nichols`.
     optimiser_options : dict, optional
-        Extra keyword arguments of :func:`.optimise.optimise_pid`.
+        Extra keyword arguments of :func:`.optimise.optimise_pid` (every optimised case).
+    cases : sequence of str
+        Cases of :data:`CASES` to run (passive, zn and optimised always run).
     out_dir : path-like, optional
         If given, write ``table_active.csv``, ``table_active.md`` and the four
         ``active_*.png`` time plots there.
@@ -209,14 +269,21 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
         raise InputError(f"the active study reports hydraulic cost and needs a servo-jack model, got {m.alias!r}")
     runway = Bump(height=0.10) if runway is None else runway
     zn = ziegler_nichols(m, feedback, confirm=confirm_zn)
-    opt = optimise_pid(m, feedback, runway=runway, t_end=t_end, **(optimiser_options or {}))
+    opts = {c: optimise_pid(m, feedback, runway=runway, t_end=t_end, **{**kw, **(optimiser_options or {})})
+            for c, kw in CASE_SETTINGS.items() if c in cases}
     gains = {"passive": {"Kp": 0.0, "Ki": 0.0, "Kd": 0.0}, "zn": {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd},
-             "optimised": {"Kp": opt.kp, "Ki": opt.ki, "Kd": opt.kd}}
-    results = {c: simulate(m, runway=runway, t_end=t_end, dt=dt, label=CASES[c],
-                           **feedback_weights(feedback), **g) for c, g in gains.items()}
-    values = {c: case_values(r) for c, r in results.items()}
-    change = {c: {k: percent_change(values[c][k], values["passive"][k]) for k in ROWS} for c in CASES}
-    study = ActiveStudy(gains, values, change, results, zn, opt, dict(results["optimised"].info))
+             **{c: {"Kp": o.kp, "Ki": o.ki, "Kd": o.kd} for c, o in opts.items()}}
+    gains = {c: gains[c] for c in CASES if c in gains}
+    rw = RandomRunway(RANDOM["roughness"], RANDOM["speed"], duration=RANDOM["duration"], seed=RANDOM["seed"])
+    results, values = {}, {}
+    t0 = (runway.breakpoints() or (0.0,))[0]
+    for c, g in gains.items():
+        results[c] = simulate(m, runway=runway, t_end=t_end, dt=dt, label=CASES[c], **feedback_weights(feedback), **g)
+        rand = simulate(m, runway=rw, t_end=RANDOM["duration"], dt=dt, **feedback_weights(feedback), **g)
+        values[c] = case_values(results[c], rand, t0)
+    change = {c: {k: percent_change(values[c][k], values["passive"][k]) for k in ROWS} for c in gains}
+    study = ActiveStudy(gains, values, change, results, zn, opts["optimised"], dict(results["optimised"].info),
+                        optimisations=opts)
     if out_dir is not None:
         from ..figures import save
 
@@ -227,3 +294,43 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
         for signal, (stem, _) in PLOTS.items():
             study.files.append(save(study.figure(signal), out / f"{stem}.png"))
     return study
+
+
+def condition_ratio(gains: dict, name: str, robust, runway: RunwayInput | None = None) -> float:
+    """A gain set's objective relative to the passive gear in one condition of a robust result.
+
+    Parameters
+    ----------
+    gains : dict
+        ``{"Kp", "Ki", "Kd"}``.
+    name : str
+        Condition name in ``robust.conditions``.
+    robust : OptimisationResult
+        Of ``optimise_pid(..., conditions="default")`` (its settings name the model and feedback).
+    runway : Bump, optional
+        The robust set's nominal bump (default ``Bump(height=0.10)``).
+
+    Returns
+    -------
+    float
+        Wk RMS on the condition's bump (a simulation, the report's weighting) or the stationary Wk RMS of the
+        linearised loop, divided by the passive gear's value in the same condition.
+    """
+    from ..comfort import weighted
+    from ..covariance import ShapingFilter
+    from ..model import as_model
+    from .conditions import robust_conditions
+    from .h2 import closed_loop_matrices, stationary_wk_rms, wk_rms_by_frequency
+
+    m = as_model(robust.settings["model"])
+    cond = {c.name: c for c in robust_conditions(runway)}[name]
+    base = cond.apply(m.params(**feedback_weights(robust.settings["feedback"]), require_stable=0))
+    if cond.stationary:
+        shaping = ShapingFilter(cond.speed, cond.roughness)
+        A, B, c, _ = (np.array(v) for v in closed_loop_matrices(m, base, [gains[k] for k in ("Kp", "Ki", "Kd")]))
+        A0, B0, c0, _ = (np.array(v) for v in closed_loop_matrices(m, base, [0.0, 0.0, 0.0]))
+        return stationary_wk_rms(A, B, c, shaping=shaping) / wk_rms_by_frequency(A0, B0, c0, shaping=shaping)
+    t_end = robust.settings["t_end_s"]
+    wk = [np.sqrt(np.mean(weighted(r.t, r.outputs["body_acceleration"]) ** 2)) for r in
+          (simulate(m, base.replace(**g), cond.runway, t_end=t_end) for g in (gains, {"Kp": 0.0, "Ki": 0.0, "Kd": 0.0}))]
+    return float(wk[0] / wk[1])

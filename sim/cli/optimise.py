@@ -11,11 +11,28 @@ from .common import add_dir_option, add_json_option, print_json, print_table, re
 
 def register(sub) -> None:
     """Add the subcommand."""
-    from ..active.optimise import OBJECTIVES
+    from ..active.optimise import PID_OBJECTIVES
 
     p = sub.add_parser("optimise", help="optimise the PID gains with IPOPT (exact derivatives)",
-                       description="optimise_pid(): 0.10 m bump, 10 s, servo jack, from the ZN gains.")
-    p.add_argument("--objective", default="ise", choices=list(OBJECTIVES))
+                       description="optimise_pid(): 0.10 m bump, 10 s, servo jack, from the ZN gains; Wk-weighted "
+                       "comfort with every closed-loop mode damped (zeta >= 0.25) and settled within the run.")
+    p.add_argument("--objective", default="wk", choices=list(PID_OBJECTIVES),
+                   help="wk: ISO 2631 Wk RMS on the bump (default); ise/rms/peak/weighted: z1'' on the bump; settling: "
+                   "integral of t z1^2; h2: stationary Wk RMS on a random runway (--roughness, --speed); damping: the "
+                   "largest reachable damping floor")
+    p.add_argument("--damping-floor", type=_floor, default=0.25, metavar="ZETA",
+                   help="every closed-loop mode damped with zeta >= ZETA (default 0.25; 'none': no floor)")
+    p.add_argument("--stability-margin", type=float, default=0.1, metavar="SIGMA",
+                   help="every closed-loop eigenvalue with Re <= -SIGMA [1/s] (default 0.1)")
+    p.add_argument("--settle-window", type=_floor, default=2.0, metavar="S",
+                   help="|z1| within 2 %% of its peak over the last S seconds of the run (default 2; 'none')")
+    p.add_argument("--command-headroom", type=float, default=2.0, metavar="X",
+                   help="unsaturated PID command <= X times the valve travel (default 2; 1: never saturate)")
+    p.add_argument("--roughness", default="C", help="ISO 8608 class of the h2 objective / robust set (default C)")
+    p.add_argument("--speed", type=float, help="ground speed of the h2 objective [m/s] (default the bump's, 55)")
+    p.add_argument("--robust", choices=("worst", "mean"), help="one set of gains over the default conditions (sprung "
+                   "mass +-20 %%, 30 and 70 m/s, a 0.06 m bump, a random runway): minimise the worst or the mean "
+                   "ratio to passive")
     p.add_argument("--feedback", default="body_displacement")
     p.add_argument("--stroke-limit", type=float, default=0.15, help="peak stroke bound [m]")
     p.add_argument("--model", metavar="MODEL",
@@ -32,22 +49,33 @@ def register(sub) -> None:
 
 def run(args) -> int:
     """Execute the subcommand."""
-    from ..active.optimise import optimise_pid
+    from ..active.conditions import robust_conditions
+    from ..active.figures import design_summary
+    from ..active.optimise import OBJECTIVE_UNITS, optimise_pid
     from ..runway import Bump
 
     args.model = args.model or "active"
     model = resolve_model(args)
-    aircraft = model.kind == "aircraft"
-    r = optimise_pid(model, args.feedback, objective=args.objective, stroke_limit=args.stroke_limit,
-                     runway=Bump(height=args.bump_height), station=args.station)
-    keys = tuple(k.lower() for k in r.values) + ("objective",) if aircraft else \
-        ("kp", "ki", "kd", "objective", "objective_zn", "objective_passive")
+    bump = Bump(height=args.bump_height)
+    robust = {} if args.robust is None else {"conditions": robust_conditions(bump, roughness=args.roughness),
+                                             "robust": args.robust}
+    r = optimise_pid(model, args.feedback, objective=args.objective, stroke_limit=args.stroke_limit, runway=bump,
+                     station=args.station, damping_floor=args.damping_floor, stability_margin=args.stability_margin,
+                     settle_window=args.settle_window, command_headroom=args.command_headroom,
+                     roughness=args.roughness, speed=args.speed, **robust)
     d = r.to_dict()
     if args.json:
         print_json(d)
         return 0
-    rows = [(k, d[k], "") for k in keys]
-    rows += [(f"objective_{k}", v, "") for k, v in r.objective_reference.items() if aircraft]
+    rows = [(k, v, "") for k, v in r.values.items()]
+    rows += [("objective", r.objective, OBJECTIVE_UNITS.get(r.objective_name, ""))]
+    rows += [(f"objective_{k}", v, "") for k, v in r.objective_reference.items() if v is not None]
     rows += [(k, d[k], "") for k in ("status", "iterations", "wall_time_s")]
     print_table(rows, title=f"optimise_pid ({args.objective}, {model.alias})")
+    print(design_summary(r))
     return 0
+
+
+def _floor(text: str):
+    """A float, or None for 'none'."""
+    return None if text.strip().lower() == "none" else float(text)

@@ -1,69 +1,115 @@
-"""Report section: passive vs ZN-tuned PID vs optimised PID on the 0.10 m bump (seed §3.9–3.10)."""
+"""Report section: passive vs ZN-tuned PID vs optimised PIDs on the 0.10 m bump and a random runway
+(seed §3.9–3.10), loop figures, robust gains and the damping floor's trade-off."""
 
 from __future__ import annotations
 
+from ..active.figures import design_summary
 from ..active.study import CASES, PLOTS, active_study
+from ..active.tradeoff import damping_tradeoff
 from ..integrate import RK4_H_LAMBDA
 
 
 def section(ctx) -> str:
-    """Run :func:`sim.active.study.active_study` into ``ctx.out`` and return its Markdown.
+    """Run :func:`sim.active.study.active_study` and the damping trade-off into ``ctx.out``; return the Markdown.
 
     ``ctx.values["active"]`` gets every number quoted: ``gains``, ``table`` (case → row → value),
-    ``change_percent``, ``zn`` (Ku, Tu), ``optimisation`` (status, iterations, times, objective
-    values) and ``simulation`` (integrator settings).  Quick mode skips the Ziegler–Nichols
-    confirmation simulations (the gains come from the eigen-analysis either way).
+    ``change_percent``, ``zn`` (Ku, Tu), ``optimisation`` (per optimised case: status,
+    iterations, times, objective values, constraints, loop figures, conditions),
+    ``tradeoff`` (the damping floor against the Wk RMS) and ``simulation`` (integrator
+    settings).  Quick mode skips the Ziegler–Nichols confirmation simulations, the robust case
+    and the trade-off curve.
     """
-    study = active_study(out_dir=ctx.out, confirm_zn=not ctx.quick)
-    opt, zn, info = study.optimisation, study.zn, study.simulation_info
-    t = opt.timings
+    cases = tuple(c for c in CASES if not (ctx.quick and c == "robust"))
+    study = active_study(out_dir=ctx.out, confirm_zn=not ctx.quick, cases=cases)
+    zn, info, opts = study.zn, study.simulation_info, study.optimisations
+    trade = None if ctx.quick else damping_tradeoff("active")
+    if trade is not None:
+        from ..figures import save
+
+        save(trade.figure(), ctx.out / "active_damping_tradeoff.png")
     ctx.values["active"] = {
         "gains": study.gains, "table": study.values, "change_percent": study.change_percent,
         "zn": {"ultimate_gain": zn.ultimate_gain, "ultimate_period_s": zn.ultimate_period_s,
                "amplitude_ratio_10_periods": dict(zn.confirmation)},
-        "optimisation": {"status": opt.status, "iterations": opt.iterations, "wall_time_s": opt.wall_time_s,
-                         "compile_s": t["compile_s"], "solve_s": t["solve_s"], "cache": t["cache"],
-                         "objective": opt.objective, "objective_zn": opt.objective_zn,
-                         "objective_passive": opt.objective_passive, "constraints": opt.constraints,
-                         "settings": opt.settings},
+        "optimisation": {c: {"status": o.status, "iterations": o.iterations, "wall_time_s": o.wall_time_s,
+                             "compile_s": o.timings["compile_s"], "solve_s": o.timings["solve_s"],
+                             "cache": o.timings["cache"], "objective": o.objective, "objective_name": o.objective_name,
+                             "objective_reference": o.objective_reference, "constraints": o.constraints,
+                             "settings": o.settings, "loop": o.loop, "conditions": o.conditions}
+                         for c, o in opts.items()},
+        "tradeoff": None if trade is None else trade.to_dict(),
         "simulation": info,
     }
     g = study.gains
     conf = ("; simulated amplitude ratio over 10 periods "
             + ", ".join(f"{k:g} Ku: {v:.3f}" for k, v in zn.confirmation.items())) if zn.confirmation else ""
+    d = opts["optimised"]
     parts = [
         "The closed-loop servo-hydraulic gear (jack in series with the strut, PID on the spool, "
         "body-displacement feedback; docs/theory/gear-models.md) crosses the 0.10 m × 44 m 1-cosine bump at 55 m/s "
-        "(from t0 = 0.5 s, 10 s run, 1 ms output grid). Three cases: zero gains (valve closed: the passive "
-        f"gear); the Ziegler–Nichols PID gains from Ku = {zn.ultimate_gain:.6g} m/m, Tu = "
-        f"{zn.ultimate_period_s:.6g} s{conf}; and the gains of `optimise_pid()` (objective ∫ z1''² dt). "
-        "Gains (spool m per m of body displacement): "
-        + "; ".join(f"{CASES[c]}: Kp = {g[c]['Kp']:.4g}, Ki = {g[c]['Ki']:.4g} 1/s, Kd = {g[c]['Kd']:.4g} s"
-                    for c in ("zn", "optimised")) + ".", "",
-        "**Table.** Passive vs active gear on the 0.10 m bump (seed §3.9–3.10 comparison)", "", study.markdown(),
+        "(from t0 = 0.5 s, 10 s run, 1 ms output grid) and a simulated 30 s class-C random runway at 55 m/s. Cases: "
+        "zero gains (valve closed: the passive gear); the Ziegler–Nichols PID gains from Ku = "
+        f"{zn.ultimate_gain:.6g} m/m, Tu = {zn.ultimate_period_s:.6g} s{conf}; and `optimise_pid()` with the seed's "
+        "objective (∫ z1''² dt with the decay margin only and a never-saturating command), with the default design "
+        "(ISO 2631-1 Wk RMS, every closed-loop mode with ζ ≥ 0.25 and Re λ ≤ −0.1 1/s, |z1| within 2 % of its peak "
+        "over the last 2 s, unsaturated command ≤ 2 xv_max), with the stationary random-runway objective (H2: the "
+        "Wk RMS of the linearised loop on class C at 55 m/s)"
+        + (", and robust over seven conditions (sprung mass ±20 %, 30 and 70 m/s, a 0.06 m bump, class C; the "
+           "worst Wk ratio to the passive gear)" if "robust" in g else "") + ". Gains (spool m per m of body "
+        "displacement): " + "; ".join(f"{CASES[c]}: Kp = {g[c]['Kp']:.4g}, Ki = {g[c]['Ki']:.4g} 1/s, "
+                                      f"Kd = {g[c]['Kd']:.4g} s" for c in g if c != "passive") + ".", "",
+        "**Table.** Passive vs active gear on the 0.10 m bump and a random runway (% change vs passive in brackets)",
+        "", study.markdown(),
         "CSV: [`table_active.csv`](table_active.csv). The actuator force is the jack's dynamic load "
         "(Pj − Pj0)·Aj, which in the series arrangement equals the dynamic strut force (so it is not zero "
-        "for the passive case); the hydraulic energy is ∫ Ps·max(Q, 0) dt, zero with the valve closed.", "",
+        "for the passive case); the hydraulic energy is ∫ Ps·max(Q, 0) dt, zero with the valve closed. The seed "
+        "objective's optimum has the least damped mode the table shows and does not settle within the run: "
+        "its objective cannot see a slow, lightly damped oscillation.", "",
+        f"**Loop figures of the default design.** {design_summary(d).replace(chr(10), '; ')}.", "",
     ]
+    if "robust" in opts:
+        rob = opts["robust"]
+        rows = ["| Condition | default design: Wk ratio to passive | robust design: Wk ratio to passive | "
+                "robust: least ζ |", "|---|---:|---:|---:|"]
+        nominal = study.optimisations["optimised"]
+        for name, c in rob.conditions.items():
+            rows.append(f"| {name} | {_ratio(nominal, name, rob):.4f} | {c['objective'] / c['objective_passive']:.4f} | "
+                        f"{c['min_damping_ratio']:.4f} |")
+        parts += ["**Robust gains.** Each condition's objective (Wk RMS on its bump; stationary Wk RMS for the "
+                  "random runway) relative to the passive gear in that condition, for the default (nominal-only) "
+                  "gains and the robust gains:", "", "\n".join(rows), ""]
+    if trade is not None:
+        parts += [f"**Damping floor against comfort.** The largest floor the servo jack can reach with every "
+                  f"other constraint of the design holding is ζmin = {trade.zeta_max:.4f} (`optimise_pid(objective="
+                  f"'damping')`); the Wk RMS of the optimised design at floors from {trade.floors[0]:g} to "
+                  f"{trade.floors[-1]:.3f}: " + ", ".join(f"{z:.3f}: {v:.4g} m/s²" for z, v in
+                                                         zip(trade.floors, trade.objective))
+                  + f" (passive {trade.passive:.4g} m/s²).", "",
+                  "![Damping floor against the Wk RMS, with the passive gear](active_damping_tradeoff.png)", ""]
     for signal, (stem, label) in PLOTS.items():
-        parts += [f"![{label.split(' [')[0]}, passive vs ZN vs optimised PID]({stem}.png)", ""]
+        parts += [f"![{label.split(' [')[0]}, passive vs ZN vs optimised PIDs]({stem}.png)", ""]
     parts += [
         "**How this was computed.** Closed-loop equations derived symbolically (`derive/actuators.py`, "
         "`derive/controllers.py`, algebraic jack-pressure loop solved in the derivation), exported to "
         "`generated/quarter_active_servo_pid.py`; each table row is from an independent "
         f"`simulate(\"active\", ...)` run ({_integrator(info)}). Ziegler–Nichols Ku/Tu from the eigenvalues of the "
-        "linearised P-only loop (Brent's method on the "
-        "pole-pair crossing). `optimise_pid()`: IPOPT (limited-memory Hessian, tol 1e-8) over θ = K/K_ZN ≥ 0, "
-        f"started at the ZN gains, exact derivatives by CasADi AD through a {opt.settings['integrator']} "
-        f"graph (h = {opt.settings['step_s'] * 1e3:g} ms, {opt.settings['nodes']} constraint nodes): stroke "
-        f"≤ {opt.constraints['stroke_limit_m']:g} m, unsaturated spool command ≤ xv_max, Routh–Hurwitz "
-        f"conditions of the linearised loop with margin Re λ ≤ −{opt.constraints['stability_margin_1_s']:g} 1/s. "
-        f"IPOPT status {opt.status} after {opt.iterations} iterations; objective {opt.objective:.6g} (m/s²)²·s "
-        f"vs {opt.objective_zn:.6g} for ZN and {opt.objective_passive:.6g} passive; peak stroke "
-        f"{opt.constraints['peak_stroke_m']:.4g} m; wall time {opt.wall_time_s:.1f} s "
-        f"(compile {t['compile_s']:.1f} s, NLP library cache {t['cache']}; solve {t['solve_s']:.1f} s).",
+        "linearised P-only loop (Brent's method on the pole-pair crossing). `optimise_pid()`: IPOPT "
+        "(limited-memory Hessian) over θ = K/K_ZN ≥ 0, exact derivatives by CasADi AD through a "
+        f"{d.settings['integrator']} graph (h = {d.settings['step_s'] * 1e3:g} ms, {d.settings['nodes']} constraint "
+        "nodes) with the Wk filter's states integrated alongside; decay margin by the Routh–Hurwitz conditions on "
+        "A + σI, damping floor by the Lyapunov equation of the sector matrix, H2 by the covariance Lyapunov "
+        "equation of [loop; runway shaping filter; Wk filter] in the graph. "
+        + " ".join(f"{CASES[c]}: {o.status}, {o.iterations} iterations, {o.wall_time_s:.1f} s (compile "
+                   f"{o.timings['compile_s']:.1f} s, cache {o.timings['cache']})." for c, o in opts.items()),
     ]
     return "\n".join(parts)
+
+
+def _ratio(result, name, robust) -> float:
+    """The default design's ratio to passive in the robust set's condition ``name`` (recomputed)."""
+    from ..active.study import condition_ratio
+
+    return condition_ratio(result.values, name, robust)
 
 
 def _integrator(info: dict) -> str:

@@ -6,6 +6,7 @@ import math
 from dataclasses import dataclass
 
 import casadi as ca
+import numpy as np
 
 from . import _validate as v
 from .base import RunwayInput
@@ -52,9 +53,17 @@ class Bump(RunwayInput):
         return self.length / self.speed
 
     def expr(self, t):
-        h, omega = self.height, 2.0 * math.pi * self.speed / self.length
-        tau = t - self.start
-        on = ca.logic_and(tau >= 0, tau <= self.duration)
+        return self.shape_expr(t, self.shape_values())
+
+    def shape_values(self):
+        """[height, length, speed, start] ([m], [m], [m/s], [s])."""
+        return np.array([self.height, self.length, self.speed, self.start])
+
+    def shape_expr(self, t, q):
+        h, length, speed, t0 = (q[i] for i in range(4))
+        omega = 2.0 * math.pi * speed / length
+        tau = t - t0
+        on = ca.logic_and(tau >= 0, tau <= length / speed)
         y = ca.if_else(on, 0.5 * h * (1 - ca.cos(omega * tau)), 0)
         yd = ca.if_else(on, 0.5 * h * omega * ca.sin(omega * tau), 0)
         return y, yd

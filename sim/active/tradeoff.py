@@ -1,0 +1,111 @@
+"""The damping floor against comfort: the feasibility boundary of an actuator (docs/guide/active.md).
+
+:func:`damping_tradeoff` finds the largest reachable damping floor (``optimise_pid`` with
+``objective="damping"``: maximise ζv subject to every constraint of the default design) and the
+default design's Wk RMS at a set of floors from 0.05 up to just below it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import OptimisationError
+from .optimise import optimise_pid
+
+#: the lowest floor of the curve [-] and how far below the largest reachable one its last point is
+LOWEST_FLOOR, BELOW_MAX = 0.05, 0.002
+
+
+@dataclass
+class DampingTradeoff:
+    """The Wk RMS of the optimised design at each damping floor, and the largest reachable floor.
+
+    Attributes
+    ----------
+    zeta_max : float
+        Largest reachable damping floor [-] (every other constraint of the design holding).
+    floors : numpy.ndarray, shape (n,)
+        Damping floors ζmin [-].
+    objective : numpy.ndarray, shape (n,)
+        Optimised Wk RMS of z1'' on the bump [m/s²] (NaN where IPOPT failed).
+    min_damping : numpy.ndarray, shape (n,)
+        Least closed-loop damping ratio of each optimum [-].
+    settling_time_s : list of float or None
+    passive : float
+        The passive gear's Wk RMS on the same bump [m/s²].
+    results : list of OptimisationResult or OptimisationError
+    """
+
+    zeta_max: float
+    floors: np.ndarray
+    objective: np.ndarray
+    min_damping: np.ndarray
+    settling_time_s: list
+    passive: float
+    results: list = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict."""
+        return {"zeta_max": self.zeta_max, "floors": self.floors.tolist(), "objective_m_s2": self.objective.tolist(),
+                "min_damping": self.min_damping.tolist(), "settling_time_s": self.settling_time_s,
+                "passive_m_s2": self.passive}
+
+    def figure(self):
+        """Wk RMS against the damping floor, with the passive gear and the largest reachable floor.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(7, 4))
+        ax.plot(self.floors, self.objective, "o-", label="optimised PID (Wk objective)")
+        ax.axhline(self.passive, color="k", ls="--", lw=1, label="passive gear")
+        ax.axvline(self.zeta_max, color="r", ls=":", lw=1.2, label=f"largest reachable floor {self.zeta_max:.3f}")
+        ax.set_title("Damping floor against comfort: the servo jack's feasibility boundary")
+        ax.set_xlabel("damping floor ζmin of every closed-loop mode [-]")
+        ax.set_ylabel("Wk-weighted RMS body acceleration [m/s²]")
+        ax.grid(True, alpha=0.3)
+        ax.legend()
+        fig.tight_layout()
+        return fig
+
+
+def damping_tradeoff(model="active", *, floors=None, points: int = 5, **kwargs) -> DampingTradeoff:
+    """The trade-off of the damping floor against the Wk objective, up to the largest reachable floor.
+
+    Parameters
+    ----------
+    model : str or Model
+        A quarter gear with a PID block (default ``"active"``).
+    floors : sequence of float, optional
+        Floors to optimise at; default ``points`` floors from 0.05 to 0.002 below the largest.
+    points : int
+        Number of default floors (≥ 2).
+    **kwargs
+        Further :func:`.optimise.optimise_pid` arguments (the same for every point).
+
+    Returns
+    -------
+    DampingTradeoff
+    """
+    top = optimise_pid(model, objective="damping", damping_floor=0.0, **kwargs)
+    zeta_max = float(top.constraints["min_damping_ratio"])
+    floors = np.linspace(LOWEST_FLOOR, zeta_max - BELOW_MAX, max(int(points), 2)) if floors is None \
+        else np.asarray(floors, float)
+    results, J, zeta, ts = [], [], [], []
+    passive = None
+    for z in floors:
+        try:
+            r = optimise_pid(model, damping_floor=float(z), **kwargs)
+        except OptimisationError as err:
+            results.append(err)
+            J.append(np.nan), zeta.append(np.nan), ts.append(None)
+            continue
+        results.append(r)
+        passive = r.objective_passive
+        J.append(r.objective), zeta.append(r.constraints["min_damping_ratio"]), ts.append(r.loop["settling_time_s"])
+    return DampingTradeoff(zeta_max, floors, np.array(J), np.array(zeta), ts, passive, results)
