@@ -33,6 +33,8 @@ TAU_F = 2e-3
 H, L, V, T0 = 0.10, 44.0, 55.0, 0.5
 STROKE_LIMIT = 0.15
 MARGIN = 0.1      # 1/s: optimise_pid's default stability margin, Re λ ≤ −0.1
+#: the seed's tuning, the problem the peer solves here (∫ z1''² dt, decay margin, never-saturating command)
+SEED_TUNING = dict(objective="ise", damping_floor=None, settle_window=None, command_headroom=1.0)
 
 
 def bump(t):
@@ -117,7 +119,7 @@ def main(argv=None) -> int:
         os.environ["LANDING_GEAR_CACHE"] = cold_cache
         try:
             t0 = time.perf_counter()
-            r_cold = optimise_pid("active")
+            r_cold = optimise_pid("active", **SEED_TUNING)
             t_cold = time.perf_counter() - t0
         finally:
             if old is None:
@@ -126,7 +128,7 @@ def main(argv=None) -> int:
                 os.environ["LANDING_GEAR_CACHE"] = old
     print(f"optimise_pid cold (empty cache): {t_cold:.1f} s total, timings {r_cold.timings}, {r_cold.status}")
     t0 = time.perf_counter()
-    r = optimise_pid("active")
+    r = optimise_pid("active", **SEED_TUNING)
     t_ipopt = time.perf_counter() - t0
     zn = ziegler_nichols("active", confirm=False)
     scale = np.array([zn.kp, zn.ki, zn.kd])

@@ -133,7 +133,9 @@ def test_nose_and_main_pid_gains_are_tuned_together():
     from sim.active.stability import OMEGA0, TRACE_RATIO
     from sim.covariance import balance_scaling
 
-    r = optimise_aircraft_pid("pitch_active")
+    # the seed's tuning (the default adds the damping floor, the settling band and command headroom)
+    r = optimise_aircraft_pid("pitch_active", objective="ise", damping_floor=None, settle_window=None,
+                              command_headroom=1.0)
     assert r.success and r.status in ("Solve_Succeeded", "Solved_To_Acceptable_Level"), r.status
     assert r.objective < 0.7 * r.objective_reference["passive"], "tuned gears must beat the passive aircraft"
     assert r.objective < 0.5 * r.objective_reference["start"], "and the half-ZN start"

@@ -12,7 +12,7 @@ import pytest
 
 from sim import Model, simulate
 from sim import metrics as M
-from sim.active.conditions import Condition, robust_conditions
+from sim.active.conditions import ROBUST_DAMPING_FLOOR, Condition, robust_conditions
 from sim.active.h2 import closed_loop_matrices, stationary_wk_rms, wk_rms_by_frequency
 from sim.active.optimise import optimise_pid
 from sim.active.shooting import ShootingProblem
@@ -126,7 +126,7 @@ def test_sector_margin_is_positive_inside_and_fails_outside():
             assert not (v >= 0), f"outside the sector (ζ = {zeta:.3f}) the constraint must fail, got {v}"
 
 
-def test_h2_optimum_equals_the_numpy_stationary_rms():
+def test_h2_optimum_equals_the_numpy_stationary_rms(default):
     r = optimise_pid(objective="h2")
     assert r.success
     shaping = ShapingFilter(BUMP.speed, "C")
@@ -135,7 +135,10 @@ def test_h2_optimum_equals_the_numpy_stationary_rms():
     A0, B0, c0, _ = (np.array(v) for v in closed_loop_matrices(ACTIVE, BASE, [0.0, 0.0, 0.0]))
     passive = wk_rms_by_frequency(A0, B0, c0, shaping=shaping)
     assert r.objective_passive == pytest.approx(passive, rel=1e-12)
-    assert r.objective < passive, "the H2-optimal PID must beat the passive gear on its own objective"
+    # the default design meets the same constraints, so the H2 optimum is at least as good on its objective
+    Ad, Bd, cd, _ = (np.array(v) for v in closed_loop_matrices(ACTIVE, BASE, [default.kp, default.ki, default.kd]))
+    assert r.objective <= stationary_wk_rms(Ad, Bd, cd, shaping=shaping) * (1 + 1e-6)
+    assert r.objective < r.objective_reference["start"], "and better than the ZN start"
     zeta = damping_ratios(ACTIVE.linearise(BASE.replace(**r.values), outputs=()).A)
     assert zeta.min() >= 0.25 - 1e-6
 
@@ -160,9 +163,12 @@ def _condition_ratio(c: Condition, gains) -> float:
     return _wk(_run(gains, c.runway, params)) / _wk(_run(PASSIVE, c.runway, params))
 
 
+@pytest.mark.slow  # compiles a 7-condition NLP (~100 s cold), then ~40 s
 def test_robust_gains_beat_the_nominal_optimum_in_the_worst_condition(default):
-    rob = optimise_pid(conditions="default")
+    rob = optimise_pid(conditions="default", damping_floor=ROBUST_DAMPING_FLOOR)
     assert rob.success
+    # the nominal-only optimum with the same floor is the default design (its floor is not active)
+    assert default.constraints["min_damping_ratio"] > 0.25 > ROBUST_DAMPING_FLOOR
     conds = robust_conditions(BUMP)
     assert set(rob.conditions) == {c.name for c in conds}
     robust = {c.name: _condition_ratio(c, rob.values) for c in conds}
@@ -171,7 +177,7 @@ def test_robust_gains_beat_the_nominal_optimum_in_the_worst_condition(default):
         assert rob.conditions[c.name]["objective"] / rob.conditions[c.name]["objective_passive"] == \
             pytest.approx(robust[c.name], rel=2e-3), c.name
         A = ACTIVE.linearise(c.apply(BASE).replace(**rob.values), outputs=()).A
-        assert damping_ratios(A).min() >= 0.25 - 1e-6, c.name
+        assert damping_ratios(A).min() >= ROBUST_DAMPING_FLOOR - 1e-6, c.name
     assert max(robust.values()) < max(nominal.values()), (robust, nominal)
     assert rob.objective == pytest.approx(max(v["objective"] / v["objective_passive"] for v in rob.conditions.values()),
                                           rel=1e-6)

@@ -18,8 +18,8 @@ from ..errors import InputError
 from ..model import Model, as_model, registry
 from ..runway import Bump, RunwayInput
 from ..traits import feedback_weights
-from .result import OptimisationResult, check_options
-from .tuning import GainSetup, condition_set, pid_result, tune
+from .result import OptimisationResult, check_options, condition_set, pid_result
+from .tuning import GainSetup, tune
 from .ziegler_nichols import ziegler_nichols
 
 

@@ -12,7 +12,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from ..errors import InputError, check_finite
-from ..runway import Bump, RunwayInput
+from ..runway import Bump, RandomRunway, RunwayInput
 
 #: the robust set's sprung-mass factors [-] (±20 %) and speeds [m/s] (take-off / landing roll range)
 MASS_FACTORS = (0.8, 1.2)
@@ -21,6 +21,12 @@ SPEEDS = (30.0, 70.0)
 LOW_BUMP_HEIGHT = 0.06
 #: the robust set's random runway: ISO 8608 class
 ROUGHNESS = "C"
+#: seed of the robust set's random-runway realisation
+RANDOM_SEED = 15
+#: damping floor of the robust tuning over the default set [-]: at the design's 0.25 the seven
+#: conditions have no common feasible gains (the heavy aircraft, m1 ×1.2, needs more derivative
+#: action for ζ 0.25 than the 70 m/s bump's command headroom allows)
+ROBUST_DAMPING_FLOOR = 0.2
 
 
 @dataclass(frozen=True)
@@ -94,15 +100,25 @@ class Condition:
         return params.replace(**changes) if changes else params
 
 
-def robust_conditions(runway: RunwayInput | None = None, *, roughness=ROUGHNESS) -> tuple[Condition, ...]:
+def robust_conditions(runway: RunwayInput | None = None, *, roughness=ROUGHNESS, duration: float = 10.0,
+                      seed: int = RANDOM_SEED) -> tuple[Condition, ...]:
     """The default robust set around a nominal bump: mass ±20 %, 30 and 70 m/s, a 0.06 m bump, a class-C runway.
+
+    The random runway is one seeded realisation run in the time domain like the bumps.  (A
+    stationary condition, ``Condition(roughness=...)``, judges the stationary Wk RMS instead; in
+    one epigraph with the bump runs it ended in IPOPT's restoration phase in every attempt here,
+    so the default set uses the realisation.)
 
     Parameters
     ----------
     runway : Bump, optional
         The nominal bump (default ``Bump(height=0.10)``, 55 m/s).
     roughness : str or float
-        ISO 8608 class of the stationary condition (at the nominal speed).
+        ISO 8608 class of the random runway (at the nominal speed).
+    duration : float
+        Length of the random runway's run [s] (the tuning's ``t_end``).
+    seed : int
+        Seed of the realisation.
 
     Returns
     -------
@@ -123,5 +139,6 @@ def robust_conditions(runway: RunwayInput | None = None, *, roughness=ROUGHNESS)
     out += [Condition(f"m1 x{f:g}", bump, factors={"m1": f}, settle=False) for f in MASS_FACTORS]
     out += [Condition(f"{v:g} m/s", dataclasses.replace(bump, speed=v), settle=False) for v in SPEEDS]
     out += [Condition(f"{LOW_BUMP_HEIGHT:g} m bump", dataclasses.replace(bump, height=LOW_BUMP_HEIGHT), settle=False)]
-    out += [Condition(f"class {roughness} at {bump.speed:g} m/s", roughness=roughness, speed=bump.speed)]
+    out += [Condition(f"class {roughness} at {bump.speed:g} m/s",
+                      RandomRunway(roughness, bump.speed, duration=duration, seed=seed), settle=False)]
     return tuple(out)

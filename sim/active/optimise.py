@@ -39,8 +39,8 @@ from ..runway import Bump, RunwayInput
 from ..traits import FEEDBACK_WEIGHTS, feedback_weights
 from .aircraft_pid import optimise_aircraft_pid
 from .shooting import OBJECTIVES
-from .result import OptimisationResult, check_options
-from .tuning import GainSetup, condition_set, pid_result, tune
+from .result import OptimisationResult, check_options, condition_set, pid_result
+from .tuning import GainSetup, tune
 from .ziegler_nichols import pid_model, ziegler_nichols
 
 #: the quarter gear's gains

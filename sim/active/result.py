@@ -8,8 +8,10 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from ..errors import InputError, check_finite
+from ..errors import InputError, OptimisationError, check_finite
 from ..nlpsol_cache import compiled_nlpsol
+from .conditions import Condition, robust_conditions
+from .figures import design_figures
 
 
 @dataclass(frozen=True)
@@ -226,3 +228,48 @@ def shooting_settings(prob, block: int) -> dict:
     """
     return {"integrator": "classical RK4, fixed step, single shooting", "step_s": prob.h,
             "constraint_node_interval_s": prob.h * block, "nodes": prob.n_nodes + 1, "t_end_s": prob.t_end}
+
+
+def condition_set(conditions, runway) -> tuple:
+    """The conditions of a tuning: the nominal runway alone, the default robust set, or the given ones."""
+    if conditions is None:
+        return (Condition("nominal", runway),)
+    if isinstance(conditions, str):
+        if conditions != "default":
+            raise InputError(f"conditions must be a sequence of Condition or 'default', got {conditions!r}")
+        return robust_conditions(runway)
+    return tuple(conditions)
+
+
+def pid_result(tuned, setup, conds, objective, call: str, t_call: float, *, zn_reference: bool,
+               extra_settings=None) -> OptimisationResult:
+    """The :class:`OptimisationResult` of a :func:`.tuning.tune` run (raises when IPOPT failed)."""
+    values = dict(zip(setup.names, (tuned.theta * setup.scale).tolist()))
+    nominal = tuned.conditions[conds[0].name]
+    J = tuned.objective if len(conds) > 1 else nominal["objective"]
+    ref = {"start": tuned.objective_start}
+    if len(conds) == 1:
+        ref["passive"] = nominal["objective_passive"]
+        if zn_reference:
+            ref["zn"] = tuned.objective_start if np.allclose(setup.theta0, 1.0) else None
+    cons = {"stroke_limit_m": dict(setup.strokes), "command_limit": dict(setup.commands),
+            "stability_margin_1_s": tuned.prob._p_val["margin"][0].item(),
+            "constraint_min_scaled": tuned.constraint_min,
+            "min_damping_ratio": min(v["min_damping_ratio"] for v in tuned.conditions.values()),
+            "max_real_eigenvalue_1_s": max(v["max_real_eigenvalue_1_s"] for v in tuned.conditions.values())}
+    first = next(c for c in conds if not c.stationary).name
+    cons["peak_stroke_m"] = {k: tuned.conditions[first][f"peak_{k}"] for k in setup.strokes}
+    cons["peak_raw_command"] = {k: tuned.conditions[first][f"peak_{k}"] for k in setup.commands}
+    first_c = next(c for c in conds if not c.stationary)
+    loop = design_figures(setup.model, first_c.apply(setup.base).replace(**values), first_c.runway,
+                          t_end=tuned.prob.t_end) if tuned.success else {}
+    res = OptimisationResult(values, J, ref, cons, tuned.status, tuned.success, tuned.iterations,
+                             time.perf_counter() - t_call, objective,
+                             start=dict(zip(setup.names, (setup.theta0 * setup.scale).tolist())), timings=tuned.timings,
+                             settings={**shooting_settings(tuned.prob, tuned.prob.block), "model": setup.model.alias,
+                                       **(extra_settings or {})},
+                             conditions=tuned.conditions, loop=loop)
+    if not tuned.success:
+        raise OptimisationError(f"IPOPT did not converge for {call}: status {tuned.status!r} after {tuned.iterations} "
+                                f"iterations (best point {values}, objective {J:.6g})", status=tuned.status, best=res)
+    return res

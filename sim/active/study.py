@@ -11,7 +11,8 @@ Runs of the closed-loop servo-jack model (``"active"``) over the 0.10 m × 44 m 
   only and a command that never saturates (the default before the damping floor);
 - ``optimised``: the default :func:`.optimise.optimise_pid` (Wk RMS, ζ ≥ 0.25, settled);
 - ``h2``: the H2-optimal PID (stationary Wk RMS on a class-C runway at 55 m/s);
-- ``robust``: one set of gains for the default robust conditions (worst ratio to passive).
+- ``robust``: one set of gains for the default robust conditions (worst ratio to passive), with
+  the damping floor :data:`~.conditions.ROBUST_DAMPING_FLOOR`.
 
 Every bump row is an independent :func:`sim.simulate` of the full nonlinear closed loop; the table
 (:data:`ROWS`) lists peak / RMS body displacement and acceleration, the Wk RMS, the settling
@@ -37,6 +38,7 @@ from ..errors import InputError
 from ..runway import Bump, RandomRunway, RunwayInput
 from ..simulate import simulate
 from ..traits import feedback_weights
+from .conditions import ROBUST_DAMPING_FLOOR
 from .hydraulics import hydraulic_cost
 from .optimise import optimise_pid
 from .ziegler_nichols import pid_model, ziegler_nichols
@@ -47,7 +49,8 @@ CASES = {"passive": "passive (zero gains)", "zn": "Ziegler-Nichols PID",
          "h2": "H2 (class C, 55 m/s)", "robust": "robust (7 conditions)"}
 #: optimise_pid settings of the optimised cases (the robust one adds conditions="default")
 CASE_SETTINGS = {"seed": dict(objective="ise", damping_floor=None, settle_window=None, command_headroom=1.0),
-                 "optimised": {}, "h2": dict(objective="h2"), "robust": dict(conditions="default")}
+                 "optimised": {}, "h2": dict(objective="h2"),
+                 "robust": dict(conditions="default", damping_floor=ROBUST_DAMPING_FLOOR)}
 #: the random runway of the comparison: ISO 8608 class, speed [m/s], duration [s], seed
 RANDOM = {"roughness": "C", "speed": 55.0, "duration": 30.0, "seed": 1}
 #: table row key -> (label, unit)

@@ -32,10 +32,9 @@ import numpy as np
 from ..covariance import ShapingFilter
 from ..errors import InputError, OptimisationError
 from ..metrics import SETTLING_BAND
-from .conditions import Condition, robust_conditions
-from .figures import design_figures
+from .conditions import Condition
 from .h2 import closed_loop_matrices, wk_rms_by_frequency, wk_rms_expression
-from .result import OptimisationResult, shooting_settings, solve_nlp
+from .result import peak_epigraph, solve_nlp
 from .shooting import GainProblem, ShootingProblem
 from .stability import damping_ratios, lyapunov_margin, sector_margin
 
@@ -213,7 +212,7 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
             spd = c.speed if c.stationary else (speed if speed is not None else getattr(c.runway, "speed", None))
             costs[c.name] = _h2(prob, setup, th0, c.roughness if c.stationary else roughness, spd)
         else:
-            costs[c.name] = prob.cost()
+            costs[c.name] = ca.mmax(ca.fabs(prob.acc)) if objective == "peak" else prob.cost()
         if not c.stationary:
             n = prob.n_nodes + 1
             for out, lim in {**setup.strokes, **setup.commands}.items():
@@ -246,13 +245,9 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
     J_start = np.array(eval_cost(th0)).ravel()
     J_passive = _passive_objectives(probs, theta, conditions, costs, setup, params, objective, roughness, speed)
     if len(conditions) == 1 and objective == "peak":
-        tau = ca.MX.sym("tau")
-        f = tau
-        g += [nominal.acc.T - tau, -nominal.acc.T - tau]
-        lbg += [np.full(nominal.n_nodes + 1, -np.inf)] * 2
-        ubg += [np.zeros(nominal.n_nodes + 1)] * 2
-        peak_f = _functions(probs, theta, [ca.mmax(ca.fabs(nominal.acc))])
-        xs.append(tau), x0.append(float(np.array(peak_f(th0)).ravel()[0])), lbx.append(0.0), ubx.append(np.inf)
+        tau, g_pk, lb_pk, ub_pk = peak_epigraph(nominal.acc)
+        f, g, lbg, ubg = tau, g + g_pk, lbg + lb_pk, ubg + ub_pk
+        xs.append(tau), x0.append(float(J_start[0])), lbx.append(0.0), ubx.append(np.inf)
     elif objective == "damping":
         f = -zv
     elif len(conditions) == 1:
@@ -379,48 +374,3 @@ def _state_matrix(m, params, setup, th) -> np.ndarray:
     """Numeric closed-loop A at gains θ·scale [1/s]."""
     values = dict(zip(setup.names, (np.asarray(th) * setup.scale).tolist()))
     return m.linearise(params.replace(**values), outputs=()).A
-
-
-def condition_set(conditions, runway) -> tuple:
-    """The conditions of a tuning: the nominal runway alone, the default robust set, or the given ones."""
-    if conditions is None:
-        return (Condition("nominal", runway),)
-    if isinstance(conditions, str):
-        if conditions != "default":
-            raise InputError(f"conditions must be a sequence of Condition or 'default', got {conditions!r}")
-        return robust_conditions(runway)
-    return tuple(conditions)
-
-
-def pid_result(tuned, setup, conds, objective, call: str, t_call: float, *, zn_reference: bool,
-               extra_settings=None) -> OptimisationResult:
-    """The :class:`OptimisationResult` of a :func:`.tuning.tune` run (raises when IPOPT failed)."""
-    values = dict(zip(setup.names, (tuned.theta * setup.scale).tolist()))
-    nominal = tuned.conditions[conds[0].name]
-    J = tuned.objective if len(conds) > 1 else nominal["objective"]
-    ref = {"start": tuned.objective_start}
-    if len(conds) == 1:
-        ref["passive"] = nominal["objective_passive"]
-        if zn_reference:
-            ref["zn"] = tuned.objective_start if np.allclose(setup.theta0, 1.0) else None
-    cons = {"stroke_limit_m": dict(setup.strokes), "command_limit": dict(setup.commands),
-            "stability_margin_1_s": tuned.prob._p_val["margin"][0].item(),
-            "constraint_min_scaled": tuned.constraint_min,
-            "min_damping_ratio": min(v["min_damping_ratio"] for v in tuned.conditions.values()),
-            "max_real_eigenvalue_1_s": max(v["max_real_eigenvalue_1_s"] for v in tuned.conditions.values())}
-    first = next(c for c in conds if not c.stationary).name
-    cons["peak_stroke_m"] = {k: tuned.conditions[first][f"peak_{k}"] for k in setup.strokes}
-    cons["peak_raw_command"] = {k: tuned.conditions[first][f"peak_{k}"] for k in setup.commands}
-    first_c = next(c for c in conds if not c.stationary)
-    loop = design_figures(setup.model, first_c.apply(setup.base).replace(**values), first_c.runway,
-                          t_end=tuned.prob.t_end) if tuned.success else {}
-    res = OptimisationResult(values, J, ref, cons, tuned.status, tuned.success, tuned.iterations,
-                             time.perf_counter() - t_call, objective,
-                             start=dict(zip(setup.names, (setup.theta0 * setup.scale).tolist())), timings=tuned.timings,
-                             settings={**shooting_settings(tuned.prob, tuned.prob.block), "model": setup.model.alias,
-                                       **(extra_settings or {})},
-                             conditions=tuned.conditions, loop=loop)
-    if not tuned.success:
-        raise OptimisationError(f"IPOPT did not converge for {call}: status {tuned.status!r} after {tuned.iterations} "
-                                f"iterations (best point {values}, objective {J:.6g})", status=tuned.status, best=res)
-    return res
