@@ -23,8 +23,9 @@ LOW_BUMP_HEIGHT = 0.06
 ROUGHNESS = "C"
 #: seed of the robust set's random-runway realisation
 RANDOM_SEED = 15
-#: damping floor of the robust tuning over the default set [-]: at the design's 0.25 the seven
-#: conditions have no common feasible gains (the heavy aircraft, m1 ×1.2, needs more derivative
+#: damping floor of the robust tuning over the default set [-]: at the design's 0.25 IPOPT finds no
+#: common feasible gains for the seven conditions (restoration phase; maximising the common floor
+#: reached 0.233 in 100 iterations, unconverged: the heavy aircraft, m1 ×1.2, needs more derivative
 #: action for ζ 0.25 than the 70 m/s bump's command headroom allows)
 ROBUST_DAMPING_FLOOR = 0.2
 

@@ -231,7 +231,23 @@ def shooting_settings(prob, block: int) -> dict:
 
 
 def condition_set(conditions, runway) -> tuple:
-    """The conditions of a tuning: the nominal runway alone, the default robust set, or the given ones."""
+    """The conditions of a tuning: the nominal runway alone, the default robust set, or the given ones.
+
+    Parameters
+    ----------
+    conditions : None, "default" or sequence of Condition
+    runway : RunwayInput or Mapping
+        The nominal runway.
+
+    Returns
+    -------
+    tuple of Condition
+
+    Raises
+    ------
+    InputError
+        A string other than "default".
+    """
     if conditions is None:
         return (Condition("nominal", runway),)
     if isinstance(conditions, str):
@@ -243,7 +259,32 @@ def condition_set(conditions, runway) -> tuple:
 
 def pid_result(tuned, setup, conds, objective, call: str, t_call: float, *, zn_reference: bool,
                extra_settings=None) -> OptimisationResult:
-    """The :class:`OptimisationResult` of a :func:`.tuning.tune` run (raises when IPOPT failed)."""
+    """The :class:`OptimisationResult` of a :func:`.tuning.tune` run, with the design figures of the nominal run.
+
+    Parameters
+    ----------
+    tuned : Tuned
+    setup : GainSetup
+    conds : tuple of Condition
+    objective : str
+    call : str
+        The call, for the error message.
+    t_call : float
+        ``time.perf_counter()`` at the call's start [s].
+    zn_reference : bool
+        Report the start's objective as the ZN objective (the quarter gear starts at the ZN gains).
+    extra_settings : dict, optional
+        Added to ``settings``.
+
+    Returns
+    -------
+    OptimisationResult
+
+    Raises
+    ------
+    OptimisationError
+        IPOPT did not converge (``.best`` carries the result).
+    """
     values = dict(zip(setup.names, (tuned.theta * setup.scale).tolist()))
     nominal = tuned.conditions[conds[0].name]
     J = tuned.objective if len(conds) > 1 else nominal["objective"]

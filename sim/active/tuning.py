@@ -121,6 +121,13 @@ class Tuned:
 def check_tuning(objective, robust, conditions, damping_floor) -> None:
     """Refuse tuning settings that make no sense (before any work starts).
 
+    Parameters
+    ----------
+    objective : str
+    robust : str
+    conditions : sequence of Condition
+    damping_floor : float or None
+
     Raises
     ------
     InputError

@@ -55,8 +55,8 @@ def section(ctx) -> str:
         "over the last 2 s, unsaturated command ≤ 2 xv_max), with the stationary random-runway objective (H2: the "
         "Wk RMS of the linearised loop on class C at 55 m/s)"
         + (", and robust over seven conditions (sprung mass ±20 %, 30 and 70 m/s, a 0.06 m bump, class C; the "
-           "worst Wk ratio to the passive gear; damping floor 0.2: at 0.25 the seven conditions have no common "
-           "feasible gains)" if "robust" in g else "") + ". Gains (spool m per m of body "
+           "worst Wk ratio to the passive gear; damping floor 0.2: at 0.25 IPOPT finds no common feasible gains "
+           "for the seven conditions)" if "robust" in g else "") + ". Gains (spool m per m of body "
         "displacement): " + "; ".join(f"{CASES[c]}: Kp = {g[c]['Kp']:.4g}, Ki = {g[c]['Ki']:.4g} 1/s, "
                                       f"Kd = {g[c]['Kd']:.4g} s" for c in g if c != "passive") + ".", "",
         "**Table.** Passive vs active gear on the 0.10 m bump and a random runway (% change vs passive in brackets)",
