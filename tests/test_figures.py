@@ -84,7 +84,8 @@ def report_figures(tmp_path_factory):
     return ctx, captured
 
 
-EXPECTED_CURVES = {"Figure 3.": 3, "Active gear, 0.10 m bump": 3}
+#: the seed's figures: 3 parameter values; the quick report's active plots: every case but the robust one
+EXPECTED_CURVES = {"Figure 3.": 3, "Active gear, 0.10 m bump": 5}
 
 
 def test_report_has_every_section_and_figure(report_figures):

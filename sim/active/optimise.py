@@ -40,7 +40,7 @@ from ..traits import FEEDBACK_WEIGHTS, feedback_weights
 from .aircraft_pid import optimise_aircraft_pid
 from .shooting import OBJECTIVES
 from .result import OptimisationResult, check_options, condition_set, pid_result
-from .tuning import GainSetup, tune
+from .tuning import GainSetup, check_tuning, tune
 from .ziegler_nichols import pid_model, ziegler_nichols
 
 #: the quarter gear's gains
@@ -184,6 +184,7 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     zn = ziegler_nichols(m, feedback, base, confirm=False)
     zn_g = {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}
     conds = condition_set(conditions, runway)
+    check_tuning(objective, robust, conds, damping_floor)
     if start is None and len(conds) > 1:  # robust: from the nominal optimum (feasible on the nominal run)
         start = optimise_pid(m, feedback, **{**tuning, "conditions": None, "params": base, "start": None}).values
     st = dict(zn_g if start is None else start)
