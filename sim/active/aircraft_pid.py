@@ -130,12 +130,12 @@ AIRCRAFT_ACCEPTABLE = {"acceptable_tol": 1.0, "acceptable_dual_inf_tol": 1.0, "a
                        "acceptable_obj_change_tol": 1e-4}
 
 
-def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displacement", *, objective: str = "wk",
+def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displacement", *, objective: str = "ise",
                           runway: RunwayInput | None = None, t_end: float = 10.0, stroke_limit=0.15, params=None,
                           start=None, h: float = 0.5e-3, max_iter: int = 200, tol: float = 1e-8,
                           weight_displacement: float = 1.0, stability_margin: float = 0.1,
-                          damping_floor: float | None = 0.25, roughness="C", speed=None, settle_window=2.0,
-                          command_headroom: float = 2.0, conditions=None,
+                          damping_floor: float | None = None, roughness="C", speed=None, settle_window=None,
+                          command_headroom: float = 1.0, conditions=None,
                           robust: str = "worst", block: int = 4, jit: bool = True, verbose: bool = False, station=None,
                           **overrides) -> OptimisationResult:
     """Tune the PID gains of every controlled gear of an aircraft together (IPOPT, exact derivatives).
@@ -168,6 +168,11 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
         couple through pitch).
     station : str or (float, float), optional
         Objective acceleration at this fuselage station (:func:`station_signal`); default z1''.
+    objective, damping_floor, settle_window, command_headroom
+        Default the seed's tuning (``"ise"``, no damping floor, no settling band, a command that
+        never saturates): the quarter gear's design defaults (``"wk"``, 0.25, 2 s, 2) are accepted,
+        but with the floor the 32-state sector form made the default aircraft case run for more
+        than 18 minutes here without converging (see the performance issue); opt in explicitly.
     objective, runway, t_end, params, h, max_iter, tol, weight_displacement, stability_margin, damping_floor,
     settle_window, command_headroom
         As in :func:`sim.active.optimise.optimise_pid` (``"h2"`` needs one ground input: not for aircraft).

@@ -45,6 +45,18 @@ from .ziegler_nichols import pid_model, ziegler_nichols
 
 #: the quarter gear's gains
 GAINS = ("Kp", "Ki", "Kd")
+
+
+class _Default:
+    """Marker of a design setting left to the model kind's default (``None`` means "off" for some)."""
+
+    def __repr__(self) -> str:
+        return "<model default>"
+
+
+DEFAULT = _Default()
+#: the quarter gear's design defaults (an aircraft's are those of :func:`optimise_aircraft_pid`)
+QUARTER_DESIGN = {"objective": "wk", "damping_floor": 0.25, "settle_window": 2.0, "command_headroom": 2.0}
 #: objectives of optimise_pid: the shooting problem's, the stationary random-runway RMS, the damping floor
 PID_OBJECTIVES = OBJECTIVES + ("h2", "damping")
 #: objective name -> unit of its value
@@ -60,12 +72,12 @@ QUARTER_ACCEPTABLE = {"acceptable_tol": 1e-2, "acceptable_dual_inf_tol": 1e-1, "
                       "acceptable_obj_change_tol": 1e-6}
 
 
-def optimise_pid(model="active", feedback: str = "body_displacement", *, objective: str = "wk",
+def optimise_pid(model="active", feedback: str = "body_displacement", *, objective: str | None = None,
                  runway: RunwayInput | None = None, t_end: float = 10.0, stroke_limit: float = 0.15,
                  params=None, start=None, h: float = 0.5e-3, max_iter: int = 100, tol: float = 1e-8,
-                 weight_displacement: float = 1.0, stability_margin: float = 0.1, damping_floor: float | None = 0.25,
+                 weight_displacement: float = 1.0, stability_margin: float = 0.1, damping_floor=DEFAULT,
                  roughness="C", speed: float | None = None,
-                 settle_window: float | None = 2.0, command_headroom: float = 2.0, conditions=None,
+                 settle_window=DEFAULT, command_headroom: float | None = None, conditions=None,
                  robust: str = "worst", block: int = 4,
                  jit: bool = True, verbose: bool = False, station=None, **overrides) -> OptimisationResult:
     """Optimise the PID gains Kp, Ki, Kd ≥ 0 with IPOPT and exact derivatives (docs/guide/active.md).
@@ -83,9 +95,11 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
         ``"active_force_pid"``), or an aircraft with PID gears.
     feedback : str
         Measured signal, default ``"body_displacement"``.
-    objective : {"wk", "ise", "rms", "peak", "weighted", "settling", "h2"}
-        Default ``"wk"``: the RMS of the ISO 2631-1 Wk-weighted body acceleration over the run
-        [m/s²].  See the module docstring.
+    objective : {"wk", "ise", "rms", "peak", "weighted", "settling", "h2", "damping"}
+        Default ``"wk"`` for the quarter gear: the RMS of the ISO 2631-1 Wk-weighted body
+        acceleration over the run [m/s²].  See the module docstring.  For an aircraft model,
+        ``objective``, ``damping_floor``, ``settle_window`` and ``command_headroom`` left at
+        their defaults take :func:`optimise_aircraft_pid`'s (the seed's tuning).
     runway : RunwayInput, optional
         Excitation (default ``Bump(height=0.10)``: the 1-cosine bump, 44 m at 55 m/s from 0.5 s).
     t_end : float
@@ -161,16 +175,22 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     m = as_model(model)
     check_options(stroke_limit=stroke_limit, stability_margin=stability_margin, max_iter=max_iter, tol=tol,
                   t_end=t_end, h=h, block=block, command_headroom=command_headroom)
-    if objective not in PID_OBJECTIVES:
+    design = {k: v for k, v in (("objective", objective), ("damping_floor", damping_floor),
+                                ("settle_window", settle_window), ("command_headroom", command_headroom))
+              if v is not DEFAULT and not (v is None and k in ("objective", "command_headroom"))}
+    if design.get("objective", "wk") not in PID_OBJECTIVES:
         raise InputError(f"unknown objective {objective!r}; expected one of {', '.join(PID_OBJECTIVES)}")
     runway = Bump(height=0.10) if runway is None else runway
-    tuning = dict(objective=objective, runway=runway, t_end=t_end, stroke_limit=stroke_limit, params=params,
+    tuning = dict(runway=runway, t_end=t_end, stroke_limit=stroke_limit, params=params,
                   start=start, h=h, max_iter=max_iter, tol=tol, weight_displacement=weight_displacement,
-                  stability_margin=stability_margin, damping_floor=damping_floor, roughness=roughness, speed=speed,
-                  settle_window=settle_window, command_headroom=command_headroom, conditions=conditions,
+                  stability_margin=stability_margin, roughness=roughness, speed=speed, conditions=conditions,
                   robust=robust, block=block, jit=jit, verbose=verbose)
     if m.kind == "aircraft":
-        return optimise_aircraft_pid(m, feedback, station=station, **tuning, **overrides)
+        return optimise_aircraft_pid(m, feedback, station=station, **design, **tuning, **overrides)
+    design = {**QUARTER_DESIGN, **design}
+    objective, damping_floor = design["objective"], design["damping_floor"]
+    settle_window, command_headroom = design["settle_window"], design["command_headroom"]
+    tuning.update(design)
     if station is not None:
         raise InputError("station= applies to aircraft models (model='pitch_active', ...), not the quarter gear")
     if not isinstance(runway, RunwayInput):

@@ -6,6 +6,8 @@ controllers together (:func:`sim.active.aircraft_pid.optimise_aircraft_pid`)."""
 
 from __future__ import annotations
 
+import argparse
+
 from .common import add_dir_option, add_json_option, print_json, print_table, resolve_model
 
 
@@ -16,18 +18,21 @@ def register(sub) -> None:
     p = sub.add_parser("optimise", help="optimise the PID gains with IPOPT (exact derivatives)",
                        description="optimise_pid(): 0.10 m bump, 10 s, servo jack, from the ZN gains; Wk-weighted "
                        "comfort with every closed-loop mode damped (zeta >= 0.25) and settled within the run.")
-    p.add_argument("--objective", default="wk", choices=list(PID_OBJECTIVES),
+    p.add_argument("--objective", default=argparse.SUPPRESS, choices=list(PID_OBJECTIVES),
                    help="wk: ISO 2631 Wk RMS on the bump (default); ise/rms/peak/weighted: z1'' on the bump; settling: "
                    "integral of t z1^2; h2: stationary Wk RMS on a random runway (--roughness, --speed); damping: the "
                    "largest reachable damping floor")
-    p.add_argument("--damping-floor", type=_floor, default=0.25, metavar="ZETA",
-                   help="every closed-loop mode damped with zeta >= ZETA (default 0.25; 'none': no floor)")
+    p.add_argument("--damping-floor", type=_floor, default=argparse.SUPPRESS, metavar="ZETA",
+                   help="every closed-loop mode damped with zeta >= ZETA (default 0.25; 'none': no floor; aircraft: "
+                   "none)")
     p.add_argument("--stability-margin", type=float, default=0.1, metavar="SIGMA",
                    help="every closed-loop eigenvalue with Re <= -SIGMA [1/s] (default 0.1)")
-    p.add_argument("--settle-window", type=_floor, default=2.0, metavar="S",
-                   help="|z1| within 2 %% of its peak over the last S seconds of the run (default 2; 'none')")
-    p.add_argument("--command-headroom", type=float, default=2.0, metavar="X",
-                   help="unsaturated PID command <= X times the valve travel (default 2; 1: never saturate)")
+    p.add_argument("--settle-window", type=_floor, default=argparse.SUPPRESS, metavar="S",
+                   help="|z1| within 2 %% of its peak over the last S seconds of the run (default 2; 'none'; "
+                   "aircraft: none)")
+    p.add_argument("--command-headroom", type=float, default=argparse.SUPPRESS, metavar="X",
+                   help="unsaturated PID command <= X times the valve travel (default 2; 1: never saturate; "
+                   "aircraft: 1)")
     p.add_argument("--roughness", default="C", help="ISO 8608 class of the h2 objective / robust set (default C)")
     p.add_argument("--speed", type=float, help="ground speed of the h2 objective [m/s] (default the bump's, 55)")
     p.add_argument("--robust", choices=("worst", "mean"), help="one set of gains over the default conditions (sprung "
@@ -59,10 +64,11 @@ def run(args) -> int:
     bump = Bump(height=args.bump_height)
     robust = {} if args.robust is None else {"conditions": robust_conditions(bump, roughness=args.roughness),
                                              "robust": args.robust}
-    r = optimise_pid(model, args.feedback, objective=args.objective, stroke_limit=args.stroke_limit, runway=bump,
-                     station=args.station, damping_floor=args.damping_floor, stability_margin=args.stability_margin,
-                     settle_window=args.settle_window, command_headroom=args.command_headroom,
-                     roughness=args.roughness, speed=args.speed, **robust)
+    design = {k: getattr(args, k) for k in ("objective", "damping_floor", "settle_window", "command_headroom")
+              if hasattr(args, k)}
+    r = optimise_pid(model, args.feedback, stroke_limit=args.stroke_limit, runway=bump, station=args.station,
+                     stability_margin=args.stability_margin, roughness=args.roughness, speed=args.speed, **design,
+                     **robust)
     d = r.to_dict()
     if args.json:
         print_json(d)
@@ -71,7 +77,7 @@ def run(args) -> int:
     rows += [("objective", r.objective, OBJECTIVE_UNITS.get(r.objective_name, ""))]
     rows += [(f"objective_{k}", v, "") for k, v in r.objective_reference.items() if v is not None]
     rows += [(k, d[k], "") for k in ("status", "iterations", "wall_time_s")]
-    print_table(rows, title=f"optimise_pid ({args.objective}, {model.alias})")
+    print_table(rows, title=f"optimise_pid ({r.objective_name}, {model.alias})")
     print(design_summary(r))
     return 0
 

@@ -76,9 +76,10 @@ def section(ctx) -> str:
         for name, c in rob.conditions.items():
             rows.append(f"| {name} | {_ratio(nominal, name, rob):.4f} | {c['objective'] / c['objective_passive']:.4f} | "
                         f"{c['min_damping_ratio']:.4f} |")
-        parts += ["**Robust gains.** Each condition's objective (Wk RMS on its bump; stationary Wk RMS for the "
-                  "random runway) relative to the passive gear in that condition, for the default (nominal-only) "
-                  "gains and the robust gains:", "", "\n".join(rows), ""]
+        parts += ["**Robust gains.** Each condition's objective (the Wk RMS of its run: the bumps and a seeded 10 s "
+                  "class-C realisation) relative to the passive gear in that condition, for the default "
+                  "(nominal-only) gains and the robust gains (the default gains also exceed the command headroom at "
+                  "70 m/s and m1 x1.2, which the robust gains meet):", "", "\n".join(rows), ""]
     if trade is not None:
         parts += [f"**Damping floor against comfort.** The largest floor the servo jack can reach with every "
                   f"other constraint of the design holding is ζmin = {trade.zeta_max:.4f} (`optimise_pid(objective="
