@@ -138,7 +138,7 @@ def check_tuning(objective, robust, conditions, damping_floor) -> None:
     if damping_floor is not None and not (isinstance(damping_floor, (int, float)) and 0.0 <= damping_floor < 1.0):
         raise InputError(f"damping_floor must satisfy 0 <= damping_floor < 1 (or None: no floor), got {damping_floor!r}")
     if not conditions or not all(isinstance(c, Condition) for c in conditions):
-        raise InputError("conditions must be a non-empty sequence of sim.active.Condition")
+        raise InputError("conditions must be a non-empty sequence of sim.active.conditions.Condition")
     names = [c.name for c in conditions]
     if len(set(names)) != len(names):
         raise InputError(f"condition names must be unique, got {names}")
