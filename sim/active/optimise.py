@@ -219,7 +219,6 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
                  damping_floor=damping_floor, roughness=roughness, speed=speed, settle_window=settle_window,
                  t_end=t_end, h=h, block=block,
                  weight_displacement=weight_displacement, max_iter=max_iter, tol=tol, jit=jit, verbose=verbose,
-                 ipopt=QUARTER_ACCEPTABLE,
-                 label=f"pid_{m.name}_{objective}" + (f"_{robust}{len(conds)}" if len(conds) > 1 else ""))
+                 ipopt=QUARTER_ACCEPTABLE)
     return pid_result(tuned, setup, conds, objective, f"optimise_pid({m.alias!r}, {feedback!r}, objective={objective!r})",
                       t_call, zn_reference=True, extra_settings={"feedback": feedback, "runway": runway.label()})

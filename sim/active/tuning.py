@@ -152,7 +152,7 @@ def check_tuning(objective, robust, conditions, damping_floor) -> None:
 
 def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1, damping_floor=0.25,
          roughness="C", speed=None, settle_window=2.0, t_end=10.0, h=0.5e-3, block=4, weight_displacement=1.0,
-         max_iter=100, tol=1e-8, jit=True, verbose=False, ipopt=None, label="pid") -> Tuned:
+         max_iter=100, tol=1e-8, jit=True, verbose=False, ipopt=None, label=None) -> Tuned:
     """Build and solve the gain-tuning NLP (see the module docstring).
 
     Parameters
@@ -179,8 +179,9 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
         As in :class:`~.shooting.ShootingProblem`.
     max_iter, tol, jit, verbose, ipopt
         IPOPT settings (:func:`.result.solve_nlp`).
-    label : str
-        Name of the compiled NLP library.
+    label : str, optional
+        Name of the compiled NLP library; default ``pid_<model>_<objective>`` (with
+        ``_<robust><n>`` over n > 1 conditions).
 
     Returns
     -------
@@ -195,6 +196,8 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
         IPOPT ended outside the decay margin or the damping floor (checked with NumPy eigenvalues).
     """
     check_tuning(objective, robust, conditions, damping_floor)
+    if label is None:
+        label = f"pid_{setup.model.name}_{objective}" + (f"_{robust}{len(conditions)}" if len(conditions) > 1 else "")
     t_call = time.perf_counter()
     m, th0, n_th = setup.model, np.asarray(setup.theta0, float), len(setup.names)
     theta = ca.MX.sym("theta", n_th)
