@@ -11,7 +11,7 @@ differentiation.  The state vector is x = [q, q', w] with w the element and bloc
 from __future__ import annotations
 
 import inspect
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import sympy as sp
 
@@ -41,6 +41,8 @@ class DerivedModel:
         description with nonlinear force laws (the exported code then differentiates with CasADi).
     linear : bool
         True when xdot = A x + B u exactly.
+    tables : list of Table
+        Table parameters (any knot count, set at run time), after the scalars in p.
     """
 
     description: ModelDescription
@@ -58,6 +60,7 @@ class DerivedModel:
     A: sp.Matrix | None
     B: sp.Matrix | None
     linear: bool
+    tables: list = field(default_factory=list)
 
     @property
     def name(self) -> str:
@@ -67,6 +70,44 @@ class DerivedModel:
     def symbols(self, quantities) -> list[sp.Symbol]:
         """SymPy symbols of a list of quantities."""
         return [q.symbol for q in quantities]
+
+    def table_entries(self, sizes: dict | None = None) -> list[Quantity]:
+        """The table knots as scalar quantities, in their order in p after the scalars.
+
+        Parameters
+        ----------
+        sizes : dict of str to int, optional
+            Knot count per table (default each table's default size).
+
+        Returns
+        -------
+        list of Quantity
+            ``<x>0 … <x>{N−1}, <y>0 … <y>{N−1}`` per table.
+        """
+        out = []
+        for t in self.tables:
+            n = (sizes or {}).get(t.name, t.size)
+            for col in (t.x, t.y):
+                out += [Quantity(f"{col[0]}{k}", col[1], f"{col[2]} [{k}]") for k in range(n)]
+        return out
+
+    def expand_tables(self, expr, sizes: dict | None = None):
+        """``expr`` with every table lookup written as its ramp sum over the knot symbols.
+
+        Parameters
+        ----------
+        expr : sympy.Expr or sympy.Matrix
+        sizes : dict of str to int, optional
+            Knot count per table (default each table's default size).
+
+        Returns
+        -------
+        sympy.Expr or sympy.Matrix
+        """
+        for t in self.tables:
+            n = (sizes or {}).get(t.name, t.size)
+            expr = expr.applyfunc(lambda e: t.expand(e, n)) if isinstance(expr, sp.MatrixBase) else t.expand(expr, n)
+        return expr
 
 
 def _dedupe(quantities):
@@ -139,6 +180,10 @@ def assemble(desc: ModelDescription) -> DerivedModel:
     inputs = [i for i in inputs if i.name not in substituted]
     u = sp.Matrix([i.symbol for i in inputs])
     parameters = desc.parameters()
+    tables = desc.tables()
+    if tables and mech_linear:
+        raise ValueError(f"{desc.name}: table parameters {[t.name for t in tables]} need nonlinear-force elements "
+                         "(LINEAR_FORCE = False)")
 
     # mechanical M, C, K, F when Q is linear in (q, q')
     # Only for descriptions made of linear-force elements (otherwise the symbolic Jacobians are
@@ -167,7 +212,7 @@ def assemble(desc: ModelDescription) -> DerivedModel:
     outputs = [(o_qty, sp.expand(o_expr)) for o_qty, o_expr in
                ((Quantity(o.name, o.unit, o.description), close(sp.sympify(o.expr(table)))) for o in desc.outputs)]
     return DerivedModel(desc, [c for c, _ in coords], states, inputs, parameters, xdot, outputs,
-                        Mm, Cm, Km, Fm, Qc, A, B, bool(linear))
+                        Mm, Cm, Km, Fm, Qc, A, B, bool(linear), tables)
 
 
 def _states(part, kin: Kinematics) -> list:

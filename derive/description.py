@@ -8,7 +8,7 @@ from typing import Callable
 
 import sympy as sp
 
-from .symbols import Parameter, Quantity
+from .symbols import Parameter, Quantity, Table
 
 
 @dataclass(frozen=True)
@@ -95,7 +95,8 @@ class ModelDescription:
                 seen.setdefault(inertia.name, inertia)
         for e in (*self.elements, *self.blocks):
             for q in e.parameters():
-                seen.setdefault(q.name, q)
+                if not isinstance(q, Table):
+                    seen.setdefault(q.name, q)
         out = []
         for name, q in seen.items():
             q = q if isinstance(q, Parameter) else Parameter(q.name, q.unit, q.description)
@@ -103,3 +104,14 @@ class ModelDescription:
                 q = dataclasses.replace(q, **self.parameter_overrides[name])
             out.append(q)
         return out
+
+    def tables(self) -> list[Table]:
+        """The table parameters of the elements and blocks (any knot count, set at run time), in order,
+        with :attr:`parameter_overrides` applied to their ``defaults`` / ``source``."""
+        seen: dict[str, Table] = {}
+        for e in (*self.elements, *self.blocks):
+            for q in e.parameters():
+                if isinstance(q, Table):
+                    seen.setdefault(q.name, q)
+        return [dataclasses.replace(t, **self.parameter_overrides[t.name]) if t.name in self.parameter_overrides else t
+                for t in seen.values()]

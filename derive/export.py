@@ -18,7 +18,7 @@ import sympy as sp
 from .assemble import DerivedModel, assemble
 from .casadi_printer import CasadiPrinter, identifier
 
-FORMAT = 2
+FORMAT = 3
 HEADER = "# generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)"
 GENERATED_DIR = Path(__file__).resolve().parent.parent / "generated"
 
@@ -81,27 +81,59 @@ def registry_entry(model: DerivedModel) -> dict:
             "traits": list(d.traits), "integrator": d.integrator}
 
 
+def _table_record(t) -> dict:
+    t.check()
+    return t.record()
+
+
+def _table_doc(model: DerivedModel) -> list[str]:
+    if not model.tables:
+        return []
+    rows = "".join(f"    {t.name:<8s} {t.x[0]} [{t.x[1]}] -> {t.y[0]} [{t.y[1]}]: {t.y[2]} "
+                   f"({t.size} knots by default, {t.extrapolation} beyond the last)\n" for t in model.tables)
+    return ["Tables (any knot count N >= 2: its x column, then its y column, in p after the scalars):", rows]
+
+
 def _doc_rows(quantities) -> str:
     return "".join(f"    {i:<3d} {q.name:<16s} [{q.unit}]  {q.description}\n" for i, q in enumerate(quantities))
 
 
 def _function_body(name: str, model: DerivedModel, exprs: list[tuple[str, object]], inputs: list[str]) -> str:
-    """Source of a builder function returning a named ca.Function of ``inputs``."""
-    printer = CasadiPrinter()
+    """Source of a builder function returning a named ca.Function of ``inputs``.
+
+    The parameter vector holds the scalars, then per table its two knot columns, each of the
+    run-time length ``_n[<table>]`` (the builder's ``tables`` argument, :func:`table_sizes`).
+    """
+    functions = {}
+    for t in model.tables:
+        functions[f"table_{t.name}"] = f"_table_{t.name}"
+        functions[f"table_{t.name}_integral"] = f"_table_{t.name}_integral"
+    printer = CasadiPrinter(functions=functions)
     flat, shapes = [], []
     for _, e in exprs:
         m = e if isinstance(e, sp.MatrixBase) else sp.Matrix([e])
         shapes.append(m.shape)
         flat.extend(m)
     repl, reduced = sp.cse(flat, symbols=sp.numbered_symbols("_w"), optimizations=None, order="canonical")
-    lines = []
-    sizes = {"t": 1, "x": len(model.states), "u": len(model.inputs), "p": len(model.parameters)}
+    lines = ["    _n = table_sizes(tables)"] if model.tables else ["    table_sizes(tables)"]
+    np_ = str(len(model.parameters)) + "".join(f" + 2 * _n[{t.name!r}]" for t in model.tables)
+    sizes = {"t": "1", "x": str(len(model.states)), "u": str(len(model.inputs)), "p": np_}
     for v in inputs:
         lines.append(f"    _{v} = ca.SX.sym({v!r}, {sizes[v]})")
     groups = {"x": model.states, "u": model.inputs, "p": model.parameters}
     for v in inputs:
         for i, q in enumerate(groups.get(v, ())):
             lines.append(f"    {identifier(q.name)} = _{v}[{i}]")
+    if "p" in inputs and model.tables:
+        lines.append(f"    _o = {len(model.parameters)}")
+        for t in model.tables:
+            for col in (t.x, t.y):
+                lines.append(f"    {identifier(col[0])} = _p[_o:_o + _n[{t.name!r}]]")
+                lines.append(f"    _o += _n[{t.name!r}]")
+            tail = t.extrapolation == "linear"
+            lines.append(f"    _table_{t.name} = _table({identifier(t.x[0])}, {identifier(t.y[0])}, {tail!r})")
+            lines.append(f"    _table_{t.name}_integral = _table({identifier(t.x[0])}, {identifier(t.y[0])}, {tail!r}, "
+                         "integral=True)")
     if "t" in inputs:
         lines.append("    t = _t[0]")
     for s, e in repl:
@@ -124,6 +156,49 @@ def _function_body(name: str, model: DerivedModel, exprs: list[tuple[str, object
     lines.append(f"    return ca.Function(\n        {name!r},\n        [{ins}],\n        [{', '.join(out_src)}],"
                  f"\n        {inputs!r},\n        {[o for o, _ in exprs]!r},\n    )")
     return "\n".join(lines) + "\n"
+
+
+#: the table helpers of a generated module: sizes, and the ramp-sum interpolant (derive.symbols.ramp_sum)
+TABLE_HELPERS = '''
+
+def table_sizes(tables=None):
+    """Knot count per table: ``TABLE_SIZES`` with ``tables`` ({name: N}, N >= 2) applied."""
+    sizes = dict(TABLE_SIZES)
+    for name, n in (tables or {}).items():
+        if name not in sizes:
+            raise ValueError(f"model {NAME!r} has no table {name!r}; tables: {sorted(sizes)}")
+        if isinstance(n, bool) or int(n) != n or n < 2:
+            raise ValueError(f"table {name!r} needs a whole number >= 2 of knots, got {n!r}")
+        sizes[name] = int(n)
+    return sizes
+'''
+
+#: the ramp-sum interpolant, emitted only into modules with tables
+TABLE_INTERPOLANT = '''
+
+def _table(xs, ys, linear_tail, integral=False):
+    """Piecewise-linear interpolant of the knots (xs, ys) as a ramp sum, or its integral from 0.
+
+    y(s) = y0 + sum_k (m_k - m_(k-1)) max(s - x_k, 0), m_k the segment slopes, m_(-1) = 0 and
+    m_(N-1) = 0 (held beyond the last knot) or m_(N-2) (``linear_tail``): exact, with exact
+    derivatives in s and in every knot.
+    """
+    n = xs.shape[0]
+    slopes = [(ys[k + 1] - ys[k]) / (xs[k + 1] - xs[k]) for k in range(n - 1)]
+    slopes.append(slopes[-1] if linear_tail else 0.0)
+
+    def value(s):
+        out = ys[0] * s if integral else ys[0]
+        prev = 0.0
+        for k in range(n):
+            r = ca.fmax(s - xs[k], 0.0)
+            step = (r * r - ca.fmax(-xs[k], 0.0) ** 2) / 2 if integral else r
+            out = out + (slopes[k] - prev) * step
+            prev = slopes[k]
+        return out
+
+    return value
+'''
 
 
 #: largest LaTeX of A and B [characters] recorded in a module's LATEX summary
@@ -201,8 +276,9 @@ def render_module(model: DerivedModel, source_hash: str) -> str:
         _doc_rows(model.states),
         f"Inputs u ({len(model.inputs)}):",
         _doc_rows(model.inputs),
-        f"Parameters p ({len(model.parameters)}):",
+        f"Parameters p ({len(model.parameters)} scalars" + (", then the table knots" if model.tables else "") + "):",
         _doc_rows(model.parameters),
+        *_table_doc(model),
         "Outputs of build_dynamics() besides ``xdot``:",
         _doc_rows(outputs),
         f"Linear (xdot = A x + B u exactly): {model.linear}.",
@@ -222,19 +298,23 @@ def render_module(model: DerivedModel, source_hash: str) -> str:
         "OUTPUTS = (\n" + _table(outputs) + ")",
         "#: name -> (default [SI], validation rule, source, table name or None), from the description",
         "PARAMETER_INFO = {\n" + _parameter_info(model.parameters) + "}",
+        "#: table name -> columns (name, unit, description, rule), default knots, source, extrapolation",
+        "TABLES = {\n" + "".join(f"    {t.name!r}: {_table_record(t)!r},\n" for t in model.tables) + "}",
+        "#: default knot count per table",
+        f"TABLE_SIZES = {dict((t.name, t.size) for t in model.tables)!r}",
         f"ALIASES = {tuple(d.aliases) or (d.name,)!r}",
         f"KIND = {d.kind!r}",
         f"TRAITS = {tuple(d.traits)!r}",
         f"EXTRA = {dict(sorted(d.extra.items()))!r}",
         "#: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)",
         "LATEX = {\n" + "".join(f"    {k!r}: {v!r},\n" for k, v in latex_summary(model).items()) + "}",
+        TABLE_HELPERS + (TABLE_INTERPOLANT if model.tables else ""),
         "",
-        "",
-        "def build_dynamics():",
-        '    """Named CasADi Function ``f(t, x, u, p) -> (xdot, <outputs>)``."""',
+        "def build_dynamics(tables=None):",
+        '    """Named CasADi Function ``f(t, x, u, p) -> (xdot, <outputs>)``; ``tables``: knots per table."""',
         _function_body(d.name, model, dyn, ["t", "x", "u", "p"]),
         "",
-        "def build_jacobians():",
+        "def build_jacobians(tables=None):",
     ]
     if model.A is not None:
         parts += [
@@ -244,7 +324,7 @@ def render_module(model: DerivedModel, source_hash: str) -> str:
     else:
         parts += [
             '    """Named CasADi Function ``(x, u, p) -> (A, B)``: xdot differentiated by CasADi AD (exact)."""',
-            "    f = build_dynamics()",
+            "    f = build_dynamics(tables)",
             "    _x, _u, _p = ca.SX.sym('x', f.size1_in(1)), ca.SX.sym('u', f.size1_in(2)), ca.SX.sym('p', f.size1_in(3))",
             "    xdot = f(0, _x, _u, _p)[0]",
             f"    return ca.Function({d.name + '_jacobians'!r}, [_x, _u, _p], [ca.jacobian(xdot, _x), ca.jacobian(xdot, _u)],",
@@ -255,7 +335,7 @@ def render_module(model: DerivedModel, source_hash: str) -> str:
         mck = [("M", model.M), ("C", model.C), ("K", model.K), ("F", model.F)]
         parts += [
             "",
-            "def build_mck():",
+            "def build_mck(tables=None):",
             '    """Named CasADi Function ``(x, u, p) -> (M, C, K, F)``: M q\'\' + C q\' + K q = F."""',
             _function_body(d.name + "_mck", model, mck, ["x", "u", "p"]),
         ]

@@ -14,14 +14,26 @@ tyre (one-sided)       δ = y − z2;  Ft = max(k2·δ + c2·δ', 0) for δ > 0,
 body loads             −m·g on every body, +λ·m1·g (wing lift) on the body
 =====================  =========================================================================
 
-``Ap(s)`` is the metering-pin cross-section at stroke ``s``: a table of areas ``pin_a0 … pin_a{N−1}``
-at strokes ``pin_s0 < … < pin_s{N−1}`` (all model parameters), interpolated piecewise-linearly
-and held constant outside the table.  It is written symbolically as a sum of ramps,
+``Ap(s)`` is the metering-pin cross-section at stroke ``s``: the table ``pin`` of knots
+(``pin_s``, ``pin_a``), of any length N ≥ 2 chosen at run time, interpolated piecewise-linearly and
+held constant outside (:class:`~derive.symbols.Table`, written in SymPy as the undefined function
+``table_pin(s)``).  It is linear in the knot areas, so a drop-test NLP over the areas has exact,
+cheap derivatives.  A pin of zero area everywhere is the constant orifice.
 
-    Ap(s) = a0 + Σ_k (m_k − m_{k−1})·max(s − s_k, 0),   m_k = (a_{k+1} − a_k)/(s_{k+1} − s_k),
+Recoil (rebound) orifice: while the strut extends (s' < 0) a check valve closes the compression
+orifice and the oil passes the recoil orifice Ar with discharge coefficient Cdr instead.  The
+switch is blended over |s'| < vε by w = (1 + tanh(s'/vε))/2 (w → 1 compressing, → 0 extending)::
 
-(m_{−1} = 0, m_{N−1} = 0), which is exactly linear in the knot areas, so a drop-test NLP over the
-areas has exact, cheap derivatives.  A pin of zero area everywhere is the constant orifice.
+    Fh = ρ·Ah³·s'·|s'|/2 · [Gc + r·(1 − w)·(Gr − Gc)],   Gc = 1/(Cd·Ao(s))²,  Gr = 1/(Cdr·Ar)²
+
+with the switch ``recoil`` = r ∈ {0, 1}.  Off (r = 0, the default) the compression area Ao(s),
+pin included, acts in both directions, exactly as without the recoil terms.  The blend keeps the
+force and its derivatives smooth (Fh ∝ s'|s'| vanishes at s' = 0 whatever w is).
+
+The tyre's static load–deflection curve is the polynomial k·δ + kq·δ² + kc·δ³ (``tyre_table`` =
+0, the default; kq = kc = 0 is the linear tyre) or the table ``tyre`` of knots (``tyre_d``,
+``tyre_f``) continued along its last segment (``tyre_table`` = 1), plus damping c·δ'; the force is
+clipped at 0 and vanishes off the ground (lift-off).
 
 :class:`EnergyMeter` is a signal block whose states integrate dissipated powers (orifice,
 friction, tyre damping, stop damping) so the energy balance of a drop test is computed by the
@@ -37,47 +49,7 @@ import sympy as sp
 
 from .elements import Element
 from .kinematics import Kinematics, Point
-from .symbols import Quantity, param, sym, table
-
-#: number of metering-pin table knots in the generated nonlinear model (≥ 8, issue 4)
-PIN_KNOTS = 10
-
-
-def ramp(x: sp.Expr) -> sp.Expr:
-    """max(x, 0): the unit ramp used to build piecewise-linear tables symbolically."""
-    return sp.Max(x, 0)
-
-
-def table_interpolation(s: sp.Expr, strokes, values) -> sp.Expr:
-    """Piecewise-linear interpolation of ``values`` over ``strokes`` at ``s``, constant outside.
-
-    Parameters
-    ----------
-    s : sympy.Expr
-        Abscissa (the stroke) [m].
-    strokes : sequence of sympy.Expr, length N ≥ 2
-        Knot abscissae, increasing (checked at runtime by the parameter set).
-    values : sequence of sympy.Expr, length N
-        Knot values.
-
-    Returns
-    -------
-    sympy.Expr
-        ``values[0] + Σ_k (m_k − m_{k−1})·max(s − strokes[k], 0)`` with the segment slopes m_k,
-        m_{−1} = m_{N−1} = 0; equal to ``values[k]`` at ``strokes[k]``.
-    """
-    n = len(strokes)
-    if n < 2 or len(values) != n:
-        raise ValueError(f"a table needs N >= 2 strokes and N values, got {n} strokes, {len(values)} values")
-    slopes = [(values[k + 1] - values[k]) / (strokes[k + 1] - strokes[k]) for k in range(n - 1)]
-    expr = values[0]
-    prev = sp.Integer(0)
-    for k in range(n):
-        m = slopes[k] if k < n - 1 else sp.Integer(0)
-        expr += (m - prev) * ramp(s - strokes[k])
-        prev = m
-    return expr
-
+from .symbols import Quantity, Table, param, sym
 
 # -- parameters -----------------------------------------------------------------------------
 P0 = param("P0", "Pa", "gas pressure at full extension", 2.5e6, "assumed: typical oleo charge pressure")
@@ -100,22 +72,16 @@ lam = param("lam", "1", "wing lift ratio lambda (lift = lam * m1 * g)", 1.0,
             "assumed: lift = weight, the certification drop-test condition", ">= 0")
 
 
-def pin_parameters(n: int = PIN_KNOTS) -> tuple[list[Quantity], list[Quantity]]:
-    """The metering-pin table parameters: knot strokes ``pin_s<k>`` [m] and areas ``pin_a<k>`` [m²].
+recoil = param("recoil", "1", "recoil orifice switch: 1 = the recoil orifice Ar acts while the strut extends",
+               0.0, "assumed: off, the compression orifice acts both ways", "0 or 1")
+Ar = param("Ar", "m^2", "recoil (rebound) orifice area", 2.0e-4, "assumed: half the compression orifice Ao")
+Cdr = param("Cdr", "1", "recoil orifice discharge coefficient", 0.6, "assumed: sharp-edged orifice, as Cd")
 
-    Parameters
-    ----------
-    n : int
-        Number of knots.
-
-    Returns
-    -------
-    (list of Quantity, list of Quantity)
-    """
-    return (table("pin_s", "m", "metering-pin table stroke", [round(0.40 * k / (n - 1), 12) for k in range(n)],
-                  "assumed: uniform knots over [0, s_max]", "finite"),
-            table("pin_a", "m^2", "metering-pin cross-section area", [0.0] * n,
-                  "assumed: no pin (constant orifice)", ">= 0"))
+#: default metering-pin table: 10 knots uniform over [0, s_max], no pin (the constant orifice)
+PIN = Table("pin", ("pin_s", "m", "metering-pin table stroke", "finite"),
+            ("pin_a", "m^2", "metering-pin cross-section area", ">= 0"),
+            tuple((round(0.40 * k / 9, 12), 0.0) for k in range(10)),
+            "assumed: no pin (constant orifice) at 10 knots uniform over [0, s_max]", "constant")
 
 
 # -- elements -------------------------------------------------------------------------------
@@ -150,14 +116,18 @@ class AirSpring(Element):
 
 @dataclass(frozen=True)
 class OrificeDamper(Element):
-    """Orifice damping with a metering pin: Fh = ρ·Ah³·s'·|s'| / (2·Cd²·(Ao − Ap(s))²).
+    """Orifice damping with a metering pin and a recoil orifice (module docstring):
+    Fh = ρ·Ah³·s'·|s'|/2 · [Gc + r·(1 − w)·(Gr − Gc)], Gc = 1/(Cd·(Ao − Ap(s)))², Gr = 1/(Cdr·Ar)².
 
     Parameters
     ----------
     rho, Ah, Cd, Ao : Quantity
         Oil density [kg/m³], hydraulic area [m²], discharge coefficient [-], orifice area [m²].
-    knots : int
-        Metering-pin table size; 0 for a constant orifice without pin parameters.
+    pin : Table or None
+        Metering-pin table (stroke [m], pin area [m²]); None for a constant orifice.
+    recoil, Ar, Cdr, v_eps : Quantity
+        Recoil switch (0 or 1), recoil orifice area [m²] and discharge coefficient [-], the
+        blending velocity [m/s] (shared with the friction smoothing).
     """
 
     LINEAR_FORCE = False
@@ -166,23 +136,41 @@ class OrificeDamper(Element):
     Ah: Quantity = Ah
     Cd: Quantity = Cd
     Ao: Quantity = Ao
-    knots: int = PIN_KNOTS
+    pin: Table | None = PIN
+    recoil: Quantity = recoil
+    Ar: Quantity = Ar
+    Cdr: Quantity = Cdr
+    v_eps: Quantity = v_eps
 
     def area_of(self, s: sp.Expr) -> sp.Expr:
         """Net orifice area Ao(s) = Ao − Ap(s) [m²] at stroke ``s``."""
-        if not self.knots:
-            return self.Ao.symbol
-        ss, aa = pin_parameters(self.knots)
-        return self.Ao.symbol - table_interpolation(s, [q.symbol for q in ss], [q.symbol for q in aa])
+        return self.Ao.symbol - (self.pin.lookup(s) if self.pin is not None else 0)
+
+    def _parts(self, kin):
+        """(K·s'|s'|, Gc, r·(1 − w)·Gr, r·(1 − w)): the factors of the compression and recoil terms."""
+        v = self.compression_rate(kin)
+        gc = 1 / (self.Cd.symbol ** 2 * self.area_of(self.compression(kin)) ** 2)
+        gr = 1 / (self.Cdr.symbol ** 2 * self.Ar.symbol ** 2)
+        extend = self.recoil.symbol * (1 - sp.tanh(v / self.v_eps.symbol)) / 2
+        return self.rho.symbol * self.Ah.symbol ** 3 * v * sp.Abs(v) / 2, gc, extend * gr, extend
 
     def force(self, kin):
-        v = self.compression_rate(kin)
-        area = self.area_of(self.compression(kin))
-        return self.rho.symbol * self.Ah.symbol ** 3 * v * sp.Abs(v) / (2 * self.Cd.symbol ** 2 * area ** 2)
+        k, gc, gr, extend = self._parts(kin)
+        return k * (gc + gr - extend * gc)
+
+    def compression_power(self, kin) -> sp.Expr:
+        """Power dissipated through the compression orifice and pin [W]: K s'|s'| s' (1 − r(1 − w)) Gc."""
+        k, gc, _, extend = self._parts(kin)
+        return k * (gc - extend * gc) * self.compression_rate(kin)
+
+    def recoil_power(self, kin) -> sp.Expr:
+        """Power dissipated through the recoil orifice [W]: K s'|s'| s' r(1 − w) Gr (0 with recoil off)."""
+        k, _, gr, _ = self._parts(kin)
+        return k * gr * self.compression_rate(kin)
 
     def parameters(self):
-        ss, aa = pin_parameters(self.knots) if self.knots else ([], [])
-        return [self.rho, self.Ah, self.Cd, self.Ao, *ss, *aa]
+        return [self.rho, self.Ah, self.Cd, self.Ao, *((self.pin,) if self.pin is not None else ()),
+                self.recoil, self.Ar, self.Cdr, self.v_eps]
 
     def outputs(self, kin):
         out = super().outputs(kin)
@@ -251,37 +239,80 @@ class EndStops(Element):
         return [self.kstop, self.cstop, self.s_max]
 
 
+#: default tyre table: the linear tyre k2 = 1e6 N/m as two knots, continued along its segment
+TYRE_TABLE = Table("tyre", ("tyre_d", "m", "tyre curve table deflection", ">= 0"),
+                   ("tyre_f", "N", "tyre curve table static load", ">= 0"), ((0.0, 0.0), (0.1, 1.0e5)),
+                   "assumed: the linear tyre k2 = 1e6 N/m as a 2-knot table", "linear")
+
+
 @dataclass(frozen=True)
 class OneSidedTyre(Element):
-    """Tyre that can lose contact: Ft = max(k·δ + c·δ', 0) for δ = y − z2 > 0, else 0.
+    """Tyre that can lose contact: Ft = max(Fc(δ) + c·δ', 0) for δ = y − z2 > 0, else 0.
+
+    The static load–deflection curve is Fc(δ) = (1 − T)·(k δ + kq δ² + kc δ³) + T·F_table(δ)
+    with the switch T (``tyre_table``, 0 or 1); without ``kq``, ``kc``, ``table`` it is k δ.
 
     Parameters
     ----------
     k, c : Quantity
         Tyre stiffness [N/m] and damping [N·s/m].
+    kq, kc : Quantity, optional
+        Quadratic [N/m²] and cubic [N/m³] curve coefficients.
+    table_on : Quantity, optional
+        The switch T (0 or 1).
+    table : Table, optional
+        Tabulated curve (deflection [m], static load [N]), starting at (0, 0).
     """
 
     LINEAR_FORCE = False
 
     k: Quantity = None
     c: Quantity = None
+    kq: Quantity | None = None
+    kc: Quantity | None = None
+    table_on: Quantity | None = None
+    table: Table | None = None
+
+    def _static(self, d: sp.Expr, integral: bool) -> sp.Expr:
+        k = self.k.symbol
+        poly = k * d ** 2 / 2 if integral else k * d
+        if self.kq is not None:
+            poly += self.kq.symbol * (d ** 3 / 3 if integral else d ** 2)
+        if self.kc is not None:
+            poly += self.kc.symbol * (d ** 4 / 4 if integral else d ** 3)
+        if self.table is None:
+            return poly
+        t = self.table_on.symbol
+        return (1 - t) * poly + t * (self.table.integral(d) if integral else self.table.lookup(d))
+
+    def static_force(self, kin) -> sp.Expr:
+        """The static curve Fc(δ) [N] at the tyre deflection (while in contact)."""
+        return self._static(self.compression(kin), False)
+
+    def stored_energy(self, kin) -> sp.Expr:
+        """Energy stored by the static curve, ∫₀^δ Fc dδ while in contact, else 0 [J]."""
+        d = self.compression(kin)
+        return sp.Piecewise((self._static(d, True), d > 0), (0, True))
 
     def force(self, kin):
         d, dd = self.compression(kin), self.compression_rate(kin)
-        return sp.Piecewise((sp.Max(self.k.symbol * d + self.c.symbol * dd, 0), d > 0), (0, True))
+        return sp.Piecewise((sp.Max(self.static_force(kin) + self.c.symbol * dd, 0), d > 0), (0, True))
 
     def damping_power(self, kin) -> sp.Expr:
-        """Power dissipated in the tyre [W]: Ft·δ' − d/dt(½·k·δ²) while in contact."""
+        """Power dissipated in the tyre [W]: Ft·δ' − Fc(δ)·δ' while in contact."""
         d, dd = self.compression(kin), self.compression_rate(kin)
-        return sp.Piecewise((self.force(kin) * dd - self.k.symbol * d * dd, d > 0), (0, True))
+        return sp.Piecewise((self.force(kin) * dd - self.static_force(kin) * dd, d > 0), (0, True))
 
     def parameters(self):
-        return [self.k, self.c]
+        extra = [q for q in (self.kq, self.kc, self.table_on, self.table) if q is not None]
+        return [self.k, self.c, *extra]
 
     def outputs(self, kin):
         out = super().outputs(kin)
         out[f"{self.name}_deflection"] = (Quantity(f"{self.name}_deflection", "m", "tyre deflection y - z2"),
                                           self.compression(kin))
+        out[f"{self.name}_energy"] = (Quantity(f"{self.name}_energy", "J", "energy stored by the tyre curve"),
+                                      self.stored_energy(kin))
         return out
 
 

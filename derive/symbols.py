@@ -150,3 +150,129 @@ def table(name: str, unit: str, description: str, defaults, source: str, rule: s
         raise ValueError(f"table {name!r} needs at least 2 entries, got {len(values)}")
     return [Parameter(f"{name}{k}", unit, f"{description} [{k}]", v, source, rule, name)
             for k, v in enumerate(values)]
+
+
+#: how a table is continued beyond its last knot: held at the last value, or along the last segment
+EXTRAPOLATIONS = ("constant", "linear")
+
+
+@dataclass(frozen=True)
+class Table:
+    """A 1-D table parameter of any length: knots (x_k, y_k), k = 0 … N−1, N ≥ 2, x strictly increasing.
+
+    The knot count is not compiled in: the generated code takes the table as two columns of the
+    parameter vector whose length is chosen at run time (``build_dynamics(tables={"pin": N})``),
+    and interpolates it piecewise-linearly by the ramp sum of :func:`ramp_sum` — exact, with
+    exact derivatives with respect to the argument and every knot.  In SymPy the interpolant is
+    the undefined function ``table_<name>(arg)`` (:meth:`lookup`), and its integral from 0 the
+    function ``table_<name>_integral(arg)`` (:meth:`integral`); :meth:`expand` writes either as
+    the ramp sum over N named knot symbols ``<x><k>``, ``<y><k>``, for exact symbolic checks.
+
+    Parameters
+    ----------
+    name : str
+        Table name (``"pin"``); the runtime's parameter set holds the columns ``x`` and ``y`` as
+        tuples of equal length.
+    x, y : (str, str, str, str)
+        Column ``(name, unit, description, rule)``, e.g. ``("pin_s", "m", "metering-pin table
+        stroke", "finite")``.
+    defaults : tuple of (float, float)
+        Default knots ``(x_k, y_k)`` [SI], N ≥ 2.
+    source : str
+        ``"<class>: <reason>"`` as for :class:`Parameter`.
+    extrapolation : {"constant", "linear"}
+        Beyond the last knot: the last value (a metering pin) or the last segment continued (a
+        tyre curve).  Below the first knot the value is held at y_0.
+    """
+
+    name: str
+    x: tuple
+    y: tuple
+    defaults: tuple
+    source: str
+    extrapolation: str = "constant"
+
+    def check(self) -> None:
+        """Raise ValueError if the defaults, source, rules or extrapolation are malformed."""
+        if len(self.defaults) < 2:
+            raise ValueError(f"table {self.name!r} needs at least 2 default knots, got {len(self.defaults)}")
+        xs = [float(k[0]) for k in self.defaults]
+        if any(b <= a for a, b in zip(xs, xs[1:])):
+            raise ValueError(f"table {self.name!r}: default x must be strictly increasing, got {xs}")
+        if self.extrapolation not in EXTRAPOLATIONS:
+            raise ValueError(f"table {self.name!r}: extrapolation must be one of {EXTRAPOLATIONS}, "
+                             f"got {self.extrapolation!r}")
+        Parameter(self.x[0], self.x[1], self.x[2], 0.0, self.source, self.x[3]).check()
+        Parameter(self.y[0], self.y[1], self.y[2], 0.0, self.source, self.y[3]).check()
+
+    @property
+    def size(self) -> int:
+        """Default knot count N."""
+        return len(self.defaults)
+
+    def lookup(self, arg: sp.Expr) -> sp.Expr:
+        """The interpolant at ``arg``: the undefined function ``table_<name>(arg)``."""
+        return sp.Function(f"table_{self.name}", real=True)(arg)
+
+    def integral(self, arg: sp.Expr) -> sp.Expr:
+        """∫₀^arg of the interpolant: the undefined function ``table_<name>_integral(arg)``."""
+        return sp.Function(f"table_{self.name}_integral", real=True)(arg)
+
+    def knot_symbols(self, n: int | None = None) -> tuple[list[sp.Symbol], list[sp.Symbol]]:
+        """Symbols ``<x>0 … <x>{n−1}`` and ``<y>0 … <y>{n−1}`` of an n-knot table (default N)."""
+        n = self.size if n is None else n
+        return [sym(f"{self.x[0]}{k}") for k in range(n)], [sym(f"{self.y[0]}{k}") for k in range(n)]
+
+    def expand(self, expr: sp.Expr, n: int | None = None) -> sp.Expr:
+        """``expr`` with this table's lookups and integrals written as ramp sums over n knots."""
+        xs, ys = self.knot_symbols(n)
+        linear = self.extrapolation == "linear"
+        value, integral = sp.Function(f"table_{self.name}", real=True), \
+            sp.Function(f"table_{self.name}_integral", real=True)
+        expr = expr.replace(value, lambda a: ramp_sum(a, xs, ys, linear))
+        return expr.replace(integral, lambda a: ramp_sum(a, xs, ys, linear, integral=True))
+
+    def record(self) -> dict:
+        """What the exporter writes: columns, default knots, source, extrapolation."""
+        return {"x": list(self.x), "y": list(self.y), "defaults": [[float(a), float(b)] for a, b in self.defaults],
+                "source": self.source, "extrapolation": self.extrapolation}
+
+
+def ramp_sum(s: sp.Expr, xs, ys, linear_tail: bool = False, integral: bool = False) -> sp.Expr:
+    """Piecewise-linear interpolation of knots (xs, ys) at ``s`` as a sum of ramps, or its integral from 0.
+
+    ``y(s) = y_0 + Σ_k (m_k − m_{k−1})·max(s − x_k, 0)`` with the segment slopes
+    m_k = (y_{k+1} − y_k)/(x_{k+1} − x_k), m_{−1} = 0 and m_{N−1} = 0 (held beyond the last knot)
+    or m_{N−2} (the last segment continued).  It equals y_k at x_k, y_0 below x_0, and is
+    exactly linear in the knot values.  With ``integral`` the result is ∫₀ˢ y(σ) dσ =
+    y_0·s + Σ_k (m_k − m_{k−1})·(max(s − x_k, 0)² − max(−x_k, 0)²)/2.
+
+    Parameters
+    ----------
+    s : sympy.Expr
+        Argument.
+    xs, ys : sequence of sympy.Expr, length N ≥ 2
+        Knot abscissae (strictly increasing: the runtime checks it) and values.
+    linear_tail : bool
+        Continue the last segment beyond the last knot (else hold the last value).
+    integral : bool
+        Return the integral from 0 instead of the value.
+
+    Returns
+    -------
+    sympy.Expr
+    """
+    n = len(xs)
+    if n < 2 or len(ys) != n:
+        raise ValueError(f"a table needs N >= 2 abscissae and N values, got {n} abscissae, {len(ys)} values")
+    slopes = [(ys[k + 1] - ys[k]) / (xs[k + 1] - xs[k]) for k in range(n - 1)]
+    slopes.append(slopes[-1] if linear_tail else sp.Integer(0))
+    out = ys[0] * s if integral else ys[0]
+    prev = sp.Integer(0)
+    for k in range(n):
+        if integral:
+            out += (slopes[k] - prev) * (sp.Max(s - xs[k], 0) ** 2 - sp.Max(-xs[k], 0) ** 2) / 2
+        else:
+            out += (slopes[k] - prev) * sp.Max(s - xs[k], 0)
+        prev = slopes[k]
+    return out

@@ -21,6 +21,8 @@ DIMENSIONS: dict[str, dict[str, int]] = {
     "time": {"[time]": 1},
     "inertia": {"[mass]": 1, "[length]": 2},
     "stiffness": {"[mass]": 1, "[time]": -2},
+    "stiffness/length": {"[mass]": 1, "[length]": -1, "[time]": -2},
+    "stiffness/area": {"[mass]": 1, "[length]": -2, "[time]": -2},
     "damping": {"[mass]": 1, "[time]": -1},
     "force": {"[mass]": 1, "[length]": 1, "[time]": -2},
     "pressure": {"[mass]": 1, "[length]": -1, "[time]": -2},
@@ -80,6 +82,7 @@ def parse_unit(unit: str) -> tuple[float, dict[str, int]]:
 
 
 _SI = {"mass": "kg", "length": "m", "time": "s", "inertia": "kg*m^2", "stiffness": "N/m", "damping": "N*s/m",
+       "stiffness/length": "N/m^2", "stiffness/area": "N/m^3",
        "force": "N", "pressure": "Pa", "area": "m^2", "volume": "m^3", "density": "kg/m^3", "velocity": "m/s",
        "dimensionless": "1"}
 

@@ -1,7 +1,7 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch
-# derivation-sha256: 750066e714a960ccea9800b072325a0fe8dbeda2d040cb5413b7999c76a03bb9
-# tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
+# derivation-sha256: 77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7
+# tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels).
 
 Derived by the free-body assembler in ``derive/`` from the description
@@ -24,7 +24,7 @@ Inputs u (4):
     2   y_main           [m]  runway elevation under the tyre
     3   y_main_dot       [m/s]  runway elevation rate under the tyre
 
-Parameters p (15):
+Parameters p (15 scalars):
     0   m1               [kg]  sprung mass (aircraft body)
     1   I_pitch          [kg*m^2]  body pitch inertia about the CG
     2   m2_nose          [kg]  unsprung mass of gear nose
@@ -66,7 +66,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch'
 TITLE = 'Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels)'
-DERIVATION_SHA256 = '750066e714a960ccea9800b072325a0fe8dbeda2d040cb5413b7999c76a03bb9'
+DERIVATION_SHA256 = '77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')
@@ -139,6 +139,11 @@ PARAMETER_INFO = {
     'xg_nose': (9.72, 'finite', 'assumed: Fokker 50 class, wheelbase 9.70 m rounded', None),
     'xg_main': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles', None),
 }
+#: table name -> columns (name, unit, description, rule), default knots, source, extrapolation
+TABLES = {
+}
+#: default knot count per table
+TABLE_SIZES = {}
 ALIASES = ('pitch',)
 KIND = 'aircraft'
 TRAITS = ('aircraft',)
@@ -161,8 +166,21 @@ LATEX = {
 }
 
 
-def build_dynamics():
-    """Named CasADi Function ``f(t, x, u, p) -> (xdot, <outputs>)``."""
+def table_sizes(tables=None):
+    """Knot count per table: ``TABLE_SIZES`` with ``tables`` ({name: N}, N >= 2) applied."""
+    sizes = dict(TABLE_SIZES)
+    for name, n in (tables or {}).items():
+        if name not in sizes:
+            raise ValueError(f"model {NAME!r} has no table {name!r}; tables: {sorted(sizes)}")
+        if isinstance(n, bool) or int(n) != n or n < 2:
+            raise ValueError(f"table {name!r} needs a whole number >= 2 of knots, got {n!r}")
+        sizes[name] = int(n)
+    return sizes
+
+
+def build_dynamics(tables=None):
+    """Named CasADi Function ``f(t, x, u, p) -> (xdot, <outputs>)``; ``tables``: knots per table."""
+    table_sizes(tables)
     _t = ca.SX.sym('t', 1)
     _x = ca.SX.sym('x', 8)
     _u = ca.SX.sym('u', 4)
@@ -284,8 +302,9 @@ def build_dynamics():
     )
 
 
-def build_jacobians():
+def build_jacobians(tables=None):
     """Named CasADi Function ``(x, u, p) -> (A, B)``: the symbolic Jacobians of xdot."""
+    table_sizes(tables)
     _x = ca.SX.sym('x', 8)
     _u = ca.SX.sym('u', 4)
     _p = ca.SX.sym('p', 15)
@@ -360,8 +379,9 @@ def build_jacobians():
     )
 
 
-def build_mck():
+def build_mck(tables=None):
     """Named CasADi Function ``(x, u, p) -> (M, C, K, F)``: M q'' + C q' + K q = F."""
+    table_sizes(tables)
     _x = ca.SX.sym('x', 8)
     _u = ca.SX.sym('u', 4)
     _p = ca.SX.sym('p', 15)

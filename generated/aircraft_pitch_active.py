@@ -1,7 +1,7 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch_active
-# derivation-sha256: 750066e714a960ccea9800b072325a0fe8dbeda2d040cb5413b7999c76a03bb9
-# tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
+# derivation-sha256: 77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7
+# tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels).
 
 Derived by the free-body assembler in ``derive/`` from the description
@@ -34,7 +34,7 @@ Inputs u (6):
     4   r_nose           [ym]  PID reference r for the measured signal
     5   r_main           [ym]  PID reference r for the measured signal
 
-Parameters p (45):
+Parameters p (45 scalars):
     0   m1               [kg]  sprung mass (aircraft body)
     1   I_pitch          [kg*m^2]  body pitch inertia about the CG
     2   m2_nose          [kg]  unsprung mass of gear nose
@@ -122,7 +122,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch_active'
 TITLE = 'Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels)'
-DERIVATION_SHA256 = '750066e714a960ccea9800b072325a0fe8dbeda2d040cb5413b7999c76a03bb9'
+DERIVATION_SHA256 = '77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')
@@ -281,6 +281,11 @@ PARAMETER_INFO = {
     'w_st_main': (0.0, 'finite', 'assumed: feedback selection of the description', None),
     'w_sv_main': (0.0, 'finite', 'assumed: feedback selection of the description', None),
 }
+#: table name -> columns (name, unit, description, rule), default knots, source, extrapolation
+TABLES = {
+}
+#: default knot count per table
+TABLE_SIZES = {}
 ALIASES = ('pitch_active',)
 KIND = 'aircraft'
 TRAITS = ('aircraft',)
@@ -303,8 +308,21 @@ LATEX = {
 }
 
 
-def build_dynamics():
-    """Named CasADi Function ``f(t, x, u, p) -> (xdot, <outputs>)``."""
+def table_sizes(tables=None):
+    """Knot count per table: ``TABLE_SIZES`` with ``tables`` ({name: N}, N >= 2) applied."""
+    sizes = dict(TABLE_SIZES)
+    for name, n in (tables or {}).items():
+        if name not in sizes:
+            raise ValueError(f"model {NAME!r} has no table {name!r}; tables: {sorted(sizes)}")
+        if isinstance(n, bool) or int(n) != n or n < 2:
+            raise ValueError(f"table {name!r} needs a whole number >= 2 of knots, got {n!r}")
+        sizes[name] = int(n)
+    return sizes
+
+
+def build_dynamics(tables=None):
+    """Named CasADi Function ``f(t, x, u, p) -> (xdot, <outputs>)``; ``tables``: knots per table."""
+    table_sizes(tables)
     _t = ca.SX.sym('t', 1)
     _x = ca.SX.sym('x', 16)
     _u = ca.SX.sym('u', 6)
@@ -719,8 +737,9 @@ def build_dynamics():
     )
 
 
-def build_jacobians():
+def build_jacobians(tables=None):
     """Named CasADi Function ``(x, u, p) -> (A, B)``: the symbolic Jacobians of xdot."""
+    table_sizes(tables)
     _x = ca.SX.sym('x', 16)
     _u = ca.SX.sym('u', 6)
     _p = ca.SX.sym('p', 45)
@@ -1065,8 +1084,9 @@ def build_jacobians():
     )
 
 
-def build_mck():
+def build_mck(tables=None):
     """Named CasADi Function ``(x, u, p) -> (M, C, K, F)``: M q'' + C q' + K q = F."""
+    table_sizes(tables)
     _x = ca.SX.sym('x', 16)
     _u = ca.SX.sym('u', 6)
     _p = ca.SX.sym('p', 45)

@@ -1,7 +1,7 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_servo_pid
-# derivation-sha256: 750066e714a960ccea9800b072325a0fe8dbeda2d040cb5413b7999c76a03bb9
-# tools: sympy 1.14.0, casadi 3.8.2, exporter format 2
+# derivation-sha256: 77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7
+# tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Linear quarter aircraft with a servo-hydraulic series jack and PID control.
 
 Derived by the free-body assembler in ``derive/`` from the description
@@ -23,7 +23,7 @@ Inputs u (3):
     1   y_dot            [m/s]  runway elevation rate under the tyre
     2   r                [ym]  PID reference r for the measured signal
 
-Parameters p (24):
+Parameters p (24 scalars):
     0   m1               [kg]  sprung mass (aircraft body share)
     1   m2               [kg]  unsprung mass (wheel, axle, lower strut)
     2   k1               [N/m]  strut stiffness
@@ -72,7 +72,7 @@ import casadi as ca
 
 NAME = 'quarter_active_servo_pid'
 TITLE = 'Linear quarter aircraft with a servo-hydraulic series jack and PID control'
-DERIVATION_SHA256 = '750066e714a960ccea9800b072325a0fe8dbeda2d040cb5413b7999c76a03bb9'
+DERIVATION_SHA256 = '77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
@@ -160,6 +160,11 @@ PARAMETER_INFO = {
     'w_st': (0.0, 'finite', 'assumed: one measured signal at a time, body displacement by default', None),
     'w_sv': (0.0, 'finite', 'assumed: one measured signal at a time, body displacement by default', None),
 }
+#: table name -> columns (name, unit, description, rule), default knots, source, extrapolation
+TABLES = {
+}
+#: default knot count per table
+TABLE_SIZES = {}
 ALIASES = ('active_servo_pid', 'active')
 KIND = 'quarter'
 TRAITS = ('pid', 'servo')
@@ -180,8 +185,21 @@ LATEX = {
 }
 
 
-def build_dynamics():
-    """Named CasADi Function ``f(t, x, u, p) -> (xdot, <outputs>)``."""
+def table_sizes(tables=None):
+    """Knot count per table: ``TABLE_SIZES`` with ``tables`` ({name: N}, N >= 2) applied."""
+    sizes = dict(TABLE_SIZES)
+    for name, n in (tables or {}).items():
+        if name not in sizes:
+            raise ValueError(f"model {NAME!r} has no table {name!r}; tables: {sorted(sizes)}")
+        if isinstance(n, bool) or int(n) != n or n < 2:
+            raise ValueError(f"table {name!r} needs a whole number >= 2 of knots, got {n!r}")
+        sizes[name] = int(n)
+    return sizes
+
+
+def build_dynamics(tables=None):
+    """Named CasADi Function ``f(t, x, u, p) -> (xdot, <outputs>)``; ``tables``: knots per table."""
+    table_sizes(tables)
     _t = ca.SX.sym('t', 1)
     _x = ca.SX.sym('x', 8)
     _u = ca.SX.sym('u', 3)
@@ -341,8 +359,9 @@ def build_dynamics():
     )
 
 
-def build_jacobians():
+def build_jacobians(tables=None):
     """Named CasADi Function ``(x, u, p) -> (A, B)``: the symbolic Jacobians of xdot."""
+    table_sizes(tables)
     _x = ca.SX.sym('x', 8)
     _u = ca.SX.sym('u', 3)
     _p = ca.SX.sym('p', 24)
@@ -493,8 +512,9 @@ def build_jacobians():
     )
 
 
-def build_mck():
+def build_mck(tables=None):
     """Named CasADi Function ``(x, u, p) -> (M, C, K, F)``: M q'' + C q' + K q = F."""
+    table_sizes(tables)
     _x = ca.SX.sym('x', 8)
     _u = ca.SX.sym('u', 3)
     _p = ca.SX.sym('p', 24)

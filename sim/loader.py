@@ -20,7 +20,7 @@ from .errors import GeneratedCodeError
 
 REGENERATE = "run `landing-gear regenerate` (or `python -m derive`) to rebuild generated/"
 #: generated-module format this runtime reads (derive/export.py FORMAT)
-FORMAT = 2
+FORMAT = 3
 
 
 def generated_dir() -> Path:

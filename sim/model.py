@@ -180,10 +180,43 @@ class Model:
         self.alias = (entry.get("aliases") or [self.name])[0]
         self.module = load_module(self.name) if directory is None else load_module_from(self.name, directory)
         self.params_class = params_class_for(self.module)
+        #: knot count per table the functions are built for (the description's defaults; :meth:`fit`)
+        self.table_sizes = dict(getattr(self.module, "TABLE_SIZES", {}))
+        self._family = {tuple(sorted(self.table_sizes.items())): self}
+
+    def fit(self, params: ParameterGroup) -> "Model":
+        """This model built for the table sizes of ``params`` (``self`` when they match).
+
+        A table parameter (the metering pin) has any knot count; the generated functions take
+        it at build time.  Models of every size share the module and are cached per size, so
+        the same size gives the same object (and the same compiled integrators).
+
+        Parameters
+        ----------
+        params : ParameterGroup
+            A parameter set of this model.
+
+        Returns
+        -------
+        Model
+        """
+        sizes = params.table_sizes()
+        if sizes == self.table_sizes:
+            return self
+        key = tuple(sorted(sizes.items()))
+        if key not in self._family:
+            m = object.__new__(Model)
+            m.__dict__.update({k: self.__dict__[k] for k in ("directory", "name", "alias", "module", "params_class",
+                                                               "_family")})
+            m.table_sizes = dict(sizes)
+            self._family[key] = m
+        return self._family[key]
 
     def __repr__(self) -> str:
-        return f"Model({self.alias!r})" if self.directory is None else \
-            f"Model({self.alias!r}, directory={str(self.directory)!r})"
+        where = "" if self.directory is None else f", directory={str(self.directory)!r}"
+        tables = "" if self.table_sizes == dict(getattr(self.module, "TABLE_SIZES", {})) else \
+            f", tables={self.table_sizes!r}"
+        return f"Model({self.alias!r}{where}{tables})"
 
     # metadata ---------------------------------------------------------------------------
     @property
@@ -218,8 +251,12 @@ class Model:
 
     @property
     def parameter_names(self) -> tuple[str, ...]:
-        """Scalar parameter order of p (table entries one by one)."""
-        return tuple(s[0] for s in self.module.PARAMETERS)
+        """Scalar parameter order of p: the scalars, then per table its x and y entries ``<column><k>``."""
+        names = [s[0] for s in self.module.PARAMETERS]
+        for t, info in getattr(self.module, "TABLES", {}).items():
+            for col in (info["x"][0], info["y"][0]):
+                names += [f"{col}{k}" for k in range(self.table_sizes[t])]
+        return tuple(names)
 
     @property
     def output_names(self) -> tuple[str, ...]:
@@ -229,8 +266,11 @@ class Model:
     @property
     def units(self) -> dict[str, str]:
         """Unit of every state, input, parameter and output by name."""
-        return {n: u for table in (self.module.STATES, self.module.INPUTS, self.module.PARAMETERS,
-                                   self.module.OUTPUTS) for n, u, _ in table}
+        out = {n: u for table in (self.module.STATES, self.module.INPUTS, self.module.PARAMETERS,
+                                  self.module.OUTPUTS) for n, u, _ in table}
+        for t, info in getattr(self.module, "TABLES", {}).items():
+            out.update({info["x"][0]: info["x"][1], info["y"][0]: info["y"][1]})
+        return out
 
     @property
     def linear(self) -> bool:
@@ -246,12 +286,12 @@ class Model:
     @cached_property
     def dynamics(self) -> ca.Function:
         """CasADi Function ``f(t, x, u, p) -> (xdot, <outputs>)``."""
-        return self.module.build_dynamics()
+        return self.module.build_dynamics(self.table_sizes)
 
     @cached_property
     def jacobians(self) -> ca.Function:
         """CasADi Function ``(x, u, p) -> (A, B)`` from the symbolic derivation."""
-        return self.module.build_jacobians()
+        return self.module.build_jacobians(self.table_sizes)
 
     @cached_property
     def output_jacobians(self) -> ca.Function:
@@ -265,7 +305,7 @@ class Model:
     @cached_property
     def mck(self) -> ca.Function | None:
         """CasADi Function ``(x, u, p) -> (M, C, K, F)``, or None for a nonlinear mechanism."""
-        return self.module.build_mck() if hasattr(self.module, "build_mck") else None
+        return self.module.build_mck(self.table_sizes) if hasattr(self.module, "build_mck") else None
 
     # parameters -------------------------------------------------------------------------
     def params(self, params: ParameterGroup | None = None, **overrides) -> ParameterGroup:
@@ -293,7 +333,25 @@ class Model:
         return params.replace(**overrides) if overrides else params
 
     def parameter_vector(self, params: ParameterGroup) -> np.ndarray:
-        """Values of ``params`` in the model's scalar parameter order, shape (np,)."""
+        """Values of ``params`` in the model's scalar parameter order, shape (np,).
+
+        Parameters
+        ----------
+        params : ParameterGroup
+
+        Returns
+        -------
+        numpy.ndarray
+
+        Raises
+        ------
+        ParameterError
+            The tables of ``params`` have other knot counts than this model is built for (use
+            ``model.fit(params)``).
+        """
+        if params.table_sizes() != self.table_sizes:
+            raise ParameterError(f"the parameter set's tables have {params.table_sizes()} knots, the model "
+                                 f"{self!r} is built for {self.table_sizes}; use model.fit(params)")
         return np.asarray(params.vector(self.parameter_names), dtype=float)
 
     def rests_at_zero(self, params: ParameterGroup | None = None) -> bool:

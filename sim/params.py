@@ -10,8 +10,10 @@ keeps c2 = 3711.6 N·s/m).  The source of a default is one of three classes — 
 thesis chapter), ``reconstructed`` (recomputed from surviving seed figures) or ``assumed``
 (chosen here, with the reason) — and :func:`parameter_table` lists them.
 
-Entries of a 1-D table (a metering-pin table ``pin_s0 … pin_s9``) are one field holding a
-tuple (``params.pin_s``); the model's code still sees the scalars.
+A table parameter (the metering pin ``pin``: strokes ``pin_s``, areas ``pin_a``) is two fields,
+its columns, each a tuple of any length N ≥ 2 (the same for both; x strictly increasing).  The
+generated model takes the knot count at run time (:meth:`sim.model.Model.fit`); in the parameter
+vector the entries are named ``pin_s0 … pin_s{N−1}``, ``pin_a0 …``.
 
 Examples
 --------
@@ -28,6 +30,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 from .errors import GeneratedCodeError, ParameterError, UnknownParameterError, check_finite
+from .tables import check_table, split_entry, table_column
 
 
 def spec(default, unit: str, description: str, source: str, rule: str = "> 0", table: bool = False):
@@ -45,8 +48,8 @@ def spec(default, unit: str, description: str, source: str, rule: str = "> 0", t
         ``"seed: ..."``, ``"reconstructed: ..."`` or ``"assumed: ..."``.
     rule : str
         ``"> 0"``, ``">= 0"``, ``"finite"``, ``"0 <= x < 1"`` or ``"0 or 1"``.
-    table : bool
-        The field is a 1-D table (tuple of floats).
+    table : str or bool
+        Name of the table this field is a column of (a tuple of floats), or False.
 
     Returns
     -------
@@ -96,19 +99,12 @@ class ParameterGroup:
             unit, rule = f.metadata["unit"], f.metadata["rule"]
             value = getattr(self, f.name)
             if f.metadata.get("table"):
-                try:
-                    entries = tuple(value)
-                except TypeError:
-                    raise ParameterError(f"{f.name} is a table: expected a sequence of numbers in {unit}, "
-                                         f"got {value!r}") from None
-                n = len(f.default)
-                if len(entries) != n:
-                    raise ParameterError(f"{f.name} must have {n} entries (the model's table size), got "
-                                         f"{len(entries)}")
-                v = tuple(_check(f"{f.name}[{k}]", e, unit, rule) for k, e in enumerate(entries))
+                v = table_column(f.name, value, unit, lambda n, e: _check(n, e, unit, rule))
             else:
                 v = _check(f.name, value, unit, rule)
             object.__setattr__(self, f.name, v)
+        for name, (x, y) in self.tables().items():
+            check_table(name, x, getattr(self, x), y, getattr(self, y))
         self.validate()
 
     def validate(self) -> None:
@@ -144,26 +140,39 @@ class ParameterGroup:
         """Parameter name → value [SI] (a tuple for a table)."""
         return {n: getattr(self, n) for n in self.names()}
 
-    def scalar(self, name: str) -> float:
-        """The value of scalar parameter ``name``, or of table entry ``<table><k>`` (e.g. ``pin_s3``)."""
-        entry = self._entries().get(name)
-        if entry is None:
-            raise UnknownParameterError(f"{type(self).__name__} has no parameter {name!r}; valid names: "
-                                        f"{', '.join(self.names())}")
-        table, k = entry
-        v = getattr(self, table)
-        return v if k is None else v[k]
-
     @classmethod
     @lru_cache(maxsize=None)
-    def _entries(cls) -> dict:
-        out = {}
+    def tables(cls) -> dict[str, tuple[str, str]]:
+        """Table name → (x column, y column) field names, e.g. ``{"pin": ("pin_s", "pin_a")}``."""
+        out: dict[str, list[str]] = {}
         for f in dataclasses.fields(cls):
             if f.metadata.get("table"):
-                out.update({f"{f.name}{k}": (f.name, k) for k in range(len(f.default))})
-            else:
-                out[f.name] = (f.name, None)
-        return out
+                out.setdefault(f.metadata["table"], []).append(f.name)
+        return {k: tuple(v) for k, v in out.items()}
+
+    def table_sizes(self) -> dict[str, int]:
+        """Knot count of every table of this set, e.g. ``{"pin": 10}``."""
+        return {name: len(getattr(self, x)) for name, (x, _) in self.tables().items()}
+
+    def _entry(self, name: str):
+        """(field, index or None) of scalar ``name`` or table entry ``<column><k>``, or None."""
+        f = _field_kinds(type(self)).get(name)
+        if f is not None and not f:
+            return name, None
+        col, k = split_entry(name)
+        if col is not None and _field_kinds(type(self)).get(col) and k < len(getattr(self, col)):
+            return col, k
+        return None
+
+    def scalar(self, name: str) -> float:
+        """The value of scalar parameter ``name``, or of table entry ``<column><k>`` (e.g. ``pin_s3``)."""
+        entry = self._entry(name)
+        if entry is None:
+            raise UnknownParameterError(f"{type(self).__name__} has no parameter {name!r}; valid names: "
+                                        f"{', '.join(self.names())} (table entries <column><k> within the table)")
+        field_name, k = entry
+        v = getattr(self, field_name)
+        return v if k is None else v[k]
 
     def vector(self, names) -> list[float]:
         """Values in the order ``names`` (a generated model's scalar parameter order).
@@ -182,7 +191,7 @@ class ParameterGroup:
         UnknownParameterError
             If the set lacks one of ``names``.
         """
-        missing = [n for n in names if n not in self._entries()]
+        missing = [n for n in names if self._entry(n) is None]
         if missing:
             raise UnknownParameterError(f"{type(self).__name__} lacks parameter(s) {', '.join(missing)} "
                                         "needed by the model")
@@ -204,19 +213,19 @@ class ParameterGroup:
         -------
         ParameterGroup
         """
-        entries = cls._entries()
-        out = {} if base is None else base.as_dict()
-        tables = {f.name: list(f.default if base is None else getattr(base, f.name))
-                  for f in dataclasses.fields(cls) if f.metadata.get("table")}
+        base = cls() if base is None else base
+        out = base.as_dict()
+        columns = {f.name: list(getattr(base, f.name)) for f in dataclasses.fields(cls) if f.metadata.get("table")}
         for n, v in zip(names, values):
-            if n not in entries:
+            entry = base._entry(n)
+            if entry is None:
                 raise UnknownParameterError(f"{cls.__name__} has no parameter {n!r}")
-            table, k = entries[n]
+            field_name, k = entry
             if k is None:
-                out[table] = float(v)
+                out[field_name] = float(v)
             else:
-                tables[table][k] = float(v)
-        out.update({t: tuple(v) for t, v in tables.items()})
+                columns[field_name][k] = float(v)
+        out.update({t: tuple(v) for t, v in columns.items()})
         return cls(**out)
 
     @classmethod
@@ -244,29 +253,26 @@ def check_names(cls, values: dict) -> None:
 
 
 def _fields(module) -> list[tuple]:
-    """Dataclass fields (scalars and tables, in model order) from a module's PARAMETER_INFO."""
+    """Dataclass fields (scalars in model order, then two columns per table) from a module's metadata."""
     info = getattr(module, "PARAMETER_INFO", None)
     if info is None:
         raise GeneratedCodeError(f"model {module.NAME!r} records no parameter defaults (PARAMETER_INFO); "
                                  "regenerate it with this version (`landing-gear regenerate` / `landing-gear derive`)")
-    out, tables = [], {}
-    for name, unit, description in module.PARAMETERS:
-        default, rule, source, table = info[name]
-        if table is None:
-            out.append((name, float, spec(default, unit, description, source, rule)))
-        elif table not in tables:
-            tables[table] = [name]
-            out.append((table, tuple, (unit, description.rsplit(" [", 1)[0], source, rule)))
-        else:
-            tables[table].append(name)
     fields = []
-    for name, typ, f in out:
-        if typ is tuple:
-            unit, description, source, rule = f
-            default = tuple(float(info[e][0]) for e in tables[name])
-            f = spec(default, unit, description, source, rule, table=True)
-        fields.append((name, typ, f))
+    for name, unit, description in module.PARAMETERS:
+        default, rule, source, _ = info[name]
+        fields.append((name, float, spec(default, unit, description, source, rule)))
+    for tname, t in getattr(module, "TABLES", {}).items():
+        for i, (col, unit, description, rule) in enumerate((t["x"], t["y"])):
+            default = tuple(float(k[i]) for k in t["defaults"])
+            fields.append((col, tuple, spec(default, unit, description, t["source"], rule, table=tname)))
     return fields
+
+
+@lru_cache(maxsize=None)
+def _field_kinds(cls) -> dict[str, bool]:
+    """Field name → True for a table column, False for a scalar."""
+    return {f.name: bool(f.metadata.get("table")) for f in dataclasses.fields(cls)}
 
 
 @lru_cache(maxsize=None)

@@ -141,6 +141,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     """
     m = as_model(model)
     prm = m.params(params, **overrides)
+    m = m.fit(prm)  # a table parameter (metering pin) of any length
     p = m.parameter_vector(prm)
     n = grid_steps(t_end, dt)
     # states, outputs and inputs on the grid, about three copies while the result is assembled

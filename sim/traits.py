@@ -4,8 +4,9 @@ A model description lists its traits (generated ``TRAITS``); :func:`sim.params.p
 mixes the matching classes below into the model's parameter class.  Each trait's ``validate``
 holds the checks no single-parameter rule can express:
 
-- ``oleo``: gas volume V0 > Aa·s_max, polytropic exponent n ≥ 1, metering-pin strokes strictly
-  increasing, net orifice area Ao − Ap > 0 at every knot;
+- ``oleo``: gas volume V0 > Aa·s_max, polytropic exponent n ≥ 1, net orifice area Ao − Ap > 0 at
+  every metering-pin knot, the tyre table starting at (0, 0) (strictly increasing table x is
+  checked for every table by the parameter set itself);
 - ``servo``: reservoir below supply pressure, Pr < Ps;
 - ``pid``: the linearised closed loop at rest is stable (unless ``require_stable=0``);
 - ``aircraft``: every gear carries a positive static load (CG inside the gear polygon).
@@ -22,10 +23,10 @@ from .errors import GeneratedCodeError, InputError, ParameterError, UnstableErro
 
 
 class OleoTraits:
-    """Nonlinear oleo strut: gas-volume, exponent and metering-pin checks; pin-table helpers."""
+    """Nonlinear oleo strut: gas-volume, exponent, metering-pin and tyre-table checks; pin-table helpers."""
 
     def validate(self) -> None:
-        """V0 > Aa·s_max, n ≥ 1, pin strokes strictly increasing, net orifice area > 0."""
+        """V0 > Aa·s_max, n ≥ 1, net orifice area > 0 at every pin knot, the tyre table from (0, 0)."""
         super().validate()
         if self.V0 <= self.Aa * self.s_max:
             raise ParameterError(
@@ -33,15 +34,12 @@ class OleoTraits:
                 f"volume), got V0 = {self.V0!r} m^3")
         if self.n < 1:
             raise ParameterError(f"n (polytropic exponent) must be >= 1, got {self.n!r}")
+        if hasattr(self, "tyre_d") and (self.tyre_d[0] != 0.0 or self.tyre_f[0] != 0.0):
+            raise ParameterError(f"the tyre curve table must start at (0 m, 0 N), got tyre_d[0] = {self.tyre_d[0]!r} m, "
+                                 f"tyre_f[0] = {self.tyre_f[0]!r} N")
         if not hasattr(self, "pin_s"):
             return
         s, a = self.pin_strokes, self.pin_areas
-        bad = np.flatnonzero(np.diff(s) <= 0)
-        if bad.size:
-            k = int(bad[0])
-            raise ParameterError(
-                f"metering-pin strokes must be strictly increasing: pin_s[{k + 1}] = {float(s[k + 1])!r} m is not > "
-                f"pin_s[{k}] = {float(s[k])!r} m")
         net = self.Ao - a
         if np.any(net <= 0):
             k = int(np.argmin(net))
@@ -61,8 +59,23 @@ class OleoTraits:
 
     @property
     def pin_knots(self) -> int:
-        """Number of metering-pin table knots of the model."""
+        """Number of metering-pin table knots."""
         return len(self.pin_s)
+
+    def with_pin(self, strokes, areas):
+        """A copy with the metering-pin table (strokes [m], pin cross-sections [m²]) of any length ≥ 2.
+
+        Parameters
+        ----------
+        strokes, areas : array_like, shape (N,)
+            Strictly increasing strokes and pin areas Ap ≥ 0 with Ao − Ap > 0.
+
+        Returns
+        -------
+        ParameterGroup
+        """
+        return self.replace(pin_s=tuple(float(v) for v in np.ravel(strokes)),
+                            pin_a=tuple(float(v) for v in np.ravel(areas)))
 
     def orifice_area(self, s) -> np.ndarray:
         """Net orifice area Ao − Ap(s) [m²] at strokes ``s`` [m] (linear table, constant outside)."""
@@ -73,9 +86,9 @@ class OleoTraits:
 
         Parameters
         ----------
-        strokes : array_like, shape (knots,)
-            Strictly increasing strokes [m].
-        areas : array_like, shape (knots,)
+        strokes : array_like, shape (N,)
+            Strictly increasing strokes [m], any N ≥ 2.
+        areas : array_like, shape (N,)
             Net orifice areas Ao − Ap > 0 [m²]; the pin areas become ``Ao − areas`` with Ao
             raised to ``max(areas)`` if needed (so the pin area stays ≥ 0).
 
@@ -89,9 +102,8 @@ class OleoTraits:
             Wrong table length, non-positive areas, non-increasing strokes.
         """
         s, a = np.asarray(strokes, float).ravel(), np.asarray(areas, float).ravel()
-        n = self.pin_knots
-        if s.shape != (n,) or a.shape != (n,):
-            raise ParameterError(f"an orifice profile needs {n} strokes and {n} areas, got "
+        if s.shape != a.shape:
+            raise ParameterError(f"an orifice profile needs as many strokes as areas, got "
                                  f"{s.size} strokes and {a.size} areas")
         if np.any(~np.isfinite(a)) or np.any(a <= 0):
             k = int(np.argmin(np.where(np.isfinite(a), a, -np.inf)))

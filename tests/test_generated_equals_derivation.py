@@ -57,6 +57,7 @@ is derived and lambdified once per module (:func:`cases`).  No case is marked ``
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 import zlib
@@ -108,7 +109,13 @@ def _fill_zero_defaults(values: dict[str, float], rng: np.random.Generator) -> N
     """Give every parameter whose default is 0 a drawn value of its physical scale (in place)."""
     actuator = "force" if "Fa_max" in values else "servo"
     for name, v in values.items():
-        if v != 0.0 or re.fullmatch(r"pin_[sa]\d+", name):     # pin table: _pin_table
+        if v != 0.0 or re.fullmatch(r"pin_[sa]\d+|tyre_[df]0", name):   # pin table: _pin_table; tyre curve from (0, 0)
+            continue
+        if name in ("recoil", "tyre_table"):                   # switches: either branch
+            values[name] = float(rng.integers(0, 2))
+            continue
+        if name in ("k2q", "k2c"):                             # a stiffening tyre: + up to k2 at 5 cm
+            values[name] = values["k2"] * rng.uniform(0.0, 1.0) / 0.05 ** (2 if name == "k2q" else 3) * 0.05
             continue
         if m := re.fullmatch(r"(Kp|Ki|Kd)(_\w+)?", name):
             values[name] = GAIN_SCALE[actuator][m.group(1)] * rng.uniform(0.5, 1.5)
@@ -200,7 +207,7 @@ def _oleo_point(rng: np.random.Generator, pv: dict[str, float], k: int) -> dict[
     else:                                                        # tyre deflection δ = y − z2
         delta = rng.uniform(0.0, 0.05) if regime == "loaded" else rng.uniform(-0.02, 0.0)
     return {"z1": z1, "z2": z2, "z1_dot": z1_dot, "z2_dot": z2_dot, "y": z2 + delta, "y_dot": y_dot,
-            **{n: rng.uniform(0.0, 1e4) for n in ("E_orifice", "E_friction", "E_tyre_damping",
+            **{n: rng.uniform(0.0, 1e4) for n in ("E_orifice", "E_recoil", "E_friction", "E_tyre_damping",
                                                   "E_stop_damping")}}
 
 
@@ -347,8 +354,18 @@ class Case:
         return self._jacobians
 
 
+def expanded(model: DerivedModel) -> DerivedModel:
+    """``model`` with its tables' knots appended to the parameters (their order in p) and every
+    table lookup written as its ramp sum over them (:meth:`DerivedModel.expand_tables`)."""
+    if not model.tables:
+        return model
+    return dataclasses.replace(model, parameters=[*model.parameters, *model.table_entries()],
+                               xdot=model.expand_tables(model.xdot),
+                               outputs=[(q, model.expand_tables(e)) for q, e in model.outputs], tables=[])
+
+
 def _build_case(name: str) -> Case:
-    model = assemble(MODELS[name]())
+    model = expanded(assemble(MODELS[name]()))
     case = Case(name, model, load_module(name))
     runtime = sim.Model(name)
     rng = np.random.default_rng([SEED, zlib.crc32(name.encode())])
@@ -426,9 +443,11 @@ def test_interface_matches_derivation(name, cases):
     m, mod = case.model, case.module
     assert Path(mod.__file__).resolve().parent.parent == Path(derive.__file__).resolve().parent.parent, \
         "generated/ and derive/ are imported from different trees (check PYTHONPATH)"
+    scalars = m.parameters[:len(mod.PARAMETERS)]   # then the table knots (expanded)
     for table, quantities in ((mod.STATES, m.states), (mod.INPUTS, m.inputs),
-                              (mod.PARAMETERS, m.parameters), (mod.OUTPUTS, [q for q, _ in m.outputs])):
+                              (mod.PARAMETERS, scalars), (mod.OUTPUTS, [q for q, _ in m.outputs])):
         assert [(r[0], r[1]) for r in table] == [(q.name, q.unit) for q in quantities]
+    assert list(sim.Model(name).parameter_names) == [q.name for q in m.parameters]
     assert mod.LINEAR == m.linear
     f = mod.build_dynamics()
     assert f.name_in() == ["t", "x", "u", "p"]

@@ -24,7 +24,7 @@ def _entry(table, k, value):
 
 
 def _state(s, sd, z2=-0.01, z2d=-0.2):
-    x = np.zeros(8)
+    x = np.zeros(len(Model("nonlinear").state_names))
     x[1], x[0], x[3], x[2] = z2, z2 - s, z2d, z2d - sd
     return x
 
@@ -61,7 +61,10 @@ def test_one_sided_tyre_lifts_off():
     ({"Aa": -0.01}, r"Aa must be > 0 m\^2"),
     ({"Ao": 0.0}, r"Ao must be > 0 m\^2"),
     ({"pin_a": _entry("pin_a", 3, 4.0e-4)}, r"net orifice area Ao - pin_a\[3\] must be > 0"),
-    ({"pin_s": _entry("pin_s", 4, 0.1)}, r"pin_s\[4\] = 0.1 m is not > pin_s\[3\]"),
+    ({"pin_s": _entry("pin_s", 4, 0.1)}, r"pin_s must be strictly increasing: pin_s\[4\] = 0.1 is not > pin_s\[3\]"),
+    ({"pin_s": (0.0, 0.4)}, r"pin_s and pin_a must have the same number of knots, got 2 and 10"),
+    ({"pin_s": (0.0,), "pin_a": (0.0,)}, r"pin_s must have 2 to 10000 entries"),
+    ({"tyre_d": (0.01, 0.1)}, r"tyre curve table must start at \(0 m, 0 N\)"),
     ({"n": 0.9}, r"n \(polytropic exponent\) must be >= 1"),
 ])
 def test_parameter_errors(changes, match):
@@ -97,8 +100,9 @@ def test_linearisation_matches_central_differences(lam):
     m = nonlinear_model()
     p = m.parameter_vector(L.equilibrium.params)
     x0 = L.equilibrium.x
-    J = np.zeros((8, 8))
-    for j in range(8):
+    nx = len(m.state_names)
+    J = np.zeros((nx, nx))
+    for j in range(nx):
         h = 1e-6 * max(1.0, abs(x0[j])) if j < 2 else 1e-7
         xp, xm = x0.copy(), x0.copy()
         xp[j] += h

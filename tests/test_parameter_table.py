@@ -31,9 +31,19 @@ def _now() -> dict:
     return rows
 
 
+#: parameters added since: the recoil orifice and the tyre curve of the oleo gear (all "assumed", and
+#: off by default: recoil = 0, k2q = k2c = 0, tyre_table = 0, so every earlier figure stays)
+ADDED = {"Ar": (2.0e-4, "m^2"), "Cdr": (0.6, "1"), "recoil": (0.0, "1"), "k2q": (0.0, "N/m^2"),
+         "k2c": (0.0, "N/m^3"), "tyre_table": (0.0, "1"), "tyre_d0": (0.0, "m"), "tyre_d1": (0.1, "m"),
+         "tyre_f0": (0.0, "N"), "tyre_f1": (1.0e5, "N")}
+
+
 def test_same_names_numbers_units_and_source_classes():
     now = _now()
-    assert sorted(r["name"] for r in BEFORE) == sorted(now)  # the aircraft rows now follow the model's order
+    # the aircraft rows now follow the model's order
+    assert sorted([*(r["name"] for r in BEFORE), *ADDED]) == sorted(now)
+    for name, (default, unit) in ADDED.items():
+        assert now[name] == (default, unit, "assumed"), name
     for r in BEFORE:
         default, unit, cls = now[r["name"]]
         assert float(f"{default:.10g}") == r["default"], r["name"]
@@ -51,4 +61,9 @@ def test_defaults_come_from_the_generated_module(name):
     m = get_model(name)
     p = m.params()
     info = m.module.PARAMETER_INFO
-    assert [float(v) for v in p.vector(m.parameter_names)] == [info[n][0] for n in m.parameter_names]
+    scalars = [n for n, _, _ in m.module.PARAMETERS]
+    assert [float(v) for v in p.vector(scalars)] == [info[n][0] for n in scalars]
+    for t, rec in m.module.TABLES.items():   # a table's columns hold its recorded default knots
+        knots = list(zip(getattr(p, rec["x"][0]), getattr(p, rec["y"][0])))
+        assert knots == [tuple(k) for k in rec["defaults"]], t
+    assert len(m.parameter_names) == len(scalars) + sum(2 * n for n in m.table_sizes.values())

@@ -28,9 +28,13 @@ def _gear_params(gear: Gear) -> dict[str, Quantity]:
                    "V0": "gas volume at full extension", "n": "polytropic exponent", "rho": "oil density",
                    "Ah": "hydraulic piston area", "Cd": "orifice discharge coefficient", "Ao": "orifice area",
                    "mu": "strut friction coefficient", "v_eps": "friction smoothing velocity",
-                   "s_max": "stroke at bottoming", "kstop": "end-stop stiffness", "cstop": "end-stop damping"}
+                   "s_max": "stroke at bottoming", "kstop": "end-stop stiffness", "cstop": "end-stop damping",
+                   "Ar": "recoil orifice area", "Cdr": "recoil orifice discharge coefficient"}
         for k, unit in _strut_units(gear.strut).items():
             out[k] = param(f"{k}_{n}", unit.replace("-", "1"), f"{meaning[k]} of gear {n}")
+        out["recoil"] = param(f"recoil_{n}", "1", f"recoil orifice switch of gear {n} (1 = on)", rule="0 or 1")
+        out["kq"] = param(f"k2q_{n}", "N/m^2", f"tyre curve quadratic coefficient of gear {n}", rule="finite")
+        out["kc"] = param(f"k2c_{n}", "N/m^3", f"tyre curve cubic coefficient of gear {n}", rule="finite")
     else:
         out["k1"] = param(f"k1_{n}", "N/m", f"strut stiffness of gear {n}")
         out["c1"] = param(f"c1_{n}", "N*s/m", f"strut damping of gear {n}")
@@ -81,8 +85,9 @@ def _defaults(aircraft: Aircraft) -> dict[str, float]:
         p = _gear_params(gear)
         out[p["m2"].name], out[p["k2"].name], out[p["c2"].name] = gear.unsprung_mass, gear.tyre.k, gear.tyre.c
         if isinstance(gear.strut, OleoStrut):
-            for k in _strut_units(gear.strut):
+            for k in (*_strut_units(gear.strut), "recoil"):
                 out[p[k].name] = getattr(gear.strut, k)
+            out[p["kq"].name], out[p["kc"].name] = gear.tyre.kq, gear.tyre.kc
         else:
             out[p["k1"].name], out[p["c1"].name] = gear.strut.k, gear.strut.c
             if isinstance(gear.strut, ActiveStrut):
@@ -103,8 +108,10 @@ def _defaults(aircraft: Aircraft) -> dict[str, float]:
 
 def _rule(name: str) -> str:
     """Validation rule of an aircraft parameter by its name."""
-    if name.startswith(("x_", "y_", "xg_", "yg_", "w_bd_", "w_bv_", "w_st_", "w_sv_")):
+    if name.startswith(("x_", "y_", "xg_", "yg_", "w_bd_", "w_bv_", "w_st_", "w_sv_", "k2q_", "k2c_")):
         return "finite"
+    if name.startswith("recoil_"):
+        return "0 or 1"
     if name.startswith(("Kp_", "Ki_", "Kd_")) or name == "lam":  # lam = 0: no wing lift (taxi)
         return ">= 0"
     return "> 0"
@@ -168,10 +175,11 @@ def aircraft_description(aircraft: Aircraft) -> ModelDescription:
         if isinstance(gear.strut, OleoStrut):
             air = AirSpring(f"air_spring_{n}", top, wheel, P0=p["P0"], Aa=p["Aa"], V0=p["V0"], n=p["n"])
             strut = (air, OrificeDamper(f"orifice_{n}", top, wheel, rho=p["rho"], Ah=p["Ah"], Cd=p["Cd"],
-                                        Ao=p["Ao"], knots=0),
+                                        Ao=p["Ao"], pin=None, recoil=p["recoil"], Ar=p["Ar"], Cdr=p["Cdr"],
+                                        v_eps=p["v_eps"]),
                      StrutFriction(f"friction_{n}", top, wheel, air=air, mu=p["mu"], v_eps=p["v_eps"]),
                      EndStops(f"stops_{n}", top, wheel, kstop=p["kstop"], cstop=p["cstop"], s_max=p["s_max"]))
-            tyre = OneSidedTyre(f"tyre_{n}", wheel, Ground(f"y_{n}"), k=p["k2"], c=p["c2"])
+            tyre = OneSidedTyre(f"tyre_{n}", wheel, Ground(f"y_{n}"), k=p["k2"], c=p["c2"], kq=p["kq"], kc=p["kc"])
             elements += [*strut, tyre, gravity(f"z2_{n}", p["m2"])]
         else:
             servo = isinstance(gear.strut, ServoStrut)

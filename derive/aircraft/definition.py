@@ -103,6 +103,9 @@ class OleoStrut:
         Friction.
     s_max [m], kstop [N/m], cstop [N·s/m]
         Stroke and end stops.
+    recoil [0 or 1], Ar [m²], Cdr [-]
+        Recoil orifice switch (0: the compression orifice acts both ways), area and discharge
+        coefficient.
     """
 
     P0: float = 2.5e6
@@ -118,14 +121,20 @@ class OleoStrut:
     s_max: float = 0.40
     kstop: float = 1e8
     cstop: float = 1e5
+    recoil: float = 0.0
+    Ar: float = 2.0e-4
+    Cdr: float = 0.6
 
 
 @dataclass(frozen=True)
 class Tyre:
-    """Tyre stiffness k [N/m] and damping c [N·s/m] (one-sided under an oleo strut)."""
+    """Tyre stiffness k [N/m] and damping c [N·s/m] (one-sided under an oleo strut); under an oleo
+    strut the static curve may add kq·δ² [N/m²] and kc·δ³ [N/m³]."""
 
     k: float
     c: float
+    kq: float = 0.0
+    kc: float = 0.0
 
 
 @dataclass(frozen=True)

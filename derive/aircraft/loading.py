@@ -19,7 +19,8 @@ _STRUT_DIMS = {"k": "stiffness", "c": "damping", "tau": "time", "fmax": "force",
                "P0": "pressure", "Aa": "area",
                "V0": "volume", "n": "dimensionless", "rho": "density", "Ah": "area", "Cd": "dimensionless",
                "Ao": "area", "mu": "dimensionless", "v_eps": "velocity", "s_max": "length",
-               "kstop": "stiffness", "cstop": "damping"}
+               "kstop": "stiffness", "cstop": "damping", "recoil": "dimensionless", "Ar": "area",
+               "Cdr": "dimensionless"}
 
 
 def _table(data, entry: str, required: tuple, optional: tuple = ()) -> dict:
@@ -107,10 +108,12 @@ def aircraft_from_dict(data: dict, source: str = "<dict>") -> Aircraft:
         required = {OleoStrut: ("type",), ServoStrut: ("type", "k", "c", "Aj", "w_v")}.get(cls, ("type", "k", "c"))
         _table(s, f"{e}.strut", required, tuple(names))
         strut = cls(**{k: _q(s, k, _STRUT_DIMS[k], f"{e}.strut") for k in names if k in s})
-        tyre = _table(g["tyre"], f"{e}.tyre", ("k", "c"))
+        tyre = _table(g["tyre"], f"{e}.tyre", ("k", "c"), ("kq", "kc"))
+        curve = {k: _q(tyre, k, dim, f"{e}.tyre") for k, dim in (("kq", "stiffness/length"), ("kc", "stiffness/area"))
+                 if k in tyre}
         gears.append(Gear(name, _q(g, "x", "length", e), _q(g, "y", "length", e) if "y" in g else 0.0, strut,
                           _q(g, "unsprung_mass", "mass", e),
-                          Tyre(_q(tyre, "k", "stiffness", f"{e}.tyre"), _q(tyre, "c", "damping", f"{e}.tyre")),
+                          Tyre(_q(tyre, "k", "stiffness", f"{e}.tyre"), _q(tyre, "c", "damping", f"{e}.tyre"), **curve),
                           _controller(g.get("controller"), f"{e}.controller")))
     stations = []
     for name, s in (top.get("stations") or {}).items():

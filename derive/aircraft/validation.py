@@ -27,7 +27,8 @@ def _finite(entry: str, value, unit: str) -> None:
 def _strut_units(strut) -> dict[str, str]:
     if isinstance(strut, OleoStrut):
         return {"P0": "Pa", "Aa": "m^2", "V0": "m^3", "n": "-", "rho": "kg/m^3", "Ah": "m^2", "Cd": "-",
-                "Ao": "m^2", "mu": "-", "v_eps": "m/s", "s_max": "m", "kstop": "N/m", "cstop": "N*s/m"}
+                "Ao": "m^2", "mu": "-", "v_eps": "m/s", "s_max": "m", "kstop": "N/m", "cstop": "N*s/m",
+                "Ar": "m^2", "Cdr": "-"}
     units = {"k": "N/m", "c": "N*s/m"}
     if isinstance(strut, ActiveStrut):
         units.update(tau="s", fmax="N")
@@ -136,6 +137,14 @@ def validate(aircraft: Aircraft) -> None:
             raise AircraftError(f"{entry}: missing tyre, got {type(g.tyre).__name__}")
         _positive(f"{entry}: tyre.k", g.tyre.k, "N/m")
         _positive(f"{entry}: tyre.c", g.tyre.c, "N*s/m")
+        oleo = isinstance(g.strut, OleoStrut)
+        if oleo and g.strut.recoil not in (0.0, 1.0):
+            raise AircraftError(f"{entry}: strut.recoil must be 0 or 1, got {g.strut.recoil!r}")
+        for k in ("kq", "kc"):
+            v = getattr(g.tyre, k)
+            if not math.isfinite(v) or (v != 0.0 and not oleo):
+                raise AircraftError(f"{entry}: tyre.{k} must be finite, and 0 unless the strut is oleo (a linear "
+                                    f"small-motion tyre has no curve), got {v!r}")
     kinds = {isinstance(g.strut, OleoStrut) for g in a.gears}
     if len(kinds) > 1:
         oleo = [g.name for g in a.gears if isinstance(g.strut, OleoStrut)]

@@ -12,8 +12,8 @@ Equations (assembled by free-body balance from the elements of :mod:`derive.oleo
     m1 z1'' = Fs − m1 g + λ m1 g
     m2 z2'' = −Fs + Ft − m2 g,      Fs = Fair + Fh + Ff + Fstop
 
-Four extra states integrate the dissipated energies [J] (orifice, friction, tyre damping, stop
-damping) for the drop-test energy balance.
+Five extra states integrate the dissipated energies [J] (compression orifice, recoil orifice,
+friction, tyre damping, stop damping) for the drop-test energy balance.
 """
 
 from __future__ import annotations
@@ -23,9 +23,16 @@ import dataclasses
 from ..description import ModelDescription, Output
 from ..elements import Ground
 from ..kinematics import Body, Point
-from ..oleo import (AirSpring, EndStops, EnergyMeter, OneSidedTyre, OrificeDamper, StrutFriction, gravity,
-                    wing_lift)
+from ..oleo import (TYRE_TABLE, AirSpring, EndStops, EnergyMeter, OneSidedTyre, OrificeDamper, StrutFriction,
+                    gravity, wing_lift)
+from ..symbols import param
 from .quarter import c2, k2, m1, m2
+
+k2q = param("k2q", "N/m^2", "tyre curve quadratic coefficient (load k2 d + k2q d^2 + k2c d^3)", 0.0,
+            "assumed: 0, the linear tyre", "finite")
+k2c = param("k2c", "N/m^3", "tyre curve cubic coefficient", 0.0, "assumed: 0, the linear tyre", "finite")
+tyre_table = param("tyre_table", "1", "tyre curve switch: 1 = the table tyre_d/tyre_f instead of the polynomial",
+                   0.0, "assumed: the polynomial (linear) tyre", "0 or 1")
 
 BODY = Body("z1", m1, "sprung mass")
 WHEEL = Body("z2", m2, "unsprung mass")
@@ -42,13 +49,15 @@ def strut_elements() -> tuple:
 def nonlinear() -> ModelDescription:
     """The nonlinear oleo-pneumatic quarter aircraft of docs/theory/gear-models.md (default integrator CVODES)."""
     air, orifice, friction, stops = strut_elements()
-    tyre = OneSidedTyre("tyre", Point("z2"), Ground("y"), k=k2, c=dataclasses.replace(c2, rule=">= 0"))
+    tyre = OneSidedTyre("tyre", Point("z2"), Ground("y"), k=k2, c=dataclasses.replace(c2, rule=">= 0"), kq=k2q,
+                        kc=k2c, table_on=tyre_table, table=TYRE_TABLE)
 
     def rate(kin, e):
         return e.compression_rate(kin)
 
     meter = EnergyMeter((
-        ("E_orifice", "energy dissipated by the orifice", lambda kin: orifice.force(kin) * rate(kin, orifice)),
+        ("E_orifice", "energy dissipated by the compression orifice and pin", orifice.compression_power),
+        ("E_recoil", "energy dissipated by the recoil orifice", orifice.recoil_power),
         ("E_friction", "energy dissipated by strut friction", lambda kin: friction.force(kin) * rate(kin, friction)),
         ("E_tyre_damping", "energy dissipated in the tyre", tyre.damping_power),
         ("E_stop_damping", "energy dissipated by the end-stop dampers",
@@ -80,6 +89,8 @@ def nonlinear() -> ModelDescription:
             Output("tyre_force", "N", "one-sided tyre force Ft >= 0", lambda s: s["tyre_force"]),
             Output("tyre_deflection", "m", "tyre deflection y - z2 (negative: airborne)",
                    lambda s: s["tyre_deflection"]),
+            Output("tyre_energy", "J", "energy stored by the tyre's static curve (0 airborne)",
+                   lambda s: s["tyre_energy"]),
         ),
         integrator="cvodes",
     )

@@ -57,7 +57,7 @@ def apply(args, kwargs) -> None:
     if "lam" not in overrides:
         kwargs["lam"] = 0.0 if args.lift_ratio is None else args.lift_ratio
     if (args.start or "equilibrium") == "touchdown":
-        kwargs["x0"] = np.zeros(8)
+        kwargs["x0"] = np.zeros(len(resolve_model(args).state_names))
         return
     from ..oleo.equilibrium import static_equilibrium
 

@@ -53,7 +53,11 @@ def oleo_model(model) -> Model:
 
 
 def drop_initial_state(params, sink_speed: float) -> np.ndarray:
-    """Drop-test initial state x0, shape (8,): preloaded top-out, tyre touching, both masses at −v0.
+    """Drop-test initial state x0, shape (nx,): preloaded top-out, tyre touching, both masses at −v0.
+
+    The strut starts fully extended against its top-out stop with the *preload offset*: the
+    stroke s0 = −P0·Aa/kstop at which the stop force kstop·s0 cancels the gas force P0·Aa, so the
+    net strut force is zero (the stroke is measured from full extension, s ≥ 0 compresses).
 
     Parameters
     ----------
@@ -64,12 +68,14 @@ def drop_initial_state(params, sink_speed: float) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        ``[z1, z2, z1_dot, z2_dot, E_orifice, E_friction, E_tyre_damping, E_stop_damping]`` with
-        z1 = P0·Aa/kstop, z2 = 0, velocities −v0, energies 0.
+        In the model's state order (``model.state_names``): z1 = −s0 = P0·Aa/kstop [m], z2 = 0,
+        z1_dot = z2_dot = −v0 [m/s], every dissipated-energy meter (``E_*``) 0 [J].
     """
     v0 = _sink_speed(sink_speed)
     s0 = -params.P0 * params.Aa / params.kstop
-    return np.array([-s0, 0.0, -v0, -v0, 0.0, 0.0, 0.0, 0.0])
+    names = type(params).MODULE.STATES
+    start = {"z1": -s0, "z2": 0.0, "z1_dot": -v0, "z2_dot": -v0}
+    return np.array([start.get(n, 0.0) for n, _, _ in names])
 
 
 def _sink_speed(v) -> float:
@@ -162,6 +168,7 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     prm = m.params(params, **overrides)
     if lift_ratio is not None:
         prm = prm.replace(lam=lift_ratio)
+    m = m.fit(prm)
     for name, v in (("t_end", t_end), ("dt", dt)):
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < v < math.inf):
             raise InputError(f"{name} must be > 0 s and finite, got {v!r}")

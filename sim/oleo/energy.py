@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 #: model states that integrate the dissipated energies [J]
-DISSIPATION_STATES = ("E_orifice", "E_friction", "E_tyre_damping", "E_stop_damping")
+DISSIPATION_STATES = ("E_orifice", "E_recoil", "E_friction", "E_tyre_damping", "E_stop_damping")
 
 
 def gas_energy(params, s) -> np.ndarray:
@@ -45,10 +45,11 @@ class EnergyBalance:
     ----------
     kinetic_in, gravity_work, lift_work : numpy.ndarray
         Energy put in: kinetic energy released, work of gravity, work of the wing lift.
-    orifice, friction, tyre_damping, stop_damping : numpy.ndarray
-        Energy dissipated.
+    orifice, recoil, friction, tyre_damping, stop_damping : numpy.ndarray
+        Energy dissipated (compression orifice and pin, recoil orifice, seals, tyre, stops).
     gas, tyre, stops : numpy.ndarray
-        Energy stored (change from the initial state).
+        Energy stored (change from the initial state); the tyre's is the integral of its static
+        load–deflection curve (the model output ``tyre_energy``).
     input_energy : float
         ½(m1+m2)v0² + max_t(gravity_work + lift_work) [J]: the normaliser of the residual.
     """
@@ -57,6 +58,7 @@ class EnergyBalance:
     gravity_work: np.ndarray
     lift_work: np.ndarray
     orifice: np.ndarray
+    recoil: np.ndarray
     friction: np.ndarray
     tyre_damping: np.ndarray
     stop_damping: np.ndarray
@@ -73,7 +75,7 @@ class EnergyBalance:
     @property
     def dissipated(self) -> np.ndarray:
         """Total dissipated energy [J]."""
-        return self.orifice + self.friction + self.tyre_damping + self.stop_damping
+        return self.orifice + self.recoil + self.friction + self.tyre_damping + self.stop_damping
 
     @property
     def stored(self) -> np.ndarray:
@@ -92,7 +94,7 @@ class EnergyBalance:
 
     def final(self) -> dict[str, float]:
         """Every term at the end of the run [J], plus the relative residual."""
-        keys = ("kinetic_in", "gravity_work", "lift_work", "orifice", "friction", "tyre_damping",
+        keys = ("kinetic_in", "gravity_work", "lift_work", "orifice", "recoil", "friction", "tyre_damping",
                 "stop_damping", "gas", "tyre", "stops")
         out = {f"{k}_j": float(getattr(self, k)[-1]) for k in keys}
         out.update(input_energy_j=self.input_energy, residual_j=float(self.residual[-1]),
@@ -125,13 +127,13 @@ def energy_balance(params, sink_speed: float, X: np.ndarray, outputs: dict, stat
     grav = pr.m1 * pr.g * (z1[0] - z1) + pr.m2 * pr.g * (z2[0] - z2)
     lift = -pr.lam * pr.m1 * pr.g * (z1[0] - z1)
     s = z2 - z1
-    d = outputs["tyre_deflection"]
-    tyre = np.where(d > 0, 0.5 * pr.k2 * d ** 2, 0.0)
+    tyre = outputs["tyre_energy"]
     over = np.where(s < 0, s, np.where(s > pr.s_max, s - pr.s_max, 0.0))
     stops = 0.5 * pr.kstop * over ** 2
     gas = gas_energy(pr, s)
     names = list(state_names)
     diss = {k: X[names.index(k)] for k in DISSIPATION_STATES}
     e_in = 0.5 * (pr.m1 + pr.m2) * sink_speed ** 2 + float(np.max(grav + lift))
-    return EnergyBalance(ke[0] - ke, grav, lift, diss["E_orifice"], diss["E_friction"], diss["E_tyre_damping"],
-                         diss["E_stop_damping"], gas - gas[0], tyre - tyre[0], stops - stops[0], e_in)
+    return EnergyBalance(ke[0] - ke, grav, lift, diss["E_orifice"], diss["E_recoil"], diss["E_friction"],
+                         diss["E_tyre_damping"], diss["E_stop_damping"], gas - gas[0], tyre - tyre[0],
+                         stops - stops[0], e_in)

@@ -78,10 +78,12 @@ def static_equilibrium(model="nonlinear", params=None, *, lift_ratio: float | No
     prm = m.params(params, **overrides)
     if lift_ratio is not None:
         prm = prm.replace(lam=lift_ratio)
+    m = m.fit(prm)
     p = m.parameter_vector(prm)
     f = m.dynamics
     q = ca.SX.sym("q", 2)
-    x = ca.vertcat(q, ca.SX.zeros(6))
+    nmeter = len(m.state_names) - 4  # the energy meters after z1, z2, z1', z2' (zero at rest)
+    x = ca.vertcat(q[0], q[1], ca.SX.zeros(2), ca.SX.zeros(nmeter))
     xdot = f(0.0, x, ca.DM.zeros(2), ca.DM(p))[0]
     # residual in Newtons: m1 z1'', m2 z2''
     res = ca.vertcat(prm.m1 * xdot[2], prm.m2 * xdot[3])
@@ -95,7 +97,7 @@ def static_equilibrium(model="nonlinear", params=None, *, lift_ratio: float | No
         s = (fs - prm.P0 * prm.Aa) / prm.kstop
     d = (fs + prm.m2 * prm.g) / prm.k2
     sol = np.array(G(ca.DM([-d - s, -d]))).ravel()
-    xs = np.concatenate([sol, np.zeros(6)])
+    xs = np.concatenate([sol, np.zeros(2 + nmeter)])
     out = f(0.0, xs, np.zeros(2), p)
     r = np.array([prm.m1 * float(out[0][2]), prm.m2 * float(out[0][3])])
     if not np.all(np.isfinite(r)) or np.max(np.abs(r)) > 1e-6:
@@ -162,6 +164,7 @@ def linearise_at_equilibrium(model="nonlinear", params=None, *, lift_ratio: floa
     """
     m = oleo_model(model)
     eq = static_equilibrium(m, params, lift_ratio=lift_ratio, **overrides)
+    m = m.fit(eq.params)
     p = m.parameter_vector(eq.params)
     A, B = (np.array(v) for v in m.jacobians(eq.x, np.zeros(2), p))
     m1, m2 = eq.params.m1, eq.params.m2

@@ -1,0 +1,188 @@
+"""Table parameters of any length: column checks, entry names, and CSV files of knots.
+
+A table (the metering pin ``pin``: strokes ``pin_s`` [m], areas ``pin_a`` [m²]; the tyre curve
+``tyre``: deflections ``tyre_d`` [m], loads ``tyre_f`` [N]) is two columns of equal length N ≥ 2
+with strictly increasing x.  In a model's parameter vector its entries are ``<column><k>``.
+
+CSV files hold one knot per line, ``x, y``, in SI units; an optional header line (every field
+non-numeric) may come first, blank lines and ``#`` comments are ignored.  They are parsed with
+:func:`float` only, read with a size bound (a device or FIFO that never ends stops there), and
+written atomically (:mod:`sim.atomic`).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+
+import numpy as np
+
+from .errors import InputError, ParameterError
+
+#: largest table file [bytes] and knot count: a table is a short list of knots
+MAX_TABLE_BYTES = 1_000_000
+MAX_TABLE_KNOTS = 10_000
+
+_ENTRY = re.compile(r"(.+?)(\d+)")
+
+
+def split_entry(name: str) -> tuple[str | None, int]:
+    """``("pin_s", 3)`` for the entry name ``"pin_s3"``; ``(None, -1)`` if ``name`` has no index.
+
+    Parameters
+    ----------
+    name : str
+
+    Returns
+    -------
+    (str or None, int)
+    """
+    m = _ENTRY.fullmatch(name)
+    return (m.group(1), int(m.group(2))) if m else (None, -1)
+
+
+def table_column(name: str, value, unit: str, check) -> tuple[float, ...]:
+    """A table column as a tuple of checked floats.
+
+    Parameters
+    ----------
+    name : str
+        Column name (``"pin_s"``).
+    value : sequence of float
+    unit : str
+        SI unit, for messages.
+    check : callable
+        ``check(entry_name, value) -> float`` validating one entry.
+
+    Returns
+    -------
+    tuple of float
+
+    Raises
+    ------
+    ParameterError
+        Not a sequence, fewer than 2 or more than :data:`MAX_TABLE_KNOTS` entries, or an entry
+        that fails ``check``.
+    """
+    if isinstance(value, (str, bytes)):
+        raise ParameterError(f"{name} is a table column: expected a sequence of numbers in {unit}, got {value!r}")
+    try:
+        entries = tuple(value)
+    except TypeError:
+        raise ParameterError(f"{name} is a table column: expected a sequence of numbers in {unit}, "
+                             f"got {value!r}") from None
+    if not 2 <= len(entries) <= MAX_TABLE_KNOTS:
+        raise ParameterError(f"{name} must have 2 to {MAX_TABLE_KNOTS} entries (table knots), got {len(entries)}")
+    return tuple(check(f"{name}[{k}]", e) for k, e in enumerate(entries))
+
+
+def check_table(table: str, xname: str, xs, yname: str, ys) -> None:
+    """Raise ParameterError unless the columns have equal length and ``xs`` strictly increases.
+
+    Parameters
+    ----------
+    table : str
+        Table name, for messages.
+    xname, yname : str
+        Column names.
+    xs, ys : sequence of float
+    """
+    if len(xs) != len(ys):
+        raise ParameterError(f"table {table!r}: {xname} and {yname} must have the same number of knots, got "
+                             f"{len(xs)} and {len(ys)}")
+    bad = np.flatnonzero(np.diff(np.asarray(xs, float)) <= 0)
+    if bad.size:
+        k = int(bad[0])
+        raise ParameterError(f"table {table!r}: {xname} must be strictly increasing: {xname}[{k + 1}] = "
+                             f"{xs[k + 1]!r} is not > {xname}[{k}] = {xs[k]!r}")
+
+
+def read_table_csv(path, columns: tuple[str, str] = ("x", "y")) -> tuple[np.ndarray, np.ndarray]:
+    """The knots (x, y) of a two-column CSV file [SI].
+
+    Parameters
+    ----------
+    path : path-like
+        UTF-8 text, at most :data:`MAX_TABLE_BYTES` bytes.
+    columns : (str, str)
+        Column meanings with units, for messages (``("stroke m", "pin area m^2")``).
+
+    Returns
+    -------
+    x, y : numpy.ndarray, shape (N,)
+        N ≥ 2, x strictly increasing, every value finite.
+
+    Raises
+    ------
+    InputError
+        The file cannot be read, is too large, is not text, or a line is malformed (the message
+        names the file and the line).
+    """
+    name = os.fspath(path)
+    try:
+        with open(name, "rb") as fh:
+            data = fh.read(MAX_TABLE_BYTES + 1)
+    except OSError as exc:
+        raise InputError(f"cannot read table {name!r}: {exc.strerror or exc}") from None
+    if len(data) > MAX_TABLE_BYTES:
+        raise InputError(f"{name}: a table file is at most {MAX_TABLE_BYTES} bytes, this one is larger")
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{name}: table is not UTF-8 text ({exc.reason})") from None
+    if "\0" in text:
+        raise InputError(f"{name}: table is not text (it holds NUL bytes)")
+    xs, ys, seen = [], [], False
+    for lineno, raw in enumerate(text.splitlines(), start=1):
+        line = raw.strip()
+        if not line or line.startswith("#"):
+            continue
+        fields = [f.strip() for f in re.split(r"[,;\t]", line)]
+        values = []
+        for f in fields:
+            try:
+                values.append(float(f))
+            except ValueError:
+                values.append(None)
+        if not seen and all(v is None for v in values):
+            seen = True
+            continue                                          # header line
+        seen = True
+        if len(fields) != 2 or None in values:
+            raise InputError(f"{name}, line {lineno}: expected 2 numbers ({columns[0]}, {columns[1]}), got {line!r}")
+        if not all(np.isfinite(values)):
+            raise InputError(f"{name}, line {lineno}: values must be finite, got {line!r}")
+        xs.append(values[0])
+        ys.append(values[1])
+        if len(xs) > MAX_TABLE_KNOTS:
+            raise InputError(f"{name}: a table has at most {MAX_TABLE_KNOTS} knots")
+    if len(xs) < 2:
+        raise InputError(f"{name}: a table needs at least 2 knots ({columns[0]}, {columns[1]}), got {len(xs)}")
+    x = np.array(xs)
+    bad = np.flatnonzero(np.diff(x) <= 0)
+    if bad.size:
+        raise InputError(f"{name}: {columns[0]} must be strictly increasing, knot {int(bad[0]) + 2} "
+                         f"({x[bad[0] + 1]!r}) is not > knot {int(bad[0]) + 1} ({x[bad[0]]!r})")
+    return x, np.array(ys)
+
+
+def write_table_csv(path, x, y, header: tuple[str, str] = ("x", "y")):
+    """Write knots (x, y) as a two-column CSV file with a header line, atomically.
+
+    Parameters
+    ----------
+    path : path-like
+        Target (a link, device, FIFO or directory there is refused, :mod:`sim.atomic`).
+    x, y : array_like, shape (N,)
+    header : (str, str)
+        Column names with units, e.g. ``("stroke [m]", "pin area [m^2]")``.
+
+    Returns
+    -------
+    pathlib.Path or None
+        The file written (None for a stream).
+    """
+    from .atomic import write_text
+
+    rows = "".join(f"{float(a)!r},{float(b)!r}\n" for a, b in zip(np.ravel(x), np.ravel(y)))
+    return write_text(path, f"{header[0]},{header[1]}\n" + rows)
