@@ -1,8 +1,9 @@
 """Metering-pin optimisation (docs/guide/drop.md, `optimise_damping()`, orifice part): minimise the peak strut
 force of the drop test subject to a stroke limit, with a smooth, bounded profile.
 
-Decision variables: the net orifice area ``a_k = Ao − Ap(s_k)`` at the model's pin-table
-strokes (default uniform over [0, s_max]), scaled by the baseline orifice Ao, plus the epigraph
+Decision variables: the net orifice area ``a_k = Ao − Ap(s_k)`` at the pin-table strokes of the
+base gear (or, with ``knots=N``, at N strokes uniform over [0, s_max]; the table has any length
+N ≥ 3), scaled by the baseline orifice Ao, plus the epigraph
 variable F for the peak force, scaled by the baseline peak force F0.  The drop test (docs/theory/drop-test.md
 initial state) is discretised by classical RK4 with a fixed step (default 0.5 ms over 0.4 s,
 which covers the compression stroke; the optimum is re-checked by CVODES, and a compression
@@ -47,6 +48,8 @@ from .drop_result import DropResult
 
 #: mechanical states integrated by the shooting chain (z1, z2, z1', z2')
 _N_MECH = 4
+#: most knots the optimiser takes: the NLP grows with the knots (one decision variable each)
+MAX_KNOTS = 200
 
 
 @dataclass(frozen=True)
@@ -203,7 +206,7 @@ def _pin_nlp(m: Model, step: float, n_steps: int) -> dict:
 def optimise_pin(model="nonlinear", params=None, *, sink_speed: float = 3.05, stroke_limit: float = 0.95,
                  area_bounds: tuple[float, float] = (0.05, 3.0), smoothness: float = 0.25,
                  curvature_weight: float = 0.1, horizon: float = 0.4, step: float = 5e-4, max_iter: int = 300,
-                 compile: bool = True, verbose: bool = False, **overrides) -> PinOptimum:
+                 knots: int | None = None, compile: bool = True, verbose: bool = False, **overrides) -> PinOptimum:
     """Metering-pin profile minimising the drop-test peak strut force with stroke ≤ limit.
 
     Parameters
@@ -228,6 +231,9 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float = 3.05, st
         RK4 shooting horizon [s] (must cover the compression stroke; checked) and step [s].
     max_iter : int
         IPOPT iteration limit.
+    knots : int, optional
+        Number N ≥ 3 of pin-table knots, uniform over [0, s_max]; the base gear's net orifice
+        profile is interpolated onto them (the start).  Default: the base gear's own table.
     compile : bool
         Compile the NLP functions to C (cached on disk); False uses CasADi's virtual machine.
     verbose : bool
@@ -249,10 +255,18 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float = 3.05, st
     """
     t_start = time.perf_counter()
     m = oleo_model(model)
+    base = m.params(params, **overrides)
+    if not hasattr(base, "pin_s"):
+        raise InputError(f"model {m.alias!r} has no metering-pin table to optimise (pin_s, pin_a)")
+    if knots is not None:
+        if isinstance(knots, bool) or not isinstance(knots, int) or not 3 <= knots <= MAX_KNOTS:
+            raise InputError(f"knots must be a whole number in [3, {MAX_KNOTS}], got {knots!r}")
+        strokes = np.linspace(0.0, base.s_max, knots)
+        base = base.with_orifice_profile(strokes, base.orifice_area(strokes))
+    m = m.fit(base)
     knots = pin_knots(m)
     if knots < 3:
-        raise InputError(f"model {m.alias!r} has no metering-pin table to optimise (pin_a0 ... entries)")
-    base = m.params(params, **overrides)
+        raise InputError(f"the pin table needs >= 3 knots to optimise (its curvature is bounded), got {knots}")
     if not 0 < stroke_limit <= 1:
         raise InputError(f"stroke_limit must be in (0, 1] (fraction of s_max), got {stroke_limit!r}")
     lo, hi = map(float, area_bounds)
@@ -278,7 +292,8 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float = 3.05, st
     opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.tol": 1e-8, "ipopt.acceptable_tol": 1e-6,
             "ipopt.max_iter": int(max_iter), "ipopt.print_level": 5 if verbose else 0, "print_time": bool(verbose),
             "ipopt.sb": "yes", "calc_lam_p": False}
-    solver, info = compiled_nlpsol(f"pin_{m.name}_{n_steps}", _pin_nlp(m, float(step), n_steps), opts, compile=compile,
+    solver, info = compiled_nlpsol(f"pin_{m.name}_{knots}k_{n_steps}", _pin_nlp(m, float(step), n_steps), opts,
+                                   compile=compile,
                                    max_num_dir=1)
     if verbose:
         print(f"optimise_pin: compiled NLP library {info['cache']} ({info['library']})")
@@ -314,7 +329,7 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float = 3.05, st
     fs_rk4 = np.array(rk4_drop(m, float(step), n_steps)(areas, m.parameter_vector(opt_params), sink_speed)[0]).ravel()
     settings = {"horizon_s": float(horizon), "step_s": float(step), "curvature_weight": float(curvature_weight),
                 "smoothness": float(smoothness), "area_bounds": [lo, hi], "stroke_limit": float(stroke_limit),
-                "sink_speed_m_s": float(sink_speed), "hessian": "limited-memory (L-BFGS)",
+                "sink_speed_m_s": float(sink_speed), "hessian": "limited-memory (L-BFGS)", "knots": knots,
                 "compiled": info["cache"] != "off", "library_cache": info["cache"],
                 "compile_time_s": float(info["compile_s"]) if info["cache"] == "miss" else 0.0}
     return PinOptimum(opt_params, strokes, areas, baseline, optimised, status, int(stats["iter_count"]),
