@@ -29,6 +29,7 @@ import numpy as np
 
 from ..errors import InputError, IntegrationError, check_finite
 from ..model import Model, as_model, require_model
+from ..peaks import Refiner
 from .drop_result import DropResult
 from .energy import DISSIPATION_STATES, EnergyBalance, energy_balance, gas_energy  # noqa: F401  (re-exported)
 
@@ -79,14 +80,25 @@ def _sink_speed(v) -> float:
     return v
 
 
+#: outputs whose product is the strut power Fs·ṡ [W], integrated as the absorbed strut energy
+STRUT_POWER = ("strut_force", "stroke_rate")
+#: refined peaks of a drop test: output name → refine |output| (accelerations) or the output itself
+PEAK_OUTPUTS = {"strut_force": False, "tyre_force": False, "stroke": False, "body_acceleration": True,
+                "wheel_acceleration": True}
+
+
 @lru_cache(maxsize=16)
 def _integrator(m: Model, n_steps: int, dt: float, rtol: float, atol: float, max_step: float):
+    """CVODES on the output grid with the absorbed strut energy ∫Fs·ṡ dt as its quadrature."""
     x = ca.SX.sym("x", len(m.state_names))
     p = ca.SX.sym("p", len(m.parameter_names))
-    ode = m.dynamics(0.0, x, ca.DM.zeros(len(m.input_names)), p)[0]
+    out = m.dynamics(0.0, x, ca.DM.zeros(len(m.input_names)), p)
+    quad = 1
+    for name in STRUT_POWER:
+        quad = quad * out[1 + m.output_names.index(name)]
     grid = dt * np.arange(1, n_steps + 1)
     opts = {"reltol": rtol, "abstol": atol, "max_step_size": max_step, "max_num_steps": 10 ** 7}
-    return ca.integrator("drop_cvodes", "cvodes", {"x": x, "p": p, "ode": ode}, 0.0, grid, opts)
+    return ca.integrator("drop_cvodes", "cvodes", {"x": x, "p": p, "ode": out[0], "quad": quad}, 0.0, grid, opts)
 
 
 def evaluate_outputs(model, X: np.ndarray, p: np.ndarray) -> dict[str, np.ndarray]:
@@ -174,15 +186,22 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
 
     t0 = time.perf_counter()
     try:
-        X = np.array(_integrator(m, n, float(dt), rtol, atol, max_step)(x0=x0, p=p)["xf"])
+        sol = _integrator(m, n, float(dt), rtol, atol, max_step)(x0=x0, p=p)
     except RuntimeError as exc:
         raise IntegrationError(f"CVODES drop-test integration failed: {exc}") from exc
-    X = np.hstack([x0[:, None], X])
+    X = np.hstack([x0[:, None], np.array(sol["xf"])])
+    W = np.concatenate([[0.0], np.array(sol["qf"]).ravel()])
     if not np.all(np.isfinite(X)):
         k = int(np.argmax(~np.all(np.isfinite(X), axis=0)))
         raise IntegrationError(f"drop test produced non-finite states at t = {k * dt:.6g} s")
     outputs = evaluate_outputs(m, X, p)
     energy = energy_balance(prm, v0, X, outputs, m.state_names)
-    return DropResult(prm, v0, dt * np.arange(n + 1), dict(zip(m.state_names, X)), outputs, energy,
+    t = dt * np.arange(n + 1)
+    try:  # peaks between output points: CVODES re-run on a fine grid around each candidate (sim/peaks.py)
+        ref = Refiner(m, None, t, X, outputs, p, rtol, atol, max_step, quad=STRUT_POWER, Q=W)
+        peaks = {name: ref.peak(name, absolute=a) for name, a in PEAK_OUTPUTS.items()}
+    except RuntimeError as exc:
+        raise IntegrationError(f"CVODES re-integration around a drop-test peak failed: {exc}") from exc
+    return DropResult(prm, v0, t, dict(zip(m.state_names, X)), outputs, energy,
                       {"method": "cvodes", "rtol": rtol, "atol": atol, "max_step": max_step, "dt": dt,
-                       "wall_time_s": time.perf_counter() - t0})
+                       "wall_time_s": time.perf_counter() - t0}, peaks=peaks, strut_work=W)

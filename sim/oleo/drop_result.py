@@ -26,6 +26,11 @@ class DropResult:
     energy : EnergyBalance
     info : dict
         Integration settings and wall time.
+    peaks : dict of str to sim.peaks.Peak
+        Peaks located between output points (``strut_force``, ``tyre_force``, ``stroke``,
+        ``body_acceleration``, ``wheel_acceleration``; the accelerations by absolute value).
+    strut_work : numpy.ndarray, shape (n,)
+        Absorbed strut energy ∫Fs·ṡ dt [J] from t = 0, the integrator's quadrature.
     """
 
     params: object
@@ -35,6 +40,8 @@ class DropResult:
     outputs: dict
     energy: EnergyBalance
     info: dict = field(default_factory=dict)
+    peaks: dict = field(default_factory=dict)
+    strut_work: np.ndarray | None = None
 
     def __getitem__(self, name):
         return self.states[name] if name in self.states else self.outputs[name]
@@ -42,18 +49,18 @@ class DropResult:
     # drop-test figures ------------------------------------------------------------------------
     @property
     def compression_end(self) -> int:
-        """Grid index of the maximum stroke (end of the compression stroke)."""
+        """Grid index of the largest sampled stroke (the sample nearest the end of the compression stroke)."""
         return int(np.argmax(self.outputs["stroke"]))
 
     @property
     def peak_strut_force(self) -> float:
-        """max Fs [N] over the run."""
-        return float(np.max(self.outputs["strut_force"]))
+        """max Fs [N] over the run, located between output points (sim/peaks.py)."""
+        return self.peaks["strut_force"].value
 
     @property
     def peak_tyre_force(self) -> float:
-        """max Ft [N] over the run."""
-        return float(np.max(self.outputs["tyre_force"]))
+        """max Ft [N] over the run, located between output points."""
+        return self.peaks["tyre_force"].value
 
     @property
     def load_factor(self) -> float:
@@ -62,16 +69,57 @@ class DropResult:
 
     @property
     def max_stroke(self) -> float:
-        """max s [m]."""
-        return float(np.max(self.outputs["stroke"]))
+        """max s [m], located between output points."""
+        return self.peaks["stroke"].value
+
+    @property
+    def peak_body_acceleration(self) -> float:
+        """max |z1''| [m/s²], located between output points."""
+        return self.peaks["body_acceleration"].value
+
+    @property
+    def peak_wheel_acceleration(self) -> float:
+        """max |z2''| [m/s²], located between output points."""
+        return self.peaks["wheel_acceleration"].value
+
+    @property
+    def time_of_peak_strut_force_s(self) -> float:
+        """Time of :attr:`peak_strut_force` [s]."""
+        return self.peaks["strut_force"].time
+
+    @property
+    def time_of_peak_tyre_force_s(self) -> float:
+        """Time of :attr:`peak_tyre_force` [s]."""
+        return self.peaks["tyre_force"].time
+
+    @property
+    def time_of_max_stroke_s(self) -> float:
+        """Time of :attr:`max_stroke` [s] (the end of the compression stroke)."""
+        return self.peaks["stroke"].time
+
+    @property
+    def time_of_peak_body_acceleration_s(self) -> float:
+        """Time of :attr:`peak_body_acceleration` [s]."""
+        return self.peaks["body_acceleration"].time
+
+    @property
+    def time_of_peak_wheel_acceleration_s(self) -> float:
+        """Time of :attr:`peak_wheel_acceleration` [s]."""
+        return self.peaks["wheel_acceleration"].time
+
+    @property
+    def compression_strut_work(self) -> float:
+        """∫Fs ds over the compression stroke [J]: the quadrature ∫Fs·ṡ dt at the time of max stroke."""
+        return float(self.peaks["stroke"].at["quad"])
 
     @property
     def strut_efficiency(self) -> float:
-        """η = ∫Fs ds / (Fs_max · s_max reached) over the compression stroke (t = 0 to max stroke)."""
-        k = self.compression_end + 1
-        s, F = self.outputs["stroke"][:k], self.outputs["strut_force"][:k]
-        work = float(np.sum(0.5 * (F[1:] + F[:-1]) * np.diff(s)))
-        return work / (float(np.max(F)) * float(s[-1]))
+        """η = ∫Fs ds / (Fs_max · s_max reached) over the compression stroke (t = 0 to max stroke).
+
+        The work is the integrator's quadrature at the refined time of max stroke, Fs_max and
+        s_max the refined peaks: no figure depends on the output grid.
+        """
+        return self.compression_strut_work / (self.peak_strut_force * self.max_stroke)
 
     @property
     def bottomed_out(self) -> bool:
@@ -145,6 +193,14 @@ class DropResult:
             "load_factor": self.load_factor,
             "max_stroke_m": self.max_stroke,
             "strut_efficiency": self.strut_efficiency,
+            "compression_strut_work_j": self.compression_strut_work,
+            "peak_body_acceleration_m_s2": self.peak_body_acceleration,
+            "peak_wheel_acceleration_m_s2": self.peak_wheel_acceleration,
+            "time_of_peak_strut_force_s": self.time_of_peak_strut_force_s,
+            "time_of_peak_tyre_force_s": self.time_of_peak_tyre_force_s,
+            "time_of_max_stroke_s": self.time_of_max_stroke_s,
+            "time_of_peak_body_acceleration_s": self.time_of_peak_body_acceleration_s,
+            "time_of_peak_wheel_acceleration_s": self.time_of_peak_wheel_acceleration_s,
             "energy_balance_residual": self.energy.relative_residual,
             "input_energy_j": self.energy.input_energy,
             "bottomed_out": self.bottomed_out,
@@ -165,7 +221,7 @@ class DropResult:
         cols = {"t": self.t, **self.states, **self.outputs,
                 **{f"energy_{k}": getattr(self.energy, k) for k in
                    ("kinetic_in", "gravity_work", "lift_work", "gas", "tyre", "stops")},
-                "energy_residual": self.energy.residual}
+                "energy_residual": self.energy.residual, "strut_work": self.strut_work}
         buf = io.StringIO()
         w = csv.writer(buf)
         w.writerow(list(cols))
