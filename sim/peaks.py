@@ -22,6 +22,8 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
+from .errors import IntegrationError
+
 #: a local maximum of the sampled series is a candidate when at least this fraction of the sampled max
 CANDIDATE_FRACTION = 0.5
 #: fine re-integration grid: the output interval divided by this
@@ -210,6 +212,12 @@ class Refiner:
         sampled = f(full if full is not None else self.outputs[name])
         if last is not None:
             sampled = sampled[:last + 1]
+        try:
+            return self._peak(name, f, sampled)
+        except RuntimeError as exc:
+            raise IntegrationError(f"CVODES re-integration around the peak of {name!r} failed: {exc}") from exc
+
+    def _peak(self, name, f, sampled) -> Peak:
         best = None
         for k in candidates(sampled):
             tf, series = self.window(k)

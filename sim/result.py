@@ -40,6 +40,10 @@ class SimulationResult:
         small-motion models, whose metrics are about the equilibrium x = 0 (docs/theory/metrics.md).
     info : dict
         How it was computed: method, steps, tolerances, wall time.
+    refiner : sim.peaks.Refiner, optional
+        The way back to the integrator: set for CVODES runs of the nonlinear models (the oleo gear,
+        aircraft on oleo gears), whose peak metrics are then located between output points
+        (sim/peaks.py); None for the fixed-step runs, whose peaks are the grid maxima.
     """
 
     model: object
@@ -52,6 +56,7 @@ class SimulationResult:
     info: dict = field(default_factory=dict)
     about_initial: bool = False
     label: str = ""
+    refiner: object = field(default=None, repr=False, compare=False)
 
     def __getitem__(self, name: str) -> np.ndarray:
         """A state, output or input time series by name."""
@@ -74,11 +79,20 @@ class SimulationResult:
             body_mode_natural_frequency_rad_s=body.natural_frequency if body else None,
             body_mode_damping_ratio=body.damping_ratio if body else None,
             settling_time_s=M.settling_time(self.t, z1, self.excitation_start),
-            peak_body_displacement_m=M.peak(z1),
-            peak_body_acceleration_m_s2=M.peak(self.outputs["body_acceleration"]),
-            peak_stroke_m=M.peak(self._deviation(self.outputs["stroke"])),
+            peak_body_displacement_m=self._peak("z1", deviation=True),
+            peak_body_acceleration_m_s2=self._peak("body_acceleration"),
+            peak_stroke_m=self._peak("stroke", deviation=True),
             rms_body_acceleration_m_s2=M.rms(self.t, self.outputs["body_acceleration"]),
         )
+
+    def _peak(self, name: str, deviation: bool = False) -> float:
+        """max |series| (about the initial value for ``deviation`` when :attr:`about_initial`), refined
+        between output points when the run has a :attr:`refiner`."""
+        series = self[name]
+        offset = float(series[0]) if deviation and self.about_initial else 0.0
+        if self.refiner is None:
+            return M.peak(series - offset)
+        return self.refiner.peak(name, absolute=True, offset=offset).value
 
     def _deviation(self, series: np.ndarray) -> np.ndarray:
         return series - series[0] if self.about_initial else series
@@ -103,7 +117,7 @@ class SimulationResult:
             body_mode_damped_frequency_rad_s=modes[0].damped_frequency if modes else None,
             wheel_mode_natural_frequency_rad_s=wheel.natural_frequency if wheel else None,
             wheel_mode_damping_ratio=wheel.damping_ratio if wheel else None,
-            peak_tyre_deflection_m=M.peak(self._deviation(self.outputs["tyre_deflection"])),
+            peak_tyre_deflection_m=self._peak("tyre_deflection", deviation=True),
             rms_weighted_body_acceleration_m_s2=comfort.weighted_rms(self.t, self.outputs["body_acceleration"]),
         )
 

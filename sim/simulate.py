@@ -10,6 +10,7 @@ import numpy as np
 from .compiled import CompiledFunction
 from .errors import InputError, IntegrationError
 from .integrate import build_simulator, locate_cvodes_failure, rk4_substeps
+from .peaks import Refiner
 from .aircraft.equilibrium import aircraft_equilibrium
 from .model import Model, as_model
 from .params import ParameterGroup
@@ -201,16 +202,19 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
         raise IntegrationError(f"{method} run of {m.alias!r} produced non-finite outputs {names} at t = {tgrid[k]:.6g} s; "
                                "check the parameters")
     starts = [b for r in runway.values() for b in r.breakpoints()]
+    result_outputs = dict(zip(m.output_names, Y))
     result = SimulationResult(
         model=m, params=prm, t=tgrid,
         states=dict(zip(m.state_names, X)),
-        outputs=dict(zip(m.output_names, Y)),
+        outputs=result_outputs,
         inputs=dict(zip(m.input_names, U)),
         excitation_start=min(starts) if starts else 0.0,
         about_initial=not m.rests_at_zero(prm),
         info={"method": method, "substeps": substeps, "dt": dt, "rtol": rtol, "atol": atol,
               "wall_time_s": wall, "compiled": isinstance(sim, CompiledFunction)},
         label=label,
+        refiner=(Refiner(m, key, tgrid, X, result_outputs, p, rtol, atol, min(1e-2, 10 * dt))
+                 if method == "cvodes" and (m.kind == "oleo" or m.oleo_aircraft) else None),
     )
     warn_outside_limits(result)
     return result

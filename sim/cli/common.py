@@ -9,10 +9,17 @@ import sys
 from ..errors import InputError, ParameterError
 
 
-def add_set_option(parser) -> None:
-    """Add the repeatable ``--set name=value`` parameter override option."""
+def add_set_option(parser, example: str = "k1=2e5") -> None:
+    """Add the repeatable ``--set name=value`` parameter override option.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+    example : str
+        The ``NAME=VALUE`` shown in the help (a parameter of the subcommand's model).
+    """
     parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="NAME=VALUE",
-                        help="override a model parameter in SI units (repeatable), e.g. --set k1=2e5")
+                        help=f"override a model parameter in SI units (repeatable), e.g. --set {example}")
 
 
 def add_json_option(parser) -> None:

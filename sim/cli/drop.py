@@ -11,19 +11,25 @@ from .common import (add_json_option, add_model_option, add_set_option, parse_ov
 UNITS = {"peak_strut_force_n": "N", "peak_tyre_force_n": "N", "load_factor": "", "max_stroke_m": "m",
          "strut_efficiency": "", "energy_balance_residual": "", "input_energy_j": "J", "bottomed_out": "",
          "bottoming_time_s": "s", "liftoff_time_s": "s", "rebound_speed_m_s": "m/s",
-         "liftoff_internal_energy_j": "J"}
+         "liftoff_internal_energy_j": "J", "compression_strut_work_j": "J", "peak_body_acceleration_m_s2": "m/s^2",
+         "peak_wheel_acceleration_m_s2": "m/s^2", "time_of_peak_strut_force_s": "s", "time_of_peak_tyre_force_s": "s",
+         "time_of_max_stroke_s": "s", "time_of_peak_body_acceleration_s": "s",
+         "time_of_peak_wheel_acceleration_s": "s"}
 
 
 def register(sub) -> None:
     """Add the subcommand."""
     p = sub.add_parser("drop", help="drop test of the nonlinear oleo-pneumatic gear",
                        description="Drop test (docs/theory/drop-test.md): tyre just touching, strut fully extended and "
-                                   "preloaded, both masses descending at the sink speed; CVODES, 1 ms grid.")
+                                   "preloaded, both masses descending at the sink speed; CVODES on an output grid of "
+                                   "--dt; peaks are located between output points.")
     add_model_option(p, "nonlinear")
     p.add_argument("--sink-speed", type=float, default=3.05, help="sink speed v0 [m/s] (default: %(default)s)")
     p.add_argument("--lift-ratio", type=float, default=None, help="wing lift / weight lambda (default: 1.0)")
     p.add_argument("--t-end", type=float, default=1.5, help="run length [s] (default: %(default)s)")
-    add_set_option(p)
+    p.add_argument("--dt", type=float, default=1e-3,
+                   help="output interval [s]; peaks and efficiency do not depend on it (default: %(default)s)")
+    add_set_option(p, "mu=0.02")
     add_json_option(p)
     p.add_argument("--csv", metavar="FILE", help="write every time series and energy term to FILE")
     p.add_argument("--plot", metavar="FILE", help="write a PNG of the force-stroke loop and time histories")
@@ -36,7 +42,7 @@ def run(args) -> int:
 
     # the text report goes to stderr while a --csv/--plot stream holds stdout
     report_to = sys.stderr if streamed_outputs(args) else sys.stdout
-    r = drop_test(resolve_model(args), sink_speed=args.sink_speed, lift_ratio=args.lift_ratio, t_end=args.t_end,
+    r = drop_test(resolve_model(args), sink_speed=args.sink_speed, lift_ratio=args.lift_ratio, t_end=args.t_end, dt=args.dt,
                   **parse_overrides(args.overrides))
     if args.csv:
         r.to_csv(args.csv)
@@ -46,7 +52,7 @@ def run(args) -> int:
         save(r.plot(), args.plot)
     figs = r.figures()
     if args.json:
-        print_json({"model": args.model, "metrics": figs, "energy": r.energy.final(),
+        print_json({"model": args.model, "metrics": figs, "energy": {**r.energy.final(), "strut_work_j": float(r.strut_work[-1])},
                     "parameters": r.params.as_dict(), "info": r.info})
         return 0
     with contextlib.redirect_stdout(report_to):

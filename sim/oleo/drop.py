@@ -197,11 +197,9 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     outputs = evaluate_outputs(m, X, p)
     energy = energy_balance(prm, v0, X, outputs, m.state_names)
     t = dt * np.arange(n + 1)
-    try:  # peaks between output points: CVODES re-run on a fine grid around each candidate (sim/peaks.py)
-        ref = Refiner(m, None, t, X, outputs, p, rtol, atol, max_step, quad=STRUT_POWER, Q=W)
-        peaks = {name: ref.peak(name, absolute=a) for name, a in PEAK_OUTPUTS.items()}
-    except RuntimeError as exc:
-        raise IntegrationError(f"CVODES re-integration around a drop-test peak failed: {exc}") from exc
+    # peaks between output points: CVODES re-run on a fine grid around each candidate (sim/peaks.py)
+    ref = Refiner(m, None, t, X, outputs, p, rtol, atol, max_step, quad=STRUT_POWER, Q=W)
+    peaks = {name: ref.peak(name, absolute=a) for name, a in PEAK_OUTPUTS.items()}
     return DropResult(prm, v0, t, dict(zip(m.state_names, X)), outputs, energy,
                       {"method": "cvodes", "rtol": rtol, "atol": atol, "max_step": max_step, "dt": dt,
                        "wall_time_s": time.perf_counter() - t0}, peaks=peaks, strut_work=W)
