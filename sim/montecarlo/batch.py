@@ -29,6 +29,12 @@ switching integrator (``model.default_integrator == "cvodes"``) are refused here
 batch would be either wrong or very slow for them); :func:`~sim.montecarlo.monte_carlo` runs
 them through :mod:`sim.montecarlo.cvodes_batch` instead.
 
+Peak accuracy: the in-loop peaks are maxima over the RK4 substep ends, not located between them
+(as :mod:`sim.peaks` does for CVODES runs).  Measured on one class-C runway at 55 m/s (passive
+gear, 4 s, dt 1 ms, seed 3) against the peak re-integrated between points: body acceleration,
+displacement and stroke read low by 3e-6 … 3e-5 (relative), tyre force by 2.6e-3 and tyre
+deflection by 1.4e-3 (docs/guide/montecarlo.md).
+
 Evaluation: the Function is compiled to C through :class:`sim.compiled.CompiledFunction` (one
 instance per thread, each with its own work arrays) and samples are spread over a thread pool;
 the ctypes call releases the GIL, so threads run in parallel with zero-copy NumPy I/O.

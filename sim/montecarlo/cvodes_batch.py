@@ -25,6 +25,13 @@ removed), so they are comparable with the linear models, which are written about
 equilibrium; peaks, RMS and the window are defined exactly as in
 :class:`~sim.montecarlo.batch.BatchSimulator` (trapezoidal rule on the output grid).
 
+Peak accuracy: the in-loop peaks are maxima over the output points (not located between them as
+:mod:`sim.peaks` does for ``simulate()``).  Measured on one class-C runway at 55 m/s (nonlinear
+gear, 4 s, dt 1 ms, seed 3) against the peak re-integrated between points: body displacement
+exact to 1e-9, stroke low by 9e-5, tyre deflection by 1.8e-3, tyre force by 1.3e-2 and body
+acceleration by 4.9e-2 (relative) — the tyre lifts off and re-contacts in impacts shorter than
+the output interval (docs/guide/montecarlo.md).
+
 Parallelism: the k samples of a chunk advance segment by segment through
 ``S.map(k, "thread", n_threads)`` (CasADi's own threads); a sample's numbers do not depend on
 k or the thread count.
