@@ -13,9 +13,10 @@ import pytest
 from sim.oleo.drop import drop_test
 from sim.peaks import candidates
 
-#: zero pin area up to 0.200 m, 2e-4 m² (half the 4e-4 m² orifice) from 0.207 m
-PIN_S = (0.0, 0.05, 0.10, 0.15, 0.200, 0.207, 0.25, 0.30, 0.35, 0.40)
-PIN_A = (0.0, 0.0, 0.0, 0.0, 0.0, 2e-4, 2e-4, 2e-4, 2e-4, 2e-4)
+#: zero pin area up to 0.200 m, 2e-4 m² (half the 4e-4 m² orifice) from 0.207 m (held beyond): a
+#: three-knot table, which the generated model takes as it is (any knot count)
+PIN_S = (0.0, 0.200, 0.207)
+PIN_A = (0.0, 0.0, 2e-4)
 #: grid independence asked of the refined figures
 REL = 1e-3
 

@@ -7,6 +7,7 @@ import sys
 
 from .common import (add_json_option, add_model_option, add_set_option, parse_overrides, print_json, print_table,
                      resolve_model, streamed_outputs)
+from .tables import add_table_options, table_overrides
 
 UNITS = {"peak_strut_force_n": "N", "peak_tyre_force_n": "N", "load_factor": "", "max_stroke_m": "m",
          "strut_efficiency": "", "energy_balance_residual": "", "input_energy_j": "J", "bottomed_out": "",
@@ -30,6 +31,7 @@ def register(sub) -> None:
     p.add_argument("--dt", type=float, default=1e-3,
                    help="output interval [s]; peaks and efficiency do not depend on it (default: %(default)s)")
     add_set_option(p, "mu=0.02")
+    add_table_options(p)
     add_json_option(p)
     p.add_argument("--csv", metavar="FILE", help="write every time series and energy term to FILE")
     p.add_argument("--plot", metavar="FILE", help="write a PNG of the force-stroke loop and time histories")
@@ -43,7 +45,7 @@ def run(args) -> int:
     # the text report goes to stderr while a --csv/--plot stream holds stdout
     report_to = sys.stderr if streamed_outputs(args) else sys.stdout
     r = drop_test(resolve_model(args), sink_speed=args.sink_speed, lift_ratio=args.lift_ratio, t_end=args.t_end, dt=args.dt,
-                  **parse_overrides(args.overrides))
+                  **table_overrides(args, parse_overrides(args.overrides)))
     if args.csv:
         r.to_csv(args.csv)
     if args.plot:
@@ -58,6 +60,8 @@ def run(args) -> int:
     with contextlib.redirect_stdout(report_to):
         print_table([(k, v, UNITS.get(k, "")) for k, v in figs.items()],
                     title=f"Drop test, v0 = {r.sink_speed:g} m/s, lambda = {r.params.lam:g}")
+        print_table([(k, v, "J" if k.endswith("_j") else "") for k, v in r.energy.final().items()],
+                    title="Energy at the end of the run (dissipated, stored, put in)")
         if r.bottomed_out:
             print(f"  WARNING: the strut bottomed out (stroke > s_max = {r.params.s_max:g} m) at t = "
                   f"{r.bottoming_time:.4f} s")

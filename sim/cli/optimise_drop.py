@@ -8,6 +8,7 @@ so :func:`extend` adds the ``--drop`` option to its parser after registration an
 from __future__ import annotations
 
 from .common import add_set_option, parse_overrides, print_json, print_table, resolve_model
+from .tables import add_table_options, table_overrides
 
 
 def extend(sub) -> None:
@@ -20,6 +21,11 @@ def extend(sub) -> None:
                    help="optimise the metering-pin orifice profile for the drop test instead of PID gains")
     g.add_argument("--sink-speed", type=float, default=3.05, help="drop-test sink speed [m/s] (default 3.05)")
     g.add_argument("--pin-stroke-limit", type=float, default=0.95, help="--drop: max stroke / s_max (default 0.95)")
+    g.add_argument("--pin-knots", type=int, default=None,
+                   help="--drop: number of pin-table knots, uniform over [0, s_max] (default: the base gear's table)")
+    g.add_argument("--pin-out", metavar="FILE.csv",
+                   help="--drop: write the optimised pin as CSV 'stroke [m], pin area [m^2]' (read by drop --pin)")
+    add_table_options(g)
     if "--set" not in p._option_string_actions:
         add_set_option(p)
     other = p.get_default("func")
@@ -34,11 +40,16 @@ def run(args) -> int:
     """Run the pin optimisation and print baseline vs optimised figures."""
     from ..oleo.pin import optimise_pin
 
-    overrides = parse_overrides(getattr(args, "overrides", []) or [])
+    overrides = table_overrides(args, parse_overrides(getattr(args, "overrides", []) or []))
     args.model = args.model or "nonlinear"
     model = resolve_model(args)
-    r = optimise_pin(model, sink_speed=args.sink_speed, stroke_limit=args.pin_stroke_limit, **overrides)
+    r = optimise_pin(model, sink_speed=args.sink_speed, stroke_limit=args.pin_stroke_limit, knots=args.pin_knots,
+                     **overrides)
     s = r.summary()
+    if args.pin_out:
+        from ..tables import write_table_csv
+
+        write_table_csv(args.pin_out, r.params.pin_s, r.params.pin_a, ("stroke [m]", "pin area [m^2]"))
     if getattr(args, "json", False):
         print_json(s)
         return 0
@@ -51,4 +62,7 @@ def run(args) -> int:
     print_table([(f"{k} (baseline -> optimised)", f"{b:.6g} -> {o:.6g}", "") for k, b, o in rows])
     print_table([(f"stroke {a * 1e3:6.1f} mm", f"{v * 1e6:.1f}", "mm^2") for a, v in zip(r.strokes, r.areas)],
                 title="net orifice area profile")
+    if args.pin_out:
+        extra = "" if r.params.Ao == r.baseline.params.Ao else f" --set Ao={r.params.Ao!r}"
+        print(f"optimised pin written to {args.pin_out}; re-run it with: landing-gear drop --pin {args.pin_out}{extra}")
     return 0

@@ -106,6 +106,8 @@ class PinOptimum:
             "optimised": self.optimised.figures(),
             "profile_stroke_m": self.strokes.tolist(),
             "profile_orifice_area_m2": self.areas.tolist(),
+            "pin_area_m2": list(self.params.pin_a),
+            "orifice_area_without_pin_m2": self.params.Ao,
             "nlp_peak_strut_force_n": self.nlp_peak_force,
             "solver_status": self.status,
             "iterations": self.iterations,
