@@ -70,7 +70,7 @@ def _parameter_info(parameters) -> str:
             raise ValueError(f"cannot export: {exc}" if isinstance(exc, ValueError) else
                              f"cannot export: parameter {q.name!r} is a plain Quantity without default, "
                              "source and rule (declare it with derive.symbols.param)") from exc
-        rows.append(f"    {q.name!r}: ({float(q.default)!r}, {q.rule!r}, {q.source!r}, {q.table!r}),\n")
+        rows.append(f"    {q.name!r}: ({float(q.default)!r}, {q.rule!r}, {q.source!r}),\n")
     return "".join(rows)
 
 
@@ -296,7 +296,7 @@ def render_module(model: DerivedModel, source_hash: str) -> str:
         "INPUTS = (\n" + _table(model.inputs) + ")",
         "PARAMETERS = (\n" + _table(model.parameters) + ")",
         "OUTPUTS = (\n" + _table(outputs) + ")",
-        "#: name -> (default [SI], validation rule, source, table name or None), from the description",
+        "#: name -> (default [SI], validation rule, source), from the description",
         "PARAMETER_INFO = {\n" + _parameter_info(model.parameters) + "}",
         "#: table name -> columns (name, unit, description, rule), default knots, source, extrapolation",
         "TABLES = {\n" + "".join(f"    {t.name!r}: {_table_record(t)!r},\n" for t in model.tables) + "}",

@@ -73,14 +73,11 @@ class Parameter(Quantity):
         ``"assumed: typical for a 9 t share on one gear"``.
     rule : str
         One of :data:`RULES`.
-    table : str, optional
-        Name of the 1-D table this entry belongs to (see :func:`table`).
     """
 
     default: float | None = None
     source: str = ""
     rule: str = "> 0"
-    table: str | None = None
 
     def check(self) -> None:
         """Raise ValueError if the default, source or rule is missing or malformed."""
@@ -94,9 +91,9 @@ class Parameter(Quantity):
             raise ValueError(f"parameter {self.name!r}: rule must be one of {RULES}, got {self.rule!r}")
 
     def record(self) -> dict:
-        """The metadata the exporter writes: name, unit, description, default, source, rule, table."""
+        """The metadata the exporter writes: name, unit, description, default, source, rule."""
         return {"name": self.name, "unit": self.unit, "description": self.description,
-                "default": float(self.default), "source": self.source, "rule": self.rule, "table": self.table}
+                "default": float(self.default), "source": self.source, "rule": self.rule}
 
 
 def param(name: str, unit: str, description: str, default: float | None = None, source: str = "",
@@ -125,31 +122,6 @@ def param(name: str, unit: str, description: str, default: float | None = None, 
     1000000.0
     """
     return Parameter(name, unit, description, None if default is None else float(default), source, rule)
-
-
-def table(name: str, unit: str, description: str, defaults, source: str, rule: str = "finite") -> list[Parameter]:
-    """A 1-D table parameter: entries ``<name>0 … <name>{N-1}`` that the runtime groups as one
-    parameter ``name`` holding a tuple of N values.
-
-    Parameters
-    ----------
-    name, unit, description : str
-        Table name (e.g. ``"pin_s"``), unit of every entry, meaning.
-    defaults : sequence of float
-        Default entries [SI], N ≥ 2.
-    source, rule : str
-        As :func:`param`, for every entry.
-
-    Returns
-    -------
-    list of Parameter
-        One scalar symbol per entry, in order (the generated code sees scalars).
-    """
-    values = [float(v) for v in defaults]
-    if len(values) < 2:
-        raise ValueError(f"table {name!r} needs at least 2 entries, got {len(values)}")
-    return [Parameter(f"{name}{k}", unit, f"{description} [{k}]", v, source, rule, name)
-            for k, v in enumerate(values)]
 
 
 #: how a table is continued beyond its last knot: held at the last value, or along the last segment

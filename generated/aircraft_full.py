@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_full
-# derivation-sha256: 77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7
+# derivation-sha256: 0b56f3d34f93694f3f7959e5ce0b4db701709d16f7ae2f7ad451b777e69b4ff0
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels).
 
@@ -89,7 +89,7 @@ import casadi as ca
 
 NAME = 'aircraft_full'
 TITLE = 'Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels)'
-DERIVATION_SHA256 = '77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7'
+DERIVATION_SHA256 = '0b56f3d34f93694f3f7959e5ce0b4db701709d16f7ae2f7ad451b777e69b4ff0'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'phi', 'z2_nose', 'z2_left', 'z2_right')
@@ -167,34 +167,34 @@ OUTPUTS = (
     ('tyre_force', 'N', 'tyre force of the reference gear left'),
     ('tyre_deflection', 'm', 'tyre deflection y - z2 of the reference gear left'),
 )
-#: name -> (default [SI], validation rule, source, table name or None), from the description
+#: name -> (default [SI], validation rule, source), from the description
 PARAMETER_INFO = {
-    'm1': (19800.0, '> 0', 'assumed: Fokker 50 class, about the maximum landing weight', None),
-    'I_pitch': (410000.0, '> 0', 'assumed: Fokker 50 class, Roskam radius of gyration R_y = 0.36', None),
-    'I_roll': (240000.0, '> 0', 'assumed: Fokker 50 class, Roskam radius of gyration R_x = 0.24', None),
-    'm2_nose': (90.0, '> 0', 'assumed: nose wheel, axle and lower strut', None),
-    'm2_left': (260.0, '> 0', 'assumed: each main gear is the quarter gear', None),
-    'm2_right': (260.0, '> 0', 'assumed: each main gear is the quarter gear', None),
-    'k1_nose': (81144.65, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)', None),
-    'c1_nose': (9352.75, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)', None),
-    'k2_nose': (500000.0, '> 0', 'assumed: twin small nose tyres', None),
-    'c2_nose': (1446.4, '> 0', 'assumed: tyre damping ratio zeta2 = 0.10, as the quarter gear', None),
-    'k1_left': (324578.6, '> 0', 'assumed: each main gear is the quarter gear', None),
-    'c1_left': (37411.0, '> 0', 'assumed: each main gear is the quarter gear', None),
-    'k2_left': (1000000.0, '> 0', 'assumed: each main gear is the quarter gear', None),
-    'c2_left': (3711.6, '> 0', 'assumed: each main gear is the quarter gear', None),
-    'k1_right': (324578.6, '> 0', 'assumed: each main gear is the quarter gear', None),
-    'c1_right': (37411.0, '> 0', 'assumed: each main gear is the quarter gear', None),
-    'k2_right': (1000000.0, '> 0', 'assumed: each main gear is the quarter gear', None),
-    'c2_right': (3711.6, '> 0', 'assumed: each main gear is the quarter gear', None),
-    'x_cg': (1.08, 'finite', 'assumed: Fokker 50 class, nose share 1/9', None),
-    'y_cg': (0.0, 'finite', 'assumed: Fokker 50 class, centreline', None),
-    'xg_nose': (9.72, 'finite', 'assumed: Fokker 50 class, wheelbase 9.70 m rounded', None),
-    'yg_nose': (0.0, 'finite', 'assumed: Fokker 50 class, track 7.20 m', None),
-    'xg_left': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles', None),
-    'yg_left': (-3.6, 'finite', 'assumed: Fokker 50 class, track 7.20 m', None),
-    'xg_right': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles', None),
-    'yg_right': (3.6, 'finite', 'assumed: Fokker 50 class, track 7.20 m', None),
+    'm1': (19800.0, '> 0', 'assumed: Fokker 50 class, about the maximum landing weight'),
+    'I_pitch': (410000.0, '> 0', 'assumed: Fokker 50 class, Roskam radius of gyration R_y = 0.36'),
+    'I_roll': (240000.0, '> 0', 'assumed: Fokker 50 class, Roskam radius of gyration R_x = 0.24'),
+    'm2_nose': (90.0, '> 0', 'assumed: nose wheel, axle and lower strut'),
+    'm2_left': (260.0, '> 0', 'assumed: each main gear is the quarter gear'),
+    'm2_right': (260.0, '> 0', 'assumed: each main gear is the quarter gear'),
+    'k1_nose': (81144.65, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)'),
+    'c1_nose': (9352.75, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)'),
+    'k2_nose': (500000.0, '> 0', 'assumed: twin small nose tyres'),
+    'c2_nose': (1446.4, '> 0', 'assumed: tyre damping ratio zeta2 = 0.10, as the quarter gear'),
+    'k1_left': (324578.6, '> 0', 'assumed: each main gear is the quarter gear'),
+    'c1_left': (37411.0, '> 0', 'assumed: each main gear is the quarter gear'),
+    'k2_left': (1000000.0, '> 0', 'assumed: each main gear is the quarter gear'),
+    'c2_left': (3711.6, '> 0', 'assumed: each main gear is the quarter gear'),
+    'k1_right': (324578.6, '> 0', 'assumed: each main gear is the quarter gear'),
+    'c1_right': (37411.0, '> 0', 'assumed: each main gear is the quarter gear'),
+    'k2_right': (1000000.0, '> 0', 'assumed: each main gear is the quarter gear'),
+    'c2_right': (3711.6, '> 0', 'assumed: each main gear is the quarter gear'),
+    'x_cg': (1.08, 'finite', 'assumed: Fokker 50 class, nose share 1/9'),
+    'y_cg': (0.0, 'finite', 'assumed: Fokker 50 class, centreline'),
+    'xg_nose': (9.72, 'finite', 'assumed: Fokker 50 class, wheelbase 9.70 m rounded'),
+    'yg_nose': (0.0, 'finite', 'assumed: Fokker 50 class, track 7.20 m'),
+    'xg_left': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles'),
+    'yg_left': (-3.6, 'finite', 'assumed: Fokker 50 class, track 7.20 m'),
+    'xg_right': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles'),
+    'yg_right': (3.6, 'finite', 'assumed: Fokker 50 class, track 7.20 m'),
 }
 #: table name -> columns (name, unit, description, rule), default knots, source, extrapolation
 TABLES = {

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch
-# derivation-sha256: 77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7
+# derivation-sha256: 0b56f3d34f93694f3f7959e5ce0b4db701709d16f7ae2f7ad451b777e69b4ff0
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels).
 
@@ -66,7 +66,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch'
 TITLE = 'Pitch-plane aircraft, Fokker 50 class: nose gear + lumped main gears (4 DOF: heave, pitch, 2 wheels)'
-DERIVATION_SHA256 = '77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7'
+DERIVATION_SHA256 = '0b56f3d34f93694f3f7959e5ce0b4db701709d16f7ae2f7ad451b777e69b4ff0'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')
@@ -121,23 +121,23 @@ OUTPUTS = (
     ('tyre_force', 'N', 'tyre force of the reference gear main'),
     ('tyre_deflection', 'm', 'tyre deflection y - z2 of the reference gear main'),
 )
-#: name -> (default [SI], validation rule, source, table name or None), from the description
+#: name -> (default [SI], validation rule, source), from the description
 PARAMETER_INFO = {
-    'm1': (19800.0, '> 0', 'assumed: Fokker 50 class, about the maximum landing weight', None),
-    'I_pitch': (410000.0, '> 0', 'assumed: Fokker 50 class, Roskam radius of gyration R_y = 0.36', None),
-    'm2_nose': (90.0, '> 0', 'assumed: nose wheel, axle and lower strut', None),
-    'm2_main': (520.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
-    'k1_nose': (81144.65, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)', None),
-    'c1_nose': (9352.75, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)', None),
-    'k2_nose': (500000.0, '> 0', 'assumed: twin small nose tyres', None),
-    'c2_nose': (1446.4, '> 0', 'assumed: tyre damping ratio zeta2 = 0.10, as the quarter gear', None),
-    'k1_main': (649157.2, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
-    'c1_main': (74822.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
-    'k2_main': (2000000.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
-    'c2_main': (7423.2, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
-    'x_cg': (1.08, 'finite', 'assumed: Fokker 50 class, nose share 1/9', None),
-    'xg_nose': (9.72, 'finite', 'assumed: Fokker 50 class, wheelbase 9.70 m rounded', None),
-    'xg_main': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles', None),
+    'm1': (19800.0, '> 0', 'assumed: Fokker 50 class, about the maximum landing weight'),
+    'I_pitch': (410000.0, '> 0', 'assumed: Fokker 50 class, Roskam radius of gyration R_y = 0.36'),
+    'm2_nose': (90.0, '> 0', 'assumed: nose wheel, axle and lower strut'),
+    'm2_main': (520.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)'),
+    'k1_nose': (81144.65, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)'),
+    'c1_nose': (9352.75, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)'),
+    'k2_nose': (500000.0, '> 0', 'assumed: twin small nose tyres'),
+    'c2_nose': (1446.4, '> 0', 'assumed: tyre damping ratio zeta2 = 0.10, as the quarter gear'),
+    'k1_main': (649157.2, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)'),
+    'c1_main': (74822.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)'),
+    'k2_main': (2000000.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)'),
+    'c2_main': (7423.2, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)'),
+    'x_cg': (1.08, 'finite', 'assumed: Fokker 50 class, nose share 1/9'),
+    'xg_nose': (9.72, 'finite', 'assumed: Fokker 50 class, wheelbase 9.70 m rounded'),
+    'xg_main': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles'),
 }
 #: table name -> columns (name, unit, description, rule), default knots, source, extrapolation
 TABLES = {

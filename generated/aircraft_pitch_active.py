@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch_active
-# derivation-sha256: 77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7
+# derivation-sha256: 0b56f3d34f93694f3f7959e5ce0b4db701709d16f7ae2f7ad451b777e69b4ff0
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels).
 
@@ -122,7 +122,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch_active'
 TITLE = 'Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels)'
-DERIVATION_SHA256 = '77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7'
+DERIVATION_SHA256 = '0b56f3d34f93694f3f7959e5ce0b4db701709d16f7ae2f7ad451b777e69b4ff0'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')
@@ -233,53 +233,53 @@ OUTPUTS = (
     ('tyre_force', 'N', 'tyre force of the reference gear main'),
     ('tyre_deflection', 'm', 'tyre deflection y - z2 of the reference gear main'),
 )
-#: name -> (default [SI], validation rule, source, table name or None), from the description
+#: name -> (default [SI], validation rule, source), from the description
 PARAMETER_INFO = {
-    'm1': (19800.0, '> 0', 'assumed: Fokker 50 class, about the maximum landing weight', None),
-    'I_pitch': (410000.0, '> 0', 'assumed: Fokker 50 class, Roskam radius of gyration R_y = 0.36', None),
-    'm2_nose': (90.0, '> 0', 'assumed: nose wheel, axle and lower strut', None),
-    'm2_main': (520.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
-    'k1_nose': (81144.65, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)', None),
-    'c1_nose': (9352.75, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)', None),
-    'Ps': (20700000.0, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
-    'Pr': (345000.0, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
-    'rho_oil': (850.0, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
-    'Cd_v': (0.61, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
-    'w_v_nose': (0.0025, '> 0', 'assumed: quarter valve width scaled by the gear static load share', None),
-    'xv_max': (0.002, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
-    'tau_v': (0.005, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
-    'Aj_nose': (0.002051025, '> 0', 'assumed: quarter jack area scaled by the gear static load share', None),
-    'g': (9.81, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
-    'dp_eps': (1000.0, '> 0', 'assumed: value of the description aircraft_pitch_active', None),
-    'k2_nose': (500000.0, '> 0', 'assumed: twin small nose tyres', None),
-    'c2_nose': (1446.4, '> 0', 'assumed: tyre damping ratio zeta2 = 0.10, as the quarter gear', None),
-    'k1_main': (649157.2, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
-    'c1_main': (74822.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
-    'w_v_main': (0.02, '> 0', 'assumed: quarter valve width scaled by the gear static load share', None),
-    'Aj_main': (0.0164082, '> 0', 'assumed: quarter jack area scaled by the gear static load share', None),
-    'k2_main': (2000000.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
-    'c2_main': (7423.2, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)', None),
-    'x_cg': (1.08, 'finite', 'assumed: Fokker 50 class, nose share 1/9', None),
-    'xg_nose': (9.72, 'finite', 'assumed: Fokker 50 class, wheelbase 9.70 m rounded', None),
-    'ms_nose': (2200.0, '> 0', 'assumed: static body mass share of the gear (moment balance)', None),
-    'xg_main': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles', None),
-    'ms_main': (17600.0, '> 0', 'assumed: static body mass share of the gear (moment balance)', None),
-    'Kp_nose': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid', None),
-    'Ki_nose': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid', None),
-    'Kd_nose': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid', None),
-    'tau_f_nose': (0.002, '> 0', 'assumed: derivative filter of the quarter PID', None),
-    'w_bd_nose': (1.0, 'finite', 'assumed: feedback selection of the description', None),
-    'w_bv_nose': (0.0, 'finite', 'assumed: feedback selection of the description', None),
-    'w_st_nose': (0.0, 'finite', 'assumed: feedback selection of the description', None),
-    'w_sv_nose': (0.0, 'finite', 'assumed: feedback selection of the description', None),
-    'Kp_main': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid', None),
-    'Ki_main': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid', None),
-    'Kd_main': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid', None),
-    'tau_f_main': (0.002, '> 0', 'assumed: derivative filter of the quarter PID', None),
-    'w_bd_main': (1.0, 'finite', 'assumed: feedback selection of the description', None),
-    'w_bv_main': (0.0, 'finite', 'assumed: feedback selection of the description', None),
-    'w_st_main': (0.0, 'finite', 'assumed: feedback selection of the description', None),
-    'w_sv_main': (0.0, 'finite', 'assumed: feedback selection of the description', None),
+    'm1': (19800.0, '> 0', 'assumed: Fokker 50 class, about the maximum landing weight'),
+    'I_pitch': (410000.0, '> 0', 'assumed: Fokker 50 class, Roskam radius of gyration R_y = 0.36'),
+    'm2_nose': (90.0, '> 0', 'assumed: nose wheel, axle and lower strut'),
+    'm2_main': (520.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)'),
+    'k1_nose': (81144.65, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)'),
+    'c1_nose': (9352.75, '> 0', 'assumed: quarter strut scaled to the 2200 kg nose share (same frequency, zeta1 = 0.35)'),
+    'Ps': (20700000.0, '> 0', 'assumed: value of the description aircraft_pitch_active'),
+    'Pr': (345000.0, '> 0', 'assumed: value of the description aircraft_pitch_active'),
+    'rho_oil': (850.0, '> 0', 'assumed: value of the description aircraft_pitch_active'),
+    'Cd_v': (0.61, '> 0', 'assumed: value of the description aircraft_pitch_active'),
+    'w_v_nose': (0.0025, '> 0', 'assumed: quarter valve width scaled by the gear static load share'),
+    'xv_max': (0.002, '> 0', 'assumed: value of the description aircraft_pitch_active'),
+    'tau_v': (0.005, '> 0', 'assumed: value of the description aircraft_pitch_active'),
+    'Aj_nose': (0.002051025, '> 0', 'assumed: quarter jack area scaled by the gear static load share'),
+    'g': (9.81, '> 0', 'assumed: value of the description aircraft_pitch_active'),
+    'dp_eps': (1000.0, '> 0', 'assumed: value of the description aircraft_pitch_active'),
+    'k2_nose': (500000.0, '> 0', 'assumed: twin small nose tyres'),
+    'c2_nose': (1446.4, '> 0', 'assumed: tyre damping ratio zeta2 = 0.10, as the quarter gear'),
+    'k1_main': (649157.2, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)'),
+    'c1_main': (74822.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)'),
+    'w_v_main': (0.02, '> 0', 'assumed: quarter valve width scaled by the gear static load share'),
+    'Aj_main': (0.0164082, '> 0', 'assumed: quarter jack area scaled by the gear static load share'),
+    'k2_main': (2000000.0, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)'),
+    'c2_main': (7423.2, '> 0', 'assumed: the two quarter gears lumped (2 x the quarter defaults)'),
+    'x_cg': (1.08, 'finite', 'assumed: Fokker 50 class, nose share 1/9'),
+    'xg_nose': (9.72, 'finite', 'assumed: Fokker 50 class, wheelbase 9.70 m rounded'),
+    'ms_nose': (2200.0, '> 0', 'assumed: static body mass share of the gear (moment balance)'),
+    'xg_main': (0.0, 'finite', 'assumed: Fokker 50 class, frame origin at the main axles'),
+    'ms_main': (17600.0, '> 0', 'assumed: static body mass share of the gear (moment balance)'),
+    'Kp_nose': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid'),
+    'Ki_nose': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid'),
+    'Kd_nose': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid'),
+    'tau_f_nose': (0.002, '> 0', 'assumed: derivative filter of the quarter PID'),
+    'w_bd_nose': (1.0, 'finite', 'assumed: feedback selection of the description'),
+    'w_bv_nose': (0.0, 'finite', 'assumed: feedback selection of the description'),
+    'w_st_nose': (0.0, 'finite', 'assumed: feedback selection of the description'),
+    'w_sv_nose': (0.0, 'finite', 'assumed: feedback selection of the description'),
+    'Kp_main': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid'),
+    'Ki_main': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid'),
+    'Kd_main': (0.0, '>= 0', 'assumed: 0 = passive; tuned by optimise_pid'),
+    'tau_f_main': (0.002, '> 0', 'assumed: derivative filter of the quarter PID'),
+    'w_bd_main': (1.0, 'finite', 'assumed: feedback selection of the description'),
+    'w_bv_main': (0.0, 'finite', 'assumed: feedback selection of the description'),
+    'w_st_main': (0.0, 'finite', 'assumed: feedback selection of the description'),
+    'w_sv_main': (0.0, 'finite', 'assumed: feedback selection of the description'),
 }
 #: table name -> columns (name, unit, description, rule), default knots, source, extrapolation
 TABLES = {

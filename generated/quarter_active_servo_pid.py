@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_servo_pid
-# derivation-sha256: 77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7
+# derivation-sha256: 0b56f3d34f93694f3f7959e5ce0b4db701709d16f7ae2f7ad451b777e69b4ff0
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Linear quarter aircraft with a servo-hydraulic series jack and PID control.
 
@@ -72,7 +72,7 @@ import casadi as ca
 
 NAME = 'quarter_active_servo_pid'
 TITLE = 'Linear quarter aircraft with a servo-hydraulic series jack and PID control'
-DERIVATION_SHA256 = '77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7'
+DERIVATION_SHA256 = '0b56f3d34f93694f3f7959e5ce0b4db701709d16f7ae2f7ad451b777e69b4ff0'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
@@ -133,32 +133,32 @@ OUTPUTS = (
     ('control_raw', 'u', 'PID command before saturation'),
     ('measured', 'ym', 'measured (fed-back) signal ym'),
 )
-#: name -> (default [SI], validation rule, source, table name or None), from the description
+#: name -> (default [SI], validation rule, source), from the description
 PARAMETER_INFO = {
-    'm1': (8800.0, '> 0', 'seed: Table 3.1', None),
-    'm2': (260.0, '> 0', 'seed: Table 3.1', None),
-    'k1': (324578.6, '> 0', "reconstructed: k1 = (c1 / (2 zeta1))^2 / m1 with the seed's zeta1 = 0.35", None),
-    'c1': (37411.0, '> 0', 'seed: surviving figure (strut damping ratio zeta1 = 0.35)', None),
-    'k2': (1000000.0, '> 0', 'assumed: typical for a 9 t share on one gear', None),
-    'c2': (3711.6, '> 0', 'reconstructed: c2 = 2 zeta2 sqrt((k1 + k2) m2) with an assumed tyre damping ratio zeta2 = 0.10', None),
-    'Ps': (20700000.0, '> 0', 'seed: 3000 psi accumulator', None),
-    'Pr': (345000.0, '> 0', 'seed: 50 psi (10-90 psi range)', None),
-    'rho_oil': (850.0, '> 0', 'assumed: mineral hydraulic oil', None),
-    'Cd_v': (0.61, '> 0', 'assumed: sharp-edged orifice', None),
-    'w_v': (0.01, '> 0', 'assumed: servo-valve port width', None),
-    'xv_max': (0.002, '> 0', 'assumed: servo-valve spool stroke', None),
-    'tau_v': (0.005, '> 0', 'assumed: servo-valve bandwidth about 30 Hz', None),
-    'Aj': (0.0082041, '> 0', 'assumed: m1 g / ((Ps + Pr)/2), so the valve is centred at rest', None),
-    'g': (9.81, '> 0', 'assumed: standard gravity, rounded', None),
-    'dp_eps': (1000.0, '> 0', 'assumed: numerical regularisation, 5e-5 Ps', None),
-    'Kp': (0.0, '>= 0', 'assumed: 0 = passive gear; tuned by ziegler_nichols / optimise_pid', None),
-    'Ki': (0.0, '>= 0', 'assumed: 0 = passive gear', None),
-    'Kd': (0.0, '>= 0', 'assumed: 0 = passive gear', None),
-    'tau_f': (0.002, '> 0', 'assumed: derivative filter 10x faster than the spool', None),
-    'w_bd': (1.0, 'finite', 'assumed: the default feedback is the body displacement', None),
-    'w_bv': (0.0, 'finite', 'assumed: one measured signal at a time, body displacement by default', None),
-    'w_st': (0.0, 'finite', 'assumed: one measured signal at a time, body displacement by default', None),
-    'w_sv': (0.0, 'finite', 'assumed: one measured signal at a time, body displacement by default', None),
+    'm1': (8800.0, '> 0', 'seed: Table 3.1'),
+    'm2': (260.0, '> 0', 'seed: Table 3.1'),
+    'k1': (324578.6, '> 0', "reconstructed: k1 = (c1 / (2 zeta1))^2 / m1 with the seed's zeta1 = 0.35"),
+    'c1': (37411.0, '> 0', 'seed: surviving figure (strut damping ratio zeta1 = 0.35)'),
+    'k2': (1000000.0, '> 0', 'assumed: typical for a 9 t share on one gear'),
+    'c2': (3711.6, '> 0', 'reconstructed: c2 = 2 zeta2 sqrt((k1 + k2) m2) with an assumed tyre damping ratio zeta2 = 0.10'),
+    'Ps': (20700000.0, '> 0', 'seed: 3000 psi accumulator'),
+    'Pr': (345000.0, '> 0', 'seed: 50 psi (10-90 psi range)'),
+    'rho_oil': (850.0, '> 0', 'assumed: mineral hydraulic oil'),
+    'Cd_v': (0.61, '> 0', 'assumed: sharp-edged orifice'),
+    'w_v': (0.01, '> 0', 'assumed: servo-valve port width'),
+    'xv_max': (0.002, '> 0', 'assumed: servo-valve spool stroke'),
+    'tau_v': (0.005, '> 0', 'assumed: servo-valve bandwidth about 30 Hz'),
+    'Aj': (0.0082041, '> 0', 'assumed: m1 g / ((Ps + Pr)/2), so the valve is centred at rest'),
+    'g': (9.81, '> 0', 'assumed: standard gravity, rounded'),
+    'dp_eps': (1000.0, '> 0', 'assumed: numerical regularisation, 5e-5 Ps'),
+    'Kp': (0.0, '>= 0', 'assumed: 0 = passive gear; tuned by ziegler_nichols / optimise_pid'),
+    'Ki': (0.0, '>= 0', 'assumed: 0 = passive gear'),
+    'Kd': (0.0, '>= 0', 'assumed: 0 = passive gear'),
+    'tau_f': (0.002, '> 0', 'assumed: derivative filter 10x faster than the spool'),
+    'w_bd': (1.0, 'finite', 'assumed: the default feedback is the body displacement'),
+    'w_bv': (0.0, 'finite', 'assumed: one measured signal at a time, body displacement by default'),
+    'w_st': (0.0, 'finite', 'assumed: one measured signal at a time, body displacement by default'),
+    'w_sv': (0.0, 'finite', 'assumed: one measured signal at a time, body displacement by default'),
 }
 #: table name -> columns (name, unit, description, rule), default knots, source, extrapolation
 TABLES = {

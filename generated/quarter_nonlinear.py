@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_nonlinear
-# derivation-sha256: 77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7
+# derivation-sha256: 0b56f3d34f93694f3f7959e5ce0b4db701709d16f7ae2f7ad451b777e69b4ff0
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift.
 
@@ -76,7 +76,7 @@ import casadi as ca
 
 NAME = 'quarter_nonlinear'
 TITLE = 'Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift'
-DERIVATION_SHA256 = '77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7'
+DERIVATION_SHA256 = '0b56f3d34f93694f3f7959e5ce0b4db701709d16f7ae2f7ad451b777e69b4ff0'
 LINEAR = False
 INTEGRATOR = 'cvodes'
 COORDINATES = ('z1', 'z2')
@@ -137,33 +137,33 @@ OUTPUTS = (
     ('tyre_deflection', 'm', 'tyre deflection y - z2 (negative: airborne)'),
     ('tyre_energy', 'J', "energy stored by the tyre's static curve (0 airborne)"),
 )
-#: name -> (default [SI], validation rule, source, table name or None), from the description
+#: name -> (default [SI], validation rule, source), from the description
 PARAMETER_INFO = {
-    'm1': (8800.0, '> 0', 'seed: Table 3.1', None),
-    'm2': (260.0, '> 0', 'seed: Table 3.1', None),
-    'P0': (2500000.0, '> 0', 'assumed: typical oleo charge pressure', None),
-    'Aa': (0.01131, '> 0', 'assumed: 120 mm piston', None),
-    'V0': (0.005655, '> 0', 'assumed: Aa x 0.5 m', None),
-    'n': (1.1, '> 0', 'assumed: dynamic (fast) compression', None),
-    'rho': (850.0, '>= 0', 'assumed: hydraulic oil', None),
-    'Ah': (0.01131, '> 0', 'assumed: Ah = Aa', None),
-    'Cd': (0.6, '> 0', 'assumed: sharp-edged orifice', None),
-    'Ao': (0.0004, '> 0', 'assumed: constant-orifice baseline', None),
-    'recoil': (0.0, '0 or 1', 'assumed: off, the compression orifice acts both ways', None),
-    'Ar': (0.0002, '> 0', 'assumed: half the compression orifice Ao', None),
-    'Cdr': (0.6, '> 0', 'assumed: sharp-edged orifice, as Cd', None),
-    'v_eps': (0.01, '> 0', 'assumed: numerical smoothing', None),
-    'mu': (0.05, '>= 0', 'assumed: seal friction', None),
-    'kstop': (100000000.0, '> 0', 'assumed: near-rigid penalty stop', None),
-    'cstop': (100000.0, '>= 0', 'assumed: penalty stop damping', None),
-    's_max': (0.4, '> 0', 'assumed: 0.40 m stroke', None),
-    'k2': (1000000.0, '> 0', 'assumed: typical for a 9 t share on one gear', None),
-    'c2': (3711.6, '>= 0', 'reconstructed: c2 = 2 zeta2 sqrt((k1 + k2) m2) with an assumed tyre damping ratio zeta2 = 0.10', None),
-    'k2q': (0.0, 'finite', 'assumed: 0, the linear tyre', None),
-    'k2c': (0.0, 'finite', 'assumed: 0, the linear tyre', None),
-    'tyre_table': (0.0, '0 or 1', 'assumed: the polynomial (linear) tyre', None),
-    'g': (9.81, '> 0', 'assumed: standard gravity, rounded', None),
-    'lam': (1.0, '>= 0', 'assumed: lift = weight, the certification drop-test condition', None),
+    'm1': (8800.0, '> 0', 'seed: Table 3.1'),
+    'm2': (260.0, '> 0', 'seed: Table 3.1'),
+    'P0': (2500000.0, '> 0', 'assumed: typical oleo charge pressure'),
+    'Aa': (0.01131, '> 0', 'assumed: 120 mm piston'),
+    'V0': (0.005655, '> 0', 'assumed: Aa x 0.5 m'),
+    'n': (1.1, '> 0', 'assumed: dynamic (fast) compression'),
+    'rho': (850.0, '>= 0', 'assumed: hydraulic oil'),
+    'Ah': (0.01131, '> 0', 'assumed: Ah = Aa'),
+    'Cd': (0.6, '> 0', 'assumed: sharp-edged orifice'),
+    'Ao': (0.0004, '> 0', 'assumed: constant-orifice baseline'),
+    'recoil': (0.0, '0 or 1', 'assumed: off, the compression orifice acts both ways'),
+    'Ar': (0.0002, '> 0', 'assumed: half the compression orifice Ao'),
+    'Cdr': (0.6, '> 0', 'assumed: sharp-edged orifice, as Cd'),
+    'v_eps': (0.01, '> 0', 'assumed: numerical smoothing'),
+    'mu': (0.05, '>= 0', 'assumed: seal friction'),
+    'kstop': (100000000.0, '> 0', 'assumed: near-rigid penalty stop'),
+    'cstop': (100000.0, '>= 0', 'assumed: penalty stop damping'),
+    's_max': (0.4, '> 0', 'assumed: 0.40 m stroke'),
+    'k2': (1000000.0, '> 0', 'assumed: typical for a 9 t share on one gear'),
+    'c2': (3711.6, '>= 0', 'reconstructed: c2 = 2 zeta2 sqrt((k1 + k2) m2) with an assumed tyre damping ratio zeta2 = 0.10'),
+    'k2q': (0.0, 'finite', 'assumed: 0, the linear tyre'),
+    'k2c': (0.0, 'finite', 'assumed: 0, the linear tyre'),
+    'tyre_table': (0.0, '0 or 1', 'assumed: the polynomial (linear) tyre'),
+    'g': (9.81, '> 0', 'assumed: standard gravity, rounded'),
+    'lam': (1.0, '>= 0', 'assumed: lift = weight, the certification drop-test condition'),
 }
 #: table name -> columns (name, unit, description, rule), default knots, source, extrapolation
 TABLES = {

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_passive
-# derivation-sha256: 77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7
+# derivation-sha256: 0b56f3d34f93694f3f7959e5ce0b4db701709d16f7ae2f7ad451b777e69b4ff0
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Linear passive quarter aircraft (seed Eq. 3.1-3.3).
 
@@ -41,7 +41,7 @@ import casadi as ca
 
 NAME = 'quarter_passive'
 TITLE = 'Linear passive quarter aircraft (seed Eq. 3.1-3.3)'
-DERIVATION_SHA256 = '77aa7c2c7af7626e5a1061b6afb9f322af10a13b6df0226aaa907ee21f622ea7'
+DERIVATION_SHA256 = '0b56f3d34f93694f3f7959e5ce0b4db701709d16f7ae2f7ad451b777e69b4ff0'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
@@ -71,14 +71,14 @@ OUTPUTS = (
     ('tyre_force', 'N', "dynamic tyre load k2 (y - z2) + c2 (y' - z2')"),
     ('tyre_deflection', 'm', 'tyre deflection y - z2'),
 )
-#: name -> (default [SI], validation rule, source, table name or None), from the description
+#: name -> (default [SI], validation rule, source), from the description
 PARAMETER_INFO = {
-    'm1': (8800.0, '> 0', 'seed: Table 3.1', None),
-    'm2': (260.0, '> 0', 'seed: Table 3.1', None),
-    'k1': (324578.6, '> 0', "reconstructed: k1 = (c1 / (2 zeta1))^2 / m1 with the seed's zeta1 = 0.35", None),
-    'c1': (37411.0, '> 0', 'seed: surviving figure (strut damping ratio zeta1 = 0.35)', None),
-    'k2': (1000000.0, '> 0', 'assumed: typical for a 9 t share on one gear', None),
-    'c2': (3711.6, '> 0', 'reconstructed: c2 = 2 zeta2 sqrt((k1 + k2) m2) with an assumed tyre damping ratio zeta2 = 0.10', None),
+    'm1': (8800.0, '> 0', 'seed: Table 3.1'),
+    'm2': (260.0, '> 0', 'seed: Table 3.1'),
+    'k1': (324578.6, '> 0', "reconstructed: k1 = (c1 / (2 zeta1))^2 / m1 with the seed's zeta1 = 0.35"),
+    'c1': (37411.0, '> 0', 'seed: surviving figure (strut damping ratio zeta1 = 0.35)'),
+    'k2': (1000000.0, '> 0', 'assumed: typical for a 9 t share on one gear'),
+    'c2': (3711.6, '> 0', 'reconstructed: c2 = 2 zeta2 sqrt((k1 + k2) m2) with an assumed tyre damping ratio zeta2 = 0.10'),
 }
 #: table name -> columns (name, unit, description, rule), default knots, source, extrapolation
 TABLES = {

@@ -260,7 +260,7 @@ def _fields(module) -> list[tuple]:
                                  "regenerate it with this version (`landing-gear regenerate` / `landing-gear derive`)")
     fields = []
     for name, unit, description in module.PARAMETERS:
-        default, rule, source, _ = info[name]
+        default, rule, source = info[name]
         fields.append((name, float, spec(default, unit, description, source, rule)))
     for tname, t in getattr(module, "TABLES", {}).items():
         for i, (col, unit, description, rule) in enumerate((t["x"], t["y"])):

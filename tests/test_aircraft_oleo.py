@@ -268,3 +268,45 @@ def test_cli_modes_for_the_user_oleo_model(model, capsys):
     assert "either as --lift-ratio or as --set lam" in capsys.readouterr().err
     assert main(["modes", "--model", "pitch", "--lift-ratio", "0.4"]) == 1
     assert "--lift-ratio applies to aircraft models on oleo gears, not 'pitch'" in capsys.readouterr().err
+
+
+def test_recoil_orifice_and_tyre_curve_of_each_gear_are_the_quarter_gears(model):
+    """With the recoil orifice on and a cubic tyre curve, every gear's strut and tyre forces equal
+    the quarter gear's at the same stroke, rates and tyre deflection (level body, 12 states)."""
+    m, _ = model
+    curve = {"nose": (3e6, 4e7), "main": (1e7, 2e8)}             # k2q [N/m^2], k2c [N/m^3]
+    over = {}
+    for g, (kq, kc) in curve.items():
+        over.update({f"recoil_{g}": 1.0, f"Ar_{g}": 0.5 * strut(g)["Ao"], f"Cdr_{g}": 0.55, f"k2q_{g}": kq,
+                     f"k2c_{g}": kc})
+    prm = m.params(**over)
+    rng = np.random.default_rng(16)
+    names = list(m.state_names)
+    for _ in range(12):
+        x = np.zeros(len(names))
+        x[names.index("z1")], x[names.index("z1_dot")] = rng.uniform(-0.3, 0.0), rng.uniform(-3, 3)
+        for g in XG:
+            x[names.index(f"z2_{g}")] = x[names.index("z1")] + rng.uniform(0.0, 0.38)        # stroke
+            x[names.index(f"z2_{g}_dot")] = x[names.index("z1_dot")] + rng.uniform(-2, 2)   # stroke rate
+        u = np.zeros(len(m.input_names))
+        for g, d in zip(XG, rng.uniform(0.0, 0.08, 2)):   # runway under each tyre: the wheel plus a deflection d
+            u[list(m.input_names).index(f"y_{g}")] = x[names.index(f"z2_{g}")] + d
+        out = {k: v[0] for k, v in _outputs(m, x, u, prm).items()}
+        for g, (kq, kc) in curve.items():
+            q = quarter_params(g, 1.0).replace(recoil=1.0, Ar=0.5 * strut(g)["Ao"], Cdr=0.55, k2q=kq, k2c=kc)
+            qm = Model("nonlinear")
+            xq = np.zeros(len(qm.state_names))
+            xq[:4] = [x[names.index("z1")], x[names.index(f"z2_{g}")], x[names.index("z1_dot")],
+                      x[names.index(f"z2_{g}_dot")]]
+            uq = np.array([u[list(m.input_names).index(f"y_{g}")], 0.0])
+            ref = {k: v[0] for k, v in _outputs(qm, xq, uq, q).items()}
+            assert out[f"strut_force_{g}"] == pytest.approx(ref["strut_force"], rel=1e-12), g
+            assert out[f"tyre_force_{g}"] == pytest.approx(ref["tyre_force"], rel=1e-12), g
+
+
+def _outputs(m, x, u, prm):
+    """Every output of model ``m`` at state ``x`` and input ``u`` (shape (1,) arrays by name)."""
+    import casadi as ca
+
+    res = m.dynamics(0.0, ca.DM(x), ca.DM(u), ca.DM(m.parameter_vector(prm)))
+    return {name: np.array(v).ravel() for name, v in zip(m.output_names, res[1:])}

@@ -53,7 +53,8 @@ def test_every_bundled_model_page_lists_every_parameter(name):
     model = get_model(name)
     page = model_pages.model_page(name)
     assert page.splitlines()[1] == f"# {model_pages.md(model.title)}"
-    names = set(model.parameter_names) | {row["name"] for row in model.params_class.info()}
+    # every scalar and every table column (its entries <column><k> depend on the knot count)
+    names = {n for n, _, _ in model.module.PARAMETERS} | {row["name"] for row in model.params_class.info()}
     missing = sorted(p for p in names if f"`{p}`" not in page)
     assert not missing, f"{name}: parameters missing from its page: {missing}"
     for table in (model.module.STATES, model.module.INPUTS, model.module.OUTPUTS):

@@ -108,16 +108,14 @@ def recoil_pair(request):
     return drop_test(sink_speed=v0, **RECOIL_GEAR), scipy_drop(MODEL.params(**RECOIL_GEAR), v0)
 
 
-#: relative tolerance of the peak figures.  drop_test samples its peaks on the 1 ms output grid (the
-#: exact between-sample peaks are being added elsewhere): a peak of angular content ω sampled at
-#: 1 ms is low by up to (ω·0.5 ms)²/2 of the part of the force that oscillates at ω.  That is 3e-5
-#: for the smooth strut-force hump at 3.05 m/s (measured 3.0e-5); at 3.66 m/s the run bottoms and
-#: the 53 kN stop share of the 229 kN peak is a 620 rad/s spike, for which the bound is ~1 % at the
-#: worst grid phase and the measured (deterministic: fixed grid) loss is 8.3e-4 (the efficiency
-#: inherits it through its max Fs).  The reference sampled on the same 1 ms grid agrees to 4e-9, so that is all sampling.
-#: 0.5 % allows for it and is still small against what a wrong force law does (dropping the k2q
-#: term moves these figures by 2-7 %).
-PEAK_REL = 5e-3
+#: relative tolerance of the peak figures.  drop_test locates its peaks between output points
+#: (re-integration around each candidate) and integrates the strut work as a quadrature, and the
+#: reference takes its peaks on a 10 µs dense output: both are exact to ~1e-7 (measured worst
+#: 1.2e-7, the efficiency at 3.66 m/s, where the run bottoms and the 53 kN stop share of the 229 kN
+#: peak is a 620 rad/s spike; on the 1 ms grid alone that spike read 8e-4 low).  1e-5 leaves two
+#: orders of magnitude for the integrators' tolerances and is far below what a wrong force law does
+#: (dropping the k2q term moves these figures by 2-7 %); the issue's acceptance bound is 0.5 %.
+PEAK_REL = 1e-5
 
 
 def test_recoil_quadratic_tyre_drop_matches_independent_scipy(recoil_pair):

@@ -66,18 +66,15 @@ def _signal_table(entries) -> list[str]:
     return table(("index", "name", "unit", "description"), rows)
 
 
-def _table_elements(module, table_name) -> list[str]:
-    return [n for n, *_ in module.PARAMETERS if module.PARAMETER_INFO[n][3] == table_name]
-
-
 def _parameter_rows(model) -> list[tuple[str, ...]]:
     rows = []
     for row in model.params_class.info():
         name, description = code(row["name"]), md(row.get("description", ""))
         if row.get("table"):
-            elements = _table_elements(model.module, row["name"])
-            if elements:
-                description += f" (table of {len(elements)}: " + ", ".join(code(e) for e in elements) + ")"
+            t = model.module.TABLES[row["table"]]
+            description += (f" (column of the table {code(row['table'])}: {code(t['x'][0])} → {code(t['y'][0])}, "
+                            f"any number ≥ 2 of knots, {len(t['defaults'])} by default, {t['extrapolation']} beyond "
+                            f"the last; entries {code(row['name'] + '0')} … in the parameter vector)")
         rows.append((name, md(row.get("unit", "")), md(number(row["default"])), md(row.get("rule", "")),
                      md(row.get("source", "")), description))
     return rows
@@ -115,8 +112,9 @@ def model_page(name: str) -> str:
         ("traits", ", ".join(code(t) for t in traits) or "none"),
         ("linear", "yes: $\\dot x = A x + B u$ exactly" if mod.LINEAR else "no"),
         ("integrator", code(mod.INTEGRATOR)),
-        ("size", f"{len(mod.STATES)} states, {len(mod.INPUTS)} inputs, {len(mod.PARAMETERS)} parameter entries, "
-                 f"{len(mod.OUTPUTS)} outputs"),
+        ("size", f"{len(mod.STATES)} states, {len(mod.INPUTS)} inputs, {len(mod.PARAMETERS)} scalar parameters"
+                 + (f" and {len(getattr(mod, 'TABLES', {}))} tables of any length" if getattr(mod, "TABLES", {}) else "")
+                 + f", {len(mod.OUTPUTS)} outputs"),
     ]
     lines += table(("property", "value"), facts)
 
