@@ -15,6 +15,7 @@ import casadi as ca
 import numpy as np
 
 from .errors import InputError, ParameterError
+from .tables import TableSizes
 from .linear import LinearModel, Mode  # noqa: F401  (Mode is part of this module's API)
 from .loader import folder_manifest, load_module, load_module_from, manifest
 from .params import ParameterGroup, params_class_for
@@ -151,7 +152,7 @@ def require_model(model, accepts, what: str, hint: str = "") -> "Model":
     return m
 
 
-class Model:
+class Model(TableSizes):
     """A generated model: ``f(t, x, u, p)`` plus metadata (state, input, parameter order, units).
 
     Parameters
@@ -183,34 +184,6 @@ class Model:
         #: knot count per table the functions are built for (the description's defaults; :meth:`fit`)
         self.table_sizes = dict(getattr(self.module, "TABLE_SIZES", {}))
         self._family = {tuple(sorted(self.table_sizes.items())): self}
-
-    def fit(self, params: ParameterGroup) -> "Model":
-        """This model built for the table sizes of ``params`` (``self`` when they match).
-
-        A table parameter (the metering pin) has any knot count; the generated functions take
-        it at build time.  Models of every size share the module and are cached per size, so
-        the same size gives the same object (and the same compiled integrators).
-
-        Parameters
-        ----------
-        params : ParameterGroup
-            A parameter set of this model.
-
-        Returns
-        -------
-        Model
-        """
-        sizes = params.table_sizes()
-        if sizes == self.table_sizes:
-            return self
-        key = tuple(sorted(sizes.items()))
-        if key not in self._family:
-            m = object.__new__(Model)
-            m.__dict__.update({k: self.__dict__[k] for k in ("directory", "name", "alias", "module", "params_class",
-                                                               "_family")})
-            m.table_sizes = dict(sizes)
-            self._family[key] = m
-        return self._family[key]
 
     def __repr__(self) -> str:
         where = "" if self.directory is None else f", directory={str(self.directory)!r}"
@@ -365,8 +338,10 @@ class Model:
         -------
         bool
         """
-        p = self.parameter_vector(self.params(params))
-        xdot = np.array(self.dynamics(0.0, np.zeros(len(self.state_names)), np.zeros(len(self.input_names)), p)[0])
+        prm = self.params(params)
+        m = self.fit(prm)
+        xdot = np.array(m.dynamics(0.0, np.zeros(len(m.state_names)), np.zeros(len(m.input_names)),
+                                   m.parameter_vector(prm))[0])
         return bool(np.all(np.abs(xdot) <= 1e-12))
 
     # linear analysis --------------------------------------------------------------------
@@ -396,14 +371,15 @@ class Model:
         ((2, 4), (2, 2))
         """
         prm = self.params(params)
-        p = self.parameter_vector(prm)
+        m = self.fit(prm)
+        p = m.parameter_vector(prm)
         nx, nu = len(self.state_names), len(self.input_names)
         x = np.zeros(nx) if x is None else np.asarray(x, float).ravel()
         u = np.zeros(nu) if u is None else np.asarray(u, float).ravel()
         if x.shape != (nx,) or u.shape != (nu,):
             raise InputError(f"x must have {nx} and u {nu} entries, got {x.size} and {u.size}")
-        A, B = (np.array(v) for v in self.jacobians(x, u, p))
-        Cy, Dy = (np.array(v) for v in self.output_jacobians(x, u, p))
+        A, B = (np.array(v) for v in m.jacobians(x, u, p))
+        Cy, Dy = (np.array(v) for v in m.output_jacobians(x, u, p))
         names = list(self.output_names) if outputs is None else list(outputs)
         rows_c, rows_d = [], []
         for n in names:

@@ -159,8 +159,8 @@ class ParameterGroup:
         f = _field_kinds(type(self)).get(name)
         if f is not None and not f:
             return name, None
-        col, k = split_entry(name)
-        if col is not None and _field_kinds(type(self)).get(col) and k < len(getattr(self, col)):
+        col, k = split_entry(name, _columns(type(self)))
+        if col is not None and k < len(getattr(self, col)):
             return col, k
         return None
 
@@ -204,7 +204,8 @@ class ParameterGroup:
         Parameters
         ----------
         names : sequence of str
-            Scalar names (table entries ``<table><k>``).
+            Scalar names; a table column given by its entries ``<column>0 … <column>{N−1}`` (all
+            of them, any N) becomes that N-knot column.
         values : sequence of float
         base : ParameterGroup, optional
             Values of the names not given (default the class defaults).
@@ -212,20 +213,30 @@ class ParameterGroup:
         Returns
         -------
         ParameterGroup
+
+        Raises
+        ------
+        UnknownParameterError
+            A name that is neither a scalar nor a table entry.
+        ParameterError
+            A table column whose entries are not 0 … N−1.
         """
-        base = cls() if base is None else base
-        out = base.as_dict()
-        columns = {f.name: list(getattr(base, f.name)) for f in dataclasses.fields(cls) if f.metadata.get("table")}
+        kinds = _field_kinds(cls)
+        out = (cls() if base is None else base).as_dict()
+        columns: dict[str, dict[int, float]] = {}
         for n, v in zip(names, values):
-            entry = base._entry(n)
-            if entry is None:
+            if kinds.get(n) is False:
+                out[n] = float(v)
+                continue
+            col, k = split_entry(n, _columns(cls))
+            if col is None:
                 raise UnknownParameterError(f"{cls.__name__} has no parameter {n!r}")
-            field_name, k = entry
-            if k is None:
-                out[field_name] = float(v)
-            else:
-                columns[field_name][k] = float(v)
-        out.update({t: tuple(v) for t, v in columns.items()})
+            columns.setdefault(col, {})[k] = float(v)
+        for col, entries in columns.items():
+            if sorted(entries) != list(range(len(entries))):
+                raise ParameterError(f"table column {col} needs its entries {col}0 … {col}{len(entries) - 1}, got "
+                                     f"indices {sorted(entries)}")
+            out[col] = tuple(entries[k] for k in range(len(entries)))
         return cls(**out)
 
     @classmethod
@@ -267,6 +278,12 @@ def _fields(module) -> list[tuple]:
             default = tuple(float(k[i]) for k in t["defaults"])
             fields.append((col, tuple, spec(default, unit, description, t["source"], rule, table=tname)))
     return fields
+
+
+@lru_cache(maxsize=None)
+def _columns(cls) -> tuple[str, ...]:
+    """Names of the table-column fields of ``cls``."""
+    return tuple(n for n, table in _field_kinds(cls).items() if table)
 
 
 @lru_cache(maxsize=None)

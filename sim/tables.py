@@ -18,27 +18,96 @@ import re
 import numpy as np
 
 from .errors import InputError, ParameterError
+from .textfile import read_bounded_text
 
 #: largest table file [bytes] and knot count: a table is a short list of knots
 MAX_TABLE_BYTES = 1_000_000
 MAX_TABLE_KNOTS = 10_000
 
-_ENTRY = re.compile(r"(.+?)(\d+)")
 
+def split_entry(name: str, columns) -> tuple[str | None, int]:
+    """``("pin_s", 3)`` for the entry name ``"pin_s3"`` of one of ``columns``; ``(None, -1)`` otherwise.
 
-def split_entry(name: str) -> tuple[str | None, int]:
-    """``("pin_s", 3)`` for the entry name ``"pin_s3"``; ``(None, -1)`` if ``name`` has no index.
+    The longest column that ``name`` starts with, followed by digits only, wins, so a column whose
+    own name ends in a digit (``pin_s_main2``: entries ``pin_s_main20`` …) is split right.
 
     Parameters
     ----------
     name : str
+    columns : iterable of str
+        Table column names.
 
     Returns
     -------
     (str or None, int)
     """
-    m = _ENTRY.fullmatch(name)
-    return (m.group(1), int(m.group(2))) if m else (None, -1)
+    for col in sorted(columns, key=len, reverse=True):
+        rest = name[len(col):]
+        if name.startswith(col) and rest.isdigit() and rest.isascii():
+            return col, int(rest)
+    return None, -1
+
+
+class TableSizes:
+    """Mixin of :class:`sim.model.Model`: one model object per knot count of its tables.
+
+    The generated functions take each table's knot count when they are built; a model object holds
+    ``table_sizes`` and ``_family`` (the objects of every size built so far, shared by them all).
+    """
+
+    def fit(self, params) -> "TableSizes":
+        """This model built for the table sizes of ``params`` (``self`` when they match).
+
+        A table parameter (the metering pin) has any knot count; the generated functions take
+        it at build time.  Models of every size share the module and are cached per size, so
+        the same size gives the same object (and the same compiled integrators).
+
+        Parameters
+        ----------
+        params : ParameterGroup
+            A parameter set of this model.
+
+        Returns
+        -------
+        Model
+        """
+        return self.with_tables(params.table_sizes())
+
+    def with_tables(self, sizes: dict) -> "TableSizes":
+        """This model built for the knot counts ``sizes`` (``{"pin": 6}``; tables not named keep theirs).
+
+        Parameters
+        ----------
+        sizes : dict of str to int
+            Knot count N ≥ 2 per table name.
+
+        Returns
+        -------
+        Model
+
+        Raises
+        ------
+        InputError
+            An unknown table name or a count below 2.
+        """
+        unknown = sorted(set(sizes) - set(self.table_sizes))
+        if unknown:
+            raise InputError(f"model {self.alias!r} has no table {', '.join(unknown)}; tables: "
+                             f"{', '.join(self.table_sizes) or 'none'}")
+        bad = {k: n for k, n in sizes.items() if isinstance(n, bool) or not isinstance(n, int) or n < 2}
+        if bad:
+            raise InputError(f"table knot counts must be whole numbers >= 2, got {bad}")
+        sizes = {**self.table_sizes, **sizes}
+        if sizes == self.table_sizes:
+            return self
+        key = tuple(sorted(sizes.items()))
+        if key not in self._family:
+            m = object.__new__(type(self))
+            m.__dict__.update({k: self.__dict__[k] for k in ("directory", "name", "alias", "module", "params_class",
+                                                               "_family")})
+            m.table_sizes = dict(sizes)
+            self._family[key] = m
+        return self._family[key]
 
 
 def table_column(name: str, value, unit: str, check) -> tuple[float, ...]:
@@ -119,19 +188,7 @@ def read_table_csv(path, columns: tuple[str, str] = ("x", "y")) -> tuple[np.ndar
         names the file and the line).
     """
     name = os.fspath(path)
-    try:
-        with open(name, "rb") as fh:
-            data = fh.read(MAX_TABLE_BYTES + 1)
-    except OSError as exc:
-        raise InputError(f"cannot read table {name!r}: {exc.strerror or exc}") from None
-    if len(data) > MAX_TABLE_BYTES:
-        raise InputError(f"{name}: a table file is at most {MAX_TABLE_BYTES} bytes, this one is larger")
-    try:
-        text = data.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise InputError(f"{name}: table is not UTF-8 text ({exc.reason})") from None
-    if "\0" in text:
-        raise InputError(f"{name}: table is not text (it holds NUL bytes)")
+    text = read_bounded_text(name, "table", MAX_TABLE_BYTES)
     xs, ys, seen = [], [], False
     for lineno, raw in enumerate(text.splitlines(), start=1):
         line = raw.strip()

@@ -37,15 +37,17 @@ class OleoTraits:
         if hasattr(self, "tyre_d") and (self.tyre_d[0] != 0.0 or self.tyre_f[0] != 0.0):
             raise ParameterError(f"the tyre curve table must start at (0 m, 0 N), got tyre_d[0] = {self.tyre_d[0]!r} m, "
                                  f"tyre_f[0] = {self.tyre_f[0]!r} N")
-        if not hasattr(self, "pin_s"):
-            return
-        s, a = self.pin_strokes, self.pin_areas
-        net = self.Ao - a
-        if np.any(net <= 0):
-            k = int(np.argmin(net))
-            raise ParameterError(
-                f"net orifice area Ao - pin_a[{k}] must be > 0 m^2 everywhere in the pin table, got "
-                f"{self.Ao!r} - {float(a[k])!r} = {float(net[k])!r} m^2 at pin_s[{k}] = {float(s[k])!r} m")
+        for table, (xs, ys) in self.tables().items():   # pin (quarter gear), pin_<gear> (aircraft)
+            if table != "pin" and not table.startswith("pin_"):
+                continue
+            ao_name = "Ao" + table[3:]
+            ao, s, a = getattr(self, ao_name), np.array(getattr(self, xs)), np.array(getattr(self, ys))
+            net = ao - a
+            if np.any(net <= 0):
+                k = int(np.argmin(net))
+                raise ParameterError(
+                    f"net orifice area {ao_name} - {ys}[{k}] must be > 0 m^2 everywhere in the pin table, got "
+                    f"{ao!r} - {float(a[k])!r} = {float(net[k])!r} m^2 at {xs}[{k}] = {float(s[k])!r} m")
 
     @property
     def pin_strokes(self) -> np.ndarray:

@@ -1,5 +1,6 @@
 """Derivation of the aircraft models from descriptions (issue 7): M, C, K by hand, timing, TOML, errors."""
 
+import json
 import time
 
 import pytest
@@ -147,3 +148,31 @@ def test_oleo_and_active_gears_derive_from_the_same_builder():
     # the actuator force acts at the main gear's body point: +Fa on the body, moment a_main Fa
     qdd_theta = ma.xdot[ma.states.index(next(s for s in ma.states if s.name == "theta_dot"))]
     assert sp.expand(sp.diff(qdd_theta, S("Fa_main")) - (S("xg_main") - S("x_cg")) / S("I_pitch")) == 0
+
+
+@pytest.mark.parametrize("pin, message", [
+    ([[0.0, 0.0]], r"strut\.pin must be >= 2 pairs"),
+    ([[0.0, 0.0], [0.2, 1e-4], [0.1, 1e-4]], r"strut\.pin strokes must be strictly increasing, pin\[2\]"),
+    ([[0.0, 0.0], [0.2, 4.0e-4]], r"strut\.pin\[1\] area must satisfy 0 <= area < Ao = 0\.0004"),
+    ([[0.0, 0.0], [0.2, "1 kg"]], r"strut\.pin\[1\]\.area: inconsistent unit .* expected area"),
+    ("0.2 m", r"strut\.pin: expected a list of \[stroke, pin area\] pairs"),
+])
+def test_toml_metering_pin_errors_name_the_entry(tmp_path, pin, message):
+    text = (A.BUNDLED_DIR / "pitch.toml").read_text()
+    old = 'strut = { type = "linear", k = "649157.2 N/m", c = "74822 N*s/m" }'
+    assert old in text
+    text = text.replace('strut = { type = "linear", k = "81144.65 N/m", c = "9352.75 N*s/m" }', 'strut = { type = "oleo" }')
+    text = text.replace(old, f'strut = {{ type = "oleo", pin = {json.dumps(pin)} }}')
+    path = tmp_path / "pin.toml"
+    path.write_text(text)
+    with pytest.raises(A.AircraftError, match=message):
+        A.load_aircraft(path)
+
+
+def test_tyre_curve_keys_belong_to_oleo_gears(tmp_path):
+    text = (A.BUNDLED_DIR / "pitch.toml").read_text()
+    old = 'tyre = { k = "5.0e5 N/m", c = "1446.4 N*s/m" }'
+    path = tmp_path / "kq.toml"
+    path.write_text(text.replace(old, 'tyre = { k = "5.0e5 N/m", c = "1446.4 N*s/m", kq = "1e7 N/m^2" }'))
+    with pytest.raises(A.AircraftError, match=r"tyre\.kq must be finite, and 0 unless the strut is oleo"):
+        A.load_aircraft(path)

@@ -45,9 +45,14 @@ def strut(gear):
     return {key: (v * k if key in ("Aa", "V0", "Ah", "Ao") else v) for key, v in QUARTER_STRUT.items()}
 
 
+#: a metering pin on the nose gear, written in the TOML description (stroke m, pin area m^2; Ao = 1e-4 m^2)
+NOSE_PIN = ((0.0, 0.0), (0.2, 2.0e-5), (0.35, 5.0e-5))
+
+
 def _toml_strut(gear):
     body = ", ".join(f"{k} = {v!r}" for k, v in strut(gear).items())  # bare TOML numbers are SI
-    return "strut = { type = \"oleo\", " + body + " }"
+    pin = ", pin = [" + ", ".join(f'["{a} m", "{b} m^2"]' for a, b in NOSE_PIN) + "]" if gear == "nose" else ""
+    return "strut = { type = \"oleo\", " + body + pin + " }"
 
 
 @pytest.fixture(scope="module")
@@ -66,7 +71,7 @@ def model(tmp_path_factory):
     toml = tmp / "oleo_pitch.toml"
     toml.write_text("\n".join(lines) + "\n")
     parsed = load_aircraft(toml)
-    assert [g.strut for g in parsed.gears] == [OleoStrut(**strut("nose")), OleoStrut(**strut("main"))]
+    assert [g.strut for g in parsed.gears] == [OleoStrut(**strut("nose"), pin=NOSE_PIN), OleoStrut(**strut("main"))]
     out = tmp / "gen"
     assert main(["derive", str(toml), "--out", str(out)]) == 0
     return Model(NAME, directory=out), out
@@ -271,15 +276,19 @@ def test_cli_modes_for_the_user_oleo_model(model, capsys):
 
 
 def test_recoil_orifice_and_tyre_curve_of_each_gear_are_the_quarter_gears(model):
-    """With the recoil orifice on and a cubic tyre curve, every gear's strut and tyre forces equal
-    the quarter gear's at the same stroke, rates and tyre deflection (level body, 12 states)."""
+    """With the recoil orifice on, a cubic tyre curve and a 5-knot metering pin on the nose (its TOML
+    has 3), every gear's strut and tyre forces equal the quarter gear's at the same stroke, rates and
+    tyre deflection (level body, 12 states)."""
     m, _ = model
     curve = {"nose": (3e6, 4e7), "main": (1e7, 2e8)}             # k2q [N/m^2], k2c [N/m^3]
     over = {}
     for g, (kq, kc) in curve.items():
         over.update({f"recoil_{g}": 1.0, f"Ar_{g}": 0.5 * strut(g)["Ao"], f"Cdr_{g}": 0.55, f"k2q_{g}": kq,
                      f"k2c_{g}": kc})
-    prm = m.params(**over)
+    pin5 = ((0.0, 0.1, 0.2, 0.3, 0.38), (0.0, 1e-5, 3e-5, 6e-5, 8e-5))   # 5 knots instead of the TOML's 3
+    prm = m.params(**over, pin_s_nose=pin5[0], pin_a_nose=pin5[1])
+    assert list(m.module.TABLES) == ["pin_nose"] and m.fit(prm).table_sizes == {"pin_nose": 5}
+    m = m.fit(prm)
     rng = np.random.default_rng(16)
     names = list(m.state_names)
     for _ in range(12):
@@ -294,7 +303,8 @@ def test_recoil_orifice_and_tyre_curve_of_each_gear_are_the_quarter_gears(model)
         out = {k: v[0] for k, v in _outputs(m, x, u, prm).items()}
         for g, (kq, kc) in curve.items():
             q = quarter_params(g, 1.0).replace(recoil=1.0, Ar=0.5 * strut(g)["Ao"], Cdr=0.55, k2q=kq, k2c=kc)
-            qm = Model("nonlinear")
+            q = q.with_pin(*pin5) if g == "nose" else q
+            qm = Model("nonlinear").fit(q)
             xq = np.zeros(len(qm.state_names))
             xq[:4] = [x[names.index("z1")], x[names.index(f"z2_{g}")], x[names.index("z1_dot")],
                       x[names.index(f"z2_{g}_dot")]]

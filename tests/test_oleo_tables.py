@@ -145,7 +145,7 @@ def test_an_endless_table_stream_stops_at_the_size_limit(tmp_path):
     feeder = subprocess.Popen([sys.executable, "-c", f"import sys\nf = open({str(fifo)!r}, 'wb')\n"
                                "try:\n    while True: f.write(b'0' * 65536)\nexcept BrokenPipeError: pass"])
     try:
-        with pytest.raises(InputError, match="at most 1000000 bytes"):
+        with pytest.raises(InputError, match=r"table is larger than the limit of 1e\+06 bytes"):
             read_table_csv(fifo)
     finally:
         feeder.kill()
@@ -176,3 +176,20 @@ def test_cli_optimised_pin_file_reproduces_the_optimum(tmp_path, capsys):
     again = json.loads(capsys.readouterr().out)["metrics"]
     for key in ("peak_strut_force_n", "strut_efficiency", "max_stroke_m"):
         assert again[key] == pytest.approx(opt["optimised"][key], rel=1e-9), key
+
+
+def test_monte_carlo_runs_the_knot_count_of_its_parameter_set():
+    """A 3-knot pin and the same pin written with 5 knots (two extra knots on its segments) give the
+    same Monte Carlo rows: the knot count is carried to the simulator (and its spec), not truncated."""
+    from sim.montecarlo import monte_carlo
+
+    kw = dict(samples=2, seed=16, runway_class="C", speed=55.0, t_end=0.3, t_skip=0.1, progress=False,
+              uncertainty={"Ao": "normal:5%"})
+    three = P.with_pin([0.0, 0.2, 0.35], [0.0, 1e-4, 2e-4])
+    five = P.with_pin([0.0, 0.1, 0.2, 0.3, 0.35], [0.0, 5e-5, 1e-4, 1e-4 + 1e-4 * 0.1 / 0.15, 2e-4])
+    a, b = monte_carlo("nonlinear", params=three, **kw), monte_carlo("nonlinear", params=five, **kw)
+    assert a.info["integrator"] == "cvodes"
+    for name in a.metric_names:
+        # two CVODES step sequences (the extra knots are kinks of nothing) agree to ~1e-7; the default
+        # pin (none) moves these metrics by 2-16 %, so a truncated or lost table cannot pass
+        np.testing.assert_allclose(a[name], b[name], rtol=1e-5, err_msg=name)

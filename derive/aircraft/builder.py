@@ -13,7 +13,7 @@ from ..description import ModelDescription, Output
 from ..elements import Damper, ForceActuator, Ground, Spring, Tyre as TyreElement
 from ..kinematics import Body, Kinematics, Point
 from ..oleo import AirSpring, EndStops, OneSidedTyre, OrificeDamper, StrutFriction, gravity, s_max, wing_lift
-from ..symbols import Quantity, param
+from ..symbols import Quantity, Table, param
 from .definition import ActiveStrut, Aircraft, Gear, OleoStrut, ServoStrut
 from .validation import _FEEDBACK, G, _strut_units, reference_gear, static_gear_loads, validate
 
@@ -106,6 +106,16 @@ def _defaults(aircraft: Aircraft) -> dict[str, float]:
     return {k: float(v) for k, v in out.items()}
 
 
+def _pin_table(aircraft: Aircraft, gear: Gear) -> Table | None:
+    """The metering-pin table ``pin_<gear>`` (columns ``pin_s_<gear>``, ``pin_a_<gear>``) of an oleo gear, or None."""
+    if gear.strut.pin is None:
+        return None
+    n = gear.name
+    return Table(f"pin_{n}", (f"pin_s_{n}", "m", f"metering-pin table stroke of gear {n}", "finite"),
+                 (f"pin_a_{n}", "m^2", f"metering-pin cross-section area of gear {n}", ">= 0"), tuple(gear.strut.pin),
+                 _source(aircraft, f"pin_{n}"), "constant")
+
+
 def _rule(name: str) -> str:
     """Validation rule of an aircraft parameter by its name."""
     if name.startswith(("x_", "y_", "xg_", "yg_", "w_bd_", "w_bv_", "w_st_", "w_sv_", "k2q_", "k2c_")):
@@ -175,8 +185,8 @@ def aircraft_description(aircraft: Aircraft) -> ModelDescription:
         if isinstance(gear.strut, OleoStrut):
             air = AirSpring(f"air_spring_{n}", top, wheel, P0=p["P0"], Aa=p["Aa"], V0=p["V0"], n=p["n"])
             strut = (air, OrificeDamper(f"orifice_{n}", top, wheel, rho=p["rho"], Ah=p["Ah"], Cd=p["Cd"],
-                                        Ao=p["Ao"], pin=None, recoil=p["recoil"], Ar=p["Ar"], Cdr=p["Cdr"],
-                                        v_eps=p["v_eps"]),
+                                        Ao=p["Ao"], pin=_pin_table(a, gear), recoil=p["recoil"], Ar=p["Ar"],
+                                        Cdr=p["Cdr"], v_eps=p["v_eps"]),
                      StrutFriction(f"friction_{n}", top, wheel, air=air, mu=p["mu"], v_eps=p["v_eps"]),
                      EndStops(f"stops_{n}", top, wheel, kstop=p["kstop"], cstop=p["cstop"], s_max=p["s_max"]))
             tyre = OneSidedTyre(f"tyre_{n}", wheel, Ground(f"y_{n}"), k=p["k2"], c=p["c2"], kq=p["kq"], kc=p["kc"])

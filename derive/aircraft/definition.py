@@ -106,6 +106,9 @@ class OleoStrut:
     recoil [0 or 1], Ar [m²], Cdr [-]
         Recoil orifice switch (0: the compression orifice acts both ways), area and discharge
         coefficient.
+    pin : tuple of (float, float), optional
+        Metering-pin knots (stroke [m], pin area [m²]), N ≥ 2, strokes strictly increasing; None
+        (default) is a constant orifice.
     """
 
     P0: float = 2.5e6
@@ -124,6 +127,7 @@ class OleoStrut:
     recoil: float = 0.0
     Ar: float = 2.0e-4
     Cdr: float = 0.6
+    pin: tuple | None = None
 
 
 @dataclass(frozen=True)

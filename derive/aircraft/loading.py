@@ -43,6 +43,14 @@ def _q(data: dict, key: str, dimension: str, entry: str) -> float:
         raise AircraftError(str(exc)) from None
 
 
+def _pin(data, entry: str) -> tuple:
+    """Metering-pin knots from ``[[stroke, area], ...]`` (numbers in SI or quantities, "0.2 m", "1e-4 m^2")."""
+    if not isinstance(data, list) or not all(isinstance(k, list) and len(k) == 2 for k in data):
+        raise AircraftError(f"{entry}: expected a list of [stroke, pin area] pairs, got {data!r}")
+    return tuple((_q({"stroke": a}, "stroke", "length", f"{entry}[{i}]"), _q({"area": b}, "area", "area", f"{entry}[{i}]"))
+                 for i, (a, b) in enumerate(data))
+
+
 def _controller(data, entry: str):
     """A :class:`PIDControl` from ``{type = "pid", feedback = ..., Kp, Ki, Kd (numbers), tau_f}``."""
     if data is None:
@@ -100,14 +108,15 @@ def aircraft_from_dict(data: dict, source: str = "<dict>") -> Aircraft:
     for name, g in top["gears"].items():
         e = f"gears.{name}"
         g = _table(g, e, ("x", "strut", "unsprung_mass", "tyre"), ("y", "controller"))
-        s = _table(g["strut"], f"{e}.strut", ("type",), tuple(_STRUT_DIMS))
+        s = _table(g["strut"], f"{e}.strut", ("type",), (*_STRUT_DIMS, "pin"))
         cls = _STRUTS.get(s["type"])
         if cls is None:
             raise AircraftError(f"{e}.strut.type: expected one of {', '.join(_STRUTS)}, got {s['type']!r}")
         names = [f.name for f in fields(cls)]
         required = {OleoStrut: ("type",), ServoStrut: ("type", "k", "c", "Aj", "w_v")}.get(cls, ("type", "k", "c"))
         _table(s, f"{e}.strut", required, tuple(names))
-        strut = cls(**{k: _q(s, k, _STRUT_DIMS[k], f"{e}.strut") for k in names if k in s})
+        strut = cls(**{k: _q(s, k, _STRUT_DIMS[k], f"{e}.strut") for k in names if k in s and k != "pin"},
+                    **({"pin": _pin(s["pin"], f"{e}.strut.pin")} if "pin" in s else {}))
         tyre = _table(g["tyre"], f"{e}.tyre", ("k", "c"), ("kq", "kc"))
         curve = {k: _q(tyre, k, dim, f"{e}.tyre") for k, dim in (("kq", "stiffness/length"), ("kc", "stiffness/area"))
                  if k in tyre}

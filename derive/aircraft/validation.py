@@ -41,6 +41,22 @@ def _strut_units(strut) -> dict[str, str]:
 _FEEDBACK = ("body_displacement", "body_velocity", "stroke", "stroke_velocity")
 
 
+def _check_pin(entry: str, strut) -> None:
+    """Metering-pin knots: N >= 2 pairs (stroke m, area m^2), strokes strictly increasing, 0 <= area < Ao."""
+    pin = strut.pin
+    if len(pin) < 2 or any(len(k) != 2 for k in pin):
+        raise AircraftError(f"{entry}: strut.pin must be >= 2 pairs [stroke m, pin area m^2], got {pin!r}")
+    for i, (s, a) in enumerate(pin):
+        _finite(f"{entry}: strut.pin[{i}] stroke", s, "m")
+        _finite(f"{entry}: strut.pin[{i}] area", a, "m^2")
+        if not 0 <= a < strut.Ao:
+            raise AircraftError(f"{entry}: strut.pin[{i}] area must satisfy 0 <= area < Ao = {strut.Ao!r} m^2 (the "
+                                f"net orifice stays open), got {a!r} m^2")
+        if i and not s > pin[i - 1][0]:
+            raise AircraftError(f"{entry}: strut.pin strokes must be strictly increasing, pin[{i}] stroke {s!r} m "
+                                f"is not > {pin[i - 1][0]!r} m")
+
+
 def _check_controller(entry: str, gear: Gear) -> None:
     c = gear.controller
     if c is None:
@@ -140,6 +156,8 @@ def validate(aircraft: Aircraft) -> None:
         oleo = isinstance(g.strut, OleoStrut)
         if oleo and g.strut.recoil not in (0.0, 1.0):
             raise AircraftError(f"{entry}: strut.recoil must be 0 or 1, got {g.strut.recoil!r}")
+        if oleo and g.strut.pin is not None:
+            _check_pin(entry, g.strut)
         for k in ("kq", "kc"):
             v = getattr(g.tyre, k)
             if not math.isfinite(v) or (v != 0.0 and not oleo):

@@ -170,6 +170,7 @@ def aircraft_equilibrium(model, params=None, *, lift_ratio: float | None = None,
     u0 = np.zeros(nu)
     for g in gears:
         u0[inputs.index(f"y_{g}")] = float(ground.get(g, 0.0))
+    m = m.fit(prm)
     p = m.parameter_vector(prm)
 
     q = ca.SX.sym("q", nq)
@@ -285,6 +286,7 @@ def linearise_aircraft(model, params=None, *, lift_ratio: float | None = None, g
     """
     m = _resolve(model)
     eq = aircraft_equilibrium(m, params, lift_ratio=lift_ratio, ground=ground, **overrides)
+    m = m.fit(eq.params)
     p = m.parameter_vector(eq.params)
     A, B = (np.array(v) for v in m.jacobians(eq.x, eq.u, p))
     states = m.state_names

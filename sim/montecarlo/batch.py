@@ -166,7 +166,8 @@ class BatchSimulator:
     def spec(self) -> dict:
         """Plain-data description (for shipping to workers with :meth:`from_spec`)."""
         directory = None if self.model.directory is None else str(self.model.directory)
-        return {"model": self.model.name, "directory": directory, "n_steps": self.n_steps, "dt": self.dt,
+        return {"model": self.model.name, "directory": directory,
+                "tables": dict(self.model.table_sizes), "n_steps": self.n_steps, "dt": self.dt,
                 "substeps": self.substeps, "t_skip": self.t_skip, "constants": dict(self.constants), "jit": self.jit,
                 "function": self.function.serialize()}
 
@@ -376,7 +377,7 @@ def _from_spec_cached(frozen) -> BatchSimulator:
 
     spec = dict(frozen)
     fun = ca.Function.deserialize(spec["function"])
-    model = Model(spec["model"], directory=spec.get("directory"))
+    model = Model(spec["model"], directory=spec.get("directory")).with_tables(dict(spec.get("tables") or {}))
     return BatchSimulator(model, spec["n_steps"], spec["dt"], spec["substeps"], spec["t_skip"],
                           dict(spec["constants"]), spec["jit"], _function=fun)
 

@@ -203,7 +203,8 @@ class CvodesBatchSimulator:
     def spec(self) -> dict:
         """Plain-data description (for shipping to workers with :meth:`from_spec`)."""
         directory = None if self.model.directory is None else str(self.model.directory)
-        return {"kind": self.kind, "model": self.model.name, "directory": directory, "n_steps": self.n_steps, "dt": self.dt,
+        return {"kind": self.kind, "model": self.model.name, "directory": directory,
+                "tables": dict(self.model.table_sizes), "n_steps": self.n_steps, "dt": self.dt,
                 "t_skip": self.t_skip, "speed": self.speed, "spacing": self.spacing, "length": self.length,
                 "constants": dict(self.constants), "function": self.function.serialize()}
 
@@ -306,6 +307,6 @@ def _from_spec_cached(frozen) -> CvodesBatchSimulator:
 
     spec = dict(frozen)
     fun = ca.Function.deserialize(spec["function"])
-    model = Model(spec["model"], directory=spec.get("directory"))
+    model = Model(spec["model"], directory=spec.get("directory")).with_tables(dict(spec.get("tables") or {}))
     return CvodesBatchSimulator(model, spec["n_steps"], spec["dt"], spec["t_skip"], spec["speed"],
                                 spec["spacing"], spec["length"], dict(spec["constants"]), _function=fun)

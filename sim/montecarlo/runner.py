@@ -195,6 +195,7 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     if workers is not None:
         _check_count("workers", workers)
     base = m.params(params, **overrides)
+    m = m.fit(base)  # tables (a metering pin) of the base set's knot counts
     dists = sampling.parse_uncertainty(uncertainty, m.parameter_names)
     P = sampling.sample_parameters(base, dists, m.parameter_names, seed, range(samples))
     x0 = np.zeros(len(m.state_names))

@@ -26,6 +26,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError, ProfileError
+from ..textfile import read_bounded_text
 from . import _validate as v
 from .base import RunwayInput
 
@@ -115,23 +116,7 @@ def read_profile_csv(path) -> tuple[np.ndarray, np.ndarray]:
         The file cannot be read.
     """
     name = os.fspath(path)
-    try:
-        fh = open(name, "rb")
-    except OSError as exc:
-        raise InputError(f"cannot read runway profile {name!r}: {exc.strerror or exc}") from None
-    with fh:
-        try:
-            data = fh.read(MAX_PROFILE_BYTES + 1)  # a device that never ends stops here
-        except OSError as exc:
-            raise InputError(f"cannot read runway profile {name!r}: {exc.strerror or exc}") from None
-    if len(data) > MAX_PROFILE_BYTES:
-        raise ProfileError(f"{name}: runway profile is larger than the limit of {MAX_PROFILE_BYTES:.0e} bytes")
-    try:
-        text = data.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise ProfileError(f"{name}: runway profile is not UTF-8 text ({exc.reason})") from None
-    if "\0" in text:
-        raise ProfileError(f"{name}: runway profile is not text (it holds NUL bytes)")
+    text = read_bounded_text(name, "runway profile", MAX_PROFILE_BYTES, ProfileError)
     rows = text.splitlines()
     if len(rows) > MAX_PROFILE_ROWS:
         raise ProfileError(f"{name}: runway profile has {len(rows)} lines, more than the limit of "
