@@ -19,8 +19,12 @@ def extend(sub) -> None:
     g = p.add_argument_group("metering-pin optimisation (--drop)")
     g.add_argument("--drop", action="store_true",
                    help="optimise the metering-pin orifice profile for the drop test instead of PID gains")
-    g.add_argument("--sink-speed", type=float, default=3.05, help="drop-test sink speed [m/s] (default 3.05)")
-    g.add_argument("--pin-stroke-limit", type=float, default=0.95, help="--drop: max stroke / s_max (default 0.95)")
+    g.add_argument("--sink-speed", type=float, default=None, help="drop-test sink speed [m/s] (default 3.05)")
+    g.add_argument("--pin-stroke-limit", type=float, default=None, help="--drop: max stroke / s_max (default 0.95)")
+    g.add_argument("--cases", action="store_true",
+                   help="--drop: one pin for the CS-25 landing cases (limit landing, limit take-off, reserve energy): "
+                        "minimise the worst load factor with a 5 %% stroke margin at the limit cases and no bottoming "
+                        "at reserve energy (see `landing-gear cases`)")
     g.add_argument("--pin-knots", type=int, default=None,
                    help="--drop: number of pin-table knots, uniform over [0, s_max] (default: the base gear's table)")
     g.add_argument("--pin-out", metavar="FILE.csv",
@@ -44,7 +48,7 @@ def run(args) -> int:
     args.model = args.model or "nonlinear"
     model = resolve_model(args)
     r = optimise_pin(model, sink_speed=args.sink_speed, stroke_limit=args.pin_stroke_limit, knots=args.pin_knots,
-                     **overrides)
+                     cases="cs25" if args.cases else None, **overrides)
     s = r.summary()
     if args.pin_out:
         from ..tables import write_table_csv
@@ -59,7 +63,15 @@ def run(args) -> int:
     print(f"Metering-pin optimisation: IPOPT {r.status}, {r.iterations} iterations, {r.solve_time_s:.1f} s in IPOPT, "
           f"{r.wall_time_s:.1f} s in total (compiled NLP library: {st['library_cache']}"
           + (f", compiled in {st['compile_time_s']:.1f} s" if st["library_cache"] == "miss" else "") + ")")
-    print_table([(f"{k} (baseline -> optimised)", f"{b:.6g} -> {o:.6g}", "") for k, b, o in rows])
+    print_table([(f"{k} (baseline -> optimised)", f"{b:.6g} -> {o:.6g}", "") for k, b, o in rows],
+                title="first case" if r.cases_after is not None else "")
+    if r.cases_after is not None:
+        print_table([(f"{b.case.name}: load factor, max stroke",
+                      f"{b.load_factor:.4g} -> {a.load_factor:.4g}, {b.drop.max_stroke:.4g} -> {a.drop.max_stroke:.4g} m"
+                      f" ({'pass' if a.passed else 'FAIL'})", "")
+                     for b, a in zip(r.cases_before.results, r.cases_after.results)],
+                    title=f"landing cases: worst load factor {r.cases_before.worst_load_factor:.4g} -> "
+                          f"{r.cases_after.worst_load_factor:.4g}")
     print_table([(f"stroke {a * 1e3:6.1f} mm", f"{v * 1e6:.1f}", "mm^2") for a, v in zip(r.strokes, r.areas)],
                 title="net orifice area profile")
     if args.pin_out:

@@ -35,19 +35,19 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from functools import lru_cache
 
-import casadi as ca
 import numpy as np
 
 from ..errors import InputError, OptimisationError
-from ..model import Model
 from ..nlpsol_cache import compiled_nlpsol
+from .cases import CS25_CASES, CaseLimits, LandingCase, landing_cases
 from .drop import drop_test, oleo_model
 from .drop_result import DropResult
+from .pin_nlp import pin_knots, pin_nlp, rk4_drop  # noqa: F401  (rk4_drop, pin_knots re-exported)
 
-#: mechanical states integrated by the shooting chain (z1, z2, z1', z2')
-_N_MECH = 4
+#: stroke bound of the NLP at a reserve case, fraction of s_max: "no bottoming" with a margin for the
+#: RK4 discretisation (the CVODES check then requires max stroke <= s_max)
+RESERVE_STROKE_BOUND = 0.995
 #: most knots the optimiser takes: the NLP grows with the knots (one decision variable each)
 MAX_KNOTS = 200
 
@@ -74,12 +74,15 @@ class PinOptimum:
     wall_time_s : float
         Total time of the call [s] (compilation, IPOPT and both CVODES checks).
     nlp_peak_force : float
-        Peak strut force of the RK4 discretisation at the optimum [N].
+        Peak strut force of the RK4 discretisation at the optimum [N] (with ``cases``: of the first
+        case).
     solve_time_s : float
         IPOPT wall time [s].
     settings : dict
         Horizon [s], step [s], curvature weight, smoothness bound, area bounds, stroke limit,
         and the compiled-library cache state (``"hit"``, ``"miss"`` or ``"off"``) and compile time [s].
+    cases_before, cases_after : LandingCases or None
+        With ``cases``: every landing case of the base gear and of the optimised pin.
     """
 
     params: object
@@ -93,6 +96,8 @@ class PinOptimum:
     nlp_peak_force: float
     solve_time_s: float = 0.0
     settings: dict = field(default_factory=dict)
+    cases_before: object = None
+    cases_after: object = None
 
     @property
     def relative_areas(self) -> np.ndarray:
@@ -114,102 +119,19 @@ class PinOptimum:
             "solve_time_s": self.solve_time_s,
             "wall_time_s": self.wall_time_s,
             "settings": dict(self.settings),
+            **({"cases_before": self.cases_before.to_dict(), "cases_after": self.cases_after.to_dict()}
+               if self.cases_after is not None else {}),
         }
 
 
-@lru_cache(maxsize=4)
-def rk4_drop(m: Model, step: float, n_steps: int) -> ca.Function:
-    """RK4 drop test as a CasADi Function ``(net_area, p, v0) -> (Fs, s)``.
-
-    Parameters
-    ----------
-    m : Model
-        An oleo gear with a metering-pin table (``pin_a0 …``).
-    step : float
-        RK4 step h [s].
-    n_steps : int
-        Number of steps N (horizon N·h).
-
-    Returns
-    -------
-    casadi.Function
-        Inputs ``net_area`` (knots, 1) [m²] (net orifice area at the pin-table strokes of
-        ``p``), ``p`` (n_par, 1) the model parameter vector (its ``Ao`` and ``pin_a*`` entries are
-        ignored), ``v0`` [m/s] the sink speed; outputs ``Fs`` and ``s`` (1, N): strut force [N] and
-        stroke [m] at t = 0, h, …, (N−1)·h from the drop-test initial state (docs/theory/drop-test.md).
-
-    Notes
-    -----
-    The net area ``Ao − Ap(s)`` is set by choosing ``pin_a_k = Ao − net_area_k``; linear
-    interpolation of the pin table then gives exactly the interpolated net area, whatever Ao.
-    """
-    names = m.parameter_names
-    knots = pin_knots(m)
-    x = ca.SX.sym("x", _N_MECH)
-    area = ca.SX.sym("net_area", knots)
-    q = ca.SX.sym("p", len(names))
-    entries = [q[i] for i in range(len(names))]
-    for k in range(knots):
-        entries[names.index(f"pin_a{k}")] = q[names.index("Ao")] - area[k]
-    p = ca.vertcat(*entries)
-    u = ca.DM.zeros(len(m.input_names))
-    zeros = ca.SX.zeros(len(m.state_names) - _N_MECH)
-    i_fs, i_s = m.output_names.index("strut_force"), m.output_names.index("stroke")
-
-    def model(xx):
-        return m.dynamics(0.0, ca.vertcat(xx, zeros), u, p)
-
-    out = model(x)
-    k1 = out[0][:_N_MECH]
-    k2 = model(x + step / 2 * k1)[0][:_N_MECH]
-    k3 = model(x + step / 2 * k2)[0][:_N_MECH]
-    k4 = model(x + step * k3)[0][:_N_MECH]
-    xn = x + step / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    one = ca.Function("rk4_drop_step", [x, area, q], [xn, ca.vertcat(out[1 + i_fs], out[1 + i_s])],
-                      {"max_num_dir": 1})
-    chain = one.mapaccum("rk4_drop_chain", n_steps, {"max_num_dir": 1})
-    A, Q, v0 = ca.MX.sym("net_area", knots), ca.MX.sym("p", len(names)), ca.MX.sym("v0")
-    s0 = -Q[names.index("P0")] * Q[names.index("Aa")] / Q[names.index("kstop")]
-    x0 = ca.vertcat(-s0, 0.0, -v0, -v0)
-    _, Y = chain(x0, ca.repmat(A, 1, n_steps), ca.repmat(Q, 1, n_steps))
-    return ca.Function("rk4_drop", [A, Q, v0], [Y[0, :], Y[1, :]], ["net_area", "p", "v0"], ["Fs", "s"],
-                       {"max_num_dir": 1})
-
-
-def pin_knots(m: Model) -> int:
-    """Number of metering-pin table knots of model ``m`` (0 if it has no table).
-
-    Parameters
-    ----------
-    m : Model
-
-    Returns
-    -------
-    int
-    """
-    return sum(1 for n in m.parameter_names if n.startswith("pin_a"))
-
-
-@lru_cache(maxsize=4)
-def _pin_nlp(m: Model, step: float, n_steps: int) -> dict:
-    """The parametric metering-pin NLP (``x = [a/Ao, F/F0]``, ``p = [model p, v0, Ao, F0, w]``)."""
-    names = m.parameter_names
-    npar = len(names)
-    a = ca.MX.sym("a", pin_knots(m))                  # net area / Ao_ref
-    F = ca.MX.sym("F")                              # peak force / F0
-    P = ca.MX.sym("P", npar + 4)                    # [model p, v0, Ao_ref, F0, w]
-    q, v0, ao_ref, f0, w = P[:npar], P[npar], P[npar + 1], P[npar + 2], P[npar + 3]
-    Fs, s = rk4_drop(m, step, n_steps)(a * ao_ref, q, v0)
-    d2 = a[2:] - 2 * a[1:-1] + a[:-2]
-    g = ca.vertcat(Fs.T / f0 - F, s.T / q[names.index("s_max")], d2)
-    return {"x": ca.vertcat(a, F), "p": P, "f": F + w * ca.sumsqr(d2), "g": g}
-
-
-def optimise_pin(model="nonlinear", params=None, *, sink_speed: float = 3.05, stroke_limit: float = 0.95,
+def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = None,
+                 stroke_limit: float | None = None, cases=None, landing_mass: float | None = None,
+                 takeoff_mass: float | None = None, lift_ratio: float = 1.0, limits: CaseLimits | None = None,
                  area_bounds: tuple[float, float] = (0.05, 3.0), smoothness: float = 0.25,
                  curvature_weight: float = 0.1, horizon: float = 0.4, step: float = 5e-4, max_iter: int = 300,
                  knots: int | None = None, compile: bool = True, verbose: bool = False, **overrides) -> PinOptimum:
-    """Metering-pin profile minimising the drop-test peak strut force with stroke ≤ limit.
+    """Metering-pin profile minimising the drop-test peak strut force, or the worst load factor of
+    the landing cases, within the stroke limits.
 
     Parameters
     ----------
@@ -218,16 +140,25 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float = 3.05, st
     params : ParameterGroup, optional
         Base gear (default the model's); its pin table strokes are the knot positions, its Ao the
         area scale, and its own orifice profile the baseline and the starting point.
-    sink_speed : float
-        v0 [m/s], default 3.05.
-    stroke_limit : float
-        Allowed max stroke as a fraction of s_max (default 0.95).
+    sink_speed : float, optional
+        Single drop test: v0 [m/s], default 3.05 (not with ``cases``).
+    stroke_limit : float, optional
+        Single drop test: allowed max stroke as a fraction of s_max, default 0.95 (not with
+        ``cases``, whose limits are ``limits``).
+    cases : "cs25" or sequence of LandingCase, optional
+        Optimise one pin for every case (:mod:`sim.oleo.cases`; ``"cs25"``: limit landing, limit
+        take-off, reserve energy): minimise the worst load factor Ft,max/(m·g) over the cases,
+        with the stroke margin ``limits.min_stroke_margin`` at the limit cases and no bottoming
+        (max stroke ≤ 0.995 s_max in the NLP, ≤ s_max in the CVODES check) at reserve cases.
+    landing_mass, takeoff_mass, lift_ratio, limits
+        The case set's masses per gear [kg], lift ratio [-] and limits, as
+        :func:`sim.oleo.cases.landing_cases` (only with ``cases``).
     area_bounds : (float, float)
         Bounds on the net orifice area relative to the baseline Ao (default 0.05 … 3).
     smoothness : float
         Bound on |second difference| of the net area between knots, relative to Ao (default 0.25).
     curvature_weight : float
-        Weight w ≥ 0 of the curvature penalty Σ(Δ²a/Ao)² added to the normalised peak force
+        Weight w ≥ 0 of the curvature penalty Σ(Δ²a/Ao)² added to the normalised peak
         (default 0.1; 0 gives the pure min–max problem).
     horizon, step : float
         RK4 shooting horizon [s] (must cover the compression stroke; checked) and step [s].
@@ -246,20 +177,26 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float = 3.05, st
     Returns
     -------
     PinOptimum
+        With ``cases``, ``cases_before`` / ``cases_after`` hold every case of the base gear and
+        of the optimum; ``baseline`` / ``optimised`` are then the first case.
 
     Raises
     ------
     InputError
-        Bad limits, bounds, weights, horizon or step.
+        Bad limits, bounds, weights, horizon or step; single-case and case-set options mixed.
     OptimisationError
         IPOPT failed (status and best point attached), the CVODES check of the optimum violates
-        the stroke limit, or its compression stroke outlasts the shooting horizon.
+        a stroke limit, or a compression stroke outlasts the shooting horizon.
     """
     t_start = time.perf_counter()
     m = oleo_model(model)
     base = m.params(params, **overrides)
     if not hasattr(base, "pin_s"):
         raise InputError(f"model {m.alias!r} has no metering-pin table to optimise (pin_s, pin_a)")
+    if cases is not None and (sink_speed is not None or stroke_limit is not None):
+        raise InputError("give either cases (with limits) or sink_speed/stroke_limit (one drop test), not both")
+    if cases is None and (landing_mass, takeoff_mass, limits) != (None, None, None):
+        raise InputError("landing_mass, takeoff_mass and limits belong to cases=...; give cases too")
     if knots is not None:
         if isinstance(knots, bool) or not isinstance(knots, int) or not 3 <= knots <= MAX_KNOTS:
             raise InputError(f"knots must be a whole number in [3, {MAX_KNOTS}], got {knots!r}")
@@ -269,8 +206,6 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float = 3.05, st
     knots = pin_knots(m)
     if knots < 3:
         raise InputError(f"the pin table needs >= 3 knots to optimise (its curvature is bounded), got {knots}")
-    if not 0 < stroke_limit <= 1:
-        raise InputError(f"stroke_limit must be in (0, 1] (fraction of s_max), got {stroke_limit!r}")
     lo, hi = map(float, area_bounds)
     if not 0 < lo < hi:
         raise InputError(f"area_bounds must satisfy 0 < lo < hi (fractions of Ao), got {area_bounds!r}")
@@ -283,56 +218,85 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float = 3.05, st
     n_steps = int(round(horizon / step))
     if abs(n_steps * step - horizon) > 1e-9 * horizon:
         raise InputError(f"horizon must be a whole number of RK4 steps, got {horizon!r} s / {step!r} s")
-
     ao_ref = base.Ao
     a0 = base.orifice_area(base.pin_strokes) / ao_ref
     if np.any(a0 < lo) or np.any(a0 > hi):
         raise InputError(f"the base orifice profile {a0.round(4).tolist()} (relative to Ao) is outside "
                          f"area_bounds {area_bounds!r}")
-    baseline = drop_test(m, base, sink_speed=sink_speed)
-    f0 = baseline.peak_strut_force
+
+    if cases is None:  # one drop test: minimise the peak strut force
+        v0 = 3.05 if sink_speed is None else sink_speed
+        limit = 0.95 if stroke_limit is None else stroke_limit
+        if not 0 < limit <= 1:
+            raise InputError(f"stroke_limit must be in (0, 1] (fraction of s_max), got {limit!r}")
+        baseline = drop_test(m, base, sink_speed=v0)
+        runs = [(base, v0, baseline.peak_strut_force, limit)]
+        quantity, before = "strut_force", None
+    else:              # the landing cases: minimise the worst load factor
+        case_set = CS25_CASES if isinstance(cases, str) and cases == "cs25" else cases
+        if isinstance(case_set, str) or not all(isinstance(c, LandingCase) for c in case_set):
+            raise InputError(f"cases must be 'cs25' or a sequence of LandingCase, got {cases!r}")
+        before = landing_cases(m, base, cases=case_set, landing_mass=landing_mass, takeoff_mass=takeoff_mass,
+                               lift_ratio=lift_ratio, limits=limits)
+        margin = before.limits.min_stroke_margin
+        runs = [(base.replace(m1=r.mass, lam=r.lift_ratio), r.case.sink_speed, r.mass * base.g,
+                 (1.0 - margin) if r.case.kind == "limit" else RESERVE_STROKE_BOUND) for r in before.results]
+        baseline, quantity = before.results[0].drop, "tyre_force"
     opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.tol": 1e-8, "ipopt.acceptable_tol": 1e-6,
             "ipopt.max_iter": int(max_iter), "ipopt.print_level": 5 if verbose else 0, "print_time": bool(verbose),
             "ipopt.sb": "yes", "calc_lam_p": False}
-    solver, info = compiled_nlpsol(f"pin_{m.name}_{knots}k_{n_steps}", _pin_nlp(m, float(step), n_steps), opts,
-                                   compile=compile,
-                                   max_num_dir=1)
+    name = f"pin_{m.name}_{knots}k_{n_steps}" + ("" if cases is None else f"_{len(runs)}cases")
+    solver, info = compiled_nlpsol(name, pin_nlp(m, float(step), n_steps, len(runs), quantity), opts,
+                                   compile=compile, max_num_dir=1)
     if verbose:
         print(f"optimise_pin: compiled NLP library {info['cache']} ({info['library']})")
-    p_nlp = np.concatenate([m.parameter_vector(base), [sink_speed, ao_ref, f0, curvature_weight]])
+    p_nlp = np.concatenate([*(np.r_[m.parameter_vector(prm), v, scale] for prm, v, scale, _ in runs),
+                            [ao_ref, curvature_weight]])
     n = n_steps
-    lbg = np.concatenate([-np.inf * np.ones(2 * n), -smoothness * np.ones(knots - 2)])
-    ubg = np.concatenate([np.zeros(n), stroke_limit * np.ones(n), smoothness * np.ones(knots - 2)])
+    lbg = np.concatenate([-np.inf * np.ones(2 * n * len(runs)), -smoothness * np.ones(knots - 2)])
+    ubg = np.concatenate([np.zeros(n * len(runs)), *(lim * np.ones(n) for *_, lim in runs),
+                          smoothness * np.ones(knots - 2)])
     lbx = np.concatenate([lo * np.ones(knots), [0.0]])
     ubx = np.concatenate([hi * np.ones(knots), [np.inf]])
-    x0 = np.concatenate([a0, [1.0]])  # the base profile and its (CVODES) peak force
+    start = 1.0 if cases is None else max(r.load_factor for r in before.results)  # the base gear's peak
     t0 = time.perf_counter()
-    sol = solver(x0=x0, p=p_nlp, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
+    sol = solver(x0=np.concatenate([a0, [start]]), p=p_nlp, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
     solve_time = time.perf_counter() - t0
     stats = solver.stats()
     status = stats["return_status"]
-    wopt = np.array(sol["x"]).ravel()
-    areas = wopt[:knots] * ao_ref
+    areas = np.array(sol["x"]).ravel()[:knots] * ao_ref
     if not stats["success"] and status not in ("Solved_To_Acceptable_Level",):
         raise OptimisationError(f"IPOPT did not converge: {status} after {stats['iter_count']} iterations",
                                 status=status, best=areas)
     strokes = base.pin_strokes
     opt_params = base.with_orifice_profile(strokes, areas)
-    optimised = drop_test(m, opt_params, sink_speed=sink_speed)
-    if optimised.max_stroke > stroke_limit * base.s_max * (1 + 1e-3):
-        raise OptimisationError(
-            f"the CVODES check of the optimised pin reaches a stroke of {optimised.max_stroke:.4f} m, above the "
-            f"limit {stroke_limit * base.s_max:.4f} m", status=status, best=areas)
-    t_comp = float(optimised.t[optimised.compression_end])
-    if t_comp >= horizon:
-        raise OptimisationError(
-            f"the compression stroke of the optimised pin ends at t = {t_comp:.3f} s, beyond the shooting horizon "
-            f"{horizon:g} s; increase horizon", status=status, best=areas)
-    fs_rk4 = np.array(rk4_drop(m, float(step), n_steps)(areas, m.parameter_vector(opt_params), sink_speed)[0]).ravel()
+    if cases is None:
+        after = None
+        checks = [(drop_test(m, opt_params, sink_speed=runs[0][1]), runs[0][3], "the optimised pin")]
+    else:
+        after = landing_cases(m, opt_params, cases=case_set, landing_mass=landing_mass, takeoff_mass=takeoff_mass,
+                              lift_ratio=lift_ratio, limits=before.limits)
+        checks = [(r.drop, 1.0 if r.case.kind == "reserve" else lim, f"case {r.case.name}")
+                  for r, (*_, lim) in zip(after.results, runs)]
+    for r, lim, what in checks:
+        if r.max_stroke > lim * base.s_max * (1 + 1e-3):
+            raise OptimisationError(
+                f"the CVODES check of {what} reaches a stroke of {r.max_stroke:.4f} m, above the limit "
+                f"{lim * base.s_max:.4f} m", status=status, best=areas)
+        t_comp = float(r.t[r.compression_end])
+        if t_comp >= horizon:
+            raise OptimisationError(
+                f"the compression stroke of {what} ends at t = {t_comp:.3f} s, beyond the shooting horizon "
+                f"{horizon:g} s; increase horizon", status=status, best=areas)
+    optimised = checks[0][0]
+    fs_rk4 = np.array(rk4_drop(m, float(step), n_steps)(areas, m.parameter_vector(runs[0][0].replace(
+        Ao=opt_params.Ao, pin_s=opt_params.pin_s, pin_a=opt_params.pin_a)), runs[0][1])[0]).ravel()
     settings = {"horizon_s": float(horizon), "step_s": float(step), "curvature_weight": float(curvature_weight),
-                "smoothness": float(smoothness), "area_bounds": [lo, hi], "stroke_limit": float(stroke_limit),
-                "sink_speed_m_s": float(sink_speed), "hessian": "limited-memory (L-BFGS)", "knots": knots,
+                "smoothness": float(smoothness), "area_bounds": [lo, hi], "hessian": "limited-memory (L-BFGS)",
+                "knots": knots, "objective": "peak strut force" if cases is None else "worst load factor",
                 "compiled": info["cache"] != "off", "library_cache": info["cache"],
                 "compile_time_s": float(info["compile_s"]) if info["cache"] == "miss" else 0.0}
+    if cases is None:
+        settings.update(stroke_limit=float(runs[0][3]), sink_speed_m_s=float(runs[0][1]))
     return PinOptimum(opt_params, strokes, areas, baseline, optimised, status, int(stats["iter_count"]),
-                      time.perf_counter() - t_start, float(fs_rk4.max()), solve_time, settings)
+                      time.perf_counter() - t_start, float(fs_rk4.max()), solve_time, settings, before, after)

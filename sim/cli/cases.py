@@ -1,0 +1,74 @@
+"""`landing-gear cases`: the certification landing cases of a gear (docs/guide/drop.md, landing cases)."""
+
+from __future__ import annotations
+
+import contextlib
+import sys
+
+from .common import (add_json_option, add_model_option, add_set_option, parse_overrides, print_json, print_table,
+                     resolve_model, streamed_outputs)
+from .tables import add_table_options, table_overrides
+
+#: exit status when the run completed but a case fails its limits (0: every case passes; 1: an error)
+EXIT_CASE_FAILED = 3
+
+
+def register(sub) -> None:
+    """Add the subcommand."""
+    p = sub.add_parser("cases", help="certification landing cases (CS 25.473 / 25.723) with pass/fail",
+                       description="Runs the limit landing (3.05 m/s, design landing weight), limit take-off (1.83 m/s, "
+                                   "design take-off weight) and reserve-energy (3.66 m/s, landing weight) drop tests "
+                                   "with lift = weight, and checks the load factor, the stroke margin and bottoming. "
+                                   f"Exit status 0 when every case passes, {EXIT_CASE_FAILED} when one fails, 1 on an "
+                                   "error.")
+    add_model_option(p, "nonlinear")
+    p.add_argument("--landing-mass", type=float, default=None,
+                   help="design landing mass per gear [kg] (default: the gear's m1)")
+    p.add_argument("--takeoff-mass", type=float, default=None,
+                   help="design take-off mass per gear [kg] (default: 9180, the Fokker 50 MTOW/MLW ratio)")
+    p.add_argument("--lift-ratio", type=float, default=1.0, help="wing lift / weight, at most 1 (default: %(default)s)")
+    p.add_argument("--max-load-factor", type=float, default=2.0,
+                   help="largest Ft,max/(m g) at the limit cases (default: %(default)s)")
+    p.add_argument("--min-stroke-margin", type=float, default=0.05,
+                   help="smallest stroke margin to s_max at the limit cases, fraction of s_max (default: %(default)s)")
+    add_set_option(p, "Ao=5e-4")
+    add_table_options(p)
+    add_json_option(p)
+    p.add_argument("--plot", metavar="FILE", help="write a PNG of the force-stroke loops of the cases")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    """Execute the subcommand."""
+    from ..oleo.cases import CaseLimits, landing_cases
+
+    report_to = sys.stderr if streamed_outputs(args) else sys.stdout
+    r = landing_cases(resolve_model(args), landing_mass=args.landing_mass, takeoff_mass=args.takeoff_mass,
+                      lift_ratio=args.lift_ratio,
+                      limits=CaseLimits(args.max_load_factor, args.min_stroke_margin),
+                      **table_overrides(args, parse_overrides(args.overrides)))
+    if args.plot:
+        from ..figures import save
+
+        save(r.plot(), args.plot)
+    status = 0 if r.passed else EXIT_CASE_FAILED
+    if args.json:
+        print_json({"model": args.model, **r.to_dict(), "parameters": r.params.as_dict()})
+        return status
+    with contextlib.redirect_stdout(report_to):
+        for c in r.results:
+            f = c.figures()
+            rows = [("sink speed", f["sink_speed_m_s"], "m/s"), ("mass per gear", f["mass_kg"], "kg"),
+                    ("peak strut force", f["peak_strut_force_n"], "N"), ("peak tyre force", f["peak_tyre_force_n"], "N"),
+                    ("load factor Ft/(m g)", f["load_factor"], ""), ("max stroke", f["max_stroke_m"], "m"),
+                    ("stroke margin", f"{f['stroke_margin_m'] * 1e3:.1f} mm ({f['stroke_margin_percent']:.1f} %)", ""),
+                    ("bottomed", f["bottomed_out"] if not f["bottomed_out"] else f"at {f['bottoming_time_s']:.4f} s", ""),
+                    ("strut efficiency", f["strut_efficiency"], ""), ("rebound speed", f["rebound_speed_m_s"], "m/s"),
+                    ("rig drop height", f["drop_height_m"], "m"), ("rig effective mass", f["effective_mass_kg"], "kg")]
+            for name, (value, limit, ok) in c.checks.items():
+                rows.append((f"check {name}", f"{value:.4g} vs limit {limit:.4g}: {'pass' if ok else 'FAIL'}", ""))
+            print_table(rows, title=f"{c.case.name} ({c.case.regulation}): {'PASS' if c.passed else 'FAIL'}")
+        print(f"landing cases: {'every case passes' if r.passed else 'a case FAILS'} "
+              f"(worst load factor {r.worst_load_factor:.4g}); reserve-energy check: no bottoming, a project "
+              "criterion standing in for 'the gear may not fail'")
+    return status
