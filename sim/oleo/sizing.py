@@ -1,0 +1,335 @@
+"""Preliminary sizing of an oleo-pneumatic shock absorber (docs/theory/sizing.md).
+
+The textbook method of Currey (1988, ch. 5) and Raymer (§11.4), per gear of mass m:
+
+- stroke S from the energy balance over the compression,
+  ``½ m v² + (1 − λ) m g (S + δt) = η Fs S + ηt Ft δt`` with ``Ft = N m g`` (N is the load factor
+  as the drop test reports it, Ft_max/(m1 g)) and ``Fs = Ft − m2 g`` (the wheel's weight between
+  tyre and strut); δt solves ``Fc(δt) = Ft`` on the tyre's static curve, ``ηt = ∫₀^δt Fc/(Ft δt)``;
+  ``s_max = S + margin`` (Currey: 1 in);
+- piston area ``Aa = Ah = m g / P_static`` (at rest, no lift);
+- ``P0 = P_static / r_static`` and V0 from the compression ratio ``r_comp`` at ``s_max`` with the
+  model's polytropic law ``P = P0 (V0/(V0 − Aa s))ⁿ``;
+- orifice ``Ao = sqrt(ρ Ah³ v² / (2 Cd² Fh))`` with ``Fh = Fs − P0 Aa`` at the sink speed.
+
+``refine=True`` adds one documented correction: the constant orifice that minimises the simulated
+peak tyre force of the limit drop (golden-section search on Ao with :func:`~sim.oleo.drop.drop_test`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InputError, ParameterError, check_finite, check_nonnegative, check_positive
+from .drop import drop_test, oleo_model
+
+#: Currey's gas pressure ratios extended : static : compressed for main gears
+CURREY_PRESSURE_RATIOS = (1.0, 4.0, 12.0)
+#: Currey's static pressure, about 1500 psi [Pa]
+CURREY_STATIC_PRESSURE = 1500 * 6894.757
+#: Currey's stroke margin, 1 in [m]
+CURREY_STROKE_MARGIN = 0.0254
+#: tyre parameters the ``tyre`` option may set
+TYRE_KEYS = ("k2", "k2q", "k2c", "c2", "tyre_table", "tyre_d", "tyre_f")
+#: search bracket of ``refine=True`` on Ao, relative to the textbook orifice
+REFINE_BRACKET = (0.25, 1.25)
+
+
+@dataclass(frozen=True)
+class SizedGear:
+    """Result of :func:`size_shock_absorber`: the sized figures, the inputs and the parameter set.
+
+    Attributes
+    ----------
+    stroke : float
+        Stroke S from the energy balance [m].
+    s_max : float
+        Design stroke S + margin [m] (the model's bottoming stroke).
+    piston_area : float
+        Aa = Ah [m²].
+    P0 : float
+        Gas pressure at full extension [Pa].
+    V0 : float
+        Gas volume at full extension [m³].
+    orifice_area : float
+        Ao [m²]: the textbook orifice, or the refined one with ``refine=True``.
+    textbook_orifice_area : float
+        Ao of the orifice law at the sink speed [m²].
+    tyre_deflection : float
+        δt, the tyre deflection at Ft_max on the static curve [m].
+    tyre_efficiency : float
+        ηt = ∫₀^δt Fc dδ / (Ft_max δt) [-].
+    strut_force : float
+        Fs_max = N m g − m2 g [N].
+    tyre_force : float
+        Ft_max = N m g [N].
+    static_stroke : float
+        Stroke at the static pressure [m].
+    inputs : dict
+        The sizing inputs (SI, JSON-ready).
+    params : ParameterGroup
+        ``Model("nonlinear")`` parameters with m1 = mass_per_gear and the sized values.
+    drop : dict or None
+        Figures of the simulated limit drop of the refined gear (``refine=True``), else None.
+    """
+
+    stroke: float
+    s_max: float
+    piston_area: float
+    P0: float
+    V0: float
+    orifice_area: float
+    textbook_orifice_area: float
+    tyre_deflection: float
+    tyre_efficiency: float
+    strut_force: float
+    tyre_force: float
+    static_stroke: float
+    inputs: dict
+    params: object = field(repr=False)
+    drop: dict | None = field(default=None, repr=False)
+
+    def pressure(self, s) -> np.ndarray:
+        """Gas pressure P0 (V0/(V0 − Aa s))ⁿ [Pa] at strokes ``s`` [m] (the model's polytropic law).
+
+        Parameters
+        ----------
+        s : float or array_like
+            Stroke [m], 0 ≤ s < V0/Aa.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        s = np.asarray(s, float)
+        return self.P0 * (self.V0 / (self.V0 - self.piston_area * s)) ** self.params.n
+
+    def summary(self) -> dict:
+        """The sized figures and the inputs, units in the key names (JSON-ready)."""
+        out = {
+            "stroke_m": self.stroke, "s_max_m": self.s_max, "piston_area_m2": self.piston_area,
+            "P0_pa": self.P0, "V0_m3": self.V0, "orifice_area_m2": self.orifice_area,
+            "textbook_orifice_area_m2": self.textbook_orifice_area, "tyre_deflection_m": self.tyre_deflection,
+            "tyre_efficiency": self.tyre_efficiency, "strut_force_n": self.strut_force,
+            "tyre_force_n": self.tyre_force, "static_stroke_m": self.static_stroke,
+            "inputs": dict(self.inputs),
+        }
+        if self.drop is not None:
+            out["refined_drop"] = dict(self.drop)
+        return out
+
+
+def tyre_curve(tyre) -> tuple:
+    """Static load Fc(δ) [N] and stored energy ∫₀^δ Fc [J] of the model's tyre parameters.
+
+    Parameters
+    ----------
+    tyre : ParameterGroup
+        A nonlinear-gear parameter set (k2, k2q, k2c or, with ``tyre_table`` = 1, tyre_d, tyre_f).
+
+    Returns
+    -------
+    (callable, callable)
+        ``load(δ)`` [N] and ``energy(δ)`` [J] for δ ≥ 0 [m], as the model computes them
+        (polynomial, or the table continued along its last segment).
+    """
+    if tyre.tyre_table:
+        d, f = np.array(tyre.tyre_d), np.array(tyre.tyre_f)
+        slope = (f[-1] - f[-2]) / (d[-1] - d[-2])
+
+        def load(x):
+            return float(np.interp(x, d, f)) if x <= d[-1] else float(f[-1] + slope * (x - d[-1]))
+
+        def energy(x):
+            k = int(np.searchsorted(d, x, side="right"))
+            dd = np.append(d[:k], x)
+            ff = np.append(f[:k], load(x))
+            return float(np.sum(0.5 * (ff[1:] + ff[:-1]) * np.diff(dd)))
+    else:
+        a, b, c = tyre.k2, tyre.k2q, tyre.k2c
+
+        def load(x):
+            return a * x + b * x * x + c * x ** 3
+
+        def energy(x):
+            return a * x * x / 2 + b * x ** 3 / 3 + c * x ** 4 / 4
+    return load, energy
+
+
+def _tyre_deflection(load, force: float) -> float:
+    """The first δ > 0 with load(δ) = force [m] (scan, then bisection to 1e-12 relative)."""
+    hi = 1e-3
+    while load(hi) < force:
+        hi *= 2
+        if hi > 1e3:
+            raise InputError(f"the tyre curve never reaches the peak tyre force {force:.6g} N "
+                             f"(load {load(hi / 2):.6g} N at {hi / 2:.6g} m deflection)")
+    grid = np.linspace(0.0, hi, 1025)
+    k = int(np.argmax([load(x) >= force for x in grid]))
+    lo, hi = grid[k - 1], grid[k]
+    while hi - lo > 1e-12 * hi:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if load(mid) < force else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def _ratios(r) -> tuple:
+    try:
+        vals = tuple(check_finite("pressure_ratios", v, "-") for v in r)
+    except TypeError:
+        raise InputError(f"pressure_ratios must be 3 numbers (extended, static, compressed), got {r!r}") from None
+    if len(vals) != 3 or not 0 < vals[0] < vals[1] < vals[2]:
+        raise InputError(f"pressure_ratios must be 3 increasing positive numbers (extended < static < compressed), "
+                         f"got {r!r}")
+    return tuple(v / vals[0] for v in vals)
+
+
+def size_shock_absorber(mass_per_gear, sink_speed=3.05, load_factor=2.0, efficiency=0.80, *, tyre=None,
+                        lift_ratio=1.0, static_pressure=CURREY_STATIC_PRESSURE,
+                        pressure_ratios=CURREY_PRESSURE_RATIOS, stroke_margin=CURREY_STROKE_MARGIN,
+                        model="nonlinear", base=None, refine=False) -> SizedGear:
+    """Preliminary sizing of the oleo strut of one gear (Currey ch. 5; Raymer §11.4; docs/theory/sizing.md).
+
+    Parameters
+    ----------
+    mass_per_gear : float
+        Mass carried by the gear, m = m1 [kg], > 0.
+    sink_speed : float
+        Sink speed v [m/s], > 0 (default 3.05, the limit case).
+    load_factor : float
+        Target load factor N = Ft_max/(m g) [-] (the drop test's figure), default 2.0.
+    efficiency : float
+        Strut efficiency η in (0, 1] [-] (default 0.80, an oleo with a constant orifice or a simple pin).
+    tyre : mapping, optional
+        Tyre parameters of the model (``k2``, ``k2q``, ``k2c``, ``c2``, ``tyre_table``, ``tyre_d``,
+        ``tyre_f``); the rest from ``base``. Default: the tyre of ``base``.
+    lift_ratio : float
+        Wing lift λ in [0, 1] [-] during the compression (default 1.0: lift = weight).
+    static_pressure : float
+        Gas pressure at the static position at rest without lift [Pa] (default 1500 psi, Currey).
+    pressure_ratios : sequence of 3 float
+        Gas pressures extended : static : compressed (default Currey's 1 : 4 : 12); the compressed
+        pressure is reached at the design stroke ``s_max``.
+    stroke_margin : float
+        Margin added to the stroke [m], ≥ 0 (default 1 in = 0.0254 m, Currey).
+    model : str or Model
+        The oleo quarter gear (default ``"nonlinear"``).
+    base : ParameterGroup, optional
+        Parameters not sized (m2, n, ρ, Cd, friction, stops, tyre); default the model's.
+    refine : bool
+        If True, replace the textbook Ao by the constant orifice that minimises the simulated
+        peak tyre force of the limit drop (golden-section search over 0.25…1.25 × the textbook Ao).
+
+    Returns
+    -------
+    SizedGear
+
+    Raises
+    ------
+    ParameterError
+        A non-finite or out-of-range input (message: expected vs found), or a sized parameter set
+        the model refuses.
+    InputError
+        Bad pressure ratios, tyre keys, a model that is not an oleo gear, or inputs that give no
+        positive stroke or orifice force.
+    """
+    m = check_positive("mass_per_gear", mass_per_gear, "kg")
+    v = check_positive("sink_speed", sink_speed, "m/s")
+    N = check_positive("load_factor", load_factor, "")
+    eta = check_positive("efficiency", efficiency, "")
+    if eta > 1:
+        raise ParameterError(f"efficiency must be in (0, 1], got {eta!r}")
+    lam = check_nonnegative("lift_ratio", lift_ratio, "")
+    if lam > 1:
+        raise ParameterError(f"lift_ratio must be in [0, 1] (lift not greater than weight), got {lam!r}")
+    p_static = check_positive("static_pressure", static_pressure, "Pa")
+    ratios = _ratios(pressure_ratios)
+    margin = check_nonnegative("stroke_margin", stroke_margin, "m")
+    if not isinstance(refine, bool):
+        raise InputError(f"refine must be True or False, got {refine!r}")
+    mdl = oleo_model(model)
+    prm = mdl.params(base)
+    if tyre is not None:
+        if not hasattr(tyre, "keys"):
+            raise InputError(f"tyre must be a mapping of tyre parameters {TYRE_KEYS}, got {tyre!r}")
+        bad = sorted(set(tyre) - set(TYRE_KEYS))
+        if bad:
+            raise InputError(f"tyre takes the parameters {', '.join(TYRE_KEYS)}; got unknown {', '.join(bad)}")
+        prm = prm.replace(**dict(tyre))
+    g, m2 = prm.g, prm.m2
+
+    # stroke: energy balance over the compression
+    ft = N * m * g
+    fs = ft - m2 * g
+    if fs <= 0:
+        raise InputError(f"load_factor * mass_per_gear must exceed the wheel mass m2 = {m2!r} kg "
+                         f"(a positive strut force), got {N!r} * {m!r} kg")
+    load, energy = tyre_curve(prm)
+    dt = _tyre_deflection(load, ft)
+    eta_t = energy(dt) / (ft * dt)
+    grav = (1 - lam) * m * g
+    if eta * fs <= grav:
+        raise InputError(f"the strut force eta*Fs = {eta * fs:.6g} N must exceed the unlifted weight "
+                         f"(1 - lift_ratio) m g = {grav:.6g} N: raise load_factor or efficiency")
+    ke = 0.5 * m * v * v
+    stroke = (ke + grav * dt - eta_t * ft * dt) / (eta * fs - grav)
+    if not stroke > 0:
+        raise InputError(f"no positive stroke: the tyre absorbs {eta_t * ft * dt:.6g} J at the peak tyre force "
+                         f"{ft:.6g} N, more than the landing energy {ke + grav * dt:.6g} J; "
+                         f"got stroke {stroke:.6g} m (a stiffer tyre or a higher load factor is needed)")
+    s_max = stroke + margin
+
+    # piston area, gas pressures and volume
+    aa = m * g / p_static
+    p0 = p_static / ratios[1]
+    n = prm.n
+    v0 = aa * s_max / (1 - ratios[2] ** (-1 / n))
+    s_static = v0 / aa * (1 - ratios[1] ** (-1 / n))
+
+    # orifice at the sink speed: the hydraulic share of the peak strut force near touchdown
+    fh = fs - p0 * aa
+    if fh <= 0:
+        raise InputError(f"the gas preload P0*Aa = {p0 * aa:.6g} N must be below the peak strut force "
+                         f"{fs:.6g} N (lower pressure_ratios[1]/[0] or raise load_factor)")
+    ao0 = math.sqrt(prm.rho * aa ** 3 * v * v / (2 * prm.Cd ** 2 * fh))
+    knots = prm.pin_knots
+    sized = prm.replace(m1=m, Aa=aa, Ah=aa, P0=p0, V0=v0, Ao=ao0, s_max=s_max,
+                        pin_s=tuple(float(x) for x in np.linspace(0.0, s_max, knots)), pin_a=(0.0,) * knots)
+    sized.validate()
+    ao, drop = ao0, None
+    if refine:
+        ao, drop = _refine_orifice(mdl, sized, v, lam)
+        sized = sized.replace(Ao=ao)
+    inputs = {"mass_per_gear_kg": m, "sink_speed_m_s": v, "load_factor": N, "efficiency": eta,
+              "lift_ratio": lam, "static_pressure_pa": p_static, "pressure_ratios": list(ratios),
+              "stroke_margin_m": margin, "refine": refine}
+    figs = (float(x) for x in (stroke, s_max, aa, p0, v0, ao, ao0, dt, eta_t, fs, ft, s_static))
+    return SizedGear(*figs, inputs, sized, drop)
+
+
+def _refine_orifice(mdl, params, v: float, lam: float, tol: float = 0.01) -> tuple:
+    """Golden-section search for the Ao minimising the simulated peak tyre force (to ``tol`` of Ao)."""
+    cache = {}
+
+    def peak(ao):
+        if ao not in cache:
+            cache[ao] = drop_test(mdl, params.replace(Ao=ao), sink_speed=v, lift_ratio=lam)
+        return cache[ao].peak_tyre_force
+
+    a, b = (params.Ao * r for r in REFINE_BRACKET)
+    q = (math.sqrt(5) - 1) / 2
+    c, d = b - q * (b - a), a + q * (b - a)
+    while b - a > tol * params.Ao:
+        if peak(c) < peak(d):
+            b, d = d, c
+            c = b - q * (b - a)
+        else:
+            a, c = c, d
+            d = a + q * (b - a)
+    best = min(cache, key=lambda k: cache[k].peak_tyre_force)
+    figures = cache[best].figures()
+    figures["drop_tests"] = len(cache)
+    return best, figures
