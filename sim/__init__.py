@@ -13,11 +13,15 @@ from .simulate import simulate
 from .study import parametric_study
 from .oleo.drop import drop_test
 from .oleo.pin import optimise_pin
+from .oleo.cases import landing_cases
+from .oleo.design import design_gear
+from .oleo.sizing import size_shock_absorber
 from .active.aircraft_pid import optimise_aircraft_pid
 from .active.damping import optimise_damping
 from .active.optimise import optimise_pid
 from .active.study import active_study
 from .active.ziegler_nichols import ziegler_nichols
 
-__all__ = ["Bump", "LinearModel", "Model", "active_study", "drop_test", "monte_carlo", "optimise_aircraft_pid",
-           "optimise_damping", "optimise_pid", "optimise_pin", "parametric_study", "simulate", "ziegler_nichols"]
+__all__ = ["Bump", "LinearModel", "Model", "active_study", "design_gear", "drop_test", "landing_cases", "monte_carlo",
+           "optimise_aircraft_pid", "optimise_damping", "optimise_pid", "optimise_pin", "parametric_study", "simulate",
+           "size_shock_absorber", "ziegler_nichols"]

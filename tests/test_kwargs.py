@@ -21,7 +21,8 @@ from sim.oleo import equilibrium
 PUBLIC = {name: getattr(sim, name) for name in sim.__all__ if inspect.isfunction(getattr(sim, name))}
 EXTRA = {"static_equilibrium": equilibrium.static_equilibrium, "taxi": equilibrium.taxi,
          "linearise_at_equilibrium": equilibrium.linearise_at_equilibrium}
-MODEL_FOR = {"drop_test": "nonlinear", "optimise_pin": "nonlinear", "optimise_aircraft_pid": "pitch_active",
+MODEL_FOR = {"drop_test": "nonlinear", "optimise_pin": "nonlinear", "landing_cases": "nonlinear",
+             "optimise_aircraft_pid": "pitch_active",
              "ziegler_nichols": "active", "optimise_pid": "active", "active_study": "active",
              "static_equilibrium": "nonlinear", "taxi": "nonlinear", "linearise_at_equilibrium": "nonlinear"}
 WITH_OVERRIDES = {n: f for n, f in {**PUBLIC, **EXTRA}.items()

@@ -149,3 +149,20 @@ def test_multi_case_nlp_gradients_are_exact():
         e[k] = h
         fd = (np.array(g(x + e, p)).ravel() - np.array(g(x - e, p)).ravel()) / (2 * h)
         assert np.max(np.abs(J[:, k] - fd)) < 1e-5 * np.max(np.abs(J[:, k])), k
+
+
+def test_size_pin_and_cases_in_one_call():
+    """design_gear: the textbook sizing of the default inputs (8800 kg, 3.05 m/s, load factor 2.0,
+    efficiency 0.8), one pin for the three cases, every case checked by CVODES; ~20 s."""
+    from sim.oleo.design import design_gear
+    from sim.oleo.sizing import size_shock_absorber
+
+    d = design_gear()
+    sized = size_shock_absorber("nonlinear", refine=True)
+    assert d.sized.s_max == pytest.approx(sized.s_max, rel=1e-12) and d.params.s_max == sized.s_max
+    before = landing_cases("nonlinear", sized.params)
+    assert d.pin.cases_before.worst_load_factor == pytest.approx(before.worst_load_factor, rel=1e-12)
+    after = d.pin.cases_after
+    assert d.passed and after.worst_load_factor < before.worst_load_factor
+    assert after["limit_landing"].load_factor <= 2.0 and not after["reserve_energy"].drop.bottomed_out
+    assert len(d.params.pin_s) == 10 and d.summary()["passed"]

@@ -23,12 +23,12 @@ V = 3.05
 
 @pytest.fixture(scope="module")
 def plain():
-    return size_shock_absorber(M, V, 2.0, 0.80)
+    return size_shock_absorber("nonlinear", M, V, 2.0, 0.80)
 
 
 @pytest.fixture(scope="module")
 def refined():
-    return size_shock_absorber(M, V, 2.0, 0.80, refine=True)
+    return size_shock_absorber("nonlinear", M, V, 2.0, 0.80, refine=True)
 
 
 def _balance(z, m2=260.0):
@@ -71,7 +71,7 @@ def test_stroke_satisfies_the_energy_balance(plain):
     assert lhs == pytest.approx(rhs, rel=1e-12)
     assert plain.s_max == pytest.approx(plain.stroke + 0.0254, abs=1e-15)
     # with lift below weight and a cubic tyre the balance still closes, and the tyre is on its curve
-    z = size_shock_absorber(M, V, 2.5, 0.75, lift_ratio=0.5, tyre={"k2": 8e5, "k2c": 3e7})
+    z = size_shock_absorber("nonlinear", M, V, 2.5, 0.75, lift_ratio=0.5, tyre={"k2": 8e5, "k2c": 3e7})
     lhs, rhs = _balance(z)
     assert lhs == pytest.approx(rhs, rel=1e-12)
     d = z.tyre_deflection
@@ -91,7 +91,7 @@ def test_pressures_at_extended_static_and_compressed_strokes_have_the_declared_r
     assert plain.V0 > plain.piston_area * plain.s_max
     # isothermal gas (base n = 1) and other ratios: P V = const
     base = sim.Model("nonlinear").params(n=1.0)
-    z = size_shock_absorber(M, base=base, pressure_ratios=(2, 6, 18), static_pressure=8e6)
+    z = size_shock_absorber("nonlinear", M, base=base, pressure_ratios=(2, 6, 18), static_pressure=8e6)
     assert z.P0 == pytest.approx(8e6 / 3, rel=1e-15)
     assert z.P0 * z.V0 == pytest.approx(8e6 * (z.V0 - z.piston_area * z.static_stroke), rel=1e-12)
     assert z.P0 * z.V0 == pytest.approx(9 * z.P0 * (z.V0 - z.piston_area * z.s_max), rel=1e-12)
@@ -106,18 +106,18 @@ def test_orifice_law_and_parameter_set(plain):
         M, plain.piston_area, plain.piston_area, plain.P0, plain.V0, plain.orifice_area, plain.s_max)
     assert prm.pin_s[-1] == pytest.approx(plain.s_max, rel=1e-12) and not any(prm.pin_a)
     base = sim.Model("nonlinear").params(mu=0.1, m2=300.0)
-    z = size_shock_absorber(M, base=base)
+    z = size_shock_absorber("nonlinear", M, base=base)
     assert (z.params.mu, z.params.m2) == (0.1, 300.0)
     assert z.strut_force == pytest.approx(2.0 * M * G - 300.0 * G, rel=1e-15)
     json.dumps(plain.summary())
 
 
 def test_tyre_efficiency_linear_and_table():
-    z = size_shock_absorber(M, tyre={"k2": 7e5})
+    z = size_shock_absorber("nonlinear", M, tyre={"k2": 7e5})
     assert z.tyre_efficiency == pytest.approx(0.5, abs=1e-12)
     assert z.tyre_deflection == pytest.approx(2.0 * M * G / 7e5, rel=1e-12)
     # a 3-knot table, the peak load beyond its last knot (continued along the last segment): by hand
-    t = size_shock_absorber(M, tyre={"tyre_table": 1.0, "tyre_d": (0.0, 0.05, 0.1), "tyre_f": (0.0, 4e4, 1.2e5)})
+    t = size_shock_absorber("nonlinear", M, tyre={"tyre_table": 1.0, "tyre_d": (0.0, 0.05, 0.1), "tyre_f": (0.0, 4e4, 1.2e5)})
     ft = 2.0 * M * G
     d = 0.1 + (ft - 1.2e5) / 1.6e6
     e = 0.5 * 0.05 * 4e4 + 0.5 * 0.05 * (4e4 + 1.2e5) + 0.5 * (d - 0.1) * (1.2e5 + ft)
@@ -126,7 +126,7 @@ def test_tyre_efficiency_linear_and_table():
 
 
 def test_twice_the_mass_at_the_same_static_pressure_doubles_the_piston_area(plain):
-    z = size_shock_absorber(2 * M, V, 2.0, 0.80)
+    z = size_shock_absorber("nonlinear", 2 * M, V, 2.0, 0.80)
     assert z.piston_area == pytest.approx(2 * plain.piston_area, rel=1e-12)
     assert z.P0 == pytest.approx(plain.P0, rel=1e-15)
 
@@ -142,19 +142,20 @@ def test_twice_the_mass_at_the_same_static_pressure_doubles_the_piston_area(plai
     ((M,), {"pressure_ratios": 4}, InputError, "pressure_ratios must be 3 numbers"),
     ((M,), {"tyre": {"k3": 1.0}}, InputError, "unknown k3"),
     ((M,), {"tyre": {"k2": 1e5}}, InputError, "no positive stroke: the tyre absorbs"),
-    ((M,), {"model": "passive"}, InputError, "oleo"),
+    (("passive", M), {}, InputError, "oleo"),
     ((M,), {"refine": "yes"}, InputError, "refine must be True or False"),
     ((M, V, 1.0), {"pressure_ratios": (1, 1.01, 12)}, InputError, "gas preload"),
     ((M, V, 0.02), {}, InputError, "positive strut force"),
     ((M, V, 0.5), {"lift_ratio": 0.0}, InputError, "unlifted weight"),
 ])
 def test_bad_inputs_raise_typed_errors(args, kwargs, error, match):
+    args = args if isinstance(args[0], str) else ("nonlinear", *args)
     with pytest.raises(error, match=match):
         size_shock_absorber(*args, **kwargs)
 
 
 def test_unknown_options_are_errors():
     with pytest.raises(TypeError, match="stroke_margn"):
-        size_shock_absorber(M, stroke_margn=0.0)
+        size_shock_absorber("nonlinear", M, stroke_margn=0.0)
     with pytest.raises(TypeError):
-        size_shock_absorber(M, V, 2.0, 0.8, None)          # options are keyword-only
+        size_shock_absorber("nonlinear", M, V, 2.0, 0.8, None)          # options are keyword-only

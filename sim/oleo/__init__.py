@@ -2,7 +2,9 @@
 
 Submodules: :mod:`~sim.oleo.drop`
 (:func:`drop_test`), :mod:`~sim.oleo.equilibrium` (:func:`static_equilibrium`, :func:`taxi`,
-:func:`linearise_at_equilibrium`), :mod:`~sim.oleo.pin` (:func:`optimise_pin`).  Names are
+:func:`linearise_at_equilibrium`), :mod:`~sim.oleo.pin` (:func:`optimise_pin`),
+:mod:`~sim.oleo.cases` (:func:`landing_cases`), :mod:`~sim.oleo.sizing`
+(:func:`size_shock_absorber`), :mod:`~sim.oleo.design` (:func:`design_gear`).  Names are
 imported lazily so that :mod:`sim.model` can use the parameter set without an import cycle.
 """
 
@@ -15,6 +17,9 @@ _EXPORTS = {
     "static_equilibrium": "equilibrium", "Equilibrium": "equilibrium", "taxi": "equilibrium",
     "linearise_at_equilibrium": "equilibrium", "LinearisedGear": "equilibrium",
     "optimise_pin": "pin", "PinOptimum": "pin",
+    "landing_cases": "cases", "LandingCases": "cases", "LandingCase": "cases", "CaseLimits": "cases",
+    "CS25_CASES": "cases", "size_shock_absorber": "sizing", "SizedGear": "sizing", "design_gear": "design",
+    "GearDesign": "design",
 }
 
 __all__ = sorted(_EXPORTS)

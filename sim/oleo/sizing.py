@@ -122,40 +122,42 @@ class SizedGear:
         return out
 
 
-def tyre_curve(tyre) -> tuple:
-    """Static load Fc(δ) [N] and stored energy ∫₀^δ Fc [J] of the model's tyre parameters.
+def tyre_curve(model, params) -> tuple:
+    """Static load Fc(δ) [N] and stored energy ∫₀^δ Fc [J] of a gear's tyre, from its generated model.
 
     Parameters
     ----------
-    tyre : ParameterGroup
-        A nonlinear-gear parameter set (k2, k2q, k2c or, with ``tyre_table`` = 1, tyre_d, tyre_f).
+    model : str or Model
+        The oleo gear.
+    params : ParameterGroup
+        Its parameters (the tyre: k2, k2q, k2c or, with ``tyre_table`` = 1, tyre_d, tyre_f).
 
     Returns
     -------
     (callable, callable)
-        ``load(δ)`` [N] and ``energy(δ)`` [J] for δ ≥ 0 [m], as the model computes them
-        (polynomial, or the table continued along its last segment).
+        ``load(δ)`` [N] and ``energy(δ)`` [J] for deflections δ ≥ 0 [m] (scalar or array): the
+        model's outputs ``tyre_force`` and ``tyre_energy`` with the wheel at rest δ below the runway.
     """
-    if tyre.tyre_table:
-        d, f = np.array(tyre.tyre_d), np.array(tyre.tyre_f)
-        slope = (f[-1] - f[-2]) / (d[-1] - d[-2])
+    from .drop import evaluate_outputs
 
-        def load(x):
-            return float(np.interp(x, d, f)) if x <= d[-1] else float(f[-1] + slope * (x - d[-1]))
+    m = oleo_model(model).fit(params)
+    p = m.parameter_vector(params)
+    iz2 = m.state_names.index("z2")
 
-        def energy(x):
-            k = int(np.searchsorted(d, x, side="right"))
-            dd = np.append(d[:k], x)
-            ff = np.append(f[:k], load(x))
-            return float(np.sum(0.5 * (ff[1:] + ff[:-1]) * np.diff(dd)))
-    else:
-        a, b, c = tyre.k2, tyre.k2q, tyre.k2c
+    def outputs(d):
+        d = np.atleast_1d(np.asarray(d, float))
+        X = np.zeros((len(m.state_names), d.size))
+        X[iz2] = -d                                     # at rest: no damping force, δ = y − z2
+        return evaluate_outputs(m, X, p)
 
-        def load(x):
-            return a * x + b * x * x + c * x ** 3
+    def load(d):
+        out = outputs(d)["tyre_force"]
+        return float(out[0]) if np.ndim(d) == 0 else out
 
-        def energy(x):
-            return a * x * x / 2 + b * x ** 3 / 3 + c * x ** 4 / 4
+    def energy(d):
+        out = outputs(d)["tyre_energy"]
+        return float(out[0]) if np.ndim(d) == 0 else out
+
     return load, energy
 
 
@@ -168,7 +170,7 @@ def _tyre_deflection(load, force: float) -> float:
             raise InputError(f"the tyre curve never reaches the peak tyre force {force:.6g} N "
                              f"(load {load(hi / 2):.6g} N at {hi / 2:.6g} m deflection)")
     grid = np.linspace(0.0, hi, 1025)
-    k = int(np.argmax([load(x) >= force for x in grid]))
+    k = int(np.argmax(load(grid) >= force))
     lo, hi = grid[k - 1], grid[k]
     while hi - lo > 1e-12 * hi:
         mid = 0.5 * (lo + hi)
@@ -187,16 +189,18 @@ def _ratios(r) -> tuple:
     return tuple(v / vals[0] for v in vals)
 
 
-def size_shock_absorber(mass_per_gear, sink_speed=3.05, load_factor=2.0, efficiency=0.80, *, tyre=None,
-                        lift_ratio=1.0, static_pressure=CURREY_STATIC_PRESSURE,
+def size_shock_absorber(model="nonlinear", mass_per_gear=None, sink_speed=3.05, load_factor=2.0, efficiency=0.80,
+                        *, tyre=None, lift_ratio=1.0, static_pressure=CURREY_STATIC_PRESSURE,
                         pressure_ratios=CURREY_PRESSURE_RATIOS, stroke_margin=CURREY_STROKE_MARGIN,
-                        model="nonlinear", base=None, refine=False) -> SizedGear:
+                        base=None, refine=False) -> SizedGear:
     """Preliminary sizing of the oleo strut of one gear (Currey ch. 5; Raymer §11.4; docs/theory/sizing.md).
 
     Parameters
     ----------
-    mass_per_gear : float
-        Mass carried by the gear, m = m1 [kg], > 0.
+    model : str or Model
+        The oleo quarter gear (default ``"nonlinear"``).
+    mass_per_gear : float, optional
+        Mass carried by the gear, m = m1 [kg], > 0 (default the m1 of ``base``: 8800 kg).
     sink_speed : float
         Sink speed v [m/s], > 0 (default 3.05, the limit case).
     load_factor : float
@@ -215,8 +219,6 @@ def size_shock_absorber(mass_per_gear, sink_speed=3.05, load_factor=2.0, efficie
         pressure is reached at the design stroke ``s_max``.
     stroke_margin : float
         Margin added to the stroke [m], ≥ 0 (default 1 in = 0.0254 m, Currey).
-    model : str or Model
-        The oleo quarter gear (default ``"nonlinear"``).
     base : ParameterGroup, optional
         Parameters not sized (m2, n, ρ, Cd, friction, stops, tyre); default the model's.
     refine : bool
@@ -236,7 +238,9 @@ def size_shock_absorber(mass_per_gear, sink_speed=3.05, load_factor=2.0, efficie
         Bad pressure ratios, tyre keys, a model that is not an oleo gear, or inputs that give no
         positive stroke or orifice force.
     """
-    m = check_positive("mass_per_gear", mass_per_gear, "kg")
+    mdl = oleo_model(model)
+    prm = mdl.params(base)
+    m = check_positive("mass_per_gear", prm.m1 if mass_per_gear is None else mass_per_gear, "kg")
     v = check_positive("sink_speed", sink_speed, "m/s")
     N = check_positive("load_factor", load_factor, "")
     eta = check_positive("efficiency", efficiency, "")
@@ -250,8 +254,6 @@ def size_shock_absorber(mass_per_gear, sink_speed=3.05, load_factor=2.0, efficie
     margin = check_nonnegative("stroke_margin", stroke_margin, "m")
     if not isinstance(refine, bool):
         raise InputError(f"refine must be True or False, got {refine!r}")
-    mdl = oleo_model(model)
-    prm = mdl.params(base)
     if tyre is not None:
         if not hasattr(tyre, "keys"):
             raise InputError(f"tyre must be a mapping of tyre parameters {TYRE_KEYS}, got {tyre!r}")
@@ -267,7 +269,7 @@ def size_shock_absorber(mass_per_gear, sink_speed=3.05, load_factor=2.0, efficie
     if fs <= 0:
         raise InputError(f"load_factor * mass_per_gear must exceed the wheel mass m2 = {m2!r} kg "
                          f"(a positive strut force), got {N!r} * {m!r} kg")
-    load, energy = tyre_curve(prm)
+    load, energy = tyre_curve(mdl, prm)
     dt = _tyre_deflection(load, ft)
     eta_t = energy(dt) / (ft * dt)
     grav = (1 - lam) * m * g
