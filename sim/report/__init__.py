@@ -41,7 +41,7 @@ class ReportContext:
 
 
 def _sections():
-    from . import active, aircraft, model, parametric, random_runway
+    from . import active, aircraft, cases, model, parametric, random_runway
 
     return [
         ("model", "The model and its derived equations", model.equations),
@@ -50,6 +50,7 @@ def _sections():
         ("active", "Passive vs active gear: Ziegler–Nichols and optimised PID (seed §3.9–3.10)", active.section),
         ("drop", "Landing impact: drop test, metering-pin optimisation, static equilibrium",
          _drop_section),
+        ("cases", "Landing cases (CS 25.473 / 25.723), one pin for every case, preliminary sizing", cases.section),
         ("random_runway", "Random-runway statistics of the passive gear", random_runway.section),
         ("aircraft", "Pitch-plane and full aircraft: static gear loads, modes, bump response",
          aircraft.section),

@@ -26,6 +26,7 @@ FIGURE_ROWS = (("peak_strut_force_n", "peak strut force", "kN", 1e-3, ".2f"),
                ("strut_efficiency", "strut efficiency η", "-", 1.0, ".4f"))
 ENERGY_ROWS = (("kinetic_in_j", "input", "kinetic energy released"), ("gravity_work_j", "input", "work of gravity"),
                ("lift_work_j", "input", "work of the wing lift"), ("orifice_j", "dissipated", "orifice"),
+               ("recoil_j", "dissipated", "recoil orifice (off by default)"),
                ("friction_j", "dissipated", "seal friction"), ("tyre_damping_j", "dissipated", "tyre damping"),
                ("stop_damping_j", "dissipated", "end-stop damping"), ("gas_j", "stored", "gas spring"),
                ("tyre_j", "stored", "tyre spring"), ("stops_j", "stored", "end-stop springs"),
@@ -208,7 +209,7 @@ def section(ctx) -> str:
         "**Table.** Energy balance of the baseline drop test (terms relative to the initial state)", "",
         *energy_lines, "",
         f"Input energy E_in = ½(m1+m2)v0² + max_t(gravity + lift work) = {e_fin['input_energy_j']:.1f} J; "
-        f"the largest residual over the run is {e_fin['relative_residual']:.2e} of E_in (issue 4 requires "
+        f"the largest residual over the run is {e_fin['relative_residual']:.2e} of E_in (the tests require "
         "< 0.5 %).", "",
         "![Drop-test force–stroke loops, constant orifice vs optimised pin](drop_force_stroke.png)", "",
         "![Drop-test strut and tyre forces, stroke and energy balance vs time](drop_time_histories.png)", "",
