@@ -17,9 +17,10 @@ API_GROUPS = {
                                        "sim.runway", "sim.study"],
     "Active gear": ["sim.active.optimise", "sim.active.aircraft_pid", "sim.active.damping",
                     "sim.active.ziegler_nichols", "sim.active.study"],
-    "Oleo-pneumatic gear": ["sim.oleo.drop", "sim.oleo.pin", "sim.oleo.equilibrium"],
+    "Oleo-pneumatic gear": ["sim.oleo.drop", "sim.oleo.pin", "sim.oleo.cases", "sim.oleo.sizing", "sim.oleo.design",
+                            "sim.oleo.equilibrium"],
     "Random runways and statistics": ["sim.montecarlo", "sim.covariance"],
-    "Errors, traits, files": ["sim.errors", "sim.traits", "sim.atomic"],
+    "Errors, traits, files": ["sim.errors", "sim.traits", "sim.tables", "sim.atomic"],
     "Derivation (SymPy)": ["derive.symbols", "derive.description", "derive.elements"],
 }
 API_MODULES = [m for mods in API_GROUPS.values() for m in mods]

@@ -1,5 +1,6 @@
 """Metering-pin optimisation (docs/guide/drop.md, `optimise_damping()`, orifice part): minimise the peak strut
-force of the drop test subject to a stroke limit, with a smooth, bounded profile.
+force of the drop test subject to a stroke limit, or the worst load factor of the landing cases, with a
+smooth, bounded profile.
 
 Decision variables: the net orifice area ``a_k = Ao − Ap(s_k)`` at the pin-table strokes of the
 base gear (or, with ``knots=N``, at N strokes uniform over [0, s_max]; the table has any length
@@ -26,6 +27,10 @@ Speed: the NLP functions are compiled to C and cached on disk by content hash
 (:mod:`sim.nlpsol_cache`); every number (gear parameters, sink speed, scales, weight, limits) is an
 NLP parameter, so one library serves every case of a given horizon and step.  Cold (compile
 included) the default case takes ~10–15 s on one core; warm ~5 s.
+
+With ``cases`` (:mod:`sim.oleo.cases`) the NLP holds one RK4 chain per landing case and bounds
+the peak tyre force over the case's weight (the load factor) instead, with each case's stroke
+bound (the stroke margin at limit cases, no bottoming at reserve cases); ``sim/oleo/pin_nlp.py``.
 
 The optimum is re-simulated with the CVODES :func:`~sim.oleo.drop.drop_test` (the figures
 reported are those of that independent check, not of the RK4 discretisation).
