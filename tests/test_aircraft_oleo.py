@@ -320,3 +320,24 @@ def _outputs(m, x, u, prm):
 
     res = m.dynamics(0.0, ca.DM(x), ca.DM(u), ca.DM(m.parameter_vector(prm)))
     return {name: np.array(v).ravel() for name, v in zip(m.output_names, res[1:])}
+
+
+def test_bump_peaks_of_an_oleo_aircraft_are_located_between_output_points(model):
+    """simulate() of the oleo aircraft over a bump keeps a refiner: its peaks are >= every sample of
+    the 5 ms grid and equal the 0.1 ms run's grid peaks to the sampling error of that fine grid."""
+    m, _ = model
+    p = m.params(lam=0.0)
+    runway = {"y_nose": Bump(height=0.06, length=10.0, speed=30.0, start=0.3 + XG["nose"] / 30.0),
+              "y_main": Bump(height=0.06, length=10.0, speed=30.0, start=0.3)}
+    coarse = simulate(m, p, runway, t_end=1.2, dt=5e-3)
+    fine = simulate(m, p, runway, t_end=1.2, dt=1e-4)
+    assert coarse.refiner is not None
+    got, ref = coarse.metrics().to_dict(), fine.metrics().to_dict()
+    for key in ("peak_body_acceleration_m_s2", "peak_stroke_m", "peak_body_displacement_m"):
+        sampled = {"peak_body_acceleration_m_s2": np.max(np.abs(coarse["body_acceleration"])),
+                   "peak_stroke_m": np.max(np.abs(coarse["stroke"] - coarse["stroke"][0])),
+                   "peak_body_displacement_m": np.max(np.abs(coarse["z1"] - coarse["z1"][0]))}[key]
+        assert got[key] >= sampled * (1 - 1e-12), key
+        assert got[key] == pytest.approx(ref[key], rel=1e-4), key   # the 0.1 ms grid samples to ~1e-5
+    # the 5 ms samples alone read the peak body acceleration 7.7e-4 low: the refinement is what passes
+    assert np.max(np.abs(coarse["body_acceleration"])) < ref["peak_body_acceleration_m_s2"] * (1 - 1e-4)

@@ -1,8 +1,8 @@
 """Report section: the certification landing cases (CS 25.473, 25.723) of the default gear, one metering
 pin for every case, and a gear sized by the textbook method beside the default (docs/guide/drop.md).
 
-``ctx.values["cases"]`` holds every number quoted.  ``--quick`` does not reduce this section: each
-case is one CVODES drop test and each pin optimisation takes seconds (compiled NLP).
+``ctx.values["cases"]`` holds every number quoted.  ``--quick`` leaves out the sized gear (its
+``design_gear`` takes about 20 s); the cases and the pins take seconds (CVODES, compiled NLPs).
 """
 
 from __future__ import annotations
@@ -49,6 +49,28 @@ def _loops_figure(ctx, panels) -> None:
     save(fig, ctx.out / "cases_force_stroke.png")
 
 
+def _sized_part(design, d) -> list[str]:
+    """Markdown of the sized gear beside the default gear ``d`` and its landing cases."""
+    sized, dp = design.sized, design.pin
+    rows = [("stroke s_max [mm]", d.s_max * 1e3, sized.s_max * 1e3, ".1f"),
+            ("piston area Aa = Ah [mm²]", d.Aa * 1e6, sized.piston_area * 1e6, ".0f"),
+            ("P0 [MPa]", d.P0 / 1e6, sized.P0 / 1e6, ".3f"), ("V0 [L]", d.V0 * 1e3, sized.V0 * 1e3, ".3f"),
+            ("orifice Ao [mm²]", d.Ao * 1e6, sized.orifice_area * 1e6, ".1f")]
+    return [
+        "### A gear sized by the textbook method", "",
+        f"`size_shock_absorber` (docs/theory/sizing.md: Currey, Raymer) for {d.m1:.0f} kg at "
+        f"{DESIGN['sink_speed']:g} m/s, load factor {DESIGN['load_factor']:g}, efficiency {DESIGN['efficiency']:g} "
+        "and the default tyre, then one pin for every case (`design_gear`). The constant orifice is refined by "
+        "simulation (the plain textbook orifice overshoots the load factor; see docs/theory/sizing.md).", "",
+        "| figure | default gear | sized gear |", "|---|---|---|",
+        *[f"| {name} | {a:{fmt}} | {b:{fmt}} |" for name, a, b, fmt in rows], "",
+        "**Table.** Landing cases of the sized gear with its pin", "", *_case_rows(dp.cases_after), "",
+        f"Worst load factor of the sized gear {dp.cases_before.worst_load_factor:.3f} with its constant orifice, "
+        f"{dp.cases_after.worst_load_factor:.3f} with its pin; every case "
+        f"{'passes' if design.passed else 'does NOT pass'}.", "",
+    ]
+
+
 def section(ctx) -> str:
     """The "Landing cases" section (Markdown); figures into ``ctx.out``.
 
@@ -63,24 +85,20 @@ def section(ctx) -> str:
     base = landing_cases()
     multi = optimise_pin(cases="cs25")
     single = landing_cases("nonlinear", optimise_pin().params)
-    design = design_gear(**DESIGN)
-    sized, dp = design.sized, design.pin
-    _loops_figure(ctx, [("default gear, constant orifice", base), ("default gear, one pin for every case",
-                                                                  multi.cases_after),
-                        ("sized gear with its pin", dp.cases_after)])
+    design = None if ctx.quick else design_gear(**DESIGN)
+    panels = [("default gear, constant orifice", base), ("default gear, one pin for every case", multi.cases_after)]
+    _loops_figure(ctx, panels + ([("sized gear with its pin", design.pin.cases_after)] if design else []))
     lim = base.limits
     ctx.values["cases"] = {
         "default": base.to_dict(), "multi_case_pin": multi.cases_after.to_dict(),
-        "single_case_pin": single.to_dict(), "sizing": sized.summary(), "designed": dp.cases_after.to_dict(),
-        "designed_before_pin": dp.cases_before.to_dict(),
+        "single_case_pin": single.to_dict(),
         "worst_load_factor": {"constant_orifice": base.worst_load_factor, "single_case_pin": single.worst_load_factor,
                               "multi_case_pin": multi.cases_after.worst_load_factor},
     }
+    if design is not None:
+        ctx.values["cases"].update(sizing=design.sized.summary(), designed=design.pin.cases_after.to_dict(),
+                                   designed_before_pin=design.pin.cases_before.to_dict())
     d = base.params
-    sized_rows = [("stroke s_max [mm]", d.s_max * 1e3, sized.s_max * 1e3, ".1f"),
-                  ("piston area Aa = Ah [mm²]", d.Aa * 1e6, sized.piston_area * 1e6, ".0f"),
-                  ("P0 [MPa]", d.P0 / 1e6, sized.P0 / 1e6, ".3f"), ("V0 [L]", d.V0 * 1e3, sized.V0 * 1e3, ".3f"),
-                  ("orifice Ao [mm²]", d.Ao * 1e6, sized.orifice_area * 1e6, ".1f")]
     parts = [
         "The energy-absorption cases of CS 25.473 and 25.723 (14 CFR 25 alike), each a drop test of the gear with "
         f"lift = weight (λ = {base.results[0].lift_ratio:g}): limit landing 3.05 m/s (10 ft/s) and reserve energy "
@@ -100,17 +118,7 @@ def section(ctx) -> str:
         f"{single.worst_load_factor:.3f}, the multi-case pin {multi.cases_after.worst_load_factor:.3f} "
         f"({multi.status}, {multi.iterations} iterations, {multi.wall_time_s:.1f} s).", "",
         "**Table.** Landing cases of the default gear with the multi-case pin", "", *_case_rows(multi.cases_after), "",
-        "### A gear sized by the textbook method", "",
-        f"`size_shock_absorber` (docs/theory/sizing.md: Currey, Raymer) for {d.m1:.0f} kg at "
-        f"{DESIGN['sink_speed']:g} m/s, load factor {DESIGN['load_factor']:g}, efficiency {DESIGN['efficiency']:g} "
-        "and the default tyre, then one pin for every case (`design_gear`). The constant orifice is refined by "
-        "simulation (the plain textbook orifice overshoots the load factor; see docs/theory/sizing.md).", "",
-        "| figure | default gear | sized gear |", "|---|---|---|",
-        *[f"| {name} | {a:{fmt}} | {b:{fmt}} |" for name, a, b, fmt in sized_rows], "",
-        "**Table.** Landing cases of the sized gear with its pin", "", *_case_rows(dp.cases_after), "",
-        f"Worst load factor of the sized gear {dp.cases_before.worst_load_factor:.3f} with its constant orifice, "
-        f"{dp.cases_after.worst_load_factor:.3f} with its pin; every case "
-        f"{'passes' if design.passed else 'does NOT pass'}.", "",
+        *(_sized_part(design, d) if design else ["_The sized gear is left out of a `--quick` report._", ""]),
         "![Force-stroke loops of the landing cases](cases_force_stroke.png)", "",
         "Spin-up and spring-back drag loads (CS 25.479) are not modelled.",
     ]
