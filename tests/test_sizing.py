@@ -23,7 +23,7 @@ V = 3.05
 
 @pytest.fixture(scope="module")
 def plain():
-    return size_shock_absorber("nonlinear", M, V, 2.0, 0.80)
+    return size_shock_absorber("nonlinear", M, V, 2.0, 0.80, refine=False)
 
 
 @pytest.fixture(scope="module")

@@ -12,7 +12,7 @@ The textbook method of Currey (1988, ch. 5) and Raymer (§11.4), per gear of mas
   model's polytropic law ``P = P0 (V0/(V0 − Aa s))ⁿ``;
 - orifice ``Ao = sqrt(ρ Ah³ v² / (2 Cd² Fh))`` with ``Fh = Fs − P0 Aa`` at the sink speed.
 
-``refine=True`` adds one documented correction: the constant orifice that minimises the simulated
+``refine=True`` (the default) adds one documented correction: the constant orifice that minimises the simulated
 peak tyre force of the limit drop (golden-section search on Ao with :func:`~sim.oleo.drop.drop_test`).
 """
 
@@ -192,7 +192,7 @@ def _ratios(r) -> tuple:
 def size_shock_absorber(model="nonlinear", mass_per_gear=None, sink_speed=3.05, load_factor=2.0, efficiency=0.80,
                         *, tyre=None, lift_ratio=1.0, static_pressure=CURREY_STATIC_PRESSURE,
                         pressure_ratios=CURREY_PRESSURE_RATIOS, stroke_margin=CURREY_STROKE_MARGIN,
-                        base=None, refine=False) -> SizedGear:
+                        base=None, refine=True) -> SizedGear:
     """Preliminary sizing of the oleo strut of one gear (Currey ch. 5; Raymer §11.4; docs/theory/sizing.md).
 
     Parameters
@@ -222,8 +222,9 @@ def size_shock_absorber(model="nonlinear", mass_per_gear=None, sink_speed=3.05, 
     base : ParameterGroup, optional
         Parameters not sized (m2, n, ρ, Cd, friction, stops, tyre); default the model's.
     refine : bool
-        If True, replace the textbook Ao by the constant orifice that minimises the simulated
-        peak tyre force of the limit drop (golden-section search over 0.25…1.25 × the textbook Ao).
+        If True (default), replace the textbook Ao by the constant orifice that minimises the
+        simulated peak tyre force of the limit drop (golden-section search over 0.25…1.25 × the
+        textbook Ao, 11 drop tests); False gives the plain textbook figures.
 
     Returns
     -------
