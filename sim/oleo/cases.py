@@ -22,7 +22,6 @@ ratio and d the simulated maximum tyre + strut deflection (CS 25.723, AMC 25.723
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -343,6 +342,4 @@ def landing_cases(model="nonlinear", params=None, *, cases=CS25_CASES, landing_m
         mass = masses[c.weight]
         r = drop_test(m, base.replace(m1=mass), sink_speed=c.sink_speed, lift_ratio=lam, t_end=t_end, dt=dt)
         results.append(CaseResult(c, mass, lam, r, case_checks(c, r, mass, limits)))
-    if not math.isfinite(sum(r.load_factor for r in results)):
-        raise InputError("a landing case produced a non-finite load factor")
     return LandingCases(tuple(results), limits, base.replace(m1=masses["landing"]))
