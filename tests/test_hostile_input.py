@@ -116,6 +116,12 @@ def test_arrays_beyond_memory_fail_before_allocating():
 
     with pytest.raises(InputError, match=r"10000000000 samples.*GiB"):
         monte_carlo("passive", samples=10 ** 10, progress=False)
+    from sim import drop_test, landing_cases
+
+    with pytest.raises(InputError, match=r"1000 s drop test at dt = 1e-07 s.*GiB"):
+        drop_test(t_end=1000.0, dt=1e-7)
+    with pytest.raises(InputError, match=r"drop test at dt = 1e-08 s.*GiB"):
+        landing_cases(dt=1e-8, t_end=100.0)
     assert time.perf_counter() - t0 < 5.0
 
 

@@ -30,6 +30,7 @@ import numpy as np
 from ..errors import InputError, IntegrationError, check_finite
 from ..model import Model, as_model, require_model
 from ..peaks import Refiner
+from ..resources import check_memory
 from .drop_result import DropResult
 from .energy import DISSIPATION_STATES, EnergyBalance, energy_balance, gas_energy  # noqa: F401  (re-exported)
 
@@ -187,6 +188,10 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     n = round(t_end / dt)
     if n < 2 or abs(n * dt - t_end) > 1e-9 * t_end:
         raise InputError(f"t_end must be a whole number (>= 2) of output steps dt, got {t_end!r} / {dt!r}")
+    # states, outputs and energy terms on the grid, a few copies while the result is assembled
+    rows = len(m.state_names) + len(m.output_names) + 12
+    check_memory(4 * 8.0 * (n + 1) * rows, f"a {t_end:g} s drop test at dt = {dt:g} s ({n + 1} output points)",
+                 "shorten t_end or use a larger dt (peaks and efficiency do not depend on dt)")
     p = m.parameter_vector(prm)
     x0 = drop_initial_state(prm, v0)
     import time
