@@ -159,3 +159,21 @@ def test_unknown_options_are_errors():
         size_shock_absorber("nonlinear", M, stroke_margn=0.0)
     with pytest.raises(TypeError):
         size_shock_absorber("nonlinear", M, V, 2.0, 0.8, None)          # options are keyword-only
+
+
+def test_cli_size_json_equals_the_api(capsys, plain, refined):
+    import json
+
+    from sim.cli import main
+
+    assert main(["size", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    for key, value in refined.summary().items():
+        if isinstance(value, float):
+            assert d["sizing"][key] == pytest.approx(value, rel=1e-12), key
+    assert d["parameters"]["Ao"] == pytest.approx(refined.orifice_area, rel=1e-12)
+    assert main(["size", "--textbook", "--json", "--mass", str(M)]) == 0
+    t = json.loads(capsys.readouterr().out)["sizing"]
+    assert t["orifice_area_m2"] == pytest.approx(plain.orifice_area, rel=1e-12) and "refined_drop" not in t
+    assert main(["size", "--cases", "--textbook"]) == 1                 # an error before any work
+    assert "do not give --textbook" in capsys.readouterr().err

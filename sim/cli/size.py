@@ -1,0 +1,80 @@
+"""`landing-gear size`: preliminary sizing of a gear's shock absorber, optionally through its landing cases
+(docs/theory/sizing.md)."""
+
+from __future__ import annotations
+
+from .cases import EXIT_CASE_FAILED
+from .common import add_json_option, add_model_option, print_json, print_table, resolve_model
+
+#: sized figure -> (label, unit, scale to the printed unit)
+ROWS = (("stroke_m", "stroke S (energy balance)", "mm", 1e3), ("s_max_m", "design stroke s_max", "mm", 1e3),
+        ("piston_area_m2", "piston area Aa = Ah", "mm^2", 1e6), ("P0_pa", "gas pressure extended P0", "MPa", 1e-6),
+        ("V0_m3", "gas volume extended V0", "L", 1e3), ("static_stroke_m", "static stroke", "mm", 1e3),
+        ("textbook_orifice_area_m2", "orifice Ao, orifice law", "mm^2", 1e6),
+        ("orifice_area_m2", "orifice Ao, sized", "mm^2", 1e6), ("tyre_deflection_m", "tyre deflection at Ft_max", "mm", 1e3),
+        ("tyre_efficiency", "tyre efficiency", "", 1.0), ("tyre_force_n", "peak tyre force N m g", "kN", 1e-3))
+
+
+def register(sub) -> None:
+    """Add the subcommand."""
+    p = sub.add_parser("size", help="preliminary sizing of the oleo shock absorber (Currey, Raymer)",
+                       description="Sizes the oleo-pneumatic strut of one gear by the textbook method (stroke from the "
+                                   "energy balance with the tyre's share, piston area from a static pressure, P0 and V0 "
+                                   "from the 1:4:12 pressure ratios, a first orifice refined by simulation). With "
+                                   "--cases the sized gear gets one metering pin for the CS-25 landing cases and is "
+                                   f"checked (exit status {EXIT_CASE_FAILED} when a case fails).")
+    add_model_option(p, "nonlinear")
+    p.add_argument("--mass", type=float, default=None, help="mass per gear [kg] (default: the model's m1)")
+    p.add_argument("--sink-speed", type=float, default=3.05, help="limit sink speed [m/s] (default: %(default)s)")
+    p.add_argument("--load-factor", type=float, default=2.0, help="target Ft_max/(m g) (default: %(default)s)")
+    p.add_argument("--efficiency", type=float, default=0.80, help="assumed strut efficiency (default: %(default)s)")
+    p.add_argument("--lift-ratio", type=float, default=1.0, help="wing lift / weight (default: %(default)s)")
+    p.add_argument("--textbook", action="store_true",
+                   help="keep the orifice of the orifice law (no refinement by simulation)")
+    p.add_argument("--cases", action="store_true",
+                   help="then one metering pin for the landing cases, and the cases (about 20 s)")
+    add_json_option(p)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    """Execute the subcommand."""
+    from ..oleo.design import design_gear
+    from ..oleo.sizing import size_shock_absorber
+
+    model = resolve_model(args)
+    if args.cases:
+        if args.textbook:
+            from ..errors import InputError
+
+            raise InputError("--cases starts the pin from the refined orifice; do not give --textbook with it")
+        design = design_gear(model, args.mass, args.sink_speed, args.load_factor, args.efficiency,
+                             lift_ratio=args.lift_ratio)
+        sized, status = design.sized, (0 if design.passed else EXIT_CASE_FAILED)
+    else:
+        sized = size_shock_absorber(model, args.mass, args.sink_speed, args.load_factor, args.efficiency,
+                                    lift_ratio=args.lift_ratio, refine=not args.textbook)
+        design, status = None, 0
+    if args.json:
+        out = {"model": args.model, "sizing": sized.summary(), "parameters": sized.params.as_dict()}
+        if design is not None:
+            out.update(pin=design.pin.summary(), passed=design.passed, parameters=design.params.as_dict())
+        print_json(out)
+        return status
+    s = sized.summary()
+    print_table([(label, s[key] * scale, unit) for key, label, unit, scale in ROWS],
+                title=f"Shock absorber sized for {sized.inputs['mass_per_gear_kg']:g} kg at "
+                      f"{sized.inputs['sink_speed_m_s']:g} m/s, load factor {sized.inputs['load_factor']:g}, "
+                      f"efficiency {sized.inputs['efficiency']:g}")
+    if sized.drop is not None:
+        d = sized.drop
+        print_table([("load factor", d["load_factor"], ""), ("max stroke", d["max_stroke_m"] * 1e3, "mm"),
+                     ("strut efficiency", d["strut_efficiency"], "")],
+                    title="simulated limit drop of the sized gear (constant orifice)")
+    if design is not None:
+        rows = [(f"{a.case.name}: load factor, max stroke", f"{b.load_factor:.4g} -> {a.load_factor:.4g}, "
+                 f"{b.drop.max_stroke * 1e3:.1f} -> {a.drop.max_stroke * 1e3:.1f} mm ({'pass' if a.passed else 'FAIL'})",
+                 "") for b, a in zip(design.pin.cases_before.results, design.pin.cases_after.results)]
+        print_table(rows, title="landing cases, constant orifice -> one pin for every case")
+        print(f"landing cases: {'every case passes' if design.passed else 'a case FAILS'}")
+    return status
