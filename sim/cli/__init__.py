@@ -16,7 +16,8 @@ from . import simulate_nonlinear  # noqa: F401  (nonlinear gear starts from stat
 
 #: subcommand modules in help order; each defines register(subparsers) -> None and sets
 #: ``func(args) -> int`` on its parser with ``set_defaults(func=...)``.
-COMMANDS = ["regenerate", "derive", "simulate", "study", "report", "montecarlo", "tune", "optimise", "drop", "cases", "size", "modes"]
+COMMANDS = ["regenerate", "derive", "simulate", "study", "report", "montecarlo", "tune", "optimise", "drop", "cases",
+            "size", "modes"]
 
 
 def build_parser() -> argparse.ArgumentParser:
