@@ -212,6 +212,8 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     # peaks between output points: CVODES re-run on a fine grid around each candidate (sim/peaks.py)
     ref = Refiner(m, None, t, X, outputs, p, rtol, atol, max_step, quad=STRUT_POWER, Q=W)
     peaks = {name: ref.peak(name, absolute=a) for name, a in PEAK_OUTPUTS.items()}
+    # the efficiency's Fs_max is the compression stroke's (t = 0 to max stroke), not a later bounce's
+    peaks["strut_force_compression"] = ref.peak("strut_force", last=int(np.argmax(outputs["stroke"])) + 1)
     return DropResult(prm, v0, t, dict(zip(m.state_names, X)), outputs, energy,
                       {"method": "cvodes", "rtol": rtol, "atol": atol, "max_step": max_step, "dt": dt,
                        "wall_time_s": time.perf_counter() - t0}, peaks=peaks, strut_work=W)

@@ -28,7 +28,8 @@ class DropResult:
         Integration settings and wall time.
     peaks : dict of str to sim.peaks.Peak
         Peaks located between output points (``strut_force``, ``tyre_force``, ``stroke``,
-        ``body_acceleration``, ``wheel_acceleration``; the accelerations by absolute value).
+        ``body_acceleration``, ``wheel_acceleration``; the accelerations by absolute value), and
+        ``strut_force_compression``, the peak strut force up to the end of the compression stroke.
     strut_work : numpy.ndarray, shape (n,)
         Absorbed strut energy ∫Fs·ṡ dt [J] from t = 0, the integrator's quadrature.
     """
@@ -116,10 +117,11 @@ class DropResult:
     def strut_efficiency(self) -> float:
         """η = ∫Fs ds / (Fs_max · s_max reached) over the compression stroke (t = 0 to max stroke).
 
-        The work is the integrator's quadrature at the refined time of max stroke, Fs_max and
-        s_max the refined peaks: no figure depends on the output grid.
+        The work is the integrator's quadrature at the refined time of max stroke, Fs_max the
+        refined peak strut force of the compression stroke and s_max the refined max stroke: no
+        figure depends on the output grid.
         """
-        return self.compression_strut_work / (self.peak_strut_force * self.max_stroke)
+        return self.compression_strut_work / (self.peaks["strut_force_compression"].value * self.max_stroke)
 
     @property
     def bottomed_out(self) -> bool:
