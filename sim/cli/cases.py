@@ -13,6 +13,23 @@ from .tables import add_table_options, table_overrides
 EXIT_CASE_FAILED = 3
 
 
+def print_case_changes(before, after, title: str) -> None:
+    """Print every case's load factor and max stroke before -> after (two :class:`LandingCases`).
+
+    Parameters
+    ----------
+    before, after : LandingCases
+        The same cases of two gears (e.g. without and with a pin).
+    title : str
+        Table title.
+    """
+    print_table([(f"{a.case.name}: load factor, max stroke",
+                  f"{b.load_factor:.4g} -> {a.load_factor:.4g}, {b.drop.max_stroke * 1e3:.1f} -> "
+                  f"{a.drop.max_stroke * 1e3:.1f} mm ({'pass' if a.passed else 'FAIL'})", "")
+                 for b, a in zip(before.results, after.results)],
+                title=f"{title}: worst load factor {before.worst_load_factor:.4g} -> {after.worst_load_factor:.4g}")
+
+
 def register(sub) -> None:
     """Add the subcommand."""
     p = sub.add_parser("cases", help="certification landing cases (CS 25.473 / 25.723) with pass/fail",

@@ -64,14 +64,11 @@ def run(args) -> int:
           f"{r.wall_time_s:.1f} s in total (compiled NLP library: {st['library_cache']}"
           + (f", compiled in {st['compile_time_s']:.1f} s" if st["library_cache"] == "miss" else "") + ")")
     print_table([(f"{k} (baseline -> optimised)", f"{b:.6g} -> {o:.6g}", "") for k, b, o in rows],
-                title="first case" if r.cases_after is not None else "")
+                title=f"case {r.cases_after.results[0].case.name}" if r.cases_after is not None else "")
     if r.cases_after is not None:
-        print_table([(f"{b.case.name}: load factor, max stroke",
-                      f"{b.load_factor:.4g} -> {a.load_factor:.4g}, {b.drop.max_stroke:.4g} -> {a.drop.max_stroke:.4g} m"
-                      f" ({'pass' if a.passed else 'FAIL'})", "")
-                     for b, a in zip(r.cases_before.results, r.cases_after.results)],
-                    title=f"landing cases: worst load factor {r.cases_before.worst_load_factor:.4g} -> "
-                          f"{r.cases_after.worst_load_factor:.4g}")
+        from .cases import print_case_changes
+
+        print_case_changes(r.cases_before, r.cases_after, "landing cases")
     print_table([(f"stroke {a * 1e3:6.1f} mm", f"{v * 1e6:.1f}", "mm^2") for a, v in zip(r.strokes, r.areas)],
                 title="net orifice area profile")
     if args.pin_out:

@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from .cases import EXIT_CASE_FAILED
+from .cases import EXIT_CASE_FAILED, print_case_changes
 from .common import add_json_option, add_model_option, print_json, print_table, resolve_model
 
 #: sized figure -> (label, unit, scale to the printed unit)
@@ -72,9 +72,7 @@ def run(args) -> int:
                      ("strut efficiency", d["strut_efficiency"], "")],
                     title="simulated limit drop of the sized gear (constant orifice)")
     if design is not None:
-        rows = [(f"{a.case.name}: load factor, max stroke", f"{b.load_factor:.4g} -> {a.load_factor:.4g}, "
-                 f"{b.drop.max_stroke * 1e3:.1f} -> {a.drop.max_stroke * 1e3:.1f} mm ({'pass' if a.passed else 'FAIL'})",
-                 "") for b, a in zip(design.pin.cases_before.results, design.pin.cases_after.results)]
-        print_table(rows, title="landing cases, constant orifice -> one pin for every case")
+        print_case_changes(design.pin.cases_before, design.pin.cases_after,
+                           "landing cases, constant orifice -> one pin for every case")
         print(f"landing cases: {'every case passes' if design.passed else 'a case FAILS'}")
     return status

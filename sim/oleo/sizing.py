@@ -162,7 +162,9 @@ def tyre_curve(model, params) -> tuple:
 
 
 def _tyre_deflection(load, force: float) -> float:
-    """The first δ > 0 with load(δ) = force [m] (scan, then bisection to 1e-12 relative)."""
+    """The first δ > 0 with load(δ) = force [m] (scan for the first crossing, then Brent's method)."""
+    from scipy.optimize import brentq
+
     hi = 1e-3
     while load(hi) < force:
         hi *= 2
@@ -171,11 +173,7 @@ def _tyre_deflection(load, force: float) -> float:
                              f"(load {load(hi / 2):.6g} N at {hi / 2:.6g} m deflection)")
     grid = np.linspace(0.0, hi, 1025)
     k = int(np.argmax(load(grid) >= force))
-    lo, hi = grid[k - 1], grid[k]
-    while hi - lo > 1e-12 * hi:
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if load(mid) < force else (lo, mid)
-    return 0.5 * (lo + hi)
+    return float(brentq(lambda d: load(d) - force, grid[k - 1], grid[k], xtol=1e-14, rtol=1e-12))
 
 
 def _ratios(r) -> tuple:
