@@ -47,6 +47,9 @@ class MonteCarloConfig:
     tracks : {"same", "independent"} or None
         Aircraft models: left/right runway tracks (see the module docstring); None for
         single-tyre models (and then not written to the configuration).
+    integrator : {"rk4", "cvodes"} or None
+        Stiff (oleo) models: their fixed-step batch or the per-sample CVODES path; None for the
+        models that have only the RK4 batch (and then not written to the configuration).
     """
 
     model: str
@@ -63,11 +66,13 @@ class MonteCarloConfig:
     uncertainty: dict = field(default_factory=dict)
     constants: dict = field(default_factory=dict)
     tracks: str | None = None
+    integrator: str | None = None
 
     def to_dict(self) -> dict:
-        """JSON-ready dict (no ``tracks`` entry for single-tyre models)."""
+        """JSON-ready dict (no ``tracks`` entry for single-tyre models, no ``integrator`` entry for
+        models with the RK4 batch only)."""
         return {"format": FORMAT, **{k: getattr(self, k) for k in self.__dataclass_fields__
-                                     if not (k == "tracks" and self.tracks is None)}}
+                                     if not (k in ("tracks", "integrator") and getattr(self, k) is None)}}
 
     def chunks(self) -> list[tuple[int, int, int]]:
         """``(chunk index, first sample, stop)`` of every chunk."""

@@ -66,11 +66,20 @@ def simulator_from_spec(spec: dict):
         from .cvodes_batch import CvodesBatchSimulator
 
         return CvodesBatchSimulator.from_spec(spec)
+    if spec.get("kind") == "oleo_rk4":
+        from .oleo_batch import OleoBatchSimulator
+
+        return OleoBatchSimulator.from_spec(spec)
     return BatchSimulator.from_spec(spec)
 
 
 def _build_simulator(m, cfg: "MonteCarloConfig", n_steps: int):
-    """The simulator of a run: fixed-step RK4 batch, or per-sample CVODES for stiff models."""
+    """The simulator of a run: fixed-step RK4 batch (the oleo gear's by its own step rule unless
+    ``cfg.integrator == "cvodes"``), or per-sample CVODES."""
+    if m.default_integrator == "cvodes" and cfg.integrator != "cvodes":
+        from .oleo_batch import OleoBatchSimulator
+
+        return OleoBatchSimulator(m, n_steps, cfg.dt, cfg.substeps, cfg.t_skip, cfg.constants)
     if m.default_integrator == "cvodes":
         from .cvodes_batch import CvodesBatchSimulator
 

@@ -79,20 +79,35 @@ def _check_tracks(m, tracks) -> str | None:
     return tracks or "same"
 
 
+def _check_integrator(m, integrator) -> str | None:
+    """The run's integrator: None for models with the RK4 batch only; for stiff models ``"rk4"``
+    (the oleo gear's fixed-step batch, its default) or ``"cvodes"`` (per sample)."""
+    if integrator not in (None, "rk4", "cvodes"):
+        raise InputError(f"integrator must be 'rk4', 'cvodes' or None (the model's default), got {integrator!r}")
+    if m.default_integrator != "cvodes":
+        if integrator == "cvodes":
+            raise InputError(f"integrator='cvodes' is the per-sample path of stiff models (the nonlinear gear); "
+                             f"model {m.alias!r} runs through the RK4 batch (expected integrator=None or 'rk4')")
+        return None
+    return integrator or ("rk4" if m.kind == "oleo" else "cvodes")
+
+
 def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_class="C", speed: float = 55.0,
                 t_end: float = 10.0, dt: float = 1e-3, t_skip: float = 1.0, uncertainty: dict | None = None,
                 params=None, inputs: dict | None = None, chunk_size: int | None = None, out=None,
                 backend: str = "local", workers: int | None = None, scheduler: str | None = None,
                 progress: bool = True, theory: bool = True, tracks: str | None = None,
-                **overrides) -> MonteCarloResult:
+                integrator: str | None = None, **overrides) -> MonteCarloResult:
     """Monte Carlo over random runways (and parameter uncertainty), chunked and resumable.
 
     Parameters
     ----------
     model : str or Model
         Any single-tyre model: ``"passive"`` (default), ``"active"`` ... through the fixed-step
-        RK4 batch; models declaring CVODES (``"nonlinear"``) per sample through
-        :class:`~sim.montecarlo.cvodes_batch.CvodesBatchSimulator`, from their static
+        RK4 batch; the nonlinear oleo gear (``"nonlinear"``) through its own fixed-step batch
+        (:class:`~sim.montecarlo.oleo_batch.OleoBatchSimulator`, the oleo step rule) or, with
+        ``integrator="cvodes"``, per sample through
+        :class:`~sim.montecarlo.cvodes_batch.CvodesBatchSimulator`; both from the sample's static
         equilibrium (the nonlinear gear's lift ratio ``lam`` defaults to 0 as in ``taxi()``).
         Multi-gear aircraft models (``"pitch"``, ``"full"``, ``"pitch_active"``) through the RK4
         batch with every gear on the sample's runway at its own position (module docstring);
@@ -136,6 +151,9 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
         Aircraft models: every gear on the same (delayed) profile (default), or independent
         realisations per lateral gear position (models with roll only).  Not for single-tyre
         models.
+    integrator : {"rk4", "cvodes"}, optional
+        Stiff models only: ``"rk4"`` the fixed-step oleo batch (default for the oleo gear),
+        ``"cvodes"`` the per-sample CVODES path (the reference; about 40x slower or more).
     **overrides : float
         Nominal parameter overrides [SI]; unknown names are errors.
 
@@ -147,8 +165,9 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     ------
     InputError
         Unknown class, non-positive speed/sample count/chunk size, unknown model/backend, a stiff
-        model without a static-equilibrium initialiser or with several tyres, ``tracks`` not
-        applicable to the model, an output folder holding a different run.
+        model without a static-equilibrium initialiser or with several tyres, ``tracks`` or
+        ``integrator`` not applicable to the model, parameters too stiff for the oleo step rule
+        (use ``integrator="cvodes"``), an output folder holding a different run.
     UnknownParameterError, ParameterError
         Bad overrides or uncertain parameter names, invalid drawn values.
     SchedulerError
@@ -161,6 +180,7 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     m = as_model(model)
     stiff = m.default_integrator == "cvodes"
     tracks = _check_tracks(m, tracks)
+    integrator = _check_integrator(m, integrator)
     oleo = bool((getattr(m.module, "EXTRA", None) or {}).get("aircraft", {}).get("oleo"))
     if (stiff or oleo) and len(ground_inputs(m)) > 1:
         why = "oleo gears" if oleo else f"stiff {m.default_integrator!r} dynamics, e.g. oleo gears"
@@ -199,12 +219,17 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     dists = sampling.parse_uncertainty(uncertainty, m.parameter_names)
     P = sampling.sample_parameters(base, dists, m.parameter_names, seed, range(samples))
     x0 = np.zeros(len(m.state_names))
-    substeps = 1 if stiff else choose_substeps(m, P, x0, dt)
+    if integrator == "rk4":  # the oleo gear's fixed-step batch: its step rule over every sample
+        from .oleo_batch import run_substeps
+
+        substeps = run_substeps(m, P, dt, float(speed))
+    else:
+        substeps = 1 if stiff else choose_substeps(m, P, x0, dt)
     roughness = runway_class.strip().upper() if isinstance(runway_class, str) else float(runway_class)
     cfg = MonteCarloConfig(m.name, samples, seed, roughness, float(speed), float(t_end), float(dt),
                            float(t_skip), substeps, chunk_size, dict(sorted(overrides.items())),
                            {k: d.label() for k, d in dists.items()},
-                           {k: float(v) for k, v in sorted((inputs or {}).items())}, tracks)
+                           {k: float(v) for k, v in sorted((inputs or {}).items())}, tracks, integrator)
     sim = _build_simulator(m, cfg, n_steps)
     spec = sim.spec()
     config = cfg.to_dict()
@@ -267,7 +292,7 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
                            {"backend": backend, "chunks": len(cfg.chunks()), "chunks_computed": len(todo),
                             "chunks_reused": len(cfg.chunks()) - len(todo), "wall_time_s": wall,
                             "compiled": sim.jit, "substeps": substeps,
-                            "integrator": "cvodes" if stiff else "rk4",
+                            "integrator": integrator or "rk4",
                             "scheduler": scheduler, "workers": workers}, out)
     if out is not None:
         write_text(out / "samples.csv", header + "\n" + text)
