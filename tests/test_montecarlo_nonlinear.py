@@ -1,4 +1,5 @@
-"""Monte Carlo of the nonlinear oleo gear: per-sample CVODES from static equilibrium (issue 5)."""
+"""Monte Carlo of the nonlinear oleo gear: per-sample CVODES from static equilibrium (issue 5; asked for with
+integrator="cvodes" since the fixed-step oleo batch is the default, tests/test_oleo_batch.py)."""
 
 import numpy as np
 import pytest
@@ -13,7 +14,7 @@ from sim.runway import RandomRunway
 OleoParams = Model("nonlinear").params_class
 
 KW = dict(samples=3, seed=8, runway_class="C", speed=55.0, t_end=0.4, t_skip=0.1, chunk_size=2,
-          uncertainty={"Ao": "normal:5%"}, progress=False)
+          uncertainty={"Ao": "normal:5%"}, progress=False, integrator="cvodes")
 
 
 @pytest.fixture(scope="module")

@@ -184,7 +184,7 @@ def test_monte_carlo_runs_the_knot_count_of_its_parameter_set():
     from sim.montecarlo import monte_carlo
 
     kw = dict(samples=2, seed=16, runway_class="C", speed=55.0, t_end=0.3, t_skip=0.1, progress=False,
-              uncertainty={"Ao": "normal:5%"})
+              uncertainty={"Ao": "normal:5%"}, integrator="cvodes")
     three = P.with_pin([0.0, 0.2, 0.35], [0.0, 1e-4, 2e-4])
     five = P.with_pin([0.0, 0.1, 0.2, 0.3, 0.35], [0.0, 5e-5, 1e-4, 1e-4 + 1e-4 * 0.1 / 0.15, 2e-4])
     a, b = monte_carlo("nonlinear", params=three, **kw), monte_carlo("nonlinear", params=five, **kw)

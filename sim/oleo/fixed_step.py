@@ -37,6 +37,7 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
+from ..compiled import CompiledFunction, jit_available
 from ..errors import InputError
 
 #: the oleo fixed-step rule: h · max(|λ|max over the stroke range, ω_in) ≤ OLEO_H_LAMBDA
@@ -260,7 +261,7 @@ def stroke_envelope(model, P, envelope, stroke_rate: float, top_out: bool = True
 
 
 @lru_cache(maxsize=8)
-def _drop_chain(model, h: float, n: int) -> ca.Function:
+def _drop_chain(model, h: float, n: int):
     """``(x0, p) -> (X, W)``: n RK4 steps of h from x0 on a flat runway, and the strut work ∫Fs·ṡ dt."""
     from .drop import STRUT_POWER
 
@@ -281,7 +282,10 @@ def _drop_chain(model, h: float, n: int) -> ca.Function:
     X0, P = ca.MX.sym("x0", nx), ca.MX.sym("p", npar)
     XW = step.mapaccum("oleo_drop_rk4_chain", n)(ca.vertcat(X0, 0.0), ca.repmat(P, 1, n))
     XW = ca.horzcat(ca.vertcat(X0, 0.0), XW)
-    return ca.Function("oleo_drop_rk4_run", [X0, P], [XW[:nx, :], XW[nx, :]], ["x0", "p"], ["X", "W"])
+    fun = ca.Function("oleo_drop_rk4_run", [X0, P], [XW[:nx, :], XW[nx, :]], ["x0", "p"], ["X", "W"])
+    if jit_available():
+        return CompiledFunction(fun)
+    return lambda x0, p: [np.array(v) for v in fun(x0, p)]
 
 
 def _grid_peak(t, series: dict, name: str, absolute: bool = False, last: int | None = None):
