@@ -20,6 +20,10 @@ The case is the Monte Carlo nominal of the oleo gear: class C, 55 m/s, 10 s at d
 
 Every figure is the median of ``--repeats`` runs (>= 3), with the 1-minute load average before and
 after each timed block (the machine is shared: a load above its core count slows every figure).
+
+``--accuracy`` instead measures the error against the step (the table of docs/guide/montecarlo.md):
+the worst relative metric difference against CVODES at rtol 1e-10 of three 2 s taxi runs and of the
+drop-test figures, per parameter set, at several substep counts (several minutes).
 """
 
 import argparse
@@ -88,17 +92,77 @@ def scipy_metrics(m, p, x0, runway, signals, rtol, t_end, t_skip):
     return _metrics((Z - zeq[:, None])[None], DT, t_skip, n)[0], wall, sol.nfev
 
 
+TAXI_SETS = {"default": {}, "mu=0.1": {"mu": 0.1}, "v_eps=5mm/s": {"v_eps": 0.005}, "Ao=2e-4": {"Ao": 2e-4},
+             "m2=130": {"m2": 130.0}, "lam=0.5": {"lam": 0.5}}
+DROP_CASES = {"default": {}, "3.66 m/s": {"sink_speed": 3.66}, "mu=0.1": {"mu": 0.1}, "v_eps=5mm/s": {"v_eps": 0.005},
+              "Ao=3e-4": {"Ao": 3e-4}, "recoil": {"recoil": 1.0}, "k2q=2e7": {"k2q": 2e7},
+              "1.83 m/s, 9180 kg": {"sink_speed": 1.83, "m1": 9180.0}, "bottoming, lam=0.5": {"lift_ratio": 0.5}}
+DROP_FIGURES = ("peak_strut_force_n", "peak_tyre_force_n", "max_stroke_m", "strut_efficiency", "compression_strut_work_j")
+
+
+def accuracy() -> dict:
+    """Worst relative metric error against tight CVODES per parameter set and substep count, with h·max(|λ|, ω_in)."""
+    import math
+    import warnings
+
+    import sim.montecarlo.cvodes_batch as cb
+    from sim.oleo.drop import drop_test
+    from sim.oleo.fixed_step import fastest_rate, fixed_step_drop
+
+    res = {"taxi": {}, "drop": {}}
+    w_in = 2 * math.pi * SPEED * 10.0
+    for name, ov in TAXI_SETS.items():
+        m = Model("nonlinear")
+        prm = m.params(None, **{"lam": 0.0, **ov})
+        m = m.fit(prm)
+        P = np.tile(m.parameter_vector(prm), (3, 1))
+        cfg = MonteCarloConfig(m.name, 3, 0, "C", SPEED, 2.0, DT, 0.5, 1, 3)
+        rws = [cfg.runway(i) for i in range(3)]
+        old, (cb.RTOL, cb.ATOL) = (cb.RTOL, cb.ATOL), (1e-10, 1e-12)
+        try:
+            ref = CvodesBatchSimulator(m, 2000, DT, 0.5, SPEED, rws[0].grid_spacing,
+                                       rws[0].realisation_length).evaluate_runways(None, P, rws)
+        finally:
+            cb.RTOL, cb.ATOL = old
+        rate = max(fastest_rate(m, P[0]), w_in)
+        row = {}
+        for s in (2, 4, 8, 16, 32):
+            got = OleoBatchSimulator(m, 2000, DT, s, 0.5).evaluate_runways(None, P, rws)
+            row[s] = (DT / s * rate, float(np.max(np.abs(got / ref - 1))))
+        res["taxi"][name] = row
+        print(f"taxi {name:18s}", "  ".join(f"h·rate {hl:.2f}: {e:.1e}" for hl, e in row.values()), flush=True)
+    for name, ov in DROP_CASES.items():
+        ref = drop_test(rtol=1e-10, atol=1e-12, max_step=2e-4, **ov).figures()
+        row = {}
+        for s in (4, 8, 16, 32):
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                r = fixed_step_drop(substeps_per_ms=s, **ov)
+            f = r.figures()
+            row[s] = (r.info["h_lambda"], max(abs(f[k] / ref[k] - 1) for k in DROP_FIGURES))
+        res["drop"][name] = row
+        print(f"drop {name:18s}", "  ".join(f"h·|λ| {hl:.2f}: {e:.1e}" for hl, e in row.values()), flush=True)
+    return res
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--samples", type=int, default=8, help="samples per fixed-step timing (default 8)")
     ap.add_argument("--repeats", type=int, default=3, help="timed runs per figure, >= 3 (default 3)")
     ap.add_argument("--no-scipy", action="store_true", help="skip the SciPy LSODA runs")
     ap.add_argument("--t-end", type=float, default=10.0, help="run length [s] (default 10; shorter for a quick look)")
+    ap.add_argument("--accuracy", action="store_true", help="measure the error against the step instead")
     ap.add_argument("--json", metavar="PATH", help="write the figures to PATH")
     a = ap.parse_args()
     if a.repeats < 3 or a.samples < 1:
         ap.error("--repeats must be >= 3 and --samples >= 1")
     print(f"CPUs available: {len(os.sched_getaffinity(0))}; load average at start {os.getloadavg()}")
+    if a.accuracy:
+        res = accuracy()
+        if a.json:
+            with open(a.json, "w") as fh:
+                json.dump(res, fh, indent=2)
+        return
     m, P, cfg = case(a.samples, a.t_end)
     runways = [cfg.runway(i) for i in range(a.samples)]
     n, t_end, t_skip = round(a.t_end / DT), cfg.t_end, cfg.t_skip

@@ -72,7 +72,7 @@ class OleoBatchSimulator(BatchSimulator):
     dt : float
         Output interval [s].
     substeps : int
-        RK4 steps per output interval (from :func:`sim.oleo.step_rule.oleo_substeps`).
+        RK4 steps per output interval (from :func:`run_substeps`, the oleo step rule).
     t_skip : float
         Start of the RMS window [s].
     constants : dict, optional
@@ -88,6 +88,13 @@ class OleoBatchSimulator(BatchSimulator):
         Those of :class:`~sim.montecarlo.cvodes_batch.CvodesBatchSimulator` for the model.
     function : casadi.Function
         ``F(x0, p, U, T) -> (metrics, envelope)`` (module docstring).
+
+    Notes
+    -----
+    The constructor does not call ``BatchSimulator.__init__`` (which refuses stiff models); it sets
+    the attributes that BatchSimulator's inherited input sampling (:meth:`input_sequence`,
+    :meth:`time_input`, :meth:`fine_times`) and :attr:`digest` use: ``model``, ``n_steps``, ``dt``,
+    ``substeps``, ``t_skip``, ``constants``, ``_plans``.
     """
 
     kind = "oleo_rk4"
@@ -97,9 +104,9 @@ class OleoBatchSimulator(BatchSimulator):
                  _function: ca.Function | None = None):
         check_oleo_batchable(model)
         self.model = model
-        self.n_steps, self.dt, self.substeps = int(n_steps), float(dt), int(substeps)
-        if self.substeps < 1:
+        if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
             raise InputError(f"substeps must be an integer >= 1, got {substeps!r}")
+        self.n_steps, self.dt, self.substeps = int(n_steps), float(dt), int(substeps)
         self.t_skip = float(t_skip)
         if not 0 <= self.t_skip < self.n_steps * self.dt:
             raise InputError(f"t_skip must satisfy 0 <= t_skip < t_end = {self.n_steps * self.dt:g} s, "

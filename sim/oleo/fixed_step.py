@@ -17,11 +17,14 @@ here scans the linearisation over the states a run can reach:
 * ``ω_in``: the fastest angular frequency of the runway input [rad/s] (2π V n_max for an ISO
   8608 random runway), which the RK4 step samples at h/2.
 
-:data:`OLEO_H_LAMBDA` = 0.5 and its margin are measured against CVODES (rtol 1e-10) in
-docs/guide/montecarlo.md: the worst relative metric error over the tested parameter variants at
-h·|λ| ≤ 0.5 is orders of magnitude below the required 1e-4.  A requested step beyond the rule warns
-(:class:`StepRuleWarning`); one beyond the RK4 stability bound (h·|λ| > :data:`RK4_STABLE`) is
-refused.
+:data:`OLEO_H_LAMBDA` = 0.25 and its margin are measured against CVODES at rtol 1e-10
+(docs/guide/montecarlo.md, ``benchmarks/bench_oleo_batch.py --accuracy``): at the rule the worst
+relative error is 4.7e-8 on the metrics of class-C taxi runs (six parameter sets) and 1.6e-5 on the
+drop-test figures (eight cases), against the required 1e-4, which still holds at four times the
+rule's step.  The drop tests set the factor: their error falls only about linearly with h (the
+top-out stop's damper force switches off as the strut leaves it after touchdown, a jump).  A
+requested step beyond the rule warns (:class:`StepRuleWarning`); one beyond the RK4 stability bound
+(h·|λ| > :data:`RK4_STABLE`) is refused.
 
 :func:`fixed_step_drop` is :func:`sim.oleo.drop.drop_test` (same initial state, parameters and
 figures, :class:`~sim.oleo.drop_result.DropResult`) integrated by this fixed step, with its peaks
@@ -137,23 +140,6 @@ def _jacobian_map(model, n: int) -> ca.Function:
     return ca.Function("oleo_A", [x, u, p], [J(x, u, p)[0]]).map(n)
 
 
-def input_rate(runway) -> float:
-    """ω_in [rad/s]: the fastest angular frequency of a runway input (0 when it has none declared).
-
-    Parameters
-    ----------
-    runway : RunwayInput
-        A :class:`~sim.runway.RandomRunway` (2π V n_max); other inputs give 0 (their content is
-        the caller's to resolve).
-
-    Returns
-    -------
-    float
-    """
-    n_max, speed = getattr(runway, "n_max", None), getattr(runway, "speed", None)
-    return 2 * math.pi * float(speed) * float(n_max) if n_max is not None and speed is not None else 0.0
-
-
 def oleo_substeps(model, P, dt: float, *, omega_in: float = 0.0, stroke_rate: float = STROKE_RATE,
                   substeps: int | None = None) -> int:
     """RK4 steps per output interval of the oleo step rule, valid for every parameter vector in ``P``.
@@ -167,7 +153,7 @@ def oleo_substeps(model, P, dt: float, *, omega_in: float = 0.0, stroke_rate: fl
     dt : float
         Output interval [s].
     omega_in : float
-        Fastest angular frequency of the input [rad/s] (:func:`input_rate`).
+        Fastest angular frequency of the input [rad/s] (2π V n_max of a random runway).
     stroke_rate : float
         Stroke-rate range [m/s] the rule covers.
     substeps : int, optional
