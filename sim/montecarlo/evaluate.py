@@ -74,9 +74,9 @@ def simulator_from_spec(spec: dict):
 
 
 def _build_simulator(m, cfg: "MonteCarloConfig", n_steps: int):
-    """The simulator of a run: fixed-step RK4 batch (the oleo gear's by its own step rule unless
-    ``cfg.integrator == "cvodes"``), or per-sample CVODES."""
-    if m.default_integrator == "cvodes" and cfg.integrator != "cvodes":
+    """The simulator of a run: fixed-step RK4 batch (for a stiff model with ``cfg.integrator == "rk4"``
+    the oleo gear's, by its own step rule), or per-sample CVODES for stiff models."""
+    if m.default_integrator == "cvodes" and cfg.integrator == "rk4":
         from .oleo_batch import OleoBatchSimulator
 
         return OleoBatchSimulator(m, n_steps, cfg.dt, cfg.substeps, cfg.t_skip, cfg.constants)
