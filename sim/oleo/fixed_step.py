@@ -52,8 +52,10 @@ RK4_STABLE = 2.5
 STROKE_RATE = 2.0
 #: fraction of s_max the bottoming stop is scanned beyond s_max
 _STOP_OVERRUN = 0.02
-#: strokes scanned between the stops (the pin knots are added)
-_N_STROKES = 41
+#: strokes scanned between the stops (the pin knots are added): the friction and gas terms grow
+#: monotonically with the stroke and the orifice term is largest at a pin knot, so the maxima sit at
+#: scanned points
+_N_STROKES = 21
 
 
 class StepRuleWarning(UserWarning):
@@ -92,7 +94,7 @@ def scan_states(model, p, stroke_rate: float = STROKE_RATE) -> np.ndarray:
                                         [v for v in pin if 0 <= v <= s_hi]]))
     # tyre: airborne, and deflections up to the one carrying three times the static load (linear part)
     static = (q["m1"] * (1 - q["lam"]) + q["m2"]) * q["g"] / q["k2"]
-    deflections = np.array([-0.01, *np.linspace(0.0, 3 * max(static, 1e-3), 7)[1:]])
+    deflections = np.array([-0.01, *np.linspace(0.0, 3 * max(static, 1e-3), 4)[1:]])
     rates = np.array([0.0, stroke_rate, -stroke_rate])
     S, V, D = (a.ravel() for a in np.meshgrid(strokes, rates, deflections, indexing="ij"))
     X = np.zeros((len(model.state_names), S.size))
@@ -123,9 +125,8 @@ def fastest_rate(model, p, stroke_rate: float = STROKE_RATE) -> float:
     """
     X = scan_states(model, p, stroke_rate)
     n = X.shape[1]
-    A = np.array(_jacobian_map(model, n)(X, np.zeros((len(model.input_names), n)),
-                                         np.tile(np.asarray(p, float)[:, None], (1, n))))
-    A = A.reshape(len(model.state_names), n, len(model.state_names)).transpose(1, 0, 2)[:, :4, :4]
+    A = np.array(_jacobian_map(model, n)(X, np.tile(np.asarray(p, float)[:, None], (1, n))))
+    A = A.reshape(4, n, 4).transpose(1, 0, 2)
     if not np.all(np.isfinite(A)):
         raise InputError(f"the linearisation of {model.alias!r} over the stroke range is not finite; check the "
                          "parameters (does the metering pin close the orifice, Ao - pin area <= 0?)")
@@ -134,10 +135,10 @@ def fastest_rate(model, p, stroke_rate: float = STROKE_RATE) -> float:
 
 @lru_cache(maxsize=16)
 def _jacobian_map(model, n: int) -> ca.Function:
-    """The model's (x, u, p) -> A at n points, A stacked as (nx, n·nx)."""
-    J = model.jacobians
-    x, u, p = ca.SX.sym("x", J.size1_in(0)), ca.SX.sym("u", J.size1_in(1)), ca.SX.sym("p", J.size1_in(2))
-    return ca.Function("oleo_A", [x, u, p], [J(x, u, p)[0]]).map(n)
+    """``(x, p) -> A`` at n points on a flat runway: ∂f/∂x of the mechanical states, stacked (4, 4·n)."""
+    x, p = ca.SX.sym("x", len(model.state_names)), ca.SX.sym("p", len(model.parameter_names))
+    xdot = model.dynamics(0.0, x, ca.DM.zeros(len(model.input_names)), p)[0]
+    return ca.Function("oleo_A", [x, p], [ca.jacobian(xdot[:4], x[:4])]).map(n)
 
 
 def oleo_substeps(model, P, dt: float, *, omega_in: float = 0.0, stroke_rate: float = STROKE_RATE,
@@ -211,7 +212,7 @@ def stroke_envelope(model, P, envelope, stroke_rate: float, top_out: bool = True
     The rule's accuracy is shown for runs whose stroke rate stays within ``stroke_rate`` and that
     do not engage an end stop at speed: a stop's damper force ``cstop·ṡ`` switches on at contact,
     a jump that a fixed step crosses with an error of the order of the step (a drop test that
-    bottoms reads its peak strut force 3e-3 off at the rule's step, docs/guide/montecarlo.md).
+    bottoms reads its peak strut force 8.5e-4 off at the rule's step, docs/guide/montecarlo.md).
 
     Parameters
     ----------
