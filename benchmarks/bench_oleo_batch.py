@@ -132,14 +132,15 @@ def accuracy() -> dict:
         res["taxi"][name] = row
         print(f"taxi {name:18s}", "  ".join(f"h·rate {hl:.2f}: {e:.1e}" for hl, e in row.values()), flush=True)
     for name, ov in DROP_CASES.items():
-        ref = drop_test(rtol=1e-10, atol=1e-12, max_step=2e-4, **ov).figures()
+        rd = drop_test(rtol=1e-10, atol=1e-12, max_step=2e-4, **ov)
+        ref = {**rd.figures(), "dissipated_j": float(rd.energy.dissipated[-1])}
         row = {}
         for s in (4, 8, 16, 32):
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
                 r = fixed_step_drop(substeps_per_ms=s, **ov)
-            f = r.figures()
-            row[s] = (r.info["h_lambda"], max(abs(f[k] / ref[k] - 1) for k in DROP_FIGURES))
+            f = {**r.figures(), "dissipated_j": float(r.energy.dissipated[-1])}
+            row[s] = (r.info["h_lambda"], max(abs(f[k] / ref[k] - 1) for k in (*DROP_FIGURES, "dissipated_j")))
         res["drop"][name] = row
         print(f"drop {name:18s}", "  ".join(f"h·|λ| {hl:.2f}: {e:.1e}" for hl, e in row.values()), flush=True)
     return res
