@@ -21,6 +21,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import time
 import warnings
 from pathlib import Path
 
@@ -30,6 +31,8 @@ import numpy as np
 from .errors import LandingGearError
 
 _real_p = ctypes.POINTER(ctypes.c_double)
+#: C compiler flags of the simulators (see :func:`run_compiler`)
+SIMULATOR_FLAGS = ("-O3",)
 
 
 def cache_dir() -> Path:
@@ -115,6 +118,36 @@ def record_library(built: Path, lib: Path) -> None:
     os.replace(tmp, _digest_file(lib))
 
 
+#: every C compilation of this process (and of the jobs it ran in workers, see :mod:`sim.jobs`):
+#: (library file name, wall seconds of the compiler)
+COMPILATIONS: list[tuple[str, float]] = []
+
+
+def run_compiler(cmd: list, lib: Path) -> subprocess.CompletedProcess:
+    """Run the C compiler command ``cmd`` building ``lib``, recording its time in :data:`COMPILATIONS`.
+
+    Parameters
+    ----------
+    cmd : list of str
+        Compiler command line.
+    lib : pathlib.Path
+        The library being built (its name is recorded).
+
+    Returns
+    -------
+    subprocess.CompletedProcess
+    """
+    t0 = time.perf_counter()
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    COMPILATIONS.append((lib.name, time.perf_counter() - t0))
+    return res
+
+
+def compile_seconds() -> float:
+    """Total compiler wall time recorded in :data:`COMPILATIONS` [s]."""
+    return float(sum(s for _, s in COMPILATIONS))
+
+
 def compiler() -> str | None:
     """Path of a usable C compiler (``$CC``, gcc, cc or clang), or None."""
     for cc in (os.environ.get("CC"), "gcc", "cc", "clang"):
@@ -156,8 +189,7 @@ class CompiledFunction:
                 c = Path(tmp) / "f.c"
                 c.write_bytes(text)
                 out = Path(tmp) / "f.so"
-                res = subprocess.run([cc, "-O3", "-shared", "-fPIC", str(c), "-o", str(out), "-lm"],
-                                     capture_output=True, text=True)
+                res = run_compiler([cc, *SIMULATOR_FLAGS, "-shared", "-fPIC", str(c), "-o", str(out), "-lm"], lib)
                 if res.returncode != 0:
                     raise LandingGearError(f"compiling {name} failed: {res.stderr[-2000:]}")
                 record_library(out, lib)

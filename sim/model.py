@@ -99,6 +99,11 @@ def get_model(name: str) -> "Model":
     return Model(name)
 
 
+def _rebuild(name: str, directory, sizes: dict) -> "Model":
+    """The model a pickled :class:`Model` names (see ``Model.__reduce__``)."""
+    return (get_model(name) if directory is None else Model(name, directory=directory)).with_tables(sizes)
+
+
 def as_model(model) -> "Model":
     """``model`` itself if it is a :class:`Model`, else the cached bundled model of that name.
 
@@ -184,6 +189,11 @@ class Model(TableSizes):
         #: knot count per table the functions are built for (the description's defaults; :meth:`fit`)
         self.table_sizes = dict(getattr(self.module, "TABLE_SIZES", {}))
         self._family = {tuple(sorted(self.table_sizes.items())): self}
+
+    def __reduce__(self):
+        """Pickle as (name, directory, knot counts): worker processes rebuild the same model (:mod:`sim.jobs`)."""
+        return (_rebuild, (self.alias if self.directory is None else self.name,
+                           None if self.directory is None else str(self.directory), dict(self.table_sizes)))
 
     def __repr__(self) -> str:
         where = "" if self.directory is None else f", directory={str(self.directory)!r}"

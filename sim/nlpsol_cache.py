@@ -22,14 +22,13 @@ from __future__ import annotations
 
 import hashlib
 import os
-import subprocess
 import tempfile
 import time
 from pathlib import Path
 
 import casadi as ca
 
-from .compiled import cache_dir, compiler, jit_available, library_intact, record_library
+from .compiled import cache_dir, compiler, jit_available, library_intact, record_library, run_compiler
 from .errors import LandingGearError
 
 #: C compiler flags of the NLP libraries (-O1: ~15 s to compile the default PID problem, 4 s to
@@ -71,8 +70,7 @@ def _compile(oracle: ca.Function, opts: dict, lib: Path, cc: str, flags) -> None
             cg.add(probe.get_function(fname))
         src = cg.generate(tmp + os.sep)
         out = Path(tmp) / "nlp.so"
-        res = subprocess.run([cc, *flags, "-shared", "-fPIC", src, "-o", str(out), "-lm"],
-                             capture_output=True, text=True)
+        res = run_compiler([cc, *flags, "-shared", "-fPIC", src, "-o", str(out), "-lm"], lib)
         if res.returncode != 0:
             raise LandingGearError(f"compiling the NLP library {lib.name} failed: {res.stderr[-2000:]}")
         record_library(out, lib)

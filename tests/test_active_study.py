@@ -1,6 +1,7 @@
 """Report section "active": its table equals what the API returns for the same cases."""
 
 import csv
+import os
 
 import numpy as np
 import pytest
@@ -17,8 +18,14 @@ PS = 20.7e6  # supply pressure [Pa] (docs: theory/gear-models, actuators)
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
+    """The quick active section, its optimisations in two worker processes (sim.jobs)."""
     ctx = ReportContext(tmp_path_factory.mktemp("report"), quick=True)
-    text = active_section.section(ctx)
+    before = os.environ.get("LANDING_GEAR_WORKERS")
+    os.environ["LANDING_GEAR_WORKERS"] = "2"
+    try:
+        text = active_section.section(ctx)
+    finally:
+        os.environ["LANDING_GEAR_WORKERS"] = before if before is not None else "1"
     return ctx, text
 
 

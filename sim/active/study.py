@@ -35,6 +35,7 @@ import numpy as np
 from ..atomic import write_text
 from .. import metrics as M
 from ..errors import InputError
+from ..jobs import borrowed
 from ..runway import Bump, RandomRunway, RunwayInput
 from ..simulate import simulate
 from ..traits import feedback_weights
@@ -232,7 +233,7 @@ class ActiveStudy:
 
 def active_study(model="active", *, runway: RunwayInput | None = None, t_end: float = 10.0, dt: float = 1e-3,
                  feedback: str = "body_displacement", confirm_zn: bool = True, optimiser_options=None,
-                 cases=tuple(CASES), out_dir=None) -> ActiveStudy:
+                 cases=tuple(CASES), out_dir=None, pool=None) -> ActiveStudy:
     """Run the passive / ZN-PID / optimised-PID comparison.
 
     Parameters
@@ -255,6 +256,10 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
     out_dir : path-like, optional
         If given, write ``table_active.csv``, ``table_active.md`` and the four
         ``active_*.png`` time plots there.
+    pool : sim.jobs.JobPool, optional
+        Worker processes for the optimisations (they run side by side, the longest first, while
+        this process simulates the passive and ZN cases); default a :class:`~sim.jobs.JobPool`
+        of :func:`~sim.jobs.default_workers` workers.
 
     Returns
     -------
@@ -271,19 +276,28 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
     if "servo" not in m.traits:
         raise InputError(f"the active study reports hydraulic cost and needs a servo-jack model, got {m.alias!r}")
     runway = Bump(height=0.10) if runway is None else runway
-    zn = ziegler_nichols(m, feedback, confirm=confirm_zn)
-    opts = {c: optimise_pid(m, feedback, runway=runway, t_end=t_end, **{**kw, **(optimiser_options or {})})
-            for c, kw in CASE_SETTINGS.items() if c in cases}
-    gains = {"passive": {"Kp": 0.0, "Ki": 0.0, "Kd": 0.0}, "zn": {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd},
-             **{c: {"Kp": o.kp, "Ki": o.ki, "Kd": o.kd} for c, o in opts.items()}}
+    with borrowed(pool) as jobs:
+        # the longest optimisation first (robust: a nominal solve, then seven conditions)
+        futures = {c: jobs.submit(optimise_pid, m, feedback, runway=runway, t_end=t_end,
+                                  **{**CASE_SETTINGS[c], **(optimiser_options or {})})
+                   for c in sorted(CASE_SETTINGS, key=lambda c: c != "robust") if c in cases}
+        zn = ziegler_nichols(m, feedback, confirm=confirm_zn)
+        rw = RandomRunway(RANDOM["roughness"], RANDOM["speed"], duration=RANDOM["duration"], seed=RANDOM["seed"])
+        t0 = (runway.breakpoints() or (0.0,))[0]
+
+        def run(c, g):
+            res = simulate(m, runway=runway, t_end=t_end, dt=dt, label=CASES[c], **feedback_weights(feedback), **g)
+            rand = simulate(m, runway=rw, t_end=RANDOM["duration"], dt=dt, **feedback_weights(feedback), **g)
+            return res, case_values(res, rand, t0)
+
+        fixed = {"passive": {"Kp": 0.0, "Ki": 0.0, "Kd": 0.0}, "zn": {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}}
+        runs = {c: run(c, g) for c, g in fixed.items()}  # while the optimisations run
+        opts = {c: futures[c].result() for c in CASE_SETTINGS if c in futures}
+    gains = {**fixed, **{c: {"Kp": o.kp, "Ki": o.ki, "Kd": o.kd} for c, o in opts.items()}}
     gains = {c: gains[c] for c in CASES if c in gains}
-    rw = RandomRunway(RANDOM["roughness"], RANDOM["speed"], duration=RANDOM["duration"], seed=RANDOM["seed"])
-    results, values = {}, {}
-    t0 = (runway.breakpoints() or (0.0,))[0]
-    for c, g in gains.items():
-        results[c] = simulate(m, runway=runway, t_end=t_end, dt=dt, label=CASES[c], **feedback_weights(feedback), **g)
-        rand = simulate(m, runway=rw, t_end=RANDOM["duration"], dt=dt, **feedback_weights(feedback), **g)
-        values[c] = case_values(results[c], rand, t0)
+    runs.update({c: run(c, g) for c, g in gains.items() if c not in runs})
+    results = {c: runs[c][0] for c in gains}
+    values = {c: runs[c][1] for c in gains}
     change = {c: {k: percent_change(values[c][k], values["passive"][k]) for k in ROWS} for c in gains}
     study = ActiveStudy(gains, values, change, results, zn, opts["optimised"], dict(results["optimised"].info),
                         optimisations=opts)

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import OptimisationError
+from ..jobs import borrowed
 from .optimise import optimise_pid
 
 #: the lowest floor of the curve [-] and how far below the largest reachable one its last point is
@@ -74,7 +75,7 @@ class DampingTradeoff:
         return fig
 
 
-def damping_tradeoff(model="active", *, floors=None, points: int = 5, **kwargs) -> DampingTradeoff:
+def damping_tradeoff(model="active", *, floors=None, points: int = 5, pool=None, **kwargs) -> DampingTradeoff:
     """The trade-off of the damping floor against the Wk objective, up to the largest reachable floor.
 
     Parameters
@@ -85,6 +86,9 @@ def damping_tradeoff(model="active", *, floors=None, points: int = 5, **kwargs) 
         Floors to optimise at; default ``points`` floors from 0.05 to 0.002 below the largest.
     points : int
         Number of default floors (≥ 2).
+    pool : sim.jobs.JobPool, optional
+        Worker processes: the floors are optimised side by side once the largest is known
+        (default a :class:`~sim.jobs.JobPool` of :func:`~sim.jobs.default_workers` workers).
     **kwargs
         Further :func:`.optimise.optimise_pid` arguments (the same for every point).
 
@@ -92,15 +96,17 @@ def damping_tradeoff(model="active", *, floors=None, points: int = 5, **kwargs) 
     -------
     DampingTradeoff
     """
-    top = optimise_pid(model, objective="damping", damping_floor=0.0, **kwargs)
-    zeta_max = float(top.constraints["min_damping_ratio"])
-    floors = np.linspace(LOWEST_FLOOR, zeta_max - BELOW_MAX, max(int(points), 2)) if floors is None \
-        else np.asarray(floors, float)
+    with borrowed(pool) as jobs:
+        top = jobs.submit(optimise_pid, model, objective="damping", damping_floor=0.0, **kwargs).result()
+        zeta_max = float(top.constraints["min_damping_ratio"])
+        floors = np.linspace(LOWEST_FLOOR, zeta_max - BELOW_MAX, max(int(points), 2)) if floors is None \
+            else np.asarray(floors, float)
+        futures = [jobs.submit(optimise_pid, model, damping_floor=float(z), **kwargs) for z in floors]
     results, J, zeta, ts = [], [], [], []
     passive = None
-    for z in floors:
+    for fut in futures:
         try:
-            r = optimise_pid(model, damping_floor=float(z), **kwargs)
+            r = fut.result()
         except OptimisationError as err:
             results.append(err)
             J.append(np.nan), zeta.append(np.nan), ts.append(None)

@@ -15,6 +15,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from ..atomic import write_text
+from ..compiled import COMPILATIONS
 
 
 class SectionUnavailable(Exception):
@@ -33,11 +34,16 @@ class ReportContext:
         Reduced sample counts for a fast look.
     values : dict
         Section name → dict of the numbers the section quoted (for tests and ``--json``).
+    timings : dict
+        Section name → ``{"wall_s", "compile_s", "libraries_built"}``: its wall time, and the
+        C compiler's time and library count of the compilations it caused (in this process and
+        its worker processes; they may overlap in time) [s].
     """
 
     out: Path
     quick: bool = False
     values: dict = field(default_factory=dict)
+    timings: dict = field(default_factory=dict)
 
 
 def _sections():
@@ -101,10 +107,16 @@ def build_report(out="report", *, quick: bool = False, only=None, progress: bool
     bar = tqdm(sections, desc="report", unit="section", disable=not progress)
     for name, title, fn in bar:
         bar.set_postfix_str(name)
-        t0 = time.perf_counter()
+        t0, n0 = time.perf_counter(), len(COMPILATIONS)
         try:
             body = fn(ctx)
-            parts += [f"## {title}", "", body.strip(), "", f"_Section computed in {time.perf_counter() - t0:.1f} s._", ""]
+            made = COMPILATIONS[n0:]
+            t = ctx.timings[name] = {"wall_s": time.perf_counter() - t0, "compile_s": sum(s for _, s in made),
+                                     "libraries_built": len(made)}
+            cc = (f"; C compilation {t['compile_s']:.1f} s for {len(made)} librar{'y' if len(made) == 1 else 'ies'} "
+                  "(summed over processes), any other compiled code loaded from the cache") if made else \
+                "; no C compilation (compiled code, if any, loaded from the cache)"
+            parts += [f"## {title}", "", body.strip(), "", f"_Section computed in {t['wall_s']:.1f} s{cc}._", ""]
         except SectionUnavailable as why:
             parts += [f"## {title}", "", f"_Omitted: {why}_", ""]
     text = "\n".join(parts) + "\n"

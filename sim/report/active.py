@@ -3,10 +3,13 @@
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
+
 from ..active.figures import design_summary
-from ..active.study import CASES, PLOTS, active_study
+from ..active.study import CASES, PLOTS, active_study, condition_ratio
 from ..active.tradeoff import damping_tradeoff
 from ..integrate import RK4_H_LAMBDA
+from ..jobs import JobPool
 
 
 def section(ctx) -> str:
@@ -20,9 +23,19 @@ def section(ctx) -> str:
     and the trade-off curve.
     """
     cases = tuple(c for c in CASES if not (ctx.quick and c == "robust"))
-    study = active_study(out_dir=ctx.out, confirm_zn=not ctx.quick, cases=cases)
+    with JobPool() as pool, ThreadPoolExecutor(1) as side:
+        # the trade-off's optimisations join the study's in the worker processes (with one worker,
+        # every job runs in this process, one after the other: IPOPT is not thread-safe)
+        concurrent = pool.workers > 1 and not ctx.quick
+        trade = side.submit(damping_tradeoff, "active", pool=pool) if concurrent else None
+        study = active_study(out_dir=ctx.out, confirm_zn=not ctx.quick, cases=cases, pool=pool)
+        ratios = {}
+        if "robust" in study.optimisations:  # the default design in each robust condition (two runs each)
+            rob, gains = study.optimisations["robust"], study.optimisations["optimised"].values
+            ratios = {name: pool.submit(condition_ratio, gains, name, rob) for name in rob.conditions}
+        trade = trade.result() if concurrent else None if ctx.quick else damping_tradeoff("active", pool=pool)
+        ratios = {name: f.result() for name, f in ratios.items()}
     zn, info, opts = study.zn, study.simulation_info, study.optimisations
-    trade = None if ctx.quick else damping_tradeoff("active")
     if trade is not None:
         from ..figures import save
 
@@ -72,9 +85,8 @@ def section(ctx) -> str:
         rob = opts["robust"]
         rows = ["| Condition | default design: Wk ratio to passive | robust design: Wk ratio to passive | "
                 "robust: least ζ |", "|---|---:|---:|---:|"]
-        nominal = study.optimisations["optimised"]
         for name, c in rob.conditions.items():
-            rows.append(f"| {name} | {_ratio(nominal, name, rob):.4f} | {c['objective'] / c['objective_passive']:.4f} | "
+            rows.append(f"| {name} | {ratios[name]:.4f} | {c['objective'] / c['objective_passive']:.4f} | "
                         f"{c['min_damping_ratio']:.4f} |")
         parts += ["**Robust gains.** Each condition's objective (the Wk RMS of its run: the bumps and a seeded 10 s "
                   "class-C realisation) relative to the passive gear in that condition, for the default "
@@ -105,13 +117,6 @@ def section(ctx) -> str:
                    f"{o.timings['compile_s']:.1f} s, cache {o.timings['cache']})." for c, o in opts.items()),
     ]
     return "\n".join(parts)
-
-
-def _ratio(result, name, robust) -> float:
-    """The default design's ratio to passive in the robust set's condition ``name`` (recomputed)."""
-    from ..active.study import condition_ratio
-
-    return condition_ratio(result.values, name, robust)
 
 
 def _integrator(info: dict) -> str:
