@@ -208,3 +208,18 @@ def test_integrator_option_is_validated():
         monte_carlo("passive", integrator="cvodes", **kw)
     with pytest.raises(InputError, match="runs oleo quarter gears"):
         OleoBatchSimulator(Model("passive"), 10, 1e-3, 1)
+
+
+def test_cli_integrator_option_reaches_the_runner():
+    """``landing-gear montecarlo --integrator``: the JSON names the integrator; a linear model refuses cvodes."""
+    import json
+    import subprocess
+    import sys
+
+    base = [sys.executable, "-m", "sim.cli", "montecarlo", "--samples", "1", "--t-end", "0.1", "--t-skip", "0",
+            "--no-progress", "--json"]
+    ok = subprocess.run(base + ["--model", "nonlinear", "--integrator", "rk4"], capture_output=True, text=True)
+    assert ok.returncode == 0, ok.stderr
+    assert json.loads(ok.stdout)["info"]["integrator"] == "rk4"
+    bad = subprocess.run(base + ["--model", "passive", "--integrator", "cvodes"], capture_output=True, text=True)
+    assert bad.returncode == 1 and "per-sample path of stiff models" in bad.stderr

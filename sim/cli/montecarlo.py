@@ -50,6 +50,9 @@ def register(sub) -> None:
                    "(default 2)")
     p.add_argument("--dask", action="store_true", help="run on a Dask LocalCluster of --workers processes")
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on an existing Dask scheduler")
+    p.add_argument("--integrator", choices=("rk4", "cvodes"),
+                   help="nonlinear gear only: rk4 the fixed-step compiled batch (default), cvodes the per-sample "
+                        "adaptive reference (much slower)")
     p.add_argument("--chunk-size", type=int, help="samples per chunk file (default 64)")
     p.add_argument("--out", metavar="DIR", help="write chunks, samples.csv, summary.json, histograms.png here "
                    "(rerun to resume)")
@@ -68,7 +71,7 @@ def run(args) -> int:
                       uncertainty=_uncertainty(args.uncertain), chunk_size=args.chunk_size, out=args.out,
                       backend="dask" if (args.dask or args.scheduler) else "local", workers=args.workers,
                       scheduler=args.scheduler, progress=not args.no_progress, tracks=args.tracks,
-                      **parse_overrides(args.overrides))
+                      integrator=args.integrator, **parse_overrides(args.overrides))
     if args.out:
         from ..figures import save
 
