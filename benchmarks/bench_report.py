@@ -23,7 +23,7 @@ import time
 from pathlib import Path
 
 TARGET_COLD_S = 90.0
-SECTION = re.compile(r"^## (.+?)\n.*?_Section computed in ([0-9.]+) s(?:; C compilation ([0-9.]+) s for (\d+))?",
+SECTION = re.compile(r"^## (.+?)\n.*?_Section computed in ([0-9.]+) s[^;_]*(?:; C compilation ([0-9.]+) s for (\d+))?",
                      re.S | re.M)
 
 

@@ -118,7 +118,7 @@ def record_library(built: Path, lib: Path) -> None:
     os.replace(tmp, _digest_file(lib))
 
 
-#: every C compilation of this process (and of the jobs it ran in workers, see :mod:`sim.jobs`):
+#: every C compilation of this process (those of its worker jobs: :data:`sim.jobs.WORKER_COMPILATIONS`):
 #: (library file name, wall seconds of the compiler)
 COMPILATIONS: list[tuple[str, float]] = []
 

@@ -31,6 +31,9 @@ from .errors import InputError
 
 #: most worker processes started by default (the studies have at most a handful of long jobs)
 MAX_WORKERS = 4
+#: the C compilations made by finished worker jobs, as :data:`sim.compiled.COMPILATIONS` records
+#: this process's own: (library file name, compiler wall seconds)
+WORKER_COMPILATIONS: list[tuple[str, float]] = []
 
 
 def default_workers() -> int:
@@ -153,15 +156,13 @@ def _tallied(fn, *args, **kwargs):
 
 
 def _deliver(inner: Future, outer: Future) -> None:
-    """Copy a worker's result (or exception) to ``outer`` and its compilations to this process's record."""
-    from . import compiled
-
+    """Copy a worker's result (or exception) to ``outer`` and its compilations to :data:`WORKER_COMPILATIONS`."""
     try:
         result, made, err = inner.result()
     except BaseException as crash:  # noqa: BLE001  (the worker died or the result did not unpickle)
         outer.set_exception(crash)
         return
-    compiled.COMPILATIONS.extend(made)
+    WORKER_COMPILATIONS.extend(made)
     if err is not None:
         outer.set_exception(err)
     else:

@@ -1,5 +1,6 @@
 """Every figure the tool draws has a title, axis labels with units, a legend and the expected curves."""
 
+import os
 import re
 
 import matplotlib.pyplot as plt
@@ -77,10 +78,13 @@ def report_figures(tmp_path_factory):
         return original(self, fname, *args, **kwargs)
 
     Figure.savefig = record
+    before = os.environ.get("LANDING_GEAR_WORKERS")
+    os.environ["LANDING_GEAR_WORKERS"] = "2"  # the optimisations start first, in two worker processes
     try:
         ctx = build_report(tmp_path_factory.mktemp("report"), quick=True, progress=False)
     finally:
         Figure.savefig = original
+        os.environ["LANDING_GEAR_WORKERS"] = before if before is not None else "1"
     return ctx, captured
 
 
@@ -117,3 +121,21 @@ def test_every_report_figure_is_titled_labelled_and_has_legends(report_figures):
             for prefix, n in EXPECTED_CURVES.items():
                 if title.startswith(prefix):
                     assert len(lines) == n, f"{title}: {len(lines)} curves, expected {n}"
+
+
+def test_report_keeps_section_order_while_the_optimisations_run_first(report_figures):
+    """The active section's optimisations start first in worker processes and the other sections compute
+    meanwhile, yet README.md lists the sections in report order, each with its wall and compile time."""
+    from sim.report import _sections
+
+    ctx, _ = report_figures
+    text = (ctx.out / "README.md").read_text()
+    titles = [t for t in re.findall(r"^## (.+)$", text, re.M)]
+    assert titles == [s[1] for s in _sections()]
+    assert set(ctx.timings) == {s[0] for s in _sections()}
+    assert all(t["wall_s"] > 0 and t["compile_s"] >= 0 for t in ctx.timings.values())
+    active = text.split("## Passive vs active gear")[1].split("\n## ")[0]
+    assert "from the start of its optimisations in worker processes" in active
+    # the active section spans the others: its optimisations ran while they computed
+    others = sum(t["wall_s"] for name, t in ctx.timings.items() if name != "active")
+    assert ctx.timings["active"]["wall_s"] > others

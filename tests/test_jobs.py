@@ -7,7 +7,7 @@ import pytest
 
 from sim import compiled
 from sim.errors import InputError, ParameterError
-from sim.jobs import JobPool, default_workers
+from sim.jobs import WORKER_COMPILATIONS, JobPool, default_workers
 from sim.model import get_model
 
 
@@ -29,14 +29,15 @@ def test_one_worker_runs_in_this_process_in_order():
 
 
 def test_workers_are_other_processes_and_return_errors_and_compilations():
-    n0 = len(compiled.COMPILATIONS)
+    n0, w0 = len(compiled.COMPILATIONS), len(WORKER_COMPILATIONS)
     with JobPool(workers=2) as pool:
         pid = pool.submit(_pretend_compile, "lg_test.so")
         bad = pool.submit(_fail, -5.0)
     assert pid.result() != os.getpid()
     with pytest.raises(ParameterError, match="m1 must be > 0 kg, got -5.0"):
         bad.result()
-    assert compiled.COMPILATIONS[n0:] == [("lg_test.so", 1.5)]  # the worker's record reached this process
+    assert WORKER_COMPILATIONS[w0:] == [("lg_test.so", 1.5)]  # the worker's record reached this process
+    assert len(compiled.COMPILATIONS) == n0  # ... as a worker's, not this process's own
 
 
 def test_worker_count_is_validated(monkeypatch):

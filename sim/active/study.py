@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import csv
 import io
+from concurrent.futures import Future
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -233,7 +234,7 @@ class ActiveStudy:
 
 def active_study(model="active", *, runway: RunwayInput | None = None, t_end: float = 10.0, dt: float = 1e-3,
                  feedback: str = "body_displacement", confirm_zn: bool = True, optimiser_options=None,
-                 cases=tuple(CASES), out_dir=None, pool=None) -> ActiveStudy:
+                 cases=tuple(CASES), out_dir=None, pool=None, optimisations=None) -> ActiveStudy:
     """Run the passive / ZN-PID / optimised-PID comparison.
 
     Parameters
@@ -260,6 +261,9 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
         Worker processes for the optimisations (they run side by side, the longest first, while
         this process simulates the passive and ZN cases); default a :class:`~sim.jobs.JobPool`
         of :func:`~sim.jobs.default_workers` workers.
+    optimisations : dict, optional
+        Case → future (or result) of its optimisation, as :func:`submit_optimisations` returns
+        (started earlier, e.g. while other report sections compute); default: submitted here.
 
     Returns
     -------
@@ -277,10 +281,9 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
         raise InputError(f"the active study reports hydraulic cost and needs a servo-jack model, got {m.alias!r}")
     runway = Bump(height=0.10) if runway is None else runway
     with borrowed(pool) as jobs:
-        # the longest optimisation first (robust: a nominal solve, then seven conditions)
-        futures = {c: jobs.submit(optimise_pid, m, feedback, runway=runway, t_end=t_end,
-                                  **{**CASE_SETTINGS[c], **(optimiser_options or {})})
-                   for c in sorted(CASE_SETTINGS, key=lambda c: c != "robust") if c in cases}
+        futures = submit_optimisations(m, jobs, runway=runway, t_end=t_end, feedback=feedback,
+                                       optimiser_options=optimiser_options, cases=cases) \
+            if optimisations is None else optimisations
         zn = ziegler_nichols(m, feedback, confirm=confirm_zn)
         rw = RandomRunway(RANDOM["roughness"], RANDOM["speed"], duration=RANDOM["duration"], seed=RANDOM["seed"])
         t0 = (runway.breakpoints() or (0.0,))[0]
@@ -292,7 +295,8 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
 
         fixed = {"passive": {"Kp": 0.0, "Ki": 0.0, "Kd": 0.0}, "zn": {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}}
         runs = {c: run(c, g) for c, g in fixed.items()}  # while the optimisations run
-        opts = {c: futures[c].result() for c in CASE_SETTINGS if c in futures}
+        opts = {c: futures[c].result() if isinstance(futures[c], Future) else futures[c]
+                for c in CASE_SETTINGS if c in futures}
     gains = {**fixed, **{c: {"Kp": o.kp, "Ki": o.ki, "Kd": o.kd} for c, o in opts.items()}}
     gains = {c: gains[c] for c in CASES if c in gains}
     runs.update({c: run(c, g) for c, g in gains.items() if c not in runs})
@@ -311,6 +315,31 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
         for signal, (stem, _) in PLOTS.items():
             study.files.append(save(study.figure(signal), out / f"{stem}.png"))
     return study
+
+
+def submit_optimisations(model, pool, *, runway: RunwayInput | None = None, t_end: float = 10.0,
+                         feedback: str = "body_displacement", optimiser_options=None, cases=tuple(CASES)) -> dict:
+    """Start the optimised cases of :func:`active_study` in ``pool``'s workers, the longest first.
+
+    Parameters
+    ----------
+    model : str or Model
+        As in :func:`active_study`.
+    pool : sim.jobs.JobPool
+        Where they run.
+    runway, t_end, feedback, optimiser_options, cases
+        As in :func:`active_study`.
+
+    Returns
+    -------
+    dict
+        Case → :class:`concurrent.futures.Future` of its :class:`~.result.OptimisationResult`.
+    """
+    runway = Bump(height=0.10) if runway is None else runway
+    # robust first: a nominal solve, then seven conditions
+    return {c: pool.submit(optimise_pid, model, feedback, runway=runway, t_end=t_end,
+                           **{**CASE_SETTINGS[c], **(optimiser_options or {})})
+            for c in sorted(CASE_SETTINGS, key=lambda c: c != "robust") if c in cases}
 
 
 def condition_ratio(gains: dict, name: str, robust, runway: RunwayInput | None = None) -> float:

@@ -6,10 +6,34 @@ from __future__ import annotations
 from concurrent.futures import ThreadPoolExecutor
 
 from ..active.figures import design_summary
-from ..active.study import CASES, PLOTS, active_study, condition_ratio
+from ..active.study import CASES, PLOTS, active_study, condition_ratio, submit_optimisations
 from ..active.tradeoff import damping_tradeoff
 from ..integrate import RK4_H_LAMBDA
-from ..jobs import JobPool
+from ..jobs import borrowed
+
+
+def _cases(ctx) -> tuple:
+    return tuple(c for c in CASES if not (ctx.quick and c == "robust"))
+
+
+def _start(ctx, pool, side):
+    """Submit the optimisations (and, with worker processes, the trade-off's chain on the thread ``side``)."""
+    opts = submit_optimisations("active", pool, cases=_cases(ctx))
+    concurrent = pool.workers > 1 and not ctx.quick
+    return opts, side.submit(damping_tradeoff, "active", pool=pool) if concurrent else None
+
+
+def prepare(ctx) -> None:
+    """Start the section's optimisations in ``ctx.pool``'s workers, to run while other sections compute.
+
+    Nothing is started without worker processes (``ctx.pool`` None or of one worker): then
+    :func:`section` runs every job itself.
+    """
+    if ctx.pool is None or ctx.pool.workers == 1:
+        return
+    side = ThreadPoolExecutor(1)  # waits on the trade-off's jobs; never runs IPOPT itself
+    ctx.pending["active"] = _start(ctx, ctx.pool, side)
+    ctx.closers.append(side.shutdown)
 
 
 def section(ctx) -> str:
@@ -22,18 +46,21 @@ def section(ctx) -> str:
     settings).  Quick mode skips the Ziegler–Nichols confirmation simulations, the robust case
     and the trade-off curve.
     """
-    cases = tuple(c for c in CASES if not (ctx.quick and c == "robust"))
-    with JobPool() as pool, ThreadPoolExecutor(1) as side:
-        # the trade-off's optimisations join the study's in the worker processes (with one worker,
-        # every job runs in this process, one after the other: IPOPT is not thread-safe)
-        concurrent = pool.workers > 1 and not ctx.quick
-        trade = side.submit(damping_tradeoff, "active", pool=pool) if concurrent else None
-        study = active_study(out_dir=ctx.out, confirm_zn=not ctx.quick, cases=cases, pool=pool)
+    pending = ctx.pending.pop("active", None)
+    with borrowed(ctx.pool) as pool, ThreadPoolExecutor(1) as side:
+        if pending is None:
+            pending = _start(ctx, pool, side)
+        opts, trade = pending
+        study = active_study(out_dir=ctx.out, confirm_zn=not ctx.quick, cases=_cases(ctx), pool=pool,
+                             optimisations=opts)
         ratios = {}
         if "robust" in study.optimisations:  # the default design in each robust condition (two runs each)
             rob, gains = study.optimisations["robust"], study.optimisations["optimised"].values
             ratios = {name: pool.submit(condition_ratio, gains, name, rob) for name in rob.conditions}
-        trade = trade.result() if concurrent else None if ctx.quick else damping_tradeoff("active", pool=pool)
+        if trade is not None:
+            trade = trade.result()
+        elif not ctx.quick:  # one worker: every job in this process, one after the other (IPOPT is not thread-safe)
+            trade = damping_tradeoff("active", pool=pool)
         ratios = {name: f.result() for name, f in ratios.items()}
     zn, info, opts = study.zn, study.simulation_info, study.optimisations
     if trade is not None:
