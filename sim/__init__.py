@@ -6,6 +6,7 @@ overrides); excitations are runway inputs (:mod:`sim.runway`).
 """
 
 from .model import Model
+from .discrete import discretise
 from .linear import LinearModel
 from .montecarlo import monte_carlo
 from .runway import Bump
@@ -22,6 +23,6 @@ from .active.optimise import optimise_pid
 from .active.study import active_study
 from .active.ziegler_nichols import ziegler_nichols
 
-__all__ = ["Bump", "LinearModel", "Model", "active_study", "design_gear", "drop_test", "landing_cases", "monte_carlo",
-           "optimise_aircraft_pid", "optimise_damping", "optimise_pid", "optimise_pin", "parametric_study", "simulate",
-           "size_shock_absorber", "ziegler_nichols"]
+__all__ = ["Bump", "LinearModel", "Model", "active_study", "design_gear", "discretise", "drop_test", "landing_cases",
+           "monte_carlo", "optimise_aircraft_pid", "optimise_damping", "optimise_pid", "optimise_pin", "parametric_study",
+           "simulate", "size_shock_absorber", "ziegler_nichols"]

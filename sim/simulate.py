@@ -105,12 +105,17 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
         small-motion models; the static equilibrium at ``lam`` for an aircraft on oleo gears).
     inputs : dict, optional
         Constant values of non-runway inputs (e.g. an open-loop command ``u`` [N]).
-    method : {"rk4", "cvodes"}, optional
-        Integration scheme; default is the model's declared scheme.
+    method : {"rk4", "cvodes", "exact"}, optional
+        Integration scheme; default is the model's declared scheme.  ``"exact"`` (linear models
+        only): the exact discretisation of :mod:`sim.discrete` (matrix exponential; the runway
+        elevation a piecewise-cubic Hermite through (y, ẏ) at ``substeps`` points per interval,
+        exact for the bump and the random runway, see :func:`sim.discrete.input_substeps_for`).
     rtol, atol : float
         CVODES tolerances (docs/theory/metrics.md: 1e-8, 1e-10).
     substeps : int, optional
-        RK4 steps per output interval (default: chosen so that h·|λ|max ≤ 0.05 at x0).
+        RK4 steps per output interval (default: chosen so that h·|λ|max ≤ 0.05 at x0); for
+        ``method="exact"`` the input points per interval (default
+        :func:`sim.discrete.input_substeps_for`).
     jit : bool
         Compile the fixed-step simulator to C (needs a C compiler; interpreted by CasADi otherwise,
         ``info["compiled"]`` says which).
@@ -165,6 +170,8 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     if x0.shape != (nx,) or not np.all(np.isfinite(x0)):
         raise InputError(f"x0 must be {nx} finite values ({', '.join(m.state_names)}), got {x0!r}")
     method = method or m.default_integrator
+    if method not in ("rk4", "cvodes", "exact"):
+        raise InputError(f"method must be 'rk4', 'cvodes' or 'exact', got {method!r}")
     for name, v in (("rtol", rtol), ("atol", atol)):
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < v < 1):
             raise InputError(f"{name} must be in (0, 1), got {v!r}")
@@ -172,12 +179,20 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
         raise InputError(f"substeps must be a whole number >= 1, got {substeps!r}")
     if method == "rk4" and substeps is None:
         substeps = rk4_substeps(m, p, x0, dt)
-    substeps = substeps if method == "rk4" else 1
+    substeps = substeps if method in ("rk4", "exact") else 1
     key = (tuple(sorted(runway.items(), key=lambda kv: kv[0])), tuple(sorted(constants.items())))
-    sim = build_simulator(m, key, n, float(dt), method, substeps, rtol, atol, min(1e-2, 10 * dt), jit)
-    t0 = time.perf_counter()
+    if method == "exact":  # matrix exponential per run (sim/discrete.py); refuses nonlinear models
+        from .discrete import simulate_grid
+
+        t0 = time.perf_counter()
+        X, Y, U, substeps = simulate_grid(m, p, runway, constants, x0, n, float(dt), substeps)
+        sim = None
+    else:
+        sim = build_simulator(m, key, n, float(dt), method, substeps, rtol, atol, min(1e-2, 10 * dt), jit)
+        t0 = time.perf_counter()
     try:
-        X, Y, U = sim(x0, p)
+        if sim is not None:
+            X, Y, U = sim(x0, p)
     except RuntimeError as exc:
         why = next((ln.strip() for ln in str(exc).splitlines() if "CVode returned" in ln), str(exc).splitlines()[-1])
         why = why[why.find("CVode returned"):].replace(". Consult CVODES documentation.", "") if "CVode returned" in why else why

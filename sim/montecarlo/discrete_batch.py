@@ -1,0 +1,291 @@
+"""Monte Carlo and parameter-batch metrics of a linear model by exact discretisation (:mod:`sim.discrete`).
+
+:class:`DiscreteBatch` has the interface of :class:`~sim.montecarlo.batch.BatchSimulator`
+(``kind``, ``metric_names``, ``input_sequence``, ``evaluate``, ``evaluate_runways``, ``spec`` /
+``from_spec``) and the same metric definitions: the peak of |signal| over the output points of
+the whole run and the RMS over ``[t_skip, t_end]`` by the trapezoid rule on the output points,
+for every monitored signal (:func:`~sim.montecarlo.signals.monitored_signals`).  Instead of
+RK4 it runs the exact recursion x_{k+1} = Φ x_k + Σ_i G_i u(t_k + i dt/s) of each parameter
+sample, in blocks of steps as BLAS products (:mod:`sim.discrete_response`), samples in chunks
+spread over a thread pool (NumPy and BLAS release the GIL; every product is sized to run on its
+calling thread).
+
+How to construct it (for the Monte Carlo runner)::
+
+    from sim.discrete import input_substeps_for
+    from sim.montecarlo.discrete_batch import DiscreteBatch
+
+    s = input_substeps_for([cfg.runway(0)], cfg.dt, cfg.t_end)   # 22 for class C at 55 m/s, 1 ms
+    sim = DiscreteBatch(model, n_steps, cfg.dt, t_skip=cfg.t_skip, input_substeps=s,
+                        constants=cfg.constants)
+    metrics = sim.evaluate_runways(np.zeros(nx), P, runways, n_threads)   # (k, m), metric_names order
+
+``model`` must be linear (``model.linear``; else :class:`~sim.errors.InputError`) and batchable
+(:func:`~sim.montecarlo.signals.check_batchable`); the initial state is the rest state as for
+the RK4 batch.  For aircraft models pass each sample's mapping ground input → profile, as to
+:meth:`BatchSimulator.evaluate_runways`.  ``evaluate(x0, P, U)`` also takes one input
+sequence ``U`` shared by every sample (a parameter study on one runway, the 10 000-variant
+benchmark) as well as one per sample.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Mapping
+from concurrent.futures import ThreadPoolExecutor
+
+import casadi as ca
+import numpy as np
+
+from ..discrete import _check_dt, _check_substeps, _linear_model, discretise, parameter_matrix
+from ..errors import InputError
+from ..runway import Delayed, RandomRunway, RunwayInput
+from .signals import check_batchable, ground_inputs, monitored_signals, signal_expressions
+
+
+#: steps per block of the recursion (sim/discrete_response.py)
+BLOCK = 16
+
+
+class DiscreteBatch:
+    """Per-sample metrics of many runs of a linear model by exact discretisation.
+
+    Parameters
+    ----------
+    model : sim.model.Model
+        A linear model that :func:`check_batchable` accepts.
+    n_steps : int
+        Output intervals; the run is ``t_end = n_steps · dt``.
+    dt : float
+        Output interval [s].
+    t_skip : float
+        Start of the RMS window [s].
+    input_substeps : int
+        s: input points per output interval (see :func:`sim.discrete.input_substeps_for`).
+    constants : dict, optional
+        Values of non-runway inputs by name (held constant).
+    chunk : int, optional
+        Samples per chunk (memory and thread granularity; default from the sizes).
+
+    Attributes
+    ----------
+    metric_names : tuple of str
+        ``peak_<signal>_<unit>`` then ``rms_<signal>_<unit>``, as :class:`BatchSimulator`.
+    """
+
+    kind = "exact"
+
+    def __init__(self, model, n_steps: int, dt: float, t_skip: float = 0.0, input_substeps: int = 1,
+                 constants: dict | None = None, chunk: int | None = None):
+        _linear_model(model)
+        check_batchable(model)
+        self.model = model
+        if isinstance(n_steps, bool) or not isinstance(n_steps, (int, np.integer)) or n_steps < 2:
+            raise InputError(f"n_steps must be a whole number >= 2, got {n_steps!r}")
+        self.n_steps, self.dt, self.substeps = int(n_steps), _check_dt(dt), _check_substeps(input_substeps)
+        self.t_skip = float(t_skip)
+        if not 0 <= self.t_skip < self.n_steps * self.dt:
+            raise InputError(f"t_skip must satisfy 0 <= t_skip < t_end = {self.n_steps * self.dt:g} s, got {t_skip!r}")
+        self.constants = {k: float(v) for k, v in (constants or {}).items()}
+        if set(self.constants) - set(model.input_names) or set(self.constants) & set(ground_inputs(model)):
+            raise InputError(f"constant inputs {sorted(self.constants)} are not non-runway inputs of {model.alias!r}; "
+                             f"inputs: {model.input_names}")
+        self.signals = monitored_signals(model)
+        self.metric_names = tuple([f"peak_{s[0]}_{s[3]}" for s in self.signals]
+                                  + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
+        self.chunk = chunk
+        self._rows = self._row_function()
+        self._plans: dict = {}
+        t = self.dt * np.arange(self.n_steps)
+        w = (t >= self.t_skip - 1e-9 * self.dt).astype(float)       # interval weights, as BatchSimulator.time_input
+        c = np.zeros(self.n_steps + 1)
+        c[:-1] += w
+        c[1:] += w
+        self._trapezoid = c * (self.dt / 2)
+
+    def _row_function(self) -> ca.Function:
+        """``p -> (Cs, Ds)``: the monitored signals as C x + D u (exact: they are linear in x, u)."""
+        m = self.model
+        x, u = ca.SX.sym("x", len(m.state_names)), ca.SX.sym("u", len(m.input_names))
+        p = ca.SX.sym("p", len(m.parameter_names))
+        sig = signal_expressions(m, self.signals, x, m.dynamics(0, x, u, p), p)
+        Cs = ca.substitute(ca.jacobian(sig, x), ca.vertcat(x, u), ca.DM.zeros(x.numel() + u.numel()))
+        Ds = ca.substitute(ca.jacobian(sig, u), ca.vertcat(x, u), ca.DM.zeros(x.numel() + u.numel()))
+        return ca.Function("signal_rows", [p], [Cs, Ds])
+
+    # ------------------------------------------------------------------ serialisation
+    def spec(self) -> dict:
+        """Plain data (for Dask workers, :meth:`from_spec`): model, grid, window, sub-steps, constants."""
+        directory = None if self.model.directory is None else str(self.model.directory)
+        return {"kind": self.kind, "model": self.model.name, "directory": directory,
+                "tables": dict(self.model.table_sizes), "n_steps": self.n_steps, "dt": self.dt,
+                "t_skip": self.t_skip, "input_substeps": self.substeps, "constants": dict(self.constants),
+                "chunk": self.chunk}
+
+    @classmethod
+    def from_spec(cls, spec: dict) -> "DiscreteBatch":
+        """Rebuild from :meth:`spec`."""
+        from ..model import Model
+
+        model = Model(spec["model"], directory=spec.get("directory")).with_tables(dict(spec.get("tables") or {}))
+        return cls(model, spec["n_steps"], spec["dt"], spec["t_skip"], spec["input_substeps"],
+                   dict(spec["constants"]), spec.get("chunk"))
+
+    @property
+    def digest(self) -> str:
+        """sha256 of the spec (identifies the numerics of a run)."""
+        return hashlib.sha256(json.dumps(self.spec(), sort_keys=True).encode()).hexdigest()
+
+    # ------------------------------------------------------------------ inputs
+    def fine_times(self) -> np.ndarray:
+        """Input sample times [s], shape (n_steps·s + 1,): ``j · dt / s``."""
+        return np.arange(self.n_steps * self.substeps + 1) * (self.dt / self.substeps)
+
+    def input_sequence(self, runway) -> np.ndarray:
+        """The model inputs at the sub-grid points for one runway, shape (n_steps·s + 1, nu).
+
+        Parameters
+        ----------
+        runway : RunwayInput or mapping of str to RunwayInput
+            As for :meth:`BatchSimulator.input_sequence`; a (delayed) random runway is sampled
+            from its spline through a cached per-grid plan.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n_steps·s + 1, nu)
+        """
+        m = self.model
+        ground = ground_inputs(m)
+        if isinstance(runway, RunwayInput):
+            if len(ground) != 1:
+                raise InputError(f"model {m.alias!r} has {len(ground)} tyre inputs {ground}; expected a mapping "
+                                 f"ground-input name -> RunwayInput, got one {type(runway).__name__}")
+            runway = {ground[0]: runway}
+        elif not isinstance(runway, Mapping) or sorted(runway) != sorted(ground) \
+                or not all(isinstance(r, RunwayInput) for r in runway.values()):
+            keys = sorted(runway) if isinstance(runway, Mapping) else type(runway).__name__
+            raise InputError(f"runway of model {m.alias!r} must map every tyre input {ground} to a RunwayInput, "
+                             f"got {keys}")
+        t = self.fine_times()
+        U = np.zeros((t.size, len(m.input_names)))
+        for g in ground:
+            rw = runway[g]
+            rw.check_covers(float(t[-1]))
+            inner, delay = rw, 0.0
+            while isinstance(inner, Delayed):
+                inner, delay = inner.inner, delay + inner.delay
+            y, yd = self._spline_on_grid(inner, delay) if isinstance(inner, RandomRunway) else rw.elevation_on_grid(t)
+            U[:, m.input_names.index(g)] = y
+            U[:, m.input_names.index(f"{g}_dot")] = yd
+        for name, v in self.constants.items():
+            U[:, m.input_names.index(name)] = v
+        return U
+
+    def _spline_on_grid(self, runway, delay: float = 0.0):
+        """``runway.elevation_on_grid(fine_times() − delay)`` from a cached plan (as BatchSimulator's)."""
+        sp = runway._spline
+        key = (runway.speed, runway.start, float(delay), sp.h, sp.n, runway.realisation_length)
+        plan = self._plans.get(key)
+        if plan is None:
+            x = runway.speed * ((self.fine_times() - float(delay)) - runway.start)
+            xc = np.clip(x, 0.0, sp.period)
+            j = np.clip(np.floor(xc / sp.h).astype(np.int64), 0, sp.n - 1)
+            u = xc / sp.h - j
+            u2, u3 = u * u, u * u * u
+            ws = np.stack([(1 - u) ** 3, 3 * u3 - 6 * u2 + 4, -3 * u3 + 3 * u2 + 3 * u + 1, u3], axis=1) / 6
+            wd = np.stack([-(1 - u) ** 2, 3 * u2 - 4 * u, -3 * u2 + 2 * u + 1, u2], axis=1) / (2 * sp.h)
+            wd *= (runway.speed * ((x >= 0) & (x <= runway.realisation_length)))[:, None]
+            plan = self._plans[key] = (j[:, None] + np.arange(4)[None, :], ws, wd)
+        J, ws, wd = plan
+        c = sp._c[J]
+        return np.einsum("ij,ij->i", c, ws), np.einsum("ij,ij->i", c, wd)
+
+    # ------------------------------------------------------------------ evaluation
+    def _chunk_metrics(self, x0, P, U) -> np.ndarray:
+        from ..discrete import respond
+
+        k = P.shape[0]
+        d = discretise(self.model, P, self.dt, input_substeps=self.substeps)
+        Cs, Ds = (np.array(v) for v in self._rows.map(k)(P.T))
+        ns = len(self.signals)
+        Cr = Cs.reshape(ns, k, -1).transpose(1, 0, 2)
+        Dr = Ds.reshape(ns, k, -1).transpose(1, 0, 2)
+        peak, sumsq = np.zeros((k, ns)), np.zeros((k, ns))
+        L = BLOCK
+        nb = -(-(self.n_steps + 1) // L)
+        cw = np.zeros(nb * L)
+        cw[:self.n_steps + 1] = self._trapezoid
+        cw = cw.reshape(nb, L).T                                      # weight of step b·L + m at [m, b]
+        for b0, b1, r in respond(d, x0, U, Cr, Dr, block=L, segments=True):
+            np.maximum(peak, np.maximum(r.max(axis=(2, 3)), -r.min(axis=(2, 3))), out=peak)
+            sumsq += np.einsum("krmb,krmb,mb->kr", r, r, cw[:, b0:b1])
+        return np.hstack([peak, np.sqrt(sumsq / (self.n_steps * self.dt - self.t_skip))])
+
+    def evaluate(self, x0, P, U, n_threads: int = 1) -> np.ndarray:
+        """Metrics of k samples.
+
+        Parameters
+        ----------
+        x0 : array_like, shape (nx,)
+            Initial state shared by the samples.
+        P : array_like, shape (k, np)
+            Parameter vectors [SI].
+        U : array_like, shape (n_steps·s + 1, nu) or (k, n_steps·s + 1, nu)
+            Inputs at the sub-grid points (:meth:`input_sequence`), one sequence for every sample
+            or one per sample.
+        n_threads : int
+            Threads (chunks of samples run in parallel).
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, m)
+            Metrics in :attr:`metric_names` order.
+        """
+        P = parameter_matrix(self.model, P)
+        k = P.shape[0]
+        U = np.asarray(U, dtype=float)
+        shape = (self.n_steps * self.substeps + 1, len(self.model.input_names))
+        if U.shape[-2:] != shape or U.ndim not in (2, 3) or (U.ndim == 3 and U.shape[0] != k):
+            raise InputError(f"U must have shape {shape} or ({k}, {shape[0]}, {shape[1]}), got {U.shape}")
+        x0 = np.asarray(x0, dtype=float).ravel()
+        chunk = self.chunk or (64 if U.ndim == 2 else 16)
+        starts = list(range(0, k, chunk))
+
+        def one(i0):
+            return self._chunk_metrics(x0, P[i0:i0 + chunk], U if U.ndim == 2 else U[i0:i0 + chunk])
+
+        if n_threads <= 1 or len(starts) == 1:
+            return np.vstack([one(i0) for i0 in starts])
+        with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
+            return np.vstack(list(pool.map(one, starts)))
+
+    def evaluate_runways(self, x0, P, runways, n_threads: int = 1) -> np.ndarray:
+        """Metrics of k samples, one runway (or mapping of gear runways) each; inputs sampled in the workers.
+
+        Parameters
+        ----------
+        x0 : array_like, shape (nx,)
+        P : array_like, shape (k, np)
+        runways : sequence of RunwayInput or of mappings, length k
+        n_threads : int
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, m)
+        """
+        P = parameter_matrix(self.model, P)
+        if len(runways) != P.shape[0]:
+            raise InputError(f"need one runway per parameter vector, got {len(runways)} for {P.shape[0]}")
+        x0 = np.asarray(x0, dtype=float).ravel()
+        chunk = self.chunk or 16
+        starts = list(range(0, P.shape[0], chunk))
+
+        def one(i0):
+            U = np.stack([self.input_sequence(r) for r in runways[i0:i0 + chunk]])
+            return self._chunk_metrics(x0, P[i0:i0 + chunk], U)
+
+        if n_threads <= 1 or len(starts) == 1:
+            return np.vstack([one(i0) for i0 in starts])
+        with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
+            return np.vstack(list(pool.map(one, starts)))
