@@ -111,7 +111,7 @@ def subgrid_inputs(model, runways: dict, constants: dict, n_steps: int, dt: floa
     -------
     numpy.ndarray, shape (n_steps·s + 1, nu)
     """
-    t = np.arange(n_steps * s + 1) * (dt / s)
+    t = np.arange(n_steps * s + 1) * dt / s  # (j dt) / s: the last point is t_end itself, not one ulp past it
     U = np.zeros((t.size, len(model.input_names)))
     for g, rw in runways.items():
         rw.check_covers(float(t[-1]))

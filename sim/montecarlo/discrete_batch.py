@@ -140,7 +140,7 @@ class DiscreteBatch:
     # ------------------------------------------------------------------ inputs
     def fine_times(self) -> np.ndarray:
         """Input sample times [s], shape (n_steps·s + 1,): ``j · dt / s``."""
-        return np.arange(self.n_steps * self.substeps + 1) * (self.dt / self.substeps)
+        return np.arange(self.n_steps * self.substeps + 1) * self.dt / self.substeps  # ends at t_end exactly
 
     def input_sequence(self, runway) -> np.ndarray:
         """The model inputs at the sub-grid points for one runway, shape (n_steps·s + 1, nu).

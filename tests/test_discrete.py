@@ -1,0 +1,159 @@
+"""Exact discretisation of the linear models (sim/discrete.py) against CVODES, expm, quadrature and the RK4 batch."""
+
+import numpy as np
+import pytest
+from scipy.integrate import quad_vec
+from scipy.linalg import expm
+
+from sim import simulate
+from sim.aircraft import gear_runways
+from sim.discrete import discretise, input_substeps_for, run, subgrid_inputs
+from sim.errors import InputError, ParameterError
+from sim.model import get_model
+from sim.montecarlo.batch import BatchSimulator, choose_substeps
+from sim.montecarlo.discrete_batch import DiscreteBatch
+from sim.runway import Bump, RandomRunway
+
+from conftest import PASSIVE_DEFAULTS, spec_matrices
+
+BUMP = Bump(height=0.10)
+
+
+def _runways(model, runway):
+    return gear_runways(get_model(model).params(), runway) if model == "pitch" else runway
+
+
+@pytest.mark.parametrize("model,runway,t_end", [
+    ("passive", BUMP, 5.0), ("passive", RandomRunway("C", duration=3.0, seed=3), 3.0), ("pitch", BUMP, 5.0),
+    pytest.param("pitch", RandomRunway("C", duration=5.0, seed=3), 5.0, marks=pytest.mark.slow)],
+    ids=["passive-bump", "passive-classC", "pitch-bump", "pitch-classC"])
+def test_states_match_cvodes_at_rtol_1e10(model, runway, t_end):
+    """Every state within 1e-8 of its peak of CVODES at rtol 1e-10 at 1 ms (worst state: bump 2.1e-9
+    passive, 1.9e-9 pitch; class C 6.4e-9 passive, 8.0e-9 pitch).  Those figures are CVODES's own error:
+    CVODES at rtol 1e-10 is 6e-9 from CVODES at 1e-12, the exact run 4e-11 (passive class C, 5 s)."""
+    rw = _runways(model, runway)
+    ex = simulate(model, runway=rw, method="exact", t_end=t_end)
+    cv = simulate(model, runway=rw, method="cvodes", rtol=1e-10, atol=1e-14, t_end=t_end)
+    assert ex.info["method"] == "exact"
+    for name in get_model(model).state_names:
+        peak = np.abs(cv[name]).max()
+        if peak < 1e-12:  # a state the input does not excite (no roll in the pitch plane)
+            continue
+        err = np.abs(ex[name] - cv[name]).max() / peak
+        assert err < 1e-8, f"{model} {name}: {err:.3g} of its peak"
+
+
+def test_phi_against_expm_and_gamma_against_quadrature():
+    """At a random parameter point: Φ = expm(A dt) to 1e-13 and Σ G_i u_i = ∫ e^{A(dt−τ)} B u(τ) dτ for a
+    random cubic input (y and y' from the Hermite data at the sub-grid points, quadrature by
+    scipy.integrate.quad_vec) to 1e-11 of the largest term."""
+    rng = np.random.default_rng(7)
+    p = {k: v * rng.uniform(0.8, 1.2) for k, v in PASSIVE_DEFAULTS.items()}
+    m = get_model("passive")
+    A = spec_matrices(p)                                     # docs/theory/gear-models.md, written independently
+    B = np.zeros((4, 2))
+    B[3] = [p["k2"] / p["m2"], p["c2"] / p["m2"]]
+    dt, s = 2e-3, 3
+    d = discretise(m, np.array([p[n] for n in m.parameter_names]), dt, input_substeps=s)
+    assert np.abs(d.Phi[0] - expm(A * dt)).max() <= 1e-13 * np.abs(expm(A * dt)).max()
+    h = dt / s
+    yv, ydv = rng.normal(0, 0.05, s + 1), rng.normal(0, 2.0, s + 1)   # y, y' at the sub-grid points
+
+    def u(tau):  # cubic Hermite on the sub-interval holding tau, and its derivative
+        i = min(int(tau / h), s - 1)
+        x = tau / h - i
+        h00, h10, h01, h11 = 2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x, -2 * x**3 + 3 * x**2, x**3 - x**2
+        d00, d10, d01, d11 = 6 * x**2 - 6 * x, 3 * x**2 - 4 * x + 1, -6 * x**2 + 6 * x, 3 * x**2 - 2 * x
+        y = h00 * yv[i] + h * h10 * ydv[i] + h01 * yv[i + 1] + h * h11 * ydv[i + 1]
+        yd = (d00 * yv[i] + d01 * yv[i + 1]) / h + d10 * ydv[i] + d11 * ydv[i + 1]
+        return np.array([y, yd])
+
+    ref, _ = quad_vec(lambda tau: expm(A * (dt - tau)) @ B @ u(tau), 0.0, dt, epsabs=0, epsrel=1e-13,
+                      points=[h * i for i in range(1, s)])
+    got = sum(d.G[0, i] @ np.array([yv[i], ydv[i]]) for i in range(s + 1))
+    scale = max(np.abs(d.G[0, i] @ np.array([yv[i], ydv[i]])).max() for i in range(s + 1))
+    assert np.abs(got - ref).max() <= 1e-11 * scale, (got, ref)
+
+
+def _variants(k, seed=1):
+    m = get_model("passive")
+    rng = np.random.default_rng(seed)
+    P = np.tile(m.parameter_vector(m.params()), (k, 1))
+    for name in ("m2", "k1", "c1"):
+        P[:, m.parameter_names.index(name)] *= rng.uniform(0.8, 1.2, k)
+    return m, P
+
+
+def _metrics_from_series(model, r, t_skip):
+    """Peak |.| over the grid and trapezoid RMS over [t_skip, t_end] of the monitored signals, from a full run."""
+    from sim.montecarlo.signals import monitored_signals
+
+    sel = r.t >= t_skip - 1e-12
+    peaks, rms = [], []
+    for name, kind, src, _ in monitored_signals(model):
+        v = r[src]
+        peaks.append(np.abs(v).max())
+        rms.append(np.sqrt(np.trapezoid(v[sel] ** 2, r.t[sel]) / (r.t[-1] - t_skip)))
+    return np.array(peaks + rms)
+
+
+def test_batch_equals_one_by_one_runs():
+    """DiscreteBatch on one shared input (chunks of 3, two threads) = the metrics of simulate(method="exact")
+    runs one by one, to 1e-12 of each metric (measured 6e-15)."""
+    m, P = _variants(7)
+    batch = DiscreteBatch(m, 3000, 1e-3, t_skip=0.5, chunk=3)
+    got = batch.evaluate(np.zeros(4), P, batch.input_sequence(BUMP), n_threads=2)
+    ref = np.array([_metrics_from_series(m, simulate(m, m.params(**dict(zip(m.parameter_names, p))), runway=BUMP,
+                                                     t_end=3.0, method="exact"), 0.5) for p in P])
+    assert got.shape == (7, len(batch.metric_names))
+    assert np.abs(got - ref).max(axis=0) / np.abs(ref).max(axis=0) == pytest.approx(0, abs=1e-12)
+    one = run(discretise(m, P, 1e-3), np.zeros(4), subgrid_inputs(m, {"y": BUMP}, {}, 3000, 1e-3, 1))[0]
+    assert one.shape == (7, 3001, 4)
+
+
+def test_discrete_mc_metrics_equal_rk4_batch_on_random_runways():
+    """Per-sample metrics on class-C runways (4 s, 1 ms, RMS from 1 s) equal the RK4 batch's to its accuracy:
+    RK4 at h|λ| <= 0.05 (3 steps per ms here) with the input sampled at h/2 is 2e-7 … 7e-6 of each metric
+    from exact (worst: peak body acceleration), the tolerance 1e-4."""
+    m, P = _variants(4, seed=2)
+    runways = [RandomRunway("C", duration=4.0, seed=i) for i in range(4)]
+    s = input_substeps_for(runways[:1], 1e-3, 4.0)
+    ex = DiscreteBatch(m, 4000, 1e-3, t_skip=1.0, input_substeps=s)
+    rk = BatchSimulator(m, 4000, 1e-3, choose_substeps(m, P, np.zeros(4), 1e-3), t_skip=1.0)
+    assert ex.metric_names == rk.metric_names
+    a = ex.evaluate_runways(np.zeros(4), P, runways)
+    b = rk.evaluate_runways(np.zeros(4), P, runways)
+    assert np.abs(a - b).max() / np.abs(b).max() < 1e-4
+    assert (np.abs(a - b) / np.abs(b)).max() < 1e-4
+    again = DiscreteBatch.from_spec(ex.spec()).evaluate_runways(np.zeros(4), P, runways, n_threads=2)
+    assert np.abs(again - a).max() <= 1e-13 * np.abs(a).max()
+
+
+def test_input_substeps_rule():
+    """A bump starting on the grid needs no sub-grid; class C at 55 m/s with dx = 1/80 m has its knots every 5/22 ms
+    (s = 22 puts them on the sub-grid, also delayed to the nose gear 9.72 m ahead); a bump starting between points
+    is aligned by a finer sub-grid."""
+    assert input_substeps_for(Bump(), 1e-3, 5.0) == 1
+    rw = RandomRunway("C", duration=5.0)
+    assert input_substeps_for(rw, 1e-3, 5.0) == 22
+    assert input_substeps_for([rw, rw.delayed(9.72 / 55.0)], 1e-3, 5.0) == 22
+    assert input_substeps_for(Bump(start=0.5005), 1e-3, 5.0) == 2
+
+
+def test_refuses_nonlinear_models_and_bad_arguments():
+    for name in ("nonlinear", "active"):
+        with pytest.raises(InputError, match="not linear"):
+            discretise(name)
+        with pytest.raises(InputError, match="not linear"):
+            simulate(name, method="exact")
+    with pytest.raises(InputError, match="not linear"):
+        DiscreteBatch(get_model("nonlinear"), 100, 1e-3)
+    for dt in (0.0, -1e-3, float("nan"), "1e-3"):
+        with pytest.raises(InputError, match="dt must be > 0"):
+            discretise("passive", dt=dt)
+    with pytest.raises(InputError, match="input_substeps"):
+        discretise("passive", input_substeps=0)
+    with pytest.raises(ParameterError, match=r"shape \(k, 6\)"):
+        discretise("passive", np.ones((2, 5)))
+    with pytest.raises(InputError, match="'rk4', 'cvodes' or 'exact'"):
+        simulate("passive", method="euler")
