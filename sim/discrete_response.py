@@ -125,12 +125,31 @@ def segments(Phi, Gam, Cr, Dr, xi0, W, L: int = 16, blocks_per_segment: int = 12
 
 
 def time_major(seg: np.ndarray) -> np.ndarray:
-    """A segment of :func:`segments` as rows in time order, shape (k, L·(b1 − b0), nr)."""
+    """A segment of :func:`segments` as rows in time order.
+
+    Parameters
+    ----------
+    seg : numpy.ndarray, shape (k, nr, L, b1 − b0)
+
+    Returns
+    -------
+    numpy.ndarray, shape (k, L·(b1 − b0), nr)
+    """
     k, nr, L, nbs = seg.shape
     return seg.transpose(0, 3, 2, 1).reshape(k, nbs * L, nr)
 
 
 def response(Phi, Gam, Cr, Dr, xi0, W, L: int = 16) -> np.ndarray:
-    """Every row of :func:`segments` in time order, shape (k, n+1, nr)."""
+    """Every row of :func:`segments` in time order.
+
+    Parameters
+    ----------
+    Phi, Gam, Cr, Dr, xi0, W, L
+        As for :func:`segments`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (k, n+1, nr)
+    """
     n1 = W.shape[-2]
     return np.concatenate([time_major(r) for _, _, r in segments(Phi, Gam, Cr, Dr, xi0, W, L)], axis=1)[:, :n1]

@@ -1,0 +1,179 @@
+"""Benchmark: exact discretisation (sim/discrete.py) against RK4 and SciPy, one run and a 10 000-variant batch.
+
+Run: ``python benchmarks/bench_discrete.py [--variants N] [--repeats R] [--json PATH]``.  Prints figures (not a test):
+
+1. One passive run over the 0.10 m bump (5 s, 1 ms): ``simulate(method="exact")`` (discretisation, input
+   sampling and recursion), ``simulate()`` (compiled RK4, its default substeps) and ``scipy.integrate.solve_ivp``
+   (DOP853, rtol tightened until its state error is no worse than the exact run's, at most 1e-12), with each
+   one's max state error relative to the state's peak against a CVODES run at rtol 1e-12.
+2. The batch of bench_simulate.py: N variants (k1, c1, m2 scattered ±20 %) on the default bump, metrics only, on 1 and
+   2 threads: :class:`~sim.montecarlo.discrete_batch.DiscreteBatch` against today's compiled RK4
+   :class:`~sim.montecarlo.batch.BatchSimulator` (2 steps per ms, as bench_simulate.py).
+3. Monte Carlo integration cost: 10 s class-C samples at 1 ms (input on the 22-point sub-grid of
+   ``input_substeps_for``), the input sequences prepared beforehand, 1 and 2 threads, beside the RK4 batch.
+
+Every figure is the median of ``--repeats`` runs; the 1-minute load average is printed before and after each (the
+machine may be shared: a load above the core count slows every figure).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import time
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from sim import simulate
+from sim.discrete import input_substeps_for
+from sim.model import get_model
+from sim.montecarlo.batch import BatchSimulator, choose_substeps
+from sim.montecarlo.discrete_batch import DiscreteBatch
+from sim.runway import Bump, RandomRunway
+
+
+def load() -> float:
+    """1-minute load average."""
+    return os.getloadavg()[0]
+
+
+def median_time(fn, repeats: int):
+    """Median wall time [s] of ``repeats`` calls, the last result, and the load average before and after."""
+    l0, ts, out = load(), [], None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn()
+        ts.append(time.perf_counter() - t0)
+    return float(np.median(ts)), out, (l0, load())
+
+
+def variants(m, n: int, seed: int = 1) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    P = np.tile(m.parameter_vector(m.params()), (n, 1))
+    for name in ("m2", "k1", "c1"):
+        P[:, m.parameter_names.index(name)] *= rng.uniform(0.8, 1.2, n)
+    return P
+
+
+def one_run(repeats: int) -> dict:
+    m = get_model("passive")
+    bump = Bump(height=0.10)
+    names = m.state_names
+    ref = simulate(m, runway=bump, method="cvodes", rtol=1e-12, atol=1e-16)
+    R = np.vstack([ref[n] for n in names])
+    peaks = np.abs(R).max(axis=1, keepdims=True)
+
+    def err(X):
+        return float((np.abs(X - R) / peaks).max())
+
+    simulate(m, runway=bump, method="exact"), simulate(m, runway=bump)  # warm up (RK4: compile once)
+    t_ex, r_ex, l_ex = median_time(lambda: simulate(m, runway=bump, method="exact"), repeats)
+    t_rk, r_rk, l_rk = median_time(lambda: simulate(m, runway=bump), repeats)
+    e_ex = err(np.vstack([r_ex[n] for n in names]))
+    e_rk = err(np.vstack([r_rk[n] for n in names]))
+    A, B = (np.array(v) for v in m.jacobians(np.zeros(4), np.zeros(2), m.parameter_vector(m.params())))
+
+    def rhs(t, x):
+        y, yd = bump.sample(np.array([t]))
+        return A @ x + B @ np.array([y[0], yd[0]])
+
+    # a NumPy right-hand side as a SciPy user would write it (the bump in closed form)
+    w, h, t0 = 2 * np.pi * bump.speed / bump.length, bump.height, bump.start
+
+    def rhs_np(t, x):
+        on = t0 <= t <= t0 + bump.length / bump.speed
+        u = np.array([h / 2 * (1 - np.cos(w * (t - t0))), h / 2 * w * np.sin(w * (t - t0))]) if on else np.zeros(2)
+        return A @ x + B @ u
+
+    for rtol in (1e-8, 1e-9, 1e-10, 1e-11, 1e-12):
+        t_sp, sol, l_sp = median_time(lambda: solve_ivp(rhs_np, (0, 5), np.zeros(4), method="DOP853", t_eval=ref.t,
+                                                        rtol=rtol, atol=rtol * 1e-4, max_step=1e-2), max(1, repeats // 2))
+        e_sp = err(sol.y)
+        if e_sp <= e_ex:
+            break
+    out = {"exact_ms": 1e3 * t_ex, "exact_error": e_ex, "exact_wall_ms": 1e3 * r_ex.info["wall_time_s"],
+           "rk4_ms": 1e3 * t_rk, "rk4_error": e_rk, "rk4_substeps": r_rk.info["substeps"],
+           "scipy_dop853_ms": 1e3 * t_sp, "scipy_dop853_rtol": rtol, "scipy_dop853_error": e_sp,
+           "load": [l_ex, l_rk, l_sp]}
+    print(f"1. one 5 s bump run (errors relative to each state's peak, against CVODES at rtol 1e-12)\n"
+          f"   exact: {out['exact_ms']:.2f} ms (the recursion with discretisation and input sampling: "
+          f"{out['exact_wall_ms']:.2f} ms), error {e_ex:.1e}  load {l_ex[0]:.2f}->{l_ex[1]:.2f}\n"
+          f"   RK4 compiled ({out['rk4_substeps']} steps/ms): {out['rk4_ms']:.2f} ms, error {e_rk:.1e}  "
+          f"load {l_rk[0]:.2f}->{l_rk[1]:.2f}\n"
+          f"   solve_ivp DOP853 rtol {rtol:g}: {out['scipy_dop853_ms']:.1f} ms, error {e_sp:.1e}  -> exact is "
+          f"{t_sp / t_ex:.0f}x faster than SciPy, RK4/exact time {t_rk / t_ex:.2f}")
+    return out
+
+
+def batch(n_var: int, repeats: int) -> dict:
+    m = get_model("passive")
+    P = variants(m, n_var)
+    x0 = np.zeros(4)
+    ex = DiscreteBatch(m, 5000, 1e-3)
+    U = ex.input_sequence(Bump())
+    rk = BatchSimulator(m, 5000, 1e-3, substeps=2)
+    chunk = 250
+    Ur = np.broadcast_to(rk.input_sequence(Bump()), (chunk, *rk.input_sequence(Bump()).shape))
+    ex.evaluate(x0, P[:4], U), rk.evaluate(x0, P[:2], Ur[:2])   # warm up
+    out = {"variants": n_var}
+    print(f"2. batch of {n_var} five-second variants on the bump (metrics only)")
+    for th in (1, 2):
+        t_e, a, l_e = median_time(lambda: ex.evaluate(x0, P, U, n_threads=th), repeats)
+        t_r, b, l_r = median_time(lambda: np.vstack([rk.evaluate(x0, P[i:i + chunk], Ur[:len(P[i:i + chunk])], n_threads=th)
+                                                     for i in range(0, n_var, chunk)]), repeats)
+        out[f"exact_ms_per_variant_{th}t"] = 1e3 * t_e / n_var
+        out[f"rk4_ms_per_variant_{th}t"] = 1e3 * t_r / n_var
+        out[f"load_{th}t"] = [l_e, l_r]
+        print(f"   {th} thread(s): exact {1e3 * t_e / n_var:.4f} ms/variant (load {l_e[0]:.2f}->{l_e[1]:.2f}), "
+              f"RK4 {1e3 * t_r / n_var:.4f} ms/variant (load {l_r[0]:.2f}->{l_r[1]:.2f}): {t_r / t_e:.1f}x")
+    out["max_metric_difference_rk4_vs_exact"] = float((np.abs(a - b) / np.abs(b).max(axis=0)).max())
+    print(f"   largest metric difference RK4 vs exact (relative to the metric's largest value): "
+          f"{out['max_metric_difference_rk4_vs_exact']:.1e}")
+    return out
+
+
+def monte_carlo(n: int, repeats: int) -> dict:
+    m = get_model("passive")
+    P = variants(m, n, seed=4)
+    x0 = np.zeros(4)
+    runways = [RandomRunway("C", duration=10.0, seed=i) for i in range(n)]
+    s = input_substeps_for(runways[:1], 1e-3, 10.0)
+    ex = DiscreteBatch(m, 10_000, 1e-3, t_skip=1.0, input_substeps=s)
+    rk = BatchSimulator(m, 10_000, 1e-3, choose_substeps(m, P, x0, 1e-3), t_skip=1.0)
+    t0 = time.perf_counter()
+    U = np.stack([ex.input_sequence(r) for r in runways])
+    t_in = (time.perf_counter() - t0) / n
+    Ur = np.stack([rk.input_sequence(r) for r in runways])
+    ex.evaluate(x0, P[:2], U[:2]), rk.evaluate(x0, P[:2], Ur[:2])
+    out = {"samples": n, "input_substeps": s, "exact_input_ms_per_sample": 1e3 * t_in, "rk4_substeps": rk.substeps}
+    print(f"3. Monte Carlo: {n} samples of 10 s, class C at 55 m/s, 1 ms (exact: {s} input points per ms; "
+          f"sampling them {1e3 * t_in:.2f} ms per sample), integration only")
+    for th in (1, 2):
+        t_e, _, l_e = median_time(lambda: ex.evaluate(x0, P, U, n_threads=th), repeats)
+        t_r, _, l_r = median_time(lambda: rk.evaluate(x0, P, Ur, n_threads=th), repeats)
+        out[f"exact_ms_per_sample_{th}t"], out[f"rk4_ms_per_sample_{th}t"] = 1e3 * t_e / n, 1e3 * t_r / n
+        out[f"load_{th}t"] = [l_e, l_r]
+        print(f"   {th} thread(s): exact {1e3 * t_e / n:.3f} ms/sample (load {l_e[0]:.2f}->{l_e[1]:.2f}), RK4 "
+              f"({rk.substeps} steps/ms) {1e3 * t_r / n:.3f} ms/sample (load {l_r[0]:.2f}->{l_r[1]:.2f}): {t_r / t_e:.1f}x")
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--variants", type=int, default=10_000, help="variants of the batch (default 10 000)")
+    ap.add_argument("--samples", type=int, default=64, help="Monte Carlo samples (default 64)")
+    ap.add_argument("--repeats", type=int, default=3, help="runs per figure, the median is reported (default 3)")
+    ap.add_argument("--json", metavar="PATH", help="write every figure to this JSON file")
+    args = ap.parse_args(argv)
+    figures = {"cpu_count": os.cpu_count(), "one_run": one_run(max(3, args.repeats)),
+               "batch": batch(args.variants, args.repeats), "monte_carlo": monte_carlo(args.samples, args.repeats)}
+    if args.json:
+        with open(args.json, "w") as fh:
+            json.dump(figures, fh, indent=2)
+        print(f"figures written to {args.json}")
+
+
+if __name__ == "__main__":
+    main()
