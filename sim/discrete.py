@@ -17,7 +17,7 @@ t_k + i·h, h = dt/s (``input_substeps`` s, default 1: the output grid itself):
   start, exact for the constant inputs :func:`sim.simulate` takes.
 
 The matrices come from one matrix exponential per parameter sample, batched over samples
-(:func:`scipy.linalg.expm` of a stack): Van Loan's augmented matrix [[A h, B E h], [0, J h]]
+(:func:`sim.discrete_expm.expm_stack`, batched scaling and squaring): Van Loan's augmented matrix [[A h, B E h], [0, J h]]
 in which the input is the output E η of a nilpotent chain η' = J η generating the cubic
 (η = (y, h y', h² y''/2, h³ y'''/6) per tyre, scaled so the chain entries are O(1)), so that
 expm gives Φ_h = e^{Ah} and the chain's input response Γ_η together; the Hermite data
@@ -35,7 +35,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import expm
+from .discrete_expm import expm_stack
 
 from .errors import InputError, ParameterError
 from .model import as_model, registry
@@ -250,7 +250,7 @@ def discretise(model, params=None, dt: float = 1e-3, *, input_substeps: int = 1)
     for i in held:
         M[:, :nx, c] = B[:, :, i] * h
         c += 1
-    F = expm(M)
+    F = expm_stack(M)
     Phi_h, Geta = F[:, :nx, :nx], F[:, :nx, nx:]
     Ga, Gb = np.zeros((k, nx, nu)), np.zeros((k, nx, nu))
     # (y0, yd0, y1, yd1) -> η = (y0, h yd0, 3(y1 − y0) − 2h yd0 − h yd1, 2(y0 − y1) + h yd0 + h yd1)

@@ -104,7 +104,7 @@ def _metrics_from_series(model, r, t_skip):
 
 def test_batch_equals_one_by_one_runs():
     """DiscreteBatch on one shared input (chunks of 3, two threads) = the metrics of simulate(method="exact")
-    runs one by one, to 1e-12 of each metric (measured 6e-15)."""
+    runs one by one, to 1e-12 of each metric (measured 7e-15; the batch runs the compiled loop)."""
     m, P = _variants(7)
     batch = DiscreteBatch(m, 3000, 1e-3, t_skip=0.5, chunk=3)
     got = batch.evaluate(np.zeros(4), P, batch.input_sequence(BUMP), n_threads=2)
@@ -162,3 +162,19 @@ def test_refuses_nonlinear_models_and_bad_arguments():
         discretise("passive", np.ones((2, 5)))
     with pytest.raises(InputError, match="'rk4', 'cvodes' or 'exact'"):
         simulate("passive", method="euler")
+
+
+@pytest.mark.parametrize("substeps", [1, 3])
+def test_compiled_batch_equals_numpy_block_recursion(substeps):
+    """The compiled loop (sim/discrete_kernel.py, 8 samples per lane group; 13 samples: a partial group) gives the
+    metrics of the NumPy block recursion on one shared input to 1e-12 of each metric (measured 1.2e-14), on 1 and 2
+    threads, with 1 and 3 input points per output interval."""
+    m, P = _variants(13, seed=5)
+    fast = DiscreteBatch(m, 2000, 1e-3, t_skip=0.3, input_substeps=substeps)
+    slow = DiscreteBatch(m, 2000, 1e-3, t_skip=0.3, input_substeps=substeps, compiled=False)
+    assert fast.compiled and not slow.compiled
+    U = slow.input_sequence(Bump(height=0.10, start=0.2))
+    ref = slow.evaluate(np.zeros(4), P, U)
+    for th in (1, 2):
+        got = fast.evaluate(np.zeros(4), P, U, n_threads=th)
+        assert np.abs(got - ref).max(axis=0) / np.abs(ref).max(axis=0) == pytest.approx(0, abs=1e-12)

@@ -38,6 +38,7 @@ from concurrent.futures import ThreadPoolExecutor
 import casadi as ca
 import numpy as np
 
+from ..compiled import compiler
 from ..discrete import _check_dt, _check_substeps, _linear_model, discretise, parameter_matrix
 from ..errors import InputError
 from ..runway import Delayed, RandomRunway, RunwayInput
@@ -77,7 +78,7 @@ class DiscreteBatch:
     kind = "exact"
 
     def __init__(self, model, n_steps: int, dt: float, t_skip: float = 0.0, input_substeps: int = 1,
-                 constants: dict | None = None, chunk: int | None = None):
+                 constants: dict | None = None, chunk: int | None = None, compiled: bool = True):
         _linear_model(model)
         check_batchable(model)
         self.model = model
@@ -95,6 +96,7 @@ class DiscreteBatch:
         self.metric_names = tuple([f"peak_{s[0]}_{s[3]}" for s in self.signals]
                                   + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
         self.chunk = chunk
+        self.compiled = bool(compiled) and compiler() is not None
         self._rows = self._row_function()
         self._plans: dict = {}
         t = self.dt * np.arange(self.n_steps)
@@ -222,6 +224,44 @@ class DiscreteBatch:
             sumsq += np.einsum("krmb,krmb,mb->kr", r, r, cw[:, b0:b1])
         return np.hstack([peak, np.sqrt(sumsq / (self.n_steps * self.dt - self.t_skip))])
 
+    def _signal_rows(self, P):
+        """C_s (k, ns, nx) and D_s (k, ns, nu) of the monitored signals for parameter vectors P (k, np)."""
+        k, ns = P.shape[0], len(self.signals)
+        Cs, Ds = (np.array(v) for v in self._rows.map(k)(P.T))
+        return Cs.reshape(ns, k, -1).transpose(1, 0, 2), Ds.reshape(ns, k, -1).transpose(1, 0, 2)
+
+    def _shared_compiled(self, x0, P, U, n_threads: int) -> np.ndarray:
+        """Metrics of k samples on one shared input by the compiled loop (:mod:`sim.discrete_kernel`)."""
+        from .. import discrete_kernel as dk
+
+        k, s, nu = P.shape[0], self.substeps, len(self.model.input_names)
+        kp = -(-k // dk.LANES) * dk.LANES                       # whole groups of lanes: repeat the last sample
+        P = np.vstack([P, np.repeat(P[-1:], kp - k, axis=0)])
+        n = self.n_steps
+        pad = np.zeros(((n + 1) * s, nu))
+        pad[:n * s + 1] = U
+        stream = pad.ravel()                                    # w_k = (u_ks, …, u_ks+s−1) at offset k·s·nu
+        window = n * self.dt - self.t_skip
+        off, adv = np.zeros((1, 1), dtype=np.int64), np.array([s * nu])
+
+        def part(P):
+            d = discretise(self.model, P, self.dt, input_substeps=s)
+            Gam, Gs = d.standard_form()
+            Cs, Ds = self._signal_rows(P)
+            F = np.zeros((P.shape[0], 1, 1, Cs.shape[1], s * nu))
+            F[..., :nu] = (Ds + Cs @ Gs)[:, None, None]            # r_k = C_s ξ_k + (D_s + C_s G_s) u_k
+            xi0 = x0[None, :] - Gs @ U[0]
+            return dk.metrics(xi0, d.Phi, Gam[:, None, None], F, Cs, [stream], off, adv, self._trapezoid,
+                              window, shared=True)
+
+        parts = _split(kp, max(1, int(n_threads)), dk.LANES, 2048)
+        if len(parts) == 1:
+            out = part(P)
+        else:
+            with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
+                out = np.vstack(list(pool.map(lambda ab: part(P[ab[0]:ab[1]]), parts)))
+        return out[:k]
+
     def evaluate(self, x0, P, U, n_threads: int = 1) -> np.ndarray:
         """Metrics of k samples.
 
@@ -249,6 +289,8 @@ class DiscreteBatch:
         if U.shape[-2:] != shape or U.ndim not in (2, 3) or (U.ndim == 3 and U.shape[0] != k):
             raise InputError(f"U must have shape {shape} or ({k}, {shape[0]}, {shape[1]}), got {U.shape}")
         x0 = np.asarray(x0, dtype=float).ravel()
+        if U.ndim == 2 and self.compiled:
+            return self._shared_compiled(x0, P, U, n_threads)
         chunk = self.chunk or (64 if U.ndim == 2 else 16)
         starts = list(range(0, k, chunk))
 
@@ -289,3 +331,12 @@ class DiscreteBatch:
             return np.vstack([one(i0) for i0 in starts])
         with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
             return np.vstack(list(pool.map(one, starts)))
+
+
+def _split(k: int, n_threads: int, multiple: int, most: int) -> list[tuple[int, int]]:
+    """Ranges [a, b) covering 0..k, each a multiple of ``multiple`` long (k is), at most ``most``,
+    at least ``n_threads`` of them when k allows."""
+    groups = k // multiple
+    n = max(n_threads, -(-k // most))
+    size = max(1, -(-groups // n)) * multiple
+    return [(a, min(k, a + size)) for a in range(0, k, size)]
