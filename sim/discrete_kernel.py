@@ -10,7 +10,8 @@ group of :data:`LANES` samples at once (structure of arrays: gcc vectorises the 
     x_{k+1} = Φ x_k + Σ_g E_g,ph · w_g,k              ph = k mod P
     w_g,k   = input stream g at offsets o = off_g[ph] + (k div P)·adv_g, …, o + Q − 1
 
-and accumulates, for k = 0 … n, peak_i = max |r_i,k| and Σ c_k r_i,k², returning the peaks and
+plus optional sparse corrections at a few steps (the start of a delayed runway, see
+:mod:`sim.discrete_spline`), and accumulates, for k = 0 … n, peak_i = max |r_i,k| and Σ c_k r_i,k², returning the peaks and
 sqrt(Σ c_k r² / window).  No time series, no BLAS, no Python per step; the ctypes call
 releases the GIL, so threads run groups in parallel.
 
@@ -49,17 +50,21 @@ LANES = 8
 
 SOURCE = r"""
 #include <math.h>
-/* sizes: NX states, NR signals, NG input streams, Q window, P phases, S lanes, SHARED inputs */
+/* sizes: NX states, NR signals, NG input streams, Q window (FQ of it read by the signals), P phases,
+   SPAN entries of a stream read in one period, S lanes, SHARED inputs (else one array per lane) */
 typedef struct { double v[S]; } lane_t;
 
 int lg_exact_metrics(long n1, long ngroups, const double *phi, const double *E, const double *F,
-                     const double *Cm, const double *x0, const double *const *inp, const long *off,
-                     const long *adv, const double *cw, double window, double *out)
+                     const double *Cm, const double *x0, const double *const *inp, const long *slen, const long *off,
+                     const long *adv, const double *cw, double window, long nk, const long *kstep,
+                     const double *kx, const double *kr, double *out)
 {
   for (long g = 0; g < ngroups; ++g) {
     const double *ph = phi + g * (NX * NX * S), *Cg = Cm + g * (NR * NX * S);
     const double *Eg = E + g * (NG * P * NX * Q * S), *Fg = F + g * (NG * P * NR * Q * S);
-    double x[NX][S], xn[NX][S], r[NR][S], pk[NR][S], ss[NR][S];
+    const double *kxg = kx + g * (nk * NX * S), *krg = kr + g * (nk * NR * S);
+    long kn = 0;
+    double x[NX][S], xn[NX][S], r[NR][S], pk[NR][S], ss[NR][S], buf[NG][SPAN][S];
     for (int i = 0; i < NX; ++i) for (int l = 0; l < S; ++l) x[i][l] = x0[(g * NX + i) * S + l];
     for (int i = 0; i < NR; ++i) for (int l = 0; l < S; ++l) { pk[i][l] = 0.0; ss[i][l] = 0.0; }
     for (long k = 0; k < n1; ++k) {
@@ -75,20 +80,26 @@ int lg_exact_metrics(long n1, long ngroups, const double *phi, const double *E, 
         for (int j = 0; j < NX; ++j) a += ph[(i * NX + j) * S + l] * x[j][l];
         xn[i][l] = a;
       }
-      for (int t = 0; t < NG; ++t) {
-        const long o = off[t * P + p] + per * adv[t];
-        const double *Et = Eg + (t * P + p) * (NX * Q * S), *Ft = Fg + (t * P + p) * (NR * Q * S);
-#if SHARED
-        const double *w = inp[t] + o;
-#else
-        const double *w = inp[g * NG + t] + o * S;
-#endif
-        for (int q = 0; q < Q; ++q) {
-          double wv[S];
-          for (int l = 0; l < S; ++l) wv[l] = SHARED ? w[q] : w[q * S + l];
-          for (int i = 0; i < NX; ++i) for (int l = 0; l < S; ++l) xn[i][l] += Et[(i * Q + q) * S + l] * wv[l];
-          for (int i = 0; i < NR; ++i) for (int l = 0; l < S; ++l) r[i][l] += Ft[(i * Q + q) * S + l] * wv[l];
+      if (p == 0) for (int t = 0; t < NG; ++t) {   /* this period's coefficients, interleaved by lane */
+        const long base = off[t * P] + per * adv[t];
+        for (int j = 0; j < SPAN; ++j) {
+          const long e = base + j;
+          for (int l = 0; l < S; ++l)
+            buf[t][j][l] = e < slen[t] ? (SHARED ? inp[t][e] : inp[(g * NG + t) * S + l][e]) : 0.0;
         }
+      }
+      for (int t = 0; t < NG; ++t) {
+        const double *w = &buf[t][off[t * P + p] - off[t * P]][0];
+        const double *Et = Eg + (t * P + p) * (NX * Q * S), *Ft = Fg + (t * P + p) * (NR * Q * S);
+        for (int q = 0; q < FQ; ++q)             /* the signals read the first FQ entries of the window */
+          for (int i = 0; i < NR; ++i) for (int l = 0; l < S; ++l) r[i][l] += Ft[(i * Q + q) * S + l] * w[q * S + l];
+        if (k + 1 < n1) for (int q = 0; q < Q; ++q)   /* no step past the last point */
+          for (int i = 0; i < NX; ++i) for (int l = 0; l < S; ++l) xn[i][l] += Et[(i * Q + q) * S + l] * w[q * S + l];
+      }
+      if (kn < nk && k == kstep[kn]) {   /* sparse corrections: r_k += kr, x_{k+1} += kx */
+        for (int i = 0; i < NR; ++i) for (int l = 0; l < S; ++l) r[i][l] += krg[(kn * NR + i) * S + l];
+        for (int i = 0; i < NX; ++i) for (int l = 0; l < S; ++l) xn[i][l] += kxg[(kn * NX + i) * S + l];
+        ++kn;
       }
       for (int i = 0; i < NR; ++i) for (int l = 0; l < S; ++l) {
         const double a = fabs(r[i][l]);
@@ -122,13 +133,14 @@ def _cpu_flags() -> str:
 
 
 @lru_cache(maxsize=32)
-def kernel(nx: int, nr: int, ng: int, q: int, p: int, shared: bool):
+def kernel(nx: int, nr: int, ng: int, q: int, fq: int, p: int, span: int, shared: bool):
     """The compiled loop for these sizes (built once per size set and cached on disk).
 
     Parameters
     ----------
-    nx, nr, ng, q, p : int
-        States, signals, input streams, window length, phases.
+    nx, nr, ng, q, fq, p, span : int
+        States, signals, input streams, window length, the part of it the signals read, phases,
+        stream entries read in one period.
     shared : bool
         One input array per stream shared by every lane (else one interleaved per group).
 
@@ -145,8 +157,8 @@ def kernel(nx: int, nr: int, ng: int, q: int, p: int, shared: bool):
     cc = compiler()
     if cc is None:
         raise LandingGearError("no C compiler found for the compiled exact recursion (expected gcc, cc or clang)")
-    defs = f"#define NX {nx}\n#define NR {nr}\n#define NG {ng}\n#define Q {q}\n#define P {p}\n" \
-           f"#define S {LANES}\n#define SHARED {int(bool(shared))}\n"
+    sizes = {"NX": nx, "NR": nr, "NG": ng, "Q": q, "FQ": fq, "P": p, "SPAN": span, "S": LANES, "SHARED": int(bool(shared))}
+    defs = "".join(f"#define {k} {v}\n" for k, v in sizes.items())
     text = (defs + SOURCE).encode()
     flags = ["-O3", "-shared", "-fPIC", "-fno-math-errno", "-march=native"]
     digest = hashlib.sha256(text + " ".join(flags + [platform.machine(), _cpu_flags()]).encode()).hexdigest()[:24]
@@ -162,8 +174,8 @@ def kernel(nx: int, nr: int, ng: int, q: int, p: int, shared: bool):
             record_library(built, lib)
     f = ctypes.CDLL(str(lib)).lg_exact_metrics
     f.restype = ctypes.c_int
-    f.argtypes = [ctypes.c_long, ctypes.c_long, _dp, _dp, _dp, _dp, _dp, ctypes.POINTER(_dp), _lp, _lp, _dp,
-                  ctypes.c_double, _dp]
+    f.argtypes = [ctypes.c_long, ctypes.c_long, _dp, _dp, _dp, _dp, _dp, ctypes.POINTER(_dp), _lp, _lp, _lp, _dp,
+                  ctypes.c_double, ctypes.c_long, _lp, _dp, _dp, _dp]
     return f
 
 
@@ -188,7 +200,8 @@ def _ptr(a):
     return a.ctypes.data_as(_dp)
 
 
-def metrics(x0, Phi, E, F, C, streams, off, adv, weights, window: float, shared: bool) -> np.ndarray:
+def metrics(x0, Phi, E, F, C, streams, off, adv, weights, window: float, shared: bool, kicks=None,
+            fq: int | None = None) -> np.ndarray:
     """Peaks and RMS of the signals of B samples (B a multiple of :data:`LANES`) by the compiled loop.
 
     Parameters
@@ -199,8 +212,10 @@ def metrics(x0, Phi, E, F, C, streams, off, adv, weights, window: float, shared:
     F : numpy.ndarray, shape (B, ng, P, nr, Q)
     C : numpy.ndarray, shape (B, nr, nx)
     streams : list of numpy.ndarray
-        ``shared``: ng arrays (length >= last offset + Q), read by every lane; else per group
-        of lanes ng arrays of shape (length, LANES) (group-major list of B/LANES·ng arrays).
+        ``shared``: ng 1-d arrays read by every lane; else one 1-d array per sample and stream,
+        ordered [group][stream][lane] (B·ng arrays).  Read at the window of every step up to
+        the last point, and at its first ``fq`` entries there; entries past an array's end
+        (all arrays of a stream have the length of the first) read as 0.
     off : numpy.ndarray of int, shape (ng, P)
         Window start of phase ph within a period.
     adv : numpy.ndarray of int, shape (ng,)
@@ -210,6 +225,11 @@ def metrics(x0, Phi, E, F, C, streams, off, adv, weights, window: float, shared:
     window : float
         RMS window length [s].
     shared : bool
+    fq : int, optional
+        Leading window entries the signal matrices F use (default Q).
+    kicks : tuple, optional
+        Sparse corrections ``(steps, kx, kr)``: increasing step indices (nk,), state kicks
+        (B, nk, nx) added to x_{k+1} and signal kicks (B, nk, nr) added to r_k.
 
     Returns
     -------
@@ -219,16 +239,22 @@ def metrics(x0, Phi, E, F, C, streams, off, adv, weights, window: float, shared:
     B, nx = x0.shape
     _, ng, P, _, Q = E.shape
     nr = C.shape[1]
-    f = kernel(nx, nr, ng, Q, P, shared)
-    arrs = [lanes(np.asarray(a, dtype=float)) for a in (Phi, E, F, C, x0)]
-    streams = [np.ascontiguousarray(s, dtype=float) for s in streams]
-    sp = (_dp * len(streams))(*[_ptr(s) for s in streams])
     off = np.ascontiguousarray(off, dtype=np.int64)
+    span = int((off - off[:, :1]).max()) + Q
+    f = kernel(nx, nr, ng, Q, Q if fq is None else int(fq), P, span, shared)
+    arrs = [lanes(np.asarray(a, dtype=float)) for a in (Phi, E, F, C, x0)]
+    streams = [np.ascontiguousarray(s, dtype=float) for s in streams]   # kept alive until the call returns
+    sp = (_dp * len(streams))(*[_ptr(s) for s in streams])
     adv = np.ascontiguousarray(adv, dtype=np.int64)
+    slen = np.array([streams[t].size for t in range(ng)], dtype=np.int64)
     cw = np.ascontiguousarray(weights, dtype=float)
     out = np.empty((B, 2 * nr))
-    flag = f(cw.size, B // LANES, *[_ptr(a) for a in arrs[:5]], sp, off.ctypes.data_as(_lp), adv.ctypes.data_as(_lp),
-             _ptr(cw), float(window), _ptr(out))
+    if kicks is None:
+        kicks = (np.zeros(0, dtype=np.int64), np.zeros((B, 0, nx)), np.zeros((B, 0, nr)))
+    ks = np.ascontiguousarray(kicks[0], dtype=np.int64)
+    kx, kr = lanes(np.asarray(kicks[1], dtype=float)), lanes(np.asarray(kicks[2], dtype=float))
+    flag = f(cw.size, B // LANES, *[_ptr(a) for a in arrs[:5]], sp, slen.ctypes.data_as(_lp), off.ctypes.data_as(_lp),
+             adv.ctypes.data_as(_lp), _ptr(cw), float(window), ks.size, ks.ctypes.data_as(_lp), _ptr(kx), _ptr(kr), _ptr(out))
     if flag != 0:
         raise LandingGearError(f"the compiled exact recursion returned error flag {flag}")
     return out

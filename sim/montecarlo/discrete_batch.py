@@ -159,16 +159,7 @@ class DiscreteBatch:
         """
         m = self.model
         ground = ground_inputs(m)
-        if isinstance(runway, RunwayInput):
-            if len(ground) != 1:
-                raise InputError(f"model {m.alias!r} has {len(ground)} tyre inputs {ground}; expected a mapping "
-                                 f"ground-input name -> RunwayInput, got one {type(runway).__name__}")
-            runway = {ground[0]: runway}
-        elif not isinstance(runway, Mapping) or sorted(runway) != sorted(ground) \
-                or not all(isinstance(r, RunwayInput) for r in runway.values()):
-            keys = sorted(runway) if isinstance(runway, Mapping) else type(runway).__name__
-            raise InputError(f"runway of model {m.alias!r} must map every tyre input {ground} to a RunwayInput, "
-                             f"got {keys}")
+        runway = self._mapping(runway)
         t = self.fine_times()
         U = np.zeros((t.size, len(m.input_names)))
         for g in ground:
@@ -183,6 +174,22 @@ class DiscreteBatch:
         for name, v in self.constants.items():
             U[:, m.input_names.index(name)] = v
         return U
+
+    def _mapping(self, runway) -> dict:
+        """A sample's runway as ground-input name → RunwayInput (checked)."""
+        m = self.model
+        ground = ground_inputs(m)
+        if isinstance(runway, RunwayInput):
+            if len(ground) != 1:
+                raise InputError(f"model {m.alias!r} has {len(ground)} tyre inputs {ground}; expected a mapping "
+                                 f"ground-input name -> RunwayInput, got one {type(runway).__name__}")
+            return {ground[0]: runway}
+        if not isinstance(runway, Mapping) or sorted(runway) != sorted(ground) \
+                or not all(isinstance(r, RunwayInput) for r in runway.values()):
+            keys = sorted(runway) if isinstance(runway, Mapping) else type(runway).__name__
+            raise InputError(f"runway of model {m.alias!r} must map every tyre input {ground} to a RunwayInput, "
+                             f"got {keys}")
+        return dict(runway)
 
     def _spline_on_grid(self, runway, delay: float = 0.0):
         """``runway.elevation_on_grid(fine_times() − delay)`` from a cached plan (as BatchSimulator's)."""
@@ -252,7 +259,7 @@ class DiscreteBatch:
             F[..., :nu] = (Ds + Cs @ Gs)[:, None, None]            # r_k = C_s ξ_k + (D_s + C_s G_s) u_k
             xi0 = x0[None, :] - Gs @ U[0]
             return dk.metrics(xi0, d.Phi, Gam[:, None, None], F, Cs, [stream], off, adv, self._trapezoid,
-                              window, shared=True)
+                              window, shared=True, fq=nu)
 
         parts = _split(kp, max(1, int(n_threads)), dk.LANES, 2048)
         if len(parts) == 1:
@@ -320,6 +327,12 @@ class DiscreteBatch:
         if len(runways) != P.shape[0]:
             raise InputError(f"need one runway per parameter vector, got {len(runways)} for {P.shape[0]}")
         x0 = np.asarray(x0, dtype=float).ravel()
+        if self.compiled:
+            from .discrete_spline_batch import spline_metrics, spline_plan
+
+            plan = spline_plan(self, [self._mapping(r) for r in runways])
+            if plan is not None:
+                return spline_metrics(self, x0, P, plan, n_threads)
         chunk = self.chunk or 16
         starts = list(range(0, P.shape[0], chunk))
 
