@@ -214,8 +214,8 @@ def metrics(x0, Phi, E, F, C, streams, off, adv, weights, window: float, shared:
     streams : list of numpy.ndarray
         ``shared``: ng 1-d arrays read by every lane; else one 1-d array per sample and stream,
         ordered [group][stream][lane] (B·ng arrays).  Read at the window of every step up to
-        the last point, and at its first ``fq`` entries there; entries past an array's end
-        (all arrays of a stream have the length of the first) read as 0.
+        the last point, and at its first ``fq`` entries there; entries past the shortest array
+        of a stream read as 0.
     off : numpy.ndarray of int, shape (ng, P)
         Window start of phase ph within a period.
     adv : numpy.ndarray of int, shape (ng,)
@@ -246,7 +246,9 @@ def metrics(x0, Phi, E, F, C, streams, off, adv, weights, window: float, shared:
     streams = [np.ascontiguousarray(s, dtype=float) for s in streams]   # kept alive until the call returns
     sp = (_dp * len(streams))(*[_ptr(s) for s in streams])
     adv = np.ascontiguousarray(adv, dtype=np.int64)
-    slen = np.array([streams[t].size for t in range(ng)], dtype=np.int64)
+    by_stream = [streams[t::ng] for t in range(ng)] if shared else \
+        [[streams[(g * ng + t) * LANES + j] for g in range(B // LANES) for j in range(LANES)] for t in range(ng)]
+    slen = np.array([min(a.size for a in arrays) for arrays in by_stream], dtype=np.int64)   # reads stay inside
     cw = np.ascontiguousarray(weights, dtype=float)
     out = np.empty((B, 2 * nr))
     if kicks is None:

@@ -178,3 +178,92 @@ def test_compiled_batch_equals_numpy_block_recursion(substeps):
     for th in (1, 2):
         got = fast.evaluate(np.zeros(4), P, U, n_threads=th)
         assert np.abs(got - ref).max(axis=0) / np.abs(ref).max(axis=0) == pytest.approx(0, abs=1e-12)
+
+
+def test_tyre_pattern_against_brute_force_boundaries():
+    """The per-phase sub-intervals of class C at 55 m/s (knots every 5/22 ms) on a 1 ms grid, undelayed and delayed to
+    the main gear (t0 = 9.72/55 s), are the merged sorted output and knot times of one period computed directly."""
+    from sim.discrete_spline import tyre_pattern
+
+    tau, dt = (1 / 80) / 55.0, 1e-3
+    for t0 in (0.0, 9.72 / 55.0):
+        pat = tyre_pattern(tau, t0, dt)
+        assert (pat.P, pat.K) == (5, 22)
+        # knot times t0 + j tau falling in [0, 5 dt], and the output times
+        j = np.arange(np.floor(-t0 / tau) - 1, np.ceil((5 * dt - t0) / tau) + 2)
+        knots = t0 + j * tau
+        cuts = np.unique(np.round(np.concatenate([dt * np.arange(6), knots[(knots > 0) & (knots < 5 * dt)]]), 15))
+        got = [0.0]
+        for ph, row in enumerate(pat.pieces):
+            for _, _, L in row:
+                got.append(got[-1] + L * tau)
+            assert got[-1] == pytest.approx((ph + 1) * dt, abs=1e-15)
+        assert np.abs(np.array(got) - cuts).max() < 1e-15
+        # the knot interval and spline parameter of every piece start, from the absolute time
+        t = 0.0
+        for ph, row in enumerate(pat.pieces):
+            for i, u, L in row:
+                x = (t - t0) / tau
+                assert pat.n0 + i == np.floor(x + 1e-9) and u == pytest.approx(x - np.floor(x + 1e-9), abs=1e-9)
+                t += L * tau
+    assert tyre_pattern(tau, 0.0, dt * (1 + 1e-3)) is None           # no period <= 64 steps
+
+
+def test_spline_path_equals_subgrid_path_on_class_c():
+    """evaluate_runways on class-C runways (passive, 4 s) takes the per-phase spline path (no input sampling) and gives
+    the metrics of the NumPy recursion on the 22-point sub-grid (exact there: knots on the sub-grid) to 1e-9 of each
+    metric (measured 5e-11), on 1 and 2 threads; an undelayed runway reads the spline's coefficients without a copy."""
+    from sim.discrete_spline import coefficient_stream
+    from sim.montecarlo.discrete_spline_batch import spline_plan
+
+    m, P = _variants(11, seed=2)
+    runways = [RandomRunway("C", duration=4.0, seed=10 + i) for i in range(11)]
+    fast = DiscreteBatch(m, 4000, 1e-3, t_skip=1.0)
+    plan = spline_plan(fast, [{"y": r} for r in runways])
+    assert plan is not None and plan["tyres"][0][2].Q == 9
+    shift, length, _ = plan["layout"][0]
+    assert coefficient_stream(runways[0], shift, length) is runways[0]._spline._c
+    slow = DiscreteBatch(m, 4000, 1e-3, t_skip=1.0, input_substeps=22, compiled=False)
+    ref = slow.evaluate_runways(np.zeros(4), P, runways)
+    for th in (1, 2):
+        got = fast.evaluate_runways(np.zeros(4), P, runways, n_threads=th)
+        assert (np.abs(got - ref) / np.abs(ref).max(axis=0)).max() < 1e-9
+
+
+@pytest.mark.slow
+def test_spline_path_on_delayed_runways_matches_cvodes():
+    """Pitch model on a class-C realisation reaching the main gear 0.177 s later (gear_runways): the spline path's
+    peaks and RMS of every non-station signal are within 1e-8 of each metric's largest value of the same metrics
+    from CVODES runs at rtol 1e-10 (measured 2.7e-9, CVODES's own error).  The corrections at the main gear's
+    start are needed: without them the error is 1.4e-6."""
+    from sim.montecarlo.signals import monitored_signals
+
+    m = get_model("pitch")
+    P = np.tile(m.parameter_vector(m.params()), (2, 1))
+    P[1, :12] *= np.random.default_rng(0).uniform(0.9, 1.1, 12)      # masses, stiffnesses, dampings (not geometry)
+    runways = [gear_runways(m.params(), RandomRunway("C", duration=6.0, seed=3 + i)) for i in range(2)]
+    got = DiscreteBatch(m, 3000, 1e-3, t_skip=0.5).evaluate_runways(np.zeros(8), P, runways)
+    sig = monitored_signals(m)
+    keep = np.array([s[1] != "station" for s in sig] * 2)
+    ref = []
+    for p, rw in zip(P, runways):
+        r = simulate(m, m.params(**dict(zip(m.parameter_names, p))), runway=rw, method="cvodes", rtol=1e-10, atol=1e-14,
+                     t_end=3.0)
+        sel = r.t >= 0.5 - 1e-12
+        vals = [r[s[2]] for s in sig if s[1] != "station"]
+        ref.append([np.abs(v).max() for v in vals] + [np.sqrt(np.trapezoid(v[sel] ** 2, r.t[sel]) / 2.5) for v in vals])
+    ref = np.array(ref)
+    assert (np.abs(got[:, keep] - ref) / np.abs(ref).max(axis=0)).max() < 1e-8
+
+
+def test_spline_path_on_a_delayed_passive_runway_matches_cvodes():
+    """Passive gear on a class-C realisation delayed by 0.2004 s (knots between the output points, the start inside an
+    output step): peaks and RMS within 1e-8 of CVODES at rtol 1e-10 (measured 3.1e-9; 2.6e-6 without the corrections at
+    the start)."""
+    m, P = _variants(1, seed=3)
+    rw = RandomRunway("C", duration=3.0, seed=5).delayed(0.2004)
+    got = DiscreteBatch(m, 2000, 1e-3, t_skip=0.5).evaluate_runways(np.zeros(4), P, [rw])
+    r = simulate(m, m.params(**dict(zip(m.parameter_names, P[0]))), runway=rw, method="cvodes", rtol=1e-10,
+                 atol=1e-14, t_end=2.0)
+    ref = _metrics_from_series(m, r, 0.5)
+    assert (np.abs(got[0] - ref) / np.abs(ref)).max() < 1e-8

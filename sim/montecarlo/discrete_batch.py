@@ -5,17 +5,28 @@
 ``from_spec``) and the same metric definitions: the peak of |signal| over the output points of
 the whole run and the RMS over ``[t_skip, t_end]`` by the trapezoid rule on the output points,
 for every monitored signal (:func:`~sim.montecarlo.signals.monitored_signals`).  Instead of
-RK4 it runs the exact recursion x_{k+1} = Φ x_k + Σ_i G_i u(t_k + i dt/s) of each parameter
-sample, in blocks of steps as BLAS products (:mod:`sim.discrete_response`), samples in chunks
-spread over a thread pool (NumPy and BLAS release the GIL; every product is sized to run on its
-calling thread).
+RK4 it runs the exact discretisation of each parameter sample, with the metrics accumulated
+inside a compiled C loop (:mod:`sim.discrete_kernel`: no time series, no BLAS, GIL released,
+samples spread over a thread pool):
+
+* ``evaluate_runways`` on (possibly delayed) :class:`~sim.runway.RandomRunway` profiles whose
+  knots fall periodically on the output grid (class C at 55 m/s, 1 ms: every 5 steps) reads
+  each realisation's B-spline coefficients directly through per-phase exact matrices
+  (:mod:`sim.discrete_spline`, :mod:`sim.montecarlo.discrete_spline_batch`): no input
+  sampling; ``input_substeps`` is not used there;
+* ``evaluate(x0, P, U)`` with one input sequence ``U`` on the sub-grid shared by every sample
+  (a parameter study on one runway, the 10 000-variant benchmark) runs the standard form
+  ξ_{k+1} = Φ ξ_k + Γ w_k in the same loop;
+* anything else (other profiles, per-sample ``U``, no C compiler, ``compiled=False``) falls back
+  to the NumPy block recursion (:mod:`sim.discrete_response`) on the sub-grid of
+  ``input_substeps`` input points per output interval.
 
 How to construct it (for the Monte Carlo runner)::
 
     from sim.discrete import input_substeps_for
     from sim.montecarlo.discrete_batch import DiscreteBatch
 
-    s = input_substeps_for([cfg.runway(0)], cfg.dt, cfg.t_end)   # 22 for class C at 55 m/s, 1 ms
+    s = input_substeps_for([cfg.runway(0)], cfg.dt, cfg.t_end)   # only for the fallback (22 for class C)
     sim = DiscreteBatch(model, n_steps, cfg.dt, t_skip=cfg.t_skip, input_substeps=s,
                         constants=cfg.constants)
     metrics = sim.evaluate_runways(np.zeros(nx), P, runways, n_threads)   # (k, m), metric_names order
@@ -23,9 +34,10 @@ How to construct it (for the Monte Carlo runner)::
 ``model`` must be linear (``model.linear``; else :class:`~sim.errors.InputError`) and batchable
 (:func:`~sim.montecarlo.signals.check_batchable`); the initial state is the rest state as for
 the RK4 batch.  For aircraft models pass each sample's mapping ground input → profile, as to
-:meth:`BatchSimulator.evaluate_runways`.  ``evaluate(x0, P, U)`` also takes one input
-sequence ``U`` shared by every sample (a parameter study on one runway, the 10 000-variant
-benchmark) as well as one per sample.
+:meth:`BatchSimulator.evaluate_runways` (e.g. :func:`sim.aircraft.gear_runways`: a main gear's
+delayed start is handled exactly).  All samples of one call must share the speed, knot
+spacing and delays of their runways for the spline path (a Monte Carlo run does); the
+runways are otherwise only read, so they can be built by the caller in any way.
 """
 
 from __future__ import annotations
@@ -68,6 +80,8 @@ class DiscreteBatch:
         Values of non-runway inputs by name (held constant).
     chunk : int, optional
         Samples per chunk (memory and thread granularity; default from the sizes).
+    compiled : bool
+        Use the compiled loop when a C compiler exists (default True); False keeps the NumPy path.
 
     Attributes
     ----------
@@ -123,7 +137,7 @@ class DiscreteBatch:
         return {"kind": self.kind, "model": self.model.name, "directory": directory,
                 "tables": dict(self.model.table_sizes), "n_steps": self.n_steps, "dt": self.dt,
                 "t_skip": self.t_skip, "input_substeps": self.substeps, "constants": dict(self.constants),
-                "chunk": self.chunk}
+                "chunk": self.chunk, "compiled": self.compiled}
 
     @classmethod
     def from_spec(cls, spec: dict) -> "DiscreteBatch":
@@ -132,7 +146,7 @@ class DiscreteBatch:
 
         model = Model(spec["model"], directory=spec.get("directory")).with_tables(dict(spec.get("tables") or {}))
         return cls(model, spec["n_steps"], spec["dt"], spec["t_skip"], spec["input_substeps"],
-                   dict(spec["constants"]), spec.get("chunk"))
+                   dict(spec["constants"]), spec.get("chunk"), spec.get("compiled", True))
 
     @property
     def digest(self) -> str:

@@ -86,7 +86,6 @@ def _task(batch, x0, P, leaves, plan):
     Cs, Ds = batch._signal_rows(P)
     Phi = expm_stack(A * batch.dt)
     E, F, terms = phase_matrices(A, B, Cs, Ds, tyres)
-    Q = E.shape[-1]
     off = np.array([lay[2] for lay in layout], dtype=np.int64)       # (ng, P); windows read to the largest Q
     adv = np.array([t[2].K for t in tyres])
     window = batch.n_steps * batch.dt - batch.t_skip
