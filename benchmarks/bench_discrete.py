@@ -1,16 +1,20 @@
-"""Benchmark: exact discretisation (sim/discrete.py) against RK4 and SciPy, one run and a 10 000-variant batch.
+"""Benchmark: exact discretisation (sim/discrete.py) against RK4 and SciPy, one run, a 10 000-variant batch, Monte Carlo.
 
-Run: ``python benchmarks/bench_discrete.py [--variants N] [--repeats R] [--json PATH]``.  Prints figures (not a test):
+Run: ``python benchmarks/bench_discrete.py [--variants N] [--rk4-variants N] [--samples N] [--repeats R] [--json PATH]``.
+Prints figures (not a test):
 
 1. One passive run over the 0.10 m bump (5 s, 1 ms): ``simulate(method="exact")`` (discretisation, input
-   sampling and recursion), ``simulate()`` (compiled RK4, its default substeps) and ``scipy.integrate.solve_ivp``
+   sampling and the NumPy recursion), ``simulate()`` (compiled RK4, its default substeps) and ``scipy.integrate.solve_ivp``
    (DOP853, rtol tightened until its state error is no worse than the exact run's, at most 1e-12), with each
    one's max state error relative to the state's peak against a CVODES run at rtol 1e-12.
 2. The batch of bench_simulate.py: N variants (k1, c1, m2 scattered ±20 %) on the default bump, metrics only, on 1 and
-   2 threads: :class:`~sim.montecarlo.discrete_batch.DiscreteBatch` against today's compiled RK4
-   :class:`~sim.montecarlo.batch.BatchSimulator` (2 steps per ms, as bench_simulate.py).
-3. Monte Carlo integration cost: 10 s class-C samples at 1 ms (input on the 22-point sub-grid of
-   ``input_substeps_for``), the input sequences prepared beforehand, 1 and 2 threads, beside the RK4 batch.
+   2 threads: :class:`~sim.montecarlo.discrete_batch.DiscreteBatch` (compiled loop, sim/discrete_kernel.py; the
+   discretisation of every variant included) against today's compiled RK4 :class:`~sim.montecarlo.batch.BatchSimulator`
+   (2 steps per ms, as bench_simulate.py, on the first ``--rk4-variants``), the NumPy block recursion it replaces, and
+   one solve_ivp run of section 1 per variant.
+3. Monte Carlo: 10 s class-C samples at 1 ms, 1 and 2 threads: ``DiscreteBatch.evaluate_runways`` (per-phase matrices,
+   spline coefficients read directly; the realisations are built beforehand) beside the RK4 batch with its input
+   sequences prepared beforehand, and the NumPy 22-point sub-grid path it replaces (8 samples).
 
 Every figure is the median of ``--repeats`` runs; the 1-minute load average is printed before and after each (the
 machine may be shared: a load above the core count slows every figure).
@@ -107,28 +111,36 @@ def one_run(repeats: int) -> dict:
     return out
 
 
-def batch(n_var: int, repeats: int) -> dict:
+def batch(n_var: int, n_rk4: int, repeats: int, scipy_ms: float) -> dict:
     m = get_model("passive")
     P = variants(m, n_var)
     x0 = np.zeros(4)
     ex = DiscreteBatch(m, 5000, 1e-3)
+    ex_np = DiscreteBatch(m, 5000, 1e-3, compiled=False)
     U = ex.input_sequence(Bump())
     rk = BatchSimulator(m, 5000, 1e-3, substeps=2)
     chunk = 250
     Ur = np.broadcast_to(rk.input_sequence(Bump()), (chunk, *rk.input_sequence(Bump()).shape))
-    ex.evaluate(x0, P[:4], U), rk.evaluate(x0, P[:2], Ur[:2])   # warm up
-    out = {"variants": n_var}
-    print(f"2. batch of {n_var} five-second variants on the bump (metrics only)")
+    Pr = P[:n_rk4]
+    ex.evaluate(x0, P[:16], U), rk.evaluate(x0, P[:2], Ur[:2])   # warm up (compile once)
+    n_np = min(n_var, 512)
+    t_np, _, l_np = median_time(lambda: ex_np.evaluate(x0, P[:n_np], U, n_threads=2), repeats)
+    out = {"variants": n_var, "rk4_variants": n_rk4, "exact_numpy_ms_per_variant_2t": 1e3 * t_np / n_np,
+           "load_numpy_2t": l_np}
+    print(f"2. batch of {n_var} five-second variants on the bump (metrics only; RK4 on {n_rk4} of them)\n"
+          f"   exact, NumPy block recursion (before; {n_np} variants, 2 threads): {1e3 * t_np / n_np:.3f} ms/variant "
+          f"(load {l_np[0]:.2f}->{l_np[1]:.2f})")
     for th in (1, 2):
         t_e, a, l_e = median_time(lambda: ex.evaluate(x0, P, U, n_threads=th), repeats)
-        t_r, b, l_r = median_time(lambda: np.vstack([rk.evaluate(x0, P[i:i + chunk], Ur[:len(P[i:i + chunk])], n_threads=th)
-                                                     for i in range(0, n_var, chunk)]), repeats)
-        out[f"exact_ms_per_variant_{th}t"] = 1e3 * t_e / n_var
-        out[f"rk4_ms_per_variant_{th}t"] = 1e3 * t_r / n_var
+        t_r, b, l_r = median_time(lambda: np.vstack([rk.evaluate(x0, Pr[i:i + chunk], Ur[:len(Pr[i:i + chunk])],
+                                                                 n_threads=th) for i in range(0, n_rk4, chunk)]), repeats)
+        e_ms, r_ms = 1e3 * t_e / n_var, 1e3 * t_r / n_rk4
+        out[f"exact_ms_per_variant_{th}t"], out[f"rk4_ms_per_variant_{th}t"] = e_ms, r_ms
         out[f"load_{th}t"] = [l_e, l_r]
-        print(f"   {th} thread(s): exact {1e3 * t_e / n_var:.4f} ms/variant (load {l_e[0]:.2f}->{l_e[1]:.2f}), "
-              f"RK4 {1e3 * t_r / n_var:.4f} ms/variant (load {l_r[0]:.2f}->{l_r[1]:.2f}): {t_r / t_e:.1f}x")
-    out["max_metric_difference_rk4_vs_exact"] = float((np.abs(a - b) / np.abs(b).max(axis=0)).max())
+        print(f"   {th} thread(s): exact compiled {e_ms:.4f} ms/variant (load {l_e[0]:.2f}->{l_e[1]:.2f}), "
+              f"RK4 compiled {r_ms:.4f} ms/variant (load {l_r[0]:.2f}->{l_r[1]:.2f}): RK4/exact {r_ms / e_ms:.1f}x, "
+              f"solve_ivp (one run, section 1)/exact {scipy_ms / e_ms:.0f}x")
+    out["max_metric_difference_rk4_vs_exact"] = float((np.abs(a[:n_rk4] - b) / np.abs(b).max(axis=0)).max())
     print(f"   largest metric difference RK4 vs exact (relative to the metric's largest value): "
           f"{out['max_metric_difference_rk4_vs_exact']:.1e}")
     return out
@@ -139,36 +151,50 @@ def monte_carlo(n: int, repeats: int) -> dict:
     P = variants(m, n, seed=4)
     x0 = np.zeros(4)
     runways = [RandomRunway("C", duration=10.0, seed=i) for i in range(n)]
+    for r in runways:   # the realisations themselves (FFT, spline coefficients) are the sampler's work, not measured
+        r._spline
     s = input_substeps_for(runways[:1], 1e-3, 10.0)
     ex = DiscreteBatch(m, 10_000, 1e-3, t_skip=1.0, input_substeps=s)
+    ex_np = DiscreteBatch(m, 10_000, 1e-3, t_skip=1.0, input_substeps=s, compiled=False)
     rk = BatchSimulator(m, 10_000, 1e-3, choose_substeps(m, P, x0, 1e-3), t_skip=1.0)
-    t0 = time.perf_counter()
-    U = np.stack([ex.input_sequence(r) for r in runways])
-    t_in = (time.perf_counter() - t0) / n
     Ur = np.stack([rk.input_sequence(r) for r in runways])
-    ex.evaluate(x0, P[:2], U[:2]), rk.evaluate(x0, P[:2], Ur[:2])
-    out = {"samples": n, "input_substeps": s, "exact_input_ms_per_sample": 1e3 * t_in, "rk4_substeps": rk.substeps}
-    print(f"3. Monte Carlo: {n} samples of 10 s, class C at 55 m/s, 1 ms (exact: {s} input points per ms; "
-          f"sampling them {1e3 * t_in:.2f} ms per sample), integration only")
+    ex.evaluate_runways(x0, P[:8], runways[:8]), rk.evaluate(x0, P[:2], Ur[:2])
+    n_np = min(n, 8)
+    t_np, a_np, l_np = median_time(lambda: ex_np.evaluate_runways(x0, P[:n_np], runways[:n_np]), 1)
+    out = {"samples": n, "rk4_substeps": rk.substeps, "exact_numpy_subgrid_ms_per_sample_1t": 1e3 * t_np / n_np,
+           "load_numpy": l_np}
+    print(f"3. Monte Carlo: {n} samples of 10 s, class C at 55 m/s, 1 ms; exact: spline coefficients read directly "
+          f"(per-phase matrices), RK4: its input sequences prepared beforehand (integration only)\n"
+          f"   exact, NumPy on the {s}-point sub-grid with its sampling (before; {n_np} samples, 1 thread): "
+          f"{1e3 * t_np / n_np:.2f} ms/sample (load {l_np[0]:.2f}->{l_np[1]:.2f})")
     for th in (1, 2):
-        t_e, _, l_e = median_time(lambda: ex.evaluate(x0, P, U, n_threads=th), repeats)
-        t_r, _, l_r = median_time(lambda: rk.evaluate(x0, P, Ur, n_threads=th), repeats)
+        t_e, a, l_e = median_time(lambda: ex.evaluate_runways(x0, P, runways, n_threads=th), repeats)
+        t_r, b, l_r = median_time(lambda: rk.evaluate(x0, P, Ur, n_threads=th), repeats)
         out[f"exact_ms_per_sample_{th}t"], out[f"rk4_ms_per_sample_{th}t"] = 1e3 * t_e / n, 1e3 * t_r / n
         out[f"load_{th}t"] = [l_e, l_r]
-        print(f"   {th} thread(s): exact {1e3 * t_e / n:.3f} ms/sample (load {l_e[0]:.2f}->{l_e[1]:.2f}), RK4 "
-              f"({rk.substeps} steps/ms) {1e3 * t_r / n:.3f} ms/sample (load {l_r[0]:.2f}->{l_r[1]:.2f}): {t_r / t_e:.1f}x")
+        print(f"   {th} thread(s): exact {1e3 * t_e / n:.3f} ms/sample = {n / t_e:.0f} samples/s (load "
+              f"{l_e[0]:.2f}->{l_e[1]:.2f}), RK4 ({rk.substeps} steps/ms) {1e3 * t_r / n:.3f} ms/sample (load "
+              f"{l_r[0]:.2f}->{l_r[1]:.2f}): RK4/exact {t_r / t_e:.1f}x")
+    out["max_metric_difference_exact_vs_numpy_subgrid"] = float((np.abs(a[:n_np] - a_np) / np.abs(a_np).max(axis=0)).max())
+    out["max_metric_difference_rk4_vs_exact"] = float((np.abs(a - b) / np.abs(a).max(axis=0)).max())
+    print(f"   largest metric difference, relative to the metric's largest value: exact vs NumPy sub-grid "
+          f"{out['max_metric_difference_exact_vs_numpy_subgrid']:.1e}, "
+          f"RK4 vs exact {out['max_metric_difference_rk4_vs_exact']:.1e}")
     return out
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--variants", type=int, default=10_000, help="variants of the batch (default 10 000)")
-    ap.add_argument("--samples", type=int, default=64, help="Monte Carlo samples (default 64)")
+    ap.add_argument("--rk4-variants", type=int, default=2000, help="variants of the RK4 batch (default 2000)")
+    ap.add_argument("--samples", type=int, default=256, help="Monte Carlo samples (default 256)")
     ap.add_argument("--repeats", type=int, default=3, help="runs per figure, the median is reported (default 3)")
     ap.add_argument("--json", metavar="PATH", help="write every figure to this JSON file")
     args = ap.parse_args(argv)
-    figures = {"cpu_count": os.cpu_count(), "one_run": one_run(max(3, args.repeats)),
-               "batch": batch(args.variants, args.repeats), "monte_carlo": monte_carlo(args.samples, args.repeats)}
+    first = one_run(max(3, args.repeats))
+    figures = {"cpu_count": os.cpu_count(), "one_run": first,
+               "batch": batch(args.variants, min(args.rk4_variants, args.variants), args.repeats, first["scipy_dop853_ms"]),
+               "monte_carlo": monte_carlo(args.samples, args.repeats)}
     if args.json:
         with open(args.json, "w") as fh:
             json.dump(figures, fh, indent=2)

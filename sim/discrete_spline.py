@@ -114,7 +114,17 @@ def tyre_pattern(tau: float, t0: float, dt: float) -> TyrePattern | None:
 
 
 def spline_leaf(runway):
-    """(RandomRunway, delay [s]) of a possibly delayed random runway, else None."""
+    """The random runway under a (possibly delayed) profile and its total delay.
+
+    Parameters
+    ----------
+    runway : RunwayInput
+
+    Returns
+    -------
+    tuple of (RandomRunway, float) or None
+        The leaf and the sum of the delays [s]; None for any other profile.
+    """
     inner, delay = runway, 0.0
     while isinstance(inner, Delayed):
         inner, delay = inner.inner, delay + inner.delay

@@ -14,13 +14,15 @@ import re
 #: heading -> public modules documented by the API reference, in reading order
 API_GROUPS = {
     "Models, parameters, simulation": ["sim", "sim.model", "sim.params", "sim.simulate", "sim.result", "sim.linear",
-                                       "sim.discrete", "sim.discrete_inputs", "sim.discrete_response", "sim.runway",
+                                       "sim.discrete", "sim.discrete_inputs", "sim.discrete_response",
+                                       "sim.discrete_expm", "sim.discrete_spline", "sim.discrete_kernel", "sim.runway",
                                        "sim.study"],
     "Active gear": ["sim.active.optimise", "sim.active.aircraft_pid", "sim.active.damping",
                     "sim.active.ziegler_nichols", "sim.active.study"],
     "Oleo-pneumatic gear": ["sim.oleo.drop", "sim.oleo.pin", "sim.oleo.cases", "sim.oleo.sizing", "sim.oleo.design",
                             "sim.oleo.equilibrium"],
-    "Random runways and statistics": ["sim.montecarlo", "sim.montecarlo.discrete_batch", "sim.covariance"],
+    "Random runways and statistics": ["sim.montecarlo", "sim.montecarlo.discrete_batch",
+                                      "sim.montecarlo.discrete_spline_batch", "sim.covariance"],
     "Errors, traits, files": ["sim.errors", "sim.traits", "sim.tables", "sim.atomic"],
     "Derivation (SymPy)": ["derive.symbols", "derive.description", "derive.elements"],
 }

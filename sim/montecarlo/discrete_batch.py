@@ -361,9 +361,9 @@ class DiscreteBatch:
 
 
 def _split(k: int, n_threads: int, multiple: int, most: int) -> list[tuple[int, int]]:
-    """Ranges [a, b) covering 0..k, each a multiple of ``multiple`` long (k is), at most ``most``,
-    at least ``n_threads`` of them when k allows."""
+    """Ranges [a, b) covering 0..k, each a multiple of ``multiple`` long (k is), about ``most`` at most,
+    as many as a multiple of ``n_threads`` when k allows."""
     groups = k // multiple
-    n = max(n_threads, -(-k // most))
+    n = n_threads * -(-(-(-k // most)) // n_threads)          # a multiple of the threads: no idle thread at the end
     size = max(1, -(-groups // n)) * multiple
     return [(a, min(k, a + size)) for a in range(0, k, size)]
