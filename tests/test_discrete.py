@@ -267,3 +267,18 @@ def test_spline_path_on_a_delayed_passive_runway_matches_cvodes():
                  atol=1e-14, t_end=2.0)
     ref = _metrics_from_series(m, r, 0.5)
     assert (np.abs(got[0] - ref) / np.abs(ref)).max() < 1e-8
+
+
+def test_runways_without_a_spline_pattern_fall_back_to_the_subgrid_path():
+    """A bump is not a spline runway: evaluate_runways falls back to the NumPy sub-grid recursion and gives the compiled
+    shared-input metrics of the same bump to 1e-12; a random runway whose knots never repeat on the grid (speed
+    55.01 m/s) falls back too."""
+    from sim.montecarlo.discrete_spline_batch import spline_plan
+
+    m, P = _variants(3, seed=6)
+    batch = DiscreteBatch(m, 1500, 1e-3, t_skip=0.2)
+    assert spline_plan(batch, [{"y": BUMP}]) is None
+    assert spline_plan(batch, [{"y": RandomRunway("C", speed=55.01, duration=2.0)}]) is None
+    got = batch.evaluate_runways(np.zeros(4), P, [BUMP] * 3)
+    ref = batch.evaluate(np.zeros(4), P, batch.input_sequence(BUMP))
+    assert np.abs(got - ref).max(axis=0) / np.abs(ref).max(axis=0) == pytest.approx(0, abs=1e-12)
