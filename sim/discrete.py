@@ -25,8 +25,9 @@ expm gives Φ_h = e^{Ah} and the chain's input response Γ_η together; the Herm
 step: Φ = Φ_h^s, G_i = Φ_h^{s−1−i} G_a + Φ_h^{s−i} G_b.
 
 The recursion over a run is evaluated by :mod:`sim.discrete_response` (blocks of steps as BLAS
-matrix products), for one run (:func:`sim.simulate` with ``method="exact"``) or for many
-parameter samples at once (:class:`sim.montecarlo.discrete_batch.DiscreteBatch`).
+matrix products) for one run (:func:`sim.simulate` with ``method="exact"``); for many parameter
+samples at once :class:`sim.montecarlo.discrete_batch.DiscreteBatch` runs it in a compiled loop
+(:mod:`sim.discrete_kernel`), on random runways without a sub-grid (:mod:`sim.discrete_spline`).
 """
 
 from __future__ import annotations

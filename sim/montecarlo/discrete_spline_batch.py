@@ -93,9 +93,9 @@ def _task(batch, x0, P, leaves, plan):
     X0 = np.broadcast_to(x0, (L, nx))
     for a in range(0, kp, L):
         sl = slice(a, a + L)
-        streams, kicks = [], {}
         per_tyre = [[coefficient_stream(leaves[a + j][g], shift, length) for j in range(L)]
                     for g, (shift, length, _) in enumerate(layout)]
+        kicks: dict = {}
         for g, ((_, _, pat), (shift, _, _)) in enumerate(zip(tyres, layout)):
             if pat.n0 >= 0:                                            # no delayed start: nothing to correct
                 continue
@@ -105,8 +105,9 @@ def _task(batch, x0, P, leaves, plan):
                 kicks[step] = (px + kx, pr + kr)
         streams = [s for tg in per_tyre for s in tg]                   # [stream][lane] of this group
         ks = sorted(kicks)
-        kick = (np.array(ks, dtype=np.int64), np.stack([kicks[s][0] for s in ks], axis=1) if ks else np.zeros((L, 0, nx)),
-                np.stack([kicks[s][1] for s in ks], axis=1) if ks else np.zeros((L, 0, Cs.shape[1])))
+        kx = np.stack([kicks[s][0] for s in ks], axis=1) if ks else np.zeros((L, 0, nx))
+        kr = np.stack([kicks[s][1] for s in ks], axis=1) if ks else np.zeros((L, 0, Cs.shape[1]))
+        kick = (np.array(ks, dtype=np.int64), kx, kr)
         out[sl] = dk.metrics(X0, Phi[sl], E[sl], F[sl], Cs[sl], streams, off, adv, batch._trapezoid, window,
                              shared=False, kicks=kick, fq=4)
     return out[:k]
