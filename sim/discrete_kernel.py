@@ -54,21 +54,21 @@ SOURCE = r"""
    SPAN entries of a stream read in one period, S lanes, SHARED inputs (else one array per lane) */
 typedef struct { double v[S]; } lane_t;
 
-int lg_exact_metrics(long n1, long ngroups, const double *phi, const double *E, const double *F,
-                     const double *Cm, const double *x0, const double *const *inp, const long *slen, const long *off,
-                     const long *adv, const double *cw, double window, long nk, const long *kstep,
+int lg_exact_metrics(long long n1, long long ngroups, const double *phi, const double *E, const double *F,
+                     const double *Cm, const double *x0, const double *const *inp, const long long *slen, const long long *off,
+                     const long long *adv, const double *cw, double window, long long nk, const long long *kstep,
                      const double *kx, const double *kr, double *out)
 {
-  for (long g = 0; g < ngroups; ++g) {
+  for (long long g = 0; g < ngroups; ++g) {
     const double *ph = phi + g * (NX * NX * S), *Cg = Cm + g * (NR * NX * S);
     const double *Eg = E + g * (NG * P * NX * Q * S), *Fg = F + g * (NG * P * NR * Q * S);
     const double *kxg = kx + g * (nk * NX * S), *krg = kr + g * (nk * NR * S);
-    long kn = 0;
+    long long kn = 0;
     double x[NX][S], xn[NX][S], r[NR][S], pk[NR][S], ss[NR][S], buf[NG][SPAN][S];
     for (int i = 0; i < NX; ++i) for (int l = 0; l < S; ++l) x[i][l] = x0[(g * NX + i) * S + l];
     for (int i = 0; i < NR; ++i) for (int l = 0; l < S; ++l) { pk[i][l] = 0.0; ss[i][l] = 0.0; }
-    for (long k = 0; k < n1; ++k) {
-      const long p = k % P, per = k / P;
+    for (long long k = 0; k < n1; ++k) {
+      const long long p = k % P, per = k / P;
       const double c = cw[k];
       for (int i = 0; i < NR; ++i) for (int l = 0; l < S; ++l) {
         double a = 0.0;
@@ -81,9 +81,9 @@ int lg_exact_metrics(long n1, long ngroups, const double *phi, const double *E, 
         xn[i][l] = a;
       }
       if (p == 0) for (int t = 0; t < NG; ++t) {   /* this period's coefficients, interleaved by lane */
-        const long base = off[t * P] + per * adv[t];
+        const long long base = off[t * P] + per * adv[t];
         for (int j = 0; j < SPAN; ++j) {
-          const long e = base + j;
+          const long long e = base + j;
           for (int l = 0; l < S; ++l)
             buf[t][j][l] = e < slen[t] ? (SHARED ? inp[t][e] : inp[(g * NG + t) * S + l][e]) : 0.0;
         }
@@ -118,7 +118,7 @@ int lg_exact_metrics(long n1, long ngroups, const double *phi, const double *E, 
 """
 
 _dp = ctypes.POINTER(ctypes.c_double)
-_lp = ctypes.POINTER(ctypes.c_long)
+_lp = ctypes.POINTER(ctypes.c_longlong)
 
 
 def _cpu_flags() -> str:
@@ -174,8 +174,8 @@ def kernel(nx: int, nr: int, ng: int, q: int, fq: int, p: int, span: int, shared
             record_library(built, lib)
     f = ctypes.CDLL(str(lib)).lg_exact_metrics
     f.restype = ctypes.c_int
-    f.argtypes = [ctypes.c_long, ctypes.c_long, _dp, _dp, _dp, _dp, _dp, ctypes.POINTER(_dp), _lp, _lp, _lp, _dp,
-                  ctypes.c_double, ctypes.c_long, _lp, _dp, _dp, _dp]
+    f.argtypes = [ctypes.c_longlong, ctypes.c_longlong, _dp, _dp, _dp, _dp, _dp, ctypes.POINTER(_dp), _lp, _lp, _lp, _dp,
+                  ctypes.c_double, ctypes.c_longlong, _lp, _dp, _dp, _dp]
     return f
 
 
