@@ -45,8 +45,8 @@ Both give per-sample results that do not depend on the chunking or the number of
 from __future__ import annotations
 
 import hashlib
+import math
 import queue
-from collections.abc import Mapping
 from concurrent.futures import ThreadPoolExecutor
 from functools import lru_cache
 
@@ -55,8 +55,13 @@ import numpy as np
 
 from ..compiled import CompiledFunction, jit_available
 from ..errors import InputError
-from ..runway import Delayed, RandomRunway, RunwayInput
+from ..runway.random_batch import RandomRunwayBatch
+from .inputs import InputLayout
 from .signals import check_batchable, ground_inputs, monitored_signals, signal_expressions
+
+
+#: most samples whose runways one worker thread synthesises and samples at once (memory bound)
+GROUP = 16
 
 
 class BatchSimulator:
@@ -110,7 +115,9 @@ class BatchSimulator:
                                   + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
         self.function = _function if _function is not None else self._build()
         self.jit = bool(jit) and jit_available()
-        self._plans: dict = {}  # runway spline sampling plans (see _spline_on_grid)
+        s2 = 2 * self.substeps
+        self.inputs = InputLayout(model, self.fine_times(), s2 * np.arange(self.n_steps)[:, None]
+                                  + np.arange(s2 + 1)[None, :], self.constants)
         self._pool: queue.SimpleQueue = queue.SimpleQueue()  # compiled instances, one per concurrent call
         if self.jit:
             self._pool.put(CompiledFunction(self.function))
@@ -200,10 +207,8 @@ class BatchSimulator:
         runway : RunwayInput or mapping of str to RunwayInput
             The profile under the tyre of a single-tyre model, or ground-input name (``y_<g>``)
             → profile for every tyre of an aircraft model (e.g.
-            :func:`sim.aircraft.runway.gear_runways`).  A :class:`~sim.runway.RandomRunway`,
-            also delayed (:meth:`RunwayInput.delayed`), is sampled by its NumPy spline (same
-            spline as its CasADi expression, through a cached per-grid plan); any other input by
-            :meth:`RunwayInput.elevation_on_grid` / :meth:`RunwayInput.sample`.
+            :func:`sim.aircraft.runway.gear_runways`); see :meth:`InputLayout.sequence
+            <sim.montecarlo.inputs.InputLayout.sequence>`.
 
         Returns
         -------
@@ -215,70 +220,12 @@ class BatchSimulator:
             A mapping whose keys are not exactly the model's tyre inputs, or a profile that does
             not cover the run.
         """
-        m = self.model
-        ground = ground_inputs(m)
-        if isinstance(runway, RunwayInput):
-            if len(ground) != 1:
-                raise InputError(f"model {m.alias!r} has {len(ground)} tyre inputs {ground}; expected a mapping "
-                                 "ground-input name -> RunwayInput (see sim.aircraft.gear_runways), got one "
-                                 f"{type(runway).__name__}")
-            runway = {ground[0]: runway}
-        elif not isinstance(runway, Mapping) or sorted(runway) != sorted(ground) \
-                or not all(isinstance(r, RunwayInput) for r in runway.values()):
-            keys = sorted(runway) if isinstance(runway, Mapping) else type(runway).__name__
-            raise InputError(f"runway of model {m.alias!r} must map every tyre input {ground} to a RunwayInput, "
-                             f"got {keys}")
-        t = self.fine_times()
-        s2 = 2 * self.substeps
-        idx = s2 * np.arange(self.n_steps)[:, None] + np.arange(s2 + 1)[None, :]
-        U = np.zeros((self.n_steps, s2 + 1, len(m.input_names)))
-        for g in ground:
-            y, yd = self._sample(runway[g], t)
-            U[:, :, m.input_names.index(g)] = y[idx]
-            U[:, :, m.input_names.index(f"{g}_dot")] = yd[idx]
-        for name, v in self.constants.items():
-            U[:, :, m.input_names.index(name)] = v
-        return U
+        return self.inputs.sequence(runway)
 
-    def _sample(self, runway, t) -> tuple[np.ndarray, np.ndarray]:
-        """Elevation and rate of one profile at the fine times ``t``."""
-        runway.check_covers(float(t[-1]))
-        inner, delay = runway, 0.0
-        while isinstance(inner, Delayed):  # the same realisation reaching a later gear
-            inner, delay = inner.inner, delay + inner.delay
-        if isinstance(inner, RandomRunway):
-            return self._spline_on_grid(inner, delay)
-        if hasattr(runway, "elevation_on_grid"):
-            return runway.elevation_on_grid(t)
-        return runway.sample(t)
-
-    def _spline_on_grid(self, runway, delay: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
-        """``runway.elevation_on_grid(fine_times() − delay)`` from a cached plan (same spline, fewer passes).
-
-        The knot interval and the B-spline basis weights of every fine time depend only on the
-        runway's speed, start, knot spacing and length (and the gear's delay), which all
-        realisations of a run share; they are computed once, and each realisation costs one
-        gather of its coefficients and two weighted sums (this NumPy work holds the GIL, unlike
-        the compiled integration).
-        """
-        sp = runway._spline
-        key = (runway.speed, runway.start, float(delay), sp.h, sp.n, runway.realisation_length)
-        plan = self._plans.get(key)
-        if plan is None:
-            # same expression order as Delayed(RandomRunway).expr: V·((t − delay) − start)
-            x = runway.speed * ((self.fine_times() - float(delay)) - runway.start)
-            xc = np.clip(x, 0.0, sp.period)
-            j = np.clip(np.floor(xc / sp.h).astype(np.int64), 0, sp.n - 1)
-            u = xc / sp.h - j
-            u2, u3 = u * u, u * u * u
-            ws = np.stack([(1 - u) ** 3, 3 * u3 - 6 * u2 + 4, -3 * u3 + 3 * u2 + 3 * u + 1, u3], axis=1) / 6
-            wd = np.stack([-(1 - u) ** 2, 3 * u2 - 4 * u, -3 * u2 + 2 * u + 1, u2], axis=1) / (2 * sp.h)
-            inside = (x >= 0) & (x <= runway.realisation_length)
-            wd *= (runway.speed * inside)[:, None]
-            plan = self._plans[key] = (j[:, None] + np.arange(4)[None, :], ws, wd)
-        J, ws, wd = plan
-        c = sp._c[J]
-        return np.einsum("ij,ij->i", c, ws), np.einsum("ij,ij->i", c, wd)
+    def input_sequences(self, batch: RandomRunwayBatch) -> np.ndarray:
+        """The ``U`` arguments of every realisation of a runway batch, shape (k, n, 2s+1, nu)
+        (row r equals :meth:`input_sequence` of ``batch.runway(r)``; single-tyre models)."""
+        return self.inputs.sequences(batch)
 
     def time_input(self) -> np.ndarray:
         """The ``T`` argument, shape (2, n): interval starts [s] and RMS-window weights."""
@@ -365,6 +312,53 @@ class BatchSimulator:
             return np.array([one(i) for i in range(len(runways))])
         with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
             return np.array(list(pool.map(one, range(len(runways)))))
+
+    def evaluate_batch(self, x0, P, runways: RandomRunwayBatch, n_threads: int = 1) -> np.ndarray:
+        """Metrics of the k realisations of a runway batch (single-tyre models), synthesised in the threads.
+
+        The batch is cut into groups of at most :data:`GROUP` samples; each worker thread
+        synthesises its group (phases, FFTs, spline coefficients), fills the group's input
+        sequences and integrates them one by one (the compiled call and most of the NumPy work
+        release the GIL).  Memory: about 2 · 8 · n_fine · nu bytes per sample in flight.
+
+        Parameters
+        ----------
+        x0 : array_like, shape (nx,)
+        P : array_like, shape (k, np)
+            Parameter vectors [SI].
+        runways : RandomRunwayBatch
+            k realisations (row r is sample r's runway).
+        n_threads : int
+            Threads.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, m)
+            Equal, bit for bit, to :meth:`evaluate_runways` of ``[runways.runway(r) for r ...]``.
+        """
+        P = np.atleast_2d(np.asarray(P, float))
+        k = len(runways)
+        if P.shape[0] != k:
+            raise InputError(f"expected one parameter vector per runway ({k}), got {P.shape[0]}")
+        if not self.jit:
+            return self.evaluate(x0, P, self.inputs.sequences(runways), n_threads)
+        T = self.time_input()
+        x0 = np.asarray(x0, float)
+        n_threads = max(1, int(n_threads))
+        g = max(1, min(GROUP, math.ceil(k / n_threads)))
+        spans = [(a, min(a + g, k)) for a in range(0, k, g)]
+
+        def run(span):
+            a, b = span
+            U = self.inputs.sequences(runways[a:b])
+            return [self._call_compiled(x0, P[a + r], U[r].reshape(self.n_steps, -1).T, T) for r in range(b - a)]
+
+        if n_threads == 1 or len(spans) == 1:
+            groups = [run(sp) for sp in spans]
+        else:
+            with ThreadPoolExecutor(max_workers=n_threads) as pool:
+                groups = list(pool.map(run, spans))
+        return np.array([row for grp in groups for row in grp]).reshape(k, len(self.metric_names))
 
 
 def _freeze(spec: dict):

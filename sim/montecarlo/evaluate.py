@@ -30,18 +30,25 @@ def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads
     -------
     numpy.ndarray, shape (stop-start, m)
     """
-    from ..errors import IntegrationError
-
     sim = simulator_from_spec(spec)
     cfg = MonteCarloConfig(**{k: v for k, v in config.items() if k != "format"})
+    x0 = None if sim.kind == "cvodes" else np.zeros(len(sim.model.state_names))  # cvodes: static equilibrium
+    if cfg.tracks is None and hasattr(sim, "evaluate_batch"):  # the chunk's runways synthesised together
+        out = sim.evaluate_batch(x0, P, cfg.runway_batch(start, stop), n_threads)
+        return _check_finite(out, sim, cfg, start, P)
     if cfg.tracks is None:
         runways = [cfg.runway(i) for i in range(start, stop)]
     else:  # aircraft: the gear delays follow each sample's (possibly uncertain) gear positions
         names = sim.model.parameter_names
         runways = [cfg.sample_runway(i, sim.model.params(None, **dict(zip(names, map(float, P[i - start])))))
                    for i in range(start, stop)]
-    x0 = None if sim.kind == "cvodes" else np.zeros(len(sim.model.state_names))  # cvodes: static equilibrium
-    out = sim.evaluate_runways(x0, P, runways, n_threads)
+    return _check_finite(sim.evaluate_runways(x0, P, runways, n_threads), sim, cfg, start, P)
+
+
+def _check_finite(out: np.ndarray, sim, cfg, start: int, P) -> np.ndarray:
+    """``out``, or :class:`IntegrationError` naming the first sample with a non-finite metric."""
+    from ..errors import IntegrationError
+
     bad = ~np.all(np.isfinite(out), axis=1)
     if bad.any():
         i = start + int(np.argmax(bad))

@@ -9,12 +9,19 @@ system is solved and construction is O(N log N).  The same spline is evaluated
 * in NumPy by :meth:`PeriodicCubicSpline.evaluate`, for batch use,
 
 so symbolic and array evaluations agree to round-off.
+
+For Monte Carlo batches (:mod:`sim.runway.random_batch`), :func:`periodic_coefficients` finds
+the coefficients of many sample rows at once (one FFT pair over axis 1), and :class:`SplinePlan`
+holds the knot indices and basis weights of fixed abscissae, so that evaluating any number of
+coefficient sets there is a gather and a weighted sum.  Both give the bits of the one-spline
+path (:class:`PeriodicCubicSpline`, the cached plan of the batch simulator before it).
 """
 
 from __future__ import annotations
 
 import casadi as ca
 import numpy as np
+import scipy.fft as sfft
 
 
 class PeriodicCubicSpline:
@@ -77,3 +84,91 @@ class PeriodicCubicSpline:
         x = ca.MX.sym("x")
         s = bs(x)
         return ca.Function(name, [x], [s, ca.jacobian(s, x)], ["x"], ["s", "ds"], {"never_inline": True})
+
+
+def periodic_coefficients(values: np.ndarray) -> np.ndarray:
+    """The coefficients ``c[-1] .. c[N+2]`` of :class:`PeriodicCubicSpline` for every row of ``values``.
+
+    The same expression as the constructor, over axis 1: ``rfft`` of the rows, the filter
+    ``· 6 / (4 + 2 cos(2π k / N))`` and ``irfft`` back (:mod:`scipy.fft`, the pocketfft that
+    :mod:`numpy.fft` also uses; one plan per call instead of one per row, and several rows per
+    SIMD pass), so every row equals its one-spline ``_c`` bit for bit (tests/test_montecarlo_fast.py).
+
+    Parameters
+    ----------
+    values : numpy.ndarray, shape (k, N)
+        Samples over one period, one realisation per row (e.g. elevation [m]).
+
+    Returns
+    -------
+    numpy.ndarray, shape (k, N + 4)
+        Coefficients, periodic extension included (column ``j`` is ``c[j - 1]``).
+    """
+    y = np.asarray(values, dtype=float)
+    n = y.shape[1]
+    k = np.arange(n // 2 + 1)
+    c = sfft.irfft(sfft.rfft(y, axis=1) * 6.0 / (4.0 + 2.0 * np.cos(2 * np.pi * k / n)), n=n, axis=1)
+    return np.concatenate([c[:, -1:], c, c[:, :3]], axis=1)
+
+
+class SplinePlan:
+    """Knot intervals and basis weights of a periodic cubic B-spline at fixed abscissae.
+
+    Built once for abscissae ``x`` (e.g. the distances a tyre reaches at a simulator's input
+    times), then applied to any number of coefficient sets of the same knot spacing and count:
+    each application is four gathers and two weighted sums, evaluated as
+    ``(c0 w0 + c2 w2) + (c1 w1 + c3 w3)`` (the order in which ``numpy.einsum("ij,ij->i")``
+    summed the four terms in the one-runway sampler this replaces, so values are bit-identical).
+
+    Parameters
+    ----------
+    x : array_like, shape (m,)
+        Abscissae (e.g. distance [m]); clipped to ``[0, n h]`` as in :meth:`PeriodicCubicSpline.evaluate`.
+    h : float
+        Knot spacing (> 0), e.g. [m].
+    n : int
+        Knots per period N.
+    length : float
+        Derivatives are zero outside ``0 <= x <= length`` (the profile is held there).
+    rate : float
+        Factor of the derivative (e.g. the speed V [m/s], so that ``ds`` is dy/dt = V dy/dx).
+    """
+
+    def __init__(self, x, h: float, n: int, length: float, rate: float = 1.0):
+        x = np.asarray(x, dtype=float)
+        self.h, self.n, self.size = float(h), int(n), x.size
+        xc = np.clip(x, 0.0, self.n * self.h)
+        j = np.clip(np.floor(xc / self.h).astype(np.int64), 0, self.n - 1)
+        u = xc / self.h - j
+        u2, u3 = u * u, u * u * u
+        ws = np.stack([(1 - u) ** 3, 3 * u3 - 6 * u2 + 4, -3 * u3 + 3 * u2 + 3 * u + 1, u3]) / 6
+        wd = np.stack([-(1 - u) ** 2, 3 * u2 - 4 * u, -3 * u2 + 2 * u + 1, u2]) / (2 * self.h)
+        inside = (x >= 0) & (x <= length)
+        wd *= (rate * inside)[None, :]
+        self.index, self.value_weights, self.rate_weights = j, ws, wd
+
+    def __call__(self, coefficients) -> tuple[np.ndarray, np.ndarray]:
+        """Value and (scaled) derivative for each coefficient set.
+
+        Parameters
+        ----------
+        coefficients : numpy.ndarray, shape (k, N + 4) or (N + 4,)
+            As :func:`periodic_coefficients` (or one spline's ``_c``).
+
+        Returns
+        -------
+        s, ds : numpy.ndarray, shape (k, m) or (m,)
+            Value and ``rate · ds/dx`` at the plan's abscissae.
+        """
+        C = np.asarray(coefficients, dtype=float)
+        if C.shape[-1] != self.n + 4:
+            raise ValueError(f"spline plan of {self.n} knots needs {self.n + 4} coefficients per set, got {C.shape}")
+        c = [np.take(C, self.index + i, axis=-1) for i in range(4)]
+        out = []
+        for w in (self.value_weights, self.rate_weights):
+            a, b = c[0] * w[0], c[1] * w[1]
+            a += c[2] * w[2]
+            b += c[3] * w[3]
+            a += b
+            out.append(a)
+        return out[0], out[1]

@@ -153,7 +153,9 @@ class RandomRunway(RunwayInput):
         return float(self.length) if self.length is not None else float(self.speed * self.duration)
 
     @cached_property
-    def _grid(self):
+    def _layout(self) -> dict:
+        """The seed-independent part of a realisation: grid size N, length Lp, the harmonics kk of the band,
+        their frequencies and amplitudes, and ``scale = N/2 · A_k`` (the FFT weight of a unit phasor)."""
         dx = self.grid_spacing
         need = max(self.covered_length, 1.0 / self.n_min)
         N = int(math.ceil(need / dx - 1e-9))
@@ -168,14 +170,21 @@ class RandomRunway(RunwayInput):
         # each harmonic carries the exact target variance of its bin (clipped to the band)
         power = _psd.iso8608_variance(self.roughness, self.waviness, self.n0, (lo[sel], hi[sel]))
         amp = np.sqrt(2.0 * power)
+        return {"N": N, "Lp": Lp, "kk": kk, "n": nk, "amplitude": amp, "scale": 0.5 * N * amp}
+
+    @cached_property
+    def _grid(self):
+        lay = self._layout
+        N, kk = lay["N"], lay["kk"]
         rng = np.random.default_rng(int(self.seed))
         phase = rng.uniform(0.0, 2.0 * np.pi, size=kk.size)
         Z = np.zeros(N // 2 + 1, dtype=complex)
-        Z[kk] = 0.5 * N * amp * np.exp(1j * phase)
+        Z[kk] = lay["scale"] * np.exp(1j * phase)
         y = np.fft.irfft(Z, n=N)
         if self.zero_start:
             y = y - y[0]
-        return {"x": np.arange(N) * dx, "y": y, "Lp": Lp, "n": nk, "amplitude": amp, "phase": phase}
+        return {"x": np.arange(N) * self.grid_spacing, "y": y, "Lp": lay["Lp"], "n": lay["n"],
+                "amplitude": lay["amplitude"], "phase": phase}
 
     @property
     def realisation_length(self) -> float:

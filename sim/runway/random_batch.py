@@ -1,0 +1,214 @@
+"""Many seeded realisations of one random runway, synthesised together (Monte Carlo batches).
+
+:class:`RandomRunwayBatch` holds k realisations that share every setting of a template
+:class:`~sim.runway.RandomRunway` (class, speed, length, band, grid) and differ only in their
+seeds.  Each realisation is, bit for bit, the ``RandomRunway(..., seed=seeds[r])`` it stands for:
+
+* the phases are drawn per seed by the same Generator calls (``default_rng(seed).uniform(0, 2π, K)``,
+  the only per-sample Python step, a few tens of µs);
+* the phasors, the inverse FFT to the spatial grid, the zero-start offset and the spline prefilter
+  (:func:`~sim.runway._spline.periodic_coefficients`) run on (k, ·) arrays, one FFT call per
+  step over axis 1;
+* the spline is evaluated at any time vector through a :class:`~sim.runway._spline.SplinePlan`
+  (knot indices and basis weights, built once per time vector and delay), i.e. one gather and
+  a weighted sum for all k rows.
+
+Equality with the one-runway path is checked with ``np.array_equal`` in
+tests/test_montecarlo_fast.py.  The arrays are computed on first use (so a batch can be cut into
+sub-batches, ``batch[a:b]``, that are synthesised in worker threads: the FFTs and array work
+release the GIL).  Memory: about 8 · (3 N + m) bytes per realisation while synthesising, N the
+grid size (44 000 for 550 m at 12.5 mm), m the sample times.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from functools import cached_property
+
+import numpy as np
+import scipy.fft as sfft
+
+from ..errors import InputError
+from ._spline import SplinePlan, periodic_coefficients
+from .iso8608 import RandomRunway
+
+#: cached plans: (geometry, delay, times digest) -> SplinePlan (a few per simulator)
+_PLANS: dict = {}
+_PLANS_MAX = 16
+
+
+def _check_seeds(seeds) -> tuple[int, ...]:
+    out = []
+    for s in seeds:
+        if isinstance(s, bool) or not isinstance(s, (int, np.integer)) or s < 0:
+            raise InputError(f"random runway seeds must be integers >= 0, got {s!r}")
+        out.append(int(s))
+    return tuple(out)
+
+
+def spline_plan(geometry: tuple, t, delay: float = 0.0) -> SplinePlan:
+    """The :class:`SplinePlan` of a random runway of ``geometry`` at times ``t``, seen ``delay`` later.
+
+    Parameters
+    ----------
+    geometry : tuple
+        ``(speed V [m/s], start [s], dx [m], N, Lp [m])`` (:attr:`RandomRunwayBatch.geometry`).
+    t : array_like, shape (m,)
+        Times [s].
+    delay : float
+        Delay [s] >= 0.
+
+    Returns
+    -------
+    SplinePlan
+        Distances ``V·((t − delay) − start)`` (the expression order of ``Delayed(RandomRunway).expr``),
+        derivative weights scaled by V.
+    """
+    speed, start, dx, n, length = geometry
+    x = speed * ((np.asarray(t, dtype=float) - float(delay)) - start)
+    return SplinePlan(x, dx, n, length, speed)
+
+
+class RandomRunwayBatch:
+    """k realisations of a random runway that differ only in their seeds.
+
+    Parameters
+    ----------
+    template : RandomRunway
+        Every setting but the seed (its own seed is not used).
+    seeds : sequence of int
+        One seed (>= 0) per realisation, as :class:`RandomRunway` takes it.
+
+    Attributes
+    ----------
+    template : RandomRunway
+    seeds : tuple of int
+    speed : float
+        Ground speed V [m/s].
+    start : float
+        Time [s] at which the tyre is at x = 0.
+    grid_spacing : float
+        Knot spacing dx [m].
+    grid_size : int
+        Knots per realisation N.
+    realisation_length : float
+        Lp = N dx [m].
+
+    Examples
+    --------
+    >>> rw = RandomRunway("C", 55.0, duration=1.0)
+    >>> b = RandomRunwayBatch(rw, [3, 4])
+    >>> y, yd = b.sample(np.array([0.0, 0.25, 0.5]))
+    >>> y.shape
+    (2, 3)
+    >>> bool(np.array_equal(y[1], RandomRunway("C", 55.0, duration=1.0, seed=4).elevation_on_grid([0.0, 0.25, 0.5])[0]))
+    True
+    """
+
+    def __init__(self, template: RandomRunway, seeds):
+        if not isinstance(template, RandomRunway):
+            raise InputError(f"a random runway batch needs a RandomRunway template, got {type(template).__name__}")
+        self.template = template
+        self.seeds = _check_seeds(seeds)
+        self.speed, self.start = float(template.speed), float(template.start)
+        self.grid_spacing = template.grid_spacing
+        lay = template._layout
+        self.grid_size, self.realisation_length = int(lay["N"]), float(lay["Lp"])
+
+    def __len__(self) -> int:
+        return len(self.seeds)
+
+    def __getitem__(self, rows: slice) -> "RandomRunwayBatch":
+        """Sub-batch ``rows`` (a slice), not yet synthesised (its arrays are computed when first used)."""
+        if not isinstance(rows, slice):
+            raise InputError(f"index a random runway batch with a slice (use .runway(r) for one), got {rows!r}")
+        return RandomRunwayBatch(self.template, self.seeds[rows])
+
+    def runway(self, r: int) -> RandomRunway:
+        """Realisation ``r`` as a single :class:`RandomRunway` (for simulate(), plots, PSD checks)."""
+        return dataclasses.replace(self.template, seed=self.seeds[r])
+
+    @property
+    def geometry(self) -> tuple:
+        """``(speed, start, dx, N, Lp)``: what a sampling plan depends on besides the times and delay."""
+        return (self.speed, self.start, self.grid_spacing, self.grid_size, self.realisation_length)
+
+    # ---------------------------------------------------------------- synthesis
+    @cached_property
+    def phases(self) -> np.ndarray:
+        """Random phases φ_k [rad], shape (k, K): row r is ``default_rng(seeds[r]).uniform(0, 2π, K)``."""
+        K = self.template._layout["kk"].size
+        out = np.empty((len(self.seeds), K))
+        for r, s in enumerate(self.seeds):
+            out[r] = np.random.default_rng(s).uniform(0.0, 2.0 * np.pi, size=K)
+        return out
+
+    @cached_property
+    def profiles(self) -> np.ndarray:
+        """Elevations on the spatial grid [m], shape (k, N) (row r: ``RandomRunway(seed=seeds[r]).grid()[1]``)."""
+        lay = self.template._layout
+        N = self.grid_size
+        Z = np.zeros((len(self.seeds), N // 2 + 1), dtype=complex)
+        Z[:, lay["kk"]] = lay["scale"] * np.exp(1j * self.phases)
+        y = sfft.irfft(Z, n=N, axis=1)
+        if self.template.zero_start:
+            y = y - y[:, :1]
+        return y
+
+    @cached_property
+    def coefficients(self) -> np.ndarray:
+        """Periodic cubic B-spline coefficients, shape (k, N + 4) (row r: that realisation's spline ``_c``)."""
+        c = periodic_coefficients(self.profiles)
+        self.__dict__.pop("profiles", None)  # the grid values are not needed after the prefilter
+        self.__dict__.pop("phases", None)
+        return c
+
+    # ---------------------------------------------------------------- sampling
+    def plan(self, t, delay: float = 0.0) -> SplinePlan:
+        """The sampling plan of times ``t`` for this batch's geometry, seen ``delay`` later (cached).
+
+        Parameters
+        ----------
+        t : array_like, shape (m,)
+            Times [s].
+        delay : float
+            The profile reaches the tyre ``delay`` seconds later (a rear gear), >= 0 [s].
+
+        Returns
+        -------
+        SplinePlan
+            Apply it to :attr:`coefficients` (or those of any batch of the same :attr:`geometry`).
+        """
+        t = np.ascontiguousarray(t, dtype=float)
+        key = (self.geometry, float(delay), t.shape, hash(t.tobytes()))
+        plan = _PLANS.get(key)
+        if plan is None:
+            plan = spline_plan(self.geometry, t, delay)
+            if len(_PLANS) >= _PLANS_MAX:
+                _PLANS.pop(next(iter(_PLANS)))
+            _PLANS[key] = plan
+        return plan
+
+    def sample(self, t, delay: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+        """Elevation and rate of every realisation at times ``t`` (as :meth:`RandomRunway.elevation_on_grid`).
+
+        Parameters
+        ----------
+        t : array_like, shape (m,)
+            Times [s].
+        delay : float
+            Seen ``delay`` seconds later (:meth:`RandomRunway.delayed`) [s].
+
+        Returns
+        -------
+        y : numpy.ndarray, shape (k, m)
+            Elevation [m].
+        yd : numpy.ndarray, shape (k, m)
+            Rate dy/dt [m/s] (0 where the profile is held).
+        """
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        need = self.speed * (float(t.max(initial=0.0)) - float(delay) - self.start)
+        if need > self.realisation_length * (1 + 1e-12):
+            raise InputError(f"random runway batch is {self.realisation_length:.3f} m long but times to "
+                             f"{float(t.max()):g} s at {self.speed:g} m/s need {need:.3f} m; increase length or duration")
+        return self.plan(t, delay)(self.coefficients)

@@ -1,0 +1,97 @@
+"""Batched runway synthesis and input sampling equal the one-runway path bit for bit (issue 18, item 3).
+
+References: :class:`~sim.runway.RandomRunway` (one realisation: NumPy FFTs and its spline) and
+:meth:`BatchSimulator.input_sequence` of it; :meth:`PeriodicCubicSpline.evaluate` (an independent
+evaluation formula) for the plan's values to round-off.
+"""
+
+import numpy as np
+import pytest
+
+from sim.errors import InputError
+from sim.model import Model
+from sim.montecarlo import BatchSimulator, runway_seed
+from sim.montecarlo.batch import choose_substeps
+from sim.runway import RandomRunway
+from sim.runway._spline import SplinePlan
+from sim.runway.random_batch import RandomRunwayBatch
+
+
+@pytest.mark.parametrize("settings", [dict(roughness="C", speed=55.0, duration=10.0),
+                                      dict(roughness="E", speed=30.0, duration=3.0, zero_start=False),
+                                      dict(roughness=1e-4, speed=12.0, length=95.0, waviness=2.5, start=0.2)])
+def test_batch_realisations_equal_single_runways(settings):
+    seeds = [runway_seed(7, i) for i in range(13)] + [0, 1]
+    batch = RandomRunwayBatch(RandomRunway(**settings), seeds)
+    phases, profiles, coefs = batch.phases, batch.profiles, batch.coefficients
+    assert coefs.shape == (len(seeds), batch.grid_size + 4)
+    for r, s in enumerate(seeds):
+        one = RandomRunway(**settings, seed=s)
+        assert np.array_equal(phases[r], one.harmonics()[2]), r
+        assert np.array_equal(profiles[r], one.grid()[1]), r
+        assert np.array_equal(coefs[r], one._spline._c), r
+        assert batch.runway(r) == one
+
+
+def test_sub_batches_and_delays_sample_like_single_runways():
+    tpl = RandomRunway("D", 40.0, duration=4.0)
+    seeds = [runway_seed(3, i) for i in range(9)]
+    batch = RandomRunwayBatch(tpl, seeds)
+    t = np.linspace(0.0, 3.9, 4001)
+    for delay in (0.0, 0.137):
+        y, yd = batch.sample(t, delay)
+        ys, yds = batch[2:7].sample(t, delay)
+        assert np.array_equal(ys, y[2:7]) and np.array_equal(yds, yd[2:7])
+        for r in (0, 4, 8):
+            one = RandomRunway("D", 40.0, duration=4.0, seed=seeds[r])
+            ref = one.delayed(delay).elevation_on_grid(t) if delay else one.elevation_on_grid(t)
+            # another evaluation of the same spline (NumPy formula, or CasADi's de Boor when delayed):
+            # equal to round-off, 1e-12 of the profile's range (the measured gap is 2e-14 .. 4e-12)
+            assert np.allclose(y[r], ref[0], rtol=0, atol=1e-12 * np.abs(ref[0]).max())
+            assert np.allclose(yd[r], ref[1], rtol=0, atol=1e-11 * np.abs(ref[1]).max())
+
+
+def test_batch_input_sequences_equal_the_single_runway_path():
+    m = Model("active_force_open_loop")
+    p = m.parameter_vector(m.params())
+    s = choose_substeps(m, p[None], np.zeros(len(m.state_names)), 1e-3)
+    sim = BatchSimulator(m, 1200, 1e-3, s, 0.1, constants={"u": 1500.0})
+    seeds = [runway_seed(11, i) for i in range(5)]
+    batch = RandomRunwayBatch(RandomRunway("C", 55.0, duration=1.2), seeds)
+    U = sim.input_sequences(batch)
+    assert U.shape == (5, 1200, 2 * s + 1, len(m.input_names))
+    for r in range(5):
+        assert np.array_equal(U[r], sim.input_sequence(batch.runway(r))), r
+    P = np.tile(p, (5, 1))
+    a = sim.evaluate_batch(np.zeros(len(m.state_names)), P, batch, n_threads=2)
+    b = sim.evaluate_runways(np.zeros(len(m.state_names)), P, [batch.runway(r) for r in range(5)], 1)
+    assert np.array_equal(a, b)
+
+
+def test_spline_plan_against_the_spline_formula():
+    rng = np.random.default_rng(0)
+    from sim.runway._spline import PeriodicCubicSpline
+
+    sp = PeriodicCubicSpline(rng.standard_normal(200), 0.05)
+    x = np.linspace(-0.5, 10.5, 3001)
+    s, ds = SplinePlan(x, sp.h, sp.n, 9.0, rate=2.0)(sp._c)
+    ref, dref = sp.evaluate(x)
+    assert np.allclose(s, ref, rtol=0, atol=1e-14)
+    inside = (x >= 0) & (x <= 9.0)
+    assert np.allclose(ds, np.where(inside, 2.0 * dref, 0.0), rtol=0, atol=1e-12)
+    with pytest.raises(ValueError, match="needs 204 coefficients per set"):
+        SplinePlan(x, sp.h, sp.n, 9.0)(np.zeros(203))
+
+
+def test_batch_errors():
+    tpl = RandomRunway("C", 55.0, duration=1.0)
+    with pytest.raises(InputError, match="seeds must be integers >= 0"):
+        RandomRunwayBatch(tpl, [1, -2])
+    with pytest.raises(InputError, match="needs a RandomRunway template"):
+        RandomRunwayBatch("C", [1])
+    with pytest.raises(InputError, match=r"is 100\.000 m long but times to 2 s at 55 m/s need 110\.000 m"):
+        RandomRunwayBatch(tpl, [1]).sample([0.0, 2.0])
+    m = Model("passive")
+    sim = BatchSimulator(m, 2000, 1e-3, 1)
+    with pytest.raises(InputError, match="needs 110.000 m"):
+        sim.input_sequences(RandomRunwayBatch(tpl, [1]))
