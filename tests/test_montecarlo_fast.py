@@ -95,3 +95,66 @@ def test_batch_errors():
     sim = BatchSimulator(m, 2000, 1e-3, 1)
     with pytest.raises(InputError, match="needs 110.000 m"):
         sim.input_sequences(RandomRunwayBatch(tpl, [1]))
+
+
+def _one_at_a_time(base, dists, names, seed, indices):
+    """The parameter sampling written one sample at a time (the definition in sim.montecarlo.sampling)."""
+    out = []
+    for i in indices:
+        rng = np.random.default_rng(np.random.SeedSequence([seed, 1, int(i)]))
+        drawn = {n: d.draw(getattr(base, n), rng.uniform(-1.0, 1.0) if d.kind == "uniform" else rng.standard_normal())
+                 for n, d in dists.items()}
+        out.append(type(base).from_vector(list(drawn), list(drawn.values()), base=base).vector(names))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("model, uncertainty", [
+    ("passive", {"k1": "normal:10%", "c1": "uniform:5%", "m1": "lognormal:30%", "m2": "normal:5%"}),
+    ("passive", {}),
+    ("pitch", {"xg_nose": "uniform:5%", "x_cg": "uniform:10%"}),  # cross-checked set: built per sample
+])
+def test_vectorised_parameter_sampling_equals_one_sample_at_a_time(model, uncertainty):
+    from sim.montecarlo import parse_uncertainty, sample_parameters
+
+    m = Model(model)
+    base = m.params()
+    d = parse_uncertainty(uncertainty, m.parameter_names)
+    idx = [0, 1, 2, 17, 401, 402, 9999]
+    P = sample_parameters(base, d, m.parameter_names, 8, idx)
+    assert np.array_equal(P, _one_at_a_time(base, d, m.parameter_names, 8, idx))
+    assert np.array_equal(sample_parameters(base, d, m.parameter_names, 8, range(5)), P[:3].tolist()
+                          + sample_parameters(base, d, m.parameter_names, 8, [3, 4]).tolist())
+
+
+def test_vectorised_sampling_names_the_first_invalid_sample():
+    from sim.errors import ParameterError
+    from sim.montecarlo import parse_uncertainty, sample_parameters
+
+    m = Model("passive")
+    d = parse_uncertainty({"c1": "normal:1%", "k1": "normal:60%"}, m.parameter_names)
+    first = None
+    for i in range(200):  # the first sample whose k1 draw is negative, by the one-sample definition
+        try:
+            _one_at_a_time(m.params(), d, m.parameter_names, 2, [i])
+        except ParameterError:
+            first = i
+            break
+    assert first is not None
+    with pytest.raises(ParameterError, match=rf"sample {first} \(seed 2\): drawn parameters are invalid: k1 must be > 0"):
+        sample_parameters(m.params(), d, m.parameter_names, 2, range(200))
+
+
+def test_vectorised_substeps_equal_the_per_sample_bound():
+    from sim.integrate import rk4_substeps
+    from sim.montecarlo import parse_uncertainty, sample_parameters
+
+    m = Model("passive")
+    d = parse_uncertainty({"k2": "lognormal:40%", "m2": "uniform:50%"}, m.parameter_names)
+    P = sample_parameters(m.params(), d, m.parameter_names, 4, range(300))
+    x0 = np.zeros(4)
+    for dt in (1e-3, 4e-3):
+        assert choose_substeps(m, P, x0, dt) == max(rk4_substeps(m, p, x0, dt) for p in P)
+    bad = P.copy()
+    bad[123, m.parameter_names.index("m2")] = 1e-9  # |λ| beyond the RK4 limit
+    with pytest.raises(InputError, match="too stiff for the fixed-step RK4"):
+        choose_substeps(m, bad, x0, 1e-3)

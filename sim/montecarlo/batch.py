@@ -57,6 +57,7 @@ from ..compiled import CompiledFunction, jit_available
 from ..errors import InputError
 from ..runway.random_batch import RandomRunwayBatch
 from .inputs import InputLayout
+from .substeps import choose_substeps  # noqa: F401  (re-exported: its home before the split)
 from .signals import check_batchable, ground_inputs, monitored_signals, signal_expressions
 
 
@@ -374,26 +375,3 @@ def _from_spec_cached(frozen) -> BatchSimulator:
     model = Model(spec["model"], directory=spec.get("directory")).with_tables(dict(spec.get("tables") or {}))
     return BatchSimulator(model, spec["n_steps"], spec["dt"], spec["substeps"], spec["t_skip"],
                           dict(spec["constants"]), spec["jit"], _function=fun)
-
-
-def choose_substeps(model, P, x0, dt: float) -> int:
-    """RK4 substeps valid for every parameter vector in ``P`` (max of
-    :func:`sim.integrate.rk4_substeps`).
-
-    Parameters
-    ----------
-    model : sim.model.Model
-    P : array_like, shape (k, np)
-    x0 : array_like, shape (nx,)
-    dt : float
-        Output interval [s].
-
-    Returns
-    -------
-    int
-    """
-    from ..integrate import rk4_substeps
-
-    P = np.atleast_2d(P)
-    # the bound is monotone in the fastest eigenvalue; evaluating every sample is cheap
-    return max(rk4_substeps(model, p, x0, dt) for p in P) if len(P) else 1

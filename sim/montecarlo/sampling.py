@@ -172,9 +172,56 @@ def runway_seed(seed: int, i: int) -> int:
     return int(ss.generate_state(1, np.uint64)[0] >> np.uint64(1))
 
 
+def _draws(seed: int, indices: np.ndarray, uncertainty: dict[str, Distribution]) -> np.ndarray:
+    """Standard draws z, shape (k, m): sample i's from its own ``(seed, i)`` generator, in parameter order.
+
+    The generator of every sample is built and called exactly as one sample at a time (one
+    scalar ``uniform(-1, 1)`` or ``standard_normal()`` per uncertain parameter), the only
+    per-sample Python step of the parameter sampling (about 20 µs a sample, mostly the
+    SeedSequence).
+    """
+    uniform = [d.kind == "uniform" for d in uncertainty.values()]
+    Z = np.empty((indices.size, len(uniform)))
+    for row, i in enumerate(indices.tolist()):
+        rng = np.random.default_rng(np.random.SeedSequence([seed, _PARAMETER_STREAM, i]))
+        Z[row] = [rng.uniform(-1.0, 1.0) if u else rng.standard_normal() for u in uniform]
+    return Z
+
+
+def _values(dist: Distribution, nominal: float, z: np.ndarray) -> np.ndarray:
+    """:meth:`Distribution.draw` of a column of draws (the same floating-point operations)."""
+    if dist.kind == "lognormal":  # math.exp as draw() uses, not NumPy's own exp (its last bit may differ)
+        return nominal * np.array([math.exp(v) for v in (dist.spread * z).tolist()])
+    return nominal * (1.0 + dist.spread * z)
+
+
+_VECTOR_RULES = {"> 0": lambda v: v > 0, ">= 0": lambda v: v >= 0, "finite": lambda v: np.ones(v.shape, bool),
+                 "0 <= x < 1": lambda v: (v >= 0) & (v < 1), "0 or 1": lambda v: (v == 0.0) | (v == 1.0)}
+
+
+def _columns_checkable(cls, names) -> dict | None:
+    """Field rule of every name if the set's validity is per scalar field (no tables, no cross checks), else None."""
+    import dataclasses
+
+    from ..params import ParameterGroup
+
+    if cls.validate is not ParameterGroup.validate:
+        return None  # a trait's cross-parameter checks: construct each sample's set
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    if any(n not in fields or fields[n].metadata.get("table") for n in names):
+        return None
+    return {n: fields[n].metadata["rule"] for n in names}
+
+
 def sample_parameters(base, uncertainty: dict[str, Distribution], parameter_names, seed: int,
                       indices) -> np.ndarray:
     """Parameter vectors of samples ``indices``, each drawn from its own ``(seed, i)`` stream.
+
+    Vectorised over the samples: the draws of every sample come from its own generator
+    (:func:`_draws`), the values and the per-parameter rules are evaluated on whole columns;
+    parameter sets with cross-parameter checks (traits such as the oleo gas volume or an
+    aircraft's CG) or uncertain table entries are still built sample by sample.  The numbers are
+    those of the one-sample-at-a-time construction bit for bit.
 
     Parameters
     ----------
@@ -197,23 +244,40 @@ def sample_parameters(base, uncertainty: dict[str, Distribution], parameter_name
     Raises
     ------
     ParameterError
-        A drawn value breaks its parameter's rule (names the sample and the value).
+        A drawn value breaks its parameter's rule (names the first such sample and the value).
     """
     seed = _check_seed(seed)
     names = list(parameter_names)
-    nominal = dict(zip(names, base.vector(names)))  # scalar names, table entries one by one
-    out = np.empty((len(indices), len(names)))
-    for row, i in enumerate(indices):
-        prm = base
-        if uncertainty:
-            rng = np.random.default_rng(np.random.SeedSequence([seed, _PARAMETER_STREAM, int(i)]))
-            drawn = {}
-            for name, dist in uncertainty.items():  # fixed (parameter) order: reproducible
-                z = rng.uniform(-1.0, 1.0) if dist.kind == "uniform" else rng.standard_normal()
-                drawn[name] = dist.draw(nominal[name], z)
-            try:
-                prm = type(base).from_vector(list(drawn), list(drawn.values()), base=base)
-            except ParameterError as exc:
-                raise ParameterError(f"sample {i} (seed {seed}): drawn parameters are invalid: {exc}") from None
-        out[row] = prm.vector(names)
+    indices = np.asarray(indices, dtype=np.int64).reshape(-1)
+    nominal = base.vector(names)  # scalar names, table entries one by one
+    out = np.tile(np.asarray(nominal, dtype=float), (indices.size, 1))
+    if not uncertainty or not indices.size:
+        return out
+    Z = _draws(seed, indices, uncertainty)
+    nom = dict(zip(names, nominal))
+    drawn = [_values(d, nom[n], Z[:, j]) for j, (n, d) in enumerate(uncertainty.items())]
+    rules = _columns_checkable(type(base), list(uncertainty))
+    if rules is None:
+        for row, i in enumerate(indices.tolist()):
+            out[row] = _one_set(base, seed, i, list(uncertainty), [v[row] for v in drawn]).vector(names)
+        return out
+    from ..params import MAX_MAGNITUDE
+
+    bad = np.zeros(indices.size, bool)
+    for (name, rule), v in zip(rules.items(), drawn):
+        bad |= ~(np.isfinite(v) & (np.abs(v) <= MAX_MAGNITUDE) & _VECTOR_RULES[rule](v))
+    if bad.any():  # the message of the first invalid sample, from its parameter set
+        row = int(np.argmax(bad))
+        _one_set(base, seed, int(indices[row]), list(uncertainty), [v[row] for v in drawn])
+        raise ParameterError(f"sample {int(indices[row])} (seed {seed}): drawn parameters are invalid")
+    for name, v in zip(uncertainty, drawn):
+        out[:, names.index(name)] = v
     return out
+
+
+def _one_set(base, seed: int, i: int, names: list, values: list):
+    """The parameter set of one sample (validated), or ParameterError naming the sample."""
+    try:
+        return type(base).from_vector(names, [float(v) for v in values], base=base)
+    except ParameterError as exc:
+        raise ParameterError(f"sample {i} (seed {seed}): drawn parameters are invalid: {exc}") from None
