@@ -158,3 +158,19 @@ def test_vectorised_substeps_equal_the_per_sample_bound():
     bad[123, m.parameter_names.index("m2")] = 1e-9  # |λ| beyond the RK4 limit
     with pytest.raises(InputError, match="too stiff for the fixed-step RK4"):
         choose_substeps(m, bad, x0, 1e-3)
+
+
+@pytest.mark.parametrize("zero_start", [True, False])
+def test_one_fft_synthesis_equals_the_exact_one_to_round_off(zero_start):
+    """exact=False (one FFT, for simulators whose numbers change anyway) is the same spline to round-off:
+    measured 3e-15 of the coefficients' range and 5e-14 of the rate's; bound here 1e-13 and 1e-12."""
+    tpl = RandomRunway("C", 55.0, duration=10.0, zero_start=zero_start)
+    seeds = [runway_seed(5, i) for i in range(6)]
+    a, b = RandomRunwayBatch(tpl, seeds), RandomRunwayBatch(tpl, seeds, exact=False)
+    assert np.abs(b.coefficients - a.coefficients).max() <= 1e-13 * np.abs(a.coefficients).max()
+    t = np.arange(0, 60001) * (1e-3 / 6)
+    (ya, yda), (yb, ydb) = a.sample(t), b[0:6].sample(t)
+    assert b[0:6].exact is False, "sub-batches keep the synthesis form"
+    assert np.abs(yb - ya).max() <= 1e-13 * np.abs(ya).max()
+    assert np.abs(ydb - yda).max() <= 1e-12 * np.abs(yda).max()
+    assert not np.array_equal(b.coefficients, a.coefficients), "the one-FFT form is a different computation"

@@ -96,6 +96,8 @@ class BatchSimulator:
     """
 
     kind = "rk4"
+    #: runway batches synthesised bit-identically to the per-sample RandomRunway (evaluate_chunk)
+    exact_runways = True
 
     def __init__(self, model, n_steps: int, dt: float, substeps: int = 1, t_skip: float = 0.0,
                  constants: dict | None = None, jit: bool = True, _function: ca.Function | None = None):

@@ -84,22 +84,26 @@ class MonteCarloConfig:
         return RandomRunway(self.roughness, self.speed, duration=self.t_end, seed=sampling.runway_seed(self.seed, i),
                             n_min=BAND[0], n_max=BAND[1])
 
-    def runway_batch(self, start: int, stop: int):
+    def runway_batch(self, start: int, stop: int, exact: bool = True):
         """The random runways of samples ``start .. stop-1`` as one (lazily synthesised) batch.
 
         Parameters
         ----------
         start, stop : int
             Sample range.
+        exact : bool
+            Bit-identical synthesis (default), or the one-FFT form (round-off apart; see
+            :class:`~sim.runway.random_batch.RandomRunwayBatch`).
 
         Returns
         -------
         RandomRunwayBatch
-            Row r is :meth:`runway` ``(start + r)``, bit for bit.
+            Row r is :meth:`runway` ``(start + r)`` (bit for bit when ``exact``).
         """
         from ..runway.random_batch import RandomRunwayBatch
 
-        return RandomRunwayBatch(self.runway(start), [sampling.runway_seed(self.seed, i) for i in range(start, stop)])
+        seeds = [sampling.runway_seed(self.seed, i) for i in range(start, stop)]
+        return RandomRunwayBatch(self.runway(start), seeds, exact)
 
     def sample_runway(self, i: int, params=None):
         """The runway argument of sample ``i``: :meth:`runway` for a single-tyre model, or for an

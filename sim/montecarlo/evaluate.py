@@ -13,6 +13,12 @@ from .config import MonteCarloConfig
 def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads: int = 1) -> np.ndarray:
     """Metrics of samples ``start .. stop-1`` (top-level: runs in Dask workers too).
 
+    Single-tyre runs on a simulator with ``evaluate_batch(x0, P, batch, n_threads)`` get the
+    chunk's runways as one :class:`~sim.runway.random_batch.RandomRunwayBatch` (synthesised in
+    the simulator's worker threads; bit-identical to the per-sample runways unless the simulator
+    sets ``exact_runways = False``); aircraft runs (per-sample gear delays) and simulators
+    without it get one runway object per sample through ``evaluate_runways``.
+
     Parameters
     ----------
     spec : dict
@@ -34,7 +40,8 @@ def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads
     cfg = MonteCarloConfig(**{k: v for k, v in config.items() if k != "format"})
     x0 = None if sim.kind == "cvodes" else np.zeros(len(sim.model.state_names))  # cvodes: static equilibrium
     if cfg.tracks is None and hasattr(sim, "evaluate_batch"):  # the chunk's runways synthesised together
-        out = sim.evaluate_batch(x0, P, cfg.runway_batch(start, stop), n_threads)
+        batch = cfg.runway_batch(start, stop, exact=getattr(sim, "exact_runways", True))
+        out = sim.evaluate_batch(x0, P, batch, n_threads)
         return _check_finite(out, sim, cfg, start, P)
     if cfg.tracks is None:
         runways = [cfg.runway(i) for i in range(start, stop)]

@@ -152,9 +152,12 @@ class InputLayout:
                              "(expected per-sample gear runways, InputLayout.sequence)")
         if len(batch):
             batch.runway(0).check_covers(float(self.times[-1]))
-        g = self.ground[0]
-        y, yd = self.plan(batch.geometry)(batch.coefficients)
+        ig = self.model.input_names.index(self.ground[0])
+        igd = self.model.input_names.index(f"{self.ground[0]}_dot")
+        plan, C = self.plan(batch.geometry), batch.coefficients
         U = self._blank(len(batch))
-        U[..., self.model.input_names.index(g)] = np.take(y, self.index, axis=1)
-        U[..., self.model.input_names.index(f"{g}_dot")] = np.take(yd, self.index, axis=1)
+        for r in range(len(batch)):  # row by row: the temporaries stay in cache (60001 points: 0.5 MB each)
+            y, yd = plan(C[r])
+            U[r, :, :, ig] = y[self.index]
+            U[r, :, :, igd] = yd[self.index]
         return U

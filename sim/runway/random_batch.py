@@ -78,6 +78,12 @@ class RandomRunwayBatch:
         Every setting but the seed (its own seed is not used).
     seeds : sequence of int
         One seed (>= 0) per realisation, as :class:`RandomRunway` takes it.
+    exact : bool
+        True (default): the coefficients of the one-runway path bit for bit (three FFTs: to the
+        grid, and the spline prefilter there and back).  False: one inverse FFT of the phasors
+        already weighted by the prefilter, minus the zero-start offset ``(2/N) Σ A'_k cos φ_k``:
+        the same spline to round-off (measured: coefficients and elevation within 4e-15 of
+        their range, rate within 6e-14, docs/guide/montecarlo.md), for simulators whose numbers differ from the parent's anyway.
 
     Attributes
     ----------
@@ -105,11 +111,12 @@ class RandomRunwayBatch:
     True
     """
 
-    def __init__(self, template: RandomRunway, seeds):
+    def __init__(self, template: RandomRunway, seeds, exact: bool = True):
         if not isinstance(template, RandomRunway):
             raise InputError(f"a random runway batch needs a RandomRunway template, got {type(template).__name__}")
         self.template = template
         self.seeds = _check_seeds(seeds)
+        self.exact = bool(exact)
         self.speed, self.start = float(template.speed), float(template.start)
         self.grid_spacing = template.grid_spacing
         lay = template._layout
@@ -122,7 +129,7 @@ class RandomRunwayBatch:
         """Sub-batch ``rows`` (a slice), not yet synthesised (its arrays are computed when first used)."""
         if not isinstance(rows, slice):
             raise InputError(f"index a random runway batch with a slice (use .runway(r) for one), got {rows!r}")
-        return RandomRunwayBatch(self.template, self.seeds[rows])
+        return RandomRunwayBatch(self.template, self.seeds[rows], self.exact)
 
     def runway(self, r: int) -> RandomRunway:
         """Realisation ``r`` as a single :class:`RandomRunway` (for simulate(), plots, PSD checks)."""
@@ -158,7 +165,18 @@ class RandomRunwayBatch:
     @cached_property
     def coefficients(self) -> np.ndarray:
         """Periodic cubic B-spline coefficients, shape (k, N + 4) (row r: that realisation's spline ``_c``)."""
-        c = periodic_coefficients(self.profiles)
+        if self.exact:
+            c = periodic_coefficients(self.profiles)
+        else:
+            lay, N = self.template._layout, self.grid_size
+            kk = lay["kk"]
+            E = np.exp(1j * self.phases)
+            Z = np.zeros((len(self.seeds), N // 2 + 1), dtype=complex)
+            Z[:, kk] = (lay["scale"] * (6.0 / (4.0 + 2.0 * np.cos(2 * np.pi * kk / N)))) * E
+            c = sfft.irfft(Z, n=N, axis=1)
+            if self.template.zero_start:  # y(0) = (2/N) Σ scale_k cos φ_k; the prefilter passes constants
+                c -= (2.0 / N) * (E.real @ lay["scale"])[:, None]
+            c = np.concatenate([c[:, -1:], c, c[:, :3]], axis=1)
         self.__dict__.pop("profiles", None)  # the grid values are not needed after the prefilter
         self.__dict__.pop("phases", None)
         return c
