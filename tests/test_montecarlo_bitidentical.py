@@ -35,6 +35,19 @@ def test_local_tables_equal_the_parent_commit(case):
     _check(case, monte_carlo(**kw, progress=False, theory=False))
 
 
+def test_written_table_and_resume_equal_the_parent_commit(tmp_path):
+    """The samples.csv text parses to the same table, and a resumed run (chunks reused) gives it again."""
+    kw = _kwargs("passive_e")
+    res = monte_carlo(**kw, out=tmp_path, progress=False, theory=False)
+    _check("passive_e", res)
+    lines = (tmp_path / "samples.csv").read_text().splitlines()
+    assert np.array_equal(np.array([[float(v) for v in line.split(",")] for line in lines[1:]]), REF["passive_e_table"])
+    (tmp_path / "chunks" / "chunk_000001.csv").unlink()
+    again = monte_carlo(**kw, out=tmp_path, progress=False, theory=False)
+    assert again.info["chunks_reused"] == len(again.config.chunks()) - 1
+    _check("passive_e", again)
+
+
 def test_threads_and_chunk_sizes_keep_the_parent_commit_tables():
     """Other chunkings and thread counts give the same bits (sample i depends on (seed, i) only)."""
     kw = {**_kwargs("passive_c"), "chunk_size": 7}

@@ -54,7 +54,7 @@ from .config import DEFAULT_CHUNK, MonteCarloConfig
 from .evaluate import _build_simulator, evaluate_chunk
 from .result import MonteCarloResult
 from .signals import check_batchable, ground_inputs, is_aircraft
-from .store import _format_rows, _json_clean, _prepare_out, _read_chunk, chunk_columns, chunk_text
+from .store import _format_rows, _json_clean, _prepare_out, _read_chunk, chunk_columns, chunk_rows, chunk_text, runway_seeds
 from .theory import frequency_domain_rms
 
 
@@ -90,6 +90,30 @@ def _check_integrator(m, integrator) -> str | None:
                              f"model {m.alias!r} runs through the RK4 batch (expected integrator=None or 'rk4')")
         return None
     return integrator or ("rk4" if m.kind == "oleo" else "cvodes")
+
+
+def _local_chunks(spec: dict, config: dict, chunks, P, threads: int):
+    """``((c, start, stop), metrics)`` of every chunk in order, computed in this process.
+
+    The next chunk is already computed (by ``threads`` threads) while the caller stores the
+    previous one (its CSV text, a per-sample Python step), so the threads do not wait for it;
+    at most two chunks are in flight.
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=1) as ahead:
+        pending = []
+        try:
+            for ch in chunks:
+                pending.append((ch, ahead.submit(evaluate_chunk, spec, config, ch[1], ch[2], P[ch[1]:ch[2]], threads)))
+                if len(pending) == 2:
+                    ch0, fut = pending.pop(0)
+                    yield ch0, fut.result()
+            for ch0, fut in pending:
+                yield ch0, fut.result()
+        finally:
+            for _, fut in pending:
+                fut.cancel()
 
 
 def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_class="C", speed: float = 55.0,
@@ -244,7 +268,8 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
         client = connect(scheduler, workers or 2)
     t0 = time.perf_counter()
     try:
-        done: dict[int, str] = {}
+        done: dict[int, str] = {}  # chunk index -> CSV data lines
+        rows: dict[int, np.ndarray] = {}  # chunk index -> the same rows as numbers
         chunk_dir = None
         if out is not None:
             out = Path(out)
@@ -256,10 +281,12 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
         todo = [ch for ch in cfg.chunks() if ch[0] not in done]
 
         def store(c, s, e, metrics):
-            text = _format_rows(cfg, s, e, P[s:e], metrics, param_idx)
+            seeds = runway_seeds(cfg, s, e)
+            text = _format_rows(cfg, s, e, P[s:e], metrics, param_idx, seeds)
             if chunk_dir is not None:
                 write_text(chunk_dir / f"chunk_{c:06d}.csv", chunk_text(header, text))
             done[c] = text
+            rows[c] = chunk_rows(cfg, s, e, P[s:e], metrics, param_idx, seeds)
 
         from tqdm import tqdm
 
@@ -268,8 +295,8 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
         try:
             if backend == "local":
                 threads = workers or os.cpu_count() or 1
-                for c, s, e in todo:
-                    store(c, s, e, evaluate_chunk(spec, config, s, e, P[s:e], threads))
+                for (c, s, e), metrics in _local_chunks(spec, config, todo, P, threads):
+                    store(c, s, e, metrics)
                     bar.update(e - s)
             else:
                 from .dask_backend import run_chunks
@@ -286,7 +313,10 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
             close(client)
     wall = time.perf_counter() - t0
     text = "".join(done[c] for c, _, _ in cfg.chunks())
-    table = np.array([[float(v) for v in line.split(",")] for line in text.splitlines()])
+    for c, _, _ in cfg.chunks():  # reused chunks: their numbers from their (round-trip exact) text
+        if c not in rows:
+            rows[c] = np.array([[float(v) for v in line.split(",")] for line in done[c].splitlines()])
+    table = np.concatenate([rows[c] for c, _, _ in cfg.chunks()])
     th = frequency_domain_rms(m, base, roughness, speed, tracks) if theory and m.linear else None
     res = MonteCarloResult(cfg, columns, table, sim.metric_names, th,
                            {"backend": backend, "chunks": len(cfg.chunks()), "chunks_computed": len(todo),

@@ -11,13 +11,13 @@ an edited or damaged chunk never reaches the summary.
 
 from __future__ import annotations
 
-import csv
 import hashlib
-import io
 import json
 import math
 import warnings
 from pathlib import Path
+
+import numpy as np
 
 from ..atomic import write_text
 from ..errors import InputError
@@ -51,12 +51,49 @@ def _prefix(config, i: int, P_row, param_idx) -> list[str]:
     return [str(i), str(sampling.runway_seed(config.seed, i)), *(repr(float(P_row[j])) for j in param_idx)]
 
 
-def _format_rows(config, start, stop, P, metrics, param_idx) -> str:
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
+def chunk_rows(config, start, stop, P, metrics, param_idx, seeds=None) -> np.ndarray:
+    """The sample-table rows of a chunk as numbers: index, runway seed, uncertain parameters, metrics.
+
+    Equal to parsing :func:`_format_rows`' text (every cell is written round-trip exact).
+
+    Parameters
+    ----------
+    config : MonteCarloConfig
+    start, stop : int
+        Sample range.
+    P : numpy.ndarray, shape (stop - start, n_par)
+        The chunk's parameter vectors.
+    metrics : numpy.ndarray, shape (stop - start, m)
+    param_idx : sequence of int
+        Columns of P that the table stores.
+    seeds : sequence of int, optional
+        The samples' runway seeds (default: computed, :func:`~sim.montecarlo.sampling.runway_seed`).
+
+    Returns
+    -------
+    numpy.ndarray, shape (stop - start, 2 + len(param_idx) + m)
+    """
+    idx = np.arange(start, stop)
+    seeds = runway_seeds(config, start, stop) if seeds is None else seeds
+    P = np.asarray(P, dtype=float).reshape(len(idx), -1)
+    return np.column_stack([idx.astype(float), np.array([float(s) for s in seeds]), P[:, list(param_idx)],
+                            np.asarray(metrics, float).reshape(len(idx), -1)])
+
+
+def runway_seeds(config, start: int, stop: int) -> list[int]:
+    """Runway seeds of samples ``start .. stop-1`` of the run ``config``."""
+    return [sampling.runway_seed(config.seed, i) for i in range(start, stop)]
+
+
+def _format_rows(config, start, stop, P, metrics, param_idx, seeds=None) -> str:
+    """The chunk's CSV data lines (``repr`` of every float: round-trip exact)."""
+    seeds = runway_seeds(config, start, stop) if seeds is None else seeds
+    lines = []
     for r, i in enumerate(range(start, stop)):
-        w.writerow([*_prefix(config, i, P[r], param_idx), *(repr(float(v)) for v in metrics[r])])
-    return buf.getvalue()
+        cells = [str(i), str(seeds[r]), *(repr(float(P[r][j])) for j in param_idx)]
+        cells.extend(map(repr, np.asarray(metrics[r], dtype=float).tolist()))
+        lines.append(",".join(cells))
+    return "\n".join(lines) + "\n" if lines else ""
 
 
 def chunk_text(header: str, rows: str) -> str:
