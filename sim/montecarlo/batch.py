@@ -47,6 +47,7 @@ from __future__ import annotations
 import hashlib
 import math
 import queue
+import threading
 from concurrent.futures import ThreadPoolExecutor
 from functools import lru_cache
 
@@ -121,6 +122,8 @@ class BatchSimulator:
         s2 = 2 * self.substeps
         self.inputs = InputLayout(model, self.fine_times(), s2 * np.arange(self.n_steps)[:, None]
                                   + np.arange(s2 + 1)[None, :], self.constants)
+        self._threads = threading.local()  # per-thread input blocks of evaluate_batch
+        self._executors: dict[int, ThreadPoolExecutor] = {}  # evaluate_batch's pools, by size
         self._pool: queue.SimpleQueue = queue.SimpleQueue()  # compiled instances, one per concurrent call
         if self.jit:
             self._pool.put(CompiledFunction(self.function))
@@ -316,13 +319,30 @@ class BatchSimulator:
         with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
             return np.array(list(pool.map(one, range(len(runways)))))
 
+    def _executor(self, n: int) -> ThreadPoolExecutor:
+        """A thread pool of n threads kept with the simulator (its threads keep their work arrays)."""
+        ex = self._executors.get(n)
+        if ex is None:
+            ex = self._executors[n] = ThreadPoolExecutor(max_workers=n, thread_name_prefix="lg-mc")
+        return ex
+
+    def _group_inputs(self, k: int) -> np.ndarray:
+        """This thread's reused ``U`` block of k samples (made by :meth:`InputLayout.blank` once per thread)."""
+        tls = self._threads.__dict__
+        U = tls.get("U")
+        if U is None or U.shape[0] < k:
+            U = tls["U"] = self.inputs.blank(max(k, GROUP))
+        return U[:k]
+
     def evaluate_batch(self, x0, P, runways: RandomRunwayBatch, n_threads: int = 1) -> np.ndarray:
         """Metrics of the k realisations of a runway batch (single-tyre models), synthesised in the threads.
 
         The batch is cut into groups of at most :data:`GROUP` samples; each worker thread
         synthesises its group (phases, FFTs, spline coefficients), fills the group's input
         sequences and integrates them one by one (the compiled call and most of the NumPy work
-        release the GIL).  Memory: about 2 · 8 · n_fine · nu bytes per sample in flight.
+        release the GIL).  The threads (a pool kept with the simulator) reuse their work arrays
+        from group to group: about GROUP · 8 · (n_steps (2s+1) nu + 2 N) bytes per thread (40 MB
+        for 10 s at 1 ms, s = 3, N = 44 000), allocated once.
 
         Parameters
         ----------
@@ -353,14 +373,14 @@ class BatchSimulator:
 
         def run(span):
             a, b = span
-            U = self.inputs.sequences(runways[a:b])
+            U = self._group_inputs(b - a)
+            self.inputs.sequences(runways[a:b], out=U)
             return [self._call_compiled(x0, P[a + r], U[r].reshape(self.n_steps, -1).T, T) for r in range(b - a)]
 
         if n_threads == 1 or len(spans) == 1:
             groups = [run(sp) for sp in spans]
         else:
-            with ThreadPoolExecutor(max_workers=n_threads) as pool:
-                groups = list(pool.map(run, spans))
+            groups = list(self._executor(n_threads).map(run, spans))
         return np.array([row for grp in groups for row in grp]).reshape(k, len(self.metric_names))
 
 

@@ -93,8 +93,17 @@ def close(client) -> None:
             cluster.close()
 
 
+#: chunks in flight per worker thread (the rest are submitted as chunks complete)
+IN_FLIGHT_PER_WORKER = 4
+
+
 def run_chunks(client, spec: dict, config: dict, chunks, P):
     """Compute chunks on the cluster; yields ``((c, start, stop), metrics)`` as they complete.
+
+    The spec (with the serialized CasADi Function) is scattered once to every worker; chunks are
+    submitted a few per worker thread ahead (:data:`IN_FLIGHT_PER_WORKER`) and refilled as they
+    complete, so a run of 10^6 samples does not queue 15 625 tasks (and their parameter blocks) at
+    once.  A task carries only its sample range, its parameter rows and the small run configuration.
 
     Parameters
     ----------
@@ -118,14 +127,28 @@ def run_chunks(client, spec: dict, config: dict, chunks, P):
     if not chunks:
         return
     spec_f = client.scatter(spec, broadcast=True)
+    threads = sum(client.nthreads().values()) or 1
+    todo = iter(chunks)
     futures = {}
-    for c, s, e in chunks:
-        fut = client.submit(evaluate_chunk, spec_f, config, s, e, P[s:e], 1, key=f"lg-mc-chunk-{c}-{s}-{e}-"
-                            f"{config['seed']}-{id(spec)}", pure=False)
-        futures[fut] = (c, s, e)
+
+    def submit():
+        ch = next(todo, None)
+        if ch is None:
+            return None
+        c, s, e = ch
+        fut = client.submit(evaluate_chunk, spec_f, config, s, e, P[s:e], 1,
+                            key=f"lg-mc-chunk-{c}-{s}-{e}-{config['seed']}-{id(spec)}", pure=False)
+        futures[fut] = ch
+        return fut
+
+    first = [f for f in (submit() for _ in range(IN_FLIGHT_PER_WORKER * threads)) if f is not None]
+    done = distributed.as_completed(first)
     try:
-        for fut in distributed.as_completed(futures):
-            yield futures[fut], fut.result()
+        for fut in done:
+            nxt = submit()
+            if nxt is not None:
+                done.add(nxt)
+            yield futures.pop(fut), fut.result()
     finally:
         for fut in futures:
             fut.cancel()

@@ -26,6 +26,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..runway import Delayed, RandomRunway, RunwayInput
+from ..runway._scratch import work
 from ..runway._spline import SplinePlan
 from ..runway.random_batch import RandomRunwayBatch, spline_plan
 from .signals import ground_inputs
@@ -67,7 +68,8 @@ class InputLayout:
             plan = self._plans[key] = spline_plan(geometry, self.times, delay)
         return plan
 
-    def _blank(self, k: int | None) -> np.ndarray:
+    def blank(self, k: int | None = None) -> np.ndarray:
+        """Zero inputs with the constants filled in: shape (n, q, nu), or (k, n, q, nu) for k samples."""
         U = np.zeros(self.shape if k is None else (k, *self.shape))
         for name, v in self.constants.items():
             U[..., self.model.input_names.index(name)] = v
@@ -105,7 +107,7 @@ class InputLayout:
             keys = sorted(runway) if isinstance(runway, Mapping) else type(runway).__name__
             raise InputError(f"runway of model {m.alias!r} must map every tyre input {ground} to a RunwayInput, "
                              f"got {keys}")
-        U = self._blank(None)
+        U = self.blank()
         for g in ground:
             y, yd = self._sample(runway[g])
             U[:, :, m.input_names.index(g)] = y[self.index]
@@ -127,13 +129,16 @@ class InputLayout:
         return runway.sample(t)
 
     # ------------------------------------------------------------------ a batch
-    def sequences(self, batch: RandomRunwayBatch) -> np.ndarray:
+    def sequences(self, batch: RandomRunwayBatch, out: np.ndarray | None = None) -> np.ndarray:
         """``U`` of every realisation of a batch (single-tyre models), shape (k, n, q, nu).
 
         Parameters
         ----------
         batch : RandomRunwayBatch
             k realisations; synthesised here if not yet.
+        out : numpy.ndarray, shape (k, n, q, nu), optional
+            An array from :meth:`blank` (or from an earlier call) to reuse: only the tyre
+            inputs are written, the constants and zeros are kept.
 
         Returns
         -------
@@ -150,14 +155,20 @@ class InputLayout:
         if len(self.ground) != 1:
             raise InputError(f"a runway batch drives one tyre; model {self.model.alias!r} has {self.ground} "
                              "(expected per-sample gear runways, InputLayout.sequence)")
-        if len(batch):
+        k = len(batch)
+        if k:
             batch.runway(0).check_covers(float(self.times[-1]))
         ig = self.model.input_names.index(self.ground[0])
         igd = self.model.input_names.index(f"{self.ground[0]}_dot")
         plan, C = self.plan(batch.geometry), batch.coefficients
-        U = self._blank(len(batch))
-        for r in range(len(batch)):  # row by row: the temporaries stay in cache (60001 points: 0.5 MB each)
-            y, yd = plan(C[r])
-            U[r, :, :, ig] = y[self.index]
-            U[r, :, :, igd] = yd[self.index]
+        U = self.blank(k) if out is None else out
+        m = self.times.size
+        y, yd = work("layout_y", 2, (m,))
+        sel = work("layout_u", self.index.shape[0], self.index.shape[1:])
+        for r in range(k):  # row by row, in this thread's work arrays (no page faults, cache-sized)
+            plan(C[r], out=(y, yd))
+            np.take(y, self.index, out=sel, mode="clip")
+            U[r, :, :, ig] = sel
+            np.take(yd, self.index, out=sel, mode="clip")
+            U[r, :, :, igd] = sel
         return U

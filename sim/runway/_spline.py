@@ -19,9 +19,12 @@ path (:class:`PeriodicCubicSpline`, the cached plan of the batch simulator befor
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import casadi as ca
 import numpy as np
-import scipy.fft as sfft
+
+from ._scratch import work
 
 
 class PeriodicCubicSpline:
@@ -86,18 +89,22 @@ class PeriodicCubicSpline:
         return ca.Function(name, [x], [s, ca.jacobian(s, x)], ["x"], ["s", "ds"], {"never_inline": True})
 
 
-def periodic_coefficients(values: np.ndarray) -> np.ndarray:
+def periodic_coefficients(values: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
     """The coefficients ``c[-1] .. c[N+2]`` of :class:`PeriodicCubicSpline` for every row of ``values``.
 
-    The same expression as the constructor, over axis 1: ``rfft`` of the rows, the filter
-    ``· 6 / (4 + 2 cos(2π k / N))`` and ``irfft`` back (:mod:`scipy.fft`, the pocketfft that
-    :mod:`numpy.fft` also uses; one plan per call instead of one per row, and several rows per
-    SIMD pass), so every row equals its one-spline ``_c`` bit for bit (tests/test_montecarlo_fast.py).
+    The same operations as the constructor, over axis 1 (:mod:`numpy.fft`: one plan per call
+    instead of one per row): ``rfft`` of the rows, ``· 6 / (4 + 2 cos(2π k / N))`` and ``irfft``
+    back.  The complex division by the real filter denominator is written as the two real
+    products NumPy's complex division performs for a divisor of zero imaginary part
+    (``(a · 6) · (1/d)`` for both parts), so every row equals its one-spline ``_c`` bit for bit
+    (tests/test_montecarlo_fast.py).
 
     Parameters
     ----------
     values : numpy.ndarray, shape (k, N)
         Samples over one period, one realisation per row (e.g. elevation [m]).
+    out : numpy.ndarray, shape (k, N + 4), optional
+        Where to write the result.
 
     Returns
     -------
@@ -105,10 +112,23 @@ def periodic_coefficients(values: np.ndarray) -> np.ndarray:
         Coefficients, periodic extension included (column ``j`` is ``c[j - 1]``).
     """
     y = np.asarray(values, dtype=float)
-    n = y.shape[1]
+    k, n = y.shape
+    R = np.fft.rfft(y, axis=1, out=work("spline_rfft", k, (n // 2 + 1,), complex))
+    Rf = R.view(float)
+    Rf *= 6.0
+    Rf *= _inverse_filter(n)
+    C = np.empty((k, n + 4)) if out is None else out
+    np.fft.irfft(R, n=n, axis=1, out=C[:, 1:n + 1])
+    C[:, 0] = C[:, n]
+    C[:, n + 1:] = C[:, 1:4]
+    return C
+
+
+@lru_cache(maxsize=8)
+def _inverse_filter(n: int) -> np.ndarray:
+    """``1 / (4 + 2 cos(2π k / n))`` for k = 0 .. n/2, each repeated for the real and imaginary part."""
     k = np.arange(n // 2 + 1)
-    c = sfft.irfft(sfft.rfft(y, axis=1) * 6.0 / (4.0 + 2.0 * np.cos(2 * np.pi * k / n)), n=n, axis=1)
-    return np.concatenate([c[:, -1:], c, c[:, :3]], axis=1)
+    return np.repeat(1.0 / (4.0 + 2.0 * np.cos(2 * np.pi * k / n)), 2)
 
 
 class SplinePlan:
@@ -146,14 +166,17 @@ class SplinePlan:
         inside = (x >= 0) & (x <= length)
         wd *= (rate * inside)[None, :]
         self.index, self.value_weights, self.rate_weights = j, ws, wd
+        self._indices = [j + i for i in range(4)]
 
-    def __call__(self, coefficients) -> tuple[np.ndarray, np.ndarray]:
+    def __call__(self, coefficients, out=None) -> tuple[np.ndarray, np.ndarray]:
         """Value and (scaled) derivative for each coefficient set.
 
         Parameters
         ----------
         coefficients : numpy.ndarray, shape (k, N + 4) or (N + 4,)
             As :func:`periodic_coefficients` (or one spline's ``_c``).
+        out : tuple of numpy.ndarray, optional
+            ``(s, ds)`` to write into, each of the result's shape.
 
         Returns
         -------
@@ -163,12 +186,25 @@ class SplinePlan:
         C = np.asarray(coefficients, dtype=float)
         if C.shape[-1] != self.n + 4:
             raise ValueError(f"spline plan of {self.n} knots needs {self.n + 4} coefficients per set, got {C.shape}")
-        c = [np.take(C, self.index + i, axis=-1) for i in range(4)]
-        out = []
-        for w in (self.value_weights, self.rate_weights):
-            a, b = c[0] * w[0], c[1] * w[1]
-            a += c[2] * w[2]
-            b += c[3] * w[3]
-            a += b
-            out.append(a)
-        return out[0], out[1]
+        s, ds = out if out is not None else (np.empty((*C.shape[:-1], self.size)), np.empty((*C.shape[:-1], self.size)))
+        if C.ndim == 1:
+            self._row(C, s, ds)
+        else:
+            for r in range(C.shape[0]):
+                self._row(C[r], s[r], ds[r])
+        return s, ds
+
+    def _row(self, c, s, ds) -> None:
+        """One coefficient set into ``s``, ``ds`` (work arrays of this thread, no allocation)."""
+        g = work("spline_plan", 6, (self.size,))
+        for i in range(4):
+            np.take(c, self._indices[i], out=g[i], mode="clip")  # indices valid: clip skips buffering
+        t, t2 = g[4], g[5]
+        for w, o in ((self.value_weights, s), (self.rate_weights, ds)):
+            np.multiply(g[0], w[0], out=o)
+            np.multiply(g[2], w[2], out=t)
+            o += t  # c0 w0 + c2 w2
+            np.multiply(g[1], w[1], out=t)
+            np.multiply(g[3], w[3], out=t2)
+            t += t2  # c1 w1 + c3 w3
+            o += t

@@ -7,8 +7,8 @@ seeds.  Each realisation is, bit for bit, the ``RandomRunway(..., seed=seeds[r])
 * the phases are drawn per seed by the same Generator calls (``default_rng(seed).uniform(0, 2π, K)``,
   the only per-sample Python step, a few tens of µs);
 * the phasors, the inverse FFT to the spatial grid, the zero-start offset and the spline prefilter
-  (:func:`~sim.runway._spline.periodic_coefficients`) run on (k, ·) arrays, one FFT call per
-  step over axis 1;
+  (:func:`~sim.runway._spline.periodic_coefficients`) run on (k, ·) arrays, one :mod:`numpy.fft`
+  call per step over axis 1 (the library of the one-runway path), in per-thread work arrays;
 * the spline is evaluated at any time vector through a :class:`~sim.runway._spline.SplinePlan`
   (knot indices and basis weights, built once per time vector and delay), i.e. one gather and
   a weighted sum for all k rows.
@@ -26,9 +26,9 @@ import dataclasses
 from functools import cached_property
 
 import numpy as np
-import scipy.fft as sfft
 
 from ..errors import InputError
+from ._scratch import work
 from ._spline import SplinePlan, periodic_coefficients
 from .iso8608 import RandomRunway
 
@@ -153,32 +153,42 @@ class RandomRunwayBatch:
     @cached_property
     def profiles(self) -> np.ndarray:
         """Elevations on the spatial grid [m], shape (k, N) (row r: ``RandomRunway(seed=seeds[r]).grid()[1]``)."""
+        return self._profiles(np.empty((len(self.seeds), self.grid_size)))
+
+    def _profiles(self, out: np.ndarray) -> np.ndarray:
         lay = self.template._layout
         N = self.grid_size
-        Z = np.zeros((len(self.seeds), N // 2 + 1), dtype=complex)
+        Z = work("runway_phasors", len(self.seeds), (N // 2 + 1,), complex)
+        Z.fill(0.0)
         Z[:, lay["kk"]] = lay["scale"] * np.exp(1j * self.phases)
-        y = sfft.irfft(Z, n=N, axis=1)
+        y = np.fft.irfft(Z, n=N, axis=1, out=out)
         if self.template.zero_start:
-            y = y - y[:, :1]
+            y -= y[:, :1].copy()
         return y
 
     @cached_property
     def coefficients(self) -> np.ndarray:
         """Periodic cubic B-spline coefficients, shape (k, N + 4) (row r: that realisation's spline ``_c``)."""
+        k, N = len(self.seeds), self.grid_size
         if self.exact:
-            c = periodic_coefficients(self.profiles)
+            y = self.__dict__.get("profiles")
+            if y is None:
+                y = self._profiles(work("runway_profiles", k, (N,)))
+            c = periodic_coefficients(y)
         else:
-            lay, N = self.template._layout, self.grid_size
+            lay = self.template._layout
             kk = lay["kk"]
             E = np.exp(1j * self.phases)
-            Z = np.zeros((len(self.seeds), N // 2 + 1), dtype=complex)
+            Z = work("runway_phasors", k, (N // 2 + 1,), complex)
+            Z.fill(0.0)
             Z[:, kk] = (lay["scale"] * (6.0 / (4.0 + 2.0 * np.cos(2 * np.pi * kk / N)))) * E
-            c = sfft.irfft(Z, n=N, axis=1)
+            c = np.empty((k, N + 4))
+            np.fft.irfft(Z, n=N, axis=1, out=c[:, 1:N + 1])
             if self.template.zero_start:  # y(0) = (2/N) Σ scale_k cos φ_k; the prefilter passes constants
-                c -= (2.0 / N) * (E.real @ lay["scale"])[:, None]
-            c = np.concatenate([c[:, -1:], c, c[:, :3]], axis=1)
-        self.__dict__.pop("profiles", None)  # the grid values are not needed after the prefilter
-        self.__dict__.pop("phases", None)
+                c[:, 1:N + 1] -= (2.0 / N) * (E.real @ lay["scale"])[:, None]
+            c[:, 0] = c[:, N]
+            c[:, N + 1:] = c[:, 1:4]
+        self.__dict__.pop("phases", None)  # not needed after the synthesis
         return c
 
     # ---------------------------------------------------------------- sampling
