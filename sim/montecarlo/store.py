@@ -81,7 +81,19 @@ def chunk_rows(config, start, stop, P, metrics, param_idx, seeds=None) -> np.nda
 
 
 def runway_seeds(config, start: int, stop: int) -> list[int]:
-    """Runway seeds of samples ``start .. stop-1`` of the run ``config``."""
+    """Runway seeds of samples ``start .. stop-1`` of the run ``config``.
+
+    Parameters
+    ----------
+    config : MonteCarloConfig
+    start, stop : int
+        Sample range.
+
+    Returns
+    -------
+    list of int
+        :func:`~sim.montecarlo.sampling.runway_seed` of every sample.
+    """
     return [sampling.runway_seed(config.seed, i) for i in range(start, stop)]
 
 
