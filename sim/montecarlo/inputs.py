@@ -156,8 +156,7 @@ class InputLayout:
             raise InputError(f"a runway batch drives one tyre; model {self.model.alias!r} has {self.ground} "
                              "(expected per-sample gear runways, InputLayout.sequence)")
         k = len(batch)
-        if k:
-            batch.runway(0).check_covers(float(self.times[-1]))
+        batch.check_covers(float(self.times[-1]))
         ig = self.model.input_names.index(self.ground[0])
         igd = self.model.input_names.index(f"{self.ground[0]}_dot")
         plan, C = self.plan(batch.geometry), batch.coefficients

@@ -135,6 +135,17 @@ class RandomRunwayBatch:
         """Realisation ``r`` as a single :class:`RandomRunway` (for simulate(), plots, PSD checks)."""
         return dataclasses.replace(self.template, seed=self.seeds[r])
 
+    def check_covers(self, t_end: float) -> None:
+        """Raise :class:`InputError` if the realisations are shorter than a run to ``t_end`` [s]
+        (as :meth:`RandomRunway.check_covers`, without synthesising a realisation)."""
+        need = self.speed * (float(t_end) - self.start)
+        if need > self.realisation_length * (1 + 1e-12):
+            raise InputError(
+                f"random runway is {self.realisation_length:.3f} m long but a run to "
+                f"t_end = {t_end:g} s at {self.speed:g} m/s from t = {self.start:g} s needs "
+                f"{need:.3f} m; increase length or duration"
+            )
+
     @property
     def geometry(self) -> tuple:
         """``(speed, start, dx, N, Lp)``: what a sampling plan depends on besides the times and delay."""
