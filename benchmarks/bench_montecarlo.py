@@ -7,13 +7,14 @@ estimate, from the measured rate, is printed first).
 Reported:
 
 * warm-up: the first (compiling) run in this process;
-* a per-sample breakdown on one thread (mean over a batch of 32): the parent commit's per-sample path (one
-  RandomRunway realisation + its input sequence) beside the batched one (RandomRunwayBatch synthesis, exact and
-  one-FFT; input sequences for the RK4 layout, 2s+1 points per 1 ms interval, and for a grid-point layout, one
-  point per interval, as a discrete-time simulator takes them), the parameter sampling (with and without
-  uncertainty), the RK4 substep choice, the chunk store (CSV text and table rows) and the compiled RK4
-  integration (ctypes, GIL released); the Python-side total per sample, and the rate two cores would reach
-  with a 0.5 ms integration (a projection: Python side + 0.5 ms spread over 2 cores);
+* a per-sample breakdown on one thread (mean over a batch of 32): the per-sample API (one RandomRunway
+  realisation + ``input_sequence``; the parent commit's own benchmark gives its figures) beside the batched one
+  (RandomRunwayBatch synthesis, exact and one-FFT; input sequences for the RK4 layout, 2s+1 points per 1 ms
+  interval, and for a grid-point layout, one point per interval, as a discrete-time simulator takes them), the
+  parameter sampling (with and without uncertainty), the RK4 substep choice, the chunk store (CSV text and
+  table rows) and the compiled RK4 integration (ctypes, GIL released); the speed-up of 2 threads on that call
+  alone (the CPU the shared machine offers); the Python-side total per sample, and the rate two cores would
+  reach with a 0.5 ms integration (a projection: Python side + 0.5 ms spread over 2 cores);
 * steady state: samples/s of runs of N samples, median of R runs, local with 1 and 2 threads and on a Dask
   LocalCluster of 2 workers (started once; first run on the fresh workers reported apart), Dask/local ratio;
 * SciPy beside: what a user would otherwise write for the same linear model, ``scipy.signal.lsim`` of the
@@ -82,12 +83,12 @@ def breakdown(k: int = 32) -> dict:
     T, x0 = sim.time_input(), np.zeros(len(m.state_names))
     out = {}
 
-    def old_path():  # the parent commit's per sample: one realisation, its input sequence
+    def old_path():  # the per-sample API (the parent's steps; its sampler now shares the plan code)
         for i in range(k):
             rw = cfg.runway(i)
             sim.input_sequence(rw)
 
-    out["parent_per_sample_synthesis_and_inputs_s"] = _per_sample(old_path, k, 1)
+    out["per_sample_api_synthesis_and_inputs_s"] = _per_sample(old_path, k, 1)
     out["batch_synthesis_exact_s"] = _per_sample(lambda: cfg.runway_batch(0, k).coefficients, k)
     out["batch_synthesis_one_fft_s"] = _per_sample(lambda: cfg.runway_batch(0, k, exact=False).coefficients, k)
     batch = cfg.runway_batch(0, k)
@@ -116,6 +117,7 @@ def breakdown(k: int = 32) -> dict:
     U = sim.inputs.sequences(batch)
     out["compiled_rk4_integration_s"] = _per_sample(
         lambda: [sim._call_compiled(x0, p, U[r].reshape(n, -1).T, T) for r in range(k)], k)
+    out["two_thread_capacity"] = _capacity(sim, (x0, p, U[0].reshape(n, -1).T, T))
     common = out["parameters_nominal_s"] + out["store_s"]
     out["python_side_rk4_s"] = out["batch_synthesis_exact_s"] + out["batch_inputs_rk4_layout_s"] + common
     out["python_side_grid_exact_s"] = out["batch_synthesis_exact_s"] + out["batch_inputs_grid_layout_s"] + common
@@ -123,6 +125,22 @@ def breakdown(k: int = 32) -> dict:
     out["projected_2core_rate_with_0.5ms_integration"] = {
         key: 2.0 / (out[f"python_side_grid_{key}_s"] + 5e-4) for key in ("exact", "one_fft")}
     return out
+
+
+def _capacity(sim, args, n: int = 32) -> float:
+    """Speed-up of 2 threads over 1 on the GIL-free compiled call alone: the CPU the shared machine
+    offers at the moment (2.0 on two idle cores)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(2) as pool:
+        list(pool.map(lambda _: sim._call_compiled(*args), range(4)))  # a second compiled instance
+        t0 = time.perf_counter()
+        list(pool.map(lambda _: sim._call_compiled(*args), range(n)))
+        two = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    for _ in range(n):
+        sim._call_compiled(*args)
+    return (time.perf_counter() - t0) / two
 
 
 def scipy_reference(n: int = 8) -> dict:
@@ -170,7 +188,7 @@ def main():
     b = fig["breakdown"] = breakdown()
     ms = {k: 1e3 * v for k, v in b.items() if k.endswith("_s")}
     print("per sample on 1 thread [ms]:")
-    print(f"  parent commit, one RandomRunway + its input sequence:   {ms['parent_per_sample_synthesis_and_inputs_s']:.3f}")
+    print(f"  per-sample API, one RandomRunway + input_sequence:     {ms['per_sample_api_synthesis_and_inputs_s']:.3f}")
     print(f"  batch synthesis, exact (3 FFTs) / one FFT:             {ms['batch_synthesis_exact_s']:.3f} / "
           f"{ms['batch_synthesis_one_fft_s']:.3f}")
     print(f"  batch inputs, RK4 layout (60001 points) / grid (10001): {ms['batch_inputs_rk4_layout_s']:.3f} / "
@@ -182,6 +200,8 @@ def main():
     print(f"  compiled RK4 integration (GIL released):                {ms['compiled_rk4_integration_s']:.3f}")
     print(f"  Python side: RK4 path {ms['python_side_rk4_s']:.3f}; grid-point inputs, exact "
           f"{ms['python_side_grid_exact_s']:.3f}, one FFT {ms['python_side_grid_one_fft_s']:.3f}")
+    print(f"  machine capacity now: 2 threads on the compiled call alone run {b['two_thread_capacity']:.2f}x faster "
+          "than 1 (2.00 on two idle cores)")
     pr = b["projected_2core_rate_with_0.5ms_integration"]
     print(f"  projection, 2 cores with a 0.5 ms integration: {pr['exact']:.0f} samples/s (exact synthesis), "
           f"{pr['one_fft']:.0f} (one FFT)")

@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -153,6 +154,7 @@ def _check_seed(seed) -> int:
     return int(seed)
 
 
+@lru_cache(maxsize=4096)  # asked twice per sample (its runway, its table row), a few chunks apart
 def runway_seed(seed: int, i: int) -> int:
     """Runway seed of sample ``i``: a 63-bit integer derived from ``(seed, i)`` only.
 
