@@ -159,8 +159,12 @@ class InputLayout:
         batch.check_covers(float(self.times[-1]))
         ig = self.model.input_names.index(self.ground[0])
         igd = self.model.input_names.index(f"{self.ground[0]}_dot")
-        plan, C = self.plan(batch.geometry), batch.coefficients
-        U = self.blank(k) if out is None else out
+        plan = self.plan(batch.geometry)
+        if out is None:
+            C, U = batch.coefficients, self.blank(k)
+        else:  # the caller's work block: the coefficients too are written into this thread's work array
+            C = batch.synthesise(out=work("layout_coefficients", k, (batch.grid_size + 4,)))
+            U = out
         m = self.times.size
         y, yd = work("layout_y", 2, (m,))
         sel = work("layout_u", self.index.shape[0], self.index.shape[1:])

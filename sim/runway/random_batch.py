@@ -155,11 +155,23 @@ class RandomRunwayBatch:
     @cached_property
     def phases(self) -> np.ndarray:
         """Random phases φ_k [rad], shape (k, K): row r is ``default_rng(seeds[r]).uniform(0, 2π, K)``."""
-        K = self.template._layout["kk"].size
-        out = np.empty((len(self.seeds), K))
+        return self._phases(np.empty((len(self.seeds), self.template._layout["kk"].size)))
+
+    def _phases(self, out: np.ndarray) -> np.ndarray:
+        K = out.shape[1]
         for r, s in enumerate(self.seeds):
             out[r] = np.random.default_rng(s).uniform(0.0, 2.0 * np.pi, size=K)
         return out
+
+    def _phasors(self) -> np.ndarray:
+        """``exp(1j φ)``, shape (k, K), in a work array (the operations of ``np.exp(1j * phase)``)."""
+        k, K = len(self.seeds), self.template._layout["kk"].size
+        phases = self.__dict__.get("phases")
+        if phases is None:
+            phases = self._phases(work("runway_phases", k, (K,)))
+        E = work("runway_exp", k, (K,), complex)
+        np.multiply(phases, 1j, out=E)
+        return np.exp(E, out=E)
 
     @cached_property
     def profiles(self) -> np.ndarray:
@@ -171,7 +183,8 @@ class RandomRunwayBatch:
         N = self.grid_size
         Z = work("runway_phasors", len(self.seeds), (N // 2 + 1,), complex)
         Z.fill(0.0)
-        Z[:, lay["kk"]] = lay["scale"] * np.exp(1j * self.phases)
+        E = self._phasors()
+        Z[:, lay["kk"]] = np.multiply(lay["scale"], E, out=E)
         y = np.fft.irfft(Z, n=N, axis=1, out=out)
         if self.template.zero_start:
             y -= y[:, :1].copy()
@@ -180,26 +193,44 @@ class RandomRunwayBatch:
     @cached_property
     def coefficients(self) -> np.ndarray:
         """Periodic cubic B-spline coefficients, shape (k, N + 4) (row r: that realisation's spline ``_c``)."""
+        return self.synthesise()
+
+    def synthesise(self, out: np.ndarray | None = None) -> np.ndarray:
+        """The spline coefficients (:attr:`coefficients`), written into ``out`` and not kept.
+
+        Parameters
+        ----------
+        out : numpy.ndarray, shape (k, N + 4), optional
+            Where to write them (a caller's work array); default a new array.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, N + 4)
+        """
         k, N = len(self.seeds), self.grid_size
+        if "coefficients" in self.__dict__:
+            c = self.__dict__["coefficients"]
+            if out is None:
+                return c
+            out[...] = c
+            return out
+        c = np.empty((k, N + 4)) if out is None else out
         if self.exact:
             y = self.__dict__.get("profiles")
             if y is None:
                 y = self._profiles(work("runway_profiles", k, (N,)))
-            c = periodic_coefficients(y)
-        else:
-            lay = self.template._layout
-            kk = lay["kk"]
-            E = np.exp(1j * self.phases)
-            Z = work("runway_phasors", k, (N // 2 + 1,), complex)
-            Z.fill(0.0)
-            Z[:, kk] = (lay["scale"] * (6.0 / (4.0 + 2.0 * np.cos(2 * np.pi * kk / N)))) * E
-            c = np.empty((k, N + 4))
-            np.fft.irfft(Z, n=N, axis=1, out=c[:, 1:N + 1])
-            if self.template.zero_start:  # y(0) = (2/N) Σ scale_k cos φ_k; the prefilter passes constants
-                c[:, 1:N + 1] -= (2.0 / N) * (E.real @ lay["scale"])[:, None]
-            c[:, 0] = c[:, N]
-            c[:, N + 1:] = c[:, 1:4]
-        self.__dict__.pop("phases", None)  # not needed after the synthesis
+            return periodic_coefficients(y, out=c)
+        lay = self.template._layout
+        kk = lay["kk"]
+        E = self._phasors()
+        Z = work("runway_phasors", k, (N // 2 + 1,), complex)
+        Z.fill(0.0)
+        Z[:, kk] = (lay["scale"] * (6.0 / (4.0 + 2.0 * np.cos(2 * np.pi * kk / N)))) * E
+        np.fft.irfft(Z, n=N, axis=1, out=c[:, 1:N + 1])
+        if self.template.zero_start:  # y(0) = (2/N) Σ scale_k cos φ_k; the prefilter passes constants
+            c[:, 1:N + 1] -= (2.0 / N) * (E.real @ lay["scale"])[:, None]
+        c[:, 0] = c[:, N]
+        c[:, N + 1:] = c[:, 1:4]
         return c
 
     # ---------------------------------------------------------------- sampling
