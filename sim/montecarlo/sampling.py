@@ -28,6 +28,7 @@ value that violates the parameter's rule (e.g. a normal draw giving m1 <= 0) is 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from functools import lru_cache
@@ -35,6 +36,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..errors import InputError, ParameterError, UnknownParameterError
+from ..params import MAX_MAGNITUDE, ParameterGroup
 
 KINDS = ("normal", "uniform", "lognormal")
 
@@ -203,10 +205,6 @@ _VECTOR_RULES = {"> 0": lambda v: v > 0, ">= 0": lambda v: v >= 0, "finite": lam
 
 def _columns_checkable(cls, names) -> dict | None:
     """Field rule of every name if the set's validity is per scalar field (no tables, no cross checks), else None."""
-    import dataclasses
-
-    from ..params import ParameterGroup
-
     if cls.validate is not ParameterGroup.validate:
         return None  # a trait's cross-parameter checks: construct each sample's set
     fields = {f.name: f for f in dataclasses.fields(cls)}
@@ -263,8 +261,6 @@ def sample_parameters(base, uncertainty: dict[str, Distribution], parameter_name
         for row, i in enumerate(indices.tolist()):
             out[row] = _one_set(base, seed, i, list(uncertainty), [v[row] for v in drawn]).vector(names)
         return out
-    from ..params import MAX_MAGNITUDE
-
     bad = np.zeros(indices.size, bool)
     for (name, rule), v in zip(rules.items(), drawn):
         bad |= ~(np.isfinite(v) & (np.abs(v) <= MAX_MAGNITUDE) & _VECTOR_RULES[rule](v))

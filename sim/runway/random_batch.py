@@ -23,6 +23,7 @@ grid size (44 000 for 550 m at 12.5 mm), m the sample times.
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 from functools import cached_property
 
 import numpy as np
@@ -250,7 +251,7 @@ class RandomRunwayBatch:
             Apply it to :attr:`coefficients` (or those of any batch of the same :attr:`geometry`).
         """
         t = np.ascontiguousarray(t, dtype=float)
-        key = (self.geometry, float(delay), t.shape, hash(t.tobytes()))
+        key = (self.geometry, float(delay), t.shape, hashlib.blake2b(t.tobytes(), digest_size=20).digest())
         plan = _PLANS.get(key)
         if plan is None:
             plan = spline_plan(self.geometry, t, delay)
