@@ -16,7 +16,8 @@ Reported:
   alone (the CPU the shared machine offers); the Python-side total per sample, and the rate two cores would
   reach with a 0.5 ms integration (a projection: Python side + 0.5 ms spread over 2 cores);
 * steady state: samples/s of runs of N samples, median of R runs, local with 1 and 2 threads and on a Dask
-  LocalCluster of 2 workers (started once; first run on the fresh workers reported apart), Dask/local ratio;
+  LocalCluster of 2 workers (started once; first run on the fresh workers reported apart); local (2 threads)
+  and Dask runs alternate, and the Dask/local ratio is the median of the pairs' ratios;
 * SciPy beside: what a user would otherwise write for the same linear model, ``scipy.signal.lsim`` of the
   state-space model on the 1 ms grid per sample (runway by ``RandomRunway.elevation_on_grid``), 1 thread;
 * the 1-minute load average before and after each measurement (the machine is shared: rates scale with it).
@@ -206,28 +207,45 @@ def main():
     print(f"  projection, 2 cores with a 0.5 ms integration: {pr['exact']:.0f} samples/s (exact synthesis), "
           f"{pr['one_fft']:.0f} (one FFT)")
 
-    fig["local"] = {}
-    for threads in (1, 2):
-        r = fig["local"][threads] = rate_runs(n, 1 if threads == 1 else runs, workers=threads, chunk_size=cs)
-        print(f"local, {threads} thread(s): {r['samples_per_s']:8.1f} samples/s (median of {r['runs']} runs of {n}; "
-              f"chunk {cs}; loads {', '.join(f'{x:.2f}->{y:.2f}' for x, y in r['load'])})")
+    fig["local"] = {1: rate_runs(n, 1, workers=1, chunk_size=cs)}
+    owner = addr = None
     if not a.no_dask:
         from sim.montecarlo.dask_backend import close, connect
 
         t0 = time.perf_counter()
         owner = connect(None, 2)  # the library's LocalCluster (worker environment included)
         start = time.perf_counter() - t0
-        try:
-            addr = owner.scheduler.address
-            _, warm, _ = timed(samples=32, seed=98, scheduler=addr, chunk_size=8)
-            r = fig["dask"] = rate_runs(n, runs, scheduler=addr, chunk_size=cs)
-        finally:
+        addr = owner.scheduler.address
+        _, warm, _ = timed(samples=32, seed=98, scheduler=addr, chunk_size=8)
+    try:  # local and Dask runs interleaved, so that both see the same (drifting) load
+        loc, dsk = [], []
+        for r in range(runs):
+            loc.append(rate_runs(n, 1, workers=2, chunk_size=cs))
+            if addr is not None:
+                dsk.append(rate_runs(n, 1, scheduler=addr, chunk_size=cs))
+    finally:
+        if owner is not None:
             close(owner)
-        r.update(start_up_s=start, first_run_s=warm, ratio_to_local_2_threads=r["samples_per_s"]
-                 / fig["local"][2]["samples_per_s"])
+
+    def merged(rs):
+        rates = [x["samples_per_s"] for x in rs]
+        return {"samples": n, "runs": len(rs), "samples_per_s": statistics.median(rates), "all_samples_per_s": rates,
+                "load": [x["load"][0] for x in rs]}
+
+    fig["local"][2] = merged(loc)
+    for threads in (1, 2):
+        r = fig["local"][threads]
+        print(f"local, {threads} thread(s): {r['samples_per_s']:8.1f} samples/s (median of {r['runs']} runs of {n}; "
+              f"chunk {cs}; loads {', '.join(f'{x:.2f}->{y:.2f}' for x, y in r['load'])})")
+    if dsk:
+        r = fig["dask"] = merged(dsk)
+        ratios = [d["samples_per_s"] / lo["samples_per_s"] for d, lo in zip(dsk, loc)]
+        r.update(start_up_s=start, first_run_s=warm, pair_ratios_to_local=ratios,
+                 ratio_to_local_2_threads=statistics.median(ratios))
         print(f"dask LocalCluster 2 workers: start-up {start:.2f} s, first run on fresh workers {warm:.2f} s; "
-              f"{r['samples_per_s']:8.1f} samples/s (median of {runs} runs of {n}, incl. client connect; loads "
-              f"{', '.join(f'{x:.2f}->{y:.2f}' for x, y in r['load'])}) = {r['ratio_to_local_2_threads']:.2f}x local")
+              f"{r['samples_per_s']:8.1f} samples/s (median of {runs} runs of {n}, each after a local one, incl. client "
+              f"connect; loads {', '.join(f'{x:.2f}->{y:.2f}' for x, y in r['load'])}); Dask/local of the pairs "
+              f"{', '.join(f'{q:.2f}' for q in ratios)}, median {r['ratio_to_local_2_threads']:.2f}")
     s = fig["scipy_lsim"] = scipy_reference()
     s["ratio_local_2_threads_to_scipy"] = fig["local"][2]["samples_per_s"] / s["samples_per_s"]
     print(f"SciPy beside: scipy.signal.lsim per sample, 1 thread: {s['samples_per_s']:.1f} samples/s "
