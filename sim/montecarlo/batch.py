@@ -49,7 +49,7 @@ import math
 import queue
 import threading
 from concurrent.futures import ThreadPoolExecutor
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import casadi as ca
 import numpy as np
@@ -119,9 +119,6 @@ class BatchSimulator:
                                   + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
         self.function = _function if _function is not None else self._build()
         self.jit = bool(jit) and jit_available()
-        s2 = 2 * self.substeps
-        self.inputs = InputLayout(model, self.fine_times(), s2 * np.arange(self.n_steps)[:, None]
-                                  + np.arange(s2 + 1)[None, :], self.constants)
         self._threads = threading.local()  # per-thread input blocks of evaluate_batch
         self._executors: dict[int, ThreadPoolExecutor] = {}  # evaluate_batch's pools, by size
         self._pool: queue.SimpleQueue = queue.SimpleQueue()  # compiled instances, one per concurrent call
@@ -195,6 +192,14 @@ class BatchSimulator:
         return hashlib.sha256(self.function.serialize().encode()).hexdigest()
 
     # ------------------------------------------------------------------ inputs
+    @cached_property
+    def inputs(self) -> InputLayout:
+        """The input layout: the fine times and the 2s+1 points of every output interval (built on first use,
+        so that subclasses with their own constructor inherit it)."""
+        s2 = 2 * self.substeps
+        return InputLayout(self.model, self.fine_times(), s2 * np.arange(self.n_steps)[:, None]
+                           + np.arange(s2 + 1)[None, :], self.constants)
+
     @property
     def n_fine(self) -> int:
         """Number of input sample times, ``2·s·n + 1`` (spacing h/2)."""
@@ -211,20 +216,14 @@ class BatchSimulator:
         Parameters
         ----------
         runway : RunwayInput or mapping of str to RunwayInput
-            The profile under the tyre of a single-tyre model, or ground-input name (``y_<g>``)
-            → profile for every tyre of an aircraft model (e.g.
-            :func:`sim.aircraft.runway.gear_runways`); see :meth:`InputLayout.sequence
-            <sim.montecarlo.inputs.InputLayout.sequence>`.
+            The profile under the tyre, or ground-input name (``y_<g>``) → profile for every tyre of
+            an aircraft model (:func:`sim.aircraft.runway.gear_runways`); see :meth:`InputLayout.sequence
+            <sim.montecarlo.inputs.InputLayout.sequence>` (which raises InputError for a wrong mapping or
+            a profile that does not cover the run).
 
         Returns
         -------
         numpy.ndarray, shape (n_steps, 2s+1, nu)
-
-        Raises
-        ------
-        InputError
-            A mapping whose keys are not exactly the model's tyre inputs, or a profile that does
-            not cover the run.
         """
         return self.inputs.sequence(runway)
 
@@ -363,6 +362,8 @@ class BatchSimulator:
         k = len(runways)
         if P.shape[0] != k:
             raise InputError(f"expected one parameter vector per runway ({k}), got {P.shape[0]}")
+        if type(self).evaluate_runways is not BatchSimulator.evaluate_runways:  # a subclass's own start/outputs
+            return self.evaluate_runways(x0, P, [runways.runway(r) for r in range(k)], n_threads)
         if not self.jit:
             return self.evaluate(x0, P, self.inputs.sequences(runways), n_threads)
         T = self.time_input()
