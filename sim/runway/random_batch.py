@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import threading
 from functools import cached_property
 
 import numpy as np
@@ -36,6 +37,7 @@ from .iso8608 import RandomRunway
 #: cached plans: (geometry, delay, times digest) -> SplinePlan (a few per simulator)
 _PLANS: dict = {}
 _PLANS_MAX = 16
+_PLANS_LOCK = threading.Lock()
 
 
 def _check_seeds(seeds) -> tuple[int, ...]:
@@ -252,12 +254,14 @@ class RandomRunwayBatch:
         """
         t = np.ascontiguousarray(t, dtype=float)
         key = (self.geometry, float(delay), t.shape, hashlib.blake2b(t.tobytes(), digest_size=20).digest())
-        plan = _PLANS.get(key)
+        with _PLANS_LOCK:
+            plan = _PLANS.get(key)
         if plan is None:
             plan = spline_plan(self.geometry, t, delay)
-            if len(_PLANS) >= _PLANS_MAX:
-                _PLANS.pop(next(iter(_PLANS)))
-            _PLANS[key] = plan
+            with _PLANS_LOCK:
+                while len(_PLANS) >= _PLANS_MAX:
+                    _PLANS.pop(next(iter(_PLANS)))
+                _PLANS[key] = plan
         return plan
 
     def sample(self, t, delay: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
