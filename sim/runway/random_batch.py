@@ -110,7 +110,10 @@ class RandomRunwayBatch:
     >>> y, yd = b.sample(np.array([0.0, 0.25, 0.5]))
     >>> y.shape
     (2, 3)
-    >>> bool(np.array_equal(y[1], RandomRunway("C", 55.0, duration=1.0, seed=4).elevation_on_grid([0.0, 0.25, 0.5])[0]))
+    >>> one = RandomRunway("C", 55.0, duration=1.0, seed=4)
+    >>> bool(np.array_equal(b.profiles[1], one.grid()[1]))  # the same realisation, bit for bit
+    True
+    >>> bool(np.allclose(y[1], one.elevation_on_grid([0.0, 0.25, 0.5])[0], rtol=0, atol=1e-15))  # another formula
     True
     """
 
