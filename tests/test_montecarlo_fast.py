@@ -174,3 +174,19 @@ def test_one_fft_synthesis_equals_the_exact_one_to_round_off(zero_start):
     assert np.abs(yb - ya).max() <= 1e-13 * np.abs(ya).max()
     assert np.abs(ydb - yda).max() <= 1e-12 * np.abs(yda).max()
     assert not np.array_equal(b.coefficients, a.coefficients), "the one-FFT form is a different computation"
+
+
+def test_batch_runway_objects_carry_the_batch_spline():
+    """RandomRunwayBatch.runways(): per-sample RandomRunway objects for evaluate_runways consumers (discrete,
+    CVODES, oleo, aircraft paths) whose spline is the batch's row, equal to the one-runway synthesis."""
+    tpl = RandomRunway("C", 55.0, duration=3.0)
+    seeds = [runway_seed(9, i) for i in range(4)]
+    batch = RandomRunwayBatch(tpl, seeds)
+    t = np.linspace(0.0, 3.0, 997)
+    for r, rw in enumerate(batch.runways()):
+        one = RandomRunway("C", 55.0, duration=3.0, seed=seeds[r])
+        assert rw == one and rw.realisation_length == one.realisation_length
+        assert "_grid" not in rw.__dict__, "no second synthesis"
+        assert np.array_equal(rw._spline._c, one._spline._c) and rw._spline.period == one._spline.period
+        assert all(np.array_equal(a, b) for a, b in zip(rw.elevation_on_grid(t), one.elevation_on_grid(t)))
+        assert np.array_equal(rw.grid()[1], one.grid()[1])  # computed on demand, the same realisation

@@ -363,7 +363,7 @@ class BatchSimulator:
         if P.shape[0] != k:
             raise InputError(f"expected one parameter vector per runway ({k}), got {P.shape[0]}")
         if type(self).evaluate_runways is not BatchSimulator.evaluate_runways:  # a subclass's own start/outputs
-            return self.evaluate_runways(x0, P, [runways.runway(r) for r in range(k)], n_threads)
+            return self.evaluate_runways(x0, P, runways.runways(), n_threads)
         if not self.jit:
             return self.evaluate(x0, P, self.inputs.sequences(runways), n_threads)
         T = self.time_input()

@@ -105,7 +105,7 @@ class MonteCarloConfig:
         seeds = [sampling.runway_seed(self.seed, i) for i in range(start, stop)]
         return RandomRunwayBatch(self.runway(start), seeds, exact)
 
-    def sample_runway(self, i: int, params=None):
+    def sample_runway(self, i: int, params=None, runway=None):
         """The runway argument of sample ``i``: :meth:`runway` for a single-tyre model, or for an
         aircraft model (``tracks`` set) the per-gear profiles of
         :func:`sim.aircraft.runway.gear_runways` (delays from ``params``' gear positions).
@@ -116,13 +116,17 @@ class MonteCarloConfig:
             Sample index.
         params : AircraftParams, optional
             The sample's parameters (needed when ``tracks`` is set).
+        runway : RandomRunway, optional
+            Sample ``i``'s :meth:`runway` if already made (e.g. by :meth:`RandomRunwayBatch.runways
+            <sim.runway.random_batch.RandomRunwayBatch.runways>`).
 
         Returns
         -------
         RandomRunway or GearRunways
         """
+        runway = self.runway(i) if runway is None else runway
         if self.tracks is None:
-            return self.runway(i)
+            return runway
         from ..aircraft.runway import gear_runways
 
-        return gear_runways(params, self.runway(i), speed=self.speed, tracks=self.tracks)
+        return gear_runways(params, runway, speed=self.speed, tracks=self.tracks)

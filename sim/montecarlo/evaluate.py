@@ -17,7 +17,8 @@ def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads
     chunk's runways as one :class:`~sim.runway.random_batch.RandomRunwayBatch` (synthesised in
     the simulator's worker threads; bit-identical to the per-sample runways unless the simulator
     sets ``exact_runways = False``); aircraft runs (per-sample gear delays) and simulators
-    without it get one runway object per sample through ``evaluate_runways``.
+    without it get one runway object per sample through ``evaluate_runways``, synthesised
+    together all the same (:meth:`RandomRunwayBatch.runways <sim.runway.random_batch.RandomRunwayBatch.runways>`).
 
     Parameters
     ----------
@@ -43,12 +44,11 @@ def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads
         batch = cfg.runway_batch(start, stop, exact=getattr(sim, "exact_runways", True))
         out = sim.evaluate_batch(x0, P, batch, n_threads)
         return _check_finite(out, sim, cfg, start, P)
-    if cfg.tracks is None:
-        runways = [cfg.runway(i) for i in range(start, stop)]
-    else:  # aircraft: the gear delays follow each sample's (possibly uncertain) gear positions
+    runways = cfg.runway_batch(start, stop).runways()  # synthesised together, one object per sample
+    if cfg.tracks is not None:  # aircraft: the gear delays follow each sample's (possibly uncertain) gear positions
         names = sim.model.parameter_names
-        runways = [cfg.sample_runway(i, sim.model.params(None, **dict(zip(names, map(float, P[i - start])))))
-                   for i in range(start, stop)]
+        runways = [cfg.sample_runway(i, sim.model.params(None, **dict(zip(names, map(float, P[i - start])))),
+                                     runways[i - start]) for i in range(start, stop)]
     return _check_finite(sim.evaluate_runways(x0, P, runways, n_threads), sim, cfg, start, P)
 
 

@@ -189,7 +189,7 @@ class RandomRunway(RunwayInput):
     @property
     def realisation_length(self) -> float:
         """Length Lp [m] of the realised (periodic) profile, >= :attr:`covered_length`."""
-        return self._grid["Lp"]
+        return self._layout["Lp"]
 
     def grid(self) -> tuple[np.ndarray, np.ndarray]:
         """The realised profile on its spatial grid.

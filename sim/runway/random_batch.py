@@ -31,7 +31,7 @@ import numpy as np
 
 from ..errors import InputError
 from ._scratch import work
-from ._spline import SplinePlan, periodic_coefficients
+from ._spline import PeriodicCubicSpline, SplinePlan, periodic_coefficients
 from .iso8608 import RandomRunway
 
 #: cached plans: (geometry, delay, times digest) -> SplinePlan (a few per simulator)
@@ -151,6 +151,29 @@ class RandomRunwayBatch:
                 f"t_end = {t_end:g} s at {self.speed:g} m/s from t = {self.start:g} s needs "
                 f"{need:.3f} m; increase length or duration"
             )
+
+    def runways(self) -> list[RandomRunway]:
+        """The realisations as :class:`RandomRunway` objects that carry this batch's spline.
+
+        Each is ``runway(r)`` with its spline (``_spline``: coefficients row r of
+        :attr:`coefficients`, bit for bit the ones it would compute) already in place, so a
+        consumer of per-sample runways (a simulator's ``evaluate_runways``, ``gear_runways``) gets
+        the batched synthesis without a second one; its grid and harmonics are computed if asked.
+
+        Returns
+        -------
+        list of RandomRunway
+        """
+        C = self.coefficients
+        out = []
+        for r, s in enumerate(self.seeds):
+            rw = dataclasses.replace(self.template, seed=s)
+            sp = PeriodicCubicSpline.__new__(PeriodicCubicSpline)
+            sp.n, sp.h, sp.period, sp._c = self.grid_size, float(self.grid_spacing), self.grid_size * float(
+                self.grid_spacing), C[r]
+            rw.__dict__["_spline"] = sp  # the cached_property's slot (a frozen dataclass's __dict__)
+            out.append(rw)
+        return out
 
     @property
     def geometry(self) -> tuple:
