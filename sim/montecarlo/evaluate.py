@@ -3,6 +3,9 @@ workers: the simulator is rebuilt from its plain-data spec (:func:`simulator_fro
 
 from __future__ import annotations
 
+import threading
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 
 from . import sampling
@@ -44,12 +47,31 @@ def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads
         batch = cfg.runway_batch(start, stop, exact=getattr(sim, "exact_runways", True))
         out = sim.evaluate_batch(x0, P, batch, n_threads)
         return _check_finite(out, sim, cfg, start, P)
-    runways = cfg.runway_batch(start, stop).runways()  # synthesised together, one object per sample
+    runways = _batch_runways(cfg.runway_batch(start, stop), n_threads)  # synthesised together, one per sample
     if cfg.tracks is not None:  # aircraft: the gear delays follow each sample's (possibly uncertain) gear positions
         names = sim.model.parameter_names
         runways = [cfg.sample_runway(i, sim.model.params(None, **dict(zip(names, map(float, P[i - start])))),
                                      runways[i - start]) for i in range(start, stop)]
     return _check_finite(sim.evaluate_runways(x0, P, runways, n_threads), sim, cfg, start, P)
+
+
+#: synthesis thread pools of _batch_runways, by size (kept: their threads keep their work arrays)
+_POOLS: dict = {}
+_POOLS_LOCK = threading.Lock()
+
+
+def _batch_runways(batch, n_threads: int) -> list:
+    """``batch.runways()``, the synthesis split over ``n_threads`` threads (the FFTs release the GIL)."""
+    k, n = len(batch), max(1, int(n_threads))
+    if n == 1 or k < 2 * n:
+        return batch.runways()
+    with _POOLS_LOCK:
+        pool = _POOLS.get(n)
+        if pool is None:
+            pool = _POOLS[n] = ThreadPoolExecutor(max_workers=n, thread_name_prefix="lg-mc-synth")
+    g = -(-k // n)
+    parts = pool.map(lambda a: batch[a:a + g].runways(), range(0, k, g))
+    return [rw for part in parts for rw in part]
 
 
 def _check_finite(out: np.ndarray, sim, cfg, start: int, P) -> np.ndarray:
