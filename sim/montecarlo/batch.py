@@ -45,18 +45,25 @@ Both give per-sample results that do not depend on the chunking or the number of
 from __future__ import annotations
 
 import hashlib
+import math
 import queue
-from collections.abc import Mapping
+import threading
 from concurrent.futures import ThreadPoolExecutor
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import casadi as ca
 import numpy as np
 
 from ..compiled import CompiledFunction, jit_available
 from ..errors import InputError
-from ..runway import Delayed, RandomRunway, RunwayInput
+from ..runway.random_batch import RandomRunwayBatch
+from .inputs import InputLayout
+from .substeps import choose_substeps  # noqa: F401  (re-exported: its home before the split)
 from .signals import check_batchable, ground_inputs, monitored_signals, signal_expressions
+
+
+#: most samples whose runways one worker thread synthesises and samples at once (memory bound)
+GROUP = 16
 
 
 class BatchSimulator:
@@ -90,6 +97,8 @@ class BatchSimulator:
     """
 
     kind = "rk4"
+    #: runway batches synthesised bit-identically to the per-sample RandomRunway (evaluate_chunk)
+    exact_runways = True
 
     def __init__(self, model, n_steps: int, dt: float, substeps: int = 1, t_skip: float = 0.0,
                  constants: dict | None = None, jit: bool = True, _function: ca.Function | None = None):
@@ -110,7 +119,8 @@ class BatchSimulator:
                                   + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
         self.function = _function if _function is not None else self._build()
         self.jit = bool(jit) and jit_available()
-        self._plans: dict = {}  # runway spline sampling plans (see _spline_on_grid)
+        self._threads = threading.local()  # per-thread input blocks of evaluate_batch
+        self._executors: dict[int, ThreadPoolExecutor] = {}  # evaluate_batch's pools, by size
         self._pool: queue.SimpleQueue = queue.SimpleQueue()  # compiled instances, one per concurrent call
         if self.jit:
             self._pool.put(CompiledFunction(self.function))
@@ -182,6 +192,14 @@ class BatchSimulator:
         return hashlib.sha256(self.function.serialize().encode()).hexdigest()
 
     # ------------------------------------------------------------------ inputs
+    @cached_property
+    def inputs(self) -> InputLayout:
+        """The input layout: the fine times and the 2s+1 points of every output interval (built on first use,
+        so that subclasses with their own constructor inherit it)."""
+        s2 = 2 * self.substeps
+        return InputLayout(self.model, self.fine_times(), s2 * np.arange(self.n_steps)[:, None]
+                           + np.arange(s2 + 1)[None, :], self.constants)
+
     @property
     def n_fine(self) -> int:
         """Number of input sample times, ``2·s·n + 1`` (spacing h/2)."""
@@ -198,87 +216,21 @@ class BatchSimulator:
         Parameters
         ----------
         runway : RunwayInput or mapping of str to RunwayInput
-            The profile under the tyre of a single-tyre model, or ground-input name (``y_<g>``)
-            → profile for every tyre of an aircraft model (e.g.
-            :func:`sim.aircraft.runway.gear_runways`).  A :class:`~sim.runway.RandomRunway`,
-            also delayed (:meth:`RunwayInput.delayed`), is sampled by its NumPy spline (same
-            spline as its CasADi expression, through a cached per-grid plan); any other input by
-            :meth:`RunwayInput.elevation_on_grid` / :meth:`RunwayInput.sample`.
+            The profile under the tyre, or ground-input name (``y_<g>``) → profile for every tyre of
+            an aircraft model (:func:`sim.aircraft.runway.gear_runways`); see :meth:`InputLayout.sequence
+            <sim.montecarlo.inputs.InputLayout.sequence>` (which raises InputError for a wrong mapping or
+            a profile that does not cover the run).
 
         Returns
         -------
         numpy.ndarray, shape (n_steps, 2s+1, nu)
-
-        Raises
-        ------
-        InputError
-            A mapping whose keys are not exactly the model's tyre inputs, or a profile that does
-            not cover the run.
         """
-        m = self.model
-        ground = ground_inputs(m)
-        if isinstance(runway, RunwayInput):
-            if len(ground) != 1:
-                raise InputError(f"model {m.alias!r} has {len(ground)} tyre inputs {ground}; expected a mapping "
-                                 "ground-input name -> RunwayInput (see sim.aircraft.gear_runways), got one "
-                                 f"{type(runway).__name__}")
-            runway = {ground[0]: runway}
-        elif not isinstance(runway, Mapping) or sorted(runway) != sorted(ground) \
-                or not all(isinstance(r, RunwayInput) for r in runway.values()):
-            keys = sorted(runway) if isinstance(runway, Mapping) else type(runway).__name__
-            raise InputError(f"runway of model {m.alias!r} must map every tyre input {ground} to a RunwayInput, "
-                             f"got {keys}")
-        t = self.fine_times()
-        s2 = 2 * self.substeps
-        idx = s2 * np.arange(self.n_steps)[:, None] + np.arange(s2 + 1)[None, :]
-        U = np.zeros((self.n_steps, s2 + 1, len(m.input_names)))
-        for g in ground:
-            y, yd = self._sample(runway[g], t)
-            U[:, :, m.input_names.index(g)] = y[idx]
-            U[:, :, m.input_names.index(f"{g}_dot")] = yd[idx]
-        for name, v in self.constants.items():
-            U[:, :, m.input_names.index(name)] = v
-        return U
+        return self.inputs.sequence(runway)
 
-    def _sample(self, runway, t) -> tuple[np.ndarray, np.ndarray]:
-        """Elevation and rate of one profile at the fine times ``t``."""
-        runway.check_covers(float(t[-1]))
-        inner, delay = runway, 0.0
-        while isinstance(inner, Delayed):  # the same realisation reaching a later gear
-            inner, delay = inner.inner, delay + inner.delay
-        if isinstance(inner, RandomRunway):
-            return self._spline_on_grid(inner, delay)
-        if hasattr(runway, "elevation_on_grid"):
-            return runway.elevation_on_grid(t)
-        return runway.sample(t)
-
-    def _spline_on_grid(self, runway, delay: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
-        """``runway.elevation_on_grid(fine_times() − delay)`` from a cached plan (same spline, fewer passes).
-
-        The knot interval and the B-spline basis weights of every fine time depend only on the
-        runway's speed, start, knot spacing and length (and the gear's delay), which all
-        realisations of a run share; they are computed once, and each realisation costs one
-        gather of its coefficients and two weighted sums (this NumPy work holds the GIL, unlike
-        the compiled integration).
-        """
-        sp = runway._spline
-        key = (runway.speed, runway.start, float(delay), sp.h, sp.n, runway.realisation_length)
-        plan = self._plans.get(key)
-        if plan is None:
-            # same expression order as Delayed(RandomRunway).expr: V·((t − delay) − start)
-            x = runway.speed * ((self.fine_times() - float(delay)) - runway.start)
-            xc = np.clip(x, 0.0, sp.period)
-            j = np.clip(np.floor(xc / sp.h).astype(np.int64), 0, sp.n - 1)
-            u = xc / sp.h - j
-            u2, u3 = u * u, u * u * u
-            ws = np.stack([(1 - u) ** 3, 3 * u3 - 6 * u2 + 4, -3 * u3 + 3 * u2 + 3 * u + 1, u3], axis=1) / 6
-            wd = np.stack([-(1 - u) ** 2, 3 * u2 - 4 * u, -3 * u2 + 2 * u + 1, u2], axis=1) / (2 * sp.h)
-            inside = (x >= 0) & (x <= runway.realisation_length)
-            wd *= (runway.speed * inside)[:, None]
-            plan = self._plans[key] = (j[:, None] + np.arange(4)[None, :], ws, wd)
-        J, ws, wd = plan
-        c = sp._c[J]
-        return np.einsum("ij,ij->i", c, ws), np.einsum("ij,ij->i", c, wd)
+    def input_sequences(self, batch: RandomRunwayBatch) -> np.ndarray:
+        """The ``U`` arguments of every realisation of a runway batch, shape (k, n, 2s+1, nu)
+        (row r equals :meth:`input_sequence` of ``batch.runway(r)``; single-tyre models)."""
+        return self.inputs.sequences(batch)
 
     def time_input(self) -> np.ndarray:
         """The ``T`` argument, shape (2, n): interval starts [s] and RMS-window weights."""
@@ -366,6 +318,72 @@ class BatchSimulator:
         with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
             return np.array(list(pool.map(one, range(len(runways)))))
 
+    def _executor(self, n: int) -> ThreadPoolExecutor:
+        """A thread pool of n threads kept with the simulator (its threads keep their work arrays)."""
+        ex = self._executors.get(n)
+        if ex is None:
+            ex = self._executors[n] = ThreadPoolExecutor(max_workers=n, thread_name_prefix="lg-mc")
+        return ex
+
+    def _group_inputs(self, k: int) -> np.ndarray:
+        """This thread's reused ``U`` block of k samples (made by :meth:`InputLayout.blank` once per thread)."""
+        tls = self._threads.__dict__
+        U = tls.get("U")
+        if U is None or U.shape[0] < k:
+            U = tls["U"] = self.inputs.blank(max(k, GROUP))
+        return U[:k]
+
+    def evaluate_batch(self, x0, P, runways: RandomRunwayBatch, n_threads: int = 1) -> np.ndarray:
+        """Metrics of the k realisations of a runway batch (single-tyre models), synthesised in the threads.
+
+        The batch is cut into groups of at most :data:`GROUP` samples; each worker thread
+        synthesises its group (phases, FFTs, spline coefficients), fills the group's input
+        sequences and integrates them one by one (the compiled call and most of the NumPy work
+        release the GIL).  The threads (a pool kept with the simulator) reuse their work arrays
+        from group to group: about GROUP · 8 · (n_steps (2s+1) nu + 2 N) bytes per thread (40 MB
+        for 10 s at 1 ms, s = 3, N = 44 000), allocated once.
+
+        Parameters
+        ----------
+        x0 : array_like, shape (nx,)
+        P : array_like, shape (k, np)
+            Parameter vectors [SI].
+        runways : RandomRunwayBatch
+            k realisations (row r is sample r's runway).
+        n_threads : int
+            Threads.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, m)
+            Equal, bit for bit, to :meth:`evaluate_runways` of ``[runways.runway(r) for r ...]``.
+        """
+        P = np.atleast_2d(np.asarray(P, float))
+        k = len(runways)
+        if P.shape[0] != k:
+            raise InputError(f"expected one parameter vector per runway ({k}), got {P.shape[0]}")
+        if type(self).evaluate_runways is not BatchSimulator.evaluate_runways:  # a subclass's own start/outputs
+            return self.evaluate_runways(x0, P, runways.runways(), n_threads)
+        if not self.jit:
+            return self.evaluate(x0, P, self.inputs.sequences(runways), n_threads)
+        T = self.time_input()
+        x0 = np.asarray(x0, float)
+        n_threads = max(1, int(n_threads))
+        g = max(1, min(GROUP, math.ceil(k / n_threads)))
+        spans = [(a, min(a + g, k)) for a in range(0, k, g)]
+
+        def run(span):
+            a, b = span
+            U = self._group_inputs(b - a)
+            self.inputs.sequences(runways[a:b], out=U)
+            return [self._call_compiled(x0, P[a + r], U[r].reshape(self.n_steps, -1).T, T) for r in range(b - a)]
+
+        if n_threads == 1 or len(spans) == 1:
+            groups = [run(sp) for sp in spans]
+        else:
+            groups = list(self._executor(n_threads).map(run, spans))
+        return np.array([row for grp in groups for row in grp]).reshape(k, len(self.metric_names))
+
 
 def _freeze(spec: dict):
     return tuple(sorted((k, tuple(sorted(v.items())) if isinstance(v, dict) else v) for k, v in spec.items()))
@@ -380,26 +398,3 @@ def _from_spec_cached(frozen) -> BatchSimulator:
     model = Model(spec["model"], directory=spec.get("directory")).with_tables(dict(spec.get("tables") or {}))
     return BatchSimulator(model, spec["n_steps"], spec["dt"], spec["substeps"], spec["t_skip"],
                           dict(spec["constants"]), spec["jit"], _function=fun)
-
-
-def choose_substeps(model, P, x0, dt: float) -> int:
-    """RK4 substeps valid for every parameter vector in ``P`` (max of
-    :func:`sim.integrate.rk4_substeps`).
-
-    Parameters
-    ----------
-    model : sim.model.Model
-    P : array_like, shape (k, np)
-    x0 : array_like, shape (nx,)
-    dt : float
-        Output interval [s].
-
-    Returns
-    -------
-    int
-    """
-    from ..integrate import rk4_substeps
-
-    P = np.atleast_2d(P)
-    # the bound is monotone in the fastest eigenvalue; evaluating every sample is cheap
-    return max(rk4_substeps(model, p, x0, dt) for p in P) if len(P) else 1

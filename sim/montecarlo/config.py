@@ -84,7 +84,28 @@ class MonteCarloConfig:
         return RandomRunway(self.roughness, self.speed, duration=self.t_end, seed=sampling.runway_seed(self.seed, i),
                             n_min=BAND[0], n_max=BAND[1])
 
-    def sample_runway(self, i: int, params=None):
+    def runway_batch(self, start: int, stop: int, exact: bool = True):
+        """The random runways of samples ``start .. stop-1`` as one (lazily synthesised) batch.
+
+        Parameters
+        ----------
+        start, stop : int
+            Sample range.
+        exact : bool
+            Bit-identical synthesis (default), or the one-FFT form (round-off apart; see
+            :class:`~sim.runway.random_batch.RandomRunwayBatch`).
+
+        Returns
+        -------
+        RandomRunwayBatch
+            Row r is :meth:`runway` ``(start + r)`` (bit for bit when ``exact``).
+        """
+        from ..runway.random_batch import RandomRunwayBatch
+
+        seeds = [sampling.runway_seed(self.seed, i) for i in range(start, stop)]
+        return RandomRunwayBatch(self.runway(start), seeds, exact)
+
+    def sample_runway(self, i: int, params=None, runway=None):
         """The runway argument of sample ``i``: :meth:`runway` for a single-tyre model, or for an
         aircraft model (``tracks`` set) the per-gear profiles of
         :func:`sim.aircraft.runway.gear_runways` (delays from ``params``' gear positions).
@@ -95,13 +116,17 @@ class MonteCarloConfig:
             Sample index.
         params : AircraftParams, optional
             The sample's parameters (needed when ``tracks`` is set).
+        runway : RandomRunway, optional
+            Sample ``i``'s :meth:`runway` if already made (e.g. by :meth:`RandomRunwayBatch.runways
+            <sim.runway.random_batch.RandomRunwayBatch.runways>`).
 
         Returns
         -------
         RandomRunway or GearRunways
         """
+        runway = self.runway(i) if runway is None else runway
         if self.tracks is None:
-            return self.runway(i)
+            return runway
         from ..aircraft.runway import gear_runways
 
-        return gear_runways(params, self.runway(i), speed=self.speed, tracks=self.tracks)
+        return gear_runways(params, runway, speed=self.speed, tracks=self.tracks)
