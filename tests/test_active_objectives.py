@@ -18,6 +18,7 @@ def _independent(objective, r, wd):
     return np.trapezoid(acc ** 2 + wd * z1 ** 2, r.t)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("objective", ["rms", "peak", "weighted"])
 def test_objective_converges_and_beats_zn(objective):
     r = optimise_pid(objective=objective, damping_floor=None, settle_window=None, command_headroom=1.0)

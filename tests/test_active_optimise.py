@@ -24,6 +24,7 @@ def result():
     return optimise_pid(**LEGACY)
 
 
+@pytest.mark.slow
 def test_gradient_matches_central_differences():
     zn = ziegler_nichols(confirm=False)
     scale = np.array([zn.kp, zn.ki, zn.kd])

@@ -124,6 +124,7 @@ def test_shooting_gradient_matches_central_differences_on_the_aircraft():
     assert np.allclose(g, fd, rtol=1e-5, atol=1e-9 * abs(float(J(th)))), f"AD {g} vs FD {fd}"
 
 
+@pytest.mark.slow
 def test_nose_and_main_pid_gains_are_tuned_together():
     """optimise_aircraft_pid on the 16-state pitch_active loop (10 s, 0.10 m bump, ∫z1''² dt), checked
     by independent re-simulation, eigenvalues and a gain-perturbation scan (~100 s cold, ~50 s cached)."""

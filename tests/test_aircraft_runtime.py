@@ -148,6 +148,7 @@ def test_cli_simulate_and_modes_for_the_aircraft_models():
     assert res.returncode == 1 and "--tracks applies to multi-gear aircraft models" in res.stderr
 
 
+@pytest.mark.slow
 def test_derive_a_user_description_and_simulate_it_without_sympy(tmp_path):
     from derive.aircraft import BUNDLED_DIR
 

@@ -92,6 +92,7 @@ def report_figures(tmp_path_factory):
 EXPECTED_CURVES = {"Figure 3.": 3, "Active gear, 0.10 m bump": 5}
 
 
+@pytest.mark.slow
 def test_report_has_every_section_and_figure(report_figures):
     ctx, figs = report_figures
     text = (ctx.out / "README.md").read_text()
@@ -102,6 +103,7 @@ def test_report_has_every_section_and_figure(report_figures):
         assert name in text, f"{name} is written but not shown in README.md"
 
 
+@pytest.mark.slow
 def test_every_report_figure_is_titled_labelled_and_has_legends(report_figures):
     _, figs = report_figures
     for fig in figs:
@@ -123,6 +125,7 @@ def test_every_report_figure_is_titled_labelled_and_has_legends(report_figures):
                     assert len(lines) == n, f"{title}: {len(lines)} curves, expected {n}"
 
 
+@pytest.mark.slow
 def test_report_keeps_section_order_while_the_optimisations_run_first(report_figures):
     """The active section's optimisations start first in worker processes and the other sections compute
     meanwhile, yet README.md lists the sections in report order, each with its wall and compile time."""

@@ -252,6 +252,7 @@ def broken_copy(tmp_path):
     return tmp_path, env
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("damage", ["manifest gone", "module edited", "module missing"])
 def test_help_and_regenerate_work_on_a_broken_generated_folder(broken_copy, damage):
     root, env = broken_copy

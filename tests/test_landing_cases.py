@@ -151,6 +151,7 @@ def test_multi_case_nlp_gradients_are_exact():
         assert np.max(np.abs(J[:, k] - fd)) < 1e-5 * np.max(np.abs(J[:, k])), k
 
 
+@pytest.mark.slow
 def test_size_pin_and_cases_in_one_call():
     """design_gear: the textbook sizing of the default inputs (8800 kg, 3.05 m/s, load factor 2.0,
     efficiency 0.8), one pin for the three cases, every case checked by CVODES; ~20 s."""

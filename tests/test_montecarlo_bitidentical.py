@@ -3,7 +3,8 @@
 tests/data/montecarlo_reference.npz was written on main at 0ddeb76, before the batched runway
 synthesis and the vectorised parameter sampling, by tests/data/montecarlo_reference.py (its
 docstring tells how); every case's keyword arguments are stored in the file.  The RK4 integrator
-is unchanged, so every number must be the same (``np.array_equal``), locally and through Dask.
+is unchanged (for the linear models: ``integrator="rk4"``), so every number must be the same
+(``np.array_equal``), locally and through Dask.
 """
 
 import json
@@ -12,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from sim.model import get_model
 from sim.montecarlo import monte_carlo
 
 REF = np.load(Path(__file__).parent / "data" / "montecarlo_reference.npz")
@@ -19,7 +21,10 @@ CASES = sorted(k[:-len("_kwargs")] for k in REF.files if k.endswith("_kwargs"))
 
 
 def _kwargs(case):
-    return json.loads(str(REF[f"{case}_kwargs"]))
+    """The case's arguments; linear models on the RK4 batch, the integrator of the parent commit (their
+    default is now the exact discretisation, whose tables are compared statistically in test_montecarlo_exact)."""
+    kw = json.loads(str(REF[f"{case}_kwargs"]))
+    return {**kw, "integrator": "rk4"} if get_model(kw["model"]).linear else kw
 
 
 def _check(case, res):

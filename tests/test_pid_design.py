@@ -77,6 +77,7 @@ def test_default_reports_loop_figures_consistently(default):
     assert default.loop["peak_flow_m3_s"] == pytest.approx(np.abs(q).max(), rel=1e-12)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("objective", ["wk", "settling"])
 def test_new_objectives_have_exact_gradients(objective):
     zn = ziegler_nichols(confirm=False)
@@ -126,6 +127,7 @@ def test_sector_margin_is_positive_inside_and_fails_outside():
             assert not (v >= 0), f"outside the sector (ζ = {zeta:.3f}) the constraint must fail, got {v}"
 
 
+@pytest.mark.slow
 def test_h2_optimum_equals_the_numpy_stationary_rms(default):
     r = optimise_pid(objective="h2")
     assert r.success

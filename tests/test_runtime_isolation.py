@@ -49,12 +49,14 @@ def test_missing_module_is_refused(tmp_path):
         verify_module("quarter_passive", dst)
 
 
+@pytest.mark.slow
 def test_regenerate_check_passes_on_committed_files():
     """A fresh derivation reproduces every committed generated file byte for byte."""
     res = subprocess.run([sys.executable, "-m", "sim.cli", "regenerate", "--check"], capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
 
 
+@pytest.mark.slow
 def test_regenerate_check_fails_on_stale_folder(tmp_path):
     import generated
 
