@@ -50,9 +50,10 @@ def register(sub) -> None:
                    "(default 2)")
     p.add_argument("--dask", action="store_true", help="run on a Dask LocalCluster of --workers processes")
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on an existing Dask scheduler")
-    p.add_argument("--integrator", choices=("rk4", "cvodes"),
-                   help="nonlinear gear only: rk4 the fixed-step compiled batch (default), cvodes the per-sample "
-                        "adaptive reference (much slower)")
+    p.add_argument("--integrator", choices=("exact", "rk4", "cvodes"),
+                   help="linear models: exact the exact discretisation (default) or rk4 the RK4 batch; nonlinear "
+                        "gear: rk4 the fixed-step compiled batch (default) or cvodes the per-sample adaptive "
+                        "reference (much slower)")
     p.add_argument("--chunk-size", type=int, help="samples per chunk file (default 64)")
     p.add_argument("--out", metavar="DIR", help="write chunks, samples.csv, summary.json, histograms.png here "
                    "(rerun to resume)")

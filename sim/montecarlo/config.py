@@ -47,9 +47,10 @@ class MonteCarloConfig:
     tracks : {"same", "independent"} or None
         Aircraft models: left/right runway tracks (see the module docstring); None for
         single-tyre models (and then not written to the configuration).
-    integrator : {"rk4", "cvodes"} or None
-        Stiff (oleo) models: their fixed-step batch or the per-sample CVODES path; None for the
-        models that have only the RK4 batch (and then not written to the configuration).
+    integrator : {"exact", "rk4", "cvodes"} or None
+        Linear models: ``"exact"`` the exact discretisation; stiff (oleo) models: their fixed-step
+        batch or the per-sample CVODES path; None for the RK4 batch of the non-stiff models (and
+        then not written to the configuration).
     """
 
     model: str

@@ -130,6 +130,11 @@ class DiscreteBatch:
         Ds = ca.substitute(ca.jacobian(sig, u), ca.vertcat(x, u), ca.DM.zeros(x.numel() + u.numel()))
         return ca.Function("signal_rows", [p], [Cs, Ds])
 
+    @property
+    def jit(self) -> bool:
+        """True when the compiled loop runs (``compiled``; the name :class:`BatchSimulator` reports)."""
+        return self.compiled
+
     # ------------------------------------------------------------------ serialisation
     def spec(self) -> dict:
         """Plain data (for Dask workers, :meth:`from_spec`): model, grid, window, sub-steps, constants."""

@@ -3,8 +3,10 @@ workers: the simulator is rebuilt from its plain-data spec (:func:`simulator_fro
 
 from __future__ import annotations
 
+import json
 import threading
 from concurrent.futures import ThreadPoolExecutor
+from functools import lru_cache
 
 import numpy as np
 
@@ -106,12 +108,30 @@ def simulator_from_spec(spec: dict):
         from .oleo_batch import OleoBatchSimulator
 
         return OleoBatchSimulator.from_spec(spec)
+    if spec.get("kind") == "exact":
+        return _exact_from_spec(json.dumps(spec, sort_keys=True))
     return BatchSimulator.from_spec(spec)
 
 
+@lru_cache(maxsize=8)
+def _exact_from_spec(text: str):
+    """One :class:`~sim.montecarlo.discrete_batch.DiscreteBatch` per spec and process (its matrices'
+    functions and compiled loop are built once, not per chunk)."""
+    from .discrete_batch import DiscreteBatch
+
+    return DiscreteBatch.from_spec(json.loads(text))
+
+
 def _build_simulator(m, cfg: "MonteCarloConfig", n_steps: int):
-    """The simulator of a run: fixed-step RK4 batch (for a stiff model with ``cfg.integrator == "rk4"``
-    the oleo gear's, by its own step rule), or per-sample CVODES for stiff models."""
+    """The simulator of a run: the exact discretisation (linear models, ``cfg.integrator == "exact"``),
+    the fixed-step RK4 batch (for a stiff model with ``cfg.integrator == "rk4"`` the oleo gear's, by its
+    own step rule), or per-sample CVODES for stiff models."""
+    if cfg.integrator == "exact":
+        from ..discrete import input_substeps_for
+        from .discrete_batch import DiscreteBatch
+
+        return DiscreteBatch(m, n_steps, cfg.dt, t_skip=cfg.t_skip, constants=cfg.constants,
+                             input_substeps=input_substeps_for([cfg.runway(0)], cfg.dt, cfg.t_end))
     if m.default_integrator == "cvodes" and cfg.integrator == "rk4":
         from .oleo_batch import OleoBatchSimulator
 

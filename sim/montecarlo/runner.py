@@ -80,15 +80,24 @@ def _check_tracks(m, tracks) -> str | None:
 
 
 def _check_integrator(m, integrator) -> str | None:
-    """The run's integrator: None for models with the RK4 batch only; for stiff models ``"rk4"``
-    (the oleo gear's fixed-step batch, its default) or ``"cvodes"`` (per sample)."""
-    if integrator not in (None, "rk4", "cvodes"):
-        raise InputError(f"integrator must be 'rk4', 'cvodes' or None (the model's default), got {integrator!r}")
+    """The run's integrator: for linear models ``"exact"`` (the exact discretisation, their default) or
+    None (``"rk4"``: the RK4 batch, as runs stored before the exact one); None for the other non-stiff
+    models (the RK4 batch only); for stiff models ``"rk4"`` (the oleo gear's fixed-step batch, its
+    default) or ``"cvodes"`` (per sample)."""
+    if integrator not in (None, "rk4", "exact", "cvodes"):
+        raise InputError(f"integrator must be 'exact', 'rk4', 'cvodes' or None (the model's default), "
+                         f"got {integrator!r}")
     if m.default_integrator != "cvodes":
         if integrator == "cvodes":
             raise InputError(f"integrator='cvodes' is the per-sample path of stiff models (the nonlinear gear); "
                              f"model {m.alias!r} runs through the RK4 batch (expected integrator=None or 'rk4')")
-        return None
+        if integrator == "exact" and not m.linear:
+            raise InputError(f"integrator='exact' is the exact discretisation of linear models; model {m.alias!r} "
+                             "is not linear (expected integrator=None or 'rk4')")
+        return "exact" if m.linear and integrator in (None, "exact") else None
+    if integrator == "exact":
+        raise InputError(f"integrator='exact' is the exact discretisation of linear models; model {m.alias!r} is "
+                         "stiff and nonlinear (expected integrator=None, 'rk4' or 'cvodes')")
     return integrator or ("rk4" if m.kind == "oleo" else "cvodes")
 
 
@@ -175,8 +184,11 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
         Aircraft models: every gear on the same (delayed) profile (default), or independent
         realisations per lateral gear position (models with roll only).  Not for single-tyre
         models.
-    integrator : {"rk4", "cvodes"}, optional
-        Stiff models only: ``"rk4"`` the fixed-step oleo batch (default for the oleo gear),
+    integrator : {"exact", "rk4", "cvodes"}, optional
+        Linear models (passive quarter gear, pitch and full aircraft): ``"exact"`` the exact
+        discretisation (:mod:`sim.montecarlo.discrete_batch`; their default) or ``"rk4"`` the
+        RK4 batch (the integrator of runs stored before version 0.5: the same seeds give the same
+        table).  Stiff models: ``"rk4"`` the fixed-step oleo batch (default for the oleo gear),
         ``"cvodes"`` the per-sample CVODES path (the reference; about 40x slower or more).
     **overrides : float
         Nominal parameter overrides [SI]; unknown names are errors.
@@ -248,7 +260,7 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
 
         substeps = run_substeps(m, P, dt, float(speed))
     else:
-        substeps = 1 if stiff else choose_substeps(m, P, x0, dt)
+        substeps = 1 if stiff or integrator == "exact" else choose_substeps(m, P, x0, dt)
     roughness = runway_class.strip().upper() if isinstance(runway_class, str) else float(runway_class)
     cfg = MonteCarloConfig(m.name, samples, seed, roughness, float(speed), float(t_end), float(dt),
                            float(t_skip), substeps, chunk_size, dict(sorted(overrides.items())),
