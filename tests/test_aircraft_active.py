@@ -93,6 +93,7 @@ def test_station_signal_is_the_small_angle_acceleration():
         station_signal(p, "galley")
 
 
+@pytest.mark.slow
 def test_damping_optimisation_on_the_pitch_aircraft():
     limits = {"nose": 0.095, "main": 0.15}
     r = optimise_damping(model="pitch", station="cockpit", t_end=3.0, stroke_limit=limits)

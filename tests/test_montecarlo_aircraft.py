@@ -54,27 +54,33 @@ def _reference_metrics(res, t_skip):
     return out
 
 
+# exact: the loop's spline-driven steps against simulate's sub-grid Hermite input (exact for the spline up to
+# the delayed starts' one-sided rates); measured 2.5e-8 on the full aircraft's peak pitch angle
+@pytest.mark.parametrize("integrator, method, rel", [("rk4", None, 1e-9), ("exact", "exact", 1e-7)])
 @pytest.mark.parametrize("model, tracks, uncertainty", [
     ("pitch", None, {"xg_nose": "uniform:5%", "x_cg": "uniform:10%"}),  # per-sample delays and stations
     ("full", "independent", {}),
 ])
-def test_sample_equals_simulate_on_delayed_gear_runways(model, tracks, uncertainty):
-    """Batch metrics of sample i == metrics of simulate() on gear_runways(sample i's runway)."""
+def test_sample_equals_simulate_on_delayed_gear_runways(model, tracks, uncertainty, integrator, method, rel):
+    """Batch metrics of sample i == metrics of simulate() on gear_runways(sample i's runway), by the same
+    integrator: the RK4 batch against simulate's RK4 (same steps), the exact discretisation (its
+    spline-driven loop) against simulate(method="exact") (its sub-grid Hermite input, exact for the spline)."""
     t_end, t_skip = 1.5, 0.3
     res = monte_carlo(model, samples=3, seed=17, t_end=t_end, t_skip=t_skip, uncertainty=uncertainty,
-                      tracks=tracks, progress=False, theory=False)
+                      tracks=tracks, progress=False, theory=False, integrator=integrator)
     m = Model(model)
     for i in (0, 2):
         prm = m.params(**{n: float(res[n][i]) for n in uncertainty})
         rw = res.config.runway(i)
         assert res["runway_seed"][i] == float(rw.seed)  # the float table rounds the 63-bit seed
         gr = gear_runways(prm, rw, tracks=tracks or "same")
-        ref_run = simulate(model, params=prm, runway=dict(gr), t_end=t_end, dt=1e-3)
-        assert ref_run.info["substeps"] == res.info["substeps"]
+        ref_run = simulate(model, params=prm, runway=dict(gr), t_end=t_end, dt=1e-3, method=method)
+        if integrator == "rk4":
+            assert ref_run.info["substeps"] == res.info["substeps"]
         ref = _reference_metrics(ref_run, t_skip)
         assert set(ref) == set(res.metric_names)
         for k, v in ref.items():
-            assert res[k][i] == pytest.approx(v, rel=1e-9, abs=1e-14), f"sample {i} {k}: batch {res[k][i]!r} vs simulate {v!r}"
+            assert res[k][i] == pytest.approx(v, rel=rel, abs=1e-14), f"sample {i} {k}: batch {res[k][i]!r} vs simulate {v!r}"
 
 
 # ------------------------------------------------------------------------------ theory
@@ -174,22 +180,27 @@ def test_mc_mean_rms_full_model_independent_tracks_matches_frequency_domain():
 
 
 # ------------------------------------------------------------------------------ tracks
-def test_full_same_tracks_no_roll_and_equal_to_pitch_model():
-    """Symmetric full aircraft on one profile: phi stays 0; it is the pitch model (mains lumped, 2x)."""
-    full = monte_carlo("full", samples=4, seed=3, **QUICK)
-    pitch = monte_carlo("pitch", samples=4, seed=3, **QUICK)
+@pytest.mark.parametrize("integrator, rel", [("rk4", 1e-9), ("exact", 1e-8)])
+def test_full_same_tracks_no_roll_and_equal_to_pitch_model(integrator, rel):
+    """Symmetric full aircraft on one profile: phi stays 0; it is the pitch model (mains lumped, 2x).
+    RK4 keeps left and right bit-equal; the exact discretisation's matrix exponentials to round-off."""
+    full = monte_carlo("full", samples=4, seed=3, integrator=integrator, **QUICK)
+    pitch = monte_carlo("pitch", samples=4, seed=3, integrator=integrator, **QUICK)
     assert full.config.tracks == "same" and full.summary()["tracks"] == "same"
     assert full.info["substeps"] == pitch.info["substeps"]
     for k in ("rms_roll_acceleration_rad_s2", "peak_roll_acceleration_rad_s2", "peak_roll_angle_rad"):
         assert np.max(np.abs(full[k])) <= 1e-12, f"{k} = {full[k]} with left and right on the same profile"
-    assert np.array_equal(full["rms_stroke_left_m"], full["rms_stroke_right_m"])
+    if integrator == "rk4":
+        assert np.array_equal(full["rms_stroke_left_m"], full["rms_stroke_right_m"])
+    else:
+        np.testing.assert_allclose(full["rms_stroke_left_m"], full["rms_stroke_right_m"], rtol=1e-12)
     for k in pitch.metric_names:
         if k.endswith("_main_m"):
-            assert full[k.replace("_main", "_left")] == pytest.approx(pitch[k], rel=1e-9), k
+            assert full[k.replace("_main", "_left")] == pytest.approx(pitch[k], rel=rel), k
         elif k.endswith("_main_N"):  # lumped mains carry both gears' forces
-            assert 2 * full[k.replace("_main", "_left")] == pytest.approx(pitch[k], rel=1e-9), k
+            assert 2 * full[k.replace("_main", "_left")] == pytest.approx(pitch[k], rel=rel), k
         else:
-            assert full[k] == pytest.approx(pitch[k], rel=1e-9, abs=1e-15), k
+            assert full[k] == pytest.approx(pitch[k], rel=rel, abs=1e-15), k
 
 
 def test_independent_tracks_roll_and_byte_identical_reruns(tmp_path):

@@ -21,7 +21,8 @@ KW = dict(samples=12, seed=3, t_end=1.0, t_skip=0.2, chunk_size=4, progress=Fals
 def _edit_value(text):      # one metric digit changed
     lines = text.splitlines(keepends=True)
     cells = lines[2].split(",")
-    cells[-1] = cells[-1].replace("1", "2", 1) if "1" in cells[-1] else cells[-1].replace("2", "3", 1)
+    v = cells[-1].rstrip("\n")
+    cells[-1] = v[:-1] + str((int(v[-1]) + 1) % 10) + "\n"  # the last digit, whatever the value
     lines[2] = ",".join(cells)
     return "".join(lines)
 

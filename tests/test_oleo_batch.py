@@ -202,7 +202,7 @@ def test_runs_outside_the_rule_warn():
 
 def test_integrator_option_is_validated():
     kw = dict(samples=1, t_end=0.1, t_skip=0.0, progress=False)
-    with pytest.raises(InputError, match="integrator must be 'rk4', 'cvodes' or None"):
+    with pytest.raises(InputError, match="integrator must be 'exact', 'rk4', 'cvodes' or None"):
         monte_carlo("nonlinear", integrator="euler", **kw)
     with pytest.raises(InputError, match="per-sample path of stiff models.*expected integrator=None or 'rk4'"):
         monte_carlo("passive", integrator="cvodes", **kw)

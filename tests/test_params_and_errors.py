@@ -60,7 +60,7 @@ def test_bad_bump_arguments(kwargs, match):
     ({"dt": 0.0}, r"dt must be > 0 s"),
     ({"t_end": 1.0005}, r"whole number of output steps"),
     ({"x0": [1, 2]}, r"x0 must be 4 finite values"),
-    ({"method": "euler"}, r"method must be 'rk4' or 'cvodes'"),
+    ({"method": "euler"}, r"method must be 'rk4', 'cvodes' or 'exact'"),
     ({"substeps": 0}, r"substeps must be a whole number >= 1"),
     ({"rtol": 0.0, "method": "cvodes"}, r"rtol must be in \(0, 1\)"),
 ])

@@ -33,7 +33,7 @@ def runs():
     return get
 
 
-@pytest.mark.parametrize("knots", [6, 10, 20])
+@pytest.mark.parametrize("knots", [6, 10, pytest.param(20, marks=pytest.mark.slow)])
 def test_any_knot_count_optimises_the_pin(runs, knots):
     r = runs(knots)
     assert r.status in ("Solve_Succeeded", "Solved_To_Acceptable_Level"), r.status
