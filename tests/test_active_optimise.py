@@ -84,6 +84,7 @@ def test_local_optimum(result):
                 f"gain {i} x{1 + s}: objective {J} < optimum {result.objective} at a feasible point"
 
 
+@pytest.mark.slow
 def test_cached_library_gives_the_same_optimum(result):
     again = optimise_pid(**LEGACY)
     assert again.timings["cache"] == "hit" or again.timings["cache"] == "off", again.timings

@@ -41,6 +41,7 @@ def test_unreachable_scheduler_clear_error_nothing_written(tmp_path, monkeypatch
     assert not out.exists(), "nothing may be written when the scheduler is unreachable"
 
 
+@pytest.mark.slow
 def test_cli_unreachable_scheduler_exit_code(tmp_path):
     out = tmp_path / "o"
     addr = f"tcp://127.0.0.1:{_free_port()}"
@@ -83,6 +84,7 @@ def test_simulate_random_runway_and_profile_options(tmp_path):
     assert r.returncode == 1 and "needs" in r.stderr, r.stderr
 
 
+@pytest.mark.slow
 def test_worker_killed_part_way_run_completes_identically(tmp_path):
     """SIGKILL one of 2 worker processes after the first chunk is on disk: Dask reschedules its
     chunks, and the table holds every sample exactly once, identical to the local run."""

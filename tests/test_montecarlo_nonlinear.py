@@ -69,6 +69,7 @@ def test_threads_chunks_and_resume_give_identical_rows(local, tmp_path, monkeypa
     assert np.array_equal(resumed.table, local.table)
 
 
+@pytest.mark.slow
 def test_dask_path_identical_to_local(local):
     pytest.importorskip("distributed")
     dist = monte_carlo("nonlinear", backend="dask", workers=2, **KW)
