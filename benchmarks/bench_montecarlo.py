@@ -24,6 +24,7 @@ Reported:
 """
 
 import argparse
+import dataclasses
 import json
 import os
 import statistics
@@ -76,7 +77,7 @@ def _per_sample(fn, k: int, repeat: int = 3) -> float:
 
 def breakdown(k: int = 32) -> dict:
     """Per-sample times [s] of every step on one thread (module docstring)."""
-    res = monte_carlo("passive", samples=1, seed=0, **CASE)
+    res = monte_carlo("passive", samples=1, seed=0, integrator="rk4", **CASE)
     cfg = res.config
     m = get_model("passive")
     sim = _build_simulator(m, cfg, round(cfg.t_end / cfg.dt))
@@ -118,6 +119,10 @@ def breakdown(k: int = 32) -> dict:
     U = sim.inputs.sequences(batch)
     out["compiled_rk4_integration_s"] = _per_sample(
         lambda: [sim._call_compiled(x0, p, U[r].reshape(n, -1).T, T) for r in range(k)], k)
+    exact = _build_simulator(m, dataclasses.replace(cfg, integrator="exact"), n)  # the linear models' default
+    runways = batch.runways()
+    exact.evaluate_runways(x0, P[:k], runways, 1)  # build / load its compiled loop
+    out["exact_integration_s"] = _per_sample(lambda: exact.evaluate_runways(x0, P[:k], runways, 1), k)
     out["two_thread_capacity"] = _capacity(sim, (x0, p, U[0].reshape(n, -1).T, T))
     common = out["parameters_nominal_s"] + out["store_s"]
     out["python_side_rk4_s"] = out["batch_synthesis_exact_s"] + out["batch_inputs_rk4_layout_s"] + common
@@ -199,6 +204,7 @@ def main():
     print(f"  RK4 substeps (3 uncertain):                             {ms['substeps_uncertain_s']:.4f}")
     print(f"  chunk store (CSV text + table rows):                    {ms['store_s']:.4f}")
     print(f"  compiled RK4 integration (GIL released):                {ms['compiled_rk4_integration_s']:.3f}")
+    print(f"  exact discretisation, spline-driven loop (the default):  {ms['exact_integration_s']:.3f}")
     print(f"  Python side: RK4 path {ms['python_side_rk4_s']:.3f}; grid-point inputs, exact "
           f"{ms['python_side_grid_exact_s']:.3f}, one FFT {ms['python_side_grid_one_fft_s']:.3f}")
     print(f"  machine capacity now: 2 threads on the compiled call alone run {b['two_thread_capacity']:.2f}x faster "
