@@ -13,7 +13,7 @@ from sim.active.ziegler_nichols import ziegler_nichols
 from sim.report import ReportContext
 from sim.report import active as active_section
 
-#: the quick active section with three optimisations (about 3 min from an empty compile cache): CI's slow run
+#: the quick active section with three optimisations (about 3 min from an empty compile cache): pytest -m slow
 pytestmark = pytest.mark.slow
 
 PS = 20.7e6  # supply pressure [Pa] (docs: theory/gear-models, actuators)

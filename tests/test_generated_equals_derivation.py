@@ -81,7 +81,7 @@ AMPLITUDES = (1.0, 1.0, 1.0, 0.5, 0.5, 0.3, 0.3, 0.1, 0.1, 0.03, 0.01, 0.01)
 #: tolerance relative to the magnitude of the terms (see the module docstring)
 RTOL = 1e-12
 #: models whose cases are marked slow: the 16-state pitch aircraft with PID gears (its SymPy
-#: reference alone takes ~35 s of the file's ~60 s); CI's slow run checks it
+#: reference alone takes ~35 s of the file's ~60 s); pytest -m slow checks it
 SLOW: set[str] = {"aircraft_pitch_active"}
 #: half-range of a state or input by unit (motions about rest)
 SCALE = {

@@ -15,7 +15,7 @@ def test_notebooks_exist():
                                            "03_optimisation.ipynb"]
 
 
-# the optimisation notebook compiles and solves three NLPs (about 50 s from an empty cache): CI's slow run
+# the optimisation notebook compiles and solves three NLPs (about 50 s from an empty cache): pytest -m slow
 @pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.slow) if p.stem == "03_optimisation" else p
                                   for p in NOTEBOOKS], ids=[p.stem for p in NOTEBOOKS])
 def test_notebook_runs(path, tmp_path):
