@@ -54,6 +54,38 @@ def oleo_model(model) -> Model:
     return require_model(model, lambda kind, traits: kind == "oleo", "an oleo-pneumatic quarter gear")
 
 
+def oleo_setup(model, params, lift_ratio, overrides: dict):
+    """The oleo model (built for the set's table sizes) and its parameter set with the lift ratio.
+
+    Parameters
+    ----------
+    model : str or Model
+        An oleo quarter gear (:func:`oleo_model`).
+    params : ParameterGroup or None
+        Base parameters.
+    lift_ratio : float or None
+        λ, replacing ``lam`` (given once: not also in ``overrides``).
+    overrides : dict
+        Parameter overrides.
+
+    Returns
+    -------
+    (Model, ParameterGroup)
+
+    Raises
+    ------
+    InputError
+        The lift ratio given twice, a model of another kind, bad parameters.
+    """
+    m = oleo_model(model)
+    if lift_ratio is not None and "lam" in overrides:
+        raise InputError(f"give the lift ratio once: lift_ratio={lift_ratio!r} and lam={overrides['lam']!r} both set it")
+    prm = m.params(params, **overrides)
+    if lift_ratio is not None:
+        prm = prm.replace(lam=lift_ratio)
+    return m.fit(prm), prm
+
+
 def drop_initial_state(params, sink_speed: float) -> np.ndarray:
     """Drop-test initial state x0, shape (nx,): preloaded top-out, tyre touching, both masses at −v0.
 
@@ -175,13 +207,7 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     0.36
     """
     v0 = _sink_speed(sink_speed)
-    m = oleo_model(model)
-    if lift_ratio is not None and "lam" in overrides:
-        raise InputError(f"give the lift ratio once: lift_ratio={lift_ratio!r} and lam={overrides['lam']!r} both set it")
-    prm = m.params(params, **overrides)
-    if lift_ratio is not None:
-        prm = prm.replace(lam=lift_ratio)
-    m = m.fit(prm)
+    m, prm = oleo_setup(model, params, lift_ratio, overrides)
     for name, v in (("t_end", t_end), ("dt", dt)):
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < v < math.inf):
             raise InputError(f"{name} must be > 0 s and finite, got {v!r}")

@@ -15,9 +15,9 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from ..errors import InputError, IntegrationError
+from ..errors import IntegrationError
 from ..model import as_model
-from .drop import oleo_model
+from .drop import oleo_model, oleo_setup
 
 
 @dataclass(frozen=True)
@@ -72,13 +72,7 @@ def static_equilibrium(model="nonlinear", params=None, *, lift_ratio: float | No
     IntegrationError
         If Newton does not converge to net forces below 1e-6 N.
     """
-    m = oleo_model(model)
-    if lift_ratio is not None and "lam" in overrides:
-        raise InputError(f"give the lift ratio once: lift_ratio={lift_ratio!r} and lam={overrides['lam']!r} both set it")
-    prm = m.params(params, **overrides)
-    if lift_ratio is not None:
-        prm = prm.replace(lam=lift_ratio)
-    m = m.fit(prm)
+    m, prm = oleo_setup(model, params, lift_ratio, overrides)
     p = m.parameter_vector(prm)
     f = m.dynamics
     q = ca.SX.sym("q", 2)

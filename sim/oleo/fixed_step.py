@@ -318,19 +318,12 @@ def fixed_step_drop(model="nonlinear", params=None, *, sink_speed: float = 3.05,
         On the step grid (h = 1 ms / substeps); peaks refined by the parabola through the steps
         around them; ``info`` holds ``method`` ``"rk4"``, ``h`` and ``h_lambda`` (h·|λ|max).
     """
-    from ..model import Model
-    from .drop import _sink_speed, drop_initial_state, evaluate_outputs, oleo_model, PEAK_OUTPUTS
+    from .drop import _sink_speed, drop_initial_state, evaluate_outputs, oleo_setup, PEAK_OUTPUTS
     from .drop_result import DropResult
     from .energy import energy_balance
 
     v0 = _sink_speed(sink_speed)
-    m: Model = oleo_model(model)
-    if lift_ratio is not None and "lam" in overrides:
-        raise InputError(f"give the lift ratio once: lift_ratio={lift_ratio!r} and lam={overrides['lam']!r} both set it")
-    prm = m.params(params, **overrides)
-    if lift_ratio is not None:
-        prm = prm.replace(lam=lift_ratio)
-    m = m.fit(prm)
+    m, prm = oleo_setup(model, params, lift_ratio, overrides)
     t_end = _finite_positive("t_end", t_end, "s")
     n_ms = round(t_end / 1e-3)
     if n_ms < 1 or abs(n_ms * 1e-3 - t_end) > 1e-9 * t_end:

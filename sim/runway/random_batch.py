@@ -143,14 +143,9 @@ class RandomRunwayBatch:
 
     def check_covers(self, t_end: float) -> None:
         """Raise :class:`InputError` if the realisations are shorter than a run to ``t_end`` [s]
-        (as :meth:`RandomRunway.check_covers`, without synthesising a realisation)."""
-        need = self.speed * (float(t_end) - self.start)
-        if need > self.realisation_length * (1 + 1e-12):
-            raise InputError(
-                f"random runway is {self.realisation_length:.3f} m long but a run to "
-                f"t_end = {t_end:g} s at {self.speed:g} m/s from t = {self.start:g} s needs "
-                f"{need:.3f} m; increase length or duration"
-            )
+        (the template's :meth:`RandomRunway.check_covers`: every realisation has its geometry, and the
+        check reads the layout only, without synthesising one)."""
+        self.template.check_covers(t_end)
 
     def runways(self) -> list[RandomRunway]:
         """The realisations as :class:`RandomRunway` objects that carry this batch's spline.
