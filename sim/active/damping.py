@@ -15,7 +15,8 @@ from ..errors import InputError, OptimisationError
 from ..model import as_model
 from ..runway import Bump, RunwayInput
 from .aircraft_pid import aircraft_setup
-from .result import OptimisationResult, check_options, peak_epigraph, shooting_settings, solve_nlp
+from .result import (OptimisationResult, check_options, node_bounds, objective_variable, peak_epigraph,
+                     shooting_settings, solve_nlp)
 from .shooting import ShootingProblem
 
 
@@ -113,22 +114,19 @@ def optimise_damping(model="passive", *, objective: str = "ise", optimise_k1: bo
     prob = ShootingProblem(m, base, names, scale, runway, t_end=t_end, h=h,
                            block=block, objective=objective, weight_displacement=weight_displacement, signal=signal)
     strokes = {k: prob.output(f"stroke{k}").T for k in limits}
-    n = prob.n_nodes + 1
     peak = objective == "peak"
     evalf = prob.function(prob.cost() if not peak else ca.mmax(ca.fabs(prob.acc)),
                           *[ca.mmax(ca.fabs(r)) for r in strokes.values()], name="eval")
     th0 = np.ones(len(names))
-    x0 = np.append(th0, float(evalf(th0)[0])) if peak else th0
-    lbx = np.full(len(x0), 0.01 if not optimise_k1 else 0.1)
-    ubx = np.full(len(x0), 10.0)
-    if peak:
-        lbx[-1], ubx[-1] = 0.0, np.inf
-    g = [row * prob.parameter(f"inv_stroke_limit{k}", 1.0 / limits[k]) for k, row in strokes.items()]
-    lbg, ubg = [-np.ones(n)] * len(g), [np.ones(n)] * len(g)
-    xvar, f = prob.theta, prob.cost()
-    if peak:
-        tau, g_pk, lb_pk, ub_pk = peak_epigraph(prob.acc)
-        xvar, f, g, lbg, ubg = ca.vertcat(prob.theta, tau), tau, g + g_pk, lbg + lb_pk, ubg + ub_pk
+    J0 = float(evalf(th0)[0])
+    x0 = np.append(th0, J0)  # then the objective's variable: τ of the peak's epigraph, or J itself
+    lbx = np.append(np.full(len(th0), 0.01 if not optimise_k1 else 0.1), 0.0 if peak else -np.inf)
+    ubx = np.append(np.full(len(th0), 10.0), np.inf)
+    rows = [node_bounds(row * prob.parameter(f"inv_stroke_limit{k}", 1.0 / limits[k]), -1.0, 1.0)
+            for k, row in strokes.items()]
+    g, lbg, ubg = ([r[i] for r in rows] for i in range(3))
+    f, g_f, lb_f, ub_f = peak_epigraph(prob.acc) if peak else objective_variable(prob.cost(), J0, prob.parameter)
+    xvar, g, lbg, ubg = ca.vertcat(prob.theta, f), g + g_f, lbg + lb_f, ubg + ub_f
     setup_s = time.perf_counter() - t_call
     x, status, ok, iters, timings = solve_nlp(f"damping_{m.name}_{objective}", xvar, f, *prob.parameters(), g, lbg,
                                               ubg, x0, lbx, ubx, max_iter=max_iter, tol=tol,

@@ -228,15 +228,23 @@ class ShootingProblem(GainProblem):
         grid, outs = self._grids(profiles, shapes if parametric else None, block)
         N, nw = self.n_nodes, grid.size1_out(0)
         pv = self.pvec
-        X = grid(ca.DM.zeros(nw), ca.DM(self.t_nodes[:-1]).T, ca.repmat(pv, 1, N), ca.repmat(w, 1, N),
-                 ca.repmat(q, 1, N))
+        X, Y = grid(ca.DM.zeros(nw), ca.DM(self.t_nodes[:-1]).T, ca.repmat(pv, 1, N), ca.repmat(w, 1, N),
+                    ca.repmat(q, 1, N))
         self.X = ca.horzcat(ca.DM.zeros(nw), X)
-        self.Y = outs(ca.DM(self.t_nodes).T, self.X, ca.repmat(pv, 1, N + 1), ca.repmat(q, 1, N + 1))
+        self.Y = ca.horzcat(Y, outs(self.t_nodes[-1], X[:, -1], pv, q))
         self.ise = self.X[self.nx, -1]
         self.acc = self.Y[-1, :] if self._extra_signal else self.output("body_acceleration")
 
     def _grids(self, profiles, shapes, block):
-        """The RK4 grid (mapaccum over the nodes) and the output map, shared by problems of one structure."""
+        """The RK4 grid and the output function, shared by problems of one structure.
+
+        The grid is a ``mapaccum`` over the nodes of a block function: ``block`` RK4 steps (one
+        step's code in a ``mapaccum`` loop) and the model's outputs at the block's start node.
+        Carrying the outputs in the loop, rather than mapping an output function over the
+        states afterwards, keeps the derivatives' code free of index tables over every node
+        (the default PID design's C source: 19 MB → 3 MB, gcc -O1 30 s → 21 s); the arithmetic
+        is the same (the same optimum, bit for bit).
+        """
         self._extra_signal = self.signal != {"body_acceleration": 1.0}
         key = None if shapes is None else (
             self.model.directory, self.model.name, id(self.mod), self.h, block, self.n_nodes, self.objective,
@@ -265,18 +273,20 @@ class ShootingProblem(GainProblem):
         else:
             run = acc ** 2 + (wd * x[0] ** 2 if self.objective == "weighted" else 0)
         ode = ca.Function("ode", [t, x, p, wd, q], [ca.vertcat(res[0], run, *extra)])
-        xk = x
-        for i in range(block):
-            ti = t + i * h
-            k1 = ode(ti, xk, p, wd, q)
-            k2 = ode(ti + h / 2, xk + h / 2 * k1, p, wd, q)
-            k3 = ode(ti + h / 2, xk + h / 2 * k2, p, wd, q)
-            k4 = ode(ti + h, xk + h * k3, p, wd, q)
-            xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        step = ca.Function("rk4_block", [x, t, p, wd, q], [xk])
         # a signal other than z1'' is appended to the outputs
         out_fun = ca.Function("outs", [t, x, p, q], [ca.vertcat(*res[1:], *([acc] if self._extra_signal else []))])
-        built = (step.mapaccum("rk4_grid", N), out_fun.map(N + 1))
+        k1 = ode(t, x, p, wd, q)
+        k2 = ode(t + h / 2, x + h / 2 * k1, p, wd, q)
+        k3 = ode(t + h / 2, x + h / 2 * k2, p, wd, q)
+        k4 = ode(t + h, x + h * k3, p, wd, q)
+        rk4 = ca.Function("rk4", [x, t, p, wd, q], [x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)])
+        # a block of RK4 steps (one step's code, called in a loop) and the outputs at its start node
+        xm, tm, pm, wm, qm = (ca.MX.sym(k, v.shape[0]) for k, v in zip("xtpwq", (x, t, p, wd, q)))
+        steps = rk4.mapaccum("rk4_steps", block)
+        Xb = steps(xm, tm + ca.DM(h * np.arange(block)).T, ca.repmat(pm, 1, block), ca.repmat(wm, 1, block),
+                   ca.repmat(qm, 1, block))
+        step = ca.Function("rk4_block", [xm, tm, pm, wm, qm], [Xb[:, -1], out_fun(tm, xm, pm, qm)])
+        built = (step.mapaccum("rk4_grid", N), out_fun)
         if key is not None:
             _GRIDS[key] = built
         return built

@@ -34,7 +34,7 @@ from ..errors import InputError, OptimisationError
 from ..metrics import SETTLING_BAND
 from .conditions import Condition
 from .h2 import closed_loop_matrices, wk_rms_by_frequency, wk_rms_expression
-from .result import peak_epigraph, solve_nlp
+from .result import node_bounds, objective_variable, peak_epigraph, solve_nlp
 from .shooting import GainProblem, ShootingProblem
 from .stability import damping_ratios, lyapunov_margin, sector_margin
 
@@ -224,15 +224,15 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
         else:
             costs[c.name] = ca.mmax(ca.fabs(prob.acc)) if objective == "peak" else prob.cost()
         if not c.stationary:
-            n = prob.n_nodes + 1
             for out, lim in {**setup.strokes, **setup.commands}.items():
                 row = prob.output(out).T
-                g.append(row * prob.parameter(f"inv_limit_{out}", 1.0 / lim))
-                lbg.append(-np.ones(n)), ubg.append(np.ones(n))
+                gb, lb, ub = node_bounds(row * prob.parameter(f"inv_limit_{out}", 1.0 / lim), -1.0, 1.0)
+                g.append(gb), lbg.append(lb), ubg.append(ub)
                 peaks[(c.name, out)] = ca.mmax(ca.fabs(row))
             if settle_window is not None and c.settle:
                 g_band = _settling_band(prob, th0, settle_window)
-                g.append(g_band), lbg.append(np.full(g_band.shape[0], -1.0)), ubg.append(np.full(g_band.shape[0], 1.0))
+                gb, lb, ub = node_bounds(g_band, -1.0, 1.0)
+                g.append(gb), lbg.append(lb), ubg.append(ub)
         A = prob.state_matrix()
         if setup.stability == "routh":
             r0 = np.abs(np.array(prob.function(prob.routh())(th0)).ravel())
@@ -254,35 +254,42 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
     eval_cost = _functions(probs, theta, list(costs.values()))
     J_start = np.array(eval_cost(th0)).ravel()
     J_passive = _passive_objectives(probs, theta, conditions, costs, setup, params, objective, roughness, speed)
+    f_report = None  # the objective's expression, where f is a variable bound to it
     if len(conditions) == 1 and objective == "peak":
         tau, g_pk, lb_pk, ub_pk = peak_epigraph(nominal.acc)
         f, g, lbg, ubg = tau, g + g_pk, lbg + lb_pk, ubg + ub_pk
         xs.append(tau), x0.append(float(J_start[0])), lbx.append(0.0), ubx.append(np.inf)
     elif objective == "damping":
         f = -zv
-    elif len(conditions) == 1:
-        f = next(iter(costs.values()))
+    elif len(conditions) > 1 and robust == "worst":
+        ratios = ca.vertcat(*costs.values()) * nominal.parameter("inv_objective_passive", 1.0 / J_passive)
+        tau = ca.MX.sym("tau")
+        f = tau
+        g.append(ratios - tau), lbg.append(np.full(len(conditions), -np.inf)), ubg.append(np.zeros(len(conditions)))
+        xs.append(tau), x0.append(float((J_start / J_passive).max()) * (1 + 1e-3)), lbx.append(0.0), ubx.append(np.inf)
     else:
-        inv = nominal.parameter("inv_objective_passive", 1.0 / J_passive)
-        ratios = ca.vertcat(*costs.values()) * inv
-        if robust == "mean":
-            f = ca.sum1(ratios) / len(conditions)
+        # the objective as a variable bound to J(θ) (half the derivative work per iteration)
+        if len(conditions) == 1:
+            J, J0 = next(iter(costs.values())), float(J_start[0])
         else:
-            tau = ca.MX.sym("tau")
-            f = tau
-            g.append(ratios - tau), lbg.append(np.full(len(conditions), -np.inf)), ubg.append(np.zeros(len(conditions)))
-            xs.append(tau), x0.append(float((J_start / J_passive).max()) * (1 + 1e-3)), lbx.append(0.0), ubx.append(np.inf)
+            ratios = ca.vertcat(*costs.values()) * nominal.parameter("inv_objective_passive", 1.0 / J_passive)
+            J, J0 = ca.sum1(ratios) / len(conditions), float((J_start / J_passive).mean())
+        s, g_s, lb_s, ub_s = objective_variable(J, J0, nominal.parameter)
+        g, lbg, ubg = g + g_s, lbg + lb_s, ubg + ub_s
+        xs.append(s), x0.append(J0), lbx.append(-np.inf), ubx.append(np.inf)
+        f, f_report = s, J
     p_all = [prob.parameters() for prob in probs]
     p_sym = ca.vertcat(*[p for p, _ in p_all])
     p_val = np.concatenate([v for _, v in p_all])
     xvar = ca.vertcat(*xs)
+    f_report = f if f_report is None else f_report
     setup_s = time.perf_counter() - t_call
     x, status, ok, iters, timings = solve_nlp(label, xvar, f, p_sym, p_val, g, lbg, ubg, np.array(x0), np.array(lbx),
                                               np.array(ubx), max_iter=max_iter, tol=tol,
                                               print_level=5 if verbose else 0, jit=jit, ipopt=ipopt)
     t_eval = time.perf_counter()
     th = np.maximum(x[:n_th], 0.0)  # IPOPT may end 1e-10 outside its bounds (gains are >= 0)
-    f_eval = ca.Function("f_eval", [xvar, p_sym], [f, ca.mmin(ca.vertcat(*stab))])
+    f_eval = ca.Function("f_eval", [xvar, p_sym], [f_report, ca.mmin(ca.vertcat(*stab))])
     J_opt, cmin = (float(v) for v in f_eval(x, p_val))
     J_st = float(f_eval(np.array(x0), p_val)[0])
     J_th = np.array(eval_cost(th)).ravel()
