@@ -162,7 +162,9 @@ def test_nose_and_main_pid_gains_are_tuned_together():
         ise = float(np.sum((a[1:] ** 2 + a[:-1] ** 2) / 2) * 2e-3)
         A = np.array(Model("pitch_active").linearise(prm).A)
         lam = np.linalg.eigvals(A)
-        ok = lam.real.max() <= -0.1 and trace_size(A) <= TRACE_RATIO * (1 + 1e-6) and all(
+        # IPOPT stops at its acceptable level (AIRCRAFT_ACCEPTABLE): constraint rows met to 1e-4; the
+        # trace row c0 = (R tr0 / tr P - 1) / (R - 1) >= -1e-4 is tr P / tr0 <= R / (1 - 1e-4 (R - 1))
+        ok = lam.real.max() <= -0.1 and trace_size(A) <= TRACE_RATIO / (1 - 1e-4 * (TRACE_RATIO - 1)) and all(
             np.max(np.abs(res[f"stroke_{g}"])) <= 0.15 and np.max(np.abs(res.outputs[f"control_raw_{g}"])) <= 2e-3 * (1 + 1e-4)
             for g in ("nose", "main"))
         return ise, ok, res, lam

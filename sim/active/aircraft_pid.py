@@ -226,7 +226,7 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
                  damping_floor=damping_floor, roughness=roughness, speed=speed, settle_window=settle_window,
                  t_end=t_end, h=h, block=block,
                  weight_displacement=weight_displacement, max_iter=max_iter, tol=tol, jit=jit, verbose=verbose,
-                 ipopt=AIRCRAFT_ACCEPTABLE)
+                 ipopt=AIRCRAFT_ACCEPTABLE, objective_as_variable=False)
     return pid_result(tuned, setup, conds, objective, f"optimise_aircraft_pid({m.alias!r}, {feedback!r}, "
                       f"objective={objective!r})", t_call, zn_reference=False,
                       extra_settings={"signal": signal, "feedback": feedback})

@@ -22,7 +22,9 @@ approaching the margin (a pair or a real pole reaching Re = −σ) trace P → +
   P gets a negative direction whose share of trace P shrinks as the pair moves further out,
   so trace P can be positive and small there.  The LDLᵀ pivots d_k of P (all > 0 ⇔ P ≻ 0)
   enter c0 as the term 1e-12·Σ log(d_k / d_k0): negligible (< 1e-9) where P ≻ 0, NaN where P
-  is indefinite, so IPOPT rejects such a trial point and cuts its step back.  The pivots are
+  is indefinite, so IPOPT rejects such a trial point and cuts its step back.  The term's own
+  derivative is left out of the NLP's derivatives (``casadi.no_grad``): it is a guard, not a
+  constraint, and its derivative code was a quarter of the default PID design's C.  The pivots are
   computed without pivoting, which is backward stable for a positive definite P, and P is
   well conditioned wherever the size bound holds (λmax ≤ trace P ≤ R·tr0 and, from the
   equation, λmin ≥ 1/(2‖Ã‖)), so their signs are reliable.
@@ -109,7 +111,8 @@ def lyapunov_margin(A, margin, A0, margin_value: float, parameter, *, name: str 
     At = ca.mtimes([ca.diag(1.0 / ts), A + margin * ca.DM.eye(n), ca.diag(ts)]) / OMEGA0
     P = lyapunov_solution(At)
     size = (trace_ratio * tr0 / ca.trace(P) - 1.0) / (trace_ratio - 1.0)
-    return size + GUARD_WEIGHT * ca.sum1(ca.log(ldl_pivots(n)(P) * inv_d0))  # NaN unless P ≻ 0
+    # NaN unless P ≻ 0; no derivative (see the module docstring)
+    return size + ca.no_grad(GUARD_WEIGHT * ca.sum1(ca.log(ldl_pivots(n)(P) * inv_d0)))
 
 
 def sector_matrix(A, zeta_min: float):

@@ -152,7 +152,7 @@ def check_tuning(objective, robust, conditions, damping_floor) -> None:
 
 def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1, damping_floor=0.25,
          roughness="C", speed=None, settle_window=2.0, t_end=10.0, h=0.5e-3, block=4, weight_displacement=1.0,
-         max_iter=100, tol=1e-8, jit=True, verbose=False, ipopt=None, label=None) -> Tuned:
+         max_iter=100, tol=1e-8, jit=True, verbose=False, ipopt=None, label=None, objective_as_variable=True) -> Tuned:
     """Build and solve the gain-tuning NLP (see the module docstring).
 
     Parameters
@@ -182,6 +182,11 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
     label : str, optional
         Name of the compiled NLP library; default ``pid_<model>_<objective>`` (with
         ``_<robust><n>`` over n > 1 conditions).
+    objective_as_variable : bool
+        A time-domain or mean objective J enters as a variable bound to J(θ) by an equality
+        constraint (:func:`.result.objective_variable`; no reverse sweep through the run), rather
+        than as IPOPT's objective.  False where IPOPT stops at an acceptable level judged on the
+        objective's change (the aircraft): the variable follows J only to the constraint tolerance.
 
     Returns
     -------
@@ -267,6 +272,9 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
         f = tau
         g.append(ratios - tau), lbg.append(np.full(len(conditions), -np.inf)), ubg.append(np.zeros(len(conditions)))
         xs.append(tau), x0.append(float((J_start / J_passive).max()) * (1 + 1e-3)), lbx.append(0.0), ubx.append(np.inf)
+    elif not objective_as_variable:
+        f = next(iter(costs.values())) if len(conditions) == 1 else ca.sum1(
+            ca.vertcat(*costs.values()) * nominal.parameter("inv_objective_passive", 1.0 / J_passive)) / len(conditions)
     else:
         # the objective as a variable bound to J(θ) (half the derivative work per iteration)
         if len(conditions) == 1:
