@@ -8,9 +8,10 @@ evaluated with pointers straight into NumPy arrays.  Only dense inputs/outputs a
 
 What is read back is checked: every library is recorded at build with the sha256 of its bytes in
 a sidecar ``<library>.sha256``, and a library whose bytes do not match (truncated, edited, or
-without its record) is rebuilt.  A cache folder that cannot be used (not a directory, not
-writable) makes the runtime fall back to CasADi's interpreter with a one-line
-:class:`CompileCacheWarning` (:func:`jit_available`).
+without its record) is rebuilt.  A build holds ``<library>.lock`` (:func:`build_lock`), so
+processes that need the same library at the same time (the report's worker jobs) compile it once.
+A cache folder that cannot be used (not a directory, not writable) makes the runtime fall back to
+CasADi's interpreter with a one-line :class:`CompileCacheWarning` (:func:`jit_available`).
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ import subprocess
 import tempfile
 import time
 import warnings
+from contextlib import contextmanager
 from pathlib import Path
 
 import casadi as ca
@@ -118,6 +120,39 @@ def record_library(built: Path, lib: Path) -> None:
     os.replace(tmp, _digest_file(lib))
 
 
+@contextmanager
+def build_lock(lib: Path):
+    """Hold the exclusive build lock of ``lib`` (``<library>.lock`` beside it) for the block.
+
+    A process that finds ``lib`` missing takes the lock, checks :func:`library_intact` again, and
+    compiles only if the library is still missing: a second process needing the same library at
+    the same time waits for the first one's build and loads it.  Where locks are unavailable (no
+    ``fcntl``, the lock file cannot be opened; a link is never followed) the block runs unlocked,
+    as before (builds are atomic either way, :func:`record_library`).
+
+    Parameters
+    ----------
+    lib : pathlib.Path
+        The library's cache path.
+    """
+    try:
+        import fcntl
+    except ImportError:  # not POSIX
+        yield
+        return
+    try:
+        lib.parent.mkdir(parents=True, exist_ok=True)
+        fd = os.open(lib.with_name(lib.name + ".lock"), os.O_RDWR | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0), 0o600)
+    except OSError:
+        yield
+        return
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)  # releases the lock
+
+
 #: every C compilation of this process (those of its worker jobs: :data:`sim.jobs.WORKER_COMPILATIONS`):
 #: (library file name, wall seconds of the compiler)
 COMPILATIONS: list[tuple[str, float]] = []
@@ -184,15 +219,9 @@ class CompiledFunction:
         digest = hashlib.sha256(text).hexdigest()[:24]
         lib = cache_dir() / f"{name}_{digest}.so"
         if not library_intact(lib):
-            lib.parent.mkdir(parents=True, exist_ok=True)
-            with tempfile.TemporaryDirectory(dir=lib.parent) as tmp:
-                c = Path(tmp) / "f.c"
-                c.write_bytes(text)
-                out = Path(tmp) / "f.so"
-                res = run_compiler([cc, *SIMULATOR_FLAGS, "-shared", "-fPIC", str(c), "-o", str(out), "-lm"], lib)
-                if res.returncode != 0:
-                    raise LandingGearError(f"compiling {name} failed: {res.stderr[-2000:]}")
-                record_library(out, lib)
+            with build_lock(lib):
+                if not library_intact(lib):  # not built by another process meanwhile
+                    self._build(cc, name, text, lib)
         self._lib = ctypes.CDLL(str(lib))
         self._f = getattr(self._lib, name)
         self._f.restype = ctypes.c_int
@@ -205,6 +234,18 @@ class CompiledFunction:
         self.name_out = [f.name_out(i) for i in range(f.n_out())]
         self._iw = np.zeros(max(self._sz_iw, 1), dtype=np.int64)
         self._w = np.zeros(max(self._sz_w, 1))
+
+    @staticmethod
+    def _build(cc: str, name: str, text: bytes, lib: Path) -> None:
+        lib.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryDirectory(dir=lib.parent) as tmp:
+            c = Path(tmp) / "f.c"
+            c.write_bytes(text)
+            out = Path(tmp) / "f.so"
+            res = run_compiler([cc, *SIMULATOR_FLAGS, "-shared", "-fPIC", str(c), "-o", str(out), "-lm"], lib)
+            if res.returncode != 0:
+                raise LandingGearError(f"compiling {name} failed: {res.stderr[-2000:]}")
+            record_library(out, lib)
 
     def __call__(self, *args) -> list[np.ndarray]:
         """Evaluate; ``args`` are array-likes of the input shapes. Returns new output arrays."""

@@ -28,7 +28,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from .compiled import cache_dir, compiler, jit_available, library_intact, record_library, run_compiler
+from .compiled import build_lock, cache_dir, compiler, jit_available, library_intact, record_library, run_compiler
 from .errors import LandingGearError
 
 #: C compiler flags of the NLP libraries (-O1: ~15 s to compile the default PID problem, 4 s to
@@ -117,7 +117,9 @@ def compiled_nlpsol(name: str, nlp: dict, opts: dict, *, compile: bool = True, f
     t0 = time.perf_counter()
     state = "hit"
     if not library_intact(lib):
-        _compile(oracle, opts, lib, cc, flags)
-        state = "miss"
+        with build_lock(lib):
+            if not library_intact(lib):  # not built by another process meanwhile
+                _compile(oracle, opts, lib, cc, flags)
+                state = "miss"
     return (ca.nlpsol(name, "ipopt", str(lib), opts),
             {"cache": state, "compile_s": time.perf_counter() - t0, "library": str(lib)})

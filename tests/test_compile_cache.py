@@ -62,3 +62,50 @@ def test_an_unusable_cache_folder_falls_back_to_the_interpreter(tmp_path, monkey
         ref = simulate("passive", t_end=0.5, jit=False)
     np.testing.assert_allclose(r.states["z1"], ref.states["z1"], rtol=0, atol=1e-15)
     assert blocker.read_text().startswith("a file")
+
+
+_BUILDER = """
+import sys
+from sim import compiled
+from test_compile_cache import _function
+print("ready", flush=True)
+compiled.CompiledFunction(_function())
+print(len(compiled.COMPILATIONS), flush=True)
+"""
+
+
+def test_a_library_another_process_is_building_is_waited_for_not_compiled_twice(tmp_path, monkeypatch):
+    import os
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    first, second = tmp_path / "first", tmp_path / "second"
+    monkeypatch.setenv("LANDING_GEAR_CACHE", str(first))
+    built = Path(CompiledFunction(_function())._lib._name)
+    lib = second / built.name
+    with compiled.build_lock(lib):  # this process is "building" it
+        env = {**os.environ, "LANDING_GEAR_CACHE": str(second),
+               "PYTHONPATH": os.pathsep.join([str(Path(__file__).parent), os.environ.get("PYTHONPATH", "")])}
+        proc = subprocess.Popen([sys.executable, "-c", _BUILDER], env=env, stdout=subprocess.PIPE, text=True)
+        assert proc.stdout.readline().strip() == "ready"
+        time.sleep(1.5)  # a tiny library compiles in ~0.3 s: unlocked, it would be there by now
+        assert proc.poll() is None and not lib.exists(), "the second process must wait for the build"
+        tmp = second / "ours.so"
+        tmp.write_bytes(built.read_bytes())
+        compiled.record_library(tmp, lib)
+    out, _ = proc.communicate(timeout=60)
+    assert proc.returncode == 0 and out.strip() == "0", "it loads the library built meanwhile, compiling nothing"
+
+
+def test_a_link_in_place_of_the_lock_file_is_not_followed(tmp_path, monkeypatch):
+    monkeypatch.setenv("LANDING_GEAR_CACHE", str(tmp_path / "cache"))
+    f = CompiledFunction(_function())
+    lib = tmp_path / "cache" / ("x" + f._lib._name.rsplit("/", 1)[1])  # a library not built yet
+    theirs = tmp_path / "not_ours.txt"
+    theirs.write_text("someone else's file")
+    lib.with_name(lib.name + ".lock").symlink_to(theirs)
+    with compiled.build_lock(lib):  # unlocked (the link is refused), and the target untouched
+        pass
+    assert theirs.read_text() == "someone else's file" and lib.with_name(lib.name + ".lock").is_symlink()

@@ -151,7 +151,7 @@ def check_options(*, stroke_limit=None, stability_margin=None, max_iter=None, to
 
 #: output nodes per constraint row of a node-wise bound (:func:`node_bounds`): 50 nodes of 2 ms
 #: (0.1 s) cut the default PID design's 11 013 rows to 457, IPOPT's own time per iteration from
-#: ~240 ms to ~15 ms, and its rejected trial points (each one a run) from 131 to 16
+#: ~240 ms to < 20 ms, and its constraint evaluations (each one a run) from 169 to 52 per solve
 NODE_GROUP = 50
 
 
