@@ -8,7 +8,8 @@ derivative function IPOPT calls (``nlp_f``, ``nlp_g``, ``nlp_grad_f``, ``nlp_jac
 ``<cache>/nlp_<name>_<hash>.so`` (the cache folder of :mod:`sim.compiled`:
 ``$LANDING_GEAR_CACHE`` or ``~/.cache/landing-gear``) and builds the solver on that library
 (``nlpsol(name, "ipopt", "lib.so")``).  A later call, in any process, with the same graph loads the
-library without compiling.  Values that change between calls (parameters, scales, limits) must be
+library without compiling.  The functions IPOPT calls themselves are compiled unoptimised
+(:func:`mark_cold`; their loops keep ``FLAGS``).  Values that change between calls (parameters, scales, limits) must be
 NLP parameters ``p`` so that they do not change the hash.
 
 ``max_num_dir`` is the number of AD directions CasADi evaluates together: 1 makes the C code of
@@ -22,6 +23,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
 import tempfile
 import time
 from pathlib import Path
@@ -31,9 +33,42 @@ import casadi as ca
 from .compiled import build_lock, cache_dir, compiler, jit_available, library_intact, record_library, run_compiler
 from .errors import LandingGearError
 
-#: C compiler flags of the NLP libraries (-O1: ~15 s to compile the default PID problem, 4 s to
-#: solve; -O0 compiles in 7 s but solves in 12 s)
+#: C compiler flags of the NLP libraries (-O1 on the default PID design: 16 s of gcc, solve ~10 s;
+#: -O0 compiles in 6 s but solves 4x slower; -O2/-O3 compile in 2-3x the time, solve no faster)
 FLAGS = ("-O1",)
+#: the functions IPOPT calls are compiled unoptimised (:func:`mark_cold`): each is one long
+#: straight-line MX sequence run once per call (their loops are functions of their own, at
+#: ``FLAGS``), and gcc's cost grows faster than their length.  Measured on the robust PID design
+#: (7 conditions, 11.5 MB of C): gcc 84 s -> 30 s, the same iterations, no slower per iteration.
+COLD_ATTRIBUTE = """#if defined(__clang__)
+#define LG_COLD __attribute__((optnone))
+#elif defined(__GNUC__)
+#define LG_COLD __attribute__((optimize("O0")))
+#else
+#define LG_COLD
+#endif
+"""
+_DEFINITION = re.compile(r"^/\* ([A-Za-z_][A-Za-z0-9_]*):\(.*\*/\n(static int casadi_f\d+\()", re.M)
+
+
+def mark_cold(source: str, names) -> str:
+    """The generated C ``source`` with the functions ``names`` marked ``LG_COLD`` (:data:`COLD_ATTRIBUTE`).
+
+    Parameters
+    ----------
+    source : str
+        C code of :class:`casadi.CodeGenerator` (each function defined after a ``/* name:(...) */``
+        comment).
+    names : set of str
+        CasADi Function names to mark.
+
+    Returns
+    -------
+    str
+    """
+    return COLD_ATTRIBUTE + _DEFINITION.sub(
+        lambda m: m.group(0).replace(m.group(2), "LG_COLD " + m.group(2)) if m.group(1) in names else m.group(0),
+        source)
 
 
 def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int | None = None) -> Path:
@@ -55,7 +90,7 @@ def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int |
     pathlib.Path
     """
     key = hashlib.sha256()
-    for part in (ca.__version__, " ".join(flags), str(max_num_dir), oracle.serialize()):
+    for part in (ca.__version__, " ".join(flags), COLD_ATTRIBUTE, str(max_num_dir), oracle.serialize()):
         key.update(part.encode())
     return cache_dir() / f"nlp_{name}_{key.hexdigest()[:24]}.so"
 
@@ -68,9 +103,10 @@ def _compile(oracle: ca.Function, opts: dict, lib: Path, cc: str, flags) -> None
         cg.add(oracle)
         for fname in probe.get_function():
             cg.add(probe.get_function(fname))
-        src = cg.generate(tmp + os.sep)
+        src = Path(cg.generate(tmp + os.sep))
+        src.write_text(mark_cold(src.read_text(), {oracle.name(), *probe.get_function()}))
         out = Path(tmp) / "nlp.so"
-        res = run_compiler([cc, *flags, "-shared", "-fPIC", src, "-o", str(out), "-lm"], lib)
+        res = run_compiler([cc, *flags, "-shared", "-fPIC", str(src), "-o", str(out), "-lm"], lib)
         if res.returncode != 0:
             raise LandingGearError(f"compiling the NLP library {lib.name} failed: {res.stderr[-2000:]}")
         record_library(out, lib)

@@ -109,3 +109,25 @@ def test_a_link_in_place_of_the_lock_file_is_not_followed(tmp_path, monkeypatch)
     with compiled.build_lock(lib):  # unlocked (the link is refused), and the target untouched
         pass
     assert theirs.read_text() == "someone else's file" and lib.with_name(lib.name + ".lock").is_symlink()
+
+
+def test_nlp_library_marks_exactly_the_functions_ipopt_calls_and_solves_as_the_interpreter(tmp_path, monkeypatch):
+    from sim.nlpsol_cache import compiled_nlpsol, mark_cold
+
+    monkeypatch.setenv("LANDING_GEAR_CACHE", str(tmp_path))
+    x, p = ca.MX.sym("x", 2), ca.MX.sym("p")
+    nlp = {"x": x, "p": p, "f": (1 - x[0]) ** 2 + p * (x[1] - x[0] ** 2) ** 2, "g": x[0] ** 2 + x[1] ** 2}
+    opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-12}
+    args = dict(x0=[-1.0, 1.5], p=100.0, lbg=0.0, ubg=1.5)
+    lib_solver, info = compiled_nlpsol("cold_probe", nlp, opts)
+    vm_solver, _ = compiled_nlpsol("cold_probe", nlp, opts, compile=False)
+    assert info["cache"] == "miss"
+    np.testing.assert_allclose(np.array(lib_solver(**args)["x"]), np.array(vm_solver(**args)["x"]), rtol=0, atol=1e-12)
+    # the marking itself: one LG_COLD per named function defined in the source, none elsewhere
+    oracle = ca.Function("nlp", [x, p], [nlp["f"], nlp["g"]])
+    cg = ca.CodeGenerator("probe.c", {"with_header": False})
+    cg.add(oracle)
+    cg.add(ca.Function("other", [x], [ca.sin(x)]))
+    src = (tmp_path / cg.generate(str(tmp_path) + "/")).read_text()
+    marked = mark_cold(src, {"nlp"})
+    assert marked.count("LG_COLD static int casadi_f") == 1 and "LG_COLD" not in src

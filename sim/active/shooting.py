@@ -28,6 +28,8 @@ OBJECTIVES = ("ise", "rms", "peak", "weighted", "wk", "settling")
 ROUTH_OMEGA0 = 100.0
 #: built RK4 grids and output maps by structure (one compiled function serves every condition)
 _GRIDS: dict = {}
+#: generated module -> its Jacobian Function (:func:`_jacobian_function`)
+_JACOBIANS: dict = {}
 
 
 class GainProblem:
@@ -149,8 +151,7 @@ class GainProblem:
         return self._margin
 
     def _jacobians(self):
-        J = self.mod.build_jacobians()
-        return J(np.zeros(self.nx), np.zeros(len(self.mod.INPUTS)), self.pvec)
+        return _jacobian_function(self.mod)(np.zeros(self.nx), np.zeros(len(self.mod.INPUTS)), self.pvec)
 
 
 class ShootingProblem(GainProblem):
@@ -300,6 +301,15 @@ class ShootingProblem(GainProblem):
         if self.objective in ("rms", "wk"):
             return ca.sqrt(self.ise / self.t_end)
         return self.ise
+
+
+def _jacobian_function(mod) -> ca.Function:
+    """The generated module's Jacobian Function, built once per module (every condition's
+    linearisation calls the same Function, so the NLP's C code holds it, and its derivatives, once)."""
+    key = (mod.__name__, id(mod))
+    if key not in _JACOBIANS:
+        _JACOBIANS[key] = mod.build_jacobians()
+    return _JACOBIANS[key]
 
 
 def _ground_inputs(profiles, t, shapes=None, q=None) -> dict:

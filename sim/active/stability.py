@@ -45,6 +45,8 @@ closed-loop damping smoothly and with exact derivatives.
 
 from __future__ import annotations
 
+import functools
+
 import casadi as ca
 import numpy as np
 
@@ -234,6 +236,7 @@ def lyapunov_solution(At, Q=None):
     return ca.reshape(ca.solve(K, -ca.vec(Q), "qr"), n, n)
 
 
+@functools.lru_cache(maxsize=None)
 def ldl_pivots(n: int) -> ca.Function:
     """SX Function P (n × n, symmetric) -> the n pivots d of P = L D Lᵀ (no pivoting).
 
