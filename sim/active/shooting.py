@@ -26,7 +26,7 @@ from ..errors import InputError
 OBJECTIVES = ("ise", "rms", "peak", "weighted", "wk", "settling")
 #: time scale of the Routh array [rad/s] (keeps its entries O(1))
 ROUTH_OMEGA0 = 100.0
-#: built RK4 grids and output maps by structure (one compiled function serves every condition)
+#: built RK4 grids and output functions by structure (one compiled function serves every condition)
 _GRIDS: dict = {}
 #: generated module -> its Jacobian Function (:func:`_jacobian_function`)
 _JACOBIANS: dict = {}

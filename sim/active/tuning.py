@@ -266,26 +266,24 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
         xs.append(tau), x0.append(float(J_start[0])), lbx.append(0.0), ubx.append(np.inf)
     elif objective == "damping":
         f = -zv
-    elif len(conditions) > 1 and robust == "worst":
-        ratios = ca.vertcat(*costs.values()) * nominal.parameter("inv_objective_passive", 1.0 / J_passive)
-        tau = ca.MX.sym("tau")
-        f = tau
-        g.append(ratios - tau), lbg.append(np.full(len(conditions), -np.inf)), ubg.append(np.zeros(len(conditions)))
-        xs.append(tau), x0.append(float((J_start / J_passive).max()) * (1 + 1e-3)), lbx.append(0.0), ubx.append(np.inf)
-    elif not objective_as_variable:
-        f = next(iter(costs.values())) if len(conditions) == 1 else ca.sum1(
-            ca.vertcat(*costs.values()) * nominal.parameter("inv_objective_passive", 1.0 / J_passive)) / len(conditions)
     else:
-        # the objective as a variable bound to J(θ) (half the derivative work per iteration)
         if len(conditions) == 1:
             J, J0 = next(iter(costs.values())), float(J_start[0])
         else:
             ratios = ca.vertcat(*costs.values()) * nominal.parameter("inv_objective_passive", 1.0 / J_passive)
             J, J0 = ca.sum1(ratios) / len(conditions), float((J_start / J_passive).mean())
-        s, g_s, lb_s, ub_s = objective_variable(J, J0, nominal.parameter)
-        g, lbg, ubg = g + g_s, lbg + lb_s, ubg + ub_s
-        xs.append(s), x0.append(J0), lbx.append(-np.inf), ubx.append(np.inf)
-        f, f_report = s, J
+        if len(conditions) > 1 and robust == "worst":
+            tau = ca.MX.sym("tau")
+            f = tau
+            g.append(ratios - tau), lbg.append(np.full(len(conditions), -np.inf)), ubg.append(np.zeros(len(conditions)))
+            xs.append(tau), x0.append(float((J_start / J_passive).max()) * (1 + 1e-3)), lbx.append(0.0), ubx.append(np.inf)
+        elif objective_as_variable:  # a variable bound to J(θ): half the derivative work per iteration
+            s, g_s, lb_s, ub_s = objective_variable(J, J0, nominal.parameter)
+            g, lbg, ubg = g + g_s, lbg + lb_s, ubg + ub_s
+            xs.append(s), x0.append(J0), lbx.append(-np.inf), ubx.append(np.inf)
+            f, f_report = s, J
+        else:
+            f = J
     p_all = [prob.parameters() for prob in probs]
     p_sym = ca.vertcat(*[p for p, _ in p_all])
     p_val = np.concatenate([v for _, v in p_all])
