@@ -90,6 +90,9 @@ class DiscreteBatch:
     """
 
     kind = "exact"
+    #: the chunk's runways by one inverse FFT (the spline of the three-FFT synthesis to 4e-15 of its
+    #: range): this integrator's tables differ from the RK4 batch's at 1e-5 anyway (0.98 vs 1.8 ms a sample)
+    exact_runways = False
 
     def __init__(self, model, n_steps: int, dt: float, t_skip: float = 0.0, input_substeps: int = 1,
                  constants: dict | None = None, chunk: int | None = None, compiled: bool = True):

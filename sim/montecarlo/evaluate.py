@@ -21,9 +21,10 @@ def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads
     Single-tyre runs on a simulator with ``evaluate_batch(x0, P, batch, n_threads)`` get the
     chunk's runways as one :class:`~sim.runway.random_batch.RandomRunwayBatch` (synthesised in
     the simulator's worker threads; bit-identical to the per-sample runways unless the simulator
-    sets ``exact_runways = False``); aircraft runs (per-sample gear delays) and simulators
-    without it get one runway object per sample through ``evaluate_runways``, synthesised
-    together all the same (:meth:`RandomRunwayBatch.runways <sim.runway.random_batch.RandomRunwayBatch.runways>`).
+    sets ``exact_runways = False``, then by one FFT); aircraft runs (per-sample gear delays) and
+    simulators without it get one runway object per sample through ``evaluate_runways``,
+    synthesised together all the same (:meth:`RandomRunwayBatch.runways
+    <sim.runway.random_batch.RandomRunwayBatch.runways>`; one FFT where ``exact_runways`` is False, single-tyre).
 
     Parameters
     ----------
@@ -49,7 +50,8 @@ def evaluate_chunk(spec: dict, config: dict, start: int, stop: int, P, n_threads
         batch = cfg.runway_batch(start, stop, exact=getattr(sim, "exact_runways", True))
         out = sim.evaluate_batch(x0, P, batch, n_threads)
         return _check_finite(out, sim, cfg, start, P)
-    runways = _batch_runways(cfg.runway_batch(start, stop), n_threads)  # synthesised together, one per sample
+    exact = getattr(sim, "exact_runways", True) or cfg.tracks is not None  # the aircraft's: per-sample delays
+    runways = _batch_runways(cfg.runway_batch(start, stop, exact=exact), n_threads)  # synthesised together
     if cfg.tracks is not None:  # aircraft: the gear delays follow each sample's (possibly uncertain) gear positions
         names = sim.model.parameter_names
         runways = [cfg.sample_runway(i, sim.model.params(None, **dict(zip(names, map(float, P[i - start])))),
