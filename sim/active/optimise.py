@@ -1,12 +1,14 @@
 """Gain and damping optimisation with IPOPT and exact derivatives (docs/guide/active.md).
 
 The simulation is the RK4 single-shooting graph of :class:`~.shooting.ShootingProblem`; CasADi's
-algorithmic differentiation of it gives the exact gradient of the discrete objective (reverse
-mode) and the exact constraint Jacobian (forward mode); IPOPT uses them with a limited-memory
-Hessian.  The NLP functions are compiled to C once and cached on disk (:mod:`sim.nlpsol_cache`).
+algorithmic differentiation of it gives the exact constraint Jacobian (forward mode), and the
+objective's exact gradient with it (the objective is a variable bound to J(θ),
+:func:`.result.objective_variable`); IPOPT uses them with a limited-memory Hessian.  The NLP
+functions are compiled to C once and cached on disk (:mod:`sim.nlpsol_cache`).
 
 Decision variables are the gains scaled by the Ziegler–Nichols gains (θ = K / K_ZN ≥ 0, IPOPT
-starts at θ = 1).  Constraints, each a real inequality in the NLP:
+starts at θ = 1).  Constraints, each a real inequality in the NLP (the node-wise ones grouped by
+:func:`.result.node_bounds`, the same feasible set):
 
 - peak stroke: |z1 − z2|(t_k) ≤ ``stroke_limit`` at every output node t_k (every ``block``·h);
 - spool saturation respected: |u_raw|(t_k) ≤ xv_max (the unsaturated PID command);
