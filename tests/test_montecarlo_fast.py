@@ -176,6 +176,16 @@ def test_one_fft_synthesis_equals_the_exact_one_to_round_off(zero_start):
     assert not np.array_equal(b.coefficients, a.coefficients), "the one-FFT form is a different computation"
 
 
+@pytest.mark.parametrize("exact", [True, False])
+def test_a_realisation_does_not_depend_on_the_batch_it_is_made_in(exact):
+    """Sample i's spline depends only on its seed, bit for bit, whatever the chunk (1, 5 or 12 rows)."""
+    tpl = RandomRunway("C", 55.0, duration=2.0)
+    seeds = [runway_seed(5, i) for i in range(12)]
+    whole = RandomRunwayBatch(tpl, seeds, exact=exact).coefficients
+    for rows in (slice(0, 1), slice(0, 5), slice(3, 12), slice(7, 8)):
+        np.testing.assert_array_equal(RandomRunwayBatch(tpl, seeds[rows], exact=exact).coefficients, whole[rows])
+
+
 def test_batch_runway_objects_carry_the_batch_spline():
     """RandomRunwayBatch.runways(): per-sample RandomRunway objects for evaluate_runways consumers (discrete,
     CVODES, oleo, aircraft paths) whose spline is the batch's row, equal to the one-runway synthesis."""

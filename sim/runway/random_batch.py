@@ -252,7 +252,9 @@ class RandomRunwayBatch:
         Z[:, kk] = (lay["scale"] * (6.0 / (4.0 + 2.0 * np.cos(2 * np.pi * kk / N)))) * E
         np.fft.irfft(Z, n=N, axis=1, out=c[:, 1:N + 1])
         if self.template.zero_start:  # y(0) = (2/N) Σ scale_k cos φ_k; the prefilter passes constants
-            c[:, 1:N + 1] -= (2.0 / N) * (E.real @ lay["scale"])[:, None]
+            # a row-wise sum, not a matrix product: BLAS blocks rows, which would make a row's last
+            # bits depend on how many samples share the chunk
+            c[:, 1:N + 1] -= (2.0 / N) * (E.real * lay["scale"]).sum(axis=1)[:, None]
         c[:, 0] = c[:, N]
         c[:, N + 1:] = c[:, 1:4]
         return c
