@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import time
 from dataclasses import dataclass, field
 
@@ -153,8 +154,6 @@ def check_options(*, stroke_limit=None, stability_margin=None, max_iter=None, to
 #: (0.1 s) cut the default PID design's 11 013 rows to 457, IPOPT's own time per iteration from
 #: ~240 ms to < 20 ms, and its constraint evaluations (each one a run) from 169 to 52 per solve
 NODE_GROUP = 50
-#: (group, number of groups) -> the mapped extremes Function (shared by every constraint of that shape)
-_GROUP_EXTREMES: dict = {}
 
 
 def group_extremes(row, group: int = NODE_GROUP):
@@ -181,11 +180,15 @@ def group_extremes(row, group: int = NODE_GROUP):
     # the last group is filled up with the last node (a repeated value changes no maximum or minimum);
     # one mapped function over the groups keeps the generated code (and its derivatives) a loop
     padded = ca.vertcat(row, ca.repmat(row[n - 1], k * group - n, 1))
-    if (group, k) not in _GROUP_EXTREMES:  # one Function per shape: the generated C holds it once
-        y = ca.MX.sym("y", group)
-        _GROUP_EXTREMES[group, k] = ca.Function("group_extremes", [y], [ca.mmax(y), ca.mmin(y)]).map(k)
-    hi, lo = _GROUP_EXTREMES[group, k](ca.reshape(padded, group, k))
+    hi, lo = _extremes_function(group, k)(ca.reshape(padded, group, k))
     return hi.T, lo.T
+
+
+@functools.lru_cache(maxsize=None)
+def _extremes_function(group: int, k: int) -> ca.Function:
+    """(group, k) columns -> their maxima and minima, one Function per shape (the generated C holds it once)."""
+    y = ca.MX.sym("y", group)
+    return ca.Function("group_extremes", [y], [ca.mmax(y), ca.mmin(y)]).map(k)
 
 
 def node_bounds(row, lower: float, upper: float, group: int = NODE_GROUP):

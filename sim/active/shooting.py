@@ -15,6 +15,7 @@ parameter set of the same structure (see :mod:`sim.nlpsol_cache`).
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 
 import casadi as ca
@@ -28,8 +29,6 @@ OBJECTIVES = ("ise", "rms", "peak", "weighted", "wk", "settling")
 ROUTH_OMEGA0 = 100.0
 #: built RK4 grids and output functions by structure (one compiled function serves every condition)
 _GRIDS: dict = {}
-#: generated module -> its Jacobian Function (:func:`_jacobian_function`)
-_JACOBIANS: dict = {}
 
 
 class GainProblem:
@@ -303,13 +302,11 @@ class ShootingProblem(GainProblem):
         return self.ise
 
 
+@functools.lru_cache(maxsize=None)
 def _jacobian_function(mod) -> ca.Function:
     """The generated module's Jacobian Function, built once per module (every condition's
     linearisation calls the same Function, so the NLP's C code holds it, and its derivatives, once)."""
-    key = (mod.__name__, id(mod))
-    if key not in _JACOBIANS:
-        _JACOBIANS[key] = mod.build_jacobians()
-    return _JACOBIANS[key]
+    return mod.build_jacobians()
 
 
 def _ground_inputs(profiles, t, shapes=None, q=None) -> dict:
