@@ -47,3 +47,23 @@ def test_exact_refused_for_models_that_are_not_linear():
         monte_carlo("active", integrator="exact", **kw)
     with pytest.raises(InputError, match="model 'nonlinear' is stiff and nonlinear"):
         monte_carlo("nonlinear", integrator="exact", **kw)
+
+
+def test_samples_that_share_parameters_share_their_matrices_bit_for_bit():
+    """A sample's metrics do not depend on whether its batch-mates have its parameters (whose matrices
+    the compiled spline path then computes once) or others."""
+    from sim.model import Model
+    from sim.montecarlo.discrete_batch import DiscreteBatch
+    from sim.runway import RandomRunway
+    from sim.runway.random_batch import RandomRunwayBatch
+
+    m = Model("passive")
+    sim = DiscreteBatch(m, 2000, 1e-3, t_skip=0.2)
+    runways = RandomRunwayBatch(RandomRunway("C", 55.0, duration=2.0), range(16), exact=False).runways()
+    same = np.tile(m.parameter_vector(m.params()), (16, 1))
+    mixed = same.copy()
+    mixed[1:, m.parameter_names.index("k1")] *= np.linspace(0.81, 1.2, 15)  # none of them 1
+    a, b = (sim.evaluate_runways(np.zeros(len(m.state_names)), P, runways) for P in (same, mixed))
+    assert sim.compiled
+    np.testing.assert_array_equal(a[0], b[0])
+    assert np.all(np.abs(a[1:] - b[1:]).max(axis=1) > 0), "the other samples' parameters do differ"

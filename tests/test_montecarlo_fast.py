@@ -200,3 +200,45 @@ def test_batch_runway_objects_carry_the_batch_spline():
         assert np.array_equal(rw._spline._c, one._spline._c) and rw._spline.period == one._spline.period
         assert all(np.array_equal(a, b) for a, b in zip(rw.elevation_on_grid(t), one.elevation_on_grid(t)))
         assert np.array_equal(rw.grid()[1], one.grid()[1])  # computed on demand, the same realisation
+
+
+def test_batch_runways_share_the_seed_independent_layout():
+    """The realisations of a batch carry the template's layout (grid, harmonics, amplitudes): it is not
+    recomputed per sample, and it equals the one each realisation would compute."""
+    tpl = RandomRunway("C", 55.0, duration=2.0)
+    rws = RandomRunwayBatch(tpl, [1, 2, 3]).runways()
+    assert all(rw.__dict__["_layout"] is tpl._layout for rw in rws)
+    own = RandomRunway("C", 55.0, duration=2.0, seed=2)._layout
+    assert own.keys() == tpl._layout.keys()
+    assert all(np.array_equal(own[k], tpl._layout[k]) for k in own)
+
+
+def test_runway_caches_do_not_serialise_threads():
+    """Two threads compute the cached properties of two runways at once (Python 3.11's
+    functools.cached_property holds one lock per property for every instance: this would wait forever)."""
+    import threading
+
+    from sim.runway._scratch import cached_property
+
+    inside = threading.Barrier(2, timeout=10.0)
+
+    class Slow:
+        calls = 0
+
+        @cached_property
+        def value(self):
+            Slow.calls += 1
+            inside.wait()  # both threads must be inside the computation together
+            return id(self)
+
+    a, b = Slow(), Slow()
+    out = {}
+    threads = [threading.Thread(target=lambda o=o: out.__setitem__(id(o), o.value)) for o in (a, b)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(20.0)
+    assert not inside.broken and out == {id(a): id(a), id(b): id(b)}
+    assert a.value == id(a) and Slow.calls == 2  # computed once per instance, then cached
+    assert isinstance(RandomRunwayBatch.__dict__["coefficients"], cached_property)
+    assert isinstance(RandomRunway.__dict__["_layout"], cached_property)

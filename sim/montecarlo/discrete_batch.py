@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+from collections import OrderedDict
 from collections.abc import Mapping
 from concurrent.futures import ThreadPoolExecutor
 
@@ -116,6 +117,8 @@ class DiscreteBatch:
         self.compiled = bool(compiled) and compiler() is not None
         self._rows = self._row_function()
         self._plans: dict = {}
+        #: the spline path's matrices of the last parameter sets (discrete_spline_batch.KEEP)
+        self.kept_matrices: OrderedDict = OrderedDict()
         t = self.dt * np.arange(self.n_steps)
         w = (t >= self.t_skip - 1e-9 * self.dt).astype(float)       # interval weights, as BatchSimulator.time_input
         c = np.zeros(self.n_steps + 1)

@@ -12,6 +12,7 @@ over a thread pool (the C loop releases the GIL).
 
 from __future__ import annotations
 
+import threading
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -74,6 +75,34 @@ def spline_plan(batch, mappings):
     return {"tyres": tyres, "leaves": leaves, "layout": [stream_layout(t[2], n1) for t in tyres]}
 
 
+#: parameter sets whose matrices a simulator keeps (the same set recurs in every task of a run without
+#: uncertainty; with uncertainty each task has its own and the cache only holds the last ones)
+KEEP = 4
+_KEEP_LOCK = threading.Lock()
+
+
+def _matrices(batch, Pu, tyres):
+    """Φ, E, F, C_s and the phase terms of the parameter rows ``Pu`` (ku, np), kept per simulator."""
+    key = (Pu.shape, Pu.tobytes(), tuple(tyres))
+    kept = batch.kept_matrices
+    with _KEEP_LOCK:
+        hit = kept.get(key)
+    if hit is not None:
+        return hit
+    m, ku = batch.model, Pu.shape[0]
+    nx, nu = len(m.state_names), len(m.input_names)
+    A, B = _mapped(m.jacobians, ku, np.zeros((nx, ku)), np.zeros((nu, ku)), Pu.T)
+    Cs, Ds = batch._signal_rows(Pu)
+    Phi = expm_stack(A * batch.dt)
+    E, F, terms = phase_matrices(A, B, Cs, Ds, tyres)
+    out = (Phi, E, F, Cs, terms)
+    with _KEEP_LOCK:
+        kept[key] = out
+        while len(kept) > KEEP:
+            kept.popitem(last=False)
+    return out
+
+
 def _task(batch, x0, P, leaves, plan):
     """Metrics of the samples of one task (P: (k, np), leaves: k rows of RandomRunway per tyre)."""
     m, tyres, layout = batch.model, plan["tyres"], plan["layout"]
@@ -81,18 +110,19 @@ def _task(batch, x0, P, leaves, plan):
     kp = -(-k // L) * L
     P = np.vstack([P, np.repeat(P[-1:], kp - k, axis=0)])
     leaves = list(leaves) + [leaves[-1]] * (kp - k)
-    nx, nu = len(m.state_names), len(m.input_names)
-    A, B = _mapped(m.jacobians, kp, np.zeros((nx, kp)), np.zeros((nu, kp)), P.T)
-    Cs, Ds = batch._signal_rows(P)
-    Phi = expm_stack(A * batch.dt)
-    E, F, terms = phase_matrices(A, B, Cs, Ds, tyres)
+    nx = len(m.state_names)
+    # samples with equal parameters share their matrices (all of them in a run without uncertainty);
+    # each row's matrices are computed on their own, so sharing them changes no bit
+    Pu, inv = np.unique(P, axis=0, return_inverse=True)
+    inv = inv.reshape(-1)
+    Phi, E, F, Cs, terms = _matrices(batch, Pu, tyres)
     off = np.array([lay[2] for lay in layout], dtype=np.int64)       # (ng, P); windows read to the largest Q
     adv = np.array([t[2].K for t in tyres])
     window = batch.n_steps * batch.dt - batch.t_skip
     out = np.empty((kp, 2 * Cs.shape[1]))
     X0 = np.broadcast_to(x0, (L, nx))
     for a in range(0, kp, L):
-        sl = slice(a, a + L)
+        sl = inv[a:a + L]                                              # the lanes' rows of the shared matrices
         per_tyre = [[coefficient_stream(leaves[a + j][g], shift, length) for j in range(L)]
                     for g, (shift, length, _) in enumerate(layout)]
         kicks: dict = {}
@@ -108,8 +138,8 @@ def _task(batch, x0, P, leaves, plan):
         kx = np.stack([kicks[s][0] for s in ks], axis=1) if ks else np.zeros((L, 0, nx))
         kr = np.stack([kicks[s][1] for s in ks], axis=1) if ks else np.zeros((L, 0, Cs.shape[1]))
         kick = (np.array(ks, dtype=np.int64), kx, kr)
-        out[sl] = dk.metrics(X0, Phi[sl], E[sl], F[sl], Cs[sl], streams, off, adv, batch._trapezoid, window,
-                             shared=False, kicks=kick, fq=4)
+        out[a:a + L] = dk.metrics(X0, Phi[sl], E[sl], F[sl], Cs[sl], streams, off, adv, batch._trapezoid, window,
+                                  shared=False, kicks=kick, fq=4)
     return out[:k]
 
 

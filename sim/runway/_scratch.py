@@ -1,4 +1,7 @@
-"""Per-thread work arrays for the Monte Carlo batch kernels (internal helper).
+"""Thread helpers for the Monte Carlo batch kernels (internal): per-thread work arrays, and a
+``cached_property`` that does not serialise threads.
+
+Work arrays.
 
 The batch synthesis and sampling of 10 s random runways handle arrays of 0.3-6 MB.  Allocated
 afresh on every call, each such array is handed out by glibc as new pages (mmap, or the heap top
@@ -10,11 +13,35 @@ on return, and a work array must never escape the function that asked for it.
 
 from __future__ import annotations
 
+import functools
+import sys
 import threading
 
 import numpy as np
 
 _local = threading.local()
+_MISSING = object()
+
+if sys.version_info >= (3, 12):
+    cached_property = functools.cached_property
+else:
+    class cached_property(functools.cached_property):  # noqa: N801 (the standard library's name)
+        """:func:`functools.cached_property` without the lock Python 3.11 holds while computing.
+
+        Python 3.11's lock is one per decorated function, shared by every instance: threads that
+        synthesise different runway batches waited for each other (measured: two threads ran a
+        Monte Carlo chunk's synthesis no faster than one).  Python 3.12 removed that lock; this is
+        its behaviour: two threads asking one instance at once may both compute the (equal) value.
+        """
+
+        def __get__(self, instance, owner=None):
+            if instance is None:
+                return self
+            cache = instance.__dict__
+            val = cache.get(self.attrname, _MISSING)
+            if val is _MISSING:
+                val = cache[self.attrname] = self.func(instance)
+            return val
 
 
 def work(name: str, rows: int, shape: tuple = (), dtype=float) -> np.ndarray:

@@ -28,13 +28,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cached_property
 
 import casadi as ca
 import numpy as np
 
 from ..errors import InputError
 from . import psd as _psd
+from ._scratch import cached_property
 from ._spline import PeriodicCubicSpline
 from .base import RunwayInput
 

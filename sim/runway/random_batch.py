@@ -25,12 +25,11 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import threading
-from functools import cached_property
 
 import numpy as np
 
 from ..errors import InputError
-from ._scratch import work
+from ._scratch import cached_property, work
 from ._spline import PeriodicCubicSpline, SplinePlan, periodic_coefficients
 from .iso8608 import RandomRunway
 
@@ -160,9 +159,11 @@ class RandomRunwayBatch:
         list of RandomRunway
         """
         C = self.coefficients
+        layout = self.template._layout  # seed-independent: computed once, not per realisation
         out = []
         for r, s in enumerate(self.seeds):
             rw = dataclasses.replace(self.template, seed=s)
+            rw.__dict__["_layout"] = layout
             sp = PeriodicCubicSpline.__new__(PeriodicCubicSpline)
             sp.n, sp.h, sp.period, sp._c = self.grid_size, float(self.grid_spacing), self.grid_size * float(
                 self.grid_spacing), C[r]
@@ -248,8 +249,15 @@ class RandomRunwayBatch:
         kk = lay["kk"]
         E = self._phasors()
         Z = work("runway_phasors", k, (N // 2 + 1,), complex)
-        Z.fill(0.0)
-        Z[:, kk] = (lay["scale"] * (6.0 / (4.0 + 2.0 * np.cos(2 * np.pi * kk / N)))) * E
+        w = lay["scale"] * (6.0 / (4.0 + 2.0 * np.cos(2 * np.pi * kk / N)))
+        a, b = int(kk[0]), int(kk[-1]) + 1
+        if b - a == kk.size:  # the band's harmonics are contiguous: written in place, the rest zeroed
+            Z[:, :a] = 0.0
+            Z[:, b:] = 0.0
+            np.multiply(E, w, out=Z[:, a:b])
+        else:
+            Z.fill(0.0)
+            Z[:, kk] = w * E
         np.fft.irfft(Z, n=N, axis=1, out=c[:, 1:N + 1])
         if self.template.zero_start:  # y(0) = (2/N) Σ scale_k cos φ_k; the prefilter passes constants
             # a row-wise sum, not a matrix product: BLAS blocks rows, which would make a row's last
