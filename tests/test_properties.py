@@ -5,9 +5,11 @@ Every draw either returns finite results or raises one of the project's typed er
 energy balance closes to 1e-6 of the input energy wherever it returns.
 
 Draws: each positive parameter log-uniformly within a factor of 10 of its default, each signed
-one (positions) within ±50 % of its scale; the drop tests also draw the sink speed.  The default
-suite runs :data:`QUICK` draws per linear model; ``pytest -m slow`` runs :data:`FULL` per model and
-:data:`DROPS` drop tests.
+one (positions) within ±50 % of its scale; the drop tests also draw the sink speed.  In each
+linear run the first tyre crosses a whole 22 m, 6 cm bump (:data:`BUMP`, 0.05-0.45 s at 55 m/s)
+within its 0.5 s (an aircraft's main gears meet it later), and the states must move.  The
+default suite runs :data:`QUICK` draws per linear model; ``pytest -m slow`` runs :data:`FULL`
+draws of each model and :data:`DROPS` drop tests.
 """
 
 from __future__ import annotations
@@ -25,10 +27,15 @@ from sim.errors import LandingGearError
 from sim.runway import Bump
 from sim.validity import ModelLimitWarning
 
-#: draws per linear model: default suite, slow suite; drop tests (slow)
-QUICK, FULL, DROPS = 60, 2500, 200
-#: the linear models drawn over (10 000 draws in the slow suite: 4 x 2500)
-LINEAR = ("passive", "active_force_open_loop", "pitch", "full")
+#: draws per linear model in the default suite; drop tests in the slow suite
+QUICK, DROPS = 60, 200
+#: the linear models drawn over, and their draws in the slow suite (6 000 in all).  A draw costs about
+#: 0.015-0.02 s on the quarter models, 0.065 s on the pitch model and 0.15 s on the full aircraft
+#: (measured; stiff draws need many RK4 substeps), so the aircraft get fewer: each model 35-50 s on one core.
+FULL = {"passive": 2500, "active_force_open_loop": 2500, "pitch": 700, "full": 300}
+LINEAR = tuple(FULL)
+#: the excitation: the whole bump is crossed within t_end = 0.5 s (the default bump starts at 0.5 s)
+BUMP = Bump(height=0.06, length=22.0, start=0.05)
 
 
 def _params_strategy(model: Model, names=None):
@@ -46,7 +53,7 @@ def _params_strategy(model: Model, names=None):
 
 
 def _check_run(model: Model, overrides: dict) -> None:
-    runway = Bump(height=0.06)
+    runway = BUMP
     if model.kind == "aircraft":
         from sim.aircraft import gear_runways
 
@@ -63,6 +70,7 @@ def _check_run(model: Model, overrides: dict) -> None:
     values = [*r.metrics().to_dict().values(), *r.extra_metrics().to_dict().values()]
     assert all(v is None or math.isfinite(v) for v in values), (overrides, values)
     assert all(np.all(np.isfinite(v)) for v in (*r.states.values(), *r.outputs.values()))
+    assert any(np.ptp(v) > 0 for v in r.states.values()), "the bump must excite the model"
 
 
 def _linear_property(name: str, n: int):
@@ -85,7 +93,7 @@ def test_linear_models_return_finite_results_or_typed_errors(name):
 @pytest.mark.slow
 @pytest.mark.parametrize("name", LINEAR)
 def test_linear_models_many_draws(name):
-    _linear_property(name, FULL)()
+    _linear_property(name, FULL[name])()
 
 
 DROP_NAMES = ("m1", "m2", "P0", "Ao", "k2", "c2", "mu")

@@ -25,7 +25,7 @@ _MISSING = object()
 if sys.version_info >= (3, 12):
     cached_property = functools.cached_property
 else:
-    class cached_property(functools.cached_property):  # noqa: N801 (the standard library's name)
+    class cached_property(functools.cached_property):
         """:func:`functools.cached_property` without the lock Python 3.11 holds while computing.
 
         Python 3.11's lock is one per decorated function, shared by every instance: threads that
