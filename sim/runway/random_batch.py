@@ -250,14 +250,10 @@ class RandomRunwayBatch:
         E = self._phasors()
         Z = work("runway_phasors", k, (N // 2 + 1,), complex)
         w = lay["scale"] * (6.0 / (4.0 + 2.0 * np.cos(2 * np.pi * kk / N)))
-        a, b = int(kk[0]), int(kk[-1]) + 1
-        if b - a == kk.size:  # the band's harmonics are contiguous: written in place, the rest zeroed
-            Z[:, :a] = 0.0
-            Z[:, b:] = 0.0
-            np.multiply(E, w, out=Z[:, a:b])
-        else:
-            Z.fill(0.0)
-            Z[:, kk] = w * E
+        a, b = int(kk[0]), int(kk[-1]) + 1   # the band's harmonics: a contiguous range (RandomRunway._layout)
+        Z[:, :a] = 0.0
+        Z[:, b:] = 0.0
+        np.multiply(E, w, out=Z[:, a:b])
         np.fft.irfft(Z, n=N, axis=1, out=c[:, 1:N + 1])
         if self.template.zero_start:  # y(0) = (2/N) Σ scale_k cos φ_k; the prefilter passes constants
             # a row-wise sum, not a matrix product: BLAS blocks rows, which would make a row's last
