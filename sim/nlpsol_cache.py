@@ -52,6 +52,27 @@ COLD_ATTRIBUTE = """#if defined(__clang__)
 _DEFINITION = re.compile(r"^/\* ([A-Za-z_][A-Za-z0-9_]*):\(.*\*/\n(static int casadi_f\d+\()", re.M)
 
 
+def cold_names(source: str, hot) -> set:
+    """Names of the functions in ``source`` that are neither in ``hot`` nor derivatives of them.
+
+    A derivative of ``f`` is CasADi's ``fwd<n>_f`` or ``adj<n>_f``; ``f_acc<n>`` are the levels of
+    a ``mapaccum`` of ``f``.
+
+    Parameters
+    ----------
+    source : str
+        C code of :class:`casadi.CodeGenerator`.
+    hot : set of str
+        The functions that keep :data:`FLAGS` (the steps of the time loops).
+
+    Returns
+    -------
+    set of str
+    """
+    keep = re.compile(r"^(?:(?:fwd|adj)\d+_)?(?:" + "|".join(map(re.escape, sorted(hot))) + r")(?:_acc\d+)*$")
+    return {m.group(1) for m in _DEFINITION.finditer(source) if not keep.match(m.group(1))}
+
+
 def mark_cold(source: str, names) -> str:
     """The generated C ``source`` with the functions ``names`` marked ``LG_COLD`` (:data:`COLD_ATTRIBUTE`).
 
@@ -72,7 +93,7 @@ def mark_cold(source: str, names) -> str:
         source)
 
 
-def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int | None = None) -> Path:
+def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int | None = None, hot=None) -> Path:
     """Cache path of the compiled library of ``oracle`` (content hash of the serialised graph).
 
     Parameters
@@ -85,18 +106,21 @@ def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int |
         Compiler flags (part of the key).
     max_num_dir : int or None
         CasADi derivative directions (part of the key; None: CasADi's default).
+    hot : set of str, optional
+        The functions compiled with ``flags`` (part of the key; see :func:`compiled_nlpsol`).
 
     Returns
     -------
     pathlib.Path
     """
     key = hashlib.sha256()
-    for part in (ca.__version__, " ".join(flags), COLD_ATTRIBUTE, str(max_num_dir), oracle.serialize()):
+    for part in (ca.__version__, " ".join(flags), COLD_ATTRIBUTE, str(max_num_dir), str(sorted(hot or ())),
+                 oracle.serialize()):
         key.update(part.encode())
     return cache_dir() / f"nlp_{name}_{key.hexdigest()[:24]}.so"
 
 
-def _compile(oracle: ca.Function, opts: dict, lib: Path, cc: str, flags) -> None:
+def _compile(oracle: ca.Function, opts: dict, lib: Path, cc: str, flags, hot) -> None:
     probe = ca.nlpsol("probe", "ipopt", oracle, opts)  # creates exactly the functions IPOPT will call
     lib.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=lib.parent) as tmp:
@@ -105,7 +129,8 @@ def _compile(oracle: ca.Function, opts: dict, lib: Path, cc: str, flags) -> None
         for fname in probe.get_function():
             cg.add(probe.get_function(fname))
         src = Path(cg.generate(tmp + os.sep))
-        src.write_text(mark_cold(src.read_text(), {oracle.name(), *probe.get_function()}))
+        text = src.read_text()
+        src.write_text(mark_cold(text, {oracle.name(), *probe.get_function()} if hot is None else cold_names(text, hot)))
         out = Path(tmp) / "nlp.so"
         res = run_compiler([cc, *flags, "-shared", "-fPIC", str(src), "-o", str(out), "-lm"], lib)
         if res.returncode != 0:
@@ -114,7 +139,7 @@ def _compile(oracle: ca.Function, opts: dict, lib: Path, cc: str, flags) -> None
 
 
 def compiled_nlpsol(name: str, nlp: dict, opts: dict, *, compile: bool = True, flags=FLAGS,
-                    max_num_dir: int | None = None):
+                    max_num_dir: int | None = None, hot=None):
     """An IPOPT ``nlpsol`` on compiled, disk-cached NLP functions.
 
     Parameters
@@ -131,6 +156,10 @@ def compiled_nlpsol(name: str, nlp: dict, opts: dict, *, compile: bool = True, f
         C compiler flags.
     max_num_dir : int or None
         AD directions evaluated together (see the module docstring; None: CasADi's default).
+    hot : set of str, optional
+        The functions compiled with ``flags``, with their derivatives (``fwd<n>_f``,
+        ``adj<n>_f``): the steps of the time loops.  Every other function is compiled unoptimised
+        (:func:`cold_names`).  Default: only the functions IPOPT calls are unoptimised.
 
     Returns
     -------
@@ -150,13 +179,13 @@ def compiled_nlpsol(name: str, nlp: dict, opts: dict, *, compile: bool = True, f
     cc = compiler()
     if not compile or cc is None or not jit_available():
         return ca.nlpsol(name, "ipopt", oracle, opts), {"cache": "off", "compile_s": 0.0, "library": ""}
-    lib = library_path(oracle, name, flags, max_num_dir)
+    lib = library_path(oracle, name, flags, max_num_dir, hot)
     t0 = time.perf_counter()
     state = "hit"
     if not library_intact(lib):
         with build_lock(lib):
             if not library_intact(lib):  # not built by another process meanwhile
-                _compile(oracle, opts, lib, cc, flags)
+                _compile(oracle, opts, lib, cc, flags, hot)
                 state = "miss"
     return (ca.nlpsol(name, "ipopt", str(lib), opts),
             {"cache": state, "compile_s": time.perf_counter() - t0, "library": str(lib)})

@@ -3,6 +3,7 @@ falls back to CasADi's interpreter with one warning."""
 
 from __future__ import annotations
 
+import re
 import warnings
 
 import casadi as ca
@@ -131,3 +132,38 @@ def test_nlp_library_marks_exactly_the_functions_ipopt_calls_and_solves_as_the_i
     src = (tmp_path / cg.generate(str(tmp_path) + "/")).read_text()
     marked = mark_cold(src, {"nlp"})
     assert marked.count("LG_COLD static int casadi_f") == 1 and "LG_COLD" not in src
+
+
+def test_hot_loop_functions_keep_the_optimiser_and_solve_as_the_interpreter(tmp_path, monkeypatch):
+    """``hot=``: a loop step, its derivatives and its mapaccum levels keep -O1; all else is cold."""
+    from sim.nlpsol_cache import cold_names, compiled_nlpsol
+
+    monkeypatch.setenv("LANDING_GEAR_CACHE", str(tmp_path))
+    xs, ps = ca.SX.sym("x"), ca.SX.sym("p")
+    step = ca.Function("step", [xs, ps], [xs + 0.01 * (ps - xs ** 3)])
+    loop = step.mapaccum("loop", 300)  # base-10 levels: step_acc10, step_acc10_acc10
+    p = ca.MX.sym("p", 2)
+    X = loop(0.0, ca.repmat(p[0], 1, 300))
+    nlp = {"x": p, "p": ca.MX.sym("q"), "f": ca.sumsqr(X - 0.5) + 1e-3 * ca.sumsqr(p), "g": p[0] + p[1]}
+    opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-12}
+    args = dict(x0=[0.1, 0.1], p=0.0, lbg=-10.0, ubg=10.0)
+    lib_solver, info = compiled_nlpsol("hot_probe", nlp, opts, hot={"step", "loop"})
+    vm_solver, _ = compiled_nlpsol("hot_probe", nlp, opts, compile=False)
+    assert info["cache"] == "miss"
+    np.testing.assert_allclose(np.array(lib_solver(**args)["x"]), np.array(vm_solver(**args)["x"]), rtol=0, atol=1e-10)
+    # a different hot set is a different library
+    assert compiled_nlpsol("hot_probe", nlp, opts, hot={"step"})[1]["cache"] == "miss"
+    # the selection on the generated source of the oracle and its derivatives
+    oracle = ca.Function("nlp", [nlp["x"], nlp["p"]], [nlp["f"], nlp["g"]])
+    cg = ca.CodeGenerator("probe.c", {"with_header": False})
+    cg.add(oracle)
+    cg.add(oracle.forward(2))
+    cg.add(oracle.reverse(1))
+    src = (tmp_path / cg.generate(str(tmp_path) + "/")).read_text()
+    names = set(re.findall(r"^/\* ([A-Za-z_][A-Za-z0-9_]*):\(", src, re.M))
+    cold = cold_names(src, {"step", "loop"})
+    hot = names - cold
+    assert {"step", "fwd2_step", "adj1_step", "step_acc10", "fwd2_step_acc10_acc10", "loop", "fwd2_loop"} <= hot, \
+        sorted(hot)
+    assert all(re.fullmatch(r"((fwd|adj)\d+_)?(step|loop)(_acc\d+)*", n) for n in hot), sorted(hot)
+    assert {"nlp", "fwd2_nlp", "adj1_nlp"} <= cold

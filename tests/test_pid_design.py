@@ -66,6 +66,22 @@ def test_default_is_damped_settles_and_beats_passive(default):
     assert default.loop["settling_time_s"] == pytest.approx(ts, abs=1e-9)
 
 
+def test_default_grid_is_as_accurate_as_an_eight_times_finer_one(default):
+    """The default RK4 grid (1 ms) against 0.125 ms at the optimum: the Wk objective within 3e-5.
+
+    The saturating spool makes the run's error irregular in h (1.0e-5 at 1 ms, 2.1e-5 at 0.5 ms
+    measured against 0.125 ms), so halving the step would buy no accuracy.
+    """
+    assert default.settings["step_s"] == 1e-3 and default.settings["constraint_node_interval_s"] == 2e-3
+    names = ("Kp", "Ki", "Kd")
+    fine = ShootingProblem(ACTIVE, BASE, names, np.array([default.values[k] for k in names]), BUMP,
+                           h=0.125e-3, block=16, objective="wk")
+    J_fine, u_fine = (np.array(v).ravel() for v in fine.function(fine.cost(), fine.output("control_raw"))(np.ones(3)))
+    assert default.objective == pytest.approx(float(J_fine[0]), rel=3e-5)
+    # the command limit (2 x xv_max at the nodes) holds on the fine grid to the same order
+    assert np.abs(u_fine).max() <= 2 * XV_MAX * (1 + 3e-5)
+
+
 def test_default_reports_loop_figures_consistently(default):
     loop = default.loop["loop"]
     (lp,) = loop["loops"]

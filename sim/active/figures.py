@@ -1,7 +1,7 @@
 """What a designer reads off a tuned loop: the run's settling, comfort and cost, and the loop figures.
 
-:func:`design_figures` simulates the closed loop (the full nonlinear generated model, CVODES) over
-a runway and adds the linearised loop figures of :func:`.loop.loop_figures`: margins at each
+:func:`design_figures` simulates the closed loop (the full nonlinear generated model, with its
+default integrator, interpreted) over a runway and adds the linearised loop figures of :func:`.loop.loop_figures`: margins at each
 gear's command, sensitivity peak, closed-loop poles with ζ and ωn.
 """
 
@@ -48,7 +48,8 @@ def design_figures(model, params, runway, *, t_end: float = 10.0) -> dict:
     aircraft = m.kind == "aircraft"
     if aircraft and not isinstance(runway, Mapping):
         runway = gear_runways(params, runway)
-    res = simulate(m, params, runway, t_end=t_end)
+    # interpreted: run once per design, 0.4 s, where a compiled run would first cost 2.3 s of gcc
+    res = simulate(m, params, runway, t_end=t_end, jit=False)
     gears = [g["name"] for g in m.module.EXTRA["aircraft"]["gears"]] if aircraft else [""]
     t, z1, a = res.t, res.states["z1"], res.outputs["body_acceleration"]
     t0 = min((b for r in (runway.values() if aircraft else [runway]) for b in r.breakpoints()[:1]), default=0.0)

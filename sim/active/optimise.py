@@ -59,6 +59,12 @@ class _Default:
 DEFAULT = _Default()
 #: the quarter gear's design defaults (an aircraft's are those of :func:`optimise_aircraft_pid`)
 QUARTER_DESIGN = {"objective": "wk", "damping_floor": 0.25, "settle_window": 2.0, "command_headroom": 2.0}
+#: the quarter gear's RK4 grid: 1 ms steps, constraint nodes every 2 steps (2 ms).  The spool's
+#: saturation makes the run's error in h irregular rather than O(h⁴): at the default optimum the Wk
+#: objective at h = 2, 1, 0.5, 0.25 ms differs from its value at 0.125 ms by 5.1e-5, 1.0e-5, 2.1e-5
+#: and 0.8e-5 (relative), so 1 ms is as accurate as 0.5 ms at half the cost (h·|λ|max = 0.5 for the
+#: 2 ms derivative filter, well inside RK4's stability limit of 2.79)
+QUARTER_GRID = {"h": 1e-3, "block": 2}
 #: objectives of optimise_pid: the shooting problem's, the stationary random-runway RMS, the damping floor
 PID_OBJECTIVES = OBJECTIVES + ("h2", "damping")
 #: objective name -> unit of its value
@@ -76,11 +82,11 @@ QUARTER_ACCEPTABLE = {"acceptable_tol": 1e-2, "acceptable_dual_inf_tol": 1e-1, "
 
 def optimise_pid(model="active", feedback: str = "body_displacement", *, objective: str | None = None,
                  runway: RunwayInput | None = None, t_end: float = 10.0, stroke_limit: float = 0.15,
-                 params=None, start=None, h: float = 0.5e-3, max_iter: int = 100, tol: float = 1e-8,
+                 params=None, start=None, h=DEFAULT, max_iter: int = 100, tol: float = 1e-8,
                  weight_displacement: float = 1.0, stability_margin: float = 0.1, damping_floor=DEFAULT,
                  roughness="C", speed: float | None = None,
                  settle_window=DEFAULT, command_headroom: float | None = None, conditions=None,
-                 robust: str = "worst", block: int = 4,
+                 robust: str = "worst", block=DEFAULT,
                  jit: bool = True, verbose: bool = False, station=None, **overrides) -> OptimisationResult:
     """Optimise the PID gains Kp, Ki, Kd ≥ 0 with IPOPT and exact derivatives (docs/guide/active.md).
 
@@ -114,7 +120,8 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
         Starting gains ``{"Kp", "Ki", "Kd"}`` (default: Ziegler–Nichols PID gains; for a robust
         tuning the nominal optimum, found first).
     h : float
-        RK4 step [s].
+        RK4 step [s]. Default 1 ms for the quarter gear (:data:`QUARTER_GRID`), 0.5 ms for an
+        aircraft.
     max_iter, tol : IPOPT options.
     weight_displacement : float
         ``w_d`` of the weighted objective.
@@ -149,7 +156,8 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     robust : {"worst", "mean"}
         Combination over ``conditions``: the worst ratio (epigraph, default) or the mean.
     block : int
-        RK4 steps between constraint nodes (default 4: nodes every 2 ms).
+        RK4 steps between constraint nodes (default nodes every 2 ms: 2 steps for the quarter
+        gear, 4 for an aircraft).
     jit : bool
         Compile the NLP functions to C (cached on disk by content hash) when a compiler exists.
     verbose : bool
@@ -175,8 +183,11 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
         If no start is given and the loop has no ZN tuning.
     """
     m = as_model(model)
+    grid = {k: v for k, v in (("h", h), ("block", block)) if v is not DEFAULT}
+    if m.kind != "aircraft":
+        grid = {**QUARTER_GRID, **grid}
     check_options(stroke_limit=stroke_limit, stability_margin=stability_margin, max_iter=max_iter, tol=tol,
-                  t_end=t_end, h=h, block=block, command_headroom=command_headroom)
+                  t_end=t_end, command_headroom=command_headroom, **grid)
     design = {k: v for k, v in (("objective", objective), ("damping_floor", damping_floor),
                                 ("settle_window", settle_window), ("command_headroom", command_headroom))
               if v is not DEFAULT and not (v is None and k in ("objective", "command_headroom"))}
@@ -184,9 +195,9 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
         raise InputError(f"unknown objective {objective!r}; expected one of {', '.join(PID_OBJECTIVES)}")
     runway = Bump(height=0.10) if runway is None else runway
     tuning = dict(runway=runway, t_end=t_end, stroke_limit=stroke_limit, params=params,
-                  start=start, h=h, max_iter=max_iter, tol=tol, weight_displacement=weight_displacement,
+                  start=start, max_iter=max_iter, tol=tol, weight_displacement=weight_displacement,
                   stability_margin=stability_margin, roughness=roughness, speed=speed, conditions=conditions,
-                  robust=robust, block=block, jit=jit, verbose=verbose)
+                  robust=robust, jit=jit, verbose=verbose, **grid)
     if m.kind == "aircraft":
         return optimise_aircraft_pid(m, feedback, station=station, **design, **tuning, **overrides)
     design = {**QUARTER_DESIGN, **design}
@@ -219,7 +230,7 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
                       {"control_raw": command_headroom * getattr(base, m.module.EXTRA["limit"])}, "routh")
     tuned = tune(setup, conds, objective=objective, robust=robust, margin=stability_margin,
                  damping_floor=damping_floor, roughness=roughness, speed=speed, settle_window=settle_window,
-                 t_end=t_end, h=h, block=block,
+                 t_end=t_end, h=grid["h"], block=grid["block"],
                  weight_displacement=weight_displacement, max_iter=max_iter, tol=tol, jit=jit, verbose=verbose,
                  ipopt=QUARTER_ACCEPTABLE)
     return pid_result(tuned, setup, conds, objective, f"optimise_pid({m.alias!r}, {feedback!r}, objective={objective!r})",

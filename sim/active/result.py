@@ -13,6 +13,7 @@ from ..errors import InputError, OptimisationError, check_finite
 from ..nlpsol_cache import compiled_nlpsol
 from .conditions import Condition, robust_conditions
 from .figures import design_figures
+from .shooting import LOOP_FUNCTIONS
 
 
 @dataclass(frozen=True)
@@ -302,8 +303,10 @@ def solve_nlp(name, x, f, p, pval, g_list, lbg, ubg, x0, lbx, ubx, *, max_iter, 
             "ipopt.sb": "yes", "ipopt.mu_strategy": "adaptive",
             # trial points past a Lyapunov-form constraint evaluate to NaN by design (IPOPT cuts the step)
             "show_eval_warnings": False, "ipopt.nlp_scaling_method": "gradient-based",
+            "calc_lam_p": False,  # the parameters' multipliers are not used (a reverse sweep saved)
             **{f"ipopt.{k}": v for k, v in (ipopt or {}).items()}}
-    solver, info = compiled_nlpsol(name, {"x": x, "p": p, "f": f, "g": ca.vertcat(*g_list)}, opts, compile=jit)
+    solver, info = compiled_nlpsol(name, {"x": x, "p": p, "f": f, "g": ca.vertcat(*g_list)}, opts, compile=jit,
+                                   hot=LOOP_FUNCTIONS | {"group_extremes"})
     t0 = time.perf_counter()
     sol = solver(x0=x0, p=pval, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
     solve_s = time.perf_counter() - t0

@@ -29,6 +29,9 @@ OBJECTIVES = ("ise", "rms", "peak", "weighted", "wk", "settling")
 ROUTH_OMEGA0 = 100.0
 #: built RK4 grids and output functions by structure (one compiled function serves every condition)
 _GRIDS: dict = {}
+#: the functions of the time loop (one RK4 step, the outputs at a node): with their derivatives,
+#: the only ones of an NLP library worth gcc's optimiser (:func:`sim.nlpsol_cache.compiled_nlpsol`)
+LOOP_FUNCTIONS = frozenset({"rk4", "outs", "rk4_steps", "rk4_block", "rk4_grid"})
 
 
 class GainProblem:

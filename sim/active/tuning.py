@@ -201,6 +201,8 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
         IPOPT ended outside the decay margin or the damping floor (checked with NumPy eigenvalues).
     """
     check_tuning(objective, robust, conditions, damping_floor)
+    if settle_window is not None and not 0 < settle_window < t_end:
+        raise InputError(f"settle_window must be > 0 s and < t_end = {t_end:g} s, got {settle_window!r}")
     if label is None:
         label = f"pid_{setup.model.name}_{objective}" + (f"_{robust}{len(conditions)}" if len(conditions) > 1 else "")
     t_call = time.perf_counter()
@@ -228,14 +230,20 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
             costs[c.name] = _h2(prob, setup, th0, c.roughness if c.stationary else roughness, spd)
         else:
             costs[c.name] = ca.mmax(ca.fabs(prob.acc)) if objective == "peak" else prob.cost()
+    # the start's objectives and body displacements (for the settling bands) in one run of the graphs
+    banded = [settle_window is not None and c.settle and not c.stationary for c in conditions]
+    z_rows = [prob.X[[n for n, _, _ in prob.mod.STATES].index("z1"), :].T for prob, b in zip(probs, banded) if b]
+    at_start = np.array(_functions(probs, theta, [*costs.values(), *z_rows])(th0)).ravel()
+    J_start, z_start = at_start[:len(costs)], iter(np.split(at_start[len(costs):], len(z_rows)) if z_rows else ())
+    for c, prob, band in zip(conditions, probs, banded):
         if not c.stationary:
             for out, lim in {**setup.strokes, **setup.commands}.items():
                 row = prob.output(out).T
                 gb, lb, ub = node_bounds(row * prob.parameter(f"inv_limit_{out}", 1.0 / lim), -1.0, 1.0)
                 g.append(gb), lbg.append(lb), ubg.append(ub)
                 peaks[(c.name, out)] = ca.mmax(ca.fabs(row))
-            if settle_window is not None and c.settle:
-                g_band = _settling_band(prob, th0, settle_window)
+            if band:
+                g_band = _settling_band(prob, next(z_start), settle_window)
                 gb, lb, ub = node_bounds(g_band, -1.0, 1.0)
                 g.append(gb), lbg.append(lb), ubg.append(ub)
         A = prob.state_matrix()
@@ -256,27 +264,28 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
     if zv is not None:
         g.append(zv - zmin), lbg.append(np.zeros(1)), ubg.append(np.full(1, np.inf))
         xs.append(zv), x0.append(zv0), lbx.append(0.0), ubx.append(0.99)
-    eval_cost = _functions(probs, theta, list(costs.values()))
-    J_start = np.array(eval_cost(th0)).ravel()
     J_passive = _passive_objectives(probs, theta, conditions, costs, setup, params, objective, roughness, speed)
     f_report = None  # the objective's expression, where f is a variable bound to it
     if len(conditions) == 1 and objective == "peak":
         tau, g_pk, lb_pk, ub_pk = peak_epigraph(nominal.acc)
         f, g, lbg, ubg = tau, g + g_pk, lbg + lb_pk, ubg + ub_pk
         xs.append(tau), x0.append(float(J_start[0])), lbx.append(0.0), ubx.append(np.inf)
+        f_start = x0[-1]
     elif objective == "damping":
-        f = -zv
+        f, f_start = -zv, -zv0
     else:
         if len(conditions) == 1:
             J, J0 = next(iter(costs.values())), float(J_start[0])
         else:
             ratios = ca.vertcat(*costs.values()) * nominal.parameter("inv_objective_passive", 1.0 / J_passive)
             J, J0 = ca.sum1(ratios) / len(conditions), float((J_start / J_passive).mean())
+        f_start = J0
         if len(conditions) > 1 and robust == "worst":
             tau = ca.MX.sym("tau")
             f = tau
             g.append(ratios - tau), lbg.append(np.full(len(conditions), -np.inf)), ubg.append(np.zeros(len(conditions)))
             xs.append(tau), x0.append(float((J_start / J_passive).max()) * (1 + 1e-3)), lbx.append(0.0), ubx.append(np.inf)
+            f_start = x0[-1]
         elif objective_as_variable:  # a variable bound to J(θ): half the derivative work per iteration
             s, g_s, lb_s, ub_s = objective_variable(J, J0, nominal.parameter)
             g, lbg, ubg = g + g_s, lbg + lb_s, ubg + ub_s
@@ -294,13 +303,12 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
                                               np.array(ubx), max_iter=max_iter, tol=tol,
                                               print_level=5 if verbose else 0, jit=jit, ipopt=ipopt)
     t_eval = time.perf_counter()
-    th = np.maximum(x[:n_th], 0.0)  # IPOPT may end 1e-10 outside its bounds (gains are >= 0)
-    f_eval = ca.Function("f_eval", [xvar, p_sym], [f_report, ca.mmin(ca.vertcat(*stab))])
-    J_opt, cmin = (float(v) for v in f_eval(x, p_val))
-    J_st = float(f_eval(np.array(x0), p_val)[0])
-    J_th = np.array(eval_cost(th)).ravel()
-    peak_fun = _functions(probs, theta, list(peaks.values()))
-    pk = dict(zip(peaks, np.array(peak_fun(th)).ravel().tolist()))
+    x[:n_th] = th = np.maximum(x[:n_th], 0.0)  # IPOPT may end 1e-10 outside its bounds (gains are >= 0)
+    # everything at the optimum in one run of the graphs
+    f_eval = ca.Function("f_eval", [xvar, p_sym], [f_report, ca.mmin(ca.vertcat(*stab)), ca.vertcat(*costs.values()),
+                                                   ca.vertcat(*peaks.values())])
+    J_opt, cmin, J_th, pk = (np.array(v).ravel() for v in f_eval(x, p_val))
+    J_opt, cmin, pk = float(J_opt[0]), float(cmin[0]), dict(zip(peaks, pk.tolist()))
     per = {}
     for i, c in enumerate(conditions):
         A = _state_matrix(m, params[c.name], setup, th)
@@ -311,7 +319,7 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
                        "min_damping_ratio": float(damping_ratios(A).min()),
                        "max_real_eigenvalue_1_s": float(lam.real.max())}
     timings.update(setup_s=setup_s, evaluate_s=time.perf_counter() - t_eval)
-    tuned = Tuned(th, status, ok, iters, timings, per, J_opt, J_st, cmin, nominal)
+    tuned = Tuned(th, status, ok, iters, timings, per, J_opt, f_start, cmin, nominal)
     for k, v in per.items():
         if ok and v["max_real_eigenvalue_1_s"] > -margin + SIGMA_TOL:
             raise OptimisationError(f"IPOPT ended outside the decay margin in condition {k!r}: max Re(eigenvalue) "
@@ -356,12 +364,12 @@ def _passive_objectives(probs, theta, conditions, costs, setup, params, objectiv
     return np.array(out)
 
 
-def _settling_band(prob, th0, window):
-    """z1(t_k) / (β |z1(t_p)|) at the nodes of the last ``window`` seconds (must lie in [−1, 1])."""
-    if not window > 0 or window >= prob.t_end:
-        raise InputError(f"settle_window must be > 0 s and < t_end = {prob.t_end:g} s, got {window!r}")
+def _settling_band(prob, z_start, window):
+    """z1(t_k) / (β |z1(t_p)|) at the nodes of the last ``window`` seconds (must lie in [−1, 1]).
+
+    ``z_start`` (shape (n_nodes + 1,)) is z1 at the nodes of the start's run [m].
+    """
     z = prob.X[[n for n, _, _ in prob.mod.STATES].index("z1"), :]
-    z_start = np.array(prob.function(z)(th0)).ravel()
     k = int(np.argmax(np.abs(z_start)))
     tail = [int(i) for i in np.nonzero(prob.t_nodes >= prob.t_end - window - 1e-12)[0]]
     return z[tail].T / (SETTLING_BAND * np.sign(z_start[k]) * z[k])
