@@ -5,24 +5,33 @@ parameters come from the model's description (``Model(name).params(...)``, or ke
 overrides); excitations are runway inputs (:mod:`sim.runway`).
 """
 
+import importlib
+
 from .model import Model
-from .discrete import discretise
-from .linear import LinearModel
-from .montecarlo import monte_carlo
 from .runway import Bump
-from .simulate import simulate
-from .study import parametric_study
-from .oleo.drop import drop_test
-from .oleo.pin import optimise_pin
-from .oleo.cases import landing_cases
-from .oleo.design import design_gear
-from .oleo.sizing import size_shock_absorber
-from .active.aircraft_pid import optimise_aircraft_pid
-from .active.damping import optimise_damping
-from .active.optimise import optimise_pid
-from .active.study import active_study
-from .active.ziegler_nichols import ziegler_nichols
+from .simulate import simulate  # eager: the submodule ``sim.simulate`` would otherwise shadow the function
+
+#: public name -> the module defining it, imported on first use (PEP 562): ``from sim import
+#: optimise_pid`` does not import the Monte Carlo, the oleo design or SciPy's signal and stats
+_LAZY = {"discretise": ".discrete", "LinearModel": ".linear", "monte_carlo": ".montecarlo",
+         "parametric_study": ".study", "drop_test": ".oleo.drop", "optimise_pin": ".oleo.pin",
+         "landing_cases": ".oleo.cases", "design_gear": ".oleo.design", "size_shock_absorber": ".oleo.sizing",
+         "optimise_aircraft_pid": ".active.aircraft_pid", "optimise_damping": ".active.damping",
+         "optimise_pid": ".active.optimise", "active_study": ".active.study",
+         "ziegler_nichols": ".active.ziegler_nichols"}
 
 __all__ = ["Bump", "LinearModel", "Model", "active_study", "design_gear", "discretise", "drop_test", "landing_cases",
            "monte_carlo", "optimise_aircraft_pid", "optimise_damping", "optimise_pid", "optimise_pin", "parametric_study",
            "simulate", "size_shock_absorber", "ziegler_nichols"]
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name], __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'sim' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))

@@ -63,7 +63,9 @@ def test_default_is_damped_settles_and_beats_passive(default):
     assert M.peak(r.outputs["control_raw"]) <= 2 * XV_MAX * 1.01
     # the NLP's objective (RK4 h = 0.5 ms, Wk filter states from rest) vs the report's computation
     assert default.objective == pytest.approx(_wk(r), rel=1e-3)
-    assert default.loop["settling_time_s"] == pytest.approx(ts, abs=1e-9)
+    # the design figures come from CVODES, the run here from the fixed-step RK4 rule: within one 1 ms sample
+    assert default.loop["integrator"] == "cvodes"
+    assert default.loop["settling_time_s"] == pytest.approx(ts, abs=1e-3 + 1e-9)
 
 
 def test_default_grid_is_as_accurate_as_an_eight_times_finer_one(default):
@@ -89,8 +91,23 @@ def test_default_reports_loop_figures_consistently(default):
     assert loop["poles"]["min_damping"] == pytest.approx(default.constraints["min_damping_ratio"], abs=1e-12)
     r = _run(default.values)
     q = r.outputs["jack_flow"]
-    assert default.loop["supply_energy_J"] == pytest.approx(np.trapezoid(BASE.Ps * np.clip(q, 0, None), r.t), rel=1e-12)
-    assert default.loop["peak_flow_m3_s"] == pytest.approx(np.abs(q).max(), rel=1e-12)
+    # CVODES (rtol 1e-8) against the RK4 rule (h·|λ| ≤ 0.05): the same figures to 1e-5
+    assert default.loop["supply_energy_J"] == pytest.approx(np.trapezoid(BASE.Ps * np.clip(q, 0, None), r.t), rel=1e-5)
+    assert default.loop["peak_flow_m3_s"] == pytest.approx(np.abs(q).max(), rel=1e-5)
+
+
+def test_design_figures_fall_back_to_the_rk4_rule_where_cvodes_cannot_finish():
+    """The ZN loop chatters on the spool's stops: CVODES gives up (too much work), the RK4 rule runs."""
+    from sim.active.figures import design_figures
+
+    zn = ziegler_nichols(confirm=False)
+    gains = {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}
+    fig = design_figures(ACTIVE, BASE.replace(**gains), BUMP)
+    assert fig["integrator"] == "rk4"
+    r = _run(gains)
+    q = r.outputs["jack_flow"]
+    assert fig["supply_energy_J"] == pytest.approx(np.trapezoid(BASE.Ps * np.clip(q, 0, None), r.t), rel=1e-12)
+    assert fig["peak_stroke_m"] == pytest.approx(M.peak(r.outputs["stroke"]), rel=1e-12)
 
 
 @pytest.mark.slow

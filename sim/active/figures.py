@@ -1,8 +1,9 @@
 """What a designer reads off a tuned loop: the run's settling, comfort and cost, and the loop figures.
 
-:func:`design_figures` simulates the closed loop (the full nonlinear generated model, with its
-default integrator, interpreted) over a runway and adds the linearised loop figures of :func:`.loop.loop_figures`: margins at each
-gear's command, sensitivity peak, closed-loop poles with ζ and ωn.
+:func:`design_figures` simulates the closed loop (the full nonlinear generated model, CVODES, or
+the fixed-step RK4 rule where CVODES cannot finish) over a runway and adds the linearised loop
+figures of :func:`.loop.loop_figures`: margins at each gear's command, sensitivity peak,
+closed-loop poles with ζ and ωn.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import numpy as np
 from .. import metrics as M
 from ..aircraft.runway import gear_runways
 from ..comfort import weighted
+from ..errors import IntegrationError
 from ..model import as_model
 from ..simulate import simulate
 from .loop import loop_figures
@@ -37,7 +39,8 @@ def design_figures(model, params, runway, *, t_end: float = 10.0) -> dict:
     Returns
     -------
     dict
-        ``settling_time_s`` (2 % band of the peak body displacement, from the runway's first
+        ``integrator`` (``"cvodes"``, or ``"rk4"`` where CVODES cannot finish the run: a loop
+        chattering on its valve stops), ``settling_time_s`` (2 % band of the peak body displacement, from the runway's first
         breakpoint; None: not settled within the run), ``peak_body_acceleration_m_s2``,
         ``rms_weighted_body_acceleration_m_s2`` (ISO 2631-1 Wk), ``peak_stroke_m`` (per gear for
         an aircraft), ``supply_energy_J`` (∫ Ps·max(Q, 0) dt, summed over the servo gears),
@@ -48,12 +51,15 @@ def design_figures(model, params, runway, *, t_end: float = 10.0) -> dict:
     aircraft = m.kind == "aircraft"
     if aircraft and not isinstance(runway, Mapping):
         runway = gear_runways(params, runway)
-    # interpreted: run once per design, 0.4 s, where a compiled run would first cost 2.3 s of gcc
-    res = simulate(m, params, runway, t_end=t_end, jit=False)
+    try:  # CVODES: one run, 0.1 s, no C compilation
+        res = simulate(m, params, runway, t_end=t_end, method="cvodes")
+    except IntegrationError:  # a loop chattering on its valve stops: the fixed-step rule, interpreted
+        res = simulate(m, params, runway, t_end=t_end, method="rk4", jit=False)
     gears = [g["name"] for g in m.module.EXTRA["aircraft"]["gears"]] if aircraft else [""]
     t, z1, a = res.t, res.states["z1"], res.outputs["body_acceleration"]
     t0 = min((b for r in (runway.values() if aircraft else [runway]) for b in r.breakpoints()[:1]), default=0.0)
-    out = {"settling_time_s": M.settling_time(t, z1, t0), "peak_body_acceleration_m_s2": M.peak(a),
+    out = {"integrator": res.info["method"], "settling_time_s": M.settling_time(t, z1, t0),
+           "peak_body_acceleration_m_s2": M.peak(a),
            "rms_weighted_body_acceleration_m_s2": float(np.sqrt(np.mean(weighted(t, a) ** 2)))}
     suffix = {g: f"_{g}" if g else "" for g in gears}
     per = {}

@@ -191,21 +191,23 @@ class ShootingProblem(GainProblem):
         combination of model outputs, e.g. ``{"body_acceleration": 1, "pitch_acceleration": 10.4}``
         for the vertical acceleration of a fuselage station 10.4 m ahead of the CG).  Default
         ``{"body_acceleration": 1.0}`` (z1'').
+    outputs : sequence of str, optional
+        The model outputs carried at the nodes (:meth:`output`, ``Y``); default all.  An NLP
+        that bounds two outputs need not compute (and differentiate) the fourteen others at
+        every node.
 
     Attributes
     ----------
     X : casadi.MX, shape (nx + 1 (+ 8), n_nodes + 1)
         States, the running-cost quadrature (and the Wk filter's states) at the nodes.
-    Y : casadi.MX, shape (ny (+ 1), n_nodes + 1)
-        Model outputs at the nodes (then the objective signal a(t) when it is not z1'').
-    acc : casadi.MX, shape (1, n_nodes + 1)
-        The objective signal a(t) at the nodes.
+    Y : casadi.MX, shape (len(outputs) (+ 1), n_nodes + 1)
+        The carried model outputs at the nodes (then the objective signal a(t) when it is not z1'').
     t_nodes : numpy.ndarray, shape (n_nodes + 1,)
         Node times [s].
     """
 
     def __init__(self, model, params, decision, scale, runway, *, t_end=10.0, h=0.5e-3, block=4,
-                 objective="ise", weight_displacement=1.0, margin=0.0, signal=None, theta=None):
+                 objective="ise", weight_displacement=1.0, margin=0.0, signal=None, theta=None, outputs=None):
         if objective not in OBJECTIVES:
             raise InputError(f"unknown objective {objective!r}; expected one of {', '.join(OBJECTIVES)}")
         super().__init__(model, params, decision, scale, theta=theta, margin=margin)
@@ -214,6 +216,11 @@ class ShootingProblem(GainProblem):
         unknown = sorted(set(self.signal) - set(self.outputs))
         if unknown:
             raise InputError(f"signal output(s) {', '.join(map(repr, unknown))} not in model {model.alias!r}; "
+                             f"expected some of {', '.join(self.outputs)}")
+        self.node_outputs = list(self.outputs) if outputs is None else list(dict.fromkeys(outputs))
+        unknown = sorted(set(self.node_outputs) - set(self.outputs))
+        if unknown:
+            raise InputError(f"output(s) {', '.join(map(repr, unknown))} not in model {model.alias!r}; "
                              f"expected some of {', '.join(self.outputs)}")
         n_steps = round(t_end / h)
         if abs(n_steps * h - t_end) > 1e-9 or n_steps % block:
@@ -236,7 +243,11 @@ class ShootingProblem(GainProblem):
         self.X = ca.horzcat(ca.DM.zeros(nw), X)
         self.Y = ca.horzcat(Y, outs(self.t_nodes[-1], X[:, -1], pv, q))
         self.ise = self.X[self.nx, -1]
-        self.acc = self.Y[-1, :] if self._extra_signal else self.output("body_acceleration")
+
+    @property
+    def acc(self) -> ca.MX:
+        """The objective signal a(t) at the nodes, MX row (1, n_nodes + 1)."""
+        return self.Y[-1, :] if self._extra_signal else self.output("body_acceleration")
 
     def _grids(self, profiles, shapes, block):
         """The RK4 grid and the output function, shared by problems of one structure.
@@ -251,7 +262,8 @@ class ShootingProblem(GainProblem):
         self._extra_signal = self.signal != {"body_acceleration": 1.0}
         key = None if shapes is None else (
             self.model.directory, self.model.name, id(self.mod), self.h, block, self.n_nodes, self.objective,
-            tuple(sorted(self.signal.items())), tuple((k, type(profiles[k]).__name__, len(q)) for k, q in shapes.items()))
+            tuple(sorted(self.signal.items())), tuple((k, type(profiles[k]).__name__, len(q)) for k, q in shapes.items()),
+            tuple(self.node_outputs))
         if key is not None and key in _GRIDS:
             return _GRIDS[key]
         nx, h, N = self.nx, self.h, self.n_nodes
@@ -277,7 +289,8 @@ class ShootingProblem(GainProblem):
             run = acc ** 2 + (wd * x[0] ** 2 if self.objective == "weighted" else 0)
         ode = ca.Function("ode", [t, x, p, wd, q], [ca.vertcat(res[0], run, *extra)])
         # a signal other than z1'' is appended to the outputs
-        out_fun = ca.Function("outs", [t, x, p, q], [ca.vertcat(*res[1:], *([acc] if self._extra_signal else []))])
+        carried = [res[1 + self.outputs.index(n)] for n in self.node_outputs]
+        out_fun = ca.Function("outs", [t, x, p, q], [ca.vertcat(*carried, *([acc] if self._extra_signal else []))])
         k1 = ode(t, x, p, wd, q)
         k2 = ode(t + h / 2, x + h / 2 * k1, p, wd, q)
         k3 = ode(t + h / 2, x + h / 2 * k2, p, wd, q)
@@ -295,8 +308,11 @@ class ShootingProblem(GainProblem):
         return built
 
     def output(self, name):
-        """MX row (1, n_nodes+1) of a model output at the nodes."""
-        return self.Y[self.outputs.index(name), :]
+        """MX row (1, n_nodes+1) of a model output at the nodes (one of ``outputs``)."""
+        if name not in self.node_outputs:
+            raise InputError(f"output {name!r} is not carried at the nodes of this problem; carried: "
+                             f"{', '.join(self.node_outputs)} (outputs=)")
+        return self.Y[self.node_outputs.index(name), :]
 
     def cost(self):
         """MX objective (before the epigraph transformation of ``"peak"``)."""

@@ -337,9 +337,10 @@ def _problem(setup, c, params, objective, theta, margin, t_end, h, block, weight
     if c.stationary:
         return GainProblem(setup.model, params, setup.names, setup.scale, theta=theta, margin=margin)
     obj = "ise" if objective in ("h2", "damping") else objective
+    carried = [*setup.strokes, *setup.commands, *(["body_acceleration"] if objective == "peak" else [])]
     return ShootingProblem(setup.model, params, setup.names, setup.scale, c.runway, t_end=t_end, h=h, block=block,
                            objective=obj, weight_displacement=weight_displacement, margin=margin,
-                           signal=setup.signal, theta=theta)
+                           signal=setup.signal, theta=theta, outputs=carried)
 
 
 def _passive_objectives(probs, theta, conditions, costs, setup, params, objective, roughness, speed) -> np.ndarray:

@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.stats import t as student_t
 
 def t975(df: int) -> float:
     """97.5 % quantile of Student's t with ``df`` degrees of freedom (``scipy.stats.t.ppf``, exact).
@@ -26,6 +25,8 @@ def t975(df: int) -> float:
     """
     if df < 1:
         raise ValueError(f"degrees of freedom must be >= 1, got {df}")
+    from scipy.stats import t as student_t  # here: scipy.stats costs ~0.7 s to import
+
     return float(student_t.ppf(0.975, df))
 
 

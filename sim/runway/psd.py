@@ -23,7 +23,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import welch
 
 from ..errors import InputError
 
@@ -194,6 +193,8 @@ def welch_psd(y, dx: float, segment_length: float | None = None, overlap: float 
             f"Welch segment must hold 8 .. {y.size} samples (the record), got {m} samples"
         )
     step = max(1, int(round(m * (1.0 - overlap))))
+    from scipy.signal import welch  # here: scipy.signal costs ~1 s to import, and only this estimate needs it
+
     f, G = welch(y, fs=1.0 / dx, window="hann", nperseg=m, noverlap=m - step, detrend="constant",
                  scaling="density")
     return f, G
