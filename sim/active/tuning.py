@@ -230,11 +230,20 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
             costs[c.name] = _h2(prob, setup, th0, c.roughness if c.stationary else roughness, spd)
         else:
             costs[c.name] = ca.mmax(ca.fabs(prob.acc)) if objective == "peak" else prob.cost()
-    # the start's objectives and body displacements (for the settling bands) in one run of the graphs
+    # the runs at the start (objectives; body displacements for the settling bands) and with zero
+    # gains (the passive objectives), side by side on two threads
     banded = [settle_window is not None and c.settle and not c.stationary for c in conditions]
     z_rows = [prob.X[[n for n, _, _ in prob.mod.STATES].index("z1"), :].T for prob, b in zip(probs, banded) if b]
-    at_start = np.array(_functions(probs, theta, [*costs.values(), *z_rows])(th0)).ravel()
-    J_start, z_start = at_start[:len(costs)], iter(np.split(at_start[len(costs):], len(z_rows)) if z_rows else ())
+    td = [not (c.stationary or objective == "h2") for c in conditions]
+    runs = [costs[c.name] for c, t in zip(conditions, td) if t]
+    both = np.array(_functions(probs, theta, [*runs, *z_rows] or [ca.DM(0)]).map(2, "thread", 2)(
+        np.column_stack([th0, np.zeros(n_th)])))
+    others = np.array(_functions(probs, theta, [costs[c.name] for c, t in zip(conditions, td) if not t] or [ca.DM(0)])(
+        th0)).ravel()
+    it_run, it_other = iter(both[:len(runs), 0]), iter(others)
+    J_start = np.array([float(next(it_run) if t else next(it_other)) for t in td])
+    J_zero = dict(zip([c.name for c, t in zip(conditions, td) if t], both[:len(runs), 1].tolist()))
+    z_start = iter(np.split(both[len(runs):, 0], len(z_rows)) if z_rows else ())
     for c, prob, band in zip(conditions, probs, banded):
         if not c.stationary:
             for out, lim in {**setup.strokes, **setup.commands}.items():
@@ -264,7 +273,7 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
     if zv is not None:
         g.append(zv - zmin), lbg.append(np.zeros(1)), ubg.append(np.full(1, np.inf))
         xs.append(zv), x0.append(zv0), lbx.append(0.0), ubx.append(0.99)
-    J_passive = _passive_objectives(probs, theta, conditions, costs, setup, params, objective, roughness, speed)
+    J_passive = _passive_objectives(J_zero, conditions, setup, params, roughness, speed)
     f_report = None  # the objective's expression, where f is a variable bound to it
     if len(conditions) == 1 and objective == "peak":
         tau, g_pk, lb_pk, ub_pk = peak_epigraph(nominal.acc)
@@ -343,21 +352,17 @@ def _problem(setup, c, params, objective, theta, margin, t_end, h, block, weight
                            signal=setup.signal, theta=theta, outputs=carried)
 
 
-def _passive_objectives(probs, theta, conditions, costs, setup, params, objective, roughness, speed) -> np.ndarray:
+def _passive_objectives(runs, conditions, setup, params, roughness, speed) -> np.ndarray:
     """Each condition's objective with zero gains (the passive gear), shape (n_conditions,).
 
-    Time-domain objectives from the graph at θ = 0; stationary ones by the frequency-domain
-    integral (:func:`.h2.wk_rms_by_frequency`: the zero-gain loop's jack and integral modes sit
-    at s = 0, where the Lyapunov form is singular).
+    Time-domain objectives are ``runs`` (condition name → the graph's value at θ = 0);
+    stationary ones by the frequency-domain integral (:func:`.h2.wk_rms_by_frequency`: the
+    zero-gain loop's jack and integral modes sit at s = 0, where the Lyapunov form is singular).
     """
-    td = [not (c.stationary or objective == "h2") for c in conditions]
-    vals = np.array(_functions(probs, theta, [costs[c.name] for c, t in zip(conditions, td) if t] or [ca.DM(0)])(
-        np.zeros(len(setup.names)))).ravel()
-    out, k = [], 0
-    for c, t in zip(conditions, td):
-        if t:
-            out.append(float(vals[k]))
-            k += 1
+    out = []
+    for c in conditions:
+        if c.name in runs:
+            out.append(float(runs[c.name]))
             continue
         A, B, cr, _ = (np.array(v) for v in closed_loop_matrices(setup.model, params[c.name], np.zeros(3)))
         spd = c.speed if c.stationary else (speed if speed is not None else getattr(c.runway, "speed", None))
