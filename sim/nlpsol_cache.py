@@ -9,8 +9,10 @@ derivative function IPOPT calls (``nlp_f``, ``nlp_g``, ``nlp_grad_f``, ``nlp_jac
 ``$LANDING_GEAR_CACHE`` or ``~/.cache/landing-gear``) and builds the solver on that library
 (``nlpsol(name, "ipopt", "lib.so")``).  A later call, in any process, with the same graph loads the
 library without compiling.  The functions IPOPT calls themselves are compiled unoptimised
-(:func:`mark_cold`; their loops keep ``FLAGS``).  Values that change between calls (parameters,
-scales, limits) must be NLP parameters ``p`` so that they do not change the hash.
+(:func:`mark_cold`; their loops keep ``FLAGS``); with ``hot=`` only the named loop functions and
+their derivatives keep ``FLAGS`` and everything else is unoptimised (:func:`cold_names`).  Values
+that change between calls (parameters, scales, limits) must be NLP parameters ``p`` so that they
+do not change the hash.
 
 ``max_num_dir`` is the number of AD directions CasADi evaluates together: 1 makes the C code of
 a long shooting chain several times shorter (it compiles in ~6 s instead of ~25 s at -O1 for the
@@ -34,8 +36,8 @@ from .compiled import build_lock, cache_dir, compiler, jit_available, library_in
 from .errors import LandingGearError
 
 #: C compiler flags of the NLP libraries (-O1 on the default PID design: 16 s of gcc, 12 s with
-#: :func:`mark_cold`, solve ~10 s; -O0 compiles in 6 s but solves 4x slower; -O2/-O3 compile in
-#: 2-3x the time and solve no faster)
+#: :func:`mark_cold`, 5.5 s with only its time loop optimised (``hot=``); -O0 compiles in 6 s but
+#: solves 4x slower; -O2 on the loop alone solves 3-7 % faster for 2.2 s more of gcc)
 FLAGS = ("-O1",)
 #: the functions IPOPT calls are compiled unoptimised (:func:`mark_cold`): each is one long
 #: straight-line MX sequence run once per call (their loops are functions of their own, at

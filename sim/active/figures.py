@@ -40,7 +40,8 @@ def design_figures(model, params, runway, *, t_end: float = 10.0) -> dict:
     -------
     dict
         ``integrator`` (``"cvodes"``, or ``"rk4"`` where CVODES cannot finish the run: a loop
-        chattering on its valve stops), ``settling_time_s`` (2 % band of the peak body displacement, from the runway's first
+        chattering on its valve stops, found after CVODES's step limit, several seconds),
+        ``settling_time_s`` (2 % band of the peak body displacement, from the runway's first
         breakpoint; None: not settled within the run), ``peak_body_acceleration_m_s2``,
         ``rms_weighted_body_acceleration_m_s2`` (ISO 2631-1 Wk), ``peak_stroke_m`` (per gear for
         an aircraft), ``supply_energy_J`` (∫ Ps·max(Q, 0) dt, summed over the servo gears),
