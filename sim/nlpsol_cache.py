@@ -95,7 +95,8 @@ def mark_cold(source: str, names) -> str:
         source)
 
 
-def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int | None = None, hot=None) -> Path:
+def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int | None = None, hot=None,
+                 no_nlp_grad: bool = False) -> Path:
     """Cache path of the compiled library of ``oracle`` (content hash of the serialised graph).
 
     Parameters
@@ -110,6 +111,9 @@ def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int |
         CasADi derivative directions (part of the key; None: CasADi's default).
     hot : set of str, optional
         The functions compiled with ``flags`` (part of the key; see :func:`compiled_nlpsol`).
+    no_nlp_grad : bool
+        The library has no ``nlp_grad`` (``nlpsol`` option ``no_nlp_grad``; part of the key: a
+        solver built without the option needs that function).
 
     Returns
     -------
@@ -117,7 +121,7 @@ def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int |
     """
     key = hashlib.sha256()
     for part in (ca.__version__, " ".join(flags), COLD_ATTRIBUTE, str(max_num_dir), str(sorted(hot or ())),
-                 oracle.serialize()):
+                 "no_nlp_grad" if no_nlp_grad else "", oracle.serialize()):
         key.update(part.encode())
     return cache_dir() / f"nlp_{name}_{key.hexdigest()[:24]}.so"
 
@@ -181,7 +185,7 @@ def compiled_nlpsol(name: str, nlp: dict, opts: dict, *, compile: bool = True, f
     cc = compiler()
     if not compile or cc is None or not jit_available():
         return ca.nlpsol(name, "ipopt", oracle, opts), {"cache": "off", "compile_s": 0.0, "library": ""}
-    lib = library_path(oracle, name, flags, max_num_dir, hot)
+    lib = library_path(oracle, name, flags, max_num_dir, hot, bool(opts.get("no_nlp_grad", False)))
     t0 = time.perf_counter()
     state = "hit"
     if not library_intact(lib):

@@ -29,3 +29,21 @@ def test_case_tables_equal_independent_runs(tmp_path):
     w = v["worst_load_factor"]
     assert w["multi_case_pin"] < w["single_case_pin"] < w["constant_orifice"]
     assert v["designed"]["passed"] and (tmp_path / "cases_force_stroke.png").stat().st_size > 10_000
+
+
+def test_the_default_pin_is_optimised_once_per_report(tmp_path, monkeypatch):
+    """The drop and cases sections share one `optimise_pin(sink_speed=3.05)` through the context."""
+    from sim.report import drop as drop_report
+
+    calls = []
+
+    def fake_optimise_pin(**kwargs):
+        calls.append(kwargs)
+        return object()
+
+    monkeypatch.setattr(drop_report, "optimise_pin", fake_optimise_pin)
+    ctx = ReportContext(tmp_path)
+    first = drop_report.default_pin(ctx)
+    assert drop_report.default_pin(ctx) is first and calls == [{"sink_speed": drop_report.SINK_SPEED}]
+    # another report computes its own
+    assert drop_report.default_pin(ReportContext(tmp_path)) is not first and len(calls) == 2

@@ -303,7 +303,9 @@ def solve_nlp(name, x, f, p, pval, g_list, lbg, ubg, x0, lbx, ubx, *, max_iter, 
             "ipopt.sb": "yes", "ipopt.mu_strategy": "adaptive",
             # trial points past a Lyapunov-form constraint evaluate to NaN by design (IPOPT cuts the step)
             "show_eval_warnings": False, "ipopt.nlp_scaling_method": "gradient-based",
-            "calc_lam_p": False,  # the parameters' multipliers are not used (a reverse sweep saved)
+            # the parameters' multipliers are not used: no reverse sweep after the solve, and no
+            # nlp_grad function to build (half of CasADi's 20 s on the robust design) and compile
+            "calc_lam_p": False, "no_nlp_grad": True,
             **{f"ipopt.{k}": v for k, v in (ipopt or {}).items()}}
     solver, info = compiled_nlpsol(name, {"x": x, "p": p, "f": f, "g": ca.vertcat(*g_list)}, opts, compile=jit,
                                    hot=LOOP_FUNCTIONS | {"group_extremes"})

@@ -166,9 +166,9 @@ class ShootingProblem(GainProblem):
     runway : RunwayInput or Mapping
         Input under the tyre, or ground-input name → profile for a multi-gear model (e.g.
         :func:`sim.aircraft.gear_runways`: ``{"y_nose": ..., "y_main": ...}``; the rate input
-        ``<name>_dot`` follows from the profile).  Other inputs are 0.  Profiles with a
-        parametric form (:meth:`~sim.runway.RunwayInput.shape_values`: bumps, delayed bumps)
-        enter through problem parameters, so problems that differ only in them share one graph.
+        ``<name>_dot`` follows from the profile).  Other inputs are 0.  The profiles are sampled
+        at the RK4 stage times (:meth:`~sim.runway.RunwayInput.sample`) into a problem
+        parameter, so problems that differ only in their runways share one graph.
     t_end : float
         Run length [s].
     h : float
@@ -231,17 +231,20 @@ class ShootingProblem(GainProblem):
         w_disp = weight_displacement * _body_frequency(self.mod, params) ** 4 if objective == "weighted" else 0.0
         w = self.parameter("w_disp", w_disp)
         profiles = dict(runway) if isinstance(runway, Mapping) else {"y": runway}
-        shapes = {k: v.shape_values() for k, v in profiles.items()}
-        parametric = all(q is not None for q in shapes.values())
-        q_val = np.concatenate([shapes[k] for k in profiles]) if parametric else np.zeros(0)
-        q = self.parameter("runway_shape", q_val) if parametric else ca.MX(0, 1)
-        grid, outs = self._grids(profiles, shapes if parametric else None, block)
-        N, nw = self.n_nodes, grid.size1_out(0)
+        self.ground = [g for name in profiles for g in (name, f"{name}_dot")]
+        missing = sorted(set(self.ground) - {n for n, _, _ in self.mod.INPUTS})
+        if missing:
+            raise InputError(f"runway input(s) {', '.join(map(repr, missing))} not in model {model.alias!r}")
+        N, ng = self.n_nodes, len(self.ground)
+        samples = self._samples(profiles)
+        u = self.parameter("runway_samples", samples)
+        U, u_end = ca.reshape(u[:-ng], ng * (2 * block + 1), N), u[-ng:]
+        grid, outs = self._grids(block)
+        nw = grid.size1_out(0)
         pv = self.pvec
-        X, Y = grid(ca.DM.zeros(nw), ca.DM(self.t_nodes[:-1]).T, ca.repmat(pv, 1, N), ca.repmat(w, 1, N),
-                    ca.repmat(q, 1, N))
+        X, Y = grid(ca.DM.zeros(nw), ca.DM(self.t_nodes[:-1]).T, ca.repmat(pv, 1, N), ca.repmat(w, 1, N), U)
         self.X = ca.horzcat(ca.DM.zeros(nw), X)
-        self.Y = ca.horzcat(Y, outs(self.t_nodes[-1], X[:, -1], pv, q))
+        self.Y = ca.horzcat(Y, outs(self.t_nodes[-1], X[:, -1], pv, u_end))
         self.ise = self.X[self.nx, -1]
 
     @property
@@ -249,7 +252,20 @@ class ShootingProblem(GainProblem):
         """The objective signal a(t) at the nodes, MX row (1, n_nodes + 1)."""
         return self.Y[-1, :] if self._extra_signal else self.output("body_acceleration")
 
-    def _grids(self, profiles, shapes, block):
+    def _samples(self, profiles) -> np.ndarray:
+        """The ground inputs at every RK4 stage time, node by node, then at the end.
+
+        Node k's column holds, for j = 0 .. 2·block, the inputs (``self.ground`` order) at
+        t_k + j·h/2; the last values are the inputs at ``t_end``.  Shape (ng·(2·block+1)·N + ng,).
+        """
+        offsets = 0.5 * self.h * np.arange(2 * self.block + 1)
+        times = np.concatenate([(self.t_nodes[:-1][:, None] + offsets[None, :]).ravel(), self.t_nodes[-1:]])
+        rows = []
+        for profile in profiles.values():
+            rows.extend(profile.sample(times))
+        return np.asarray(rows).T.ravel()
+
+    def _grids(self, block):
         """The RK4 grid and the output function, shared by problems of one structure.
 
         The grid is a ``mapaccum`` over the nodes of a block function: ``block`` RK4 steps (one
@@ -257,14 +273,13 @@ class ShootingProblem(GainProblem):
         Carrying the outputs in the loop, rather than mapping an output function over the
         states afterwards, keeps the derivatives' code free of index tables over every node
         (the default PID design's C source: 19 MB → 3 MB, gcc -O1 30 s → 21 s); the arithmetic
-        is the same (the same optimum, bit for bit).
+        is the same (the same optimum, bit for bit).  The runway enters as samples at the stage
+        times (:meth:`_samples`), so one grid serves every runway.
         """
         self._extra_signal = self.signal != {"body_acceleration": 1.0}
-        key = None if shapes is None else (
-            self.model.directory, self.model.name, id(self.mod), self.h, block, self.n_nodes, self.objective,
-            tuple(sorted(self.signal.items())), tuple((k, type(profiles[k]).__name__, len(q)) for k, q in shapes.items()),
-            tuple(self.node_outputs))
-        if key is not None and key in _GRIDS:
+        key = (self.model.directory, self.model.name, id(self.mod), self.h, block, self.n_nodes, self.objective,
+               tuple(sorted(self.signal.items())), tuple(self.ground), tuple(self.node_outputs))
+        if key in _GRIDS:
             return _GRIDS[key]
         nx, h, N = self.nx, self.h, self.n_nodes
         nw = nx + 1 + (8 if self.objective == "wk" else 0)
@@ -273,8 +288,8 @@ class ShootingProblem(GainProblem):
         t = ca.SX.sym("t")
         p = ca.SX.sym("p", len(self.names))
         wd = ca.SX.sym("wd")
-        q = ca.SX.sym("q", 0 if shapes is None else sum(len(v) for v in shapes.values()))
-        u = ca.vertcat(*[_ground_inputs(profiles, t, shapes, q).get(n, 0) for n, _, _ in self.mod.INPUTS])
+        q = ca.SX.sym("u", len(self.ground))  # the ground inputs at one time
+        u = ca.vertcat(*[q[self.ground.index(n)] if n in self.ground else 0 for n, _, _ in self.mod.INPUTS])
         res = f(t, x[:nx], u, p)
         acc = sum(w * res[1 + self.outputs.index(n)] for n, w in self.signal.items())
         extra = []
@@ -291,20 +306,21 @@ class ShootingProblem(GainProblem):
         # a signal other than z1'' is appended to the outputs
         carried = [res[1 + self.outputs.index(n)] for n in self.node_outputs]
         out_fun = ca.Function("outs", [t, x, p, q], [ca.vertcat(*carried, *([acc] if self._extra_signal else []))])
+        qh, q1 = ca.SX.sym("u_half", q.shape[0]), ca.SX.sym("u_end", q.shape[0])  # at t + h/2 and t + h
         k1 = ode(t, x, p, wd, q)
-        k2 = ode(t + h / 2, x + h / 2 * k1, p, wd, q)
-        k3 = ode(t + h / 2, x + h / 2 * k2, p, wd, q)
-        k4 = ode(t + h, x + h * k3, p, wd, q)
-        rk4 = ca.Function("rk4", [x, t, p, wd, q], [x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)])
+        k2 = ode(t + h / 2, x + h / 2 * k1, p, wd, qh)
+        k3 = ode(t + h / 2, x + h / 2 * k2, p, wd, qh)
+        k4 = ode(t + h, x + h * k3, p, wd, q1)
+        rk4 = ca.Function("rk4", [x, t, p, wd, q, qh, q1], [x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)])
         # a block of RK4 steps (one step's code, called in a loop) and the outputs at its start node
-        xm, tm, pm, wm, qm = (ca.MX.sym(k, v.shape[0]) for k, v in zip("xtpwq", (x, t, p, wd, q)))
+        xm, tm, pm, wm = (ca.MX.sym(k, v.shape[0]) for k, v in zip("xtpw", (x, t, p, wd)))
+        qm = ca.MX.sym("u", q.shape[0] * (2 * block + 1))  # the inputs at t_k + j·h/2, j = 0 .. 2·block
+        Q = ca.reshape(qm, q.shape[0], 2 * block + 1)
         steps = rk4.mapaccum("rk4_steps", block)
         Xb = steps(xm, tm + ca.DM(h * np.arange(block)).T, ca.repmat(pm, 1, block), ca.repmat(wm, 1, block),
-                   ca.repmat(qm, 1, block))
-        step = ca.Function("rk4_block", [xm, tm, pm, wm, qm], [Xb[:, -1], out_fun(tm, xm, pm, qm)])
-        built = (step.mapaccum("rk4_grid", N), out_fun)
-        if key is not None:
-            _GRIDS[key] = built
+                   Q[:, 0:2 * block:2], Q[:, 1:2 * block:2], Q[:, 2:2 * block + 1:2])
+        step = ca.Function("rk4_block", [xm, tm, pm, wm, qm], [Xb[:, -1], out_fun(tm, xm, pm, Q[:, 0])])
+        _GRIDS[key] = built = (step.mapaccum("rk4_grid", N), out_fun)
         return built
 
     def output(self, name):
@@ -326,24 +342,6 @@ def _jacobian_function(mod) -> ca.Function:
     """The generated module's Jacobian Function, built once per module (every condition's
     linearisation calls the same Function, so the NLP's C code holds it, and its derivatives, once)."""
     return mod.build_jacobians()
-
-
-def _ground_inputs(profiles, t, shapes=None, q=None) -> dict:
-    """Input name → CasADi expression of the runway profile(s) at time ``t``.
-
-    With ``shapes`` (name → the profile's :meth:`shape_values`), the profiles' numbers are read
-    from the symbolic vector ``q`` (their concatenation) instead.
-    """
-    out, i = {}, 0
-    for name, profile in profiles.items():
-        if shapes is None:
-            y, yd = profile.expr(t)
-        else:
-            k = len(shapes[name])
-            y, yd = profile.shape_expr(t, q[i:i + k])
-            i += k
-        out[name], out[f"{name}_dot"] = y, yd
-    return out
 
 
 def _is_gain(name: str) -> bool:

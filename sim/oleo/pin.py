@@ -249,7 +249,7 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = N
         baseline, quantity = before.results[0].drop, "tyre_force"
     opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.tol": 1e-8, "ipopt.acceptable_tol": 1e-6,
             "ipopt.max_iter": int(max_iter), "ipopt.print_level": 5 if verbose else 0, "print_time": bool(verbose),
-            "ipopt.sb": "yes", "calc_lam_p": False,
+            "ipopt.sb": "yes", "calc_lam_p": False, "no_nlp_grad": True,
             # a trial step that exhausts a small gas volume (V0 − Aa·s ≤ 0) evaluates to NaN; IPOPT
             # cuts such steps back by itself, so its evaluation warnings are noise
             "show_eval_warnings": False}

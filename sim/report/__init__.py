@@ -43,6 +43,9 @@ class ReportContext:
     pool, pending, closers
         The shared worker processes, the work started ahead by sections' ``prepare`` hooks, and
         what to run at the end.
+    shared : dict
+        Results one section computes and another uses (e.g. the default metering pin of the
+        drop section, reused by the landing cases), by name.
     """
 
     out: Path
@@ -55,6 +58,14 @@ class ReportContext:
     pending: dict = field(default_factory=dict)
     #: callables run when the report ends (e.g. stopping a hook's helper thread)
     closers: list = field(default_factory=list)
+    #: name -> a result shared between sections (computed once per report)
+    shared: dict = field(default_factory=dict)
+
+    def once(self, name: str, compute):
+        """``compute()``, computed once per report under ``name`` and shared by the sections."""
+        if name not in self.shared:
+            self.shared[name] = compute()
+        return self.shared[name]
 
 
 def _sections():

@@ -11,6 +11,7 @@ from ..figures import save
 from ..oleo.cases import TAKEOFF_MASS_SOURCE, landing_cases
 from ..oleo.design import design_gear
 from ..oleo.pin import optimise_pin
+from .drop import default_pin
 
 #: sizing inputs of the designed gear: the default gear's mass, the limit sink speed, the declared
 #: load-factor limit and Currey's typical efficiency of an oleo with a constant orifice or simple pin
@@ -84,7 +85,7 @@ def section(ctx) -> str:
     """
     base = landing_cases()
     multi = optimise_pin(cases="cs25")
-    single = landing_cases("nonlinear", optimise_pin().params)
+    single = landing_cases("nonlinear", default_pin(ctx).params)  # the drop section's pin
     design = None if ctx.quick else design_gear(**DESIGN)
     panels = [("default gear, constant orifice", base), ("default gear, one pin for every case", multi.cases_after)]
     _loops_figure(ctx, panels + ([("sized gear with its pin", design.pin.cases_after)] if design else []))

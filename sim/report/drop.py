@@ -151,9 +151,14 @@ def _linear_table(lins, ref) -> list[str]:
     return lines
 
 
+def default_pin(ctx):
+    """The metering pin optimised for the default drop test (``SINK_SPEED``), once per report."""
+    return ctx.once("default_pin", lambda: optimise_pin(sink_speed=SINK_SPEED))
+
+
 def section(ctx) -> str:
     """Run the drop test, the pin optimisation and the equilibrium analysis; return the Markdown."""
-    pin = optimise_pin(sink_speed=SINK_SPEED)
+    pin = default_pin(ctx)
     base = pin.baseline  # the default drop test (constant orifice)
     opt = pin.optimised
     lins = {lam: linearise_at_equilibrium(lift_ratio=lam) for lam in EQUILIBRIUM_LIFT}
