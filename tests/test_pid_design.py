@@ -84,6 +84,45 @@ def test_default_grid_is_as_accurate_as_an_eight_times_finer_one(default):
     assert np.abs(u_fine).max() <= 2 * XV_MAX * (1 + 3e-5)
 
 
+def test_shooting_graph_equals_a_plain_rk4_loop_on_the_sampled_runway():
+    """The NLP's graph (inputs sampled at the stage times, block steps per node) against RK4 written out.
+
+    A second implementation: classical RK4 in NumPy over the generated dynamics, the bump evaluated
+    at each stage time t, t + h/2, t + h; states and the carried outputs at every node to 1e-12.
+    """
+    gains = {"Kp": 0.015, "Ki": 0.05, "Kd": 0.01}
+    names = ("Kp", "Ki", "Kd")
+    bump = Bump(height=0.10, start=0.02)
+    prob = ShootingProblem(ACTIVE, BASE, names, np.array([gains[k] for k in names]), bump, t_end=0.4, h=1e-3,
+                           block=2, objective="ise", outputs=["stroke"])
+    X, Y = (np.array(v) for v in prob.function(prob.X, prob.Y)(np.ones(3)))
+    mod, p = ACTIVE.module, np.array(BASE.replace(**gains).vector([n for n, _, _ in ACTIVE.module.PARAMETERS]))
+    f = mod.build_dynamics()
+    inputs, outputs = [n for n, _, _ in mod.INPUTS], [n for n, _, _ in mod.OUTPUTS]
+    k_acc, k_stroke = 1 + outputs.index("body_acceleration"), 1 + outputs.index("stroke")
+
+    def rhs(t, x):
+        """(d/dt of [states, ∫ z1''² dt], stroke) at time t."""
+        y, yd = bump.sample([t])
+        u = np.zeros(len(inputs))
+        u[inputs.index("y")], u[inputs.index("y_dot")] = y[0], yd[0]
+        out = f(t, x[:-1], u, p)
+        return np.r_[np.array(out[0]).ravel(), float(out[k_acc]) ** 2], float(out[k_stroke])
+
+    h, x, t = 1e-3, np.zeros(X.shape[0]), 0.0
+    for k in range(prob.n_nodes):
+        np.testing.assert_allclose(X[:, k], x, rtol=0, atol=1e-12 * max(1.0, np.abs(X).max()))
+        assert Y[0, k] == pytest.approx(rhs(t, x)[1], abs=1e-15)
+        for _ in range(2):
+            k1 = rhs(t, x)[0]
+            k2 = rhs(t + h / 2, x + h / 2 * k1)[0]
+            k3 = rhs(t + h / 2, x + h / 2 * k2)[0]
+            k4 = rhs(t + h, x + h * k3)[0]
+            x, t = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4), t + h
+    np.testing.assert_allclose(X[:, -1], x, rtol=0, atol=1e-12 * max(1.0, np.abs(X).max()))
+    assert np.ptp(X[0]) > 1e-3  # the bump moved the body
+
+
 def test_default_reports_loop_figures_consistently(default):
     loop = default.loop["loop"]
     (lp,) = loop["loops"]
