@@ -175,7 +175,8 @@ def symbolic_simulator(model, ufun_key, n_steps: int, dt: float, method: str, su
         X = ca.horzcat(X0, Xs)
     elif method == "cvodes":
         dae = {"x": x, "p": p, "t": t, "ode": ode(t, x)}
-        opts = {"reltol": rtol, "abstol": atol, "max_step_size": max_step, "max_num_steps": 200000}
+        opts = {"reltol": rtol, "abstol": atol, "max_step_size": max_step, "max_num_steps": 200000,
+                "disable_internal_warnings": True}  # a failure raises IntegrationError with its reason
         F = ca.integrator("cvodes_grid", "cvodes", dae, 0.0, grid[1:], opts)
         X0 = ca.MX.sym("x0", nx)
         Pm = ca.MX.sym("p", npar)
@@ -213,7 +214,8 @@ def locate_cvodes_failure(model, ufun_key, n_steps: int, dt: float, x0, p, rtol:
     pp = ca.SX.sym("p", len(model.parameter_names))
     t = ca.SX.sym("t")
     dae = {"x": x, "p": pp, "t": t, "ode": model.dynamics(t, x, ufun(t), pp)[0]}
-    opts = {"reltol": rtol, "abstol": atol, "max_step_size": max_step, "max_num_steps": 200000}
+    opts = {"reltol": rtol, "abstol": atol, "max_step_size": max_step, "max_num_steps": 200000,
+            "disable_internal_warnings": True}
     xk = np.asarray(x0, float)
     for k0 in range(0, n_steps, chunk):
         k1 = min(k0 + chunk, n_steps)
