@@ -23,6 +23,7 @@ import numpy as np
 
 from ..comfort import wk_state_space
 from ..errors import InputError
+from .stability import charpoly, routh_first_column
 
 OBJECTIVES = ("ise", "rms", "peak", "weighted", "wk", "settling")
 #: time scale of the Routh array [rad/s] (keeps its entries O(1))
@@ -358,55 +359,3 @@ def _body_frequency(mod, params) -> float:
     lam = np.linalg.eigvals(A)
     osc = lam[np.abs(lam.imag) > 1e-6]
     return float(np.abs(osc).min())
-
-
-def charpoly(A):
-    """Characteristic polynomial coefficients [c0, ..., cn] (cn = 1) by Faddeev–LeVerrier.
-
-    Parameters
-    ----------
-    A : casadi.MX or SX or DM, shape (n, n)
-
-    Returns
-    -------
-    list
-        Coefficients, lowest degree first, as CasADi expressions.
-    """
-    n = A.shape[0]
-    c = [None] * (n + 1)
-    c[n] = 1.0
-    Mk = ca.DM.zeros(n, n)
-    eye = ca.DM.eye(n)
-    for k in range(1, n + 1):
-        Mk = ca.mtimes(A, Mk) + c[n - k + 1] * eye
-        c[n - k] = -ca.trace(ca.mtimes(A, Mk)) / k
-    return c
-
-
-def routh_first_column(c):
-    """First column of the Routh array of Σ c_k s^k (lowest degree first), entries 1..n.
-
-    The polynomial is Hurwitz iff every entry (and c_n) is > 0.
-
-    Parameters
-    ----------
-    c : list
-        Coefficients c0..cn.
-
-    Returns
-    -------
-    casadi expression, shape (n, 1)
-    """
-    n = len(c) - 1
-    hi = list(reversed(c))   # c_n, c_{n-1}, ..., c_0
-    r0 = hi[0::2]
-    r1 = hi[1::2]
-    width = len(r0)
-    r0 = r0 + [0.0] * (width - len(r0))
-    r1 = r1 + [0.0] * (width - len(r1))
-    col = [r1[0]]
-    for _ in range(n - 1):
-        r2 = [(r1[0] * r0[j + 1] - r0[0] * r1[j + 1]) / r1[0] for j in range(width - 1)] + [0.0]
-        col.append(r2[0])
-        r0, r1 = r1, r2
-    return ca.vertcat(*col)

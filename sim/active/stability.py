@@ -1,6 +1,6 @@
 """Stability-margin constraints of a linearised closed loop from its Lyapunov equation.
 
-The Routh–Hurwitz conditions (:func:`sim.active.shooting.routh_first_column`) are exact but
+The Routh–Hurwitz conditions (:func:`routh_first_column`) are exact but
 numerically unusable beyond ~8 states: the characteristic polynomial of a 16-state aircraft loop
 with poles from 0.3 to 500 rad/s has coefficients over tens of decades.  The Lyapunov equation of
 the σ-shifted loop is well conditioned instead.  In balanced, time-scaled coordinates
@@ -259,3 +259,55 @@ def ldl_pivots(n: int) -> ca.Function:
         for i in range(j + 1, n):
             L[i][j] = (P[i, j] - sum(L[i][k] * L[j][k] * d[k] for k in range(j))) / dj
     return ca.Function("ldl_pivots", [P], [ca.vertcat(*d)])
+
+
+def charpoly(A):
+    """Characteristic polynomial coefficients [c0, ..., cn] (cn = 1) by Faddeev–LeVerrier.
+
+    Parameters
+    ----------
+    A : casadi.MX or SX or DM, shape (n, n)
+
+    Returns
+    -------
+    list
+        Coefficients, lowest degree first, as CasADi expressions.
+    """
+    n = A.shape[0]
+    c = [None] * (n + 1)
+    c[n] = 1.0
+    Mk = ca.DM.zeros(n, n)
+    eye = ca.DM.eye(n)
+    for k in range(1, n + 1):
+        Mk = ca.mtimes(A, Mk) + c[n - k + 1] * eye
+        c[n - k] = -ca.trace(ca.mtimes(A, Mk)) / k
+    return c
+
+
+def routh_first_column(c):
+    """First column of the Routh array of Σ c_k s^k (lowest degree first), entries 1..n.
+
+    The polynomial is Hurwitz iff every entry (and c_n) is > 0.
+
+    Parameters
+    ----------
+    c : list
+        Coefficients c0..cn.
+
+    Returns
+    -------
+    casadi expression, shape (n, 1)
+    """
+    n = len(c) - 1
+    hi = list(reversed(c))   # c_n, c_{n-1}, ..., c_0
+    r0 = hi[0::2]
+    r1 = hi[1::2]
+    width = len(r0)
+    r0 = r0 + [0.0] * (width - len(r0))
+    r1 = r1 + [0.0] * (width - len(r1))
+    col = [r1[0]]
+    for _ in range(n - 1):
+        r2 = [(r1[0] * r0[j + 1] - r0[0] * r1[j + 1]) / r1[0] for j in range(width - 1)] + [0.0]
+        col.append(r2[0])
+        r0, r1 = r1, r2
+    return ca.vertcat(*col)
