@@ -240,7 +240,7 @@ class ShootingProblem(GainProblem):
         samples = self._samples(profiles)
         u = self.parameter("runway_samples", samples)
         U, u_end = ca.reshape(u[:-ng], ng * (2 * block + 1), N), u[-ng:]
-        grid, outs = self._grids(block)
+        grid, outs = self._grids()
         nw = grid.size1_out(0)
         pv = self.pvec
         X, Y = grid(ca.DM.zeros(nw), ca.DM(self.t_nodes[:-1]).T, ca.repmat(pv, 1, N), ca.repmat(w, 1, N), U)
@@ -266,7 +266,7 @@ class ShootingProblem(GainProblem):
             rows.extend(profile.sample(times))
         return np.asarray(rows).T.ravel()
 
-    def _grids(self, block):
+    def _grids(self):
         """The RK4 grid and the output function, shared by problems of one structure.
 
         The grid is a ``mapaccum`` over the nodes of a block function: ``block`` RK4 steps (one
@@ -278,11 +278,11 @@ class ShootingProblem(GainProblem):
         times (:meth:`_samples`), so one grid serves every runway.
         """
         self._extra_signal = self.signal != {"body_acceleration": 1.0}
-        key = (self.model.directory, self.model.name, id(self.mod), self.h, block, self.n_nodes, self.objective,
+        key = (self.model.directory, self.model.name, id(self.mod), self.h, self.block, self.n_nodes, self.objective,
                tuple(sorted(self.signal.items())), tuple(self.ground), tuple(self.node_outputs))
         if key in _GRIDS:
             return _GRIDS[key]
-        nx, h, N = self.nx, self.h, self.n_nodes
+        nx, h, N, block = self.nx, self.h, self.n_nodes, self.block
         nw = nx + 1 + (8 if self.objective == "wk" else 0)
         f = self.mod.build_dynamics()
         x = ca.SX.sym("x", nw)

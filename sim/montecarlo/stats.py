@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+
 def t975(df: int) -> float:
     """97.5 % quantile of Student's t with ``df`` degrees of freedom (``scipy.stats.t.ppf``, exact).
 

@@ -41,32 +41,6 @@ class RunwayInput(abc.ABC):
         """Times [s] where the profile or its derivative is not smooth (for adaptive steps)."""
         return ()
 
-    def shape_values(self) -> np.ndarray | None:
-        """The numbers of a profile with a parametric form (:meth:`shape_expr`), or None.
-
-        A profile that returns them can be evaluated with symbolic numbers, so one compiled
-        graph serves every profile of the same form (e.g. bumps of any height and speed in a
-        robust tuning).  Default None: the profile's numbers are constants of its expression.
-        """
-        return None
-
-    def shape_expr(self, t, q):
-        """:meth:`expr` with the numbers of :meth:`shape_values` replaced by ``q``.
-
-        Parameters
-        ----------
-        t : casadi.SX or casadi.MX
-            Symbolic time [s].
-        q : casadi.SX or casadi.MX, shape (len(shape_values()),)
-            The profile's numbers.
-
-        Returns
-        -------
-        tuple of casadi expressions
-            ``(y, yd)`` [m], [m/s].
-        """
-        raise InputError(f"{type(self).__name__} has no parametric form")
-
     @cached_property
     def _function(self) -> ca.Function:
         t = ca.SX.sym("t")
@@ -205,13 +179,6 @@ class Delayed(RunwayInput):
 
     def expr(self, t):
         return self.inner.expr(t - self.delay)
-
-    def shape_values(self):
-        q = self.inner.shape_values()
-        return None if q is None else np.append(q, self.delay)
-
-    def shape_expr(self, t, q):
-        return self.inner.shape_expr(t - q[q.shape[0] - 1], q[:q.shape[0] - 1])
 
     def breakpoints(self):
         return tuple(b + self.delay for b in self.inner.breakpoints())

@@ -6,7 +6,6 @@ import math
 from dataclasses import dataclass
 
 import casadi as ca
-import numpy as np
 
 from . import _validate as v
 from .base import RunwayInput
@@ -53,14 +52,7 @@ class Bump(RunwayInput):
         return self.length / self.speed
 
     def expr(self, t):
-        return self.shape_expr(t, self.shape_values())
-
-    def shape_values(self):
-        """[height, length, speed, start] ([m], [m], [m/s], [s])."""
-        return np.array([self.height, self.length, self.speed, self.start])
-
-    def shape_expr(self, t, q):
-        h, length, speed, t0 = (q[i] for i in range(4))
+        h, length, speed, t0 = self.height, self.length, self.speed, self.start
         omega = 2.0 * math.pi * speed / length
         tau = t - t0
         on = ca.logic_and(tau >= 0, tau <= length / speed)
