@@ -7,7 +7,6 @@ import time
 
 import numpy as np
 
-from .compiled import CompiledFunction
 from .errors import InputError, IntegrationError
 from .integrate import build_simulator, locate_cvodes_failure, rk4_substeps
 from .peaks import Refiner
@@ -227,7 +226,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
         excitation_start=min(starts) if starts else 0.0,
         about_initial=not m.rests_at_zero(prm),
         info={"method": method, "substeps": substeps, "dt": dt, "rtol": rtol, "atol": atol,
-              "wall_time_s": wall, "compiled": isinstance(sim, CompiledFunction)},
+              "wall_time_s": wall, "compiled": bool(getattr(sim, "compiled", False))},
         label=label,
         refiner=(Refiner(m, key, tgrid, X, result_outputs, p, rtol, atol, min(1e-2, 10 * dt))
                  if method == "cvodes" and (m.kind == "oleo" or m.oleo_aircraft) else None),

@@ -101,3 +101,47 @@ def test_interpreted_and_compiled_simulators_agree():
     b = simulate("passive", jit=False)
     assert np.array_equal(a.t, b.t)
     assert np.abs(a["z1"] - b["z1"]).max() < 1e-14
+
+
+@pytest.mark.parametrize("case", ["bump", "random"])
+def test_sampled_rk4_equals_the_graph_with_the_runway_as_an_expression(case):
+    """simulate()'s RK4 (inputs sampled in NumPy, a compiled loop in chunks) against the same rule as one CasADi graph.
+
+    The graph (``symbolic_simulator``) evaluates the runway inside the RK4 stages as a CasADi
+    expression of time; the two agree to round-off (1e-12 of each state's peak; the random
+    runway's NumPy spline and CasADi's differ by ~1e-15 m).  The run length (2 345 intervals) is
+    not a multiple of the loop's chunk, so the padded last call is covered too.
+    """
+    from sim.integrate import RK4_CHUNK, symbolic_simulator
+    from sim.model import as_model
+    from sim.runway import Bump, RandomRunway
+
+    runway = Bump(height=0.10) if case == "bump" else RandomRunway("C", 55.0, duration=3.0, seed=3)
+    m = as_model("active")
+    n = 2345
+    assert n % RK4_CHUNK
+    r = simulate(m, runway=runway, t_end=n * DT, dt=DT, Kp=0.0153, Ki=0.0502, Kd=0.0104)
+    p = m.parameter_vector(r.params)
+    graph = symbolic_simulator(m, ((("y", runway),), ()), n, DT, "rk4", r.info["substeps"])
+    X, Y, U = (np.array(v) for v in graph(np.zeros(len(m.state_names)), p))
+    for i, s in enumerate(m.state_names):
+        assert np.abs(r.states[s] - X[i]).max() <= 1e-12 * np.abs(X[i]).max() + 1e-300, s
+    for i, o in enumerate(m.output_names):
+        assert np.abs(r.outputs[o] - Y[i]).max() <= 1e-11 * np.abs(Y[i]).max() + 1e-300, o
+    for i, u in enumerate(m.input_names):  # the spline's rate by two formulas: 2e-12 m/s of 1.2 m/s
+        assert np.abs(r.inputs[u] - U[i]).max() <= 1e-11 * np.abs(U[i]).max() + 1e-300, u
+
+
+def test_one_compiled_rk4_loop_serves_every_runway_and_run_length(tmp_path, monkeypatch):
+    """The fixed-step loop is compiled once per model and step count, not per runway or length."""
+    from sim import compiled
+    from sim.runway import Bump, RandomRunway
+
+    monkeypatch.setenv("LANDING_GEAR_CACHE", str(tmp_path))
+    before = len(compiled.COMPILATIONS)
+    a = simulate("passive", runway=Bump(height=0.05), t_end=2.0, substeps=4)
+    b = simulate("passive", runway=RandomRunway("B", 30.0, duration=4.0, seed=2), t_end=3.7, substeps=4)
+    assert a.info["compiled"] and b.info["compiled"]
+    assert len(compiled.COMPILATIONS) - before == 1, compiled.COMPILATIONS[before:]
+    c = simulate("passive", runway=Bump(height=0.05), t_end=2.0, substeps=4, jit=False)
+    assert not c.info["compiled"] and np.array_equal(a["z1"], c["z1"])  # the interpreter: the same arithmetic

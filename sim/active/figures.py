@@ -54,8 +54,8 @@ def design_figures(model, params, runway, *, t_end: float = 10.0) -> dict:
         runway = gear_runways(params, runway)
     try:  # CVODES: one run, 0.1 s, no C compilation
         res = simulate(m, params, runway, t_end=t_end, method="cvodes")
-    except IntegrationError:  # a loop chattering on its valve stops: the fixed-step rule, interpreted
-        res = simulate(m, params, runway, t_end=t_end, method="rk4", jit=False)
+    except IntegrationError:  # a loop chattering on its valve stops: the fixed-step rule
+        res = simulate(m, params, runway, t_end=t_end, method="rk4")
     gears = [g["name"] for g in m.module.EXTRA["aircraft"]["gears"]] if aircraft else [""]
     t, z1, a = res.t, res.states["z1"], res.outputs["body_acceleration"]
     t0 = min((b for r in (runway.values() if aircraft else [runway]) for b in r.breakpoints()[:1]), default=0.0)

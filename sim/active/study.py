@@ -288,10 +288,9 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
         rw = RandomRunway(RANDOM["roughness"], RANDOM["speed"], duration=RANDOM["duration"], seed=RANDOM["seed"])
         t0 = (runway.breakpoints() or (0.0,))[0]
 
-        def run(c, g):  # each run once: interpreted (the same bits as compiled code, without gcc's 2-8 s a run)
-            res = simulate(m, runway=runway, t_end=t_end, dt=dt, label=CASES[c], jit=False, **feedback_weights(feedback),
-                           **g)
-            rand = simulate(m, runway=rw, t_end=RANDOM["duration"], dt=dt, jit=False, **feedback_weights(feedback), **g)
+        def run(c, g):  # the compiled RK4 loop serves every runway (one library per step count)
+            res = simulate(m, runway=runway, t_end=t_end, dt=dt, label=CASES[c], **feedback_weights(feedback), **g)
+            rand = simulate(m, runway=rw, t_end=RANDOM["duration"], dt=dt, **feedback_weights(feedback), **g)
             return res, case_values(res, rand, t0)
 
         fixed = {"passive": {"Kp": 0.0, "Ki": 0.0, "Kd": 0.0}, "zn": {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}}
@@ -379,6 +378,6 @@ def condition_ratio(gains: dict, name: str, robust, runway: RunwayInput | None =
         return stationary_wk_rms(A, B, c, shaping=shaping) / wk_rms_by_frequency(A0, B0, c0, shaping=shaping)
     t_end = robust.settings["t_end_s"]
     wk = [np.sqrt(np.mean(weighted(r.t, r.outputs["body_acceleration"]) ** 2)) for r in
-          (simulate(m, base.replace(**g), cond.runway, t_end=t_end, jit=False)  # once each: interpreted
+          (simulate(m, base.replace(**g), cond.runway, t_end=t_end)
            for g in (gains, {"Kp": 0.0, "Ki": 0.0, "Kd": 0.0}))]
     return float(wk[0] / wk[1])

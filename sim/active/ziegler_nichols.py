@@ -239,7 +239,7 @@ def amplitude_ratio(model, feedback: str, kp: float, tu: float, *, params=None, 
     n_period = tu / dt
     t_end = dt * math.ceil((periods + 2.2) * n_period)
     far = Bump(start=1e6)
-    r = simulate(m, base.replace(Kp=float(kp)), far, t_end=t_end, dt=dt, x0=x0, jit=False)  # once: interpreted
+    r = simulate(m, base.replace(Kp=float(kp)), far, t_end=t_end, dt=dt, x0=x0)
     z = np.abs(r.states["z1"])
     t = r.t
 
