@@ -167,3 +167,16 @@ def test_hot_loop_functions_keep_the_optimiser_and_solve_as_the_interpreter(tmp_
         sorted(hot)
     assert all(re.fullmatch(r"((fwd|adj)\d+_)?(step|loop)(_acc\d+)*", n) for n in hot), sorted(hot)
     assert {"nlp", "fwd2_nlp", "adj1_nlp"} <= cold
+
+
+def test_the_pid_design_library_is_the_same_for_every_start(tmp_path, monkeypatch):
+    """The settling band's peak node enters as a parameter: another start reuses the compiled NLP."""
+    from sim.active.optimise import optimise_pid
+    from sim.errors import OptimisationError
+
+    monkeypatch.setenv("LANDING_GEAR_CACHE", str(tmp_path))
+    for start in (None, {"Kp": 0.0158, "Ki": 0.0493, "Kd": 0.0103}):  # ZN and the damping optimum: other peaks
+        with pytest.raises(OptimisationError, match="Maximum_Iterations_Exceeded"):
+            optimise_pid("active", max_iter=1, start=start)
+    libs = sorted(p.name for p in tmp_path.glob("nlp_pid_*.so"))
+    assert len(libs) == 1, libs

@@ -2,7 +2,12 @@
 
 :func:`damping_tradeoff` finds the largest reachable damping floor (``optimise_pid`` with
 ``objective="damping"``: maximise ζv subject to every constraint of the default design) and the
-default design's Wk RMS at a set of floors from 0.05 up to just below it.
+default design's Wk RMS at a set of floors from 0.05 up to just below it.  Each floor is solved
+from the damping optimum's gains first: they meet every constraint at any floor up to the
+largest, and from them the low floors reach a better optimum than from the Ziegler–Nichols gains
+(Wk RMS 0.26743 against 0.26952 m/s² on the defaults).  Near the largest floor IPOPT may still
+end with ``Infeasible_Problem_Detected`` from either start (seen at 0.005, 0.0099 and 0.01
+below it, not at 0.0101 or 0.012), so a floor that fails from one start is solved again from the other.
 """
 
 from __future__ import annotations
@@ -15,8 +20,10 @@ from ..errors import OptimisationError
 from ..jobs import borrowed
 from .optimise import optimise_pid
 
-#: the lowest floor of the curve [-] and how far below the largest reachable one its last point is
-LOWEST_FLOOR, BELOW_MAX = 0.05, 0.002
+#: the lowest floor of the curve [-] and how far below the largest reachable one its last point is [-]
+#: (on the defaults, from the damping optimum: 0.012 below, 15 IPOPT iterations; 0.005 and 0.01 below,
+#: Infeasible_Problem_Detected; 0.002 below, 93 iterations)
+LOWEST_FLOOR, BELOW_MAX = 0.05, 0.012
 
 
 @dataclass
@@ -83,14 +90,16 @@ def damping_tradeoff(model="active", *, floors=None, points: int = 5, pool=None,
     model : str or Model
         A quarter gear with a PID block (default ``"active"``).
     floors : sequence of float, optional
-        Floors to optimise at; default ``points`` floors from 0.05 to 0.002 below the largest.
+        Floors to optimise at; default ``points`` floors from 0.05 to 0.012 below the largest.
     points : int
         Number of default floors (≥ 2).
     pool : sim.jobs.JobPool, optional
         Worker processes: the floors are optimised side by side once the largest is known
         (default a :class:`~sim.jobs.JobPool` of :func:`~sim.jobs.default_workers` workers).
     **kwargs
-        Further :func:`.optimise.optimise_pid` arguments (the same for every point).
+        Further :func:`.optimise.optimise_pid` arguments (the same for every point).  A point
+        starts from ``start`` when given, else from the damping optimum's gains and, if IPOPT
+        fails there, from the Ziegler–Nichols gains (:func:`floor_point`).
 
     Returns
     -------
@@ -101,7 +110,11 @@ def damping_tradeoff(model="active", *, floors=None, points: int = 5, pool=None,
         zeta_max = float(top.constraints["min_damping_ratio"])
         floors = np.linspace(LOWEST_FLOOR, zeta_max - BELOW_MAX, max(int(points), 2)) if floors is None \
             else np.asarray(floors, float)
-        futures = [jobs.submit(optimise_pid, model, damping_floor=float(z), **kwargs) for z in floors]
+        starts = [kwargs.pop("start")] if "start" in kwargs else [top.values, None]
+        # the highest floors first: near the largest floor the solves are the longest
+        futures = {i: jobs.submit(floor_point, model, float(floors[i]), starts, **kwargs)
+                   for i in np.argsort(-floors, kind="stable")}
+        futures = [futures[i] for i in range(len(floors))]
     results, J, zeta, ts = [], [], [], []
     passive = None
     for fut in futures:
@@ -115,3 +128,33 @@ def damping_tradeoff(model="active", *, floors=None, points: int = 5, pool=None,
         passive = r.objective_passive
         J.append(r.objective), zeta.append(r.constraints["min_damping_ratio"]), ts.append(r.loop["settling_time_s"])
     return DampingTradeoff(zeta_max, floors, np.array(J), np.array(zeta), ts, passive, results)
+
+
+def floor_point(model, floor: float, starts, **kwargs):
+    """``optimise_pid(model, damping_floor=floor, start=s, **kwargs)`` from the first start that converges.
+
+    Parameters
+    ----------
+    model : str or Model
+    floor : float
+        Damping floor ζmin [-].
+    starts : sequence of dict or None
+        Starting gains to try in order (None: the Ziegler–Nichols gains).
+    **kwargs
+        Further :func:`.optimise.optimise_pid` arguments.
+
+    Returns
+    -------
+    OptimisationResult
+
+    Raises
+    ------
+    OptimisationError
+        The last start's failure, when none converges.
+    """
+    for i, start in enumerate(starts):
+        try:
+            return optimise_pid(model, damping_floor=floor, start=start, **kwargs)
+        except OptimisationError:
+            if i == len(starts) - 1:
+                raise

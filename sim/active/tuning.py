@@ -373,12 +373,16 @@ def _passive_objectives(runs, conditions, setup, params, roughness, speed) -> np
 def _settling_band(prob, z_start, window):
     """z1(t_k) / (β |z1(t_p)|) at the nodes of the last ``window`` seconds (must lie in [−1, 1]).
 
-    ``z_start`` (shape (n_nodes + 1,)) is z1 at the nodes of the start's run [m].
+    ``z_start`` (shape (n_nodes + 1,)) is z1 at the nodes of the start's run [m].  The peak
+    node t_p is the start's; it enters as a problem parameter (its sign at that node, zeros
+    elsewhere), so that the graph, and the compiled NLP, are the same for every start.
     """
     z = prob.X[[n for n, _, _ in prob.mod.STATES].index("z1"), :]
     k = int(np.argmax(np.abs(z_start)))
+    pick = np.zeros(z.shape[1])
+    pick[k] = np.sign(z_start[k])
     tail = [int(i) for i in np.nonzero(prob.t_nodes >= prob.t_end - window - 1e-12)[0]]
-    return z[tail].T / (SETTLING_BAND * np.sign(z_start[k]) * z[k])
+    return z[tail].T / (SETTLING_BAND * ca.mtimes(z, prob.parameter("settle_peak", pick)))
 
 
 def _h2(prob, setup, th0, roughness, speed):

@@ -123,8 +123,9 @@ def section(ctx) -> str:
         parts += [f"**Damping floor against comfort.** The largest floor the servo jack can reach with every "
                   f"other constraint of the design holding is ζmin = {trade.zeta_max:.4f} (`optimise_pid(objective="
                   f"'damping')`); the Wk RMS of the optimised design at floors from {trade.floors[0]:g} to "
-                  f"{trade.floors[-1]:.3f}: " + ", ".join(f"{z:.3f}: {v:.4g} m/s²" for z, v in
-                                                         zip(trade.floors, trade.objective))
+                  f"{trade.floors[-1]:.3f}: " + ", ".join(
+                      f"{z:.3f}: {v:.4g} m/s²" if v == v else f"{z:.3f}: no solution (IPOPT failed)"
+                      for z, v in zip(trade.floors, trade.objective))
                   + f" (passive {trade.passive:.4g} m/s²).", "",
                   "![Damping floor against the Wk RMS, with the passive gear](active_damping_tradeoff.png)", ""]
     for signal, (stem, label) in PLOTS.items():
