@@ -1,4 +1,4 @@
-"""Simulators: CasADi Functions ``(x0, p) -> (X, Y)`` on a uniform output grid.
+"""Simulators ``(x0, p) -> (X, Y, U)`` on a uniform output grid.
 
 Two schemes, both wrapping the generated ``f(t, x, u, p)``:
 

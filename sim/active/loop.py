@@ -19,7 +19,7 @@ per ω) on a log grid from 1/100 of the slowest to 100 × the fastest nonzero po
 each sign change of Im L with Re L < 0 (phase crossover) or of log|L| (gain crossover) is refined by
 Brent's method.  Reported: the GM of smallest |log GM|, the PM of smallest |PM| (python-control's
 choice); Ms = max |S(jω)|, S = 1/(1 + L) = 1 + cᵀ (jωI − A(K))⁻¹ b (finite at ω → 0), grid maximum
-refined by a bounded search in log ω; delay margin min PM (in [0°, 360°)) / ω_gc.  Poles: eigenvalues
+refined by a golden-section search in log ω; delay margin min PM (in [0°, 360°)) / ω_gc.  Poles: eigenvalues
 of A(K), labelled by the state of largest participation factor |v_k w_k| (unit-independent).
 
 Examples
@@ -37,10 +37,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
 
 from ..errors import GeneratedCodeError, InputError, LoopStructureError
 from ..model import Model, as_model, registry, require_model
+from ..scalar import brent_root, golden_max
 
 #: largest σ₂/σ₁ of ΔA accepted as rank one [-] (the bundled models give exactly 0)
 RANK_TOLERANCE = 1e-12
@@ -250,7 +250,7 @@ def _grid(*mats) -> np.ndarray:
 def _crossings(f, w, values) -> list[float]:
     """Brent-refined roots of the real function f(ω) in every grid cell where ``values`` change sign."""
     cells = np.flatnonzero(np.signbit(values[:-1]) != np.signbit(values[1:]))
-    return [float(brentq(f, w[i], w[i + 1], xtol=1e-15 * w[i], rtol=4 * np.finfo(float).eps)) for i in cells]
+    return [float(brent_root(f, w[i], w[i + 1], xtol=1e-15 * w[i], rtol=4 * np.finfo(float).eps)) for i in cells]
 
 
 def figures_of(loop: BrokenLoop) -> LoopFigures:
@@ -278,9 +278,9 @@ def figures_of(loop: BrokenLoop) -> LoopFigures:
     S = np.abs(loop.sensitivity(w))
     i = int(np.argmax(S))
     lo, hi = math.log(w[max(i - 1, 0)]), math.log(w[min(i + 1, w.size - 1)])
-    opt = minimize_scalar(lambda t: -abs(loop.sensitivity(math.exp(t))[0]), bounds=(lo, hi), method="bounded",
-                          options={"xatol": 1e-12})
-    ms, wms = (-opt.fun, math.exp(opt.x)) if -opt.fun > S[i] else (S[i], w[i])
+    t = golden_max(lambda t: abs(loop.sensitivity(math.exp(t))[0]), lo, hi, xatol=1e-12)
+    peak = abs(loop.sensitivity(math.exp(t))[0])
+    ms, wms = (peak, math.exp(t)) if peak > S[i] else (S[i], w[i])
     delays = [math.radians(np.remainder(pm, 360.0)) / x for pm, x in zip(pms, wgc)]
     dm = (min(delays) if delays else math.inf) if stable else 0.0
     return LoopFigures(loop.gear, gm, 20 * math.log10(gm), pc, pm, gc, float(ms), float(wms), dm, stable,

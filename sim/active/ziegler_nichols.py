@@ -4,7 +4,7 @@ The ultimate gain Ku is the smallest proportional gain at which a complex pole p
 P-only closed loop, linearised at rest (the generated symbolic Jacobian of the closed-loop
 model), reaches the imaginary axis; Tu = 2π/ω there.  It is found by scanning Kp on a
 logarithmic grid for the first sign change of the largest real part among the oscillatory
-eigenvalues, then refining with Brent's method (``scipy.optimize.brentq``) to 1e-12 relative.
+eigenvalues, then refining with Brent's method (:func:`sim.scalar.brent_root`) to 1e-12 relative.
 A loop in which no pole pair ever crosses (e.g. body-velocity feedback) raises
 :class:`~sim.errors.NoUltimateGainError`.
 
@@ -19,11 +19,11 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ..errors import NoUltimateGainError
 from ..model import Model, require_model
 from ..runway import Bump
+from ..scalar import brent_root
 from ..traits import closed_loop_eigenvalues, feedback_weights
 
 #: seed Table 3.7: controller -> (Kp/Ku, Ti/Tu, Td/Tu); None = no such term
@@ -183,7 +183,7 @@ def ultimate_gain(model="active", feedback: str = "body_displacement", params=No
     for k in grid[1:]:
         gk = g(k)
         if prev_g < 0 <= gk:
-            ku = brentq(g, prev_k, k, xtol=1e-14, rtol=1e-13, maxiter=200)
+            ku = brent_root(g, prev_k, k, xtol=1e-14, rtol=1e-13, maxiter=200)
             lam = _oscillatory_abscissa(base.replace(Kp=ku))[1]
             omega = abs(lam.imag)
             return float(ku), 2 * math.pi / omega, omega
