@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from sim import Model
+from sim.active.optimise import optimise_pid
 from sim.active.tradeoff import BELOW_MAX, LOWEST_FLOOR, damping_tradeoff
 from sim.jobs import JobPool
 from sim.traits import feedback_weights
@@ -46,3 +47,13 @@ def test_the_curve_rises_only_where_the_floor_binds(curve):
     assert free[0] and np.allclose(J[free], J[0], rtol=1e-6), (J, zeta)
     assert J[-1] > J[0] * (1 + 1e-4)  # the binding floor costs comfort
     assert curve.zeta_max > curve.floors[-1] > max(zeta[free])
+
+
+def test_a_floor_the_lowest_optimum_meets_is_not_solved_again_and_would_give_that_optimum(curve):
+    """The middle floor (0.156) is below the lowest floor's optimum damping (0.2512): reused, and a solve agrees."""
+    assert curve.min_damping[0] > curve.floors[1] and curve.results[1] is curve.results[0]
+    again = optimise_pid("active", damping_floor=float(curve.floors[1]), start=curve.damping_optimum.values)
+    assert again.objective == pytest.approx(curve.objective[0], rel=1e-9)
+    for k in ("Kp", "Ki", "Kd"):
+        assert again.values[k] == pytest.approx(curve.results[0].values[k], rel=1e-6)
+    assert curve.to_dict()["damping_optimum_gains"] == curve.damping_optimum.values

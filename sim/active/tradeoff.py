@@ -2,7 +2,10 @@
 
 :func:`damping_tradeoff` finds the largest reachable damping floor (``optimise_pid`` with
 ``objective="damping"``: maximise ζv subject to every constraint of the default design) and the
-default design's Wk RMS at a set of floors from 0.05 up to just below it.  Each floor is solved
+default design's Wk RMS at a set of floors from 0.05 up to just below it.  The lowest floor is
+solved first; a higher floor that its optimum already meets has the same optimum (the constraint
+does not bind there: the feasible set shrinks around the optimum), so only the floors above its
+least damping are solved again (on the defaults, one of the four others).  Each floor is solved
 from the damping optimum's gains first: they meet every constraint at any floor up to the
 largest, and from them the low floors reach a better optimum than from the Ziegler–Nichols gains
 (Wk RMS 0.26743 against 0.26952 m/s² on the defaults).  Near the largest floor IPOPT may still
@@ -12,6 +15,7 @@ below it, not at 0.0101 or 0.012), so a floor that fails from one start is solve
 
 from __future__ import annotations
 
+from concurrent.futures import Future
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -44,6 +48,9 @@ class DampingTradeoff:
     passive : float
         The passive gear's Wk RMS on the same bump [m/s²].
     results : list of OptimisationResult or OptimisationError
+        One per floor (the lowest floor's result again where it was reused).
+    damping_optimum : OptimisationResult or None
+        ``optimise_pid(objective="damping")``: the gains that reach ``zeta_max``.
     """
 
     zeta_max: float
@@ -53,12 +60,14 @@ class DampingTradeoff:
     settling_time_s: list
     passive: float
     results: list = field(default_factory=list)
+    damping_optimum: object = None
 
     def to_dict(self) -> dict:
         """JSON-ready dict."""
         return {"zeta_max": self.zeta_max, "floors": self.floors.tolist(), "objective_m_s2": self.objective.tolist(),
                 "min_damping": self.min_damping.tolist(), "settling_time_s": self.settling_time_s,
-                "passive_m_s2": self.passive}
+                "passive_m_s2": self.passive,
+                "damping_optimum_gains": None if self.damping_optimum is None else self.damping_optimum.values}
 
     def figure(self):
         """Wk RMS against the damping floor, with the passive gear and the largest reachable floor.
@@ -94,7 +103,8 @@ def damping_tradeoff(model="active", *, floors=None, points: int = 5, pool=None,
     points : int
         Number of default floors (≥ 2).
     pool : sim.jobs.JobPool, optional
-        Worker processes: the floors are optimised side by side once the largest is known
+        Worker processes: the floors are optimised side by side once the largest is known (the
+        highest and the lowest at once, then the floors above the lowest's least damping)
         (default a :class:`~sim.jobs.JobPool` of :func:`~sim.jobs.default_workers` workers).
     **kwargs
         Further :func:`.optimise.optimise_pid` arguments (the same for every point).  A point
@@ -111,23 +121,35 @@ def damping_tradeoff(model="active", *, floors=None, points: int = 5, pool=None,
         floors = np.linspace(LOWEST_FLOOR, zeta_max - BELOW_MAX, max(int(points), 2)) if floors is None \
             else np.asarray(floors, float)
         starts = [kwargs.pop("start")] if "start" in kwargs else [top.values, None]
-        # the highest floors first: near the largest floor the solves are the longest
+        order = np.argsort(floors, kind="stable")
+        # the highest floor (the longest solve, near the boundary) and the lowest first
         futures = {i: jobs.submit(floor_point, model, float(floors[i]), starts, **kwargs)
-                   for i in np.argsort(-floors, kind="stable")}
-        futures = [futures[i] for i in range(len(floors))]
-    results, J, zeta, ts = [], [], [], []
+                   for i in dict.fromkeys([order[-1], order[0]])}
+        low = _outcome(futures[order[0]])
+        free = low.constraints["min_damping_ratio"] if not isinstance(low, Exception) else -np.inf
+        for i in order[1:-1]:  # a floor the lowest floor's optimum meets has that optimum: not solved again
+            futures[i] = low if floors[i] <= free else \
+                jobs.submit(floor_point, model, float(floors[i]), starts, **kwargs)
+        results = [_outcome(futures[i]) for i in range(len(floors))]
+    J, zeta, ts = [], [], []
     passive = None
-    for fut in futures:
-        try:
-            r = fut.result()
-        except OptimisationError as err:
-            results.append(err)
+    for r in results:
+        if isinstance(r, OptimisationError):
             J.append(np.nan), zeta.append(np.nan), ts.append(None)
             continue
-        results.append(r)
         passive = r.objective_passive
         J.append(r.objective), zeta.append(r.constraints["min_damping_ratio"]), ts.append(r.loop["settling_time_s"])
-    return DampingTradeoff(zeta_max, floors, np.array(J), np.array(zeta), ts, passive, results)
+    return DampingTradeoff(zeta_max, floors, np.array(J), np.array(zeta), ts, passive, results, top)
+
+
+def _outcome(job):
+    """A job's OptimisationResult, its OptimisationError, or ``job`` itself when it is already a result."""
+    if not isinstance(job, Future):
+        return job
+    try:
+        return job.result()
+    except OptimisationError as err:
+        return err
 
 
 def floor_point(model, floor: float, starts, **kwargs):
