@@ -284,10 +284,11 @@ class SampledRK4:
 
 def symbolic_simulator(model, ufun_key, n_steps: int, dt: float, method: str, substeps: int = 1,
                        rtol: float = 1e-8, atol: float = 1e-10, max_step: float = 1e-2) -> ca.Function:
-    """The CasADi Function behind :func:`build_simulator`: ``(x0, p) -> (X, Y, U)``.
+    """The simulator as one CasADi Function ``(x0, p) -> (X, Y, U)``, the runway an expression of time.
 
-    It can be mapped over parameter variants (``.map(n, "thread", k)``), differentiated, or
-    embedded in an NLP.
+    For RK4 it is the rule of :class:`SampledRK4` (which :func:`build_simulator` runs) in one
+    graph, to map over parameter variants (``.map(n, "thread", k)``), differentiate or embed in
+    an NLP; for CVODES it is what :func:`build_simulator` runs.
 
     Parameters
     ----------

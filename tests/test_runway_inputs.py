@@ -140,3 +140,17 @@ def test_plots_draw():
         assert ax.get_lines(), f"{inp.label()} drew nothing"
         assert inp.label() in ax.get_title()
         plt.close(ax.figure)
+
+
+def test_a_delayed_profile_samples_through_its_inner_numpy_path():
+    """Delayed.elevation_on_grid is the inner profile's at t − delay: the same values as the expression's."""
+    from sim.runway import RandomRunway
+
+    t = np.linspace(0.0, 3.0, 3001)
+    for inner in (Bump(), RandomRunway("C", 55.0, duration=4.0, seed=4)):
+        d = Delayed(inner, 0.177)
+        y, yd = d.elevation_on_grid(t)
+        ys, yds = d.sample(t)  # the CasADi expression, mapped
+        # as undelayed: the random runway's NumPy spline and CasADi's differ by ~1e-15 m, 3e-12 m/s
+        assert np.allclose(y, ys, rtol=0, atol=1e-13) and np.allclose(yd, yds, rtol=0, atol=1e-10)
+        assert np.array_equal(y, inner.elevation_on_grid(t - 0.177)[0])

@@ -174,9 +174,9 @@ def floor_point(model, floor: float, starts, **kwargs):
     OptimisationError
         The last start's failure, when none converges.
     """
-    for i, start in enumerate(starts):
+    for start in starts[:-1]:
         try:
             return optimise_pid(model, damping_floor=floor, start=start, **kwargs)
         except OptimisationError:
-            if i == len(starts) - 1:
-                raise
+            pass
+    return optimise_pid(model, damping_floor=floor, start=starts[-1], **kwargs)

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import math
 from concurrent.futures import ThreadPoolExecutor
 
 from ..active.figures import design_summary
@@ -124,7 +125,7 @@ def section(ctx) -> str:
                   f"other constraint of the design holding is ζmin = {trade.zeta_max:.4f} (`optimise_pid(objective="
                   f"'damping')`); the Wk RMS of the optimised design at floors from {trade.floors[0]:g} to "
                   f"{trade.floors[-1]:.3f}: " + ", ".join(
-                      f"{z:.3f}: {v:.4g} m/s²" if v == v else f"{z:.3f}: no solution (IPOPT failed)"
+                      f"{z:.3f}: {v:.4g} m/s²" if not math.isnan(v) else f"{z:.3f}: no solution (IPOPT failed)"
                       for z, v in zip(trade.floors, trade.objective))
                   + f" (passive {trade.passive:.4g} m/s²).", "",
                   "![Damping floor against the Wk RMS, with the passive gear](active_damping_tradeoff.png)", ""]

@@ -180,6 +180,10 @@ class Delayed(RunwayInput):
     def expr(self, t):
         return self.inner.expr(t - self.delay)
 
+    def elevation_on_grid(self, t):
+        """The inner profile's NumPy path at ``t − delay`` (see :meth:`RunwayInput.elevation_on_grid`)."""
+        return self.inner.elevation_on_grid(np.asarray(t, dtype=float) - self.delay)
+
     def breakpoints(self):
         return tuple(b + self.delay for b in self.inner.breakpoints())
 
