@@ -8,7 +8,7 @@ from pathlib import Path
 
 
 import sim
-from sim.cli.reference import END, START, reference
+from sim.cli.reference import END, START, reference, sections, stale_entries
 
 ROOT = Path(__file__).resolve().parent.parent
 README = (ROOT / "README.md").read_text()
@@ -31,9 +31,30 @@ def test_readme_python_example_runs(tmp_path, monkeypatch):
     assert (tmp_path / "passive.csv").is_file() and (tmp_path / "study" / "table_3_3.md").is_file()
 
 
-def test_cli_reference_in_readme_is_generated_from_help():
-    block = README.split(START, 1)[1].split(END, 1)[0].strip()
-    assert block == reference().strip(), "README CLI reference is stale: python -m sim.cli.reference --write README.md"
+def _readme_block():
+    return README.split(START, 1)[1].split(END, 1)[0].strip()
+
+
+def test_cli_reference_in_readme_matches_the_parser():
+    """Compared through the parser's structure, not argparse's layout (which changes between Pythons)."""
+    stale = stale_entries(_readme_block())
+    assert not stale, "README CLI reference is stale (python -m sim.cli.reference --write README.md): " + "; ".join(stale)
+
+
+def test_live_reference_matches_the_parser_on_this_python():
+    """The generator's own output passes the structural check on whatever interpreter runs it."""
+    assert stale_entries(reference()) == []
+
+
+def test_a_stale_readme_block_is_caught(monkeypatch):
+    block = _readme_block()
+    cut = block.replace("sink speed v0 [m/s] (default: 3.05)", "sink speed [m/s]")
+    assert any("landing-gear drop: missing" in p for p in stale_entries(cut))
+    extra = block.replace("  --json                print a machine-readable JSON object",
+                          "  --json                print a machine-readable JSON object\n  --colour    paint it", 1)
+    assert any("lists --colour" in p for p in stale_entries(extra))
+    dropped = block.split("#### `landing-gear modes`")[0]
+    assert "modes" in sections(block) and stale_entries(dropped) == ["landing-gear modes: no section"]
 
 
 def _public_callables():

@@ -16,6 +16,8 @@ import pytest
 from sim.model import get_model, registry
 from sim.params import parameter_table
 
+pytestmark = pytest.mark.stored_reference
+
 BEFORE = json.loads((Path(__file__).parent / "data" / "parameter_table_before.json").read_text())["rows"]
 
 

@@ -2,11 +2,12 @@
 
 Made on main at commit 0ddeb76 (before the batched runway synthesis and the vectorised parameter
 sampling), with ``PYTHONPATH=. python tests/data/montecarlo_reference.py``.  The test
-(tests/test_montecarlo_bitidentical.py) reruns every case with the current code and requires the
-tables to be equal bit for bit (``np.array_equal``); the keyword arguments of each case are stored
-in the file itself (``<case>_kwargs``, JSON), so the test cannot drift from what was generated.
-Rerunning this script on a later commit whose integrator is unchanged must reproduce the file's
-tables exactly.
+(tests/test_montecarlo_reference.py) reruns every case with the current code and requires the
+tables to agree to SIMD round-off (tests/stored.py: 1e-10 relative); the keyword arguments of each
+case are stored in the file itself (``<case>_kwargs``, JSON), so the test cannot drift from what
+was generated.  Rerunning this script on a later commit whose integrator is unchanged reproduces
+the file's tables exactly on a CPU of the writer's NumPy dispatch level (AVX2), and to a few units
+in the last place on others.
 """
 
 import json
