@@ -38,17 +38,22 @@ def write_atomic(path: Path, text: str) -> None:
 
 
 def derivation_hash() -> str:
-    """sha256 of every source file of the ``derive`` package: ``.py`` code and ``.toml`` descriptions.
+    """sha256 of every source file of the derivation: the ``derive`` package's ``.py`` code and ``.toml``
+    descriptions, and the unit handling it reads them with (``gearunits``).
 
     Returns
     -------
     str
         Hex digest; it changes whenever the derivation code changes.
     """
+    import gearunits
+
     root = Path(__file__).resolve().parent
+    units = Path(gearunits.__file__).resolve().parent
     h = hashlib.sha256()
-    for path in sorted([*root.rglob("*.py"), *root.rglob("*.toml")]):
-        h.update(path.relative_to(root).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
+    for base, prefix in ((root, ""), (units, "gearunits/")):
+        for path in sorted([*base.rglob("*.py"), *base.rglob("*.toml")]):
+            h.update((prefix + path.relative_to(base).as_posix()).encode() + b"\0" + path.read_bytes() + b"\0")
     return h.hexdigest()
 
 

@@ -210,3 +210,18 @@ def test_sim_imports_neither_sympy_nor_derive():
             if target.split(".")[0] in FORBIDDEN:
                 bad.append(f"{path.relative_to(ROOT).as_posix()}:{line}: imports {target}")
     assert not bad, "sim modules must not import SymPy or derive:\n" + "\n".join(bad)
+
+
+def test_the_unit_package_imports_pint_and_the_standard_library_only():
+    """``gearunits`` sits below both ``derive`` and ``sim``: it may import neither, nor SymPy or CasADi."""
+    import sys
+
+    root = Path(__file__).resolve().parent.parent / "gearunits"
+    found = set()
+    for path in root.rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                found |= {a.name.split(".")[0] for a in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.level == 0:
+                found.add(node.module.split(".")[0])
+    assert found - set(sys.stdlib_module_names) == {"pint"}

@@ -15,7 +15,7 @@ import re
 import numpy as np
 import pytest
 
-from derive.toml_units import UnitError, quantity
+from gearunits import UnitError, quantity
 from sim.covariance import balance_scaling, solve_lyapunov
 from sim.model import Model
 from sim.montecarlo import monte_carlo, t975

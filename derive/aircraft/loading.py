@@ -8,7 +8,7 @@ from dataclasses import fields
 from pathlib import Path
 
 from ..symbols import SOURCE_CLASSES
-from ..toml_units import UnitError, quantity
+from gearunits import UnitError, quantity
 from .definition import (ActiveStrut, Aircraft, AircraftError, Gear, LinearStrut, OleoStrut, PIDControl, ServoStrut,
                          Station, Tyre)
 from .validation import validate

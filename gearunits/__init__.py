@@ -1,10 +1,15 @@
-"""Numbers with units in TOML descriptions: ``8800``, ``"8800 kg"``, ``"0.35 m"``, ``"324.6 kN/m"``.
+"""The one unit handling of the project (pint): descriptions, TOML files, CSV headers, records.
 
-A numeric field is either a bare number (taken as SI) or a string ``"<number> <unit>"`` whose
-unit must have the dimension the field expects.  Units are parsed by pint (its own unit grammar:
-products, quotients and powers of prefixed units, ``kg*m^2``, ``N·s/m``, ``kN/m``, ``m**3``; it
-does not evaluate the text); the number is read separately and never evaluated.  Angles
-(``rad``, ``deg``) are dimensionless.
+Both ``derive`` (descriptions, TOML, the dimension check of derived equations) and ``sim`` (runway
+profiles, pin and tyre tables, records) read units through this package; it imports pint and
+nothing of the project, so either layer may use it.
+
+A numeric field is either a bare number (taken as SI) or a string ``"<number> <unit>"``
+(``8800``, ``"8800 kg"``, ``"0.35 m"``, ``"324.6 kN/m"``) whose unit must have the dimension the
+field expects; :func:`header_scale` reads the unit of a CSV header field (``"stroke [mm]"``).
+Units are parsed by pint (its own unit grammar: products, quotients and powers of prefixed units,
+``kg*m^2``, ``N·s/m``, ``kN/m``, ``m**3``; it does not evaluate the text); the number is read
+separately and never evaluated.  Angles (``rad``, ``deg``) are dimensionless.
 """
 
 from __future__ import annotations
@@ -137,3 +142,56 @@ def quantity(value, dimension: str, entry: str) -> float:
         raise UnitError(f"{entry}: inconsistent unit in {value!r}: expected {_dimension_name(expected)}, "
                         f"found {_dimension_name(dim)}")
     return float(m.group(1)) * factor
+
+
+def _unit_of_header(field: str) -> str | None:
+    """The unit in brackets or parentheses at the end of a header field, or None."""
+    f = field.strip()
+    for open_, close in (("[", "]"), ("(", ")")):
+        if f.endswith(close) and open_ in f:
+            return f[f.rindex(open_) + 1:-1].strip()
+    return None
+
+
+def header_scale(field: str, dimension: str, entry: str) -> float:
+    """Factor to SI of the unit a CSV header field declares (``"load [kN]"`` → 1000.0 for a force).
+
+    Parameters
+    ----------
+    field : str
+        The header field, e.g. ``"stroke [mm]"`` or ``"pin area (cm^2)"``; without a unit in
+        brackets or parentheses it is taken as SI (factor 1).
+    dimension : str
+        Expected dimension, a key of :data:`DIMENSIONS`.
+    entry : str
+        Where the field is, for messages (``"pin.csv, line 1"``).
+
+    Returns
+    -------
+    float
+        The factor that converts the column's values to SI.
+
+    Raises
+    ------
+    UnitError
+        An unknown or malformed unit, or one of another dimension (naming ``entry``, the field,
+        the expected and the found dimension).
+
+    Examples
+    --------
+    >>> header_scale("stroke [mm]", "length", "pin.csv")
+    0.001
+    >>> header_scale("load [kN]", "force", "tyre.csv")
+    1000.0
+    """
+    unit = _unit_of_header(field)
+    if unit is None:
+        return 1.0
+    try:
+        factor, dim = parse_unit(unit)
+    except UnitError as exc:
+        raise UnitError(f"{entry}: header field {field.strip()!r}: {exc}") from None
+    if dim != DIMENSIONS[dimension]:
+        raise UnitError(f"{entry}: header field {field.strip()!r}: expected {_dimension_name(DIMENSIONS[dimension])}, "
+                        f"found {_dimension_name(dim)}")
+    return factor
