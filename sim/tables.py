@@ -5,7 +5,9 @@ A table (the metering pin ``pin``: strokes ``pin_s`` [m], areas ``pin_a`` [m²];
 with strictly increasing x.  In a model's parameter vector its entries are ``<column><k>``.
 
 CSV files hold one knot per line, ``x, y``, in SI units; an optional header line (every field
-non-numeric) may come first, blank lines and ``#`` comments are ignored.  They are parsed with
+non-numeric) may come first and may declare each column's unit in brackets (``stroke [mm]``,
+``load [kN]``: values are converted to SI by :func:`gearunits.header_scale`, the one unit handling;
+an unknown unit or one of another dimension is refused), blank lines and ``#`` comments are ignored.  They are parsed with
 :func:`float` only, read with a size bound (a device or FIFO that never ends stops there), and
 written atomically (:mod:`sim.atomic`).
 """
@@ -166,7 +168,23 @@ def check_table(table: str, xname: str, xs, yname: str, ys) -> None:
                              f"{xs[k + 1]!r} is not > {xname}[{k}] = {xs[k]!r}")
 
 
-def read_table_csv(path, columns: tuple[str, str] = ("x", "y")) -> tuple[np.ndarray, np.ndarray]:
+def _column_scale(field: str, dimension: str | None, entry: str) -> float:
+    """SI factor of a header field's unit (:func:`gearunits.header_scale`); any dimension if ``dimension`` is None."""
+    from gearunits import DIMENSIONS, UnitError, header_scale
+
+    if dimension is not None:
+        return header_scale(field, dimension, entry)
+    error = None
+    for dim in DIMENSIONS:
+        try:
+            return header_scale(field, dim, entry)
+        except UnitError as exc:
+            error = error or exc
+    raise error
+
+
+def read_table_csv(path, columns: tuple[str, str] = ("x", "y"),
+                   dimensions: tuple[str, str] | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The knots (x, y) of a two-column CSV file [SI].
 
     Parameters
@@ -175,6 +193,10 @@ def read_table_csv(path, columns: tuple[str, str] = ("x", "y")) -> tuple[np.ndar
         UTF-8 text, at most :data:`MAX_TABLE_BYTES` bytes.
     columns : (str, str)
         Column meanings with units, for messages (``("stroke m", "pin area m^2")``).
+    dimensions : (str, str), optional
+        Dimension of each column, keys of :data:`gearunits.DIMENSIONS` (``("length", "area")``):
+        a unit in the header (``stroke [mm]``) converts that column to SI and a unit of another
+        dimension is refused.  Without it a header's units convert to SI whatever their dimension.
 
     Returns
     -------
@@ -185,11 +207,13 @@ def read_table_csv(path, columns: tuple[str, str] = ("x", "y")) -> tuple[np.ndar
     ------
     InputError
         The file cannot be read, is too large, is not text, or a line is malformed (the message
-        names the file and the line).
+        names the file and the line); a header unit that is unknown or of another dimension.
     """
+    from gearunits import UnitError
+
     name = os.fspath(path)
     text = read_bounded_text(name, "table", MAX_TABLE_BYTES)
-    xs, ys, seen = [], [], False
+    xs, ys, seen, scales = [], [], False, (1.0, 1.0)
     for lineno, raw in enumerate(text.splitlines(), start=1):
         line = raw.strip()
         if not line or line.startswith("#"):
@@ -203,6 +227,12 @@ def read_table_csv(path, columns: tuple[str, str] = ("x", "y")) -> tuple[np.ndar
                 values.append(None)
         if not seen and all(v is None for v in values):
             seen = True
+            if len(fields) == 2:
+                try:
+                    scales = tuple(_column_scale(f, d, f"{name}, line {lineno}")
+                                   for f, d in zip(fields, dimensions or (None, None)))
+                except UnitError as exc:
+                    raise InputError(f"{exc} (columns: {columns[0]}, {columns[1]})") from None
             continue                                          # header line
         seen = True
         if len(fields) != 2 or None in values:
@@ -215,12 +245,12 @@ def read_table_csv(path, columns: tuple[str, str] = ("x", "y")) -> tuple[np.ndar
             raise InputError(f"{name}: a table has at most {MAX_TABLE_KNOTS} knots")
     if len(xs) < 2:
         raise InputError(f"{name}: a table needs at least 2 knots ({columns[0]}, {columns[1]}), got {len(xs)}")
-    x = np.array(xs)
+    x = np.array(xs) * scales[0]
     bad = np.flatnonzero(np.diff(x) <= 0)
     if bad.size:
         raise InputError(f"{name}: {columns[0]} must be strictly increasing, knot {int(bad[0]) + 2} "
                          f"({x[bad[0] + 1]!r}) is not > knot {int(bad[0]) + 1} ({x[bad[0]]!r})")
-    return x, np.array(ys)
+    return x, np.array(ys) * scales[1]
 
 
 def write_table_csv(path, x, y, header: tuple[str, str] = ("x", "y")):

@@ -5,7 +5,7 @@ mixes the matching classes below into the model's parameter class.  Each trait's
 holds the checks no single-parameter rule can express:
 
 - ``oleo``: gas volume V0 > Aa·s_max, polytropic exponent n ≥ 1, net orifice area Ao − Ap > 0 at
-  every metering-pin knot, the tyre table starting at (0, 0) (strictly increasing table x is
+  every metering-pin knot, the tyre table starting at (0, 0) with its load strictly increasing (strictly increasing table x is
   checked for every table by the parameter set itself);
 - ``servo``: reservoir below supply pressure, Pr < Ps;
 - ``pid``: the linearised closed loop at rest is stable (unless ``require_stable=0``);
@@ -26,7 +26,7 @@ class OleoTraits:
     """Nonlinear oleo strut: gas-volume, exponent, metering-pin and tyre-table checks; pin-table helpers."""
 
     def validate(self) -> None:
-        """V0 > Aa·s_max, n ≥ 1, net orifice area > 0 at every pin knot, the tyre table from (0, 0)."""
+        """V0 > Aa·s_max, n ≥ 1, net orifice area > 0 at every pin knot, the tyre table from (0, 0), load increasing."""
         super().validate()
         if self.V0 <= self.Aa * self.s_max:
             raise ParameterError(
@@ -37,6 +37,15 @@ class OleoTraits:
         if hasattr(self, "tyre_d") and (self.tyre_d[0] != 0.0 or self.tyre_f[0] != 0.0):
             raise ParameterError(f"the tyre curve table must start at (0 m, 0 N), got tyre_d[0] = {self.tyre_d[0]!r} m, "
                                  f"tyre_f[0] = {self.tyre_f[0]!r} N")
+        if hasattr(self, "tyre_f"):
+            f = np.asarray(self.tyre_f, float)
+            bad = np.flatnonzero(np.diff(f) <= 0)
+            if bad.size:        # a load that falls or stays (zero) with deflection is no tyre: refuse it
+                k = int(bad[0]) + 1
+                raise ParameterError(
+                    f"the tyre curve load must increase strictly with deflection from (0 m, 0 N): tyre_f[{k}] = "
+                    f"{float(f[k])!r} N at tyre_d[{k}] = {float(self.tyre_d[k])!r} m is not > tyre_f[{k - 1}] = "
+                    f"{float(f[k - 1])!r} N")
         for table, (xs, ys) in self.tables().items():   # pin (quarter gear), pin_<gear> (aircraft)
             if table != "pin" and not table.startswith("pin_"):
                 continue

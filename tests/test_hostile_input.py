@@ -198,8 +198,8 @@ def test_profile_header_units_are_converted_to_metres(tmp_path, unit, scale):
 
 def test_profile_with_an_unknown_unit_is_refused(tmp_path):
     path = tmp_path / "p.csv"
-    path.write_text("distance [m],elevation [ft]\n0,0\n10,5\n")
-    with pytest.raises(ProfileError, match=r"p.csv, line 1: unknown unit 'ft'"):
+    path.write_text("distance [m],elevation [blorp]\n0,0\n10,5\n")
+    with pytest.raises(ProfileError, match=r"p.csv, line 1: header field 'elevation \[blorp\]': unknown unit 'blorp'"):
         MeasuredProfile.from_csv(path)
 
 

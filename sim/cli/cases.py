@@ -13,6 +13,16 @@ from .tables import add_table_options, table_overrides
 EXIT_CASE_FAILED = 3
 
 
+def _mm(case) -> str:
+    """The max stroke of a case result in mm, or "undefined" (no completed compression stroke)."""
+    return "undefined" if case.drop.undefined() else f"{case.drop.max_stroke * 1e3:.1f} mm"
+
+
+def _g(value, fmt: str = ".4g") -> str:
+    """``value`` formatted, or "undefined" for None."""
+    return "undefined" if value is None else format(value, fmt)
+
+
 def print_case_changes(before, after, title: str) -> None:
     """Print every case's load factor and max stroke before -> after (two :class:`LandingCases`).
 
@@ -24,8 +34,8 @@ def print_case_changes(before, after, title: str) -> None:
         Table title.
     """
     print_table([(f"{a.case.name}: load factor, max stroke",
-                  f"{b.load_factor:.4g} -> {a.load_factor:.4g}, {b.drop.max_stroke * 1e3:.1f} -> "
-                  f"{a.drop.max_stroke * 1e3:.1f} mm ({'pass' if a.passed else 'FAIL'})", "")
+                  f"{b.load_factor:.4g} -> {a.load_factor:.4g}, {_mm(b)} -> {_mm(a)} ({'pass' if a.passed else 'FAIL'})",
+                  "")
                  for b, a in zip(before.results, after.results)],
                 title=f"{title}: worst load factor {before.worst_load_factor:.4g} -> {after.worst_load_factor:.4g}")
 
@@ -77,13 +87,18 @@ def run(args) -> int:
             f = c.figures()
             rows = [("sink speed", f["sink_speed_m_s"], "m/s"), ("mass per gear", f["mass_kg"], "kg"),
                     ("peak strut force", f["peak_strut_force_n"], "N"), ("peak tyre force", f["peak_tyre_force_n"], "N"),
-                    ("load factor Ft/(m g)", f["load_factor"], ""), ("max stroke", f["max_stroke_m"], "m"),
-                    ("stroke margin", f"{f['stroke_margin_m'] * 1e3:.1f} mm ({f['stroke_margin_percent']:.1f} %)", ""),
+                    ("load factor Ft/(m g)", f["load_factor"], ""),
+                    ("max stroke", _g(f["max_stroke_m"], ".6g") + ("" if f["undefined"] else " m"), ""),
+                    ("stroke margin", "undefined" if f["undefined"] else
+                     f"{f['stroke_margin_m'] * 1e3:.1f} mm ({f['stroke_margin_percent']:.1f} %)", ""),
                     ("bottomed", f["bottomed_out"] if not f["bottomed_out"] else f"at {f['bottoming_time_s']:.4f} s", ""),
-                    ("strut efficiency", f["strut_efficiency"], ""), ("rebound speed", f["rebound_speed_m_s"], "m/s"),
-                    ("rig drop height", f["drop_height_m"], "m"), ("rig effective mass", f["effective_mass_kg"], "kg")]
+                    ("strut efficiency", _g(f["strut_efficiency"], ".6g"), ""), ("rebound speed", f["rebound_speed_m_s"], "m/s"),
+                    ("rig drop height", f["drop_height_m"], "m"),
+                    ("rig effective mass", _g(f["effective_mass_kg"], ".6g") + ("" if f["undefined"] else " kg"), "")]
             for name, (value, limit, ok) in c.checks.items():
-                rows.append((f"check {name}", f"{value:.4g} vs limit {limit:.4g}: {'pass' if ok else 'FAIL'}", ""))
+                rows.append((f"check {name}", f"{_g(value)} vs limit {limit:.4g}: {'pass' if ok else 'FAIL'}", ""))
+            if f["undefined"]:
+                rows.append(("undefined figures", f["undefined"], ""))
             print_table(rows, title=f"{c.case.name} ({c.case.regulation}): {'PASS' if c.passed else 'FAIL'}")
         print(f"landing cases: {'every case passes' if r.passed else 'a case FAILS'} "
               f"(worst load factor {r.worst_load_factor:.4g}); reserve-energy check: no bottoming, a project "

@@ -41,6 +41,7 @@ def register(sub) -> None:
 def run(args) -> int:
     """Execute the subcommand."""
     from ..oleo.drop import drop_test
+    from ..oleo.drop_result import COMPRESSION_FIGURES
 
     # the text report goes to stderr while a --csv/--plot stream holds stdout
     report_to = sys.stderr if streamed_outputs(args) else sys.stdout
@@ -58,7 +59,9 @@ def run(args) -> int:
                     "parameters": r.params.as_dict(), "info": r.info})
         return 0
     with contextlib.redirect_stdout(report_to):
-        print_table([(k, v, UNITS.get(k, "")) for k, v in figs.items()],
+        # an undefined compression-stroke figure (the warning said why) reads "undefined", never a number
+        print_table([(k, "undefined", "") if v is None and k in COMPRESSION_FIGURES else (k, v, UNITS.get(k, ""))
+                     for k, v in figs.items()],
                     title=f"Drop test, v0 = {r.sink_speed:g} m/s, lambda = {r.params.lam:g}")
         print_table([(k, v, "J" if k.endswith("_j") else "") for k, v in r.energy.final().items()],
                     title="Energy at the end of the run (dissipated, stored, put in)")

@@ -122,7 +122,8 @@ class CaseResult:
         The drop test (time series, energy balance, plots).
     checks : dict of str to (float, float, bool)
         ``name -> (value, limit, passed)``: ``load_factor`` and ``stroke_margin_m`` at a limit
-        case, ``bottoming`` (1 if it bottomed, limit 0) at a reserve case.
+        case, ``bottoming`` (1 if it bottomed, limit 0) at a reserve case.  A value is None when
+        the drop test leaves it undefined (``drop.undefined()``); such a check fails.
     """
 
     case: LandingCase
@@ -133,8 +134,12 @@ class CaseResult:
 
     @property
     def passed(self) -> bool:
-        """True when every check of the case passes."""
-        return all(ok for _, _, ok in self.checks.values())
+        """True when every check of the case passes and its drop test defines every figure.
+
+        A case whose strut did not compress, or whose run ended before the maximum stroke
+        (``drop.undefined()``), does not pass: its stroke margin and efficiency are undefined.
+        """
+        return self.drop.undefined() is None and all(ok for _, _, ok in self.checks.values())
 
     @property
     def load_factor(self) -> float:
@@ -147,22 +152,29 @@ class CaseResult:
         o = self.drop.outputs
         return float(np.max(o["stroke"] + np.maximum(o["tyre_deflection"], 0.0)))
 
-    def rig(self) -> dict[str, float]:
-        """Free-drop rig equivalent: height h = v²/(2g) [m], effective mass We = W(h + (1 − L)d)/(h + d) [kg]."""
+    def rig(self) -> dict[str, float | None]:
+        """Free-drop rig equivalent: height h = v²/(2g) [m], effective mass We = W(h + (1 − L)d)/(h + d) [kg].
+
+        The deflection d and We are None without a completed compression stroke (``drop.undefined()``).
+        """
         g, v, L, d = self.drop.params.g, self.case.sink_speed, self.lift_ratio, self.max_deflection
         h = v * v / (2 * g)
+        if self.drop.undefined():
+            return {"drop_height_m": h, "effective_mass_kg": None, "deflection_m": None}
         return {"drop_height_m": h, "effective_mass_kg": self.mass * (h + (1 - L) * d) / (h + d),
                 "deflection_m": d}
 
     def figures(self) -> dict:
         """Every figure of the case (JSON-ready, units in the key names)."""
         r, s_max = self.drop, self.drop.params.s_max
-        margin = s_max - r.max_stroke
+        why = r.undefined()
+        margin = None if why else s_max - r.max_stroke
         return {"case": self.case.name, "kind": self.case.kind, "regulation": self.case.regulation,
                 "sink_speed_m_s": self.case.sink_speed, "mass_kg": self.mass, "lift_ratio": self.lift_ratio,
                 "peak_strut_force_n": r.peak_strut_force, "peak_tyre_force_n": r.peak_tyre_force,
-                "load_factor": self.load_factor, "max_stroke_m": r.max_stroke, "stroke_margin_m": margin,
-                "stroke_margin_percent": 100.0 * margin / s_max, "bottomed_out": r.bottomed_out,
+                "load_factor": self.load_factor, "max_stroke_m": None if why else r.max_stroke,
+                "stroke_margin_m": margin, "stroke_margin_percent": None if why else 100.0 * margin / s_max,
+                "undefined": why, "bottomed_out": r.bottomed_out,
                 "bottoming_time_s": r.bottoming_time, "strut_efficiency": r.strut_efficiency,
                 "rebound_speed_m_s": r.rebound_speed, "liftoff_time_s": r.liftoff_time,
                 "energy_balance_residual": r.energy.relative_residual, **self.rig(),
@@ -248,9 +260,10 @@ def case_checks(case: LandingCase, drop: DropResult, mass: float, limits: CaseLi
     s_max = drop.params.s_max
     if case.kind == "limit":
         lf = drop.peak_tyre_force / (mass * drop.params.g)
-        margin, need = s_max - drop.max_stroke, limits.min_stroke_margin * s_max
+        margin = None if drop.undefined() else s_max - drop.max_stroke   # no compression stroke: no margin
+        need = limits.min_stroke_margin * s_max
         return {"load_factor": (lf, limits.max_load_factor, lf <= limits.max_load_factor),
-                "stroke_margin_m": (margin, need, margin >= need)}
+                "stroke_margin_m": (margin, need, margin is not None and margin >= need)}
     if not limits.reserve_no_bottoming:
         return {}
     return {"bottoming": (float(drop.bottomed_out), 0.0, not drop.bottomed_out)}

@@ -22,6 +22,7 @@ relative to the input energy ``E_in = ½(m1 + m2) v0² + max_t(gravity + lift wo
 from __future__ import annotations
 
 import math
+import warnings
 from functools import lru_cache
 
 import casadi as ca
@@ -31,7 +32,7 @@ from ..errors import InputError, IntegrationError, check_finite
 from ..model import Model, as_model, require_model
 from ..peaks import Refiner
 from ..resources import check_memory
-from .drop_result import DropResult
+from .drop_result import DropResult, UndefinedFigureWarning
 from .energy import DISSIPATION_STATES, EnergyBalance, energy_balance, gas_energy  # noqa: F401  (re-exported)
 
 
@@ -189,7 +190,9 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     -------
     DropResult
         Check ``bottomed_out`` / ``bottoming_time``: a run that hits the bottoming stop is
-        completed and reported as such.
+        completed and reported as such.  A strut that did not compress, or a run that ends
+        before the maximum stroke, warns (:class:`UndefinedFigureWarning`, saying which) and
+        leaves the compression-stroke figures None.
 
     Raises
     ------
@@ -240,6 +243,10 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     peaks = {name: ref.peak(name, absolute=a) for name, a in PEAK_OUTPUTS.items()}
     # the efficiency's Fs_max is the compression stroke's (t = 0 to max stroke), not a later bounce's
     peaks["strut_force_compression"] = ref.peak("strut_force", last=int(np.argmax(outputs["stroke"])) + 1)
-    return DropResult(prm, v0, t, dict(zip(m.state_names, X)), outputs, energy,
-                      {"method": "cvodes", "rtol": rtol, "atol": atol, "max_step": max_step, "dt": dt,
-                       "wall_time_s": time.perf_counter() - t0}, peaks=peaks, strut_work=W)
+    result = DropResult(prm, v0, t, dict(zip(m.state_names, X)), outputs, energy,
+                        {"method": "cvodes", "rtol": rtol, "atol": atol, "max_step": max_step, "dt": dt,
+                         "wall_time_s": time.perf_counter() - t0}, peaks=peaks, strut_work=W)
+    why = result.undefined()
+    if why:
+        warnings.warn(why, UndefinedFigureWarning, stacklevel=2)
+    return result

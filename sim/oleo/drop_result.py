@@ -8,6 +8,14 @@ import numpy as np
 
 from .energy import EnergyBalance
 
+#: figures that only a completed compression stroke defines (None otherwise, :meth:`DropResult.undefined`)
+COMPRESSION_FIGURES = ("max_stroke_m", "strut_efficiency", "compression_strut_work_j", "time_of_max_stroke_s")
+
+
+class UndefinedFigureWarning(UserWarning):
+    """A drop-test figure is undefined for this run (the strut did not compress, or the run ended
+    before the maximum stroke): it is reported as None, not as a number."""
+
 
 @dataclass(frozen=True)
 class DropResult:
@@ -70,7 +78,11 @@ class DropResult:
 
     @property
     def max_stroke(self) -> float:
-        """max s [m], located between output points."""
+        """max s [m] over the run, located between output points.
+
+        The largest stroke the run reached; it is the compression stroke's maximum only when
+        :meth:`undefined` is None (the figures report None otherwise).
+        """
         return self.peaks["stroke"].value
 
     @property
@@ -94,8 +106,10 @@ class DropResult:
         return self.peaks["tyre_force"].time
 
     @property
-    def time_of_max_stroke_s(self) -> float:
-        """Time of :attr:`max_stroke` [s] (the end of the compression stroke)."""
+    def time_of_max_stroke_s(self) -> float | None:
+        """Time of :attr:`max_stroke` [s] (the end of the compression stroke); None without one (:meth:`undefined`)."""
+        if self.undefined():
+            return None
         return self.peaks["stroke"].time
 
     @property
@@ -109,18 +123,61 @@ class DropResult:
         return self.peaks["wheel_acceleration"].time
 
     @property
-    def compression_strut_work(self) -> float:
-        """∫Fs ds over the compression stroke [J]: the quadrature ∫Fs·ṡ dt at the time of max stroke."""
+    def compressed(self) -> bool:
+        """True when the strut compressed: its largest stroke is > 0 m (from the fully extended start)."""
+        return self.max_stroke > 0.0
+
+    @property
+    def reached_max_stroke(self) -> bool:
+        """True when the compression stroke ended within the run (the stroke fell after its largest sample)."""
+        s = self.outputs["stroke"]
+        return int(np.argmax(s)) < s.size - 1
+
+    def undefined(self) -> str | None:
+        """Why the compression-stroke figures (:data:`COMPRESSION_FIGURES`) are undefined, or None.
+
+        They need a compression stroke that happened and ended within the run: a strut that never
+        compressed (the gas preload above the load it carried, or a strut locked by its damping)
+        has no compression stroke; a run that ends while the stroke still rises has not reached
+        its maximum stroke.
+        """
+        p = self.params
+        names = "max stroke, its time, the compression work and the strut efficiency are undefined"
+        if not self.compressed:
+            preload = p.P0 * p.Aa
+            if self.peak_strut_force <= preload * (1 + 1e-6):
+                why = (f"the gas preload P0*Aa = {preload:.6g} N exceeds the load it carried (peak strut force "
+                       f"{self.peak_strut_force:.6g} N)")
+            else:
+                why = (f"its force (peak {self.peak_strut_force:.6g} N) exceeded the gas preload P0*Aa = {preload:.6g} N "
+                       f"but the orifice damping or friction held it (Ao = {p.Ao:.6g} m^2, mu = {p.mu:.6g})")
+            return (f"the strut did not compress (largest stroke {self.max_stroke:.6g} m <= 0): {why}; the {names}")
+        if not self.reached_max_stroke:
+            return (f"the run ended at t = {self.t[-1]:.6g} s before the maximum stroke was reached (the stroke is "
+                    f"still rising, {self.outputs['stroke'][-1]:.6g} m); the {names}: lengthen the run (t_end)")
+        return None
+
+    @property
+    def compression_strut_work(self) -> float | None:
+        """∫Fs ds over the compression stroke [J]: the quadrature ∫Fs·ṡ dt at the time of max stroke.
+
+        None when there is no completed compression stroke (:meth:`undefined`).
+        """
+        if self.undefined():
+            return None
         return float(self.peaks["stroke"].at["quad"])
 
     @property
-    def strut_efficiency(self) -> float:
+    def strut_efficiency(self) -> float | None:
         """η = ∫Fs ds / (Fs_max · s_max reached) over the compression stroke (t = 0 to max stroke).
 
         The work is the integrator's quadrature at the refined time of max stroke, Fs_max the
         refined peak strut force of the compression stroke and s_max the refined max stroke: no
-        figure depends on the output grid.
+        figure depends on the output grid.  None when there is no completed compression stroke
+        (:meth:`undefined`: a strut that did not compress, a run that ended before max stroke).
         """
+        if self.undefined():
+            return None
         return self.compression_strut_work / (self.peaks["strut_force_compression"].value * self.max_stroke)
 
     @property
@@ -188,12 +245,16 @@ class DropResult:
         return self._at_liftoff(self.internal_energy)
 
     def figures(self) -> dict[str, float | bool | None]:
-        """The drop-test figures (docs/theory/drop-test.md) with units in the key names."""
+        """The drop-test figures (docs/theory/drop-test.md) with units in the key names.
+
+        Undefined figures are None (:data:`COMPRESSION_FIGURES` without a completed compression
+        stroke, the lift-off figures while the tyre stays down).
+        """
         return {
             "peak_strut_force_n": self.peak_strut_force,
             "peak_tyre_force_n": self.peak_tyre_force,
             "load_factor": self.load_factor,
-            "max_stroke_m": self.max_stroke,
+            "max_stroke_m": None if self.undefined() else self.max_stroke,
             "strut_efficiency": self.strut_efficiency,
             "compression_strut_work_j": self.compression_strut_work,
             "peak_body_acceleration_m_s2": self.peak_body_acceleration,

@@ -25,6 +25,8 @@ from functools import cached_property
 import casadi as ca
 import numpy as np
 
+from gearunits import UnitError, header_scale
+
 from ..errors import InputError, ProfileError
 from ..textfile import read_bounded_text
 from . import _validate as v
@@ -67,33 +69,27 @@ def _detect_delimiter(line: str) -> str:
 #: largest profile file [bytes] and row count read (larger inputs are refused, naming the limit)
 MAX_PROFILE_BYTES = 10 ** 9
 MAX_PROFILE_ROWS = 10 ** 7
-#: elevation/distance units a header may declare, in metres
-PROFILE_UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "km": 1e3}
 
 
 def _header_units(fields, name, lineno) -> list[float]:
-    """Scale to metres of each header column, from a unit in brackets (``elevation [mm]``)."""
-    scales = []
-    for f in fields:
-        unit = None
-        for open_, close in (("[", "]"), ("(", ")")):
-            if open_ in f and f.rstrip().endswith(close):
-                unit = f[f.rindex(open_) + 1:-1].strip()
-        if unit is None:
-            scales.append(1.0)
-        elif unit in PROFILE_UNITS:
-            scales.append(PROFILE_UNITS[unit])
-        else:
-            raise ProfileError(f"{name}, line {lineno}: unknown unit {unit!r} in header field {f!r}; expected one of "
-                               f"{', '.join(PROFILE_UNITS)} (values are converted to metres)")
-    return scales
+    """Scale to metres of each header column, from a unit in brackets (``elevation [mm]``).
+
+    Units are read by :func:`gearunits.header_scale` (pint), the one unit handling of the
+    project: any length unit converts (m, cm, mm, km, ft, ...); an unknown unit or one of
+    another dimension is refused naming the field, the expected and the found dimension.
+    """
+    try:
+        return [header_scale(f, "length", f"{name}, line {lineno}") for f in fields]
+    except UnitError as exc:
+        raise ProfileError(f"{exc} (runway profile values are converted to metres)") from None
 
 
 def read_profile_csv(path) -> tuple[np.ndarray, np.ndarray]:
     """Parse a (distance, elevation) CSV file safely.
 
     A header line may declare units in brackets, ``distance [m], elevation [mm]``: values are
-    converted to metres (m, cm, mm, km; another unit is refused).
+    converted to metres (any length unit pint knows: m, cm, mm, km, ft, ...; a unit of another
+    dimension or an unknown unit is refused).
 
     Parameters
     ----------
