@@ -68,8 +68,11 @@ def run(args) -> int:
                       f"efficiency {sized.inputs['efficiency']:g}")
     if sized.drop is not None:
         d = sized.drop
-        print_table([("load factor", d["load_factor"], ""), ("max stroke", d["max_stroke_m"] * 1e3, "mm"),
-                     ("strut efficiency", d["strut_efficiency"], "")],
+        undefined = "undefined"        # no completed compression stroke: the drop test warned why
+        print_table([("load factor", d["load_factor"], ""),
+                     ("max stroke", undefined, "") if d["max_stroke_m"] is None else
+                     ("max stroke", d["max_stroke_m"] * 1e3, "mm"),
+                     ("strut efficiency", undefined if d["strut_efficiency"] is None else d["strut_efficiency"], "")],
                     title="simulated limit drop of the sized gear (constant orifice)")
     if design is not None:
         print_case_changes(design.pin.cases_before, design.pin.cases_after,

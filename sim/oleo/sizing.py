@@ -19,11 +19,13 @@ peak tyre force of the limit drop (golden-section search on Ao with :func:`~sim.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..errors import InputError, ParameterError, check_finite, check_nonnegative, check_positive
+from ..validity import ModelLimitWarning
 from .drop import drop_test, oleo_model
 
 #: Currey's gas pressure ratios extended : static : compressed for main gears
@@ -36,6 +38,11 @@ CURREY_STROKE_MARGIN = 0.0254
 TYRE_KEYS = ("k2", "k2q", "k2c", "c2", "tyre_table", "tyre_d", "tyre_f")
 #: search bracket of ``refine=True`` on Ao, relative to the textbook orifice
 REFINE_BRACKET = (0.25, 1.25)
+#: sink speeds [m/s] the method is stated for: the certification landing cases of land-based aircraft
+SINK_SPEED_RANGE = (0.0, 3.66)
+SINK_SPEED_SOURCE = ("the certification sink speeds the method is stated for: CS 25.473 limit landing 3.05 m/s "
+                     "(10 ft/s), CS 25.723(b) reserve energy 3.66 m/s (12 ft/s); Currey (1988) ch. 5 sizes land-based "
+                     "gears for these")
 
 
 @dataclass(frozen=True)
@@ -228,6 +235,12 @@ def size_shock_absorber(model="nonlinear", mass_per_gear=None, sink_speed=3.05, 
     -------
     SizedGear
 
+    Warns
+    -----
+    ModelLimitWarning
+        A sink speed above :data:`SINK_SPEED_RANGE` (the certification range the method is stated
+        for, :data:`SINK_SPEED_SOURCE`).
+
     Raises
     ------
     ParameterError
@@ -241,6 +254,10 @@ def size_shock_absorber(model="nonlinear", mass_per_gear=None, sink_speed=3.05, 
     prm = mdl.params(base)
     m = check_positive("mass_per_gear", prm.m1 if mass_per_gear is None else mass_per_gear, "kg")
     v = check_positive("sink_speed", sink_speed, "m/s")
+    if v > SINK_SPEED_RANGE[1]:
+        warnings.warn(f"sink_speed {v:g} m/s is outside the stated range of the sizing method, "
+                      f"{SINK_SPEED_RANGE[0]:g} < v <= {SINK_SPEED_RANGE[1]:g} m/s ({SINK_SPEED_SOURCE}): the sized gear "
+                      "is an extrapolation of the method", ModelLimitWarning, stacklevel=2)
     N = check_positive("load_factor", load_factor, "")
     eta = check_positive("efficiency", efficiency, "")
     if eta > 1:
