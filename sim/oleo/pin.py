@@ -48,7 +48,7 @@ from ..nlpsol_cache import compiled_nlpsol
 from .cases import CS25_CASES, CaseLimits, LandingCase, landing_cases
 from .drop import drop_test, oleo_model
 from .drop_result import DropResult
-from .pin_nlp import pin_knots, pin_nlp, rk4_drop  # noqa: F401  (rk4_drop, pin_knots re-exported)
+from .pin_nlp import CHAIN_OUTPUTS, feasible_start, pin_knots, pin_nlp, rk4_drop  # noqa: F401  (re-exported)
 
 #: stroke bound of the NLP at a reserve case, fraction of s_max: "no bottoming" with a margin for the
 #: RK4 discretisation (the CVODES check then requires max stroke <= s_max)
@@ -254,8 +254,8 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = N
             # cuts such steps back by itself, so its evaluation warnings are noise
             "show_eval_warnings": False}
     name = f"pin_{m.name}_{knots}k_{n_steps}" + ("" if cases is None else f"_{len(runs)}cases")
-    solver, info = compiled_nlpsol(name, pin_nlp(m, float(step), n_steps, len(runs), quantity), opts,
-                                   compile=compile, max_num_dir=1)
+    nlp = pin_nlp(m, float(step), n_steps, len(runs), quantity)
+    solver, info = compiled_nlpsol(name, nlp, opts, compile=compile, max_num_dir=1)
     if verbose:
         print(f"optimise_pin: compiled NLP library {info['cache']} ({info['library']})")
     p_nlp = np.concatenate([*(np.r_[m.parameter_vector(prm), v, scale] for prm, v, scale, _ in runs),
@@ -267,8 +267,21 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = N
     lbx = np.concatenate([lo * np.ones(knots), [0.0]])
     ubx = np.concatenate([hi * np.ones(knots), [np.inf]])
     start = 1.0 if cases is None else max(r.load_factor for r in before.results)  # the base gear's peak
+    a_start, worst = feasible_start(m, float(step), n_steps, a0, ao_ref,
+                                    [(m.parameter_vector(prm), v, prm.s_max, lim) for prm, v, _, lim in runs], lo)
+    if worst > 1.0:
+        raise OptimisationError(
+            f"no pin can meet the stroke limit: even the smallest net orifice area allowed (area_bounds "
+            f"{lo:g}·Ao) reaches {worst:.4g} times the stroke limit in the RK4 drop test; lower area_bounds[0] "
+            f"or raise the stroke limit", status="infeasible", best=a_start * ao_ref)
+    if not np.array_equal(a_start, a0):  # the base pin overruns a stroke bound: start from a smaller orifice (feasible_start)
+        start = _peak(m, float(step), n_steps, a_start * ao_ref, runs, quantity)
+        # a start inside the bounds: a small monotone barrier keeps IPOPT there (the default
+        # barrier's pull on the n_steps epigraph rows otherwise drives the peak variable far up)
+        solver, info = compiled_nlpsol(name, nlp, {**opts, "ipopt.mu_strategy": "monotone", "ipopt.mu_init": 1e-4},
+                                       compile=compile, max_num_dir=1)
     t0 = time.perf_counter()
-    sol = solver(x0=np.concatenate([a0, [start]]), p=p_nlp, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
+    sol = solver(x0=np.concatenate([a_start, [start]]), p=p_nlp, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
     solve_time = time.perf_counter() - t0
     stats = solver.stats()
     status = stats["return_status"]
@@ -308,3 +321,11 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = N
         settings.update(stroke_limit=float(runs[0][3]), sink_speed_m_s=float(runs[0][1]))
     return PinOptimum(opt_params, strokes, areas, baseline, optimised, status, int(stats["iter_count"]),
                       time.perf_counter() - t_start, float(fs_rk4.max()), solve_time, settings, before, after)
+
+
+def _peak(m, step: float, n_steps: int, areas, runs, quantity: str) -> float:
+    """The NLP's epigraph start: the largest peak of ``quantity`` over the drop tests divided by its scale [-]."""
+    chain = rk4_drop(m, step, n_steps)
+    which = CHAIN_OUTPUTS.index(quantity)
+    return max(float(np.max(np.asarray(chain(areas, m.parameter_vector(prm), v)[which]))) / scale
+               for prm, v, scale, _ in runs)

@@ -139,3 +139,80 @@ def pin_nlp(m: Model, step: float, n_steps: int, ncases: int = 1, quantity: str 
     d2 = a[2:] - 2 * a[1:-1] + a[:-2]
     g = ca.vertcat(*bounds, *strokes, d2)
     return {"x": ca.vertcat(a, F), "p": P, "f": F + w * ca.sumsqr(d2), "g": g}
+
+
+def feasible_start(m: Model, step: float, n_steps: int, a0, ao_ref: float, runs, lo: float,
+                   margin: float = 0.01, iterations: int = 40):
+    """A starting pin that meets every stroke bound of the NLP: ``a0`` itself, or ``a0`` scaled down.
+
+    IPOPT started from a pin whose drop tests overrun their stroke bound (the base gear at a sink
+    speed above its design, e.g. 3.66 m/s) spends its iterations restoring feasibility and can
+    run out of them; a smaller orifice (more damping) shortens the stroke.  When ``a0`` breaks a
+    bound, the largest factor ``t`` in ``[lo / min(a0), 1]`` for which the pin ``t·a0`` keeps every
+    RK4 drop test (:func:`rk4_drop`) within ``(1 − margin)`` of its bound is found by stepping
+    down 10 % at a time to the first feasible factor and bisecting (the stroke grows with the
+    orifice area); ``t·a0`` keeps the shape of ``a0``, so it meets the smoothness bound whenever
+    ``a0`` does.
+
+    Parameters
+    ----------
+    m : Model
+        The oleo gear of the NLP.
+    step : float
+        RK4 step [s].
+    n_steps : int
+        RK4 steps per drop test.
+    a0 : array_like
+        Starting net orifice areas at the knots relative to ``ao_ref`` [-].
+    ao_ref : float
+        Area scale [m²].
+    runs : sequence of (numpy.ndarray, float, float, float)
+        Per drop test: model parameter vector, sink speed v0 [m/s], s_max [m] and the stroke bound
+        as a fraction of s_max [-].
+    lo : float
+        Lower bound of the relative net area [-].
+    margin : float
+        Relative distance kept from the stroke bounds (default 1 %).
+    iterations : int
+        Bisection steps after the first feasible factor.
+
+    Returns
+    -------
+    a : numpy.ndarray
+        The start (``a0`` unchanged when it is feasible) [-].
+    worst : float
+        The largest ratio of max stroke to its bound over the drop tests at ``a`` [-]; above 1
+        when no factor in the bounds meets every stroke bound (the smallest orifice allowed still
+        overruns: the problem has no feasible pin of this shape).
+    """
+    import numpy as np
+
+    chain = rk4_drop(m, step, n_steps)
+    a0 = np.asarray(a0, dtype=float)
+
+    def worst(t: float) -> float:
+        return max(float(np.max(np.asarray(chain(t * a0 * ao_ref, q, v0)[1]))) / (s_max * limit)
+                   for q, v0, s_max, limit in runs)
+
+    w = worst(1.0)
+    if w <= 1.0:
+        return a0, w
+    t_min, t_hi, t_lo, best = lo / float(np.min(a0)), 1.0, None, w
+    t = 1.0
+    while t_lo is None and t > t_min:  # down in 10 % steps to the first feasible factor
+        t = max(0.9 * t, t_min)
+        w = worst(t)
+        if w <= 1.0 - margin:
+            t_lo = t
+        else:  # NaN (a gas volume exhausted) counts as infeasible
+            t_hi = t
+            best = min(best, w) if w == w else best
+    if t_lo is None:
+        return t_min * a0, best
+    for _ in range(iterations):  # worst(t_lo) <= 1 - margin < worst(t_hi)
+        mid = 0.5 * (t_lo + t_hi)
+        if worst(mid) <= 1.0 - margin:
+            t_lo = mid
+        else:
+            t_hi = mid
+    return t_lo * a0, worst(t_lo)
