@@ -6,7 +6,9 @@ import argparse
 import sys
 import time
 
+from .dimensions import DimensionError
 from .export import GENERATED_DIR, regenerate
+from .user import DescriptionError, check_out_dir
 
 
 def main(argv=None) -> int:
@@ -17,7 +19,15 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default=str(GENERATED_DIR), help="target folder (default: %(default)s)")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
-    names = regenerate(args.out, check=args.check)
+    try:
+        check_out_dir(args.out)
+        names = regenerate(args.out, check=args.check)
+    except (DescriptionError, DimensionError) as exc:
+        print(f"landing-gear regenerate: error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("landing-gear regenerate: interrupted", file=sys.stderr)
+        return 130
     if args.check:
         if names:
             print(f"generated/ is stale: {', '.join(names)} differ from a fresh derivation; "

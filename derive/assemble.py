@@ -61,6 +61,7 @@ class DerivedModel:
     B: sp.Matrix | None
     linear: bool
     tables: list = field(default_factory=list)
+    owners: dict = field(default_factory=dict)
 
     @property
     def name(self) -> str:
@@ -149,7 +150,12 @@ def assemble(desc: ModelDescription) -> DerivedModel:
         Q = Q.applyfunc(sp.expand)
 
     # internal states of elements and blocks, block substitutions (controller → command input)
-    internal = [st for e in (*desc.elements, *desc.blocks) for st in _states(e, kin)]
+    internal, owners = [], {}
+    for part in (*desc.elements, *desc.blocks):
+        for st in _states(part, kin):
+            internal.append(st)
+            owners[st[0].name] = (f"element {part.name!r} ({type(part).__name__})" if hasattr(part, "name")
+                                  else f"block {type(part).__name__}")
     subs: dict[sp.Symbol, sp.Expr] = {}
     for block in desc.blocks:
         subs.update({sym(k): v for k, v in block.substitutions(kin).items()})
@@ -212,7 +218,7 @@ def assemble(desc: ModelDescription) -> DerivedModel:
     outputs = [(o_qty, sp.expand(o_expr)) for o_qty, o_expr in
                ((Quantity(o.name, o.unit, o.description), close(sp.sympify(o.expr(table)))) for o in desc.outputs)]
     return DerivedModel(desc, [c for c, _ in coords], states, inputs, parameters, xdot, outputs,
-                        Mm, Cm, Km, Fm, Qc, A, B, bool(linear), tables)
+                        Mm, Cm, Km, Fm, Qc, A, B, bool(linear), tables, owners)
 
 
 def _states(part, kin: Kinematics) -> list:

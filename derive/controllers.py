@@ -87,6 +87,22 @@ class PID:
     reference: str = "r"
     suffix: str = ""
 
+    #: the measured-signal unit ``ym`` (m or m/s, set by the selection weights at run time) is a
+    #: dimension of its own in the dimension check (:mod:`derive.dimensions`)
+    ABSTRACT_UNITS = ("ym",)
+
+    def dimension_units(self) -> dict[str, str]:
+        """Units of the gains and weights for the dimension check (:mod:`derive.dimensions`).
+
+        The gains are declared in the placeholder command unit ``u`` (here the limit's unit) per
+        measured-signal unit ``ym``; the selection weights are declared ``-`` (a selection, 0 or
+        1) but convert each signal to ``ym``: body and stroke displacement per m, velocities per m/s.
+        """
+        lim = f"({self.limit.unit})"
+        units = {Kp: f"{lim}/ym", Ki: f"{lim}/(ym*s)", Kd: f"{lim}*s/ym", w_bd: "ym/m", w_bv: "ym*s/m",
+                 w_st: "ym/m", w_sv: "ym*s/m"}
+        return {self.gain(q).name: u for q, u in units.items()}
+
     def gain(self, base: Quantity) -> Quantity:
         """The block's own parameter for a module-level one (``Kp`` → ``Kp<suffix>``)."""
         if not self.suffix:

@@ -17,6 +17,7 @@ import sympy as sp
 
 from .assemble import DerivedModel, assemble
 from .casadi_printer import CasadiPrinter, identifier
+from .dimensions import check_dimensions
 
 FORMAT = 3
 HEADER = "# generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)"
@@ -261,7 +262,13 @@ def render_module(model: DerivedModel, source_hash: str) -> str:
     -------
     str
         Python source text (deterministic).
+
+    Raises
+    ------
+    derive.dimensions.DimensionError
+        A force or equation whose declared units do not fit (checked before anything is rendered).
     """
+    check_dimensions(model)
     d = model.description
     tools = tool_versions()
     outputs = [q for q, _ in model.outputs]

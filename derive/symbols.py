@@ -6,9 +6,12 @@ name share the same symbol and tests can rebuild them with ``sympy.Symbol(name, 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import sympy as sp
+
+from gearunits import MAX_MAGNITUDE
 
 
 def sym(name: str) -> sp.Symbol:
@@ -56,6 +59,9 @@ class Quantity:
 SOURCE_CLASSES = ("seed", "reconstructed", "assumed")
 #: validation rules a parameter may declare (the runtime checks them at construction)
 RULES = ("> 0", ">= 0", "finite", "0 <= x < 1", "0 or 1")
+#: what each rule requires of a finite value (the runtime, sim.params, checks the same)
+_RULE_HOLDS = {"> 0": lambda v: v > 0, ">= 0": lambda v: v >= 0, "finite": lambda v: True,
+               "0 <= x < 1": lambda v: 0 <= v < 1, "0 or 1": lambda v: v in (0.0, 1.0)}
 
 
 @dataclass(frozen=True)
@@ -80,7 +86,9 @@ class Parameter(Quantity):
     rule: str = "> 0"
 
     def check(self) -> None:
-        """Raise ValueError if the default, source or rule is missing or malformed."""
+        """Raise ValueError if the default, source or rule is missing or malformed, or if the default is
+        what the runtime refuses: not a finite number, beyond the physical magnitude bound
+        :data:`gearunits.MAX_MAGNITUDE` [SI], or breaking its own rule."""
         if self.default is None:
             raise ValueError(f"parameter {self.name!r} declares no default")
         cls = self.source.split(":", 1)[0].strip()
@@ -89,11 +97,35 @@ class Parameter(Quantity):
                              f"('assumed: reason'), got {self.source!r}")
         if self.rule not in RULES:
             raise ValueError(f"parameter {self.name!r}: rule must be one of {RULES}, got {self.rule!r}")
+        check_default(self.name, self.default, self.unit, self.rule)
 
     def record(self) -> dict:
         """The metadata the exporter writes: name, unit, description, default, source, rule."""
         return {"name": self.name, "unit": self.unit, "description": self.description,
                 "default": float(self.default), "source": self.source, "rule": self.rule}
+
+
+def check_default(name: str, value, unit: str, rule: str) -> None:
+    """Raise ValueError unless ``value`` is a finite number within :data:`gearunits.MAX_MAGNITUDE` that
+    satisfies ``rule`` (one of :data:`RULES`), naming the parameter, the rule and the value.
+
+    Parameters
+    ----------
+    name, unit, rule : str
+        Parameter name, SI unit and validation rule.
+    value : float
+        Default [SI].
+    """
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"parameter {name!r}: default must be a number [{unit}], got {value!r}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"parameter {name!r}: default {v!r} is not a finite number (rule {rule!r})")
+    if abs(v) > MAX_MAGNITUDE:
+        raise ValueError(f"parameter {name!r}: default {v!r} {unit} is beyond the physical magnitude bound "
+                         f"|{name}| <= {MAX_MAGNITUDE:g} (SI) that the runtime enforces")
+    if not _RULE_HOLDS[rule](v):
+        raise ValueError(f"parameter {name!r}: default {v!r} {unit} breaks its rule {rule!r}")
 
 
 def param(name: str, unit: str, description: str, default: float | None = None, source: str = "",
@@ -174,8 +206,9 @@ class Table:
         if self.extrapolation not in EXTRAPOLATIONS:
             raise ValueError(f"table {self.name!r}: extrapolation must be one of {EXTRAPOLATIONS}, "
                              f"got {self.extrapolation!r}")
-        Parameter(self.x[0], self.x[1], self.x[2], 0.0, self.source, self.x[3]).check()
-        Parameter(self.y[0], self.y[1], self.y[2], 0.0, self.source, self.y[3]).check()
+        for k, knot in enumerate(self.defaults):
+            for col, value in zip((self.x, self.y), knot):
+                Parameter(f"{col[0]}{k}", col[1], col[2], value, self.source, col[3]).check()
 
     @property
     def size(self) -> int:

@@ -15,6 +15,7 @@ separately and never evaluated.  Angles (``rad``, ``deg``) are dimensionless.
 from __future__ import annotations
 
 import re
+from fractions import Fraction
 from functools import lru_cache
 
 import pint
@@ -37,6 +38,11 @@ DIMENSIONS: dict[str, dict[str, int]] = {
     "velocity": {"[length]": 1, "[time]": -1},
     "dimensionless": {},
 }
+
+#: largest magnitude of any physical quantity in SI units that a description or a run may hold (the
+#: largest bundled default is 1e8): beyond it the value is no physical gear (a 1e300 kg aircraft) and
+#: the arithmetic overflows.  ``derive`` refuses such defaults, ``sim`` such parameter values.
+MAX_MAGNITUDE = 1e15
 
 _NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
 _UNIT_TEXT = re.compile(r"^[A-Za-z0-9_*/^ .()+-]*$")
@@ -92,12 +98,81 @@ _SI = {"mass": "kg", "length": "m", "time": "s", "inertia": "kg*m^2", "stiffness
        "dimensionless": "1"}
 
 
-def _dimension_name(dim: dict[str, int]) -> str:
+def dimension_name(dim: dict) -> str:
+    """Readable name of a dimension: ``"force [N]"``, or its base exponents ``"[kg m^4 s^-2]"``.
+
+    Parameters
+    ----------
+    dim : dict
+        {base dimension: exponent} (int, Fraction or any printable exponent), as :func:`dimension`.
+
+    Returns
+    -------
+    str
+    """
+    dim = {k: v for k, v in dim.items() if v != 0}
     names = [n for n, d in DIMENSIONS.items() if d == dim]
     if names:
         return f"{names[0]} [{_SI[names[0]]}]"
     si = {"[mass]": "kg", "[length]": "m", "[time]": "s"}
-    return "[" + " ".join(f"{si.get(k, k)}^{v}" for k, v in sorted(dim.items())) + "]"
+    order = {"[mass]": 0, "[length]": 1, "[time]": 2}
+    terms = [si.get(k, k.strip("[]")) + ("" if v == 1 else f"^{v}")
+             for k, v in sorted(dim.items(), key=lambda kv: (order.get(kv[0], 3), kv[0]))]
+    return "[" + " ".join(terms) + "]"
+
+
+_dimension_name = dimension_name
+_TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+@lru_cache(maxsize=1)
+def _abstract_registry() -> pint.UnitRegistry:
+    return pint.UnitRegistry()
+
+
+def dimension(unit: str, abstract=()) -> dict[str, Fraction]:
+    """Dimension of a unit expression, with exact (rational) exponents.
+
+    Parameters
+    ----------
+    unit : str
+        E.g. ``"N*s/m"``, ``"m^3/(s*Pa^0.5)"``; ``""``, ``"1"`` and ``"-"`` are dimensionless.
+    abstract : sequence of str
+        Unit names that stand for a dimension of their own (a placeholder such as a controller's
+        measured-signal unit ``"ym"``), instead of what pint would read them as (``ym`` is the
+        yoctometre to pint).
+
+    Returns
+    -------
+    dict of str to Fraction
+        {base dimension: exponent}, e.g. ``{"[mass]": 1, "[time]": -1}``; an abstract name ``ym``
+        is the base dimension ``"[ym]"``.
+
+    Raises
+    ------
+    UnitError
+        On an unknown unit or a malformed expression.
+    """
+    text = unit.replace("·", "*").replace("⋅", "*").strip()
+    if text in ("", "1", "-"):
+        return {}
+    if not _UNIT_TEXT.match(text):
+        raise UnitError(f"malformed unit {unit!r}")
+    used = sorted({t for t in _TOKEN.findall(text) if t in set(abstract)})
+    ureg = _abstract_registry() if used else _registry()
+    for name in used:
+        if f"abstract_{name}" not in ureg:
+            ureg.define(f"abstract_{name} = [{name}]")
+    if used:
+        text = _TOKEN.sub(lambda m: f"abstract_{m.group(0)}" if m.group(0) in used else m.group(0), text)
+    try:
+        dims = ureg.Quantity(1.0, ureg.parse_units(text)).to_base_units().dimensionality
+    except pint.UndefinedUnitError as exc:
+        names = exc.unit_names if isinstance(exc.unit_names, str) else exc.unit_names[0]
+        raise UnitError(f"unknown unit {names!r} in {unit!r}") from None
+    except Exception as exc:  # pint's parser raises several types for malformed text
+        raise UnitError(f"malformed unit {unit!r} ({exc})") from None
+    return {k: Fraction(v).limit_denominator(1000) for k, v in dims.items() if v != 0}
 
 
 def quantity(value, dimension: str, entry: str) -> float:

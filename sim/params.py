@@ -29,6 +29,9 @@ import dataclasses
 from dataclasses import dataclass, field
 from functools import lru_cache
 
+# MAX_MAGNITUDE: largest magnitude of any parameter [SI], one bound for derive's defaults and these values
+from gearunits import MAX_MAGNITUDE
+
 from .errors import GeneratedCodeError, ParameterError, UnknownParameterError, check_finite
 from .tables import check_table, split_entry, table_column
 
@@ -66,11 +69,6 @@ _RULES = {
     "0 <= x < 1": lambda v: 0 <= v < 1,
     "0 or 1": lambda v: v in (0.0, 1.0),
 }
-
-
-#: largest magnitude of any parameter [SI] (the largest default is 1e8): beyond it the value is no
-#: physical gear (a 1e300 kg aircraft) and the arithmetic overflows
-MAX_MAGNITUDE = 1e15
 
 
 def _check(name: str, value, unit: str, rule: str) -> float:

@@ -165,3 +165,27 @@ def test_a_description_without_defaults_is_refused_naming_the_file(tmp_path):
     assert r.returncode == 1
     assert "bad.py" in r.stderr and "'k3' declares no default" in r.stderr
     assert not (tmp_path / "models" / "progressive_quarter.py").exists()
+
+
+def _refused_variant(tmp_path, old, new):
+    """Derive DESCRIPTION with ``old`` replaced by ``new``; return the CLI's stderr (exit 1, nothing written)."""
+    text = textwrap.dedent(DESCRIPTION)
+    assert old in text
+    (tmp_path / "bad.py").write_text(text.replace(old, new))
+    r = _cli("derive", "bad.py", "--out", "models", cwd=tmp_path)
+    assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and r.stderr.startswith("landing-gear derive: error: bad.py: ")
+    assert not (tmp_path / "models").exists()
+    return r.stderr
+
+
+def test_a_default_breaking_its_rule_is_refused_naming_it(tmp_path):
+    err = _refused_variant(tmp_path, '"cubic tyre stiffness", 5.0e10', '"cubic tyre stiffness", -5.0e10')
+    assert "parameter 'k3': default -50000000000.0 N/m^3 breaks its rule '> 0'" in err
+
+
+def test_a_cubic_stiffness_in_the_wrong_unit_is_refused_naming_the_element(tmp_path):
+    err = _refused_variant(tmp_path, 'param("k3", "N/m^3"', 'param("k3", "N/m"')
+    # k2·δ [N] + k3·δ³ [kg m^3 s^-2] + c2·δ' [N]
+    assert "element 'tyre' (ProgressiveTyre): force" in err and "terms of different dimension" in err
+    assert "has force [N], k3*(y - z2)**3 has [kg m^3 s^-2]" in err

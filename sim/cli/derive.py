@@ -6,8 +6,27 @@ imports SymPy or derive; load the result with ``sim.Model(name, directory=DIR)``
 
 from __future__ import annotations
 
+import signal
 import subprocess
 import sys
+
+
+def call_child(cmd: list) -> int:
+    """Run ``cmd`` (a derivation child interpreter) and return its exit status.
+
+    On Ctrl-C the child (same process group) gets the interrupt too, reports it and exits 130; this
+    process waits for it instead of printing a second message or a traceback (after 5 s it passes
+    the interrupt on, for an interrupt sent to this process only).
+    """
+    proc = subprocess.Popen(cmd)
+    try:
+        return proc.wait()
+    except KeyboardInterrupt:
+        try:
+            return proc.wait(timeout=5)
+        except (KeyboardInterrupt, subprocess.TimeoutExpired):
+            proc.send_signal(signal.SIGINT)
+            return proc.wait()
 
 
 def register(sub) -> None:
@@ -23,5 +42,5 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    """Run the derivation in a child interpreter and return its exit status."""
-    return subprocess.call([sys.executable, "-m", "derive.user", args.file, "--out", args.out])
+    """Run the derivation in a child interpreter and return its exit status (:func:`call_child`)."""
+    return call_child([sys.executable, "-m", "derive.user", args.file, "--out", args.out])

@@ -5,8 +5,9 @@ The derivation runs in a child process so that the runtime package never imports
 
 from __future__ import annotations
 
-import subprocess
 import sys
+
+from .derive import call_child
 
 
 def register(sub) -> None:
@@ -21,7 +22,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    """Run the derivation in a child interpreter and return its exit status."""
+    """Run the derivation in a child interpreter and return its exit status (:func:`~sim.cli.derive.call_child`)."""
     cmd = [sys.executable, "-m", "derive"] + (["--check"] if args.check else []) + \
         (["--out", args.out] if args.out else [])
-    return subprocess.call(cmd)
+    return call_child(cmd)
