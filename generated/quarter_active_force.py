@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force
-# derivation-sha256: db7b2e4822fee5b7dc3817f601043606ecdf60b2ad27e244f238bcbf256d9023
+# derivation-sha256: f09bebbd48ec0351e670c5a4b3ef0300084ccb43eac4f1f8f9a6731a73141d27
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Linear quarter aircraft with a parallel force actuator, open loop.
 
@@ -46,7 +46,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force'
 TITLE = 'Linear quarter aircraft with a parallel force actuator, open loop'
-DERIVATION_SHA256 = 'db7b2e4822fee5b7dc3817f601043606ecdf60b2ad27e244f238bcbf256d9023'
+DERIVATION_SHA256 = 'f09bebbd48ec0351e670c5a4b3ef0300084ccb43eac4f1f8f9a6731a73141d27'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
@@ -100,7 +100,7 @@ TABLE_SIZES = {}
 ALIASES = ('active_force_open_loop',)
 KIND = 'quarter'
 TRAITS = ()
-EXTRA = {'limits': {'stroke_m': 0.4}}
+EXTRA = {'limits': {'stroke_m': 0.4, 'parameters': {'m1': (100.0, 200000.0, "a light aircraft's main-gear share (about a third of 300 kg) up to the heaviest transport-aircraft gear (A380 body gear: 575 t x 0.95 x 6/20 wheels = 1.6e5 kg)")}}}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {
     'force:strut_spring': 'k_{1} \\left(- z_{1} + z_{2}\\right)',

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_nonlinear
-# derivation-sha256: db7b2e4822fee5b7dc3817f601043606ecdf60b2ad27e244f238bcbf256d9023
+# derivation-sha256: f09bebbd48ec0351e670c5a4b3ef0300084ccb43eac4f1f8f9a6731a73141d27
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift.
 
@@ -76,7 +76,7 @@ import casadi as ca
 
 NAME = 'quarter_nonlinear'
 TITLE = 'Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift'
-DERIVATION_SHA256 = 'db7b2e4822fee5b7dc3817f601043606ecdf60b2ad27e244f238bcbf256d9023'
+DERIVATION_SHA256 = 'f09bebbd48ec0351e670c5a4b3ef0300084ccb43eac4f1f8f9a6731a73141d27'
 LINEAR = False
 INTEGRATOR = 'cvodes'
 COORDINATES = ('z1', 'z2')

@@ -72,8 +72,7 @@ class SimulationResult:
         -------
         Metrics
         """
-        modes = self._modes()
-        body = modes[0] if modes else None
+        body, _ = self._body_and_wheel()
         z1 = self._deviation(self.states["z1"])
         return M.Metrics(
             body_mode_natural_frequency_rad_s=body.natural_frequency if body else None,
@@ -104,6 +103,30 @@ class SimulationResult:
         u0 = np.array([self.inputs[n][0] for n in self.model.input_names])
         return self.model.modes(self.params, x0, u0)
 
+    def _body_and_wheel(self):
+        """(body mode, wheel mode), each None if absent.
+
+        Runs about their initial state of a quarter gear (the nonlinear oleo gear: coordinates z1, z2
+        with masses m1, m2) classify the modes by kinetic-energy share
+        (:func:`sim.aircraft.modes.classify_modes`): the body mode is the lowest mode whose energy is
+        mostly in m1, even when it is overdamped and the only oscillatory pair is the wheel hop (a
+        stiff tyre).  Otherwise the lowest and highest oscillatory pairs.
+        """
+        coords = tuple(getattr(self.model.module, "COORDINATES", ()))
+        if self.about_initial and coords == ("z1", "z2") and all(hasattr(self.params, k) for k in ("m1", "m2")):
+            from .aircraft.modes import classify_modes
+
+            x0 = np.array([v[0] for v in self.states.values()])
+            u0 = np.array([self.inputs[n][0] for n in self.model.input_names])
+            A = self.model.linearise(self.params, x0, u0, outputs=()).A
+            modes = classify_modes(A, coords, (self.params.m1, self.params.m2))
+            # a mode is an oscillatory or an overdamped pair; an unpaired real eigenvalue is first-order
+            pick = lambda kind: next((md for md in modes if md.kind == kind and md.damping_ratio is not None),  # noqa: E731
+                                     None)
+            return pick("heave"), pick("wheel hop")
+        modes = self._modes()
+        return (modes[0] if modes else None), (modes[-1] if len(modes) > 1 else None)
+
     def extra_metrics(self) -> M.ExtraMetrics:
         """Further quantities of docs/theory/metrics.md: damped frequency, wheel mode, tyre deflection, ISO 2631 RMS.
 
@@ -111,10 +134,9 @@ class SimulationResult:
         -------
         ExtraMetrics
         """
-        modes = self._modes()
-        wheel = modes[-1] if len(modes) > 1 else None
+        body, wheel = self._body_and_wheel()
         return M.ExtraMetrics(
-            body_mode_damped_frequency_rad_s=modes[0].damped_frequency if modes else None,
+            body_mode_damped_frequency_rad_s=body.damped_frequency if body else None,
             wheel_mode_natural_frequency_rad_s=wheel.natural_frequency if wheel else None,
             wheel_mode_damping_ratio=wheel.damping_ratio if wheel else None,
             peak_tyre_deflection_m=self._peak("tyre_deflection", deviation=True),

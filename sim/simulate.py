@@ -15,7 +15,7 @@ from .model import Model, as_model
 from .params import ParameterGroup
 from .resources import check_memory
 from .result import SimulationResult
-from .validity import warn_outside_limits
+from .validity import warn_outside_limits, warn_parameters_outside_limits
 from .runway import Bump, RunwayInput
 
 
@@ -147,6 +147,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     m = as_model(model)
     prm = m.params(params, **overrides)
     m = m.fit(prm)  # a table parameter (metering pin) of any length
+    warn_parameters_outside_limits(m, prm)  # before the work: a gear far outside its model
     p = m.parameter_vector(prm)
     n = grid_steps(t_end, dt)
     # states, outputs and inputs on the grid, about three copies while the result is assembled

@@ -20,9 +20,14 @@ tau_a = param("tau_a", "s", "force actuator lag time constant", 0.010, "assumed:
 Fa_max = param("Fa_max", "N", "force actuator saturation limit", 20e3,
                "assumed: about a quarter of the static gear load")
 
-#: validity limits of the small-motion models the runtime checks after a run: the stroke may not
-#: exceed the strut travel of the oleo strut (its s_max); the tyre must stay in contact
-SMALL_MOTION_LIMITS = {"stroke_m": s_max.default}
+#: validity limits of the small-motion models the runtime checks: the stroke may not exceed the
+#: strut travel of the oleo strut (its s_max); the tyre must stay in contact (after a run); the
+#: sprung mass is that of one gear of an aircraft (before a run): ``{name: (low, high, source)}`` [SI]
+SMALL_MOTION_LIMITS = {
+    "stroke_m": s_max.default,
+    "parameters": {"m1": (100.0, 2.0e5, "a light aircraft's main-gear share (about a third of 300 kg) up to the "
+                          "heaviest transport-aircraft gear (A380 body gear: 575 t x 0.95 x 6/20 wheels = 1.6e5 kg)")},
+}
 
 BODY = Body("z1", m1, "sprung mass")
 WHEEL = Body("z2", m2, "unsprung mass")

@@ -157,8 +157,29 @@ def aircraft_modes(model, params=None) -> list[AircraftMode]:
     else:
         A = m.linearise(prm, outputs=()).A
     coords = list(m.module.COORDINATES)
+    return classify_modes(A, coords, [getattr(prm, info["coordinates"][c]) for c in coords])
+
+
+def classify_modes(A, coords, inertia) -> list[AircraftMode]:
+    """Modes of a state matrix classified by the kinetic-energy share of each coordinate.
+
+    Parameters
+    ----------
+    A : numpy.ndarray, shape (nx, nx)
+        State matrix, coordinates first, then their rates, then any further states.
+    coords : sequence of str
+        Coordinate names (``z1`` → heave, ``theta`` → pitch, ``phi`` → roll, ``z2...`` → wheel hop).
+    inertia : sequence of float
+        Mass [kg] or moment of inertia [kg·m²] of each coordinate.
+
+    Returns
+    -------
+    list of AircraftMode
+        Sorted by natural frequency (see :func:`aircraft_modes`).
+    """
+    coords = list(coords)
     nq = len(coords)
-    inertia = np.array([getattr(prm, info["coordinates"][c]) for c in coords])
+    inertia = np.asarray(inertia, float)
     lam, vec = np.linalg.eig(A)
     mechanical = _mechanical_participation(vec, 2 * nq)
     out, real = [], {}

@@ -7,6 +7,7 @@ import sys
 
 from ..runway import Bump
 from ..simulate import simulate
+from ..validity import bottoming_report
 from .common import (add_dir_option, add_json_option, add_set_option, help_models, parse_overrides, print_json,
                      print_table, resolve_model, streamed_outputs)
 
@@ -71,6 +72,9 @@ def run(args) -> int:
         out = {"model": result.model.alias, "metrics": metrics,
                "additional_metrics": result.extra_metrics().to_dict(),
                "parameters": result.params.as_dict(), "info": result.info}
+        flag = bottoming_report(result)
+        if flag is not None:          # a gear with a bottoming stroke s_max: flag a stroke beyond it
+            out["bottoming"] = flag
         for hook in OUTPUT_HOOKS:
             hook(result, out)
         print_json(out)
@@ -81,6 +85,9 @@ def run(args) -> int:
     with contextlib.redirect_stdout(report_to):
         print_table([(k, v, units.get(k, "")) for k, v in metrics.items()],
                     title=f"{result.model.module.TITLE}\n{kwargs['runway'].label()}, {args.t_end:g} s run")
+        flag = bottoming_report(result)
+        if flag is not None and flag["bottomed_out"]:
+            print(f"  WARNING: the strut bottomed out (stroke > s_max) at t = {flag['bottoming_time_s']:.4f} s")
         for hook in TEXT_HOOKS:
             for title, rows in hook(result):
                 print()

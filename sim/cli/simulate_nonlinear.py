@@ -101,9 +101,7 @@ def starting_point(result) -> dict:
         start = "touchdown"
     else:
         start = "other"
-    lam_eig = np.linalg.eigvals(lin.A)
-    osc = sorted((v for v in lam_eig if v.imag > 1e-9 * max(1.0, abs(v))), key=abs)
-    body = osc[0] if osc else None
+    body = lin.body_mode            # classified by kinetic-energy share, not the lowest oscillatory pair
     dz = result.states["z1"] - result.states["z1"][0]
     return {
         "start": start, "lift_ratio": result.params.lam, "runway_elevation_t0_m": y0,
@@ -115,8 +113,8 @@ def starting_point(result) -> dict:
         "metrics_about_start": {
             "peak_body_displacement_m": M.peak(dz),
             "settling_time_s": M.settling_time(result.t, dz, result.excitation_start),
-            "body_mode_natural_frequency_rad_s": float(abs(body)) if body is not None else None,
-            "body_mode_damping_ratio": float(-body.real / abs(body)) if body is not None else None,
+            "body_mode_natural_frequency_rad_s": body.natural_frequency if body is not None else None,
+            "body_mode_damping_ratio": body.damping_ratio if body is not None else None,
         },
     }
 

@@ -133,6 +133,33 @@ class LinearisedGear:
     C: np.ndarray
     K: np.ndarray
 
+    def modes(self) -> list:
+        """Modes of :attr:`A`, classified by their kinetic-energy share as the aircraft modes are.
+
+        :func:`sim.aircraft.modes.classify_modes` with coordinates (z1, z2) and masses (m1, m2):
+        a ``"heave"`` mode has most of its kinetic energy in the body mass, a ``"wheel hop"`` in
+        the wheel; an overdamped pair of real eigenvalues is one mode (ωn = √(λ1 λ2), ζ > 1).
+
+        Returns
+        -------
+        list of sim.aircraft.modes.AircraftMode
+            Sorted by natural frequency.
+        """
+        from ..aircraft.modes import classify_modes
+
+        e = self.equilibrium.params
+        return classify_modes(self.A, ("z1", "z2"), (e.m1, e.m2))
+
+    @property
+    def body_mode(self):
+        """The body mode: the lowest second-order mode whose kinetic energy is mostly in the body mass m1, or None.
+
+        Not the lowest oscillatory eigenvalue: with a stiff tyre the body mode is overdamped and
+        the only oscillatory pair is the wheel hop.
+        """
+        # an oscillatory or an overdamped pair; an unpaired real eigenvalue is a first-order mode
+        return next((md for md in self.modes() if md.kind == "heave" and md.damping_ratio is not None), None)
+
     def quarter_params(self, base=None):
         """Parameters of the linear ``"passive"`` quarter model with these k1, c1, k2, c2."""
         e = self.equilibrium.params
