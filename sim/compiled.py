@@ -191,6 +191,27 @@ def compiler() -> str | None:
     return None
 
 
+def _bind(lib: Path, name: str):
+    """(library, function ``name`` in it); a library that does not export ``name`` is closed again.
+
+    Raises
+    ------
+    OSError
+        Not a loadable library.
+    AttributeError
+        It does not export ``name`` (another function's library under this name: its record can
+        match its bytes, :func:`library_intact` checks the bytes, not what they are).
+    """
+    handle = ctypes.CDLL(str(lib))
+    try:
+        return handle, getattr(handle, name)
+    except AttributeError:
+        import _ctypes
+
+        _ctypes.dlclose(handle._handle)  # or the rebuilt library at this path would not be loaded
+        raise
+
+
 class CompiledFunction:
     """A dense CasADi Function compiled to C; call with NumPy arrays, get NumPy arrays.
 
@@ -222,8 +243,15 @@ class CompiledFunction:
             with build_lock(lib):
                 if not library_intact(lib):  # not built by another process meanwhile
                     self._build(cc, name, text, lib)
-        self._lib = ctypes.CDLL(str(lib))
-        self._f = getattr(self._lib, name)
+        try:
+            self._lib, self._f = _bind(lib, name)
+        except (OSError, AttributeError):  # an intact record, but not this function's library
+            with build_lock(lib):
+                self._build(cc, name, text, lib)
+            try:
+                self._lib, self._f = _bind(lib, name)
+            except (OSError, AttributeError) as exc:
+                raise LandingGearError(f"the compiled library {lib} cannot be loaded after a rebuild: {exc}") from None
         self._f.restype = ctypes.c_int
         work = getattr(self._lib, f"{name}_work")
         sz = [ctypes.c_longlong() for _ in range(4)]

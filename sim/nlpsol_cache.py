@@ -126,6 +126,41 @@ def library_path(oracle: ca.Function, name: str, flags=FLAGS, max_num_dir: int |
     return cache_dir() / f"nlp_{name}_{key.hexdigest()[:24]}.so"
 
 
+#: C function every NLP library exports: its cache key (file stem), read back before the library is used
+KEY_FUNCTION = '\nconst char *lg_library_key(void) {{ return "{key}"; }}\n'
+
+
+def library_has_key(lib: Path) -> bool:
+    """True if the library at ``lib`` names itself ``lib.stem`` (:data:`KEY_FUNCTION`).
+
+    The sha256 record checks a library's bytes, not whose they are: another problem's library
+    copied in with its record would load, and IPOPT would solve the wrong problem.
+
+    Parameters
+    ----------
+    lib : pathlib.Path
+
+    Returns
+    -------
+    bool
+    """
+    import _ctypes
+    import ctypes
+
+    try:
+        handle = ctypes.CDLL(str(lib))
+    except OSError:
+        return False
+    try:
+        key = handle.lg_library_key
+        key.restype = ctypes.c_char_p
+        return key() == lib.stem.encode()
+    except AttributeError:
+        return False
+    finally:
+        _ctypes.dlclose(handle._handle)  # loaded again by nlpsol (a rebuilt library at this path, too)
+
+
 def _compile(oracle: ca.Function, opts: dict, lib: Path, cc: str, flags, hot) -> None:
     probe = ca.nlpsol("probe", "ipopt", oracle, opts)  # creates exactly the functions IPOPT will call
     lib.parent.mkdir(parents=True, exist_ok=True)
@@ -137,6 +172,7 @@ def _compile(oracle: ca.Function, opts: dict, lib: Path, cc: str, flags, hot) ->
         src = Path(cg.generate(tmp + os.sep))
         text = src.read_text()
         src.write_text(mark_cold(text, {oracle.name(), *probe.get_function()} if hot is None else cold_names(text, hot)))
+        src.write_text(src.read_text() + KEY_FUNCTION.format(key=lib.stem))
         out = Path(tmp) / "nlp.so"
         res = run_compiler([cc, *flags, "-shared", "-fPIC", str(src), "-o", str(out), "-lm"], lib)
         if res.returncode != 0:
@@ -193,5 +229,11 @@ def compiled_nlpsol(name: str, nlp: dict, opts: dict, *, compile: bool = True, f
             if not library_intact(lib):  # not built by another process meanwhile
                 _compile(oracle, opts, lib, cc, flags, hot)
                 state = "miss"
+    if not library_has_key(lib):  # an intact record, but another problem's library (copied in with its record)
+        with build_lock(lib):
+            _compile(oracle, opts, lib, cc, flags, hot)
+        state = "miss"
+        if not library_has_key(lib):
+            raise LandingGearError(f"the compiled NLP library {lib} does not identify itself after a rebuild")
     return (ca.nlpsol(name, "ipopt", str(lib), opts),
             {"cache": state, "compile_s": time.perf_counter() - t0, "library": str(lib)})

@@ -4,6 +4,7 @@ falls back to CasADi's interpreter with one warning."""
 from __future__ import annotations
 
 import re
+from pathlib import Path
 import warnings
 
 import casadi as ca
@@ -12,6 +13,7 @@ import pytest
 
 from sim import compiled, simulate
 from sim.compiled import CompiledFunction, CompileCacheWarning, library_intact
+from sim.integrate import build_simulator
 
 pytestmark = pytest.mark.skipif(compiled.compiler() is None, reason="needs a C compiler")
 
@@ -52,6 +54,7 @@ def test_an_unusable_cache_folder_falls_back_to_the_interpreter(tmp_path, monkey
     blocker.write_text("a file where the cache folder should be")
     monkeypatch.setenv("LANDING_GEAR_CACHE", str(blocker))
     monkeypatch.setattr(compiled, "_WARNED", set())
+    build_simulator.cache_clear()  # no compiled simulator of an earlier test in this process
     with pytest.warns(CompileCacheWarning, match=r"not_a_folder is unusable.*interpreter") as record:
         r = simulate("passive", t_end=0.5, jit=True)
         simulate("passive", t_end=0.6, jit=True)
@@ -180,3 +183,53 @@ def test_the_pid_design_library_is_the_same_for_every_start(tmp_path, monkeypatc
             optimise_pid("active", max_iter=1, start=start)
     libs = sorted(p.name for p in tmp_path.glob("nlp_pid_*.so"))
     assert len(libs) == 1, libs
+
+
+def test_a_cached_library_that_is_another_functions_is_rebuilt(tmp_path, monkeypatch):
+    """Its record matches its bytes (both copied in), but it does not export the function's symbol."""
+    built, cache = tmp_path / "built", tmp_path / "cache"
+    monkeypatch.setenv("LANDING_GEAR_CACHE", str(built))
+    f = CompiledFunction(_function())
+    mine = next(built.glob("*.so"))
+    y = ca.SX.sym("y", 3)
+    CompiledFunction(ca.Function("other_probe", [y], [y * 3.0]))
+    other = next(p for p in built.glob("*.so") if p != mine)
+    # a fresh cache (a path this process has not loaded) holding the other function's library and
+    # record under this function's name
+    cache.mkdir()
+    swapped = cache / mine.name
+    swapped.write_bytes(other.read_bytes())
+    swapped.with_name(swapped.name + ".sha256").write_text(other.with_name(other.name + ".sha256").read_text())
+    monkeypatch.setenv("LANDING_GEAR_CACHE", str(cache))
+    assert library_intact(swapped)
+    g = CompiledFunction(_function())
+    assert swapped.read_bytes() == mine.read_bytes() and library_intact(swapped)
+    x = np.array([0.1, 0.2, 0.3])
+    np.testing.assert_allclose(g(x)[0].ravel(), np.sin(x) * 2.0 + x ** 2, rtol=1e-15)
+    np.testing.assert_array_equal(f(x)[0], g(x)[0])
+
+
+def test_a_cached_nlp_library_of_another_problem_is_rebuilt(tmp_path, monkeypatch):
+    """Another problem's NLP library with its record, under this problem's name: rebuilt, not used."""
+    from sim.nlpsol_cache import compiled_nlpsol
+
+    opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-12}
+    x, p = ca.MX.sym("x", 2), ca.MX.sym("p")
+    mine = {"x": x, "p": p, "f": (1 - x[0]) ** 2 + p * (x[1] - x[0] ** 2) ** 2, "g": x[0] ** 2 + x[1] ** 2}
+    y, q = ca.MX.sym("y", 3), ca.MX.sym("q")
+    theirs = {"x": y, "p": q, "f": ca.sumsqr(y - q), "g": y[0]}
+    built, cache = tmp_path / "built", tmp_path / "cache"
+    monkeypatch.setenv("LANDING_GEAR_CACHE", str(built))
+    _, a = compiled_nlpsol("swap_probe", mine, opts)
+    _, b = compiled_nlpsol("swap_probe", theirs, opts)
+    cache.mkdir()
+    target = cache / Path(a["library"]).name
+    target.write_bytes(Path(b["library"]).read_bytes())
+    Path(str(target) + ".sha256").write_text(Path(b["library"] + ".sha256").read_text())
+    monkeypatch.setenv("LANDING_GEAR_CACHE", str(cache))
+    assert library_intact(target)
+    solver, info = compiled_nlpsol("swap_probe", mine, opts)
+    assert info["cache"] == "miss" and target.read_bytes() == Path(a["library"]).read_bytes()
+    vm, _ = compiled_nlpsol("swap_probe", mine, opts, compile=False)
+    args = dict(x0=[-1.0, 1.5], p=100.0, lbg=0.0, ubg=1.5)
+    np.testing.assert_allclose(np.array(solver(**args)["x"]), np.array(vm(**args)["x"]), rtol=0, atol=1e-12)

@@ -8,7 +8,7 @@ import os
 import sys
 import warnings
 
-from ..errors import LandingGearError
+from ..errors import LandingGearError, OutputError
 from . import simulate_runway  # noqa: F401  (adds --runway-class/--seed/--profile to simulate)
 from . import simulate_active  # noqa: F401  (adds --kp/--ki/--kd/--feedback to simulate)
 from . import simulate_aircraft  # noqa: F401  (runway per gear for pitch/full; after simulate_runway)
@@ -46,11 +46,62 @@ def main(argv=None) -> int:
         warnings.formatwarning = plain
 
 
-def _run(args) -> int:
+class _GuardedStdout:
+    """Standard output whose write errors (a full device: ``ENOSPC``) become one :class:`OutputError`.
+
+    A closed pipe (``BrokenPipeError``) passes through unchanged: :func:`_run` stops quietly on it.
+    """
+
+    def __init__(self, stream, root=None):
+        self._stream = stream
+        self._root = self if root is None else root
+        self.failed = False
+
+    def _guard(self, method, *a):
+        try:
+            return method(*a)
+        except BrokenPipeError:
+            raise
+        except OSError as exc:
+            self._root.failed = True
+            raise OutputError(f"cannot write standard output: {exc.strerror or exc}") from None
+
+    def write(self, text):
+        return self._guard(self._stream.write, text)
+
+    def flush(self):
+        return self._guard(self._stream.flush)
+
+    @property
+    def buffer(self):
+        return _GuardedStdout(self._stream.buffer, self._root)
+
+    def __getattr__(self, name):
+        return getattr(self._stream, name)
+
+
+def _silence_stdout(stream) -> None:
+    """Point the process's standard output at /dev/null so the final flush at exit cannot raise again."""
     try:
-        return int(args.func(args) or 0)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), stream.fileno())
+    except (OSError, ValueError, AttributeError):  # not a real file descriptor (a test's writer)
+        pass
+
+
+def _run(args) -> int:
+    from .common import check_paths
+
+    real = sys.stdout
+    guard = sys.stdout = _GuardedStdout(real)
+    try:
+        check_paths(args)  # before any work: outputs onto inputs, folder outputs onto files, figure formats
+        status = int(args.func(args) or 0)
+        sys.stdout.flush()  # a full device reports here, not at the interpreter's exit
+        return status
     except LandingGearError as exc:
         print(f"landing-gear {args.command}: error: {exc}", file=sys.stderr)
+        if guard.failed:
+            _silence_stdout(real)
         return 1
     except KeyboardInterrupt:
         print(f"landing-gear {args.command}: interrupted", file=sys.stderr)
@@ -58,8 +109,10 @@ def _run(args) -> int:
     except BrokenPipeError:
         # the reader closed the pipe (``... --csv - | head -1``): stop quietly, and keep Python's
         # final flush of stdout from raising again at exit
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        _silence_stdout(real)
         return 0
+    finally:
+        sys.stdout = real
 
 
 if __name__ == "__main__":

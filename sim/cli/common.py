@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import sys
+from pathlib import Path
 
 from ..errors import InputError, ParameterError
 
@@ -171,3 +173,83 @@ def print_table(rows, title: str = "") -> None:
         else:
             v = f"{value:.6g}" if isinstance(value, float) else str(value)
         print(f"  {name:<{width}}  {v} {unit}".rstrip())
+
+
+#: argument attributes that name files or folders the commands read, and those they write
+INPUT_PATHS = ("file", "profile", "pin", "tyre_curve", "dir")
+OUTPUT_PATHS = ("csv", "plot", "pin_out", "out")
+#: commands whose ``--out`` is a folder they fill (checked before the work starts)
+FOLDER_OUTPUTS = ("montecarlo", "study", "report")
+
+
+def _option(attr: str) -> str:
+    return "FILE" if attr == "file" else f"--{attr.replace('_', '-')}"
+
+
+def _same(a: str, b: str) -> bool:
+    if os.path.realpath(a) == os.path.realpath(b):
+        return True
+    try:
+        return os.path.samefile(a, b)
+    except OSError:  # one of them does not exist yet
+        return False
+
+
+def check_paths(args) -> None:
+    """Refuse, before any work, outputs that would overwrite an input or each other, a folder
+    output that cannot be a folder, a ``--plot`` format matplotlib cannot write, and a table
+    file given together with ``--set`` of the parameters it sets.
+
+    Paths are compared resolved (``os.path.realpath``) and, where both exist, by inode
+    (``os.path.samefile``); standard streams (``-``) are not paths.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line.
+
+    Raises
+    ------
+    InputError
+        An output that is also an input or another output; a table file with ``--set`` of its columns.
+    OutputError
+        A folder output that is a file or lies under a file; an unknown figure format.
+    """
+    from ..atomic import stream_name
+    from ..errors import OutputError
+
+    def given(attrs):
+        return [(a, os.fspath(getattr(args, a))) for a in attrs
+                if isinstance(getattr(args, a, None), (str, os.PathLike)) and stream_name(getattr(args, a)) is None]
+
+    inputs, outputs = given(INPUT_PATHS), given(OUTPUT_PATHS)
+    for i, (attr, path) in enumerate(outputs):
+        for other, source in inputs:
+            if _same(path, source):
+                raise InputError(f"{_option(attr)} {path} is also the {_option(other)} input; it would be "
+                                 "overwritten: write the output to another path")
+        for other, target in outputs[i + 1:]:
+            if _same(path, target):
+                raise InputError(f"{_option(attr)} and {_option(other)} are the same file {path}; give each "
+                                 "output its own path")
+    out = getattr(args, "out", None)
+    if getattr(args, "command", None) in FOLDER_OUTPUTS and isinstance(out, str):
+        for folder in (Path(out), *Path(out).parents):
+            if os.path.lexists(folder) and not folder.is_dir():
+                where = "it is" if folder == Path(out) else f"{folder} is"
+                raise OutputError(f"cannot write into --out {out}: {where} a file, not a folder (left as it is); "
+                                  "give a folder path")
+    plot = getattr(args, "plot", None)
+    if isinstance(plot, str):
+        from ..figures import figure_format
+
+        figure_format(plot)
+    overrides = set()
+    for item in getattr(args, "overrides", None) or []:
+        overrides.add(item.partition("=")[0].strip())
+    from .tables import TABLE_FILES
+
+    for attr, (_, _, xname, yname, extra) in TABLE_FILES.items():
+        clash = sorted(overrides & {xname, yname, *extra})
+        if getattr(args, attr, None) is not None and clash:
+            raise InputError(f"{_option(attr)} sets {', '.join(clash)}; do not --set {clash[0]} too")

@@ -14,6 +14,9 @@ def _uncertainty(items) -> dict:
         name, sep, spec = item.partition("=")
         if not sep or not name.strip():
             raise InputError(f"--uncertain expects NAME=KIND:SPREAD (e.g. k1=normal:10%), got {item!r}")
+        if name.strip() in out:
+            raise InputError(f"--uncertain {name.strip()} is given twice ({out[name.strip()]} and {spec.strip()}); "
+                             "give it once")
         out[name.strip()] = spec.strip()
     return out
 

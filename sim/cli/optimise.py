@@ -10,6 +10,13 @@ import argparse
 
 from .common import add_dir_option, add_json_option, print_json, print_table, resolve_model
 
+#: the PID options that have a value when not given (the parser leaves every PID option unset, so
+#: that ``optimise --drop`` can refuse one given to it: :data:`PID_ONLY`)
+PID_DEFAULTS = {"stability_margin": 0.1, "roughness": "C", "speed": None, "robust": None,
+                "feedback": "body_displacement", "stroke_limit": 0.15, "bump_height": 0.10, "station": None}
+#: every option of the PID optimisation only (argument attributes)
+PID_ONLY = ("objective", "damping_floor", "settle_window", "command_headroom", *PID_DEFAULTS)
+
 
 def register(sub) -> None:
     """Add the subcommand."""
@@ -25,7 +32,7 @@ def register(sub) -> None:
     p.add_argument("--damping-floor", type=_floor, default=argparse.SUPPRESS, metavar="ZETA",
                    help="every closed-loop mode damped with zeta >= ZETA (default 0.25; 'none': no floor; aircraft: "
                    "none)")
-    p.add_argument("--stability-margin", type=float, default=0.1, metavar="SIGMA",
+    p.add_argument("--stability-margin", type=float, default=argparse.SUPPRESS, metavar="SIGMA",
                    help="every closed-loop eigenvalue with Re <= -SIGMA [1/s] (default 0.1)")
     p.add_argument("--settle-window", type=_floor, default=argparse.SUPPRESS, metavar="S",
                    help="|z1| within 2 %% of its peak over the last S seconds of the run (default 2; 'none'; "
@@ -33,21 +40,27 @@ def register(sub) -> None:
     p.add_argument("--command-headroom", type=float, default=argparse.SUPPRESS, metavar="X",
                    help="unsaturated PID command <= X times the valve travel (default 2; 1: never saturate; "
                    "aircraft: 1)")
-    p.add_argument("--roughness", default="C", help="ISO 8608 class of the h2 objective / robust set (default C)")
-    p.add_argument("--speed", type=float, help="ground speed of the h2 objective [m/s] (default the bump's, 55)")
-    p.add_argument("--robust", choices=("worst", "mean"), help="one set of gains over the default conditions (sprung "
+    p.add_argument("--roughness", default=argparse.SUPPRESS,
+                   help="ISO 8608 class of the h2 objective / robust set (default C)")
+    p.add_argument("--speed", type=float, default=argparse.SUPPRESS,
+                   help="ground speed of the h2 objective [m/s] (default the bump's, 55)")
+    p.add_argument("--robust", choices=("worst", "mean"), default=argparse.SUPPRESS,
+                   help="one set of gains over the default conditions (sprung "
                    "mass +-20 %%, 30 and 70 m/s, a 0.06 m bump, a random runway): minimise the worst or the mean "
                    "ratio to passive")
-    p.add_argument("--feedback", default="body_displacement")
-    p.add_argument("--stroke-limit", type=float, default=0.15, help="peak stroke bound [m]")
+    p.add_argument("--feedback", default=argparse.SUPPRESS,
+                   help="measured signal of the PID (default body_displacement)")
+    p.add_argument("--stroke-limit", type=float, default=argparse.SUPPRESS, help="peak stroke bound [m]")
     p.add_argument("--model", metavar="MODEL",
                    help="a quarter gear with a PID (active = active_servo_pid, active_force_pid) or an aircraft "
                    "with PID gears (pitch_active: every gear's gains together); default active (with --drop: "
                    "nonlinear)")
-    p.add_argument("--bump-height", type=float, default=0.10, help="1-cosine bump height [m] (default 0.10)")
+    p.add_argument("--bump-height", type=float, default=argparse.SUPPRESS,
+                   help="1-cosine bump height [m] (default 0.10)")
     add_dir_option(p)
-    p.add_argument("--station", metavar="NAME", help="aircraft: minimise the vertical acceleration at this "
-                   "fuselage station (e.g. cockpit) instead of the CG heave acceleration")
+    p.add_argument("--station", default=argparse.SUPPRESS, metavar="NAME",
+                   help="aircraft: minimise the vertical acceleration at this fuselage station (e.g. cockpit) "
+                   "instead of the CG heave acceleration")
     add_json_option(p)
     p.set_defaults(func=run)
 
@@ -59,6 +72,9 @@ def run(args) -> int:
     from ..active.optimise import OBJECTIVE_UNITS, optimise_pid
     from ..runway import Bump
 
+    for name, value in PID_DEFAULTS.items():
+        if not hasattr(args, name):
+            setattr(args, name, value)
     args.model = args.model or "active"
     model = resolve_model(args)
     bump = Bump(height=args.bump_height)

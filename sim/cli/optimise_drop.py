@@ -35,9 +35,43 @@ def extend(sub) -> None:
     other = p.get_default("func")
 
     def dispatch(args):
+        check_mode(args)
         return run(args) if args.drop else other(args)
 
     p.set_defaults(func=dispatch)
+
+
+#: the options of the pin optimisation only (argument attributes)
+DROP_ONLY = ("sink_speed", "pin_stroke_limit", "cases", "pin_knots", "pin_out", "pin", "tyre_curve", "overrides")
+
+
+def _flag(attr: str) -> str:
+    return "--set" if attr == "overrides" else f"--{attr.replace('_', '-')}"
+
+
+def check_mode(args) -> None:
+    """Refuse an option of the other optimisation: a pin option without ``--drop``, a PID option with it.
+
+    Raises
+    ------
+    InputError
+        Naming the option, which would otherwise be ignored.
+    """
+    from ..errors import InputError
+    from .optimise import PID_ONLY
+
+    if args.drop:
+        given = [_flag(a) for a in PID_ONLY if hasattr(args, a)]
+        if given:
+            raise InputError(f"{', '.join(given)} belong{'s' if len(given) == 1 else ''} to the PID optimisation, "
+                             "not to --drop (the metering-pin optimisation); leave "
+                             f"{'it' if len(given) == 1 else 'them'} out or drop --drop")
+    else:
+        given = [_flag(a) for a in DROP_ONLY if getattr(args, a, None) not in (None, False, [])]
+        if given:
+            raise InputError(f"{', '.join(given)} appl{'ies' if len(given) == 1 else 'y'} only with --drop (the "
+                             "metering-pin optimisation); add --drop or leave "
+                             f"{'it' if len(given) == 1 else 'them'} out")
 
 
 def run(args) -> int:

@@ -51,7 +51,7 @@ from concurrent.futures import ThreadPoolExecutor
 import casadi as ca
 import numpy as np
 
-from ..compiled import compiler
+from ..compiled import jit_available
 from ..discrete import _check_dt, _check_substeps, _linear_model, discretise, parameter_matrix
 from ..errors import InputError
 from ..runway import Delayed, RandomRunway, RunwayInput
@@ -114,7 +114,7 @@ class DiscreteBatch:
         self.metric_names = tuple([f"peak_{s[0]}_{s[3]}" for s in self.signals]
                                   + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
         self.chunk = chunk
-        self.compiled = bool(compiled) and compiler() is not None
+        self.compiled = bool(compiled) and jit_available()  # a C compiler and a usable cache
         self._rows = self._row_function()
         self._plans: dict = {}
         #: the spline path's matrices of the last parameter sets (discrete_spline_batch.KEEP)
