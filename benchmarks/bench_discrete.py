@@ -1,4 +1,4 @@
-"""Benchmark: exact discretisation (sim/discrete.py) against RK4 and SciPy, one run, a 10 000-variant batch, Monte Carlo.
+"""Benchmark: exact discretisation (sim/numerics/exact/discretise.py) against RK4 and SciPy, one run, a 10 000-variant batch, Monte Carlo.
 
 Run: ``python benchmarks/bench_discrete.py [--variants N] [--rk4-variants N] [--samples N] [--repeats R] [--json PATH]``.
 Prints figures (not a test):
@@ -8,7 +8,7 @@ Prints figures (not a test):
    (DOP853, rtol tightened until its state error is no worse than the exact run's, at most 1e-12), with each
    one's max state error relative to the state's peak against a CVODES run at rtol 1e-12.
 2. The batch of bench_simulate.py: N variants (k1, c1, m2 scattered ±20 %) on the default bump, metrics only, on 1 and
-   2 threads: :class:`~sim.montecarlo.discrete_batch.DiscreteBatch` (compiled loop, sim/discrete_kernel.py; the
+   2 threads: :class:`~sim.montecarlo.discrete_batch.DiscreteBatch` (compiled loop, sim/numerics/exact/kernel.py; the
    discretisation of every variant included) against today's compiled RK4 :class:`~sim.montecarlo.batch.BatchSimulator`
    (2 steps per ms, as bench_simulate.py, on the first ``--rk4-variants``), the NumPy block recursion it replaces, and
    one solve_ivp run of section 1 per variant.
@@ -31,8 +31,8 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from sim import simulate
-from sim.discrete import input_substeps_for
-from sim.model import get_model
+from sim.numerics.exact.discretise import input_substeps_for
+from sim.core.model import get_model
 from sim.montecarlo.batch import BatchSimulator, choose_substeps
 from sim.montecarlo.discrete_batch import DiscreteBatch
 from sim.runway import Bump, RandomRunway

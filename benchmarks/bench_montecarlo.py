@@ -32,7 +32,7 @@ import time
 
 import numpy as np
 
-from sim.model import get_model
+from sim.core.model import get_model
 from sim.montecarlo import monte_carlo, sampling
 from sim.montecarlo.evaluate import _build_simulator
 from sim.montecarlo.inputs import InputLayout

@@ -35,8 +35,8 @@ import time
 import casadi as ca
 import numpy as np
 
-from sim.compiled import CompiledFunction
-from sim.model import Model
+from sim.numerics.compiled import CompiledFunction
+from sim.core.model import Model
 from sim.montecarlo.config import MonteCarloConfig
 from sim.montecarlo.cvodes_batch import CvodesBatchSimulator
 from sim.montecarlo.oleo_batch import OleoBatchSimulator, run_substeps

@@ -25,7 +25,7 @@ from conftest import PASSIVE_DEFAULTS, quarter_rhs  # noqa: E402
 
 from sim import simulate  # noqa: E402
 from sim.runway import Bump  # noqa: E402
-from sim.model import get_model  # noqa: E402
+from sim.core.model import get_model  # noqa: E402
 
 T = np.arange(0, 5.0005, 1e-3)
 

@@ -7,13 +7,13 @@ overrides); excitations are runway inputs (:mod:`sim.runway`).
 
 import importlib
 
-from .model import Model
+from .core.model import Model
 from .runway import Bump
-from .simulate import simulate  # eager: the submodule ``sim.simulate`` would otherwise shadow the function
+from .simulation.simulate import simulate
 
 #: public name -> the module defining it, imported on first use (PEP 562): ``from sim import
 #: optimise_pid`` does not import the Monte Carlo, the oleo design or SciPy's signal and stats
-_LAZY = {"discretise": ".discrete", "LinearModel": ".linear", "monte_carlo": ".montecarlo",
+_LAZY = {"discretise": ".numerics.exact.discretise", "LinearModel": ".core.linear", "monte_carlo": ".montecarlo",
          "parametric_study": ".study", "drop_test": ".oleo.drop", "optimise_pin": ".oleo.pin",
          "landing_cases": ".oleo.cases", "design_gear": ".oleo.design", "size_shock_absorber": ".oleo.sizing",
          "optimise_aircraft_pid": ".active.aircraft_pid", "optimise_damping": ".active.damping",

@@ -15,12 +15,12 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from .atomic import write_text
-from .figures import save
-from .model import as_model
-from .plotting import LABELS
+from .io.atomic import write_text
+from .io.figures import save
+from .core.model import as_model
+from .io.plotting import LABELS
 from .runway import Bump, RunwayInput
-from .simulate import simulate
+from .simulation.simulate import simulate
 
 FACTORS = (0.5, 1.0, 2.0)
 CASE_LABELS = ("50 %", "baseline", "200 %")

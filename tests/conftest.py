@@ -8,10 +8,10 @@ import pytest
 
 matplotlib.use("Agg")
 # the suite itself runs on every CPU (pytest-xdist): studies run their jobs in the test's process
-# unless a test asks for worker processes (sim.jobs)
+# unless a test asks for worker processes (sim.numerics.jobs)
 os.environ.setdefault("LANDING_GEAR_WORKERS", "1")
 
-#: passive quarter defaults (docs/theory/gear-models.md), written out independently of sim.params
+#: passive quarter defaults (docs/theory/gear-models.md), written out independently of sim.core.params
 PASSIVE_DEFAULTS = dict(m1=8800.0, m2=260.0, k1=324578.6, c1=37411.0, k2=1.0e6, c2=3711.6)
 
 

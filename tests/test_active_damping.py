@@ -8,7 +8,7 @@ from sim import Bump, Model, simulate
 from sim.active.damping import optimise_damping
 from sim.active.shooting import ShootingProblem
 from sim.errors import InputError, UnknownParameterError
-from sim.model import as_model
+from sim.core.model import as_model
 
 PASSIVE = Model("passive")
 QuarterParams = PASSIVE.params_class

@@ -6,7 +6,7 @@ import pytest
 
 from sim import simulate
 from sim.active.hydraulics import hydraulic_cost
-from sim.loader import load_module
+from sim.core.loader import load_module
 from sim.runway import Bump
 
 

@@ -92,7 +92,7 @@ def test_cached_library_gives_the_same_optimum(result):
 
 
 def test_reported_stability_matches_eigenvalues(result):
-    from sim.traits import closed_loop_eigenvalues
+    from sim.core.traits import closed_loop_eigenvalues
 
     lam = closed_loop_eigenvalues(ACTIVE.params(Kp=result.kp, Ki=result.ki, Kd=result.kd))
     assert result.constraints["max_real_eigenvalue_1_s"] == pytest.approx(lam.real.max(), abs=1e-9)

@@ -21,7 +21,7 @@ PS = 20.7e6  # supply pressure [Pa] (docs: theory/gear-models, actuators)
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
-    """The quick active section, its optimisations in two worker processes (sim.jobs)."""
+    """The quick active section, its optimisations in two worker processes (sim.numerics.jobs)."""
     ctx = ReportContext(tmp_path_factory.mktemp("report"), quick=True)
     before = os.environ.get("LANDING_GEAR_WORKERS")
     os.environ["LANDING_GEAR_WORKERS"] = "2"

@@ -9,7 +9,7 @@ from scipy.optimize import brentq
 from sim.active.ziegler_nichols import ziegler_nichols, zn_gains
 from sim.errors import InputError, NoUltimateGainError, ParameterError, UnstableError
 from sim import Model, simulate
-from sim.traits import feedback_weights
+from sim.core.traits import feedback_weights
 
 M1, M2, K1, C1, K2, C2 = 8800.0, 260.0, 324578.6, 37411.0, 1.0e6, 3711.6
 

@@ -19,10 +19,10 @@ from sim import simulate
 from sim.aircraft import aircraft_equilibrium, aircraft_modes, linearise_aircraft
 from sim.cli import main
 from sim.errors import InputError, IntegrationError
-from sim.model import Model, get_model
+from sim.core.model import Model, get_model
 from sim.oleo.equilibrium import linearise_at_equilibrium, static_equilibrium
 from sim.runway import Bump
-from sim.simulate import initial_state
+from sim.simulation.simulate import initial_state
 
 PitchParams = Model("pitch").params_class
 OleoParams = Model("nonlinear").params_class

@@ -13,9 +13,10 @@ import time
 
 import pytest
 
-from sim import compiled, textfile
+from sim.io import textfile
+from sim.numerics import compiled
 from sim.cli import main
-from sim.compiled import CompileCacheWarning
+from sim.numerics.compiled import CompileCacheWarning
 
 PROFILE = "x [m], elevation [m]\n0, 0\n10, 0.01\n20, 0\n200, 0\n"
 

@@ -11,9 +11,10 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from sim import compiled, simulate
-from sim.compiled import CompiledFunction, CompileCacheWarning, library_intact
-from sim.integrate import build_simulator
+from sim import simulate
+from sim.numerics import compiled
+from sim.numerics.compiled import CompiledFunction, CompileCacheWarning, library_intact
+from sim.numerics.integrate import build_simulator
 
 pytestmark = pytest.mark.skipif(compiled.compiler() is None, reason="needs a C compiler")
 
@@ -70,7 +71,7 @@ def test_an_unusable_cache_folder_falls_back_to_the_interpreter(tmp_path, monkey
 
 _BUILDER = """
 import sys
-from sim import compiled
+from sim.numerics import compiled
 from test_compile_cache import _function
 print("ready", flush=True)
 compiled.CompiledFunction(_function())
@@ -116,7 +117,7 @@ def test_a_link_in_place_of_the_lock_file_is_not_followed(tmp_path, monkeypatch)
 
 
 def test_nlp_library_marks_exactly_the_functions_ipopt_calls_and_solves_as_the_interpreter(tmp_path, monkeypatch):
-    from sim.nlpsol_cache import compiled_nlpsol, mark_cold
+    from sim.numerics.nlpsol_cache import compiled_nlpsol, mark_cold
 
     monkeypatch.setenv("LANDING_GEAR_CACHE", str(tmp_path))
     x, p = ca.MX.sym("x", 2), ca.MX.sym("p")
@@ -139,7 +140,7 @@ def test_nlp_library_marks_exactly_the_functions_ipopt_calls_and_solves_as_the_i
 
 def test_hot_loop_functions_keep_the_optimiser_and_solve_as_the_interpreter(tmp_path, monkeypatch):
     """``hot=``: a loop step, its derivatives and its mapaccum levels keep -O1; all else is cold."""
-    from sim.nlpsol_cache import cold_names, compiled_nlpsol
+    from sim.numerics.nlpsol_cache import cold_names, compiled_nlpsol
 
     monkeypatch.setenv("LANDING_GEAR_CACHE", str(tmp_path))
     xs, ps = ca.SX.sym("x"), ca.SX.sym("p")
@@ -211,7 +212,7 @@ def test_a_cached_library_that_is_another_functions_is_rebuilt(tmp_path, monkeyp
 
 def test_a_cached_nlp_library_of_another_problem_is_rebuilt(tmp_path, monkeypatch):
     """Another problem's NLP library with its record, under this problem's name: rebuilt, not used."""
-    from sim.nlpsol_cache import compiled_nlpsol
+    from sim.numerics.nlpsol_cache import compiled_nlpsol
 
     opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-12}
     x, p = ca.MX.sym("x", 2), ca.MX.sym("p")

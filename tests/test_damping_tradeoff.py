@@ -6,8 +6,8 @@ import pytest
 from sim import Model
 from sim.active.optimise import optimise_pid
 from sim.active.tradeoff import BELOW_MAX, LOWEST_FLOOR, damping_tradeoff
-from sim.jobs import JobPool
-from sim.traits import feedback_weights
+from sim.numerics.jobs import JobPool
+from sim.core.traits import feedback_weights
 
 pytestmark = pytest.mark.slow  # four IPOPT solves of the default design, ~20 s warm
 

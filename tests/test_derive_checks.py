@@ -167,6 +167,6 @@ def test_a_mass_beyond_the_bound_is_refused_by_an_override(tmp_path, capsys):
 
 def test_derive_and_sim_share_one_magnitude_bound():
     import gearunits
-    import sim.params
+    import sim.core.params
 
-    assert sim.params.MAX_MAGNITUDE is gearunits.MAX_MAGNITUDE == 1e15
+    assert sim.core.params.MAX_MAGNITUDE is gearunits.MAX_MAGNITUDE == 1e15

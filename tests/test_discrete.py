@@ -1,4 +1,4 @@
-"""Exact discretisation of the linear models (sim/discrete.py) against CVODES, expm, quadrature and the RK4 batch."""
+"""Exact discretisation of the linear models (sim/numerics/exact/discretise.py) against CVODES, expm, quadrature and the RK4 batch."""
 
 import numpy as np
 import pytest
@@ -7,9 +7,9 @@ from scipy.linalg import expm
 
 from sim import simulate
 from sim.aircraft import gear_runways
-from sim.discrete import discretise, input_substeps_for, run, subgrid_inputs
+from sim.numerics.exact.discretise import discretise, input_substeps_for, run, subgrid_inputs
 from sim.errors import InputError, ParameterError
-from sim.model import get_model
+from sim.core.model import get_model
 from sim.montecarlo.batch import BatchSimulator, choose_substeps
 from sim.montecarlo.discrete_batch import DiscreteBatch
 from sim.runway import Bump, RandomRunway
@@ -166,7 +166,7 @@ def test_refuses_nonlinear_models_and_bad_arguments():
 
 @pytest.mark.parametrize("substeps", [1, 3])
 def test_compiled_batch_equals_numpy_block_recursion(substeps):
-    """The compiled loop (sim/discrete_kernel.py, 8 samples per lane group; 13 samples: a partial group) gives the
+    """The compiled loop (sim/numerics/exact/kernel.py, 8 samples per lane group; 13 samples: a partial group) gives the
     metrics of the NumPy block recursion on one shared input to 1e-12 of each metric (measured 1.2e-14), on 1 and 2
     threads, with 1 and 3 input points per output interval."""
     m, P = _variants(13, seed=5)
@@ -183,7 +183,7 @@ def test_compiled_batch_equals_numpy_block_recursion(substeps):
 def test_tyre_pattern_against_brute_force_boundaries():
     """The per-phase sub-intervals of class C at 55 m/s (knots every 5/22 ms) on a 1 ms grid, undelayed and delayed to
     the main gear (t0 = 9.72/55 s), are the merged sorted output and knot times of one period computed directly."""
-    from sim.discrete_spline import tyre_pattern
+    from sim.numerics.exact.spline import tyre_pattern
 
     tau, dt = (1 / 80) / 55.0, 1e-3
     for t0 in (0.0, 9.72 / 55.0):
@@ -213,7 +213,7 @@ def test_spline_path_equals_subgrid_path_on_class_c():
     """evaluate_runways on class-C runways (passive, 4 s) takes the per-phase spline path (no input sampling) and gives
     the metrics of the NumPy recursion on the 22-point sub-grid (exact there: knots on the sub-grid) to 1e-9 of each
     metric (measured 5e-11), on 1 and 2 threads; an undelayed runway reads the spline's coefficients without a copy."""
-    from sim.discrete_spline import coefficient_stream
+    from sim.numerics.exact.spline import coefficient_stream
     from sim.montecarlo.discrete_spline_batch import spline_plan
 
     m, P = _variants(11, seed=2)

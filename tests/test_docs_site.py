@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from sim.model import get_model, registry
+from sim.core.model import get_model, registry
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "docs" / "_ext"))
@@ -80,10 +80,10 @@ def test_cli_page_has_every_command():
 
 
 def test_api_pages_cover_the_public_modules():
-    wanted = {"sim", "sim.model", "sim.linear", "sim.params", "sim.simulate", "sim.result", "sim.runway", "sim.study",
+    wanted = {"sim", "sim.core.model", "sim.core.linear", "sim.core.params", "sim.simulation.simulate", "sim.simulation.result", "sim.runway", "sim.study",
               "sim.active.optimise", "sim.active.aircraft_pid", "sim.active.damping", "sim.active.ziegler_nichols",
               "sim.oleo.drop", "sim.oleo.pin", "sim.oleo.equilibrium", "sim.montecarlo", "sim.covariance",
-              "sim.errors", "sim.traits", "sim.atomic", "derive.symbols", "derive.description", "derive.elements"}
+              "sim.errors", "sim.core.traits", "sim.io.atomic", "derive.symbols", "derive.description", "derive.elements"}
     assert wanted <= set(reference_pages.API_MODULES)
     page = reference_pages.api_page()
     assert all(f"api/{m}" in page for m in reference_pages.API_MODULES)

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from sim.oleo.drop import drop_test
-from sim.peaks import candidates
+from sim.numerics.peaks import candidates
 
 #: zero pin area up to 0.200 m, 2e-4 m² (half the 4e-4 m² orifice) from 0.207 m (held beyond): a
 #: three-knot table, which the generated model takes as it is (any knot count)

@@ -13,8 +13,8 @@ import pytest
 from sim.cli import main
 from sim.errors import InputError
 from sim.oleo.drop import drop_test
-from sim.nlpsol_cache import compiled_nlpsol
-from sim.model import Model
+from sim.numerics.nlpsol_cache import compiled_nlpsol
+from sim.core.model import Model
 from sim.oleo.pin import optimise_pin
 from test_drop_test import scipy_drop
 

@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from sim.model import Model
+from sim.core.model import Model
 from sim.oleo.drop import drop_test
 
 MODEL = Model("nonlinear")

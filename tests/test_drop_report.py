@@ -9,7 +9,7 @@ from sim.oleo.pin import optimise_pin
 from sim.report import ReportContext, section_names
 from sim.report import drop as drop_report
 
-#: linear passive quarter defaults, written out independently of sim.params
+#: linear passive quarter defaults, written out independently of sim.core.params
 LINEAR_K1, LINEAR_C1 = 324578.6, 37411.0
 
 

@@ -9,7 +9,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from sim.oleo.drop import drop_test
-from sim.model import Model
+from sim.core.model import Model
 
 OleoParams = Model("nonlinear").params_class
 

@@ -6,7 +6,7 @@ named output, the Jacobians A = ∂xdot/∂x and B = ∂xdot/∂u and, for a mec
 M, C, K, F -- are evaluated with ``sympy.lambdify`` (Python ``math``, no common-subexpression
 elimination, so the reference shares neither the CasADi printer nor ``sympy.cse`` with the
 exporter).  The CasADi functions of ``generated/<name>.py``, loaded through
-:func:`sim.loader.load_module` (which verifies the manifest hash), must give the same numbers at
+:func:`sim.core.loader.load_module` (which verifies the manifest hash), must give the same numbers at
 12 random points per model.
 
 Points (reproducible: ``numpy.random.default_rng`` seeded by :data:`SEED` and the model name)
@@ -73,7 +73,7 @@ import sim
 from derive.assemble import DerivedModel, assemble
 from derive.catalog import MODELS
 from sim.errors import InputError, ParameterError
-from sim.loader import load_module
+from sim.core.loader import load_module
 
 SEED = 20240617
 #: one random point per entry: the amplitude of its states and inputs (the oleo gear: OLEO_TYRE_REGIMES)

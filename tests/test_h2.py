@@ -1,8 +1,8 @@
-"""The H2 ride-comfort objective (sim.active.h2) and the Wk realisation (sim.comfort.wk_state_space).
+"""The H2 ride-comfort objective (sim.active.h2) and the Wk realisation (sim.core.comfort.wk_state_space).
 
 References, each independent of the CasADi path under test:
 
-* the Wk transfer function of :func:`sim.comfort.wk_response` (closed-form product of factors);
+* the Wk transfer function of :func:`sim.core.comfort.wk_response` (closed-form product of factors);
 * :func:`sim.covariance.lyapunov_rms` (its own shaping-filter augmentation, Bartels–Stewart) and
   :func:`sim.covariance.filter_transfer_function_rms` (frequency-domain integral of |H|² × PSD)
   applied to the loop in series with the Wk filter;
@@ -25,11 +25,11 @@ from scipy.linalg import expm
 
 from sim.active.h2 import closed_loop_matrices, stationary_wk_rms, wk_rms_expression, wk_rms_function
 from sim.active.ziegler_nichols import ziegler_nichols
-from sim.comfort import wk_response, wk_state_space
+from sim.core.comfort import wk_response, wk_state_space
 from sim.covariance import ShapingFilter, filter_transfer_function_rms, lyapunov_rms
 from sim.errors import InputError, UnstableError
-from sim.model import Model
-from sim.traits import feedback_weights
+from sim.core.model import Model
+from sim.core.traits import feedback_weights
 
 SPEED = 55.0  # m/s, ground speed
 ROUGHNESS = "C"  # ISO 8608 class

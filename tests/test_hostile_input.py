@@ -21,11 +21,11 @@ import numpy as np
 import pytest
 
 from sim import Bump, Model, drop_test, optimise_pid, simulate
-from sim.atomic import write_text
+from sim.io.atomic import write_text
 from sim.errors import GeneratedCodeError, InputError, OutputError, ParameterError, ProfileError
 from sim.runway import MeasuredProfile
 from sim.runway import profile as profile_module
-from sim.validity import ModelLimitWarning
+from sim.simulation.validity import ModelLimitWarning
 
 REPO = Path(__file__).resolve().parent.parent
 

@@ -1,14 +1,14 @@
-"""Worker processes for independent jobs (sim.jobs): results, errors, compile records, pickled models."""
+"""Worker processes for independent jobs (sim.numerics.jobs): results, errors, compile records, pickled models."""
 
 import os
 import pickle
 
 import pytest
 
-from sim import compiled
+from sim.numerics import compiled
 from sim.errors import InputError, ParameterError
-from sim.jobs import WORKER_COMPILATIONS, JobPool, default_workers
-from sim.model import get_model
+from sim.numerics.jobs import WORKER_COMPILATIONS, JobPool, default_workers
+from sim.core.model import get_model
 
 
 def _fail(value):

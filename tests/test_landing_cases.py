@@ -16,7 +16,7 @@ import pytest
 
 from sim.cli import main
 from sim.errors import InputError
-from sim.model import Model
+from sim.core.model import Model
 from sim.oleo.cases import CS25_CASES, TAKEOFF_MASS, CaseLimits, LandingCase, landing_cases
 from sim.oleo.drop import drop_test
 from sim.oleo.pin import optimise_pin

@@ -17,7 +17,7 @@ import pytest
 
 from gearunits import UnitError, quantity
 from sim.covariance import balance_scaling, solve_lyapunov
-from sim.model import Model
+from sim.core.model import Model
 from sim.montecarlo import monte_carlo, t975
 from sim.runway import RandomRunway
 from sim.runway.psd import welch_psd

@@ -1,4 +1,4 @@
-"""``Model.linearise()`` returns a named :class:`~sim.linear.LinearModel`; python-control agrees with it."""
+"""``Model.linearise()`` returns a named :class:`~sim.core.linear.LinearModel`; python-control agrees with it."""
 
 from __future__ import annotations
 

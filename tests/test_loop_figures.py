@@ -10,7 +10,7 @@ import pytest
 from sim.active.loop import LoopFigures, broken_loop, figures_of, loop_figures
 from sim.active.ziegler_nichols import ziegler_nichols
 from sim.errors import InputError, UnknownParameterError
-from sim.model import Model
+from sim.core.model import Model
 
 #: half the quarter ZN gains on both gears: stable (tests/test_aircraft_active.py)
 AIRCRAFT_GAINS = {"Kp_nose": 7.4e-3, "Ki_nose": 1.4e-2, "Kd_nose": 9.6e-4,

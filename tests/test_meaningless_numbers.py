@@ -136,7 +136,7 @@ def test_a_landing_case_with_an_undefined_figure_does_not_pass(capsys):
 
 
 def test_read_table_csv_converts_with_declared_dimensions(tmp_path):
-    from sim.tables import read_table_csv
+    from sim.core.tables import read_table_csv
 
     path = tmp_path / "t.csv"
     path.write_text("stroke (cm), area (cm^2)\n0, 1\n10, 2\n")

@@ -13,7 +13,7 @@ from sim import simulate
 from sim.cli import main
 from sim.oleo.equilibrium import linearise_at_equilibrium
 from sim.oleo.sizing import size_shock_absorber
-from sim.validity import ModelLimitWarning
+from sim.simulation.validity import ModelLimitWarning
 
 
 def test_sizing_warns_beyond_the_certification_sink_speeds():
@@ -27,7 +27,7 @@ def test_sizing_warns_beyond_the_certification_sink_speeds():
 
 
 def test_a_quarter_gear_mass_beyond_any_aircraft_gear_warns_before_the_run(capsys, monkeypatch):
-    S = importlib.import_module("sim.simulate")  # the module (sim.simulate is also the function)
+    S = importlib.import_module("sim.simulation.simulate")  # the module (sim.simulate is also the function)
 
     def no_run(*a, **k):
         raise AssertionError("the warning comes before the run")

@@ -12,13 +12,13 @@ import sys
 import numpy as np
 import pytest
 
-from sim import metrics as M
+from sim.core import metrics as M
 from sim.aircraft import gear_runways
 from sim.aircraft.response import station_acceleration
 from sim.errors import InputError
-from sim.model import Model
+from sim.core.model import Model
 from sim.montecarlo import frequency_domain_rms, monte_carlo
-from sim.simulate import simulate
+from sim.simulation.simulate import simulate
 
 UNITS = {"body_acceleration": "m_s2", "pitch_acceleration": "rad_s2", "roll_acceleration": "rad_s2",
          "pitch_angle": "rad", "roll_angle": "rad"}

@@ -3,14 +3,14 @@
 import numpy as np
 import pytest
 
-from sim import metrics as M
+from sim.core import metrics as M
 from sim.errors import InputError, ParameterError, UnknownParameterError
-from sim.model import Model
+from sim.core.model import Model
 from sim.montecarlo import (BatchSimulator, Distribution, monte_carlo, parse_distribution, parse_uncertainty,
                             runway_seed, sample_parameters, t975)
 from sim.montecarlo.batch import choose_substeps
 from sim.runway import RandomRunway
-from sim.simulate import simulate
+from sim.simulation.simulate import simulate
 
 
 def _reference_metrics(res, t_skip):

@@ -52,7 +52,7 @@ def test_exact_refused_for_models_that_are_not_linear():
 def test_samples_that_share_parameters_share_their_matrices_bit_for_bit():
     """A sample's metrics do not depend on whether its batch-mates have its parameters (whose matrices
     the compiled spline path then computes once) or others."""
-    from sim.model import Model
+    from sim.core.model import Model
     from sim.montecarlo.discrete_batch import DiscreteBatch
     from sim.runway import RandomRunway
     from sim.runway.random_batch import RandomRunwayBatch

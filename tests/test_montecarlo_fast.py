@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from sim.errors import InputError
-from sim.model import Model
+from sim.core.model import Model
 from sim.montecarlo import BatchSimulator, runway_seed
 from sim.montecarlo.batch import choose_substeps
 from sim.runway import RandomRunway
@@ -145,7 +145,7 @@ def test_vectorised_sampling_names_the_first_invalid_sample():
 
 
 def test_vectorised_substeps_equal_the_per_sample_bound():
-    from sim.integrate import rk4_substeps
+    from sim.numerics.integrate import rk4_substeps
     from sim.montecarlo import parse_uncertainty, sample_parameters
 
     m = Model("passive")

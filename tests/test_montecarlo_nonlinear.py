@@ -4,11 +4,11 @@ integrator="cvodes" since the fixed-step oleo batch is the default, tests/test_o
 import numpy as np
 import pytest
 
-from sim import metrics as M
+from sim.core import metrics as M
 from sim.errors import InputError
 from sim.montecarlo import monte_carlo, runway_seed
 from sim.oleo.equilibrium import static_equilibrium, taxi
-from sim.model import Model
+from sim.core.model import Model
 from sim.runway import RandomRunway
 
 OleoParams = Model("nonlinear").params_class

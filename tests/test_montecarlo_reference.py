@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sim.model import get_model
+from sim.core.model import get_model
 from sim.montecarlo import monte_carlo
 
 from stored import assert_close_to_stored

@@ -8,7 +8,7 @@ from sim.covariance import lyapunov_rms, transfer_function_rms
 from sim.montecarlo import monte_carlo
 from sim.montecarlo.theory import linear_output_system
 from sim.report import ReportContext, section_names
-from sim.model import get_model
+from sim.core.model import get_model
 
 
 @pytest.fixture(scope="module")

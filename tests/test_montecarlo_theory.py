@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from sim.model import Model
+from sim.core.model import Model
 from sim.montecarlo import frequency_domain_rms, monte_carlo
 
 

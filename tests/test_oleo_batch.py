@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from sim.errors import InputError
-from sim.model import Model
+from sim.core.model import Model
 from sim.montecarlo import monte_carlo
 from sim.montecarlo.config import MonteCarloConfig
 from sim.montecarlo.cvodes_batch import CvodesBatchSimulator

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from sim.errors import InputError, ParameterError
-from sim.model import Model
+from sim.core.model import Model
 from sim.oleo.drop import drop_test, evaluate_outputs
 from sim.oleo.equilibrium import linearise_at_equilibrium, static_equilibrium
 

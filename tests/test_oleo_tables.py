@@ -25,9 +25,9 @@ import sympy as sp
 from derive.symbols import ramp_sum
 from sim.cli import main
 from sim.errors import InputError, OutputError, ParameterError
-from sim.model import Model
+from sim.core.model import Model
 from sim.oleo.drop import drop_test, evaluate_outputs
-from sim.tables import read_table_csv, write_table_csv
+from sim.core.tables import read_table_csv, write_table_csv
 
 M = Model("nonlinear")
 P = M.params()

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from sim.model import get_model, registry
-from sim.params import parameter_table
+from sim.core.model import get_model, registry
+from sim.core.params import parameter_table
 
 pytestmark = pytest.mark.stored_reference
 

@@ -11,18 +11,18 @@ import numpy as np
 import pytest
 
 from sim import Model, simulate
-from sim import metrics as M
+from sim.core import metrics as M
 from sim.active.conditions import ROBUST_DAMPING_FLOOR, Condition, robust_conditions
 from sim.active.h2 import closed_loop_matrices, stationary_wk_rms, wk_rms_by_frequency
 from sim.active.optimise import optimise_pid
 from sim.active.shooting import ShootingProblem
 from sim.active.stability import damping_ratios, sector_margin
 from sim.active.ziegler_nichols import ziegler_nichols
-from sim.comfort import weighted
+from sim.core.comfort import weighted
 from sim.covariance import ShapingFilter
 from sim.errors import InputError
 from sim.runway import Bump
-from sim.traits import feedback_weights
+from sim.core.traits import feedback_weights
 
 ACTIVE = Model("active")
 BASE = ACTIVE.params(**feedback_weights("body_displacement"), require_stable=0)

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sim.model import Model
+from sim.core.model import Model
 from sim.oleo.pin import optimise_pin, rk4_drop
 
 M = Model("nonlinear")

@@ -25,7 +25,7 @@ from hypothesis import strategies as st
 from sim import Model, drop_test, simulate
 from sim.errors import LandingGearError
 from sim.runway import Bump
-from sim.validity import ModelLimitWarning
+from sim.simulation.validity import ModelLimitWarning
 
 #: draws per linear model in the default suite; drop tests in the slow suite
 QUICK, DROPS = 60, 200

@@ -8,7 +8,7 @@ import sys
 import pytest
 
 from sim.errors import GeneratedCodeError
-from sim.loader import verify_module
+from sim.core.loader import verify_module
 
 
 def test_simulation_does_not_import_sympy_or_derive():

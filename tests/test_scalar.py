@@ -1,4 +1,4 @@
-"""sim.scalar: Brent's root against scipy.optimize.brentq (bit for bit), golden-section maximum against closed forms."""
+"""sim.numerics.scalar: Brent's root against scipy.optimize.brentq (bit for bit), golden-section maximum against closed forms."""
 
 import math
 
@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 from sim.errors import InputError, LandingGearError
-from sim.scalar import brent_root, golden_max
+from sim.numerics.scalar import brent_root, golden_max
 
 FUNCTIONS = {
     "cubic": lambda x: x ** 3 - 2 * x - 5,

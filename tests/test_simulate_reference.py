@@ -112,8 +112,8 @@ def test_sampled_rk4_equals_the_graph_with_the_runway_as_an_expression(case):
     runway's NumPy spline and CasADi's differ by ~1e-15 m).  The run length (2 345 intervals) is
     not a multiple of the loop's chunk, so the padded last call is covered too.
     """
-    from sim.integrate import RK4_CHUNK, symbolic_simulator
-    from sim.model import as_model
+    from sim.numerics.integrate import RK4_CHUNK, symbolic_simulator
+    from sim.core.model import as_model
     from sim.runway import Bump, RandomRunway
 
     runway = Bump(height=0.10) if case == "bump" else RandomRunway("C", 55.0, duration=3.0, seed=3)
@@ -134,7 +134,7 @@ def test_sampled_rk4_equals_the_graph_with_the_runway_as_an_expression(case):
 
 def test_one_compiled_rk4_loop_serves_every_runway_and_run_length(tmp_path, monkeypatch):
     """The fixed-step loop is compiled once per model and step count, not per runway or length."""
-    from sim import compiled
+    from sim.numerics import compiled
     from sim.runway import Bump, RandomRunway
 
     monkeypatch.setenv("LANDING_GEAR_CACHE", str(tmp_path))

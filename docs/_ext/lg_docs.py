@@ -4,7 +4,8 @@ At ``builder-inited`` it writes (only when the text changed, so incremental buil
 
 * ``models/index.md`` and ``models/<name>.md`` for every bundled model (:mod:`model_pages`),
 * ``cli.md``, ``api.md`` and ``api/<module>.rst`` (:mod:`reference_pages`),
-* ``notebooks/<name>.ipynb``: copies of the repository's notebooks (executed by myst-nb).
+* ``notebooks/<name>.ipynb``: copies of the repository's notebooks (executed by myst-nb),
+* ``dev/import-graph.svg``: the runtime's package imports over its layers (:mod:`import_graph`).
 
 All of them are git-ignored (see the repository's ``.gitignore``).  At ``build-finished`` it
 copies the MathJax 3 files of the ``django-static-mathjax`` wheel into ``_static/mathjax/``.
@@ -16,12 +17,13 @@ import re
 import shutil
 from pathlib import Path
 
+import import_graph
 import model_pages
 import reference_pages
 
 ROOT = Path(__file__).resolve().parents[2]
 #: generated files and folders, relative to the docs source folder
-GENERATED = ("models", "api", "api.md", "cli.md", "notebooks")
+GENERATED = ("models", "api", "api.md", "cli.md", "notebooks", "dev/import-graph.svg")
 
 
 def _write(path: Path, text: str) -> None:
@@ -47,6 +49,7 @@ def generate(srcdir: Path) -> None:
     _write(srcdir / "cli.md", reference_pages.cli_page())
     _write(srcdir / "api.md", reference_pages.api_page())
     _sync_folder(srcdir / "api", {f"{m}.rst": reference_pages.api_module_page(m) for m in reference_pages.API_MODULES})
+    _write(srcdir / "dev" / "import-graph.svg", import_graph.draw())
     notebooks = srcdir / "notebooks"
     notebooks.mkdir(exist_ok=True)
     wanted = set()

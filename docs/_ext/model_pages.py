@@ -1,6 +1,6 @@
 """Model reference pages (MyST Markdown), generated from the bundled models at build time.
 
-Everything comes from the generated modules and the manifest (``sim.model.registry()``): the
+Everything comes from the generated modules and the manifest (``sim.core.model.registry()``): the
 title, kind and aliases, the state, input and output tables, the parameter table
 (``model.params_class.info()``: defaults, units, rules, sources) and the derivation's LaTeX
 (the module's ``LATEX`` dict), shown as display math.  No Sphinx import here, so the tests can
@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 
-from sim.model import get_model, registry
+from sim.core.model import get_model, registry
 
 #: order and headings of the matrix / state-space LaTeX entries
 MATRICES = (
@@ -86,7 +86,7 @@ def model_page(name: str) -> str:
     Parameters
     ----------
     name : str
-        A bundled model name (a key of ``sim.model.registry()``) or one of its aliases.
+        A bundled model name (a key of ``sim.core.model.registry()``) or one of its aliases.
 
     Returns
     -------

@@ -13,17 +13,18 @@ import re
 
 #: heading -> public modules documented by the API reference, in reading order
 API_GROUPS = {
-    "Models, parameters, simulation": ["sim", "sim.model", "sim.params", "sim.simulate", "sim.result", "sim.linear",
-                                       "sim.discrete", "sim.discrete_inputs", "sim.discrete_response",
-                                       "sim.discrete_expm", "sim.discrete_spline", "sim.discrete_kernel", "sim.runway",
-                                       "sim.study"],
+    "Models, parameters, simulation": ["sim", "sim.core.model", "sim.core.params", "sim.simulation.simulate",
+                                       "sim.simulation.result", "sim.core.linear", "sim.numerics.exact.discretise",
+                                       "sim.numerics.exact.inputs", "sim.numerics.exact.response",
+                                       "sim.numerics.exact.expm", "sim.numerics.exact.spline",
+                                       "sim.numerics.exact.kernel", "sim.runway", "sim.study"],
     "Active gear": ["sim.active.optimise", "sim.active.aircraft_pid", "sim.active.damping",
                     "sim.active.ziegler_nichols", "sim.active.study"],
     "Oleo-pneumatic gear": ["sim.oleo.drop", "sim.oleo.pin", "sim.oleo.cases", "sim.oleo.sizing", "sim.oleo.design",
                             "sim.oleo.equilibrium"],
     "Random runways and statistics": ["sim.montecarlo", "sim.montecarlo.discrete_batch",
                                       "sim.montecarlo.discrete_spline_batch", "sim.covariance"],
-    "Errors, traits, files": ["sim.errors", "sim.traits", "sim.tables", "sim.atomic"],
+    "Errors, traits, files": ["sim.errors", "sim.core.traits", "sim.core.tables", "sim.io.atomic"],
     "Derivation (SymPy)": ["derive.symbols", "derive.description", "derive.elements"],
 }
 API_MODULES = [m for mods in API_GROUPS.values() for m in mods]

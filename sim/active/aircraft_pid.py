@@ -15,9 +15,9 @@ import numpy as np
 
 from ..aircraft.runway import gear_runways
 from ..errors import InputError
-from ..model import Model, as_model, registry
+from ..core.model import Model, as_model, registry
 from ..runway import Bump, RunwayInput
-from ..traits import feedback_weights
+from ..core.traits import feedback_weights
 from .result import OptimisationResult, check_options, condition_set, pid_result
 from .tuning import GainSetup, tune
 from .ziegler_nichols import ziegler_nichols

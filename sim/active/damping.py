@@ -12,7 +12,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError, OptimisationError
-from ..model import as_model
+from ..core.model import as_model
 from ..runway import Bump, RunwayInput
 from .aircraft_pid import aircraft_setup
 from .result import (OptimisationResult, check_options, node_bounds, objective_variable, peak_epigraph,

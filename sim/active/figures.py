@@ -12,12 +12,12 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from .. import metrics as M
+from ..core import metrics as M
 from ..aircraft.runway import gear_runways
-from ..comfort import weighted
+from ..core.comfort import weighted
 from ..errors import IntegrationError
-from ..model import as_model
-from ..simulate import simulate
+from ..core.model import as_model
+from ..simulation.simulate import simulate
 from .loop import loop_figures
 
 

@@ -4,7 +4,7 @@ The linearised closed loop ``x' = A x + B u``, ``a = c x`` (u = [y, ẏ], the ru
 [m] and its rate [m/s]; a the body acceleration [m/s²], no feedthrough from u) is driven by the
 runway shaping filter of :class:`~sim.covariance.ShapingFilter` (unit white noise w → η = [y, ẏ]
 at ground speed V, ISO 8608 class) and its acceleration feeds the ISO 2631-1 Wk weighting
-(:func:`sim.comfort.wk_state_space`, states ξ).  The augmented system, states X = [x, η, ξ],
+(:func:`sim.core.comfort.wk_state_space`, states ξ).  The augmented system, states X = [x, η, ξ],
 
     Aₐ = [[A, B Cu, 0], [0, Af, 0], [Bw c, 0, Aw]],   Bₐ = [B Du; Bf; 0],   aw = [0, 0, Cw] X,
 
@@ -47,10 +47,10 @@ import math
 import casadi as ca
 import numpy as np
 
-from ..comfort import wk_state_space
+from ..core.comfort import wk_state_space
 from ..covariance import ShapingFilter, balance_scaling, frequency_response, log_simpson, solve_lyapunov
 from ..errors import InputError, UnstableError
-from ..linear import LinearModel
+from ..core.linear import LinearModel
 from .stability import OMEGA0, lyapunov_solution
 from .ziegler_nichols import pid_model
 
@@ -348,8 +348,8 @@ def wk_rms_function(model, base, speed: float, roughness="C", *, reference=None,
 
     Examples
     --------
-    >>> from sim.model import Model
-    >>> from sim.traits import feedback_weights
+    >>> from sim.core.model import Model
+    >>> from sim.core.traits import feedback_weights
     >>> m = Model("active"); base = m.params().replace(**feedback_weights("body_displacement"))
     >>> f = wk_rms_function(m, base, 55.0, "C", reference=[0.011, 0.013, 0.0])
     >>> round(float(f([0.011, 0.013, 0.0])), 3)  # m/s²

@@ -34,7 +34,7 @@ class HydraulicCost:
 
 
 def hydraulic_cost(result) -> HydraulicCost:
-    """Hydraulic cost of a :class:`~sim.result.SimulationResult` of the servo closed-loop model.
+    """Hydraulic cost of a :class:`~sim.simulation.result.SimulationResult` of the servo closed-loop model.
 
     Parameters
     ----------

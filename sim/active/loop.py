@@ -39,8 +39,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import GeneratedCodeError, InputError, LoopStructureError
-from ..model import Model, as_model, registry, require_model
-from ..scalar import brent_root, golden_max
+from ..core.model import Model, as_model, registry, require_model
+from ..numerics.scalar import brent_root, golden_max
 
 #: largest σ₂/σ₁ of ΔA accepted as rank one [-] (the bundled models give exactly 0)
 RANK_TOLERANCE = 1e-12

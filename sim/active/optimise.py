@@ -4,7 +4,7 @@ The simulation is the RK4 single-shooting graph of :class:`~.shooting.ShootingPr
 algorithmic differentiation of it gives the exact constraint Jacobian (forward mode), and the
 objective's exact gradient with it (the objective is a variable bound to J(θ),
 :func:`.result.objective_variable`); IPOPT uses them with a limited-memory Hessian.  The NLP
-functions are compiled to C once and cached on disk (:mod:`sim.nlpsol_cache`).
+functions are compiled to C once and cached on disk (:mod:`sim.numerics.nlpsol_cache`).
 
 Decision variables are the gains scaled by the Ziegler–Nichols gains (θ = K / K_ZN ≥ 0, IPOPT
 starts at θ = 1).  Constraints, each a real inequality in the NLP (the node-wise ones grouped by
@@ -36,9 +36,9 @@ import time
 import numpy as np
 
 from ..errors import InputError
-from ..model import as_model
+from ..core.model import as_model
 from ..runway import Bump, RunwayInput
-from ..traits import FEEDBACK_WEIGHTS, feedback_weights
+from ..core.traits import FEEDBACK_WEIGHTS, feedback_weights
 from .aircraft_pid import optimise_aircraft_pid
 from .shooting import OBJECTIVES
 from .result import OptimisationResult, check_options, condition_set, pid_result

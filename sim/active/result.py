@@ -10,7 +10,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError, OptimisationError, check_finite
-from ..nlpsol_cache import compiled_nlpsol
+from ..numerics.nlpsol_cache import compiled_nlpsol
 from .conditions import Condition, robust_conditions
 from .figures import design_figures
 from .shooting import LOOP_FUNCTIONS

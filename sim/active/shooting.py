@@ -10,7 +10,7 @@ the discrete objective and constraints.
 Every number that is not structure — the base parameter values, the scale of each decision
 variable, the Routh stability margin and the weight of the weighted objective — is a symbolic
 *problem parameter* (:meth:`ShootingProblem.parameters`), so one compiled NLP serves every
-parameter set of the same structure (see :mod:`sim.nlpsol_cache`).
+parameter set of the same structure (see :mod:`sim.numerics.nlpsol_cache`).
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from collections.abc import Mapping
 import casadi as ca
 import numpy as np
 
-from ..comfort import wk_state_space
+from ..core.comfort import wk_state_space
 from ..errors import InputError
 from .stability import charpoly, routh_first_column
 
@@ -31,7 +31,7 @@ ROUTH_OMEGA0 = 100.0
 #: built RK4 grids and output functions by structure (one compiled function serves every condition)
 _GRIDS: dict = {}
 #: the functions of the time loop (one RK4 step, the outputs at a node): with their derivatives,
-#: the only ones of an NLP library worth gcc's optimiser (:func:`sim.nlpsol_cache.compiled_nlpsol`)
+#: the only ones of an NLP library worth gcc's optimiser (:func:`sim.numerics.nlpsol_cache.compiled_nlpsol`)
 LOOP_FUNCTIONS = frozenset({"rk4", "outs", "rk4_steps", "rk4_block", "rk4_grid"})
 
 
@@ -40,7 +40,7 @@ class GainProblem:
 
     Every number that is not structure (the base parameter values, the scales) is a symbolic
     *problem parameter* (:meth:`parameters`), so one compiled NLP serves every parameter set of
-    the same structure (see :mod:`sim.nlpsol_cache`).
+    the same structure (see :mod:`sim.numerics.nlpsol_cache`).
 
     Parameters
     ----------

@@ -33,13 +33,13 @@ from pathlib import Path
 
 import numpy as np
 
-from ..atomic import write_text
-from .. import metrics as M
+from ..io.atomic import write_text
+from ..core import metrics as M
 from ..errors import InputError
-from ..jobs import borrowed
+from ..numerics.jobs import borrowed
 from ..runway import Bump, RandomRunway, RunwayInput
-from ..simulate import simulate
-from ..traits import feedback_weights
+from ..simulation.simulate import simulate
+from ..core.traits import feedback_weights
 from .conditions import ROBUST_DAMPING_FLOOR
 from .hydraulics import hydraulic_cost
 from .optimise import optimise_pid
@@ -100,7 +100,7 @@ def case_values(result, random_result=None, t0: float = 0.5) -> dict:
     -------
     dict of str to float (None where not defined: not settled, no loop to break)
     """
-    from ..comfort import weighted
+    from ..core.comfort import weighted
     from ..covariance import ShapingFilter
     from .h2 import closed_loop_matrices, stationary_wk_rms, wk_rms_by_frequency
     from .loop import loop_figures
@@ -257,10 +257,10 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
     out_dir : path-like, optional
         If given, write ``table_active.csv``, ``table_active.md`` and the four
         ``active_*.png`` time plots there.
-    pool : sim.jobs.JobPool, optional
+    pool : sim.numerics.jobs.JobPool, optional
         Worker processes for the optimisations (they run side by side, the longest first, while
-        this process simulates the passive and ZN cases); default a :class:`~sim.jobs.JobPool`
-        of :func:`~sim.jobs.default_workers` workers.
+        this process simulates the passive and ZN cases); default a :class:`~sim.numerics.jobs.JobPool`
+        of :func:`~sim.numerics.jobs.default_workers` workers.
     optimisations : dict, optional
         Case → future (or result) of its optimisation, as :func:`submit_optimisations` returns
         (started earlier, e.g. while other report sections compute); default: submitted here.
@@ -306,7 +306,7 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
     study = ActiveStudy(gains, values, change, results, zn, opts["optimised"], dict(results["optimised"].info),
                         optimisations=opts)
     if out_dir is not None:
-        from ..figures import save
+        from ..io.figures import save
 
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
@@ -325,7 +325,7 @@ def submit_optimisations(model, pool, *, runway: RunwayInput | None = None, t_en
     ----------
     model : str or Model
         As in :func:`active_study`.
-    pool : sim.jobs.JobPool
+    pool : sim.numerics.jobs.JobPool
         Where they run.
     runway, t_end, feedback, optimiser_options, cases
         As in :func:`active_study`.
@@ -362,9 +362,9 @@ def condition_ratio(gains: dict, name: str, robust, runway: RunwayInput | None =
         Wk RMS on the condition's bump (a simulation, the report's weighting) or the stationary Wk RMS of the
         linearised loop, divided by the passive gear's value in the same condition.
     """
-    from ..comfort import weighted
+    from ..core.comfort import weighted
     from ..covariance import ShapingFilter
-    from ..model import as_model
+    from ..core.model import as_model
     from .conditions import robust_conditions
     from .h2 import closed_loop_matrices, stationary_wk_rms, wk_rms_by_frequency
 

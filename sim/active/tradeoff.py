@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import OptimisationError
-from ..jobs import borrowed
+from ..numerics.jobs import borrowed
 from .optimise import optimise_pid
 
 #: the lowest floor of the curve [-] and how far below the largest reachable one its last point is [-]
@@ -102,10 +102,10 @@ def damping_tradeoff(model="active", *, floors=None, points: int = 5, pool=None,
         Floors to optimise at; default ``points`` floors from 0.05 to 0.012 below the largest.
     points : int
         Number of default floors (≥ 2).
-    pool : sim.jobs.JobPool, optional
+    pool : sim.numerics.jobs.JobPool, optional
         Worker processes: the floors are optimised side by side once the largest is known (the
         highest and the lowest at once, then the floors above the lowest's least damping)
-        (default a :class:`~sim.jobs.JobPool` of :func:`~sim.jobs.default_workers` workers).
+        (default a :class:`~sim.numerics.jobs.JobPool` of :func:`~sim.numerics.jobs.default_workers` workers).
     **kwargs
         Further :func:`.optimise.optimise_pid` arguments (the same for every point).  A point
         starts from ``start`` when given, else from the damping optimum's gains and, if IPOPT

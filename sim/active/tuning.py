@@ -31,7 +31,7 @@ import numpy as np
 
 from ..covariance import ShapingFilter
 from ..errors import InputError, OptimisationError
-from ..metrics import SETTLING_BAND
+from ..core.metrics import SETTLING_BAND
 from .conditions import Condition
 from .h2 import closed_loop_matrices, wk_rms_by_frequency, wk_rms_expression
 from .result import node_bounds, objective_variable, peak_epigraph, solve_nlp
@@ -172,7 +172,7 @@ def tune(setup: GainSetup, conditions, *, objective, robust="worst", margin=0.1,
         ISO 8608 class and speed [m/s] of the ``"h2"`` objective (speed default: the runway's).
     settle_window : float or None
         Terminal band [s]: over the last ``settle_window`` seconds of each run, |z1(t_k)| ≤
-        β·|z1(t_p)|, β = 2 % (:data:`sim.metrics.SETTLING_BAND`) and t_p the node of the start's
+        β·|z1(t_p)|, β = 2 % (:data:`sim.core.metrics.SETTLING_BAND`) and t_p the node of the start's
         peak |z1| (|z1(t_p)| ≤ max |z1|, so the band is never looser than the settling
         criterion's: the run settles before its last ``settle_window`` seconds).  None: no band.
     t_end, h, block, weight_displacement

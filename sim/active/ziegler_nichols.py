@@ -4,7 +4,7 @@ The ultimate gain Ku is the smallest proportional gain at which a complex pole p
 P-only closed loop, linearised at rest (the generated symbolic Jacobian of the closed-loop
 model), reaches the imaginary axis; Tu = 2π/ω there.  It is found by scanning Kp on a
 logarithmic grid for the first sign change of the largest real part among the oscillatory
-eigenvalues, then refining with Brent's method (:func:`sim.scalar.brent_root`) to 1e-12 relative.
+eigenvalues, then refining with Brent's method (:func:`sim.numerics.scalar.brent_root`) to 1e-12 relative.
 A loop in which no pole pair ever crosses (e.g. body-velocity feedback) raises
 :class:`~sim.errors.NoUltimateGainError`.
 
@@ -21,10 +21,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import NoUltimateGainError
-from ..model import Model, require_model
+from ..core.model import Model, require_model
 from ..runway import Bump
-from ..scalar import brent_root
-from ..traits import closed_loop_eigenvalues, feedback_weights
+from ..numerics.scalar import brent_root
+from ..core.traits import closed_loop_eigenvalues, feedback_weights
 
 #: seed Table 3.7: controller -> (Kp/Ku, Ti/Tu, Td/Tu); None = no such term
 ZN_TABLE = {"P": (0.5, None, None), "PI": (1 / 2.2, 1 / 1.2, None), "PID": (0.6, 0.5, 0.125)}
@@ -119,7 +119,7 @@ def _oscillatory_abscissa(params) -> tuple[float, complex]:
 
 
 def pid_model(model) -> Model:
-    """``model`` as a :class:`~sim.model.Model`, checked to be a quarter gear with a PID block.
+    """``model`` as a :class:`~sim.core.model.Model`, checked to be a quarter gear with a PID block.
 
     Parameters
     ----------
@@ -227,7 +227,7 @@ def amplitude_ratio(model, feedback: str, kp: float, tu: float, *, params=None, 
     float
         A(periods) / A(0).
     """
-    from ..simulate import simulate
+    from ..simulation.simulate import simulate
 
     m, base = _p_only(model, feedback, params)
     lam_params = base.replace(Kp=float(critical_kp if critical_kp is not None else kp))

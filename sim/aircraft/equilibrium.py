@@ -10,7 +10,7 @@ generalised force ``M_jj·q_j''`` of every coordinate [N for heave and wheels, N
 roll] (the mass matrix of these models is diagonal in the CG coordinates).
 
 Initial guess (as :func:`sim.oleo.equilibrium.static_equilibrium` for one gear): the static gear
-loads F_g of the rigid-body force and moment balance (:func:`~sim.aircraft.static.static_gear_loads`)
+loads F_g of the rigid-body force and moment balance (:func:`~sim.core.static_loads.static_gear_loads`)
 scaled by (1 − λ) are the strut forces; the gas-spring law P0·Aa·(V0/(V0 − Aa·s))ⁿ = F gives each
 stroke (the top-out or bottoming stop where the gas force alone cannot match); the tyre deflection
 carries F + m2·g; the body heave, pitch (and roll) then follow from the body points above the gears
@@ -30,8 +30,8 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError, IntegrationError
-from ..model import as_model
-from .static import static_gear_loads
+from ..core.model import as_model
+from ..core.static_loads import static_gear_loads
 
 #: largest accepted net generalised force at the solution [N, or N·m for rotations]
 RESIDUAL_TOLERANCE = 1e-6
@@ -128,7 +128,7 @@ def aircraft_equilibrium(model, params=None, *, lift_ratio: float | None = None,
 
     Parameters
     ----------
-    model : str or sim.model.Model
+    model : str or sim.core.model.Model
         An aircraft model whose gears are oleo struts (e.g. loaded from a ``landing-gear derive``
         folder).
     params : AircraftParams, optional
@@ -265,7 +265,7 @@ def linearise_aircraft(model, params=None, *, lift_ratio: float | None = None, g
 
     Parameters
     ----------
-    model : str or sim.model.Model
+    model : str or sim.core.model.Model
         An aircraft model whose gears are oleo struts.
     params : AircraftParams, optional
     lift_ratio : float, optional

@@ -127,7 +127,7 @@ def aircraft_modes(model, params=None) -> list[AircraftMode]:
 
     Parameters
     ----------
-    model : str or sim.model.Model
+    model : str or sim.core.model.Model
         ``"pitch"``, ``"full"`` or a model loaded from a user folder.
     params : AircraftParams, optional
         Default: the model's defaults.
@@ -143,7 +143,7 @@ def aircraft_modes(model, params=None) -> list[AircraftMode]:
     IntegrationError
         For oleo gears whose static equilibrium cannot be solved (e.g. λ > 1: no tyre in contact).
     """
-    from ..model import as_model
+    from ..core.model import as_model
 
     m = as_model(model)
     info = getattr(m.module, "EXTRA", {}).get("aircraft")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import InputError
-from .static import static_gear_loads
+from ..core.static_loads import static_gear_loads
 
 
 def station_acceleration(result, x: float, y: float = 0.0) -> np.ndarray:
@@ -87,8 +87,8 @@ def aircraft_figures(result) -> dict[str, float]:
         E.g. ``peak_cg_heave_m``, ``rms_pitch_acceleration_rad_s2``,
         ``station_cockpit_weighted_rms_acceleration_m_s2``, ``gear_main_peak_total_load_n``.
     """
-    from .. import metrics as M
-    from ..comfort import weighted_rms
+    from ..core import metrics as M
+    from ..core.comfort import weighted_rms
 
     t, s, o = result.t, result.states, result.outputs
     z1 = s["z1"] - s["z1"][0]

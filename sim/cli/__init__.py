@@ -1,4 +1,8 @@
-"""The `landing-gear` command line: one module per subcommand, each with ``register(subparsers)``."""
+"""The `landing-gear` command line: one module per subcommand, each with ``register(subparsers)``.
+
+The top layer: it changes when the command line does.  May import every other part of :mod:`sim`;
+nothing imports it.
+"""
 
 from __future__ import annotations
 
@@ -9,10 +13,10 @@ import sys
 import warnings
 
 from ..errors import LandingGearError, OutputError
-from . import simulate_runway  # noqa: F401  (adds --runway-class/--seed/--profile to simulate)
-from . import simulate_active  # noqa: F401  (adds --kp/--ki/--kd/--feedback to simulate)
-from . import simulate_aircraft  # noqa: F401  (runway per gear for pitch/full; after simulate_runway)
-from . import simulate_nonlinear  # noqa: F401  (nonlinear gear starts from static equilibrium; after the runway)
+from .simulate import runway  # noqa: F401  (adds --runway-class/--seed/--profile to simulate)
+from .simulate import active  # noqa: F401  (adds --kp/--ki/--kd/--feedback to simulate)
+from .simulate import aircraft  # noqa: F401  (runway per gear for pitch/full; after the runway options)
+from .simulate import nonlinear  # noqa: F401  (nonlinear gear starts from static equilibrium; after the runway)
 
 #: subcommand modules in help order; each defines register(subparsers) -> None and sets
 #: ``func(args) -> int`` on its parser with ``set_defaults(func=...)``.

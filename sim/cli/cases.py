@@ -75,7 +75,7 @@ def run(args) -> int:
                       limits=CaseLimits(args.max_load_factor, args.min_stroke_margin),
                       **table_overrides(args, parse_overrides(args.overrides)))
     if args.plot:
-        from ..figures import save
+        from ..io.figures import save
 
         save(r.plot(), args.plot)
     status = 0 if r.passed else EXIT_CASE_FAILED

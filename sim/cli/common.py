@@ -45,7 +45,7 @@ def help_models(select=None) -> str:
     str
     """
     from ..errors import GeneratedCodeError
-    from ..model import model_aliases
+    from ..core.model import model_aliases
 
     try:
         return ", ".join(sorted(model_aliases(select=select)))
@@ -67,7 +67,7 @@ def add_model_option(parser, default: str) -> None:
 
 
 def resolve_model(args):
-    """The :class:`~sim.model.Model` named by ``args.model`` (in ``args.dir`` when given).
+    """The :class:`~sim.core.model.Model` named by ``args.model`` (in ``args.dir`` when given).
 
     Parameters
     ----------
@@ -76,14 +76,14 @@ def resolve_model(args):
 
     Returns
     -------
-    sim.model.Model
+    sim.core.model.Model
 
     Raises
     ------
     InputError
         Unknown bundled model (the message lists them), or a model the folder does not hold.
     """
-    from ..model import Model, get_model
+    from ..core.model import Model, get_model
 
     if getattr(args, "dir", None):
         return Model(args.model, directory=args.dir)
@@ -152,7 +152,7 @@ def streamed_outputs(args) -> list[str]:
     InputError
         Two outputs (or one and ``--json``) would share standard output.
     """
-    from ..atomic import stream_name
+    from ..io.atomic import stream_name
 
     on_stdout = [f"--{k}" for k in ("csv", "plot") if getattr(args, k, None) and stream_name(getattr(args, k)) == "stdout"]
     if getattr(args, "json", False):
@@ -215,7 +215,7 @@ def check_paths(args) -> None:
     OutputError
         A folder output that is a file or lies under a file; an unknown figure format.
     """
-    from ..atomic import stream_name
+    from ..io.atomic import stream_name
     from ..errors import OutputError
 
     def given(attrs):
@@ -241,7 +241,7 @@ def check_paths(args) -> None:
                                   "give a folder path")
     plot = getattr(args, "plot", None)
     if isinstance(plot, str):
-        from ..figures import figure_format
+        from ..io.figures import figure_format
 
         figure_format(plot)
     overrides = set()

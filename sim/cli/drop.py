@@ -50,7 +50,7 @@ def run(args) -> int:
     if args.csv:
         r.to_csv(args.csv)
     if args.plot:
-        from ..figures import save
+        from ..io.figures import save
 
         save(r.plot(), args.plot)
     figs = r.figures()

@@ -77,7 +77,7 @@ def run(args) -> int:
                       scheduler=args.scheduler, progress=not args.no_progress, tracks=args.tracks,
                       integrator=args.integrator, **parse_overrides(args.overrides))
     if args.out:
-        from ..figures import save
+        from ..io.figures import save
 
         save(res.plot_histograms(), f"{args.out}/histograms.png")
     summary = res.summary()

@@ -85,7 +85,7 @@ def run(args) -> int:
                      cases="cs25" if args.cases else None, **overrides)
     s = r.summary()
     if args.pin_out:
-        from ..tables import write_table_csv
+        from ..core.tables import write_table_csv
 
         write_table_csv(args.pin_out, r.params.pin_s, r.params.pin_a, ("stroke [m]", "pin area [m^2]"))
     if getattr(args, "json", False):

@@ -47,7 +47,7 @@ def table_overrides(args, overrides: dict) -> dict:
     InputError
         A malformed file, or a ``--set`` of a parameter the file sets.
     """
-    from ..tables import read_table_csv
+    from ..core.tables import read_table_csv
 
     out = dict(overrides)
     for option, (columns, dims, xname, yname, extra) in TABLE_FILES.items():

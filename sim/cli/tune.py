@@ -7,7 +7,7 @@ from .common import add_json_option, print_json, print_table
 
 def register(sub) -> None:
     """Add the subcommand."""
-    from ..traits import FEEDBACK_WEIGHTS
+    from ..core.traits import FEEDBACK_WEIGHTS
     from .common import help_models
 
     pid = help_models(lambda e: "pid" in e.get("traits", ()) and e["kind"] == "quarter")

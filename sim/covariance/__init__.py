@@ -1,5 +1,8 @@
 """Stationary RMS responses of a linear model to a random runway (frequency-domain analysis).
 
+It changes when the frequency-domain analysis does.  May import :mod:`sim.runway`, :mod:`sim.io` and
+:mod:`sim.errors`; not :mod:`sim.aircraft` (independent).
+
 The model is a generic linear state space (NumPy arrays) driven by one tyre's runway input
 
     x' = A x + B u,     z = C x + D u,     u = [y, ẏ]

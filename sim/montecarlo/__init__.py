@@ -1,5 +1,9 @@
 """Monte Carlo over random runways and parameter uncertainty (docs/guide/montecarlo.md).
 
+It changes when the Monte Carlo studies do.  May import :mod:`sim.oleo`, :mod:`sim.simulation`,
+:mod:`sim.aircraft`, :mod:`sim.covariance` and the layers below; not :mod:`sim.active` or
+:mod:`sim.study` (independent studies).
+
 :func:`monte_carlo` runs N samples (runway realisation i and parameter draw i seeded from
 ``(seed, i)``), batched through one CasADi Function (:class:`BatchSimulator`), chunked and
 resumable on disk, locally (threads) or on Dask distributed; stiff models (the nonlinear gear) run

@@ -22,20 +22,21 @@ gear; the runway argument is then a mapping ground-input name → profile (as bu
 :func:`sim.aircraft.runway.gear_runways`: the same realisation delayed by each gear's
 ``(x_front − x_g)/V``, or one realisation per track), each sampled on the same fine grid.
 
-The step is classical RK4, as in :func:`sim.integrate.build_simulator`; the step count per
-output interval is chosen by :func:`sim.integrate.rk4_substeps` (h·|λ|max ≤ ``sim.integrate.RK4_H_LAMBDA``) from the
+The step is classical RK4, as in :func:`sim.numerics.integrate.build_simulator`; the step count per
+output interval is chosen by :func:`sim.numerics.integrate.rk4_substeps`
+(h·|λ|max ≤ ``sim.numerics.integrate.RK4_H_LAMBDA``) from the
 largest over all samples, so one Function fits the whole run.  Models that declare a stiff or
 switching integrator (``model.default_integrator == "cvodes"``) are refused here (a fixed-step
 batch would be either wrong or very slow for them); :func:`~sim.montecarlo.monte_carlo` runs
 them through :mod:`sim.montecarlo.cvodes_batch` instead.
 
 Peak accuracy: the in-loop peaks are maxima over the RK4 substep ends, not located between them
-(as :mod:`sim.peaks` does for CVODES runs).  Measured on one class-C runway at 55 m/s (passive
+(as :mod:`sim.numerics.peaks` does for CVODES runs).  Measured on one class-C runway at 55 m/s (passive
 gear, 4 s, dt 1 ms, seed 3) against the peak re-integrated between points: body acceleration,
 displacement and stroke read low by 3e-6 … 3e-5 (relative), tyre force by 2.6e-3 and tyre
 deflection by 1.4e-3 (docs/guide/montecarlo.md).
 
-Evaluation: the Function is compiled to C through :class:`sim.compiled.CompiledFunction` (one
+Evaluation: the Function is compiled to C through :class:`sim.numerics.compiled.CompiledFunction` (one
 instance per thread, each with its own work arrays) and samples are spread over a thread pool;
 the ctypes call releases the GIL, so threads run in parallel with zero-copy NumPy I/O.
 Without a C compiler, CasADi's own ``F.map(k, "thread", n_threads)`` evaluates the chunk.
@@ -54,7 +55,7 @@ from functools import cached_property, lru_cache
 import casadi as ca
 import numpy as np
 
-from ..compiled import CompiledFunction, jit_available
+from ..numerics.compiled import CompiledFunction, jit_available
 from ..errors import InputError
 from ..runway.random_batch import RandomRunwayBatch
 from .inputs import InputLayout
@@ -71,7 +72,7 @@ class BatchSimulator:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         A non-stiff model with one tyre input, or a multi-gear aircraft model (see
         :func:`check_batchable`).
     n_steps : int
@@ -391,7 +392,7 @@ def _freeze(spec: dict):
 
 @lru_cache(maxsize=8)
 def _from_spec_cached(frozen) -> BatchSimulator:
-    from ..model import Model
+    from ..core.model import Model
 
     spec = dict(frozen)
     fun = ca.Function.deserialize(spec["function"])

@@ -2,7 +2,7 @@
 
 The fixed-step batch (:mod:`sim.montecarlo.batch`) cannot integrate the nonlinear gear (end
 stops, one-sided tyre, friction), so these models run sample by sample through SUNDIALS
-CVODES (BDF, adaptive, the same tolerances as :func:`sim.simulate.simulate`).  To keep *one*
+CVODES (BDF, adaptive, the same tolerances as :func:`sim.simulation.simulate.simulate`).  To keep *one*
 CasADi Function for every realisation — serializable, shipped to Dask workers and identical in
 every process — the runway enters as data, not as a per-realisation expression:
 
@@ -26,7 +26,7 @@ equilibrium; peaks, RMS and the window are defined exactly as in
 :class:`~sim.montecarlo.batch.BatchSimulator` (trapezoidal rule on the output grid).
 
 Peak accuracy: the in-loop peaks are maxima over the output points (not located between them as
-:mod:`sim.peaks` does for ``simulate()``).  Measured on one class-C runway at 55 m/s (nonlinear
+:mod:`sim.numerics.peaks` does for ``simulate()``).  Measured on one class-C runway at 55 m/s (nonlinear
 gear, 4 s, dt 1 ms, seed 3) against the peak re-integrated between points: body displacement
 exact to 1e-9, stroke low by 9e-5, tyre deflection by 1.8e-3, tyre force by 1.3e-2 and body
 acceleration by 4.9e-2 (relative) — the tyre lifts off and re-contacts in impacts shorter than
@@ -73,7 +73,7 @@ def check_cvodes_supported(model) -> None:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
     """
     if len(ground_inputs(model)) != 1:
         raise InputError(f"Monte Carlo needs a model with exactly 1 tyre input, model {model.alias!r} has "
@@ -95,7 +95,7 @@ class CvodesBatchSimulator:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         A single-tyre model with an entry in :data:`INITIAL_STATES`.
     n_steps : int
         Output intervals; ``t_end = n_steps · dt``.
@@ -303,7 +303,7 @@ def _metrics(D: np.ndarray, dt: float, t_skip: float, n_steps: int) -> np.ndarra
 
 @lru_cache(maxsize=4)
 def _from_spec_cached(frozen) -> CvodesBatchSimulator:
-    from ..model import Model
+    from ..core.model import Model
 
     spec = dict(frozen)
     fun = ca.Function.deserialize(spec["function"])

@@ -1,4 +1,4 @@
-"""Monte Carlo and parameter-batch metrics of a linear model by exact discretisation (:mod:`sim.discrete`).
+"""Monte Carlo and parameter-batch metrics of a linear model by exact discretisation (:mod:`sim.numerics.exact.discretise`).
 
 :class:`DiscreteBatch` has the interface of :class:`~sim.montecarlo.batch.BatchSimulator`
 (``kind``, ``metric_names``, ``input_sequence``, ``evaluate``, ``evaluate_runways``, ``spec`` /
@@ -6,24 +6,24 @@
 the whole run and the RMS over ``[t_skip, t_end]`` by the trapezoid rule on the output points,
 for every monitored signal (:func:`~sim.montecarlo.signals.monitored_signals`).  Instead of
 RK4 it runs the exact discretisation of each parameter sample, with the metrics accumulated
-inside a compiled C loop (:mod:`sim.discrete_kernel`: no time series, no BLAS, GIL released,
+inside a compiled C loop (:mod:`sim.numerics.exact.kernel`: no time series, no BLAS, GIL released,
 samples spread over a thread pool):
 
 * ``evaluate_runways`` on (possibly delayed) :class:`~sim.runway.RandomRunway` profiles whose
   knots fall periodically on the output grid (class C at 55 m/s, 1 ms: every 5 steps) reads
   each realisation's B-spline coefficients directly through per-phase exact matrices
-  (:mod:`sim.discrete_spline`, :mod:`sim.montecarlo.discrete_spline_batch`): no input
+  (:mod:`sim.numerics.exact.spline`, :mod:`sim.montecarlo.discrete_spline_batch`): no input
   sampling; ``input_substeps`` is not used there;
 * ``evaluate(x0, P, U)`` with one input sequence ``U`` on the sub-grid shared by every sample
   (a parameter study on one runway, the 10 000-variant benchmark) runs the standard form
   ξ_{k+1} = Φ ξ_k + Γ w_k in the same loop;
 * anything else (other profiles, per-sample ``U``, no C compiler, ``compiled=False``) falls back
-  to the NumPy block recursion (:mod:`sim.discrete_response`) on the sub-grid of
+  to the NumPy block recursion (:mod:`sim.numerics.exact.response`) on the sub-grid of
   ``input_substeps`` input points per output interval.
 
 How to construct it (for the Monte Carlo runner)::
 
-    from sim.discrete import input_substeps_for
+    from sim.numerics.exact.discretise import input_substeps_for
     from sim.montecarlo.discrete_batch import DiscreteBatch
 
     s = input_substeps_for([cfg.runway(0)], cfg.dt, cfg.t_end)   # only for the fallback (22 for class C)
@@ -51,14 +51,14 @@ from concurrent.futures import ThreadPoolExecutor
 import casadi as ca
 import numpy as np
 
-from ..compiled import jit_available
-from ..discrete import _check_dt, _check_substeps, _linear_model, discretise, parameter_matrix
+from ..numerics.compiled import jit_available
+from ..numerics.exact.discretise import _check_dt, _check_substeps, _linear_model, discretise, parameter_matrix
 from ..errors import InputError
 from ..runway import Delayed, RandomRunway, RunwayInput
 from .signals import check_batchable, ground_inputs, monitored_signals, signal_expressions
 
 
-#: steps per block of the recursion (sim/discrete_response.py)
+#: steps per block of the recursion (sim/numerics/exact/response.py)
 BLOCK = 16
 
 
@@ -67,7 +67,7 @@ class DiscreteBatch:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         A linear model that :func:`check_batchable` accepts.
     n_steps : int
         Output intervals; the run is ``t_end = n_steps · dt``.
@@ -76,7 +76,7 @@ class DiscreteBatch:
     t_skip : float
         Start of the RMS window [s].
     input_substeps : int
-        s: input points per output interval (see :func:`sim.discrete.input_substeps_for`).
+        s: input points per output interval (see :func:`sim.numerics.exact.discretise.input_substeps_for`).
     constants : dict, optional
         Values of non-runway inputs by name (held constant).
     chunk : int, optional
@@ -153,7 +153,7 @@ class DiscreteBatch:
     @classmethod
     def from_spec(cls, spec: dict) -> "DiscreteBatch":
         """Rebuild from :meth:`spec`."""
-        from ..model import Model
+        from ..core.model import Model
 
         model = Model(spec["model"], directory=spec.get("directory")).with_tables(dict(spec.get("tables") or {}))
         return cls(model, spec["n_steps"], spec["dt"], spec["t_skip"], spec["input_substeps"],
@@ -237,7 +237,7 @@ class DiscreteBatch:
 
     # ------------------------------------------------------------------ evaluation
     def _chunk_metrics(self, x0, P, U) -> np.ndarray:
-        from ..discrete import respond
+        from ..numerics.exact.discretise import respond
 
         k = P.shape[0]
         d = discretise(self.model, P, self.dt, input_substeps=self.substeps)
@@ -263,8 +263,8 @@ class DiscreteBatch:
         return Cs.reshape(ns, k, -1).transpose(1, 0, 2), Ds.reshape(ns, k, -1).transpose(1, 0, 2)
 
     def _shared_compiled(self, x0, P, U, n_threads: int) -> np.ndarray:
-        """Metrics of k samples on one shared input by the compiled loop (:mod:`sim.discrete_kernel`)."""
-        from .. import discrete_kernel as dk
+        """Metrics of k samples on one shared input by the compiled loop (:mod:`sim.numerics.exact.kernel`)."""
+        from ..numerics.exact import kernel as dk
 
         k, s, nu = P.shape[0], self.substeps, len(self.model.input_names)
         kp = -(-k // dk.LANES) * dk.LANES                       # whole groups of lanes: repeat the last sample

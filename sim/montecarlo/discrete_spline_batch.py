@@ -2,11 +2,11 @@
 
 The path of :meth:`sim.montecarlo.discrete_batch.DiscreteBatch.evaluate_runways` when every
 tyre's profile is a (possibly delayed) :class:`~sim.runway.RandomRunway` whose knot pattern on
-the output grid is periodic (:func:`sim.discrete_spline.tyre_pattern`) and the model has no
-other inputs: per parameter sample the exact per-phase matrices of :mod:`sim.discrete_spline`
+the output grid is periodic (:func:`sim.numerics.exact.spline.tyre_pattern`) and the model has no
+other inputs: per parameter sample the exact per-phase matrices of :mod:`sim.numerics.exact.spline`
 (one matrix exponential per distinct sub-interval length, batched over samples), then the
-compiled loop of :mod:`sim.discrete_kernel` reads each realisation's B-spline coefficients
-directly (no input sampling), :data:`~sim.discrete_kernel.LANES` samples per call, calls spread
+compiled loop of :mod:`sim.numerics.exact.kernel` reads each realisation's B-spline coefficients
+directly (no input sampling), :data:`~sim.numerics.exact.kernel.LANES` samples per call, calls spread
 over a thread pool (the C loop releases the GIL).
 """
 
@@ -17,10 +17,10 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-from .. import discrete_kernel as dk
-from ..discrete import _mapped
-from ..discrete_expm import expm_stack
-from ..discrete_spline import coefficient_stream, delay_kicks, phase_matrices, spline_leaf, stream_layout, tyre_pattern
+from ..numerics.exact import kernel as dk
+from ..numerics.exact.discretise import _mapped
+from ..numerics.exact.expm import expm_stack
+from ..numerics.exact.spline import coefficient_stream, delay_kicks, phase_matrices, spline_leaf, stream_layout, tyre_pattern
 from .signals import ground_inputs
 
 #: samples per worker task (matrices for the task are built in the worker)

@@ -129,7 +129,7 @@ def _build_simulator(m, cfg: "MonteCarloConfig", n_steps: int):
     the fixed-step RK4 batch (for a stiff model with ``cfg.integrator == "rk4"`` the oleo gear's, by its
     own step rule), or per-sample CVODES for stiff models."""
     if cfg.integrator == "exact":
-        from ..discrete import input_substeps_for
+        from ..numerics.exact.discretise import input_substeps_for
         from .discrete_batch import DiscreteBatch
 
         return DiscreteBatch(m, n_steps, cfg.dt, t_skip=cfg.t_skip, constants=cfg.constants,

@@ -37,7 +37,7 @@ class InputLayout:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         The simulated model (input names, tyre inputs).
     times : array_like, shape (m,)
         Sample times [s], non-decreasing, from 0.

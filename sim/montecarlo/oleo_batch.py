@@ -36,7 +36,7 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
-from ..compiled import CompiledFunction, jit_available
+from ..numerics.compiled import CompiledFunction, jit_available
 from ..errors import InputError
 from ..oleo.fixed_step import STROKE_RATE, oleo_substeps, stroke_envelope
 from ..runway.psd import BAND
@@ -50,7 +50,7 @@ def check_oleo_batchable(model) -> None:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         Expected: an oleo quarter gear (kind ``"oleo"``) with one tyre and a static-equilibrium
         initialiser (:data:`~sim.montecarlo.cvodes_batch.INITIAL_STATES`).
     """
@@ -65,7 +65,7 @@ class OleoBatchSimulator(BatchSimulator):
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         An oleo quarter gear (:func:`check_oleo_batchable`).
     n_steps : int
         Output intervals; ``t_end = n_steps · dt``.
@@ -337,7 +337,7 @@ def run_substeps(model, P, dt: float, speed: float) -> int:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
     P : array_like, shape (k, np)
         Every sample's parameters.
     dt : float
@@ -356,7 +356,7 @@ def run_substeps(model, P, dt: float, speed: float) -> int:
 
 @lru_cache(maxsize=4)
 def _from_spec_cached(frozen) -> OleoBatchSimulator:
-    from ..model import Model
+    from ..core.model import Model
 
     spec = dict(frozen)
     fun = ca.Function.deserialize(spec["function"])

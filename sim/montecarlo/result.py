@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..atomic import write_text
+from ..io.atomic import write_text
 from . import sampling
 from .config import MonteCarloConfig
 from .stats import summarise

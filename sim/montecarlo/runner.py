@@ -43,12 +43,12 @@ from pathlib import Path
 
 import numpy as np
 
-from ..atomic import write_text
+from ..io.atomic import write_text
 from ..errors import InputError
-from ..resources import check_memory
+from ..io.resources import check_memory
 from ..runway.psd import roughness_gd_n0
 from . import sampling
-from ..simulate import grid_steps
+from ..simulation.simulate import grid_steps
 from .batch import choose_substeps
 from .config import DEFAULT_CHUNK, MonteCarloConfig
 from .evaluate import _build_simulator, evaluate_chunk
@@ -211,7 +211,7 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
     """
     import time
 
-    from ..model import as_model
+    from ..core.model import as_model
 
     m = as_model(model)
     stiff = m.default_integrator == "cvodes"

@@ -36,7 +36,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..errors import InputError, ParameterError, UnknownParameterError
-from ..params import MAX_MAGNITUDE, ParameterGroup
+from ..core.params import MAX_MAGNITUDE, ParameterGroup
 
 KINDS = ("normal", "uniform", "lognormal")
 

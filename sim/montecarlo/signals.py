@@ -29,7 +29,7 @@ def ground_inputs(model) -> list[str]:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
 
     Returns
     -------
@@ -43,7 +43,7 @@ def is_aircraft(model) -> bool:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
 
     Returns
     -------
@@ -66,7 +66,7 @@ def aircraft_signals(model) -> list[tuple]:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         An aircraft model (:func:`is_aircraft`).
 
     Returns
@@ -99,7 +99,7 @@ def monitored_signals(model) -> list[tuple]:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
 
     Returns
     -------
@@ -117,7 +117,7 @@ def signal_expressions(model, signals, x, outs, p):
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
     signals : sequence of tuple
         From :func:`monitored_signals`.
     x : casadi.SX or casadi.MX, shape (nx,)
@@ -152,7 +152,7 @@ def check_batchable(model) -> None:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
     """
     if model.default_integrator != "rk4":
         extra = (" (an aircraft model with oleo gears: per-gear delayed runways are implemented in the "

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..atomic import write_text
+from ..io.atomic import write_text
 from ..errors import InputError
 from . import sampling
 from .config import MonteCarloConfig

@@ -11,7 +11,7 @@ BLOCK = 4096
 
 
 def choose_substeps(model, P, x0, dt: float) -> int:
-    """RK4 substeps valid for every parameter vector in ``P`` (max of :func:`sim.integrate.rk4_substeps`).
+    """RK4 substeps valid for every parameter vector in ``P`` (max of :func:`sim.numerics.integrate.rk4_substeps`).
 
     Vectorised over the samples: the Jacobians at ``x0`` by one mapped CasADi call per block of
     :data:`BLOCK` rows, the eigenvalues by one stacked :func:`numpy.linalg.eigvals` (LAPACK per
@@ -20,7 +20,7 @@ def choose_substeps(model, P, x0, dt: float) -> int:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
     P : array_like, shape (k, np)
         Parameter vectors [SI].
     x0 : array_like, shape (nx,)
@@ -36,9 +36,9 @@ def choose_substeps(model, P, x0, dt: float) -> int:
     Raises
     ------
     InputError
-        From :func:`sim.integrate.rk4_substeps` for the first sample it refuses.
+        From :func:`sim.numerics.integrate.rk4_substeps` for the first sample it refuses.
     """
-    from ..integrate import MAX_RK4_STEPS_PER_S, RK4_H_LAMBDA, rk4_substeps
+    from ..numerics.integrate import MAX_RK4_STEPS_PER_S, RK4_H_LAMBDA, rk4_substeps
 
     P = np.atleast_2d(np.asarray(P, dtype=float))
     if not len(P):

@@ -18,7 +18,7 @@ def linear_output_system(model, params):
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         A linear model (``model.linear``) with one tyre input.
     params : ParameterGroup
 
@@ -48,7 +48,7 @@ def aircraft_output_system(model, params):
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         A linear multi-gear aircraft model (``pitch``, ``full``).
     params : AircraftParams
 
@@ -124,7 +124,7 @@ def aircraft_frequency_domain_rms(model, params, roughness="C", speed: float = 5
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         A linear aircraft model.
     params : AircraftParams
     roughness : str or float
@@ -182,7 +182,7 @@ def frequency_domain_rms(model, params, roughness="C", speed: float = 55.0, trac
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         A linear model (``model.linear``).
     params : ParameterGroup
     roughness : str or float

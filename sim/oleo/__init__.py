@@ -1,11 +1,14 @@
 """Nonlinear oleo-pneumatic gear (docs/theory/gear-models.md): parameters, drop test, equilibrium, metering pin.
 
+It changes when the oleo gear's studies do.  May import :mod:`sim.simulation`, :mod:`sim.aircraft`
+and the layers below; the active and Monte Carlo studies build on it.
+
 Submodules: :mod:`~sim.oleo.drop`
 (:func:`drop_test`), :mod:`~sim.oleo.equilibrium` (:func:`static_equilibrium`, :func:`taxi`,
 :func:`linearise_at_equilibrium`), :mod:`~sim.oleo.pin` (:func:`optimise_pin`),
 :mod:`~sim.oleo.cases` (:func:`landing_cases`), :mod:`~sim.oleo.sizing`
 (:func:`size_shock_absorber`), :mod:`~sim.oleo.design` (:func:`design_gear`).  Names are
-imported lazily so that :mod:`sim.model` can use the parameter set without an import cycle.
+imported lazily: ``import sim.oleo`` loads none of its modules.
 """
 
 from __future__ import annotations

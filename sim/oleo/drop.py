@@ -29,15 +29,15 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError, IntegrationError, check_finite
-from ..model import Model, as_model, require_model
-from ..peaks import Refiner
-from ..resources import check_memory
+from ..core.model import Model, as_model, require_model
+from ..numerics.peaks import Refiner
+from ..io.resources import check_memory
 from .drop_result import DropResult, UndefinedFigureWarning
 from .energy import DISSIPATION_STATES, EnergyBalance, energy_balance, gas_energy  # noqa: F401  (re-exported)
 
 
 def oleo_model(model) -> Model:
-    """``model`` as a :class:`~sim.model.Model`, checked to be a nonlinear oleo quarter gear.
+    """``model`` as a :class:`~sim.core.model.Model`, checked to be a nonlinear oleo quarter gear.
 
     Parameters
     ----------
@@ -238,7 +238,7 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     outputs = evaluate_outputs(m, X, p)
     energy = energy_balance(prm, v0, X, outputs, m.state_names)
     t = dt * np.arange(n + 1)
-    # peaks between output points: CVODES re-run on a fine grid around each candidate (sim/peaks.py)
+    # peaks between output points: CVODES re-run on a fine grid around each candidate (sim/numerics/peaks.py)
     ref = Refiner(m, None, t, X, outputs, p, rtol, atol, max_step, quad=STRUT_POWER, Q=W)
     peaks = {name: ref.peak(name, absolute=a) for name, a in PEAK_OUTPUTS.items()}
     # the efficiency's Fs_max is the compression stroke's (t = 0 to max stroke), not a later bounce's

@@ -34,7 +34,7 @@ class DropResult:
     energy : EnergyBalance
     info : dict
         Integration settings and wall time.
-    peaks : dict of str to sim.peaks.Peak
+    peaks : dict of str to sim.numerics.peaks.Peak
         Peaks located between output points (``strut_force``, ``tyre_force``, ``stroke``,
         ``body_acceleration``, ``wheel_acceleration``; the accelerations by absolute value), and
         ``strut_force_compression``, the peak strut force up to the end of the compression stroke.
@@ -63,7 +63,7 @@ class DropResult:
 
     @property
     def peak_strut_force(self) -> float:
-        """max Fs [N] over the run, located between output points (sim/peaks.py)."""
+        """max Fs [N] over the run, located between output points (sim/numerics/peaks.py)."""
         return self.peaks["strut_force"].value
 
     @property
@@ -279,7 +279,7 @@ class DropResult:
         import csv
         import io
 
-        from ..atomic import write_text
+        from ..io.atomic import write_text
 
         cols = {"t": self.t, **self.states, **self.outputs,
                 **{f"energy_{k}": getattr(self.energy, k) for k in

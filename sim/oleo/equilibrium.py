@@ -16,7 +16,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import IntegrationError
-from ..model import as_model
+from ..core.model import as_model
 from .drop import oleo_model, oleo_setup
 
 
@@ -217,10 +217,10 @@ def taxi(model="nonlinear", params=None, runway=None, *, lift_ratio: float = 0.0
 
     Returns
     -------
-    sim.result.SimulationResult
+    sim.simulation.result.SimulationResult
         CVODES run of the ``nonlinear`` model; ``info["equilibrium"]`` holds the start point.
     """
-    from ..simulate import simulate
+    from ..simulation.simulate import simulate
 
     m = oleo_model(model)
     eq = static_equilibrium(m, params, lift_ratio=lift_ratio, **overrides)

@@ -4,7 +4,7 @@ The oleo strut is stiff where the linear gear is not: the seal friction ``μ Fai
 has the slope ``μ Fair/v_ε`` at ṡ = 0 (1.7e3 1/s on the reduced mass at the static stroke of
 the default gear, 3e3 1/s near s_max), the end stops ``kstop`` and ``cstop`` engage, and the
 orifice damping grows with the stroke rate and as the metering pin closes the orifice.  A step
-chosen at the initial state (:func:`sim.integrate.rk4_substeps`) misses all of these, so the rule
+chosen at the initial state (:func:`sim.numerics.integrate.rk4_substeps`) misses all of these, so the rule
 here scans the linearisation over the states a run can reach:
 
     h · max(|λ|max, ω_in) ≤ :data:`OLEO_H_LAMBDA`
@@ -40,7 +40,7 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
-from ..compiled import CompiledFunction, jit_available
+from ..numerics.compiled import CompiledFunction, jit_available
 from ..errors import InputError
 
 #: the oleo fixed-step rule: h · max(|λ|max over the stroke range, ω_in) ≤ OLEO_H_LAMBDA
@@ -73,7 +73,7 @@ def scan_states(model, p, stroke_rate: float = STROKE_RATE) -> np.ndarray:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         An oleo quarter gear (states z1, z2, z1_dot, z2_dot first).
     p : array_like, shape (np,)
         Parameters in the model's order.
@@ -109,7 +109,7 @@ def fastest_rate(model, p, stroke_rate: float = STROKE_RATE) -> float:
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
     p : array_like, shape (np,)
     stroke_rate : float
         Stroke-rate range [m/s].
@@ -147,7 +147,7 @@ def oleo_substeps(model, P, dt: float, *, omega_in: float = 0.0, stroke_rate: fl
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
         An oleo quarter gear.
     P : array_like, shape (k, np) or (np,)
         Parameter vectors.
@@ -169,7 +169,7 @@ def oleo_substeps(model, P, dt: float, *, omega_in: float = 0.0, stroke_rate: fl
     ------
     InputError
         ``substeps`` below 1 or so few that h·|λ|max > :data:`RK4_STABLE` (RK4 unstable); the rule
-        needing more than :data:`sim.integrate.MAX_RK4_STEPS_PER_S` steps per simulated second
+        needing more than :data:`sim.numerics.integrate.MAX_RK4_STEPS_PER_S` steps per simulated second
         (use the CVODES path).
 
     Warns
@@ -177,7 +177,7 @@ def oleo_substeps(model, P, dt: float, *, omega_in: float = 0.0, stroke_rate: fl
     StepRuleWarning
         ``substeps`` fewer than the rule's (accuracy not shown).
     """
-    from ..integrate import MAX_RK4_STEPS_PER_S
+    from ..numerics.integrate import MAX_RK4_STEPS_PER_S
 
     dt = _finite_positive("dt", dt, "s")
     stroke_rate = _finite_positive("stroke_rate", stroke_rate, "m/s")
@@ -216,7 +216,7 @@ def stroke_envelope(model, P, envelope, stroke_rate: float, top_out: bool = True
 
     Parameters
     ----------
-    model : sim.model.Model
+    model : sim.core.model.Model
     P : array_like, shape (k, np)
         Parameters of the runs.
     envelope : array_like, shape (k, 3)
@@ -277,7 +277,7 @@ def _drop_chain(model, h: float, n: int):
 
 def _grid_peak(t, series: dict, name: str, absolute: bool = False, last: int | None = None):
     """Peak of ``series[name]`` on the step grid, refined by the parabola through the three steps around it."""
-    from ..peaks import Peak, _interp3
+    from ..numerics.peaks import Peak, _interp3
 
     y = np.abs(series[name]) if absolute else np.asarray(series[name])
     y = y[:last + 1] if last is not None else y

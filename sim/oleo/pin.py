@@ -24,7 +24,7 @@ between instants) and the profile wiggles; with it the optimum is a smooth, sing
 profile whose peak force is within ~3 % of the unregularised one.
 
 Speed: the NLP functions are compiled to C and cached on disk by content hash
-(:mod:`sim.nlpsol_cache`); every number (gear parameters, sink speed, scales, weight, limits) is an
+(:mod:`sim.numerics.nlpsol_cache`); every number (gear parameters, sink speed, scales, weight, limits) is an
 NLP parameter, so one library serves every case of a given horizon and step.  Cold (compile
 included) the default case takes ~10–15 s on one core; warm ~5 s.
 
@@ -44,7 +44,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError, OptimisationError
-from ..nlpsol_cache import compiled_nlpsol
+from ..numerics.nlpsol_cache import compiled_nlpsol
 from .cases import CS25_CASES, CaseLimits, LandingCase, landing_cases
 from .drop import drop_test, oleo_model
 from .drop_result import DropResult

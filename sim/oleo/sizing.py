@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError, ParameterError, check_finite, check_nonnegative, check_positive
-from ..validity import ModelLimitWarning
+from ..simulation.validity import ModelLimitWarning
 from .drop import drop_test, oleo_model
 
 #: Currey's gas pressure ratios extended : static : compressed for main gears

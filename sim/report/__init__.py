@@ -1,5 +1,7 @@
 """`landing-gear report`: the main job — every study on the embedded defaults, into one folder.
 
+It changes when the report does.  May import every study below it; only :mod:`sim.cli` imports it.
+
 A report is a sequence of sections (:data:`SECTIONS`, in order).  Each section is a function
 ``section(ctx) -> str`` that writes its figures and tables into ``ctx.out`` and returns the
 Markdown of its part of ``README.md``; a section whose capability is not available raises
@@ -14,9 +16,9 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from ..atomic import write_text
-from ..compiled import COMPILATIONS
-from ..jobs import WORKER_COMPILATIONS, JobPool
+from ..io.atomic import write_text
+from ..numerics.compiled import COMPILATIONS
+from ..numerics.jobs import WORKER_COMPILATIONS, JobPool
 
 
 class SectionUnavailable(Exception):
@@ -52,7 +54,7 @@ class ReportContext:
     quick: bool = False
     values: dict = field(default_factory=dict)
     timings: dict = field(default_factory=dict)
-    #: worker processes shared by the sections (:class:`sim.jobs.JobPool`; None: each section's own)
+    #: worker processes shared by the sections (:class:`sim.numerics.jobs.JobPool`; None: each section's own)
     pool: object = None
     #: section name -> work a ``prepare`` hook started (collected by the section)
     pending: dict = field(default_factory=dict)

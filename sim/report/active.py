@@ -9,8 +9,8 @@ from concurrent.futures import ThreadPoolExecutor
 from ..active.figures import design_summary
 from ..active.study import CASES, PLOTS, active_study, condition_ratio, submit_optimisations
 from ..active.tradeoff import damping_tradeoff
-from ..integrate import RK4_H_LAMBDA
-from ..jobs import borrowed
+from ..numerics.integrate import RK4_H_LAMBDA
+from ..numerics.jobs import borrowed
 
 
 def _cases(ctx) -> tuple:
@@ -65,7 +65,7 @@ def section(ctx) -> str:
         ratios = {name: f.result() for name, f in ratios.items()}
     zn, info, opts = study.zn, study.simulation_info, study.optimisations
     if trade is not None:
-        from ..figures import save
+        from ..io.figures import save
 
         save(trade.figure(), ctx.out / "active_damping_tradeoff.png")
     ctx.values["active"] = {

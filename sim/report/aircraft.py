@@ -11,7 +11,7 @@ def _figure(r, p, delay, path):
     import matplotlib.pyplot as plt
 
     from ..aircraft import station_accelerations
-    from ..figures import save
+    from ..io.figures import save
 
     fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
     ax = axes[0]
@@ -46,8 +46,8 @@ def section(ctx) -> str:
         station_accelerations,
     )
     from ..runway import Bump
-    from ..model import get_model
-    from ..simulate import simulate
+    from ..core.model import get_model
+    from ..simulation.simulate import simulate
 
     values: dict = {}
     parts = ["Multi-gear models derived from the declarative descriptions `derive/models/aircraft/pitch.toml` "

@@ -7,7 +7,7 @@ pin for every case, and a gear sized by the textbook method beside the default (
 
 from __future__ import annotations
 
-from ..figures import save
+from ..io.figures import save
 from ..oleo.cases import TAKEOFF_MASS_SOURCE, landing_cases
 from ..oleo.design import design_gear
 from ..oleo.pin import optimise_pin

@@ -11,10 +11,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..figures import save
+from ..io.figures import save
 from ..oleo.equilibrium import linearise_at_equilibrium
 from ..oleo.pin import optimise_pin
-from ..model import as_model
+from ..core.model import as_model
 
 SINK_SPEED = 3.05
 #: lift ratios of the static-equilibrium table (taxi with full weight, partial lift)

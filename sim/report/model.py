@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from ..loader import available_models
-from ..model import Model
-from ..params import parameter_table
+from ..core.loader import available_models
+from ..core.model import Model
+from ..core.params import parameter_table
 
 #: generated models shown in the equations section: (alias, heading)
 SHOWN = (("passive", "Linear passive quarter aircraft (seed Eq. 3.1-3.3)"),)
@@ -45,7 +45,7 @@ def equations(ctx) -> str:
 
 def parameters(ctx) -> str:
     """Markdown table of every default parameter with unit and source."""
-    from ..model import get_model, registry
+    from ..core.model import get_model, registry
 
     rows = parameter_table(*(get_model(n).params_class for n in registry()))
     ctx.values["parameters"] = {r["name"]: r["default"] for r in rows}

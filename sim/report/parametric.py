@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..integrate import RK4_H_LAMBDA
+from ..numerics.integrate import RK4_H_LAMBDA
 from ..study import STUDIES, parametric_study
 
 

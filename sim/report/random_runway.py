@@ -14,13 +14,13 @@ import os
 import numpy as np
 
 from ..covariance import compare_methods
-from ..figures import save
-from ..integrate import RK4_H_LAMBDA
+from ..io.figures import save
+from ..numerics.integrate import RK4_H_LAMBDA
 from ..montecarlo import monte_carlo
 from ..montecarlo.theory import linear_output_system
 from ..runway import RandomRunway
 from ..runway.psd import BAND, ISO8608_CLASSES
-from ..model import get_model
+from ..core.model import get_model
 
 MODEL, CLASS, SPEED = "passive", "C", 55.0
 T_END, DT, T_SKIP = 10.0, 1e-3, 1.0

@@ -1,5 +1,8 @@
 """Runway inputs (docs/theory/runway.md): each is a frozen value object exposing CasADi expressions of time.
 
+It changes when the excitations do.  May import :mod:`sim.io` and :mod:`sim.errors` only: the models
+and engines take runway inputs, the inputs know no model.
+
 ========================  ==========================================================
 :class:`Bump`             single 1-cosine bump (seed Eq. 3.21)
 :class:`RepeatedBumps`    ``count`` 1-cosine bumps at a fixed pitch

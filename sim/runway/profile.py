@@ -28,7 +28,7 @@ import numpy as np
 from gearunits import UnitError, header_scale
 
 from ..errors import InputError, ProfileError
-from ..textfile import read_bounded_text
+from ..io.textfile import read_bounded_text
 from . import _validate as v
 from .base import RunwayInput
 
