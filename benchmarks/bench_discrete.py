@@ -1,4 +1,4 @@
-"""Benchmark: exact discretisation (sim/numerics/exact/discretise.py) against RK4 and SciPy, one run, a 10 000-variant batch, Monte Carlo.
+"""Benchmark: exact discretisation (sim/numerics/exact/) against RK4 and SciPy, one run, a 10 000-variant batch, Monte Carlo.
 
 Run: ``python benchmarks/bench_discrete.py [--variants N] [--rk4-variants N] [--samples N] [--repeats R] [--json PATH]``.
 Prints figures (not a test):
