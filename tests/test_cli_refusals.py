@@ -5,7 +5,6 @@ without a writer, and writes figures in the format their suffix names."""
 from __future__ import annotations
 
 import errno
-import io
 import os
 import sys
 import threading
@@ -48,8 +47,9 @@ def test_a_folder_output_onto_or_under_a_file_is_refused_before_the_work(tmp_pat
     assert blocker.read_text() == "not ours"
 
 
-class _FullDevice(io.TextIOBase):
-    """A standard output whose device is full (as ``ENOSPC`` from a write or a flush)."""
+class _FullDevice:
+    """A standard output whose device is full (as ``ENOSPC`` from a write or a flush); a plain
+    object, not an ``io`` stream, so that garbage collection flushes nothing."""
 
     def write(self, text):
         raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))

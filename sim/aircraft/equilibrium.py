@@ -106,10 +106,6 @@ def _oleo_info(model):
     return info
 
 
-def _resolve(model):
-    return as_model(model)
-
-
 def _stroke_guess(prm, gear: str, force: float) -> float:
     """Stroke [m] where the gas spring (or a stop beyond its travel) carries ``force`` [N]."""
     P0, Aa, V0, n = (getattr(prm, f"{k}_{gear}") for k in ("P0", "Aa", "V0", "n"))
@@ -152,7 +148,7 @@ def aircraft_equilibrium(model, params=None, *, lift_ratio: float | None = None,
         If Newton does not converge to net forces and moments below 1e-6 N (N·m), or the solution
         has a gear off the ground (no static equilibrium, e.g. λ > 1).
     """
-    m = _resolve(model)
+    m = as_model(model)
     info = _oleo_info(m)
     prm = m.params(params, **overrides)
     if lift_ratio is not None:
@@ -284,7 +280,7 @@ def linearise_aircraft(model, params=None, *, lift_ratio: float | None = None, g
     InputError, IntegrationError
         As :func:`aircraft_equilibrium`.
     """
-    m = _resolve(model)
+    m = as_model(model)
     eq = aircraft_equilibrium(m, params, lift_ratio=lift_ratio, ground=ground, **overrides)
     m = m.fit(eq.params)
     p = m.parameter_vector(eq.params)

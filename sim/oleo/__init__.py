@@ -16,7 +16,7 @@ from __future__ import annotations
 import importlib
 
 _EXPORTS = {
-    "drop_test": "drop", "DropResult": "drop", "drop_initial_state": "drop",
+    "drop_test": "drop", "DropResult": "drop", "drop_initial_state": "drop", "fixed_step_drop": "fixed_step",
     "static_equilibrium": "equilibrium", "Equilibrium": "equilibrium", "taxi": "equilibrium",
     "linearise_at_equilibrium": "equilibrium", "LinearisedGear": "equilibrium",
     "optimise_pin": "pin", "PinOptimum": "pin",

@@ -29,7 +29,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError, IntegrationError, check_finite
-from ..core.model import Model, as_model, require_model
+from ..core.model import Model, require_model
 from ..numerics.peaks import Refiner
 from ..io.resources import check_memory
 from .drop_result import DropResult, UndefinedFigureWarning
@@ -60,8 +60,8 @@ def oleo_setup(model, params, lift_ratio, overrides: dict):
 
     Parameters
     ----------
-    model : str or Model
-        An oleo quarter gear (:func:`oleo_model`).
+    model : Model
+        An oleo quarter gear (resolved by the caller, :func:`oleo_model`).
     params : ParameterGroup or None
         Base parameters.
     lift_ratio : float or None
@@ -78,7 +78,7 @@ def oleo_setup(model, params, lift_ratio, overrides: dict):
     InputError
         The lift ratio given twice, a model of another kind, bad parameters.
     """
-    m = oleo_model(model)
+    m = model
     if lift_ratio is not None and "lam" in overrides:
         raise InputError(f"give the lift ratio once: lift_ratio={lift_ratio!r} and lam={overrides['lam']!r} both set it")
     prm = m.params(params, **overrides)
@@ -146,7 +146,7 @@ def evaluate_outputs(model, X: np.ndarray, p: np.ndarray) -> dict[str, np.ndarra
 
     Parameters
     ----------
-    model : str or Model
+    model : Model
     X : numpy.ndarray, shape (nx, n)
         States along the run.
     p : numpy.ndarray, shape (np,)
@@ -156,7 +156,7 @@ def evaluate_outputs(model, X: np.ndarray, p: np.ndarray) -> dict[str, np.ndarra
     -------
     dict of str to numpy.ndarray, shape (n,)
     """
-    m = as_model(model)
+    m = model
     n = X.shape[1]
     outs = m.dynamics.map(n)(0.0, X, ca.DM.zeros(len(m.input_names), n), ca.repmat(ca.DM(p), 1, n))
     return {name: np.array(v).ravel() for name, v in zip(m.output_names, outs[1:])}
@@ -210,7 +210,7 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     0.36
     """
     v0 = _sink_speed(sink_speed)
-    m, prm = oleo_setup(model, params, lift_ratio, overrides)
+    m, prm = oleo_setup(oleo_model(model), params, lift_ratio, overrides)
     for name, v in (("t_end", t_end), ("dt", dt)):
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < v < math.inf):
             raise InputError(f"{name} must be > 0 s and finite, got {v!r}")

@@ -72,7 +72,7 @@ def static_equilibrium(model="nonlinear", params=None, *, lift_ratio: float | No
     IntegrationError
         If Newton does not converge to net forces below 1e-6 N.
     """
-    m, prm = oleo_setup(model, params, lift_ratio, overrides)
+    m, prm = oleo_setup(oleo_model(model), params, lift_ratio, overrides)
     p = m.parameter_vector(prm)
     f = m.dynamics
     q = ca.SX.sym("q", 2)

@@ -318,12 +318,12 @@ def fixed_step_drop(model="nonlinear", params=None, *, sink_speed: float = 3.05,
         On the step grid (h = 1 ms / substeps); peaks refined by the parabola through the steps
         around them; ``info`` holds ``method`` ``"rk4"``, ``h`` and ``h_lambda`` (h·|λ|max).
     """
-    from .drop import _sink_speed, drop_initial_state, evaluate_outputs, oleo_setup, PEAK_OUTPUTS
+    from .drop import _sink_speed, drop_initial_state, evaluate_outputs, oleo_model, oleo_setup, PEAK_OUTPUTS
     from .drop_result import DropResult
     from .energy import energy_balance
 
     v0 = _sink_speed(sink_speed)
-    m, prm = oleo_setup(model, params, lift_ratio, overrides)
+    m, prm = oleo_setup(oleo_model(model), params, lift_ratio, overrides)
     t_end = _finite_positive("t_end", t_end, "s")
     n_ms = round(t_end / 1e-3)
     if n_ms < 1 or abs(n_ms * 1e-3 - t_end) > 1e-9 * t_end:

@@ -134,8 +134,8 @@ def tyre_curve(model, params) -> tuple:
 
     Parameters
     ----------
-    model : str or Model
-        The oleo gear.
+    model : Model
+        The oleo gear (resolved by the caller).
     params : ParameterGroup
         Its parameters (the tyre: k2, k2q, k2c or, with ``tyre_table`` = 1, tyre_d, tyre_f).
 
@@ -147,7 +147,7 @@ def tyre_curve(model, params) -> tuple:
     """
     from .drop import evaluate_outputs
 
-    m = oleo_model(model).fit(params)
+    m = model.fit(params)
     p = m.parameter_vector(params)
     iz2 = m.state_names.index("z2")
 

@@ -81,6 +81,12 @@ def section(ctx) -> str:
         "tradeoff": None if trade is None else trade.to_dict(),
         "simulation": info,
     }
+    return _markdown(study, trade, ratios)
+
+
+def _markdown(study, trade, ratios: dict) -> str:
+    """The section's Markdown from the study, the damping trade-off and the robust ratios (see :func:`section`)."""
+    zn, info, opts = study.zn, study.simulation_info, study.optimisations
     g = study.gains
     conf = ("; simulated amplitude ratio over 10 periods "
             + ", ".join(f"{k:g} Ku: {v:.3f}" for k, v in zn.confirmation.items())) if zn.confirmation else ""

@@ -198,6 +198,15 @@ def section(ctx) -> str:
     ctx.values["drop"]["pin"]["peak_force_reduction_percent"] = d_peak
     gas_at_end = p.P0 * p.Aa * (p.V0 / (p.V0 - p.Aa * fo["max_stroke_m"])) ** p.n
     ctx.values["drop"]["pin"]["gas_force_at_max_stroke_n"] = gas_at_end
+    return _markdown(pin, lins, ref, energy_lines, e_fin, top_out_base, top_out_opt, fair_eq, d_peak, gas_at_end)
+
+
+def _markdown(pin, lins, ref, energy_lines, e_fin, top_out_base, top_out_opt, fair_eq, d_peak, gas_at_end) -> str:
+    """The section's Markdown from its computed figures (see :func:`section`)."""
+    base, opt = pin.baseline, pin.optimised
+    fb, fo = base.figures(), opt.figures()
+    p, info, ps = base.params, base.info, pin.settings
+    L0 = lins[EQUILIBRIUM_LIFT[0]]
     parts = [
         f"Drop test (docs/theory/drop-test.md): tyre just touching, strut fully extended and preloaded against the top-out stop, "
         f"both masses descending at v0 = {SINK_SPEED:g} m/s, wing lift λ = {p.lam:g} (lift = weight), "

@@ -155,7 +155,11 @@ def section(ctx) -> str:
         "classes": classes,
     }
     ctx.values["random_runway"] = values
+    return _markdown(n, rw, chk, long_rw, long_chk, cmp, acc, info, mc_lines, fd_lines, classes, values)
 
+
+def _markdown(n, rw, chk, long_rw, long_chk, cmp, acc, info, mc_lines, fd_lines, classes, values) -> str:
+    """The section's Markdown from its computed figures (see :func:`section`)."""
     band_rows = ["| octave [cycle/m] | estimate [m³] | target [m³] | error |", "|---|---|---|---|"]
     band_rows += [f"| {chk.band_edges[i]:.3g} – {chk.band_edges[i + 1]:.3g} | {chk.estimated[i]:.3e} | "
                   f"{chk.target[i]:.3e} | {100 * e:+.1f} % |" for i, e in enumerate(chk.relative_error)]

@@ -154,14 +154,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     rows = len(m.state_names) + len(m.output_names) + len(m.input_names)
     check_memory(3 * 8.0 * (n + 1) * rows, f"a {t_end:g} s run at dt = {dt:g} s ({n + 1} output points)",
                  "shorten t_end or use a larger dt")
-    runway = Bump() if runway is None else runway
-    ground = [name for name in m.input_names if f"{name}_dot" in m.input_names]
-    if isinstance(runway, RunwayInput):
-        if len(ground) != 1:
-            raise InputError(f"model {m.alias!r} has {len(ground)} tyres ({ground}); pass runway as a dict")
-        runway = {ground[0]: runway}
-    if not isinstance(runway, dict) or not all(isinstance(r, RunwayInput) for r in runway.values()):
-        raise InputError(f"runway must be a RunwayInput or a dict of them, got {type(runway).__name__}")
+    runway = _runway_mapping(m, runway)
     constants = {k: float(v) for k, v in (inputs or {}).items()}
     nx = len(m.state_names)
     if x0 is None:  # rest (x = 0), or the static equilibrium of an aircraft on oleo gears on the runway at t = 0
@@ -169,14 +162,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     x0 = np.asarray(x0, dtype=float).ravel()
     if x0.shape != (nx,) or not np.all(np.isfinite(x0)):
         raise InputError(f"x0 must be {nx} finite values ({', '.join(m.state_names)}), got {x0!r}")
-    method = method or m.default_integrator
-    if method not in ("rk4", "cvodes", "exact"):
-        raise InputError(f"method must be 'rk4', 'cvodes' or 'exact', got {method!r}")
-    for name, v in (("rtol", rtol), ("atol", atol)):
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < v < 1):
-            raise InputError(f"{name} must be in (0, 1), got {v!r}")
-    if substeps is not None and (isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1):
-        raise InputError(f"substeps must be a whole number >= 1, got {substeps!r}")
+    method = _check_method(method or m.default_integrator, rtol, atol, substeps)
     if method == "rk4" and substeps is None:
         substeps = rk4_substeps(m, p, x0, dt)
     substeps = substeps if method in ("rk4", "exact") else 1
@@ -203,20 +189,7 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
                                f"atol = {atol}") from exc
     wall = time.perf_counter() - t0
     tgrid = dt * np.arange(n + 1)
-    bad = ~np.all(np.isfinite(X), axis=0)
-    if bad.any():
-        k = int(np.argmax(bad))
-        last = X[:, max(k - 1, 0)]
-        state = ", ".join(f"{s}={v:.4g}" for s, v in zip(m.state_names, last))
-        raise IntegrationError(f"{method} integration of {m.alias!r} produced non-finite states at "
-                               f"t = {tgrid[k]:.6g} s (last finite state: {state}); check the parameters "
-                               "or use method='cvodes'")
-    bad = ~np.all(np.isfinite(Y), axis=0) if Y.size else np.zeros(0, bool)
-    if bad.any():
-        k = int(np.argmax(bad))
-        names = [o for o, row in zip(m.output_names, Y[:, k]) if not np.isfinite(row)]
-        raise IntegrationError(f"{method} run of {m.alias!r} produced non-finite outputs {names} at t = {tgrid[k]:.6g} s; "
-                               "check the parameters")
+    _check_finite(m, method, tgrid, X, Y)
     starts = [b for r in runway.values() for b in r.breakpoints()]
     result_outputs = dict(zip(m.output_names, Y))
     result = SimulationResult(
@@ -234,3 +207,46 @@ def simulate(model: str | Model = "passive", params: ParameterGroup | None = Non
     )
     warn_outside_limits(result)
     return result
+
+
+def _runway_mapping(m: Model, runway) -> dict:
+    """``{ground input: RunwayInput}`` of a run (default a :class:`~sim.runway.Bump` under a single tyre)."""
+    runway = Bump() if runway is None else runway
+    ground = [name for name in m.input_names if f"{name}_dot" in m.input_names]
+    if isinstance(runway, RunwayInput):
+        if len(ground) != 1:
+            raise InputError(f"model {m.alias!r} has {len(ground)} tyres ({ground}); pass runway as a dict")
+        runway = {ground[0]: runway}
+    if not isinstance(runway, dict) or not all(isinstance(r, RunwayInput) for r in runway.values()):
+        raise InputError(f"runway must be a RunwayInput or a dict of them, got {type(runway).__name__}")
+    return runway
+
+
+def _check_method(method, rtol, atol, substeps) -> str:
+    """``method`` if it is a known integrator and the tolerances and substep count are valid."""
+    if method not in ("rk4", "cvodes", "exact"):
+        raise InputError(f"method must be 'rk4', 'cvodes' or 'exact', got {method!r}")
+    for name, v in (("rtol", rtol), ("atol", atol)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < v < 1):
+            raise InputError(f"{name} must be in (0, 1), got {v!r}")
+    if substeps is not None and (isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1):
+        raise InputError(f"substeps must be a whole number >= 1, got {substeps!r}")
+    return method
+
+
+def _check_finite(m: Model, method: str, tgrid, X, Y) -> None:
+    """IntegrationError at the first non-finite state (with the last finite one) or output."""
+    bad = ~np.all(np.isfinite(X), axis=0)
+    if bad.any():
+        k = int(np.argmax(bad))
+        last = X[:, max(k - 1, 0)]
+        state = ", ".join(f"{s}={v:.4g}" for s, v in zip(m.state_names, last))
+        raise IntegrationError(f"{method} integration of {m.alias!r} produced non-finite states at "
+                               f"t = {tgrid[k]:.6g} s (last finite state: {state}); check the parameters "
+                               "or use method='cvodes'")
+    bad = ~np.all(np.isfinite(Y), axis=0) if Y.size else np.zeros(0, bool)
+    if bad.any():
+        k = int(np.argmax(bad))
+        names = [o for o, row in zip(m.output_names, Y[:, k]) if not np.isfinite(row)]
+        raise IntegrationError(f"{method} run of {m.alias!r} produced non-finite outputs {names} at t = {tgrid[k]:.6g} s; "
+                               "check the parameters")

@@ -120,8 +120,8 @@ class DiscreteModel:
         return np.ascontiguousarray(Gam.transpose(0, 2, 1, 3).reshape(k, nx, s * nu)), G[:, s]
 
 
-def _linear_model(model):
-    m = as_model(model)
+def _linear_model(m):
+    """``m`` (a :class:`~sim.core.model.Model`) if its dynamics are exactly linear, else an InputError."""
     if not m.linear:
         ok = [e["aliases"][0] if e.get("aliases") else n for n, e in registry().items() if e.get("linear")]
         raise InputError(f"model {m.alias!r} is not linear (its dynamics are not exactly x' = A x + B u); exact "
@@ -220,7 +220,7 @@ def discretise(model, params=None, dt: float = 1e-3, *, input_substeps: int = 1)
     >>> d.Phi.shape, d.G.shape
     ((1, 4, 4), (1, 2, 4, 2))
     """
-    m = _linear_model(model)
+    m = _linear_model(as_model(model))
     dt, s = _check_dt(dt), _check_substeps(input_substeps)
     P = parameter_matrix(m, params)
     k, nx, nu = P.shape[0], len(m.state_names), len(m.input_names)
