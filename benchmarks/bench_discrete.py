@@ -8,8 +8,8 @@ Prints figures (not a test):
    (DOP853, rtol tightened until its state error is no worse than the exact run's, at most 1e-12), with each
    one's max state error relative to the state's peak against a CVODES run at rtol 1e-12.
 2. The batch of bench_simulate.py: N variants (k1, c1, m2 scattered ±20 %) on the default bump, metrics only, on 1 and
-   2 threads: :class:`~sim.montecarlo.discrete_batch.DiscreteBatch` (compiled loop, sim/numerics/exact/kernel.py; the
-   discretisation of every variant included) against today's compiled RK4 :class:`~sim.montecarlo.batch.BatchSimulator`
+   2 threads: :class:`~sim.montecarlo.engines.exact.DiscreteBatch` (compiled loop, sim/numerics/exact/kernel.py; the
+   discretisation of every variant included) against today's compiled RK4 :class:`~sim.montecarlo.engines.rk4.BatchSimulator`
    (2 steps per ms, as bench_simulate.py, on the first ``--rk4-variants``), the NumPy block recursion it replaces, and
    one solve_ivp run of section 1 per variant.
 3. Monte Carlo: 10 s class-C samples at 1 ms, 1 and 2 threads: ``DiscreteBatch.evaluate_runways`` (per-phase matrices,
@@ -33,8 +33,9 @@ from scipy.integrate import solve_ivp
 from sim import simulate
 from sim.numerics.exact.discretise import input_substeps_for
 from sim.core.model import get_model
-from sim.montecarlo.batch import BatchSimulator, choose_substeps
-from sim.montecarlo.discrete_batch import DiscreteBatch
+from sim.montecarlo.engines.rk4 import BatchSimulator
+from sim.montecarlo.engines.substeps import choose_substeps
+from sim.montecarlo.engines.exact import DiscreteBatch
 from sim.runway import Bump, RandomRunway
 
 

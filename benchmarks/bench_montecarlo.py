@@ -34,10 +34,10 @@ import numpy as np
 
 from sim.core.model import get_model
 from sim.montecarlo import monte_carlo, sampling
-from sim.montecarlo.evaluate import _build_simulator
-from sim.montecarlo.inputs import InputLayout
+from sim.montecarlo.engine import engine_for
+from sim.montecarlo.engines.inputs import InputLayout
 from sim.montecarlo.store import _format_rows, chunk_rows
-from sim.montecarlo.substeps import choose_substeps
+from sim.montecarlo.engines.substeps import choose_substeps
 
 CASE = dict(runway_class="C", speed=55.0, t_end=10.0, dt=1e-3, t_skip=1.0, progress=False, theory=False)
 UNCERTAINTY = {"k1": "normal:10%", "c1": "uniform:5%", "m1": "lognormal:3%"}
@@ -80,7 +80,7 @@ def breakdown(k: int = 32) -> dict:
     res = monte_carlo("passive", samples=1, seed=0, integrator="rk4", **CASE)
     cfg = res.config
     m = get_model("passive")
-    sim = _build_simulator(m, cfg, round(cfg.t_end / cfg.dt))
+    sim = engine_for(m, cfg, round(cfg.t_end / cfg.dt))
     p = sim.model.parameter_vector(sim.model.params())
     T, x0 = sim.time_input(), np.zeros(len(m.state_names))
     out = {}
@@ -119,7 +119,7 @@ def breakdown(k: int = 32) -> dict:
     U = sim.inputs.sequences(batch)
     out["compiled_rk4_integration_s"] = _per_sample(
         lambda: [sim._call_compiled(x0, p, U[r].reshape(n, -1).T, T) for r in range(k)], k)
-    exact = _build_simulator(m, dataclasses.replace(cfg, integrator="exact"), n)  # the linear models' default
+    exact = engine_for(m, dataclasses.replace(cfg, integrator="exact"), n)  # the linear models' default
     runways = batch.runways()
     exact.evaluate_runways(x0, P[:k], runways, 1)  # build / load its compiled loop
     out["exact_integration_s"] = _per_sample(lambda: exact.evaluate_runways(x0, P[:k], runways, 1), k)

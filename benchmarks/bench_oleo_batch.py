@@ -6,11 +6,11 @@ Prints figures; not a test.  Run: ``python benchmarks/bench_oleo_batch.py [--sam
 The case is the Monte Carlo nominal of the oleo gear: class C, 55 m/s, 10 s at dt = 1 ms, RMS from
 1 s, lift ratio 0 (full weight), default parameters, each sample from its static equilibrium.
 
-* fixed-step batch: :class:`~sim.montecarlo.oleo_batch.OleoBatchSimulator` at the oleo step rule's
+* fixed-step batch: :class:`~sim.montecarlo.engines.oleo_rk4.OleoBatchSimulator` at the oleo step rule's
   substeps, one thread; per-sample time = wall time of ``evaluate_runways`` on N samples / N
   (static-equilibrium solve, runway realisation and sampling, compiled integration), after a warm-up
   that compiles (or loads) the C library; the build/compile time is reported separately;
-* CVODES path: :class:`~sim.montecarlo.cvodes_batch.CvodesBatchSimulator` (rtol 1e-8), one thread,
+* CVODES path: :class:`~sim.montecarlo.engines.cvodes.CvodesBatchSimulator` (rtol 1e-8), one thread,
   on the first of the N samples;
 * SciPy: ``solve_ivp`` (LSODA, the adaptive stiff/non-stiff switcher a user would pick for this
   model) on the same sample, with the right-hand side and the runway spline compiled to C (one ctypes
@@ -38,8 +38,8 @@ import numpy as np
 from sim.numerics.compiled import CompiledFunction
 from sim.core.model import Model
 from sim.montecarlo.config import MonteCarloConfig
-from sim.montecarlo.cvodes_batch import CvodesBatchSimulator
-from sim.montecarlo.oleo_batch import OleoBatchSimulator, run_substeps
+from sim.montecarlo.engines.cvodes import CvodesBatchSimulator
+from sim.montecarlo.engines.oleo_rk4 import OleoBatchSimulator, run_substeps
 
 DT, T_SKIP, SPEED = 1e-3, 1.0, 55.0
 
@@ -72,7 +72,7 @@ def scipy_metrics(m, p, x0, runway, signals, rtol, t_end, t_skip):
     """Metrics of one sample by solve_ivp LSODA (compiled RHS), about the equilibrium, as the batches define them."""
     from scipy.integrate import solve_ivp
 
-    from sim.montecarlo.cvodes_batch import _metrics
+    from sim.montecarlo.engines.cvodes import _metrics
     from sim.montecarlo.signals import signal_expressions
 
     t, x = ca.SX.sym("t"), ca.SX.sym("x", len(m.state_names))
@@ -105,7 +105,7 @@ def accuracy() -> dict:
     import math
     import warnings
 
-    import sim.montecarlo.cvodes_batch as cb
+    import sim.montecarlo.engines.cvodes as cb
     from sim.oleo.drop import drop_test
     from sim.oleo.fixed_step import fastest_rate, fixed_step_drop
 

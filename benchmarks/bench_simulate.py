@@ -60,7 +60,7 @@ def main():
 
     # batch of 10 000 parameter variants through the Monte Carlo batch simulator (one CasADi
     # Function, metrics accumulated inside the RK4 loop, compiled, 2 threads)
-    from sim.montecarlo.batch import BatchSimulator
+    from sim.montecarlo.engines.rk4 import BatchSimulator
 
     m = get_model("passive")
     n_var, chunk = 10_000, 250

@@ -106,3 +106,86 @@ def test_the_drawn_graph_marks_an_upward_import(edge):
     graph = {k: set(v) for k, v in import_graph.package_graph().items()}
     graph.setdefault(edge[0], set()).add(edge[1])
     assert "a broken layer" in import_graph.draw(graph)
+
+
+#: calls that turn a model name into a Model (sim.core.model, sim.active.ziegler_nichols, sim.oleo.drop)
+RESOLVERS = {"as_model", "get_model", "require_model", "pid_model", "oleo_model"}
+
+
+def _entry_points() -> set[str]:
+    """``module.qualname`` of the public entry points: the callables of ``sim.__all__``,
+    ``sim.active.__all__``, ``sim.aircraft.__all__`` and ``sim.oleo.__all__``."""
+    import sim
+    import sim.active
+    import sim.aircraft
+    import sim.oleo
+
+    out = set()
+    for package in (sim, sim.active, sim.aircraft, sim.oleo):
+        for name in package.__all__:
+            obj = getattr(package, name)
+            if callable(obj):
+                out.add(f"{obj.__module__}.{obj.__qualname__}")
+    return out
+
+
+def _module_name(path: Path) -> str:
+    parts = path.relative_to(ROOT).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _functions(tree):
+    """(qualified name parts, node) of every function and method, nested ones included."""
+    stack = [((), tree)]
+    while stack:
+        qual, node = stack.pop()
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+                if not isinstance(child, ast.ClassDef):
+                    yield (*qual, child.name), child
+                stack.append(((*qual, child.name), child))
+
+
+def test_model_names_are_resolved_only_in_the_public_entry_points():
+    """Below ``sim.__all__`` (and the active, aircraft and oleo packages' public names), the command line and
+    the report, every function takes a Model: no name-resolving call (the resolvers' own bodies aside)."""
+    entry = _entry_points()
+    assert {"sim.simulation.simulate.simulate", "sim.active.optimise.optimise_pid"} <= entry
+    found = []
+    for path in sorted(SIM.rglob("*.py")):
+        module = _module_name(path)
+        if module.startswith(("sim.cli", "sim.report")) or module == "sim.core.model":
+            continue
+        for qual, fn in _functions(ast.parse(path.read_text(encoding="utf-8"))):
+            if qual[-1] in RESOLVERS or f"{module}.{qual[0]}" in entry or f"{module}.{'.'.join(qual)}" in entry:
+                continue
+            own = {id(n) for q, inner in _functions(fn) for n in ast.walk(inner)}  # nested functions: their own entry
+            for node in ast.walk(fn):
+                if id(node) in own or not isinstance(node, ast.Call):
+                    continue
+                name = getattr(node.func, "id", None) or getattr(node.func, "attr", None)
+                if name in RESOLVERS:
+                    found.append(f"{module}.{'.'.join(qual)} (line {node.lineno}): {name}")
+    assert not found, "name resolution below the entry points:\n" + "\n".join(sorted(set(found)))
+
+
+def _code_lines(path: Path, fn) -> int:
+    """Lines of code of a function: its docstring, blank and comment lines excluded."""
+    body = fn.body
+    first = body[0]
+    has_doc = isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant) and isinstance(first.value.value, str)
+    start = (first.end_lineno + 1) if has_doc and len(body) > 1 else first.lineno
+    lines = path.read_text(encoding="utf-8").splitlines()[start - 1:fn.end_lineno]
+    return sum(1 for line in lines if line.strip() and not line.strip().startswith("#"))
+
+
+def test_no_public_function_is_longer_than_about_80_lines_of_code():
+    long = []
+    for path in sorted(SIM.rglob("*.py")):
+        for qual, fn in _functions(ast.parse(path.read_text(encoding="utf-8"))):
+            if any(part.startswith("_") for part in qual):
+                continue
+            n = _code_lines(path, fn)
+            if n > 85:  # "about 80"
+                long.append(f"{_module_name(path)}.{'.'.join(qual)}: {n} lines")
+    assert not long, "\n".join(long)

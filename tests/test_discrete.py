@@ -10,8 +10,9 @@ from sim.aircraft import gear_runways
 from sim.numerics.exact.discretise import discretise, input_substeps_for, run, subgrid_inputs
 from sim.errors import InputError, ParameterError
 from sim.core.model import get_model
-from sim.montecarlo.batch import BatchSimulator, choose_substeps
-from sim.montecarlo.discrete_batch import DiscreteBatch
+from sim.montecarlo.engines.rk4 import BatchSimulator
+from sim.montecarlo.engines.substeps import choose_substeps
+from sim.montecarlo.engines.exact import DiscreteBatch
 from sim.runway import Bump, RandomRunway
 
 from conftest import PASSIVE_DEFAULTS, spec_matrices
@@ -214,7 +215,7 @@ def test_spline_path_equals_subgrid_path_on_class_c():
     the metrics of the NumPy recursion on the 22-point sub-grid (exact there: knots on the sub-grid) to 1e-9 of each
     metric (measured 5e-11), on 1 and 2 threads; an undelayed runway reads the spline's coefficients without a copy."""
     from sim.numerics.exact.spline import coefficient_stream
-    from sim.montecarlo.discrete_spline_batch import spline_plan
+    from sim.montecarlo.engines.exact_spline import spline_plan
 
     m, P = _variants(11, seed=2)
     runways = [RandomRunway("C", duration=4.0, seed=10 + i) for i in range(11)]
@@ -273,7 +274,7 @@ def test_runways_without_a_spline_pattern_fall_back_to_the_subgrid_path():
     """A bump is not a spline runway: evaluate_runways falls back to the NumPy sub-grid recursion and gives the compiled
     shared-input metrics of the same bump to 1e-12; a random runway whose knots never repeat on the grid (speed
     55.01 m/s) falls back too."""
-    from sim.montecarlo.discrete_spline_batch import spline_plan
+    from sim.montecarlo.engines.exact_spline import spline_plan
 
     m, P = _variants(3, seed=6)
     batch = DiscreteBatch(m, 1500, 1e-3, t_skip=0.2)

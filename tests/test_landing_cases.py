@@ -20,7 +20,7 @@ from sim.core.model import Model
 from sim.oleo.cases import CS25_CASES, TAKEOFF_MASS, CaseLimits, LandingCase, landing_cases
 from sim.oleo.drop import drop_test
 from sim.oleo.pin import optimise_pin
-from sim.oleo.pin_nlp import pin_nlp
+from sim.oleo.pin.nlp import pin_nlp
 
 P = Model("nonlinear").params()
 

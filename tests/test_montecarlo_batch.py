@@ -8,7 +8,7 @@ from sim.errors import InputError, ParameterError, UnknownParameterError
 from sim.core.model import Model
 from sim.montecarlo import (BatchSimulator, Distribution, monte_carlo, parse_distribution, parse_uncertainty,
                             runway_seed, sample_parameters, t975)
-from sim.montecarlo.batch import choose_substeps
+from sim.montecarlo.engines.substeps import choose_substeps
 from sim.runway import RandomRunway
 from sim.simulation.simulate import simulate
 

@@ -53,7 +53,7 @@ def test_samples_that_share_parameters_share_their_matrices_bit_for_bit():
     """A sample's metrics do not depend on whether its batch-mates have its parameters (whose matrices
     the compiled spline path then computes once) or others."""
     from sim.core.model import Model
-    from sim.montecarlo.discrete_batch import DiscreteBatch
+    from sim.montecarlo.engines.exact import DiscreteBatch
     from sim.runway import RandomRunway
     from sim.runway.random_batch import RandomRunwayBatch
 

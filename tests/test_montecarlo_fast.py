@@ -11,7 +11,7 @@ import pytest
 from sim.errors import InputError
 from sim.core.model import Model
 from sim.montecarlo import BatchSimulator, runway_seed
-from sim.montecarlo.batch import choose_substeps
+from sim.montecarlo.engines.substeps import choose_substeps
 from sim.runway import RandomRunway
 from sim.runway._spline import SplinePlan
 from sim.runway.random_batch import RandomRunwayBatch

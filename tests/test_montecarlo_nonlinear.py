@@ -77,7 +77,7 @@ def test_dask_path_identical_to_local(local):
 
 
 def test_stiff_model_without_initialiser_is_refused_with_reason(monkeypatch):
-    import sim.montecarlo.cvodes_batch as cb
+    import sim.montecarlo.engines.cvodes as cb
 
     monkeypatch.setattr(cb, "INITIAL_STATES", {})
     with pytest.raises(InputError, match=r"declares the 'cvodes' integrator but has no static-equilibrium "

@@ -16,9 +16,9 @@ from sim.errors import InputError
 from sim.core.model import Model
 from sim.montecarlo import monte_carlo
 from sim.montecarlo.config import MonteCarloConfig
-from sim.montecarlo.cvodes_batch import CvodesBatchSimulator
+from sim.montecarlo.engines.cvodes import CvodesBatchSimulator
 from sim.montecarlo.evaluate import simulator_from_spec
-from sim.montecarlo.oleo_batch import OleoBatchSimulator, run_substeps
+from sim.montecarlo.engines.oleo_rk4 import OleoBatchSimulator, run_substeps
 from sim.oleo.fixed_step import (OLEO_H_LAMBDA, RK4_STABLE, StepRuleWarning, fastest_rate, fixed_step_drop,
                                  oleo_substeps)
 
@@ -130,7 +130,7 @@ def test_fixed_step_drop_matches_tight_cvodes_over_variants(case):
 def test_ten_second_taxi_runs_match_tight_cvodes():
     """The Monte Carlo nominal case: class C, 55 m/s, 10 s, two samples; every metric within 1e-4 of CVODES at
     rtol 1e-10 (measured ~1e-7)."""
-    import sim.montecarlo.cvodes_batch as cb
+    import sim.montecarlo.engines.cvodes as cb
 
     m, P, runways, cfg = _case(10.0, 2)
     old = cb.RTOL, cb.ATOL

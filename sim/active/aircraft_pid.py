@@ -15,16 +15,20 @@ import numpy as np
 
 from ..aircraft.runway import gear_runways
 from ..errors import InputError
-from ..core.model import Model, as_model, registry
+from ..core.model import Model, as_model, bundled_models
 from ..runway import Bump, RunwayInput
 from ..core.traits import feedback_weights
-from .result import OptimisationResult, check_options, condition_set, pid_result
+from .options import DEFAULT, DesignSpec, SolverOptions, ShootingGrid, call_options, check_settle_window
+from .result import OptimisationResult, condition_set, pid_result
 from .tuning import GainSetup, tune
-from .ziegler_nichols import ziegler_nichols
+from .ziegler_nichols import model_argument, ziegler_nichols
 
 
 def quarter_pid_model(actuator: str) -> Model:
     """The bundled quarter PID model whose actuator (``EXTRA["actuator"]``) is ``actuator``.
+
+    A look-up in the registry of bundled models (the reference that scales an aircraft's gains),
+    called by the entry point :func:`optimise_aircraft_pid`; it never resolves a caller's model.
 
     Parameters
     ----------
@@ -39,11 +43,9 @@ def quarter_pid_model(actuator: str) -> Model:
     InputError
         No bundled quarter PID model with that actuator.
     """
-    for name, entry in registry().items():
-        if entry["kind"] == "quarter" and "pid" in entry.get("traits", ()):
-            m = as_model(name)
-            if m.module.EXTRA.get("actuator") == actuator:
-                return m
+    for m in bundled_models(lambda kind, traits: kind == "quarter" and "pid" in traits):
+        if m.module.EXTRA.get("actuator") == actuator:
+            return m
     raise InputError(f"no bundled quarter PID model with a {actuator!r} actuator to scale the gains by")
 
 
@@ -85,12 +87,13 @@ def station_signal(params, station=None) -> dict:
     return sig
 
 
-def aircraft_setup(model, params, runway, station, overrides=None):
+def aircraft_setup(model: Model, params, runway, station, overrides=None):
     """(Model, parameters, per-gear runways, objective signal) of a small-motion aircraft model.
 
     Parameters
     ----------
-    model : str or Model
+    model : Model
+        Resolved by the caller's entry point.
     params : ParameterGroup or None
     runway : RunwayInput or None
         Default ``Bump(height=0.10)`` under the foremost gear.
@@ -106,9 +109,9 @@ def aircraft_setup(model, params, runway, station, overrides=None):
     Raises
     ------
     InputError
-        Not an aircraft, an aircraft on oleo gears, or a runway that is not a RunwayInput.
+        Not a Model, not an aircraft, an aircraft on oleo gears, or a runway that is not a RunwayInput.
     """
-    m = as_model(model)
+    m = model_argument(model, "aircraft_setup")
     if m.kind != "aircraft":
         raise InputError(f"model {m.alias!r} is not a multi-gear aircraft model")
     if m.oleo_aircraft:
@@ -130,13 +133,23 @@ AIRCRAFT_ACCEPTABLE = {"acceptable_tol": 1.0, "acceptable_dual_inf_tol": 1.0, "a
                        "acceptable_obj_change_tol": 1e-4}
 
 
-def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displacement", *, objective: str = "ise",
-                          runway: RunwayInput | None = None, t_end: float = 10.0, stroke_limit=0.15, params=None,
-                          start=None, h: float = 0.5e-3, max_iter: int = 200, tol: float = 1e-8,
-                          weight_displacement: float = 1.0, stability_margin: float = 0.1,
-                          damping_floor: float | None = None, roughness="C", speed=None, settle_window=None,
-                          command_headroom: float = 1.0, conditions=None,
-                          robust: str = "worst", block: int = 4, jit: bool = True, verbose: bool = False, station=None,
+#: an aircraft's design defaults: the seed's tuning (no damping floor, no settling band, a command that
+#: never saturates); with the floor the 32-state sector form made the default case run for more than
+#: 18 minutes here without converging, so the quarter gear's defaults are opt-in
+AIRCRAFT_DESIGN = {"objective": "ise", "damping_floor": None, "settle_window": None, "command_headroom": 1.0}
+#: an aircraft's RK4 grid: 0.5 ms steps, constraint nodes every 4 steps (2 ms)
+AIRCRAFT_GRID = {"h": 0.5e-3, "block": 4}
+#: IPOPT's iteration limit of optimise_aircraft_pid
+AIRCRAFT_MAX_ITER = 200
+
+
+def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displacement", *, objective=DEFAULT,
+                          runway: RunwayInput | None = None, t_end=DEFAULT, stroke_limit=DEFAULT, params=None,
+                          start=None, h=DEFAULT, max_iter=DEFAULT, tol=DEFAULT, weight_displacement=DEFAULT,
+                          stability_margin=DEFAULT, damping_floor=DEFAULT, roughness=DEFAULT, speed=None,
+                          settle_window=DEFAULT, command_headroom=DEFAULT, conditions=None, robust=DEFAULT,
+                          block=DEFAULT, jit=DEFAULT, verbose=DEFAULT, station=None, spec: DesignSpec | None = None,
+                          grid: ShootingGrid | None = None, solver: SolverOptions | None = None,
                           **overrides) -> OptimisationResult:
     """Tune the PID gains of every controlled gear of an aircraft together (IPOPT, exact derivatives).
 
@@ -169,10 +182,13 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     station : str or (float, float), optional
         Objective acceleration at this fuselage station (:func:`station_signal`); default z1''.
     objective, damping_floor, settle_window, command_headroom
-        Default the seed's tuning (``"ise"``, no damping floor, no settling band, a command that
-        never saturates): the quarter gear's design defaults (``"wk"``, 0.25, 2 s, 2) are accepted,
-        but with the floor the 32-state sector form made the default aircraft case run for more
-        than 18 minutes here without converging (see the performance issue); opt in explicitly.
+        Default the seed's tuning (:data:`AIRCRAFT_DESIGN`: ``"ise"``, no damping floor, no
+        settling band, a command that never saturates): the quarter gear's design defaults
+        (``"wk"``, 0.25, 2 s, 2) are accepted, but with the floor the 32-state sector form made the
+        default aircraft case run for more than 18 minutes here without converging (see the
+        performance issue); opt in explicitly.
+    h, block, max_iter
+        Default 0.5 ms, 4 steps (:data:`AIRCRAFT_GRID`) and 200 iterations.
     objective, runway, t_end, params, h, max_iter, tol, weight_displacement, stability_margin, damping_floor,
     settle_window, command_headroom
         As in :func:`sim.active.optimise.optimise_pid` (``"h2"`` needs one ground input: not for aircraft).
@@ -180,6 +196,9 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
         As in :func:`sim.active.optimise.optimise_pid`.
     roughness, speed
         Unused (the stationary objective is for the quarter gear); accepted for one signature.
+    spec, grid, solver : DesignSpec, ShootingGrid, SolverOptions, optional
+        The settings as objects (:mod:`sim.active.options`), of which the flat keywords above are
+        the other spelling (one or the other); fields left at ``DEFAULT`` take this function's defaults.
     **overrides : float
         Parameter overrides of ``model``.
 
@@ -192,15 +211,34 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     Raises
     ------
     InputError
-        A model without PID gears, an unknown start gain or station.
+        A model without PID gears, an unknown start gain or station, a bad setting, or an option
+        object together with one of its flat keywords.
     OptimisationError
         IPOPT did not converge.
     """
-    check_options(stroke_limit=stroke_limit, stability_margin=stability_margin, max_iter=max_iter, tol=tol,
-                  t_end=t_end, h=h, block=block, command_headroom=command_headroom)
+    m = as_model(model)
+    spec, grid, solver = call_options(spec, grid, solver, dict(
+        objective=objective, t_end=t_end, stroke_limit=stroke_limit, h=h, max_iter=max_iter, tol=tol,
+        weight_displacement=weight_displacement, stability_margin=stability_margin, damping_floor=damping_floor,
+        roughness=roughness, speed=speed, settle_window=settle_window, command_headroom=command_headroom,
+        robust=robust, block=block, jit=jit, verbose=verbose))
+    spec, grid = spec.with_defaults(**AIRCRAFT_DESIGN), grid.with_defaults(**AIRCRAFT_GRID)
+    solver = solver.with_defaults(max_iter=AIRCRAFT_MAX_ITER)
+    check_settle_window(spec, grid)
     t_call = time.perf_counter()
     runway = Bump(height=0.10) if runway is None else runway
-    m, base, _, signal = aircraft_setup(model, params, runway, station, overrides)
+    m, base, _, signal = aircraft_setup(m, params, runway, station, overrides)
+    setup = _aircraft_gains(m, base, feedback, start, spec, signal)
+    conds = tuple(_gear_condition(c, base) for c in condition_set(conditions, runway))
+    tuned = tune(setup, conds, spec=spec, grid=grid, solver=solver, ipopt=AIRCRAFT_ACCEPTABLE,
+                 objective_as_variable=False)
+    return pid_result(tuned, setup, conds, spec.objective, f"optimise_aircraft_pid({m.alias!r}, {feedback!r}, "
+                      f"objective={spec.objective!r})", t_call, zn_reference=False,
+                      extra_settings={"signal": signal, "feedback": feedback})
+
+
+def _aircraft_gains(m: Model, base, feedback: str, start, spec: DesignSpec, signal) -> GainSetup:
+    """The aircraft's :class:`GainSetup`: every PID gear's gains, scaled by the quarter ZN gains, and the limits."""
     info = m.module.EXTRA["aircraft"]
     gears = [g["name"] for g in info["gears"] if g.get("controller") == "pid"]
     if not gears:
@@ -216,20 +254,12 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
         if k not in names or not (v >= 0):
             raise InputError(f"start gain {k} must be one of {', '.join(names)} and >= 0, got {v!r}")
     th0 = np.array([st.get(n, 0.5 * sc) for n, sc in zip(names, scale)]) / scale
-    limits = dict(stroke_limit) if isinstance(stroke_limit, dict) else \
+    stroke_limit = spec.stroke_limit
+    limits = dict(stroke_limit) if isinstance(stroke_limit, Mapping) else \
         {g["name"]: float(stroke_limit) for g in info["gears"]}
     ulims = {g: base.xv_max if actuators[g] == "servo" else getattr(base, f"Fa_max_{g}") for g in gears}
-    setup = GainSetup(m, base, names, scale, th0, {f"stroke_{g}": v for g, v in limits.items()},
-                      {f"control_raw_{g}": command_headroom * v for g, v in ulims.items()}, "lyapunov", signal)
-    conds = tuple(_gear_condition(c, base) for c in condition_set(conditions, runway))
-    tuned = tune(setup, conds, objective=objective, robust=robust, margin=stability_margin,
-                 damping_floor=damping_floor, roughness=roughness, speed=speed, settle_window=settle_window,
-                 t_end=t_end, h=h, block=block,
-                 weight_displacement=weight_displacement, max_iter=max_iter, tol=tol, jit=jit, verbose=verbose,
-                 ipopt=AIRCRAFT_ACCEPTABLE, objective_as_variable=False)
-    return pid_result(tuned, setup, conds, objective, f"optimise_aircraft_pid({m.alias!r}, {feedback!r}, "
-                      f"objective={objective!r})", t_call, zn_reference=False,
-                      extra_settings={"signal": signal, "feedback": feedback})
+    return GainSetup(m, base, names, scale, th0, {f"stroke_{g}": v for g, v in limits.items()},
+                     {f"control_raw_{g}": spec.command_headroom * v for g, v in ulims.items()}, "lyapunov", signal)
 
 
 def _gear_condition(c, params):

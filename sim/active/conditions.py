@@ -143,3 +143,30 @@ def robust_conditions(runway: RunwayInput | None = None, *, roughness=ROUGHNESS,
     out += [Condition(f"class {roughness} at {bump.speed:g} m/s",
                       RandomRunway(roughness, bump.speed, duration=duration, seed=seed), settle=False)]
     return tuple(out)
+
+
+def condition_set(conditions, runway) -> tuple:
+    """The conditions of a tuning: the nominal runway alone, the default robust set, or the given ones.
+
+    Parameters
+    ----------
+    conditions : None, "default" or sequence of Condition
+    runway : RunwayInput or Mapping
+        The nominal runway.
+
+    Returns
+    -------
+    tuple of Condition
+
+    Raises
+    ------
+    InputError
+        A string other than "default".
+    """
+    if conditions is None:
+        return (Condition("nominal", runway),)
+    if isinstance(conditions, str):
+        if conditions != "default":
+            raise InputError(f"conditions must be a sequence of Condition or 'default', got {conditions!r}")
+        return robust_conditions(runway)
+    return tuple(conditions)

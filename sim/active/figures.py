@@ -16,9 +16,9 @@ from ..core import metrics as M
 from ..aircraft.runway import gear_runways
 from ..core.comfort import weighted
 from ..errors import IntegrationError
-from ..core.model import as_model
 from ..simulation.simulate import simulate
 from .loop import loop_figures
+from .ziegler_nichols import model_argument
 
 
 def design_figures(model, params, runway, *, t_end: float = 10.0) -> dict:
@@ -26,8 +26,8 @@ def design_figures(model, params, runway, *, t_end: float = 10.0) -> dict:
 
     Parameters
     ----------
-    model : str or Model
-        A quarter gear with a PID block or an aircraft with PID gears.
+    model : Model
+        A quarter gear with a PID block or an aircraft with PID gears (resolved by the caller).
     params : ParameterGroup
         Parameters with the gains.
     runway : RunwayInput or Mapping
@@ -48,7 +48,7 @@ def design_figures(model, params, runway, *, t_end: float = 10.0) -> dict:
         ``peak_flow_m3_s`` and ``peak_spool_m`` (per gear for an aircraft), and ``loop``
         (:meth:`~.loop.LoopAnalysis.to_dict`).
     """
-    m = as_model(model)
+    m = model_argument(model, "design_figures")
     aircraft = m.kind == "aircraft"
     if aircraft and not isinstance(runway, Mapping):
         runway = gear_runways(params, runway)

@@ -52,7 +52,7 @@ from ..covariance import ShapingFilter, balance_scaling, frequency_response, log
 from ..errors import InputError, UnstableError
 from ..core.linear import LinearModel
 from .stability import OMEGA0, lyapunov_solution
-from .ziegler_nichols import pid_model
+from .ziegler_nichols import model_argument
 
 #: frequency-domain integral of :func:`wk_rms_by_frequency`: points per decade, decades beyond the corners
 POINTS_PER_DECADE, DECADES_BEYOND = 2000, 6.0
@@ -268,13 +268,22 @@ def _linear_model_loop(lin: LinearModel, output: str):
     return lin.A, lin.B[:, cols], lin.C[row:row + 1], lin.D[row:row + 1, cols]
 
 
+def _pid_loop_model(model, what: str):
+    """``model`` (a Model, never a name) checked to be a quarter gear with a PID block and a ground input y, ẏ."""
+    m = model_argument(model, what)
+    if m.kind != "quarter" or "pid" not in m.traits or not {"y", "y_dot"} <= set(m.input_names):
+        raise InputError(f"{what} needs a quarter gear with a PID controller and ground inputs y, y_dot; model "
+                         f"{m.alias!r} (kind {m.kind!r}) is not one")
+    return m
+
+
 def closed_loop_matrices(model, base, gains, output: str = "body_acceleration"):
     """(A, B, c, d) of a quarter PID loop linearised at rest, as CasADi expressions of the gains.
 
     Parameters
     ----------
-    model : str or Model
-        A quarter gear with a PID block (e.g. ``"active"``).
+    model : Model
+        A quarter gear with a PID block (e.g. ``Model("active")``).
     base : ParameterGroup
         The model's parameters except the gains (feedback weights set, as in
         :func:`sim.active.optimise.optimise_pid`).
@@ -294,9 +303,9 @@ def closed_loop_matrices(model, base, gains, output: str = "body_acceleration"):
     Raises
     ------
     InputError
-        Not a quarter PID model, or an unknown output.
+        Not a quarter PID Model, or an unknown output.
     """
-    m = pid_model(model)
+    m = _pid_loop_model(model, "closed_loop_matrices")
     prm = m.params(base)
     if output not in m.output_names:
         raise InputError(f"unknown output {output!r} of model {m.alias!r}; outputs: {', '.join(m.output_names)}")
@@ -320,7 +329,7 @@ def wk_rms_function(model, base, speed: float, roughness="C", *, reference=None,
 
     Parameters
     ----------
-    model : str or Model
+    model : Model
         A quarter gear with a PID block.
     base : ParameterGroup
         Parameters except the gains (the feedback weights already selected).
@@ -355,7 +364,7 @@ def wk_rms_function(model, base, speed: float, roughness="C", *, reference=None,
     >>> round(float(f([0.011, 0.013, 0.0])), 3)  # m/s²
     0.779
     """
-    m = pid_model(model)
+    m = _pid_loop_model(model, "wk_rms_function")
     prm = m.params(base)
     ref = np.array([getattr(prm, k) for k in GAINS]) if reference is None else np.asarray(reference, float).ravel()
     A0, B0, c0, d0 = (np.array(M) for M in closed_loop_matrices(m, prm, ref, output))

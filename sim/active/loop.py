@@ -39,7 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import GeneratedCodeError, InputError, LoopStructureError
-from ..core.model import Model, as_model, registry, require_model
+from ..core.model import Model, as_model, bundled_models, check_kind
 from ..numerics.scalar import brent_root, golden_max
 
 #: largest σ₂/σ₁ of ΔA accepted as rank one [-] (the bundled models give exactly 0)
@@ -50,9 +50,8 @@ POINTS_PER_DECADE = 400
 GRID_EXTENSION = 100.0
 
 
-def _pid_loops(model) -> tuple[Model, dict]:
+def _pid_loops(m: Model) -> tuple[Model, dict]:
     """(Model, gear name or None → its (Kp, Ki, Kd) parameter names); InputError without a PID block."""
-    m = as_model(model)
     if m.kind == "aircraft":
         gears = _pid_gears(m)
         if not gears:
@@ -60,9 +59,9 @@ def _pid_loops(model) -> tuple[Model, dict]:
                              f"gears ({', '.join(_pid_aircraft())}) or a quarter gear with a PID block")
         loops = {g: (f"Kp_{g}", f"Ki_{g}", f"Kd_{g}") for g in gears}
     else:
-        m = require_model(m, lambda kind, traits: kind == "quarter" and "pid" in traits,
-                          "a quarter gear with a PID controller",
-                          f"(or an aircraft with PID gears: {', '.join(_pid_aircraft())})")
+        m = check_kind(m, lambda kind, traits: kind == "quarter" and "pid" in traits,
+                       "a quarter gear with a PID controller",
+                       f"(or an aircraft with PID gears: {', '.join(_pid_aircraft())})")
         loops = {None: ("Kp", "Ki", "Kd")}
     missing = [n for gains in loops.values() for n in gains if n not in m.parameter_names]
     if missing:
@@ -75,7 +74,8 @@ def _pid_gears(m: Model) -> list[str]:
 
 
 def _pid_aircraft() -> list[str]:
-    return [e["aliases"][0] for n, e in registry().items() if e["kind"] == "aircraft" and _pid_gears(as_model(n))]
+    """The bundled aircraft with PID gears, for a message (a registry look-up, not the caller's model)."""
+    return [m.alias for m in bundled_models(lambda kind, traits: kind == "aircraft") if _pid_gears(m)]
 
 
 @dataclass(frozen=True, eq=False)
@@ -154,7 +154,7 @@ def broken_loop(model, params=None, gear: str | None = None, **overrides) -> Bro
     InputError, LoopStructureError
         As :func:`loop_figures`, or an unknown gear.
     """
-    m, loops = _pid_loops(model)
+    m, loops = _pid_loops(as_model(model))  # a user's entry point: a name is resolved once, here
     if gear not in loops:
         raise InputError(f"model {m.alias!r} has no PID loop for gear {gear!r}; expected one of {list(loops)}")
     return _break(m, m.parameter_vector(m.params(params, **overrides)), gear, loops[gear])
@@ -383,7 +383,7 @@ def loop_figures(model, params=None, **overrides) -> LoopAnalysis:
     LoopStructureError
         A gear's gains do not enter through a single command (ΔA not rank one).
     """
-    m, loops = _pid_loops(model)
+    m, loops = _pid_loops(as_model(model))  # a user's entry point: a name is resolved once, here
     prm = m.params(params, **overrides)
     p = m.parameter_vector(prm)
     return LoopAnalysis(m.alias, {n: float(getattr(prm, n)) for gains in loops.values() for n in gains},

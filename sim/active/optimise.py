@@ -40,23 +40,14 @@ from ..core.model import as_model
 from ..runway import Bump, RunwayInput
 from ..core.traits import FEEDBACK_WEIGHTS, feedback_weights
 from .aircraft_pid import optimise_aircraft_pid
-from .shooting import OBJECTIVES
-from .result import OptimisationResult, check_options, condition_set, pid_result
+from .options import DEFAULT, DesignSpec, SolverOptions, ShootingGrid, call_options, check_settle_window
+from .options import PID_OBJECTIVES  # noqa: F401  (re-exported: the command line lists them)
+from .result import OptimisationResult, condition_set, pid_result
 from .tuning import GainSetup, check_tuning, tune
 from .ziegler_nichols import pid_model, ziegler_nichols
 
 #: the quarter gear's gains
 GAINS = ("Kp", "Ki", "Kd")
-
-
-class _Default:
-    """Marker of a design setting left to the model kind's default (``None`` means "off" for some)."""
-
-    def __repr__(self) -> str:
-        return "<model default>"
-
-
-DEFAULT = _Default()
 #: the quarter gear's design defaults (an aircraft's are those of :func:`optimise_aircraft_pid`)
 QUARTER_DESIGN = {"objective": "wk", "damping_floor": 0.25, "settle_window": 2.0, "command_headroom": 2.0}
 #: the quarter gear's RK4 grid: 1 ms steps, constraint nodes every 2 steps (2 ms).  The spool's
@@ -65,8 +56,8 @@ QUARTER_DESIGN = {"objective": "wk", "damping_floor": 0.25, "settle_window": 2.0
 #: and 0.8e-5 (relative), so 1 ms is as accurate as 0.5 ms at half the cost (h·|λ|max = 0.5 for the
 #: 2 ms derivative filter, well inside RK4's stability limit of 2.79)
 QUARTER_GRID = {"h": 1e-3, "block": 2}
-#: objectives of optimise_pid: the shooting problem's, the stationary random-runway RMS, the damping floor
-PID_OBJECTIVES = OBJECTIVES + ("h2", "damping")
+#: IPOPT's iteration limit of optimise_pid (also for an aircraft model: optimise_aircraft_pid's own is 200)
+QUARTER_MAX_ITER = 100
 #: objective name -> unit of its value
 OBJECTIVE_UNITS = {"ise": "(m/s²)²·s", "rms": "m/s²", "peak": "m/s²", "weighted": "(m/s²)²·s", "wk": "m/s²",
                    "settling": "m²·s²", "h2": "m/s²", "damping": "- (minus the floor ζ)"}
@@ -81,13 +72,12 @@ QUARTER_ACCEPTABLE = {"acceptable_tol": 1e-2, "acceptable_dual_inf_tol": 1e-1, "
 
 
 def optimise_pid(model="active", feedback: str = "body_displacement", *, objective: str | None = None,
-                 runway: RunwayInput | None = None, t_end: float = 10.0, stroke_limit: float = 0.15,
-                 params=None, start=None, h=DEFAULT, max_iter: int = 100, tol: float = 1e-8,
-                 weight_displacement: float = 1.0, stability_margin: float = 0.1, damping_floor=DEFAULT,
-                 roughness="C", speed: float | None = None,
-                 settle_window=DEFAULT, command_headroom: float | None = None, conditions=None,
-                 robust: str = "worst", block=DEFAULT,
-                 jit: bool = True, verbose: bool = False, station=None, **overrides) -> OptimisationResult:
+                 runway: RunwayInput | None = None, t_end=DEFAULT, stroke_limit=DEFAULT, params=None, start=None,
+                 h=DEFAULT, max_iter=DEFAULT, tol=DEFAULT, weight_displacement=DEFAULT, stability_margin=DEFAULT,
+                 damping_floor=DEFAULT, roughness=DEFAULT, speed: float | None = None, settle_window=DEFAULT,
+                 command_headroom: float | None = None, conditions=None, robust=DEFAULT, block=DEFAULT, jit=DEFAULT,
+                 verbose=DEFAULT, station=None, spec: DesignSpec | None = None, grid: ShootingGrid | None = None,
+                 solver: SolverOptions | None = None, **overrides) -> OptimisationResult:
     """Optimise the PID gains Kp, Ki, Kd ≥ 0 with IPOPT and exact derivatives (docs/guide/active.md).
 
     With ``model`` a multi-gear aircraft whose gears carry PID controllers (e.g.
@@ -122,9 +112,10 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     h : float
         RK4 step [s]. Default 1 ms for the quarter gear (:data:`QUARTER_GRID`), 0.5 ms for an
         aircraft.
-    max_iter, tol : IPOPT options.
+    max_iter, tol
+        IPOPT's iteration limit (default 100, also for an aircraft) and tolerance (default 1e-8).
     weight_displacement : float
-        ``w_d`` of the weighted objective.
+        ``w_d`` of the weighted objective (default 1).
     stability_margin : float
         σ [1/s]: the linearised loop's eigenvalues must have Re ≤ −σ (Routh–Hurwitz on A + σI).
         Default 0.1 (time constant ≤ 10 s, the run length: without a margin the optimiser
@@ -165,6 +156,15 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     station : str or (float, float), optional
         Aircraft only: the objective's acceleration at this fuselage station (name, or (x, y) [m]);
         default the CG heave acceleration z1''.
+    spec : DesignSpec, optional
+        The design settings as one object (:class:`~.options.DesignSpec`): ``objective``,
+        ``stroke_limit``, ``stability_margin``, ``damping_floor``, ``settle_window``,
+        ``command_headroom``, ``weight_displacement``, ``robust``, ``roughness`` and ``speed`` are
+        its flat spelling, which fills it (one or the other, not both).
+    grid : ShootingGrid, optional
+        ``t_end``, ``h`` and ``block`` as one object (:class:`~.options.ShootingGrid`).
+    solver : SolverOptions, optional
+        ``max_iter``, ``tol``, ``verbose`` and ``jit`` as one object (:class:`~.options.SolverOptions`).
     **overrides : float
         Parameter overrides of ``model`` (unknown names raise UnknownParameterError).
 
@@ -176,34 +176,33 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
 
     Raises
     ------
+    InputError
+        A setting out of its range (before any work), or an option object together with one of
+        its flat keywords (``spec=`` and ``damping_floor=``).
     OptimisationError
         IPOPT did not converge, or ended outside the decay margin or below the damping floor
         (checked with NumPy eigenvalues; ``.best`` carries the last point).
     NoUltimateGainError
         If no start is given and the loop has no ZN tuning.
+
+    Examples
+    --------
+    >>> spec = DesignSpec(objective="ise", damping_floor=None, settle_window=None, command_headroom=1.0)
+    >>> r = optimise_pid("active", spec=spec, solver=SolverOptions(max_iter=50))  # doctest: +SKIP
     """
     m = as_model(model)
-    grid = {k: v for k, v in (("h", h), ("block", block)) if v is not DEFAULT}
-    if m.kind != "aircraft":
-        grid = {**QUARTER_GRID, **grid}
-    check_options(stroke_limit=stroke_limit, stability_margin=stability_margin, max_iter=max_iter, tol=tol,
-                  t_end=t_end, command_headroom=command_headroom, **grid)
-    design = {k: v for k, v in (("objective", objective), ("damping_floor", damping_floor),
-                                ("settle_window", settle_window), ("command_headroom", command_headroom))
-              if v is not DEFAULT and not (v is None and k in ("objective", "command_headroom"))}
-    if design.get("objective", "wk") not in PID_OBJECTIVES:
-        raise InputError(f"unknown objective {objective!r}; expected one of {', '.join(PID_OBJECTIVES)}")
+    spec, grid, solver = call_options(spec, grid, solver, dict(
+        objective=objective, t_end=t_end, stroke_limit=stroke_limit, h=h, max_iter=max_iter, tol=tol,
+        weight_displacement=weight_displacement, stability_margin=stability_margin, damping_floor=damping_floor,
+        roughness=roughness, speed=speed, settle_window=settle_window, command_headroom=command_headroom,
+        robust=robust, block=block, jit=jit, verbose=verbose))
+    solver = solver.with_defaults(max_iter=QUARTER_MAX_ITER)
     runway = Bump(height=0.10) if runway is None else runway
-    tuning = dict(runway=runway, t_end=t_end, stroke_limit=stroke_limit, params=params,
-                  start=start, max_iter=max_iter, tol=tol, weight_displacement=weight_displacement,
-                  stability_margin=stability_margin, roughness=roughness, speed=speed, conditions=conditions,
-                  robust=robust, jit=jit, verbose=verbose, **grid)
     if m.kind == "aircraft":
-        return optimise_aircraft_pid(m, feedback, station=station, **design, **tuning, **overrides)
-    design = {**QUARTER_DESIGN, **design}
-    objective, damping_floor = design["objective"], design["damping_floor"]
-    settle_window, command_headroom = design["settle_window"], design["command_headroom"]
-    tuning.update(design)
+        return optimise_aircraft_pid(m, feedback, runway=runway, params=params, start=start, conditions=conditions,
+                                     station=station, spec=spec, grid=grid, solver=solver, **overrides)
+    spec, grid = spec.with_defaults(**QUARTER_DESIGN), grid.with_defaults(**QUARTER_GRID)
+    check_settle_window(spec, grid)
     if station is not None:
         raise InputError("station= applies to aircraft models (model='pitch_active', ...), not the quarter gear")
     if not isinstance(runway, RunwayInput):
@@ -217,21 +216,23 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     zn = ziegler_nichols(m, feedback, base, confirm=False)
     zn_g = {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}
     conds = condition_set(conditions, runway)
-    check_tuning(objective, robust, conds, damping_floor)
+    check_tuning(spec.objective, spec.robust, conds, spec.damping_floor)
     if start is None and len(conds) > 1:  # robust: from the nominal optimum (feasible on the nominal run)
-        start = optimise_pid(m, feedback, **{**tuning, "conditions": None, "params": base, "start": None}).values
+        start = optimise_pid(m, feedback, runway=runway, params=base, spec=spec, grid=grid, solver=solver).values
+    setup = _gain_setup(m, base, zn_g, start, spec)
+    tuned = tune(setup, conds, spec=spec, grid=grid, solver=solver, ipopt=QUARTER_ACCEPTABLE)
+    return pid_result(tuned, setup, conds, spec.objective,
+                      f"optimise_pid({m.alias!r}, {feedback!r}, objective={spec.objective!r})", t_call,
+                      zn_reference=True, extra_settings={"feedback": feedback, "runway": runway.label()})
+
+
+def _gain_setup(m, base, zn_g: dict, start, spec: DesignSpec) -> GainSetup:
+    """The quarter gear's :class:`GainSetup`: gains scaled by ZN, the start checked, the spec's limits."""
     st = dict(zn_g if start is None else start)
     for k, v in st.items():
         if k not in zn_g or not (v >= 0):
             raise InputError(f"start gain {k} must be one of Kp, Ki, Kd and >= 0, got {v!r}")
     st = {**zn_g, **st}
     scale = np.array([zn_g[k] for k in GAINS])
-    setup = GainSetup(m, base, GAINS, scale, np.array([st[k] for k in GAINS]) / scale, {"stroke": stroke_limit},
-                      {"control_raw": command_headroom * getattr(base, m.module.EXTRA["limit"])}, "routh")
-    tuned = tune(setup, conds, objective=objective, robust=robust, margin=stability_margin,
-                 damping_floor=damping_floor, roughness=roughness, speed=speed, settle_window=settle_window,
-                 t_end=t_end, h=grid["h"], block=grid["block"],
-                 weight_displacement=weight_displacement, max_iter=max_iter, tol=tol, jit=jit, verbose=verbose,
-                 ipopt=QUARTER_ACCEPTABLE)
-    return pid_result(tuned, setup, conds, objective, f"optimise_pid({m.alias!r}, {feedback!r}, objective={objective!r})",
-                      t_call, zn_reference=True, extra_settings={"feedback": feedback, "runway": runway.label()})
+    return GainSetup(m, base, GAINS, scale, np.array([st[k] for k in GAINS]) / scale, {"stroke": spec.stroke_limit},
+                     {"control_raw": spec.command_headroom * getattr(base, m.module.EXTRA["limit"])}, "routh")

@@ -9,10 +9,11 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from ..errors import InputError, OptimisationError, check_finite
+from ..errors import OptimisationError
 from ..numerics.nlpsol_cache import compiled_nlpsol
-from .conditions import Condition, robust_conditions
+from .conditions import condition_set  # noqa: F401  (re-exported)
 from .figures import design_figures
+from .options import DesignSpec, SolverOptions, ShootingGrid
 from .shooting import LOOP_FUNCTIONS
 
 
@@ -109,6 +110,9 @@ def check_options(*, stroke_limit=None, stability_margin=None, max_iter=None, to
                   block=None, command_headroom=None) -> None:
     """Refuse optimiser settings that make no sense (before any work starts).
 
+    The option objects (:mod:`sim.active.options`) check the same rules when they are built; this
+    checks loose values by building them.
+
     Parameters
     ----------
     stroke_limit : float or dict of str to float, optional
@@ -131,24 +135,10 @@ def check_options(*, stroke_limit=None, stability_margin=None, max_iter=None, to
     InputError
         Naming the setting, its value and the rule.
     """
-    limits = stroke_limit.items() if isinstance(stroke_limit, dict) else \
-        [] if stroke_limit is None else [("", stroke_limit)]
-    for gear, v in limits:
-        name = f"stroke_limit[{gear!r}]" if gear else "stroke_limit"
-        if not check_finite(name, v, "m") > 0:
-            raise InputError(f"{name} must be > 0 m (a bound on |stroke|), got {v!r}")
-    if stability_margin is not None and not check_finite("stability_margin", stability_margin, "1/s") >= 0:
-        raise InputError(f"stability_margin must be >= 0 1/s, got {stability_margin!r}")
-    for name, v in (("max_iter", max_iter), ("block", block)):
-        if v is not None and (isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1):
-            raise InputError(f"{name} must be a whole number >= 1, got {v!r}")
-    if command_headroom is not None and not check_finite("command_headroom", command_headroom, "-") >= 1:
-        raise InputError(f"command_headroom must be >= 1 (a multiple of the command limit), got {command_headroom!r}")
-    if tol is not None and not 0 < check_finite("tol", tol, "-") < 1:
-        raise InputError(f"tol must be in (0, 1), got {tol!r}")
-    for name, v in (("t_end", t_end), ("h", h)):
-        if v is not None and not check_finite(name, v, "s") > 0:
-            raise InputError(f"{name} must be > 0 s, got {v!r}")
+    picked = lambda **kw: {k: v for k, v in kw.items() if v is not None}  # noqa: E731
+    DesignSpec(**picked(stroke_limit=stroke_limit, stability_margin=stability_margin, command_headroom=command_headroom))
+    ShootingGrid(**picked(t_end=t_end, h=h, block=block))
+    SolverOptions(**picked(max_iter=max_iter, tol=tol))
 
 
 #: output nodes per constraint row of a node-wise bound (:func:`node_bounds`): 50 nodes of 2 ms
@@ -333,33 +323,6 @@ def shooting_settings(prob, block: int) -> dict:
     """
     return {"integrator": "classical RK4, fixed step, single shooting", "step_s": prob.h,
             "constraint_node_interval_s": prob.h * block, "nodes": prob.n_nodes + 1, "t_end_s": prob.t_end}
-
-
-def condition_set(conditions, runway) -> tuple:
-    """The conditions of a tuning: the nominal runway alone, the default robust set, or the given ones.
-
-    Parameters
-    ----------
-    conditions : None, "default" or sequence of Condition
-    runway : RunwayInput or Mapping
-        The nominal runway.
-
-    Returns
-    -------
-    tuple of Condition
-
-    Raises
-    ------
-    InputError
-        A string other than "default".
-    """
-    if conditions is None:
-        return (Condition("nominal", runway),)
-    if isinstance(conditions, str):
-        if conditions != "default":
-            raise InputError(f"conditions must be a sequence of Condition or 'default', got {conditions!r}")
-        return robust_conditions(runway)
-    return tuple(conditions)
 
 
 def pid_result(tuned, setup, conds, objective, call: str, t_call: float, *, zn_reference: bool,

@@ -36,6 +36,7 @@ import numpy as np
 from ..io.atomic import write_text
 from ..core import metrics as M
 from ..errors import InputError
+from ..core.model import Model, as_model
 from ..numerics.jobs import borrowed
 from ..runway import Bump, RandomRunway, RunwayInput
 from ..simulation.simulate import simulate
@@ -43,7 +44,7 @@ from ..core.traits import feedback_weights
 from .conditions import ROBUST_DAMPING_FLOOR
 from .hydraulics import hydraulic_cost
 from .optimise import optimise_pid
-from .ziegler_nichols import pid_model, ziegler_nichols
+from .ziegler_nichols import model_argument, pid_model, ziegler_nichols
 
 #: case key -> legend / column label
 CASES = {"passive": "passive (zero gains)", "zn": "Ziegler-Nichols PID",
@@ -276,7 +277,7 @@ def active_study(model="active", *, runway: RunwayInput | None = None, t_end: fl
     OptimisationError
         If IPOPT does not converge (never reported as a result).
     """
-    m = pid_model(model)
+    m = pid_model(as_model(model))
     if "servo" not in m.traits:
         raise InputError(f"the active study reports hydraulic cost and needs a servo-jack model, got {m.alias!r}")
     runway = Bump(height=0.10) if runway is None else runway
@@ -342,7 +343,7 @@ def submit_optimisations(model, pool, *, runway: RunwayInput | None = None, t_en
             for c in sorted(CASE_SETTINGS, key=lambda c: c != "robust") if c in cases}
 
 
-def condition_ratio(gains: dict, name: str, robust, runway: RunwayInput | None = None) -> float:
+def condition_ratio(gains: dict, name: str, robust, runway: RunwayInput | None = None, *, model: Model) -> float:
     """A gain set's objective relative to the passive gear in one condition of a robust result.
 
     Parameters
@@ -355,6 +356,8 @@ def condition_ratio(gains: dict, name: str, robust, runway: RunwayInput | None =
         Of ``optimise_pid(..., conditions="default")`` (its settings name the model and feedback).
     runway : Bump, optional
         The robust set's nominal bump (default ``Bump(height=0.10)``).
+    model : Model
+        The tuned model (``robust.settings["model"]`` names it; the caller resolves it).
 
     Returns
     -------
@@ -364,11 +367,10 @@ def condition_ratio(gains: dict, name: str, robust, runway: RunwayInput | None =
     """
     from ..core.comfort import weighted
     from ..covariance import ShapingFilter
-    from ..core.model import as_model
     from .conditions import robust_conditions
     from .h2 import closed_loop_matrices, stationary_wk_rms, wk_rms_by_frequency
 
-    m = as_model(robust.settings["model"])
+    m = model_argument(model, "condition_ratio")
     cond = {c.name: c for c in robust_conditions(runway)}[name]
     base = cond.apply(m.params(**feedback_weights(robust.settings["feedback"]), require_stable=0))
     if cond.stationary:

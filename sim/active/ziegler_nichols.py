@@ -20,8 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import NoUltimateGainError
-from ..core.model import Model, require_model
+from ..errors import InputError, NoUltimateGainError
+from ..core.model import Model, as_model, require_model
 from ..runway import Bump
 from ..numerics.scalar import brent_root
 from ..core.traits import closed_loop_eigenvalues, feedback_weights
@@ -118,12 +118,17 @@ def _oscillatory_abscissa(params) -> tuple[float, complex]:
     return float(osc.real[k]), complex(osc[k])
 
 
-def pid_model(model) -> Model:
-    """``model`` as a :class:`~sim.core.model.Model`, checked to be a quarter gear with a PID block.
+def model_argument(model, what: str) -> Model:
+    """``model`` itself, refused unless it is a :class:`~sim.core.model.Model`.
+
+    Below the entry points (:func:`ziegler_nichols`, :func:`sim.active.optimise.optimise_pid`, ...)
+    nothing turns a name into a model again: they resolve it once and pass the Model down.
 
     Parameters
     ----------
-    model : str or Model
+    model : Model
+    what : str
+        The function that needs it, for the message.
 
     Returns
     -------
@@ -132,14 +137,37 @@ def pid_model(model) -> Model:
     Raises
     ------
     InputError
-        The model has no PID controller (the message lists the models that have one).
+        Not a Model (e.g. a name).
     """
-    return require_model(model, lambda kind, traits: kind == "quarter" and "pid" in traits,
+    if not isinstance(model, Model):
+        raise InputError(f"{what} takes a sim.Model (the entry points resolve a name once, e.g. "
+                         f"sim.core.model.get_model({model!r})), got {type(model).__name__}")
+    return model
+
+
+def pid_model(model: Model) -> Model:
+    """``model`` checked to be a quarter gear with a PID block (it resolves no name).
+
+    Parameters
+    ----------
+    model : Model
+        Resolved by the caller (an entry point).
+
+    Returns
+    -------
+    Model
+
+    Raises
+    ------
+    InputError
+        Not a Model, or a model without a PID controller (the message lists the models that have one).
+    """
+    return require_model(model_argument(model, "pid_model"), lambda kind, traits: kind == "quarter" and "pid" in traits,
                          "a quarter gear with a PID controller", "(aircraft: optimise_aircraft_pid)")
 
 
-def _p_only(model, feedback, params):
-    m = pid_model(model)
+def _p_only(model: Model, feedback, params):
+    m = model_argument(model, "ultimate_gain / amplitude_ratio")
     return m, m.params(params).replace(**feedback_weights(feedback), Ki=0.0, Kd=0.0, require_stable=0.0)
 
 
@@ -149,8 +177,9 @@ def ultimate_gain(model="active", feedback: str = "body_displacement", params=No
 
     Parameters
     ----------
-    model : str or Model
-        A quarter gear with a PID block (``"active"``: servo jack; ``"active_force_pid"``).
+    model : Model
+        A quarter gear with a PID block (``"active"``: servo jack; ``"active_force_pid"``),
+        resolved by the caller (:func:`ziegler_nichols` resolves a name once).
     feedback : str
         Measured signal.
     params : ParameterGroup, optional
@@ -206,7 +235,7 @@ def amplitude_ratio(model, feedback: str, kp: float, tu: float, *, params=None, 
 
     Parameters
     ----------
-    model : str or Model
+    model : Model
         A quarter gear with a PID block.
     feedback : str
     kp : float
@@ -286,7 +315,7 @@ def ziegler_nichols(model="active", feedback: str = "body_displacement", params=
     >>> zn.ultimate_gain > 0
     True
     """
-    m = pid_model(model)
+    m = pid_model(as_model(model))
     feedback_weights(feedback)  # validates the name
     params = m.params(params, **overrides)
     ku, tu, omega = ultimate_gain(m, feedback, params)

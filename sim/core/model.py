@@ -149,12 +149,50 @@ def require_model(model, accepts, what: str, hint: str = "") -> "Model":
     InputError
         The model is of another kind; the message lists the bundled models that would do.
     """
-    m = as_model(model)
+    return check_kind(as_model(model), accepts, what, hint)
+
+
+def check_kind(m: "Model", accepts, what: str, hint: str = "") -> "Model":
+    """``m`` itself, refused unless ``accepts(kind, traits)`` holds for it (no name is resolved).
+
+    Parameters
+    ----------
+    m : Model
+    accepts, what, hint
+        As for :func:`require_model`.
+
+    Returns
+    -------
+    Model
+
+    Raises
+    ------
+    InputError
+        The model is of another kind; the message lists the bundled models that would do.
+    """
     if not accepts(m.kind, m.traits):
         ok = [e["aliases"][0] for e in registry().values() if accepts(e["kind"], tuple(e.get("traits", ())))]
         raise InputError(f"model {m.alias!r} (kind {m.kind!r}) is not {what}; expected one of {', '.join(ok)}"
                          + (f" {hint}" if hint else ""))
     return m
+
+
+def bundled_models(accepts=lambda kind, traits: True) -> list["Model"]:
+    """The bundled models whose ``accepts(kind, traits)`` holds, in registry order.
+
+    For look-ups among the bundled models (the reference model of an actuator, the models a
+    message lists), never for the caller's own model argument.
+
+    Parameters
+    ----------
+    accepts : callable, optional
+        ``accepts(kind: str, traits: tuple) -> bool`` on the registry entry.
+
+    Returns
+    -------
+    list of Model
+    """
+    return [get_model(name) for name, e in registry().items() if accepts(e["kind"], tuple(e.get("traits", ())))]
 
 
 class Model(TableSizes):

@@ -5,7 +5,7 @@
 * :func:`monitored_signals`: the signals whose peak and RMS become the per-sample metrics,
   :data:`SIGNALS` of a quarter model or :func:`aircraft_signals`, and
   :func:`signal_expressions`, their CasADi column;
-* :func:`check_batchable`: the models :class:`~sim.montecarlo.batch.BatchSimulator` accepts.
+* :func:`check_batchable`: the models :class:`~sim.montecarlo.engines.rk4.BatchSimulator` accepts.
 """
 
 from __future__ import annotations

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .drop import oleo_model
 from .pin import PinOptimum, optimise_pin
 from .sizing import SizedGear, size_shock_absorber
 
@@ -81,8 +82,9 @@ def design_gear(model="nonlinear", mass_per_gear=None, sink_speed: float = 3.05,
     -------
     GearDesign
     """
-    sized = size_shock_absorber(model, mass_per_gear, sink_speed, load_factor, efficiency, lift_ratio=lift_ratio,
+    m = oleo_model(model)  # resolved once: the sizing and the pin take the Model
+    sized = size_shock_absorber(m, mass_per_gear, sink_speed, load_factor, efficiency, lift_ratio=lift_ratio,
                                 refine=refine, **(sizing or {}))
-    pin = optimise_pin(model, sized.params, cases=cases, takeoff_mass=takeoff_mass, lift_ratio=lift_ratio,
+    pin = optimise_pin(m, sized.params, cases=cases, takeoff_mass=takeoff_mass, lift_ratio=lift_ratio,
                        limits=limits, knots=knots, max_iter=max_iter)
     return GearDesign(sized, pin)

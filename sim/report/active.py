@@ -9,6 +9,7 @@ from concurrent.futures import ThreadPoolExecutor
 from ..active.figures import design_summary
 from ..active.study import CASES, PLOTS, active_study, condition_ratio, submit_optimisations
 from ..active.tradeoff import damping_tradeoff
+from ..core.model import get_model
 from ..numerics.integrate import RK4_H_LAMBDA
 from ..numerics.jobs import borrowed
 
@@ -57,7 +58,8 @@ def section(ctx) -> str:
         ratios = {}
         if "robust" in study.optimisations:  # the default design in each robust condition (two runs each)
             rob, gains = study.optimisations["robust"], study.optimisations["optimised"].values
-            ratios = {name: pool.submit(condition_ratio, gains, name, rob) for name in rob.conditions}
+            tuned = get_model(rob.settings["model"])
+            ratios = {name: pool.submit(condition_ratio, gains, name, rob, model=tuned) for name in rob.conditions}
         if trade is not None:
             trade = trade.result()
         elif not ctx.quick:  # one worker: every job in this process, one after the other (IPOPT is not thread-safe)

@@ -26,7 +26,7 @@ step: Φ = Φ_h^s, G_i = Φ_h^{s−1−i} G_a + Φ_h^{s−i} G_b.
 
 The recursion over a run is evaluated by :mod:`sim.numerics.exact.response` (blocks of steps as BLAS
 matrix products) for one run (:func:`sim.simulate` with ``method="exact"``); for many parameter
-samples at once :class:`sim.montecarlo.discrete_batch.DiscreteBatch` runs it in a compiled loop
+samples at once :class:`sim.montecarlo.engines.exact.DiscreteBatch` runs it in a compiled loop
 (:mod:`sim.numerics.exact.kernel`), on random runways without a sub-grid (:mod:`sim.numerics.exact.spline`).
 """
 

@@ -15,7 +15,7 @@ plus optional sparse corrections at a few steps (the start of a delayed runway, 
 sqrt(Σ c_k r² / window).  No time series, no BLAS, no Python per step; the ctypes call
 releases the GIL, so threads run groups in parallel.
 
-Its two uses (:class:`sim.montecarlo.discrete_batch.DiscreteBatch`):
+Its two uses (:class:`sim.montecarlo.engines.exact.DiscreteBatch`):
 
 * a parameter batch on one shared input: the standard form of
   :meth:`sim.numerics.exact.discretise.DiscreteModel.standard_form` (P = 1, Q = s·nu, E = Γ, F = [D_r, 0], one

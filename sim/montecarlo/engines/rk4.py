@@ -25,10 +25,11 @@ gear; the runway argument is then a mapping ground-input name → profile (as bu
 The step is classical RK4, as in :func:`sim.numerics.integrate.build_simulator`; the step count per
 output interval is chosen by :func:`sim.numerics.integrate.rk4_substeps`
 (h·|λ|max ≤ ``sim.numerics.integrate.RK4_H_LAMBDA``) from the
-largest over all samples, so one Function fits the whole run.  Models that declare a stiff or
-switching integrator (``model.default_integrator == "cvodes"``) are refused here (a fixed-step
-batch would be either wrong or very slow for them); :func:`~sim.montecarlo.monte_carlo` runs
-them through :mod:`sim.montecarlo.cvodes_batch` instead.
+largest over all samples (:func:`~sim.montecarlo.engines.substeps.choose_substeps`), so one Function
+fits the whole run.  Models that declare a stiff or switching integrator
+(``model.default_integrator == "cvodes"``) are refused here (a fixed-step batch would be either wrong
+or very slow for them); :func:`~sim.montecarlo.monte_carlo` runs them through
+:mod:`sim.montecarlo.engines.oleo_rk4` or :mod:`sim.montecarlo.engines.cvodes` instead.
 
 Peak accuracy: the in-loop peaks are maxima over the RK4 substep ends, not located between them
 (as :mod:`sim.numerics.peaks` does for CVODES runs).  Measured on one class-C runway at 55 m/s (passive
@@ -50,24 +51,25 @@ import math
 import queue
 import threading
 from concurrent.futures import ThreadPoolExecutor
-from functools import cached_property, lru_cache
+from functools import lru_cache
 
 import casadi as ca
 import numpy as np
 
-from ..numerics.compiled import CompiledFunction, jit_available
-from ..errors import InputError
-from ..runway.random_batch import RandomRunwayBatch
-from .inputs import InputLayout
-from .substeps import choose_substeps  # noqa: F401  (re-exported: its home before the split)
-from .signals import check_batchable, ground_inputs, monitored_signals, signal_expressions
+from ...errors import InputError
+from ...numerics.compiled import CompiledFunction, jit_available
+from ...runway.random_batch import RandomRunwayBatch
+from ..signals import check_batchable, monitored_signals, signal_expressions
+from .common import check_constants, check_rows, check_window, freeze, map_items, metric_names, model_spec, spec_model
+from .inputs import RK4Inputs
+from .substeps import choose_substeps
 
 
 #: most samples whose runways one worker thread synthesises and samples at once (memory bound)
 GROUP = 16
 
 
-class BatchSimulator:
+class BatchSimulator(RK4Inputs):
     """Per-sample metrics of many runs of one model on one time grid.
 
     Parameters
@@ -106,18 +108,10 @@ class BatchSimulator:
         check_batchable(model)
         self.model = model
         self.n_steps, self.dt, self.substeps = int(n_steps), float(dt), int(substeps)
-        self.t_skip = float(t_skip)
-        if not 0 <= self.t_skip < self.n_steps * self.dt:
-            raise InputError(f"t_skip must satisfy 0 <= t_skip < t_end = {self.n_steps * self.dt:g} s, "
-                             f"got {t_skip!r}")
-        self.constants = {k: float(v) for k, v in (constants or {}).items()}
-        unknown = sorted(set(self.constants) - set(model.input_names))
-        if unknown or set(self.constants) & set(ground_inputs(model)):
-            raise InputError(f"constant inputs {sorted(self.constants)} are not non-runway inputs of "
-                             f"{model.alias!r}; inputs: {model.input_names}")
+        self.t_skip = check_window(t_skip, self.n_steps, self.dt)
+        self.constants = check_constants(model, constants)
         self.signals = monitored_signals(model)
-        self.metric_names = tuple([f"peak_{s[0]}_{s[3]}" for s in self.signals]
-                                  + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
+        self.metric_names = metric_names(self.signals)
         self.function = _function if _function is not None else self._build()
         self.jit = bool(jit) and jit_available()
         self._threads = threading.local()  # per-thread input blocks of evaluate_batch
@@ -173,71 +167,34 @@ class BatchSimulator:
         return ca.Function(f"mc_{m.name}_n{n}_s{s}", [X0, P, U, T], [ca.vertcat(peaks, rmss)],
                            ["x0", "p", "U", "T"], ["metrics"])
 
+    # ------------------------------------------------------------------ a run's engine
+    @classmethod
+    def run_substeps(cls, model, P, dt: float, speed: float) -> int:
+        """RK4 steps per output interval of a run: the largest any sample needs from rest
+        (:func:`~sim.montecarlo.engines.substeps.choose_substeps`; ``speed`` [m/s] is not used)."""
+        return choose_substeps(model, P, np.zeros(len(model.state_names)), dt)
+
+    @classmethod
+    def for_run(cls, model, config, n_steps: int) -> "BatchSimulator":
+        """The engine of a run (:class:`~sim.montecarlo.config.MonteCarloConfig`, ``n_steps`` output intervals)."""
+        return cls(model, n_steps, config.dt, config.substeps, config.t_skip, config.constants)
+
     # ------------------------------------------------------------------ serialisation
     def spec(self) -> dict:
         """Plain-data description (for shipping to workers with :meth:`from_spec`)."""
-        directory = None if self.model.directory is None else str(self.model.directory)
-        return {"model": self.model.name, "directory": directory,
-                "tables": dict(self.model.table_sizes), "n_steps": self.n_steps, "dt": self.dt,
+        return {"kind": self.kind, **model_spec(self.model), "n_steps": self.n_steps, "dt": self.dt,
                 "substeps": self.substeps, "t_skip": self.t_skip, "constants": dict(self.constants), "jit": self.jit,
                 "function": self.function.serialize()}
 
     @classmethod
     def from_spec(cls, spec: dict) -> "BatchSimulator":
         """Rebuild from :meth:`spec`: the CasADi Function is deserialized, not re-derived."""
-        return _from_spec_cached(_freeze(spec))
+        return _from_spec_cached(freeze(spec))
 
     @property
     def digest(self) -> str:
         """sha256 of the serialized Function (identifies the numerics of a run)."""
         return hashlib.sha256(self.function.serialize().encode()).hexdigest()
-
-    # ------------------------------------------------------------------ inputs
-    @cached_property
-    def inputs(self) -> InputLayout:
-        """The input layout: the fine times and the 2s+1 points of every output interval (built on first use,
-        so that subclasses with their own constructor inherit it)."""
-        s2 = 2 * self.substeps
-        return InputLayout(self.model, self.fine_times(), s2 * np.arange(self.n_steps)[:, None]
-                           + np.arange(s2 + 1)[None, :], self.constants)
-
-    @property
-    def n_fine(self) -> int:
-        """Number of input sample times, ``2·s·n + 1`` (spacing h/2)."""
-        return 2 * self.substeps * self.n_steps + 1
-
-    def fine_times(self) -> np.ndarray:
-        """Input sample times [s], shape (n_fine,): ``j · dt / (2 s)``."""
-        return np.arange(self.n_fine) * (self.dt / (2 * self.substeps))
-
-    def input_sequence(self, runway) -> np.ndarray:
-        """The ``U`` argument for one runway, shape (n, 2s+1, nu), C order (its ``.T`` per sample
-        is the Fortran-ordered (nu·(2s+1), n) matrix the Function takes).
-
-        Parameters
-        ----------
-        runway : RunwayInput or mapping of str to RunwayInput
-            The profile under the tyre, or ground-input name (``y_<g>``) → profile for every tyre of
-            an aircraft model (:func:`sim.aircraft.runway.gear_runways`); see :meth:`InputLayout.sequence
-            <sim.montecarlo.inputs.InputLayout.sequence>` (which raises InputError for a wrong mapping or
-            a profile that does not cover the run).
-
-        Returns
-        -------
-        numpy.ndarray, shape (n_steps, 2s+1, nu)
-        """
-        return self.inputs.sequence(runway)
-
-    def input_sequences(self, batch: RandomRunwayBatch) -> np.ndarray:
-        """The ``U`` arguments of every realisation of a runway batch, shape (k, n, 2s+1, nu)
-        (row r equals :meth:`input_sequence` of ``batch.runway(r)``; single-tyre models)."""
-        return self.inputs.sequences(batch)
-
-    def time_input(self) -> np.ndarray:
-        """The ``T`` argument, shape (2, n): interval starts [s] and RMS-window weights."""
-        t = self.dt * np.arange(self.n_steps)
-        w = (t >= self.t_skip - 1e-9 * self.dt).astype(float)
-        return np.vstack([t, w])
 
     # ------------------------------------------------------------------ evaluation
     def _call_compiled(self, *args) -> np.ndarray:
@@ -282,10 +239,7 @@ class BatchSimulator:
         def one(i):
             return self._call_compiled(x0, P[i], U[i].reshape(self.n_steps, -1).T, T)
 
-        if n_threads <= 1 or k == 1:
-            return np.array([one(i) for i in range(k)])
-        with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
-            return np.array(list(pool.map(one, range(k))))
+        return np.array(map_items(one, range(k), n_threads))
 
     def evaluate_runways(self, x0, P, runways, n_threads: int = 1) -> np.ndarray:
         """Metrics of k samples, sampling each runway inside the worker thread.
@@ -314,10 +268,7 @@ class BatchSimulator:
             U = self.input_sequence(runways[i])
             return self._call_compiled(x0, P[i], U.reshape(self.n_steps, -1).T, T)
 
-        if n_threads <= 1 or len(runways) == 1:
-            return np.array([one(i) for i in range(len(runways))])
-        with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
-            return np.array(list(pool.map(one, range(len(runways)))))
+        return np.array(map_items(one, range(len(runways)), n_threads))
 
     def _executor(self, n: int) -> ThreadPoolExecutor:
         """A thread pool of n threads kept with the simulator (its threads keep their work arrays)."""
@@ -385,17 +336,35 @@ class BatchSimulator:
             groups = list(self._executor(n_threads).map(run, spans))
         return np.array([row for grp in groups for row in grp]).reshape(k, len(self.metric_names))
 
+    def evaluate_samples(self, x0, P, runways, n_threads: int = 1) -> np.ndarray:
+        """Metrics of k samples (:class:`~sim.montecarlo.engine.SampleBatchEngine`).
 
-def _freeze(spec: dict):
-    return tuple(sorted((k, tuple(sorted(v.items())) if isinstance(v, dict) else v) for k, v in spec.items()))
+        Parameters
+        ----------
+        x0 : array_like, shape (nx,), or None
+            Initial state shared by the samples; None: rest (x = 0).
+        P : array_like, shape (k, np)
+            Parameter vectors [SI].
+        runways : RandomRunwayBatch or sequence of RunwayInput or of mappings, length k
+            A batch (single-tyre models; synthesised in the worker threads, :meth:`evaluate_batch`)
+            or one runway per sample (:meth:`evaluate_runways`).
+        n_threads : int
+            Threads.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, m)
+            Metrics in :attr:`metric_names` order.
+        """
+        P = check_rows(P, runways)
+        x0 = np.zeros(len(self.model.state_names)) if x0 is None else x0
+        if isinstance(runways, RandomRunwayBatch):
+            return self.evaluate_batch(x0, P, runways, n_threads)
+        return self.evaluate_runways(x0, P, runways, n_threads)
 
 
 @lru_cache(maxsize=8)
 def _from_spec_cached(frozen) -> BatchSimulator:
-    from ..core.model import Model
-
     spec = dict(frozen)
-    fun = ca.Function.deserialize(spec["function"])
-    model = Model(spec["model"], directory=spec.get("directory")).with_tables(dict(spec.get("tables") or {}))
-    return BatchSimulator(model, spec["n_steps"], spec["dt"], spec["substeps"], spec["t_skip"],
-                          dict(spec["constants"]), spec["jit"], _function=fun)
+    return BatchSimulator(spec_model(spec), spec["n_steps"], spec["dt"], spec["substeps"], spec["t_skip"],
+                          dict(spec["constants"]), spec["jit"], _function=ca.Function.deserialize(spec["function"]))

@@ -43,18 +43,22 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import InputError, OptimisationError
-from ..numerics.nlpsol_cache import compiled_nlpsol
-from .cases import CS25_CASES, CaseLimits, LandingCase, landing_cases
-from .drop import drop_test, oleo_model
-from .drop_result import DropResult
-from .pin_nlp import CHAIN_OUTPUTS, feasible_start, pin_knots, pin_nlp, rk4_drop  # noqa: F401  (re-exported)
+from ...errors import InputError, OptimisationError
+from ...numerics.nlpsol_cache import compiled_nlpsol
+from ..cases import CS25_CASES, CaseLimits, LandingCase, landing_cases
+from ..drop import drop_test, oleo_model
+from ..drop_result import DropResult
+from .nlp import CHAIN_OUTPUTS, feasible_start, pin_knots, pin_nlp, rk4_drop  # noqa: F401  (re-exported)
+from .options import MAX_KNOTS, PinGrid, PinSpec, SolverOptions  # noqa: F401  (re-exported)
+from ...numerics.options import DEFAULT, given, option_objects
 
 #: stroke bound of the NLP at a reserve case, fraction of s_max: "no bottoming" with a margin for the
 #: RK4 discretisation (the CVODES check then requires max stroke <= s_max)
 RESERVE_STROKE_BOUND = 0.995
-#: most knots the optimiser takes: the NLP grows with the knots (one decision variable each)
-MAX_KNOTS = 200
+#: IPOPT's iteration limit of the pin
+PIN_MAX_ITER = 300
+#: the single drop test's defaults: sink speed [m/s], stroke limit [fraction of s_max]
+SINGLE_DROP = {"sink_speed": 3.05, "stroke_limit": 0.95}
 
 
 @dataclass(frozen=True)
@@ -132,9 +136,10 @@ class PinOptimum:
 def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = None,
                  stroke_limit: float | None = None, cases=None, landing_mass: float | None = None,
                  takeoff_mass: float | None = None, lift_ratio: float = 1.0, limits: CaseLimits | None = None,
-                 area_bounds: tuple[float, float] = (0.05, 3.0), smoothness: float = 0.25,
-                 curvature_weight: float = 0.1, horizon: float = 0.4, step: float = 5e-4, max_iter: int = 300,
-                 knots: int | None = None, compile: bool = True, verbose: bool = False, **overrides) -> PinOptimum:
+                 area_bounds=DEFAULT, smoothness=DEFAULT, curvature_weight=DEFAULT, horizon=DEFAULT, step=DEFAULT,
+                 max_iter=DEFAULT, knots: int | None = None, compile=DEFAULT, verbose=DEFAULT,
+                 spec: PinSpec | None = None, grid: PinGrid | None = None, solver: SolverOptions | None = None,
+                 **overrides) -> PinOptimum:
     """Metering-pin profile minimising the drop-test peak strut force, or the worst load factor of
     the landing cases, within the stroke limits.
 
@@ -166,9 +171,10 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = N
         Weight w ≥ 0 of the curvature penalty Σ(Δ²a/Ao)² added to the normalised peak
         (default 0.1; 0 gives the pure min–max problem).
     horizon, step : float
-        RK4 shooting horizon [s] (must cover the compression stroke; checked) and step [s].
+        RK4 shooting horizon [s] (must cover the compression stroke; checked) and step [s]
+        (default 0.4 s and 0.5 ms).
     max_iter : int
-        IPOPT iteration limit.
+        IPOPT iteration limit (default 300).
     knots : int, optional
         Number N ≥ 3 of pin-table knots, uniform over [0, s_max]; the base gear's net orifice
         profile is interpolated onto them (the start).  Default: the base gear's own table.
@@ -176,6 +182,15 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = N
         Compile the NLP functions to C (cached on disk); False uses CasADi's virtual machine.
     verbose : bool
         Print IPOPT output.
+    spec : PinSpec, optional
+        ``sink_speed``, ``stroke_limit``, ``area_bounds``, ``smoothness``, ``curvature_weight``
+        and ``knots`` as one object (:class:`~sim.oleo.pin.options.PinSpec`); the flat keywords
+        are its other spelling (one or the other, not both).
+    grid : PinGrid, optional
+        ``horizon`` and ``step`` as one object (:class:`~sim.oleo.pin.options.PinGrid`).
+    solver : SolverOptions, optional
+        ``max_iter``, ``verbose`` and ``compile`` (its ``jit``) as one object, with IPOPT's
+        ``tol`` (default 1e-8).
     **overrides : float
         Parameter overrides for the base gear.
 
@@ -188,7 +203,8 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = N
     Raises
     ------
     InputError
-        Bad limits, bounds, weights, horizon or step; single-case and case-set options mixed.
+        Bad limits, bounds, weights, horizon or step; single-case and case-set options mixed; an
+        option object together with one of its flat keywords.
     OptimisationError
         IPOPT failed (status and best point attached), the CVODES check of the optimum violates
         a stroke limit, or a compression stroke outlasts the shooting horizon.
@@ -196,47 +212,24 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = N
     t_start = time.perf_counter()
     m = oleo_model(model)
     base = m.params(params, **overrides)
+    spec, grid, solver = option_objects(
+        ((PinSpec, spec, "spec"), (PinGrid, grid, "grid"), (SolverOptions, solver, "solver")),
+        given(dict(sink_speed=sink_speed, stroke_limit=stroke_limit, area_bounds=area_bounds, smoothness=smoothness,
+                   curvature_weight=curvature_weight, knots=knots, horizon=horizon, step=step, max_iter=max_iter,
+                   compile=compile, verbose=verbose), unset_none=("sink_speed", "stroke_limit", "knots")),
+        {"compile": "jit"})
+    solver = solver.with_defaults(max_iter=PIN_MAX_ITER)
     if not hasattr(base, "pin_s"):
         raise InputError(f"model {m.alias!r} has no metering-pin table to optimise (pin_s, pin_a)")
-    if cases is not None and (sink_speed is not None or stroke_limit is not None):
+    if cases is not None and (spec.sink_speed is not None or spec.stroke_limit is not None):
         raise InputError("give either cases (with limits) or sink_speed/stroke_limit (one drop test), not both")
     if cases is None and (landing_mass, takeoff_mass, limits) != (None, None, None):
         raise InputError("landing_mass, takeoff_mass and limits belong to cases=...; give cases too")
-    if knots is not None:
-        if isinstance(knots, bool) or not isinstance(knots, int) or not 3 <= knots <= MAX_KNOTS:
-            raise InputError(f"knots must be a whole number in [3, {MAX_KNOTS}], got {knots!r}")
-        strokes = np.linspace(0.0, base.s_max, knots)
-        base = base.with_orifice_profile(strokes, base.orifice_area(strokes))
-    m = m.fit(base)
-    knots = pin_knots(m)
-    if knots < 3:
-        raise InputError(f"the pin table needs >= 3 knots to optimise (its curvature is bounded), got {knots}")
-    lo, hi = map(float, area_bounds)
-    if not 0 < lo < hi:
-        raise InputError(f"area_bounds must satisfy 0 < lo < hi (fractions of Ao), got {area_bounds!r}")
-    if not smoothness > 0:
-        raise InputError(f"smoothness must be > 0 (fraction of Ao), got {smoothness!r}")
-    if not curvature_weight >= 0:
-        raise InputError(f"curvature_weight must be >= 0, got {curvature_weight!r}")
-    if not (0 < step < horizon):
-        raise InputError(f"need 0 < step < horizon [s], got step = {step!r} s, horizon = {horizon!r} s")
-    n_steps = int(round(horizon / step))
-    if abs(n_steps * step - horizon) > 1e-9 * horizon:
-        raise InputError(f"horizon must be a whole number of RK4 steps, got {horizon!r} s / {step!r} s")
-    ao_ref = base.Ao
-    a0 = base.orifice_area(base.pin_strokes) / ao_ref
-    if np.any(a0 < lo) or np.any(a0 > hi):
-        raise InputError(f"the base orifice profile {a0.round(4).tolist()} (relative to Ao) is outside "
-                         f"area_bounds {area_bounds!r}")
-
+    m, base, a0 = _pin_base(m, base, spec)
     if cases is None:  # one drop test: minimise the peak strut force
-        v0 = 3.05 if sink_speed is None else sink_speed
-        limit = 0.95 if stroke_limit is None else stroke_limit
-        if not 0 < limit <= 1:
-            raise InputError(f"stroke_limit must be in (0, 1] (fraction of s_max), got {limit!r}")
+        v0, limit = (SINGLE_DROP[k] if getattr(spec, k) is None else getattr(spec, k) for k in SINGLE_DROP)
         baseline = drop_test(m, base, sink_speed=v0)
-        runs = [(base, v0, baseline.peak_strut_force, limit)]
-        quantity, before = "strut_force", None
+        runs, quantity, before, case_set = [(base, v0, baseline.peak_strut_force, limit)], "strut_force", None, None
     else:              # the landing cases: minimise the worst load factor
         case_set = CS25_CASES if isinstance(cases, str) and cases == "cs25" else cases
         if isinstance(case_set, str) or not all(isinstance(c, LandingCase) for c in case_set):
@@ -247,50 +240,9 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = N
         runs = [(base.replace(m1=r.mass, lam=r.lift_ratio), r.case.sink_speed, r.mass * base.g,
                  (1.0 - margin) if r.case.kind == "limit" else RESERVE_STROKE_BOUND) for r in before.results]
         baseline, quantity = before.results[0].drop, "tyre_force"
-    opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.tol": 1e-8, "ipopt.acceptable_tol": 1e-6,
-            "ipopt.max_iter": int(max_iter), "ipopt.print_level": 5 if verbose else 0, "print_time": bool(verbose),
-            "ipopt.sb": "yes", "calc_lam_p": False, "no_nlp_grad": True,
-            # a trial step that exhausts a small gas volume (V0 − Aa·s ≤ 0) evaluates to NaN; IPOPT
-            # cuts such steps back by itself, so its evaluation warnings are noise
-            "show_eval_warnings": False}
-    name = f"pin_{m.name}_{knots}k_{n_steps}" + ("" if cases is None else f"_{len(runs)}cases")
-    nlp = pin_nlp(m, float(step), n_steps, len(runs), quantity)
-    solver, info = compiled_nlpsol(name, nlp, opts, compile=compile, max_num_dir=1)
-    if verbose:
-        print(f"optimise_pin: compiled NLP library {info['cache']} ({info['library']})")
-    p_nlp = np.concatenate([*(np.r_[m.parameter_vector(prm), v, scale] for prm, v, scale, _ in runs),
-                            [ao_ref, curvature_weight]])
-    n = n_steps
-    lbg = np.concatenate([-np.inf * np.ones(2 * n * len(runs)), -smoothness * np.ones(knots - 2)])
-    ubg = np.concatenate([np.zeros(n * len(runs)), *(lim * np.ones(n) for *_, lim in runs),
-                          smoothness * np.ones(knots - 2)])
-    lbx = np.concatenate([lo * np.ones(knots), [0.0]])
-    ubx = np.concatenate([hi * np.ones(knots), [np.inf]])
-    start = 1.0 if cases is None else max(r.load_factor for r in before.results)  # the base gear's peak
-    a_start, worst = feasible_start(m, float(step), n_steps, a0, ao_ref,
-                                    [(m.parameter_vector(prm), v, prm.s_max, lim) for prm, v, _, lim in runs], lo)
-    if worst > 1.0:
-        raise OptimisationError(
-            f"no pin can meet the stroke limit: even the smallest net orifice area allowed (area_bounds "
-            f"{lo:g}·Ao) reaches {worst:.4g} times the stroke limit in the RK4 drop test; lower area_bounds[0] "
-            f"or raise the stroke limit", status="infeasible", best=a_start * ao_ref)
-    if not np.array_equal(a_start, a0):  # the base pin overruns a stroke bound: start from a smaller orifice (feasible_start)
-        start = _peak(m, float(step), n_steps, a_start * ao_ref, runs, quantity)
-        # a start inside the bounds: a small monotone barrier keeps IPOPT there (the default
-        # barrier's pull on the n_steps epigraph rows otherwise drives the peak variable far up)
-        solver, info = compiled_nlpsol(name, nlp, {**opts, "ipopt.mu_strategy": "monotone", "ipopt.mu_init": 1e-4},
-                                       compile=compile, max_num_dir=1)
-    t0 = time.perf_counter()
-    sol = solver(x0=np.concatenate([a_start, [start]]), p=p_nlp, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
-    solve_time = time.perf_counter() - t0
-    stats = solver.stats()
-    status = stats["return_status"]
-    areas = np.array(sol["x"]).ravel()[:knots] * ao_ref
-    if not stats["success"] and status not in ("Solved_To_Acceptable_Level",):
-        raise OptimisationError(f"IPOPT did not converge: {status} after {stats['iter_count']} iterations",
-                                status=status, best=areas)
-    strokes = base.pin_strokes
-    opt_params = base.with_orifice_profile(strokes, areas)
+    areas, status, iterations, solve_time, info = _solve_pin(m, spec, grid, solver, runs, quantity, a0, base.Ao,
+                                                             before, len(runs) if cases is not None else None)
+    opt_params = base.with_orifice_profile(base.pin_strokes, areas)
     if cases is None:
         after = None
         checks = [(drop_test(m, opt_params, sink_speed=runs[0][1]), runs[0][3], "the optimised pin")]
@@ -299,28 +251,98 @@ def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = N
                               lift_ratio=lift_ratio, limits=before.limits)
         checks = [(r.drop, 1.0 if r.case.kind == "reserve" else lim, f"case {r.case.name}")
                   for r, (*_, lim) in zip(after.results, runs)]
+    _check_optimum(checks, base.s_max, grid.horizon, status, areas)
+    fs_rk4 = np.array(rk4_drop(m, grid.step, grid.n_steps)(areas, m.parameter_vector(runs[0][0].replace(
+        Ao=opt_params.Ao, pin_s=opt_params.pin_s, pin_a=opt_params.pin_a)), runs[0][1])[0]).ravel()
+    settings = {"horizon_s": grid.horizon, "step_s": grid.step, "curvature_weight": spec.curvature_weight,
+                "smoothness": spec.smoothness, "area_bounds": list(spec.area_bounds), "hessian": "limited-memory (L-BFGS)",
+                "knots": pin_knots(m), "objective": "peak strut force" if cases is None else "worst load factor",
+                "compiled": info["cache"] != "off", "library_cache": info["cache"],
+                "compile_time_s": float(info["compile_s"]) if info["cache"] == "miss" else 0.0}
+    if cases is None:
+        settings.update(stroke_limit=float(runs[0][3]), sink_speed_m_s=float(runs[0][1]))
+    return PinOptimum(opt_params, base.pin_strokes, areas, baseline, checks[0][0], status, iterations,
+                      time.perf_counter() - t_start, float(fs_rk4.max()), solve_time, settings, before, after)
+
+
+def _pin_base(m, base, spec: PinSpec):
+    """The model fitted to the base gear (on ``spec.knots`` uniform knots if given) and its start a0 = area/Ao [-]."""
+    if spec.knots is not None:
+        strokes = np.linspace(0.0, base.s_max, spec.knots)
+        base = base.with_orifice_profile(strokes, base.orifice_area(strokes))
+    m = m.fit(base)
+    knots = pin_knots(m)
+    if knots < 3:
+        raise InputError(f"the pin table needs >= 3 knots to optimise (its curvature is bounded), got {knots}")
+    lo, hi = spec.area_bounds
+    a0 = base.orifice_area(base.pin_strokes) / base.Ao
+    if np.any(a0 < lo) or np.any(a0 > hi):
+        raise InputError(f"the base orifice profile {a0.round(4).tolist()} (relative to Ao) is outside "
+                         f"area_bounds {spec.area_bounds!r}")
+    return m, base, a0
+
+
+def _solve_pin(m, spec: PinSpec, grid: PinGrid, solver: SolverOptions, runs, quantity: str, a0, ao_ref: float, before,
+               ncases):
+    """Build (or load) the pin NLP, start it feasible and solve it: (areas [m²], status, iterations, solve s, cache info)."""
+    knots, step, n_steps, (lo, hi) = pin_knots(m), grid.step, grid.n_steps, spec.area_bounds
+    opts = {"ipopt.hessian_approximation": "limited-memory", "ipopt.tol": solver.tol, "ipopt.acceptable_tol": 1e-6,
+            "ipopt.max_iter": solver.max_iter, "ipopt.print_level": 5 if solver.verbose else 0,
+            "print_time": solver.verbose, "ipopt.sb": "yes", "calc_lam_p": False, "no_nlp_grad": True,
+            # a trial step that exhausts a small gas volume (V0 − Aa·s ≤ 0) evaluates to NaN; IPOPT
+            # cuts such steps back by itself, so its evaluation warnings are noise
+            "show_eval_warnings": False}
+    name = f"pin_{m.name}_{knots}k_{n_steps}" + ("" if ncases is None else f"_{ncases}cases")
+    nlp = pin_nlp(m, step, n_steps, len(runs), quantity)
+    solver_f, info = compiled_nlpsol(name, nlp, opts, compile=solver.jit, max_num_dir=1)
+    if solver.verbose:
+        print(f"optimise_pin: compiled NLP library {info['cache']} ({info['library']})")
+    p_nlp = np.concatenate([*(np.r_[m.parameter_vector(prm), v, scale] for prm, v, scale, _ in runs),
+                            [ao_ref, spec.curvature_weight]])
+    n = n_steps
+    lbg = np.concatenate([-np.inf * np.ones(2 * n * len(runs)), -spec.smoothness * np.ones(knots - 2)])
+    ubg = np.concatenate([np.zeros(n * len(runs)), *(lim * np.ones(n) for *_, lim in runs),
+                          spec.smoothness * np.ones(knots - 2)])
+    lbx = np.concatenate([lo * np.ones(knots), [0.0]])
+    ubx = np.concatenate([hi * np.ones(knots), [np.inf]])
+    start = 1.0 if before is None else max(r.load_factor for r in before.results)  # the base gear's peak
+    a_start, worst = feasible_start(m, step, n_steps, a0, ao_ref,
+                                    [(m.parameter_vector(prm), v, prm.s_max, lim) for prm, v, _, lim in runs], lo)
+    if worst > 1.0:
+        raise OptimisationError(
+            f"no pin can meet the stroke limit: even the smallest net orifice area allowed (area_bounds "
+            f"{lo:g}·Ao) reaches {worst:.4g} times the stroke limit in the RK4 drop test; lower area_bounds[0] "
+            f"or raise the stroke limit", status="infeasible", best=a_start * ao_ref)
+    if not np.array_equal(a_start, a0):  # the base pin overruns a stroke bound: start from a smaller orifice (feasible_start)
+        start = _peak(m, step, n_steps, a_start * ao_ref, runs, quantity)
+        # a start inside the bounds: a small monotone barrier keeps IPOPT there (the default
+        # barrier's pull on the n_steps epigraph rows otherwise drives the peak variable far up)
+        solver_f, info = compiled_nlpsol(name, nlp, {**opts, "ipopt.mu_strategy": "monotone", "ipopt.mu_init": 1e-4},
+                                         compile=solver.jit, max_num_dir=1)
+    t0 = time.perf_counter()
+    sol = solver_f(x0=np.concatenate([a_start, [start]]), p=p_nlp, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
+    solve_time = time.perf_counter() - t0
+    stats = solver_f.stats()
+    status = stats["return_status"]
+    areas = np.array(sol["x"]).ravel()[:knots] * ao_ref
+    if not stats["success"] and status not in ("Solved_To_Acceptable_Level",):
+        raise OptimisationError(f"IPOPT did not converge: {status} after {stats['iter_count']} iterations",
+                                status=status, best=areas)
+    return areas, status, int(stats["iter_count"]), solve_time, info
+
+
+def _check_optimum(checks, s_max: float, horizon: float, status: str, areas) -> None:
+    """Refuse an optimum whose CVODES check overruns a stroke limit, or whose compression outlasts the horizon."""
     for r, lim, what in checks:
-        if r.max_stroke > lim * base.s_max * (1 + 1e-3):
+        if r.max_stroke > lim * s_max * (1 + 1e-3):
             raise OptimisationError(
                 f"the CVODES check of {what} reaches a stroke of {r.max_stroke:.4f} m, above the limit "
-                f"{lim * base.s_max:.4f} m", status=status, best=areas)
+                f"{lim * s_max:.4f} m", status=status, best=areas)
         t_comp = float(r.t[r.compression_end])
         if t_comp >= horizon:
             raise OptimisationError(
                 f"the compression stroke of {what} ends at t = {t_comp:.3f} s, beyond the shooting horizon "
                 f"{horizon:g} s; increase horizon", status=status, best=areas)
-    optimised = checks[0][0]
-    fs_rk4 = np.array(rk4_drop(m, float(step), n_steps)(areas, m.parameter_vector(runs[0][0].replace(
-        Ao=opt_params.Ao, pin_s=opt_params.pin_s, pin_a=opt_params.pin_a)), runs[0][1])[0]).ravel()
-    settings = {"horizon_s": float(horizon), "step_s": float(step), "curvature_weight": float(curvature_weight),
-                "smoothness": float(smoothness), "area_bounds": [lo, hi], "hessian": "limited-memory (L-BFGS)",
-                "knots": knots, "objective": "peak strut force" if cases is None else "worst load factor",
-                "compiled": info["cache"] != "off", "library_cache": info["cache"],
-                "compile_time_s": float(info["compile_s"]) if info["cache"] == "miss" else 0.0}
-    if cases is None:
-        settings.update(stroke_limit=float(runs[0][3]), sink_speed_m_s=float(runs[0][1]))
-    return PinOptimum(opt_params, strokes, areas, baseline, optimised, status, int(stats["iter_count"]),
-                      time.perf_counter() - t_start, float(fs_rk4.max()), solve_time, settings, before, after)
 
 
 def _peak(m, step: float, n_steps: int, areas, runs, quantity: str) -> float:

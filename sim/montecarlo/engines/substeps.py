@@ -38,7 +38,7 @@ def choose_substeps(model, P, x0, dt: float) -> int:
     InputError
         From :func:`sim.numerics.integrate.rk4_substeps` for the first sample it refuses.
     """
-    from ..numerics.integrate import MAX_RK4_STEPS_PER_S, RK4_H_LAMBDA, rk4_substeps
+    from ...numerics.integrate import MAX_RK4_STEPS_PER_S, RK4_H_LAMBDA, rk4_substeps
 
     P = np.atleast_2d(np.asarray(P, dtype=float))
     if not len(P):

@@ -1,6 +1,6 @@
 """Per-sample CVODES path of the Monte Carlo for stiff / switching models (the nonlinear oleo gear).
 
-The fixed-step batch (:mod:`sim.montecarlo.batch`) cannot integrate the nonlinear gear (end
+The fixed-step RK4 batch (:mod:`sim.montecarlo.engines.rk4`) cannot integrate the nonlinear gear (end
 stops, one-sided tyre, friction), so these models run sample by sample through SUNDIALS
 CVODES (BDF, adaptive, the same tolerances as :func:`sim.simulation.simulate.simulate`).  To keep *one*
 CasADi Function for every realisation — serializable, shipped to Dask workers and identical in
@@ -23,7 +23,7 @@ Initial state: the model's static equilibrium (for ``quarter_nonlinear``
 window RMS of the signals' *deviation from that equilibrium* (static strut and tyre loads
 removed), so they are comparable with the linear models, which are written about the
 equilibrium; peaks, RMS and the window are defined exactly as in
-:class:`~sim.montecarlo.batch.BatchSimulator` (trapezoidal rule on the output grid).
+:class:`~sim.montecarlo.engines.rk4.BatchSimulator` (trapezoidal rule on the output grid).
 
 Peak accuracy: the in-loop peaks are maxima over the output points (not located between them as
 :mod:`sim.numerics.peaks` does for ``simulate()``).  Measured on one class-C runway at 55 m/s (nonlinear
@@ -46,8 +46,9 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
-from ..errors import InputError
-from .signals import SIGNALS, ground_inputs
+from ...errors import InputError
+from ..signals import SIGNALS, ground_inputs
+from .common import check_constants, check_rows, check_window, freeze, metric_names, model_spec, runway_list, spec_model
 
 #: CVODES settings (docs/theory/metrics.md, as simulate()): relative/absolute tolerance, max. step [s]
 RTOL, ATOL = 1e-8, 1e-10
@@ -56,7 +57,7 @@ SEGMENT_STEPS = 100
 
 
 def _equilibrium_oleo(model, p: np.ndarray) -> np.ndarray:
-    from ..oleo.equilibrium import static_equilibrium
+    from ...oleo.equilibrium import static_equilibrium
 
     prm = model.params_class.from_vector(model.parameter_names, p)
     return static_equilibrium(model, prm).x
@@ -83,7 +84,7 @@ def check_cvodes_supported(model) -> None:
             f"model {model.alias!r} declares the {model.default_integrator!r} integrator but has no static-"
             "equilibrium initialiser for the per-sample CVODES Monte Carlo path (known: "
             f"{', '.join(sorted(INITIAL_STATES))}); a stiff model needs one in "
-            "sim.montecarlo.cvodes_batch.INITIAL_STATES")
+            "sim.montecarlo.engines.cvodes.INITIAL_STATES")
 
 
 def _segment_steps(n_steps: int, target: int = SEGMENT_STEPS) -> int:
@@ -123,28 +124,23 @@ class CvodesBatchSimulator:
 
     kind = "cvodes"
     jit = False
+    #: runway batches synthesised bit-identically to the per-sample RandomRunway
+    exact_runways = True
 
     def __init__(self, model, n_steps: int, dt: float, t_skip: float, speed: float, spacing: float,
                  length: float, constants: dict | None = None, _function: ca.Function | None = None):
         check_cvodes_supported(model)
         self.model = model
-        self.n_steps, self.dt, self.t_skip = int(n_steps), float(dt), float(t_skip)
-        if not 0 <= self.t_skip < self.n_steps * self.dt:
-            raise InputError(f"t_skip must satisfy 0 <= t_skip < t_end = {self.n_steps * self.dt:g} s, "
-                             f"got {t_skip!r}")
+        self.n_steps, self.dt = int(n_steps), float(dt)
+        self.t_skip = check_window(t_skip, self.n_steps, self.dt)
         self.speed, self.spacing, self.length = float(speed), float(spacing), float(length)
-        self.constants = {k: float(v) for k, v in (constants or {}).items()}
-        unknown = sorted(set(self.constants) - set(model.input_names))
-        if unknown or set(self.constants) & set(ground_inputs(model)):
-            raise InputError(f"constant inputs {sorted(self.constants)} are not non-runway inputs of "
-                             f"{model.alias!r}; inputs: {model.input_names}")
+        self.constants = check_constants(model, constants)
         self.segment_steps = _segment_steps(self.n_steps)
         seg_len = self.speed * self.segment_steps * self.dt  # distance covered by a segment [m]
         self.n_coef = int(math.ceil(seg_len / self.spacing)) + 5  # local coefficients per segment
         self.signals = [s for s in SIGNALS
                         if (s[2] in model.output_names if s[1] == "output" else s[2] in model.state_names)]
-        self.metric_names = tuple([f"peak_{s[0]}_{s[3]}" for s in self.signals]
-                                  + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
+        self.metric_names = metric_names(self.signals)
         self.function = _function if _function is not None else self._build()
         self._maps: dict = {}
 
@@ -199,20 +195,31 @@ class CvodesBatchSimulator:
         u = ca.vertcat(*[self.constants.get(n, 0.0) for n in m.input_names])
         return ca.Function("mc_signals_eq", [x, p], [self._signals(x, m.dynamics(0.0, x, u, p))])
 
+    # ------------------------------------------------------------------ a run's engine
+    @classmethod
+    def run_substeps(cls, model, P, dt: float, speed: float) -> int:
+        """1: CVODES chooses its own steps (the run configuration's ``substeps``)."""
+        return 1
+
+    @classmethod
+    def for_run(cls, model, config, n_steps: int) -> "CvodesBatchSimulator":
+        """The engine of a run (:class:`~sim.montecarlo.config.MonteCarloConfig`): its runways' speed, knot
+        spacing and realisation length from the first sample's runway (all samples share them)."""
+        rw = config.runway(0)
+        return cls(model, n_steps, config.dt, config.t_skip, config.speed, rw.grid_spacing, rw.realisation_length,
+                   config.constants)
+
     # ------------------------------------------------------------------ serialisation
     def spec(self) -> dict:
         """Plain-data description (for shipping to workers with :meth:`from_spec`)."""
-        directory = None if self.model.directory is None else str(self.model.directory)
-        return {"kind": self.kind, "model": self.model.name, "directory": directory,
-                "tables": dict(self.model.table_sizes), "n_steps": self.n_steps, "dt": self.dt,
+        return {"kind": self.kind, **model_spec(self.model), "n_steps": self.n_steps, "dt": self.dt,
                 "t_skip": self.t_skip, "speed": self.speed, "spacing": self.spacing, "length": self.length,
                 "constants": dict(self.constants), "function": self.function.serialize()}
 
     @classmethod
     def from_spec(cls, spec: dict) -> "CvodesBatchSimulator":
         """Rebuild from :meth:`spec`: the CasADi Function is deserialized, not re-derived."""
-        return _from_spec_cached(tuple(sorted((k, v if not isinstance(v, dict) else tuple(sorted(v.items())))
-                                              for k, v in spec.items())))
+        return _from_spec_cached(freeze(spec))
 
     @property
     def digest(self) -> str:
@@ -290,6 +297,27 @@ class CvodesBatchSimulator:
             x = Xs.reshape(Xs.shape[0], k, steps)[:, :, -1]
         return _metrics(Z - z_eq[:, :, None], self.dt, self.t_skip, self.n_steps)
 
+    def evaluate_samples(self, x0, P, runways, n_threads: int = 1) -> np.ndarray:
+        """Metrics of k samples (:class:`~sim.montecarlo.engine.SampleBatchEngine`): :meth:`evaluate_runways`.
+
+        Parameters
+        ----------
+        x0 : array_like, shape (k, nx), or None
+            Initial states; None: each sample's static equilibrium (:meth:`initial_states`).
+        P : array_like, shape (k, np)
+            Parameter vectors [SI].
+        runways : RandomRunwayBatch or sequence of RandomRunway, length k
+            A batch is synthesised over ``n_threads`` threads.
+        n_threads : int
+            Threads.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, m)
+        """
+        P = check_rows(P, runways)
+        return self.evaluate_runways(x0, P, runway_list(runways, n_threads), n_threads)
+
 
 def _metrics(D: np.ndarray, dt: float, t_skip: float, n_steps: int) -> np.ndarray:
     """Peaks over the run and trapezoidal window RMS of signals ``D`` (k, ns, n+1), as BatchSimulator."""
@@ -303,10 +331,7 @@ def _metrics(D: np.ndarray, dt: float, t_skip: float, n_steps: int) -> np.ndarra
 
 @lru_cache(maxsize=4)
 def _from_spec_cached(frozen) -> CvodesBatchSimulator:
-    from ..core.model import Model
-
     spec = dict(frozen)
-    fun = ca.Function.deserialize(spec["function"])
-    model = Model(spec["model"], directory=spec.get("directory")).with_tables(dict(spec.get("tables") or {}))
-    return CvodesBatchSimulator(model, spec["n_steps"], spec["dt"], spec["t_skip"], spec["speed"],
-                                spec["spacing"], spec["length"], dict(spec["constants"]), _function=fun)
+    return CvodesBatchSimulator(spec_model(spec), spec["n_steps"], spec["dt"], spec["t_skip"], spec["speed"],
+                                spec["spacing"], spec["length"], dict(spec["constants"]),
+                                _function=ca.Function.deserialize(spec["function"]))

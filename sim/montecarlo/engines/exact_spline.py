@@ -1,6 +1,6 @@
 """Monte Carlo metrics of a linear model on spline runways by the exact per-phase recursion, compiled.
 
-The path of :meth:`sim.montecarlo.discrete_batch.DiscreteBatch.evaluate_runways` when every
+The path of :meth:`sim.montecarlo.engines.exact.DiscreteBatch.evaluate_runways` when every
 tyre's profile is a (possibly delayed) :class:`~sim.runway.RandomRunway` whose knot pattern on
 the output grid is periodic (:func:`sim.numerics.exact.spline.tyre_pattern`) and the model has no
 other inputs: per parameter sample the exact per-phase matrices of :mod:`sim.numerics.exact.spline`
@@ -13,15 +13,15 @@ over a thread pool (the C loop releases the GIL).
 from __future__ import annotations
 
 import threading
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-from ..numerics.exact import kernel as dk
-from ..numerics.exact.discretise import _mapped
-from ..numerics.exact.expm import expm_stack
-from ..numerics.exact.spline import coefficient_stream, delay_kicks, phase_matrices, spline_leaf, stream_layout, tyre_pattern
-from .signals import ground_inputs
+from ...numerics.exact import kernel as dk
+from ...numerics.exact.discretise import _mapped
+from ...numerics.exact.expm import expm_stack
+from ...numerics.exact.spline import coefficient_stream, delay_kicks, phase_matrices, spline_leaf, stream_layout, tyre_pattern
+from ..signals import ground_inputs
+from .common import map_items
 
 #: samples per worker task (matrices for the task are built in the worker)
 TASK = 256
@@ -166,7 +166,4 @@ def spline_metrics(batch, x0, P, plan, n_threads: int = 1) -> np.ndarray:
     def one(a):
         return _task(batch, x0, P[a:a + size], plan["leaves"][a:a + size], plan)
 
-    if n_threads <= 1 or len(starts) == 1:
-        return np.vstack([one(a) for a in starts])
-    with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
-        return np.vstack(list(pool.map(one, starts)))
+    return np.vstack(map_items(one, starts, n_threads))

@@ -1,14 +1,14 @@
 """Fixed-step compiled Monte Carlo batch of the nonlinear oleo gear (issue 18, item 4).
 
 :class:`OleoBatchSimulator` runs the oleo gear (``quarter_nonlinear``) through one compiled RK4
-CasADi Function per run, like :class:`~sim.montecarlo.batch.BatchSimulator` does for linear
-models, instead of per-sample CVODES (:mod:`sim.montecarlo.cvodes_batch`):
+CasADi Function per run, like :class:`~sim.montecarlo.engines.rk4.BatchSimulator` does for linear
+models, instead of per-sample CVODES (:mod:`sim.montecarlo.engines.cvodes`):
 
 * the step is chosen by the oleo step rule (:func:`sim.oleo.fixed_step.oleo_substeps`: the fastest
   eigenvalue of the linearisation over the whole stroke range, the end stops engaged, and the
   runway band, with its safety factor; docs/guide/montecarlo.md), not at the initial state only;
 * every sample starts at its own static equilibrium (the state
-  :class:`~sim.montecarlo.cvodes_batch.CvodesBatchSimulator` starts from), passed as the
+  :class:`~sim.montecarlo.engines.cvodes.CvodesBatchSimulator` starts from), passed as the
   Function's ``x0``; an ``x0`` given to :meth:`evaluate_runways` is a *deviation* from it (0 = at
   equilibrium, what a linear model's ``x = 0`` means);
 * the metrics are those of the CVODES batch, with the same names: peak and window RMS of every
@@ -17,7 +17,7 @@ models, instead of per-sample CVODES (:mod:`sim.montecarlo.cvodes_batch`):
 * the dissipated-energy meters (states nothing else depends on) are not integrated.
 
 The runway enters as sampled sequences at the RK4 evaluation points, by BatchSimulator's own input
-sampling (:meth:`~sim.montecarlo.batch.BatchSimulator.input_sequence`, inherited), and the
+sampling (:meth:`~sim.montecarlo.engines.rk4.BatchSimulator.input_sequence`, inherited), and the
 Function is ``F(x0, p, U, T) -> (metrics, envelope)`` (``x0`` the absolute initial state, the
 other arguments as for BatchSimulator): ``envelope`` (3,) holds the largest stroke-rate
 magnitude [m/s] and the smallest and largest stroke [m] of the run (at the output points), which
@@ -30,19 +30,19 @@ from __future__ import annotations
 
 import math
 import queue
-from concurrent.futures import ThreadPoolExecutor
 from functools import lru_cache
 
 import casadi as ca
 import numpy as np
 
-from ..numerics.compiled import CompiledFunction, jit_available
-from ..errors import InputError
-from ..oleo.fixed_step import STROKE_RATE, oleo_substeps, stroke_envelope
-from ..runway.psd import BAND
-from .batch import BatchSimulator, _freeze
-from .cvodes_batch import INITIAL_STATES, check_cvodes_supported
-from .signals import ground_inputs, monitored_signals
+from ...errors import InputError
+from ...numerics.compiled import CompiledFunction, jit_available
+from ...oleo.fixed_step import STROKE_RATE, oleo_substeps, stroke_envelope
+from ...runway.psd import BAND
+from ..signals import monitored_signals
+from .common import check_constants, check_rows, check_window, freeze, map_items, metric_names, runway_list, spec_model
+from .cvodes import INITIAL_STATES, check_cvodes_supported
+from .rk4 import BatchSimulator
 
 
 def check_oleo_batchable(model) -> None:
@@ -52,7 +52,7 @@ def check_oleo_batchable(model) -> None:
     ----------
     model : sim.core.model.Model
         Expected: an oleo quarter gear (kind ``"oleo"``) with one tyre and a static-equilibrium
-        initialiser (:data:`~sim.montecarlo.cvodes_batch.INITIAL_STATES`).
+        initialiser (:data:`~sim.montecarlo.engines.cvodes.INITIAL_STATES`).
     """
     if model.kind != "oleo":
         raise InputError(f"the fixed-step oleo batch runs oleo quarter gears (kind 'oleo'); model {model.alias!r} "
@@ -85,7 +85,7 @@ class OleoBatchSimulator(BatchSimulator):
     Attributes
     ----------
     metric_names : tuple of str
-        Those of :class:`~sim.montecarlo.cvodes_batch.CvodesBatchSimulator` for the model.
+        Those of :class:`~sim.montecarlo.engines.cvodes.CvodesBatchSimulator` for the model.
     function : casadi.Function
         ``F(x0, p, U, T) -> (metrics, envelope)`` (module docstring).
 
@@ -107,18 +107,11 @@ class OleoBatchSimulator(BatchSimulator):
         if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
             raise InputError(f"substeps must be an integer >= 1, got {substeps!r}")
         self.n_steps, self.dt, self.substeps = int(n_steps), float(dt), int(substeps)
-        self.t_skip = float(t_skip)
-        if not 0 <= self.t_skip < self.n_steps * self.dt:
-            raise InputError(f"t_skip must satisfy 0 <= t_skip < t_end = {self.n_steps * self.dt:g} s, "
-                             f"got {t_skip!r}")
-        self.constants = {k: float(v) for k, v in (constants or {}).items()}
-        if set(self.constants) - set(model.input_names) or set(self.constants) & set(ground_inputs(model)):
-            raise InputError(f"constant inputs {sorted(self.constants)} are not non-runway inputs of "
-                             f"{model.alias!r}; inputs: {model.input_names}")
+        self.t_skip = check_window(t_skip, self.n_steps, self.dt)
+        self.constants = check_constants(model, constants)
         self.stroke_rate = float(STROKE_RATE if stroke_rate is None else stroke_rate)
         self.signals = monitored_signals(model)
-        self.metric_names = tuple([f"peak_{s[0]}_{s[3]}" for s in self.signals]
-                                  + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
+        self.metric_names = metric_names(self.signals)
         self.function = _function if _function is not None else self._build()
         self.jit = bool(jit) and jit_available()
         self._plans: dict = {}  # runway sampling plans (BatchSimulator._spline_on_grid)
@@ -207,6 +200,17 @@ class OleoBatchSimulator(BatchSimulator):
         return ca.Function(f"mc_oleo_{m.name}_n{n}_s{s}", [X0, P, U, T], [ca.vertcat(peaks, rmss), envelope],
                            ["x0", "p", "U", "T"], ["metrics", "envelope"])
 
+    # ------------------------------------------------------------------ a run's engine
+    @classmethod
+    def run_substeps(cls, model, P, dt: float, speed: float) -> int:
+        """RK4 steps per output interval of a run: the oleo step rule over every sample (:func:`run_substeps`)."""
+        return run_substeps(model, P, dt, speed)
+
+    @classmethod
+    def for_run(cls, model, config, n_steps: int) -> "OleoBatchSimulator":
+        """The engine of a run (:class:`~sim.montecarlo.config.MonteCarloConfig`, ``n_steps`` output intervals)."""
+        return cls(model, n_steps, config.dt, config.substeps, config.t_skip, config.constants)
+
     # ------------------------------------------------------------------ serialisation
     def spec(self) -> dict:
         """Plain-data description (for shipping to workers with :meth:`from_spec`)."""
@@ -215,7 +219,7 @@ class OleoBatchSimulator(BatchSimulator):
     @classmethod
     def from_spec(cls, spec: dict) -> "OleoBatchSimulator":
         """Rebuild from :meth:`spec`: the CasADi Function is deserialized, not re-derived."""
-        return _from_spec_cached(_freeze(spec))
+        return _from_spec_cached(freeze(spec))
 
     # ------------------------------------------------------------------ evaluation
     def initial_states(self, P) -> np.ndarray:
@@ -263,11 +267,7 @@ class OleoBatchSimulator(BatchSimulator):
                 finally:
                     self._pool.put(c)
 
-            if n_threads <= 1 or k == 1:
-                res = [one(i) for i in range(k)]
-            else:
-                with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
-                    res = list(pool.map(one, range(k)))
+            res = map_items(one, range(k), n_threads)
             metrics, env = np.array([r[0] for r in res]), np.array([r[1] for r in res])
         stroke_envelope(self.model, P, env, self.stroke_rate)
         return metrics
@@ -331,6 +331,27 @@ class OleoBatchSimulator(BatchSimulator):
             raise InputError(f"expected one runway per parameter vector ({P.shape[0]}), got {len(runways)}")
         return self._run(self._start(x0, P), P, lambda i: self.input_sequence(runways[i]), n_threads)
 
+    def evaluate_samples(self, x0, P, runways, n_threads: int = 1) -> np.ndarray:
+        """Metrics of k samples (:class:`~sim.montecarlo.engine.SampleBatchEngine`): :meth:`evaluate_runways`.
+
+        Parameters
+        ----------
+        x0 : array_like, shape (nx,) or (k, nx), or None
+            Deviation from each sample's static equilibrium; None: at the equilibrium.
+        P : array_like, shape (k, np)
+            Parameter vectors [SI].
+        runways : RandomRunwayBatch or sequence of RunwayInput, length k
+            A batch is synthesised over ``n_threads`` threads.
+        n_threads : int
+            Threads.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, m)
+        """
+        P = check_rows(P, runways)
+        return self.evaluate_runways(x0, P, runway_list(runways, n_threads), n_threads)
+
 
 def run_substeps(model, P, dt: float, speed: float) -> int:
     """RK4 steps per output interval of a Monte Carlo run of the oleo gear (the oleo step rule).
@@ -356,11 +377,7 @@ def run_substeps(model, P, dt: float, speed: float) -> int:
 
 @lru_cache(maxsize=4)
 def _from_spec_cached(frozen) -> OleoBatchSimulator:
-    from ..core.model import Model
-
     spec = dict(frozen)
-    fun = ca.Function.deserialize(spec["function"])
-    model = Model(spec["model"], directory=spec.get("directory")).with_tables(dict(spec.get("tables") or {}))
-    return OleoBatchSimulator(model, spec["n_steps"], spec["dt"], spec["substeps"], spec["t_skip"],
-                              dict(spec["constants"]), spec["jit"], spec["stroke_rate"], _function=fun)
-
+    return OleoBatchSimulator(spec_model(spec), spec["n_steps"], spec["dt"], spec["substeps"], spec["t_skip"],
+                              dict(spec["constants"]), spec["jit"], spec["stroke_rate"],
+                              _function=ca.Function.deserialize(spec["function"]))

@@ -13,7 +13,7 @@ from functools import lru_cache
 
 import casadi as ca
 
-from ..core.model import Model
+from ...core.model import Model
 
 #: mechanical states integrated by the shooting chain (z1, z2, z1', z2')
 _N_MECH = 4

@@ -1,8 +1,9 @@
 """Monte Carlo and parameter-batch metrics of a linear model by exact discretisation (:mod:`sim.numerics.exact.discretise`).
 
-:class:`DiscreteBatch` has the interface of :class:`~sim.montecarlo.batch.BatchSimulator`
-(``kind``, ``metric_names``, ``input_sequence``, ``evaluate``, ``evaluate_runways``, ``spec`` /
-``from_spec``) and the same metric definitions: the peak of |signal| over the output points of
+:class:`DiscreteBatch` has the interface of :class:`~sim.montecarlo.engines.rk4.BatchSimulator`
+(the engine protocol :class:`~sim.montecarlo.engine.SampleBatchEngine`: ``kind``, ``metric_names``,
+``spec`` / ``from_spec``, ``evaluate_samples``; and ``input_sequence``, ``evaluate``,
+``evaluate_runways``) and the same metric definitions: the peak of |signal| over the output points of
 the whole run and the RMS over ``[t_skip, t_end]`` by the trapezoid rule on the output points,
 for every monitored signal (:func:`~sim.montecarlo.signals.monitored_signals`).  Instead of
 RK4 it runs the exact discretisation of each parameter sample, with the metrics accumulated
@@ -12,7 +13,7 @@ samples spread over a thread pool):
 * ``evaluate_runways`` on (possibly delayed) :class:`~sim.runway.RandomRunway` profiles whose
   knots fall periodically on the output grid (class C at 55 m/s, 1 ms: every 5 steps) reads
   each realisation's B-spline coefficients directly through per-phase exact matrices
-  (:mod:`sim.numerics.exact.spline`, :mod:`sim.montecarlo.discrete_spline_batch`): no input
+  (:mod:`sim.numerics.exact.spline`, :mod:`sim.montecarlo.engines.exact_spline`): no input
   sampling; ``input_substeps`` is not used there;
 * ``evaluate(x0, P, U)`` with one input sequence ``U`` on the sub-grid shared by every sample
   (a parameter study on one runway, the 10 000-variant benchmark) runs the standard form
@@ -21,15 +22,9 @@ samples spread over a thread pool):
   to the NumPy block recursion (:mod:`sim.numerics.exact.response`) on the sub-grid of
   ``input_substeps`` input points per output interval.
 
-How to construct it (for the Monte Carlo runner)::
-
-    from sim.numerics.exact.discretise import input_substeps_for
-    from sim.montecarlo.discrete_batch import DiscreteBatch
-
-    s = input_substeps_for([cfg.runway(0)], cfg.dt, cfg.t_end)   # only for the fallback (22 for class C)
-    sim = DiscreteBatch(model, n_steps, cfg.dt, t_skip=cfg.t_skip, input_substeps=s,
-                        constants=cfg.constants)
-    metrics = sim.evaluate_runways(np.zeros(nx), P, runways, n_threads)   # (k, m), metric_names order
+A Monte Carlo run builds it with :meth:`DiscreteBatch.for_run` (``input_substeps`` from
+:func:`~sim.numerics.exact.discretise.input_substeps_for` of its first runway, 22 for class C: used
+by the fallback only) and calls ``evaluate_samples(None, P, runways, n_threads)`` -> (k, m).
 
 ``model`` must be linear (``model.linear``; else :class:`~sim.errors.InputError`) and batchable
 (:func:`~sim.montecarlo.signals.check_batchable`); the initial state is the rest state as for
@@ -47,15 +42,17 @@ import json
 from collections import OrderedDict
 from collections.abc import Mapping
 from concurrent.futures import ThreadPoolExecutor
+from functools import lru_cache
 
 import casadi as ca
 import numpy as np
 
-from ..numerics.compiled import jit_available
-from ..numerics.exact.discretise import _check_dt, _check_substeps, _linear_model, discretise, parameter_matrix
-from ..errors import InputError
-from ..runway import Delayed, RandomRunway, RunwayInput
-from .signals import check_batchable, ground_inputs, monitored_signals, signal_expressions
+from ...errors import InputError
+from ...numerics.compiled import jit_available
+from ...numerics.exact.discretise import _check_dt, _check_substeps, _linear_model, discretise, parameter_matrix
+from ...runway import Delayed, RandomRunway, RunwayInput
+from ..signals import check_batchable, ground_inputs, monitored_signals, signal_expressions
+from .common import check_constants, check_rows, check_window, map_items, metric_names, model_spec, runway_list, spec_model
 
 
 #: steps per block of the recursion (sim/numerics/exact/response.py)
@@ -103,21 +100,15 @@ class DiscreteBatch:
         if isinstance(n_steps, bool) or not isinstance(n_steps, (int, np.integer)) or n_steps < 2:
             raise InputError(f"n_steps must be a whole number >= 2, got {n_steps!r}")
         self.n_steps, self.dt, self.substeps = int(n_steps), _check_dt(dt), _check_substeps(input_substeps)
-        self.t_skip = float(t_skip)
-        if not 0 <= self.t_skip < self.n_steps * self.dt:
-            raise InputError(f"t_skip must satisfy 0 <= t_skip < t_end = {self.n_steps * self.dt:g} s, got {t_skip!r}")
-        self.constants = {k: float(v) for k, v in (constants or {}).items()}
-        if set(self.constants) - set(model.input_names) or set(self.constants) & set(ground_inputs(model)):
-            raise InputError(f"constant inputs {sorted(self.constants)} are not non-runway inputs of {model.alias!r}; "
-                             f"inputs: {model.input_names}")
+        self.t_skip = check_window(t_skip, self.n_steps, self.dt)
+        self.constants = check_constants(model, constants)
         self.signals = monitored_signals(model)
-        self.metric_names = tuple([f"peak_{s[0]}_{s[3]}" for s in self.signals]
-                                  + [f"rms_{s[0]}_{s[3]}" for s in self.signals])
+        self.metric_names = metric_names(self.signals)
         self.chunk = chunk
         self.compiled = bool(compiled) and jit_available()  # a C compiler and a usable cache
         self._rows = self._row_function()
         self._plans: dict = {}
-        #: the spline path's matrices of the last parameter sets (discrete_spline_batch.KEEP)
+        #: the spline path's matrices of the last parameter sets (exact_spline.KEEP)
         self.kept_matrices: OrderedDict = OrderedDict()
         t = self.dt * np.arange(self.n_steps)
         w = (t >= self.t_skip - 1e-9 * self.dt).astype(float)       # interval weights, as BatchSimulator.time_input
@@ -141,23 +132,33 @@ class DiscreteBatch:
         """True when the compiled loop runs (``compiled``; the name :class:`BatchSimulator` reports)."""
         return self.compiled
 
+    # ------------------------------------------------------------------ a run's engine
+    @classmethod
+    def run_substeps(cls, model, P, dt: float, speed: float) -> int:
+        """1: the exact discretisation has no integration step (the run configuration's ``substeps``)."""
+        return 1
+
+    @classmethod
+    def for_run(cls, model, config, n_steps: int) -> "DiscreteBatch":
+        """The engine of a run (:class:`~sim.montecarlo.config.MonteCarloConfig`): the input sub-grid of its
+        runways (:func:`~sim.numerics.exact.discretise.input_substeps_for`, used off the spline path only)."""
+        from ...numerics.exact.discretise import input_substeps_for
+
+        return cls(model, n_steps, config.dt, t_skip=config.t_skip, constants=config.constants,
+                   input_substeps=input_substeps_for([config.runway(0)], config.dt, config.t_end))
+
     # ------------------------------------------------------------------ serialisation
     def spec(self) -> dict:
         """Plain data (for Dask workers, :meth:`from_spec`): model, grid, window, sub-steps, constants."""
-        directory = None if self.model.directory is None else str(self.model.directory)
-        return {"kind": self.kind, "model": self.model.name, "directory": directory,
-                "tables": dict(self.model.table_sizes), "n_steps": self.n_steps, "dt": self.dt,
+        return {"kind": self.kind, **model_spec(self.model), "n_steps": self.n_steps, "dt": self.dt,
                 "t_skip": self.t_skip, "input_substeps": self.substeps, "constants": dict(self.constants),
                 "chunk": self.chunk, "compiled": self.compiled}
 
     @classmethod
     def from_spec(cls, spec: dict) -> "DiscreteBatch":
-        """Rebuild from :meth:`spec`."""
-        from ..core.model import Model
-
-        model = Model(spec["model"], directory=spec.get("directory")).with_tables(dict(spec.get("tables") or {}))
-        return cls(model, spec["n_steps"], spec["dt"], spec["t_skip"], spec["input_substeps"],
-                   dict(spec["constants"]), spec.get("chunk"), spec.get("compiled", True))
+        """Rebuild from :meth:`spec`; one engine per spec and process (its matrices' functions and compiled
+        loop are built once, not per chunk)."""
+        return _from_spec_cached(json.dumps(spec, sort_keys=True))
 
     @property
     def digest(self) -> str:
@@ -237,14 +238,12 @@ class DiscreteBatch:
 
     # ------------------------------------------------------------------ evaluation
     def _chunk_metrics(self, x0, P, U) -> np.ndarray:
-        from ..numerics.exact.discretise import respond
+        from ...numerics.exact.discretise import respond
 
         k = P.shape[0]
         d = discretise(self.model, P, self.dt, input_substeps=self.substeps)
-        Cs, Ds = (np.array(v) for v in self._rows.map(k)(P.T))
         ns = len(self.signals)
-        Cr = Cs.reshape(ns, k, -1).transpose(1, 0, 2)
-        Dr = Ds.reshape(ns, k, -1).transpose(1, 0, 2)
+        Cr, Dr = self._signal_rows(P)
         peak, sumsq = np.zeros((k, ns)), np.zeros((k, ns))
         L = BLOCK
         nb = -(-(self.n_steps + 1) // L)
@@ -264,7 +263,7 @@ class DiscreteBatch:
 
     def _shared_compiled(self, x0, P, U, n_threads: int) -> np.ndarray:
         """Metrics of k samples on one shared input by the compiled loop (:mod:`sim.numerics.exact.kernel`)."""
-        from ..numerics.exact import kernel as dk
+        from ...numerics.exact import kernel as dk
 
         k, s, nu = P.shape[0], self.substeps, len(self.model.input_names)
         kp = -(-k // dk.LANES) * dk.LANES                       # whole groups of lanes: repeat the last sample
@@ -329,10 +328,7 @@ class DiscreteBatch:
         def one(i0):
             return self._chunk_metrics(x0, P[i0:i0 + chunk], U if U.ndim == 2 else U[i0:i0 + chunk])
 
-        if n_threads <= 1 or len(starts) == 1:
-            return np.vstack([one(i0) for i0 in starts])
-        with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
-            return np.vstack(list(pool.map(one, starts)))
+        return np.vstack(map_items(one, starts, n_threads))
 
     def evaluate_runways(self, x0, P, runways, n_threads: int = 1) -> np.ndarray:
         """Metrics of k samples, one runway (or mapping of gear runways) each; inputs sampled in the workers.
@@ -353,7 +349,7 @@ class DiscreteBatch:
             raise InputError(f"need one runway per parameter vector, got {len(runways)} for {P.shape[0]}")
         x0 = np.asarray(x0, dtype=float).ravel()
         if self.compiled:
-            from .discrete_spline_batch import spline_metrics, spline_plan
+            from .exact_spline import spline_metrics, spline_plan
 
             plan = spline_plan(self, [self._mapping(r) for r in runways])
             if plan is not None:
@@ -365,10 +361,36 @@ class DiscreteBatch:
             U = np.stack([self.input_sequence(r) for r in runways[i0:i0 + chunk]])
             return self._chunk_metrics(x0, P[i0:i0 + chunk], U)
 
-        if n_threads <= 1 or len(starts) == 1:
-            return np.vstack([one(i0) for i0 in starts])
-        with ThreadPoolExecutor(max_workers=int(n_threads)) as pool:
-            return np.vstack(list(pool.map(one, starts)))
+        return np.vstack(map_items(one, starts, n_threads))
+
+    def evaluate_samples(self, x0, P, runways, n_threads: int = 1) -> np.ndarray:
+        """Metrics of k samples (:class:`~sim.montecarlo.engine.SampleBatchEngine`): :meth:`evaluate_runways`.
+
+        Parameters
+        ----------
+        x0 : array_like, shape (nx,), or None
+            Initial state shared by the samples; None: rest (x = 0).
+        P : array_like, shape (k, np)
+            Parameter vectors [SI].
+        runways : RandomRunwayBatch or sequence of RunwayInput or of mappings, length k
+            A batch is synthesised over ``n_threads`` threads (one FFT each: :attr:`exact_runways`).
+        n_threads : int
+            Threads.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k, m)
+        """
+        P = check_rows(P, runways)
+        x0 = np.zeros(len(self.model.state_names)) if x0 is None else x0
+        return self.evaluate_runways(x0, P, runway_list(runways, n_threads), n_threads)
+
+
+@lru_cache(maxsize=8)
+def _from_spec_cached(text: str) -> DiscreteBatch:
+    spec = json.loads(text)
+    return DiscreteBatch(spec_model(spec), spec["n_steps"], spec["dt"], spec["t_skip"], spec["input_substeps"],
+                         dict(spec["constants"]), spec.get("chunk"), spec.get("compiled", True))
 
 
 def _split(k: int, n_threads: int, multiple: int, most: int) -> list[tuple[int, int]]:

@@ -1,7 +1,7 @@
 """Model inputs of a batch simulator on its sample times: one runway, or a batch of random runways.
 
 A batch simulator takes the inputs as sampled sequences ``U`` of shape (n, q, nu): q sample
-times per output interval, nu the model inputs (:mod:`sim.montecarlo.batch` for the RK4 layout,
+times per output interval, nu the model inputs (:class:`RK4Inputs`, the RK4 engines' layout:
 q = 2s + 1 points at spacing h/2).  :class:`InputLayout` owns the sample times and that layout
 and fills ``U``
 
@@ -21,15 +21,16 @@ points only, q = 1) builds its own layout from its times and index.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from functools import cached_property
 
 import numpy as np
 
-from ..errors import InputError
-from ..runway import Delayed, RandomRunway, RunwayInput
-from ..runway._scratch import work
-from ..runway._spline import SplinePlan
-from ..runway.random_batch import RandomRunwayBatch, spline_plan
-from .signals import ground_inputs
+from ...errors import InputError
+from ...runway import Delayed, RandomRunway, RunwayInput
+from ...runway._scratch import work
+from ...runway._spline import SplinePlan
+from ...runway.random_batch import RandomRunwayBatch, spline_plan
+from ..signals import ground_inputs
 
 
 class InputLayout:
@@ -175,3 +176,59 @@ class InputLayout:
             np.take(yd, self.index, out=sel, mode="clip")
             U[r, :, :, igd] = sel
         return U
+
+
+class RK4Inputs:
+    """The input sampling of the RK4 engines (mixin of :class:`~sim.montecarlo.engines.rk4.BatchSimulator`).
+
+    The RK4 layout: the model inputs at the 2s+1 evaluation points of every output interval (s the
+    substeps, spacing h/2 = dt/(2s)), and the ``T`` argument of interval starts and RMS-window
+    weights.  The class using it sets ``model``, ``n_steps``, ``dt``, ``substeps``, ``t_skip`` and
+    ``constants``.
+    """
+
+    @cached_property
+    def inputs(self) -> InputLayout:
+        """The input layout: the fine times and the 2s+1 points of every output interval (built on first use,
+        so that subclasses with their own constructor inherit it)."""
+        s2 = 2 * self.substeps
+        return InputLayout(self.model, self.fine_times(), s2 * np.arange(self.n_steps)[:, None]
+                           + np.arange(s2 + 1)[None, :], self.constants)
+
+    @property
+    def n_fine(self) -> int:
+        """Number of input sample times, ``2·s·n + 1`` (spacing h/2)."""
+        return 2 * self.substeps * self.n_steps + 1
+
+    def fine_times(self) -> np.ndarray:
+        """Input sample times [s], shape (n_fine,): ``j · dt / (2 s)``."""
+        return np.arange(self.n_fine) * (self.dt / (2 * self.substeps))
+
+    def input_sequence(self, runway) -> np.ndarray:
+        """The ``U`` argument for one runway, shape (n, 2s+1, nu), C order (its ``.T`` per sample
+        is the Fortran-ordered (nu·(2s+1), n) matrix the Function takes).
+
+        Parameters
+        ----------
+        runway : RunwayInput or mapping of str to RunwayInput
+            The profile under the tyre, or ground-input name (``y_<g>``) → profile for every tyre of
+            an aircraft model (:func:`sim.aircraft.runway.gear_runways`); see :meth:`InputLayout.sequence
+            <sim.montecarlo.engines.inputs.InputLayout.sequence>` (which raises InputError for a wrong mapping or
+            a profile that does not cover the run).
+
+        Returns
+        -------
+        numpy.ndarray, shape (n_steps, 2s+1, nu)
+        """
+        return self.inputs.sequence(runway)
+
+    def input_sequences(self, batch: RandomRunwayBatch) -> np.ndarray:
+        """The ``U`` arguments of every realisation of a runway batch, shape (k, n, 2s+1, nu)
+        (row r equals :meth:`input_sequence` of ``batch.runway(r)``; single-tyre models)."""
+        return self.inputs.sequences(batch)
+
+    def time_input(self) -> np.ndarray:
+        """The ``T`` argument, shape (2, n): interval starts [s] and RMS-window weights."""
+        t = self.dt * np.arange(self.n_steps)
+        w = (t >= self.t_skip - 1e-9 * self.dt).astype(float)
+        return np.vstack([t, w])
