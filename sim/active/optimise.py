@@ -164,7 +164,7 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     grid : ShootingGrid, optional
         ``t_end``, ``h`` and ``block`` as one object (:class:`~.options.ShootingGrid`).
     solver : SolverOptions, optional
-        ``max_iter``, ``tol``, ``verbose`` and ``jit`` as one object (:class:`~.options.SolverOptions`).
+        ``max_iter``, ``tol``, ``verbose`` and ``jit`` as one object (:class:`~sim.numerics.options.SolverOptions`).
     **overrides : float
         Parameter overrides of ``model`` (unknown names raise UnknownParameterError).
 
