@@ -164,3 +164,12 @@ def test_both_spellings_give_the_same_damping_and_pin():
     assert pin_flat.settings["smoothness"] == 0.2 and pin_flat.settings["curvature_weight"] == 0.2
     d2 = np.diff(pin_flat.relative_areas, 2)
     assert np.abs(d2).max() <= 0.2 * (1 + 1e-6)  # the smoothness bound reached the NLP
+
+
+@pytest.mark.parametrize("keyword", [{"t_end": 5.0}, {"h": 1e-3}, {"tol": 1e-6}, {"block": 2},
+                                     {"weight_displacement": 2.0}, {"jit": False}])
+def test_strut_options_given_for_the_metering_pin_are_refused_not_ignored(keyword):
+    (name,) = keyword
+    with pytest.raises(InputError, match=rf"model 'nonlinear': {name} apply to the strut damping of small-motion "
+                                         r"models, not to the metering pin"):
+        optimise_damping("nonlinear", **keyword)

@@ -57,7 +57,8 @@ def optimise_damping(model="passive", *, objective=DEFAULT, optimise_k1: bool = 
     runway : RunwayInput, optional
         Excitation (default ``Bump(height=0.10)``).
     t_end, h, tol, weight_displacement, block, jit, verbose
-        As in :func:`sim.active.optimise.optimise_pid` (``verbose`` also for the pin).
+        As in :func:`sim.active.optimise.optimise_pid`; the strut's only (given for the pin, all but
+        ``verbose`` are an InputError: the pin has its own grid and solver settings).
     params : ParameterGroup, optional
         Base parameters of ``model`` (default its defaults).
     decision : sequence of str, optional
@@ -92,6 +93,13 @@ def optimise_damping(model="passive", *, objective=DEFAULT, optimise_k1: bool = 
     """
     m = as_model(model)
     if m.kind == "oleo":
+        strut_only = {"t_end": t_end, "h": h, "tol": tol, "weight_displacement": weight_displacement, "block": block,
+                      "jit": jit}
+        given = sorted(k for k, v in strut_only.items() if v is not DEFAULT)
+        if given:  # the pin optimisation has its own grid and solver settings: refuse, do not ignore
+            raise InputError(f"model {m.alias!r}: {', '.join(given)} apply to the strut damping of small-motion models, "
+                             "not to the metering pin; give the pin's own (sim.oleo.pin.options.PinGrid, "
+                             "sim.numerics.options.SolverOptions, or optimise_pin's keywords)")
         return _pin(m, params, objective, optimise_k1, runway, stroke_limit, max_iter, verbose, spec, grid, solver,
                     overrides)
     spec, grid, solver = call_options(spec, grid, solver, dict(
