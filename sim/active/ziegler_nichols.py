@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError, NoUltimateGainError
-from ..core.model import Model, as_model, require_model
+from ..core.model import Model, as_model, check_kind
 from ..runway import Bump
 from ..numerics.scalar import brent_root
 from ..core.traits import closed_loop_eigenvalues, feedback_weights
@@ -162,8 +162,8 @@ def pid_model(model: Model) -> Model:
     InputError
         Not a Model, or a model without a PID controller (the message lists the models that have one).
     """
-    return require_model(model_argument(model, "pid_model"), lambda kind, traits: kind == "quarter" and "pid" in traits,
-                         "a quarter gear with a PID controller", "(aircraft: optimise_aircraft_pid)")
+    return check_kind(model_argument(model, "pid_model"), lambda kind, traits: kind == "quarter" and "pid" in traits,
+                      "a quarter gear with a PID controller", "(aircraft: optimise_aircraft_pid)")
 
 
 def _p_only(model: Model, feedback, params):
