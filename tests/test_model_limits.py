@@ -47,7 +47,7 @@ def test_nonlinear_run_past_s_max_is_flagged_bottomed(capsys):
     with pytest.warns(ModelLimitWarning, match=r"nonlinear: the strut bottomed out: its stroke reaches 0.400\d+ m, "
                                                r"beyond s_max = 0.4 m"):
         assert main(["simulate", "--model", "nonlinear", "--start", "touchdown", "--t-end", "1", "--json"]) == 0
-    got = json.loads(capsys.readouterr().out)
+    got = json.loads(capsys.readouterr().out, parse_constant=lambda c: pytest.fail(f"{c} in --json"))
     with pytest.warns(ModelLimitWarning):
         r = simulate("nonlinear", lam=0.0, x0=np.zeros(9), t_end=1.0, method="cvodes")
     over = np.flatnonzero(r.outputs["stroke"] > r.params.s_max)   # independent: the sampled strokes
@@ -78,3 +78,19 @@ def test_the_body_mode_of_a_stiff_tyre_is_the_body_not_the_wheel_hop(capsys):
     assert got["start"]["metrics_about_start"]["body_mode_natural_frequency_rad_s"] == pytest.approx(wn, rel=1e-6)
     assert got["metrics"]["body_mode_natural_frequency_rad_s"] == pytest.approx(wn, rel=1e-6)
     assert got["additional_metrics"]["wheel_mode_natural_frequency_rad_s"] == pytest.approx(abs(lam[osc][0]), rel=1e-6)
+
+
+def test_a_saddle_is_two_first_order_modes_not_an_overdamped_pair():
+    """Two real eigenvalues of opposite sign (a linearisation away from a rest point) have no ωn."""
+    from sim.aircraft.modes import classify_modes
+
+    # z1: stiffness -1 (λ = ±1, a saddle); z2: stiffness 4, damping 5 (λ = -1, -4: overdamped, ωn = 2, ζ = 1.25)
+    A = np.array([[0, 0, 1, 0], [0, 0, 0, 1], [1.0, 0, 0, 0], [0, -4.0, 0, -5.0]])
+    modes = classify_modes(A, ("z1", "z2"), (1.0, 1.0))
+    heave = [md for md in modes if md.kind == "heave"]
+    assert sorted(md.eigenvalues[0].real for md in heave) == pytest.approx([-1.0, 1.0])
+    assert all(len(md.eigenvalues) == 1 and md.damping_ratio is None for md in heave)
+    (wheel,) = [md for md in modes if md.kind == "wheel hop"]
+    assert wheel.natural_frequency == pytest.approx(2.0, rel=1e-12)
+    assert wheel.damping_ratio == pytest.approx(1.25, rel=1e-12)
+    assert all(np.isfinite(md.natural_frequency) for md in modes)

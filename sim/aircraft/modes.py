@@ -202,7 +202,13 @@ def classify_modes(A, coords, inertia) -> list[AircraftMode]:
             if not items:
                 out.append(AircraftMode(kind, gear, (a[0],), a[2]))
                 break
-            j = int(np.argmax([abs(float(a[1] @ b[1])) for b in items]))
+            # an overdamped pair has two real eigenvalues of one sign; a saddle (one stable, one
+            # unstable: a linearisation away from a rest point) is two first-order modes
+            same = [i for i, b in enumerate(items) if (b[0].real < 0) == (a[0].real < 0)]
+            if not same:
+                out.append(AircraftMode(kind, gear, (a[0],), a[2]))
+                continue
+            j = same[int(np.argmax([abs(float(a[1] @ items[i][1])) for i in same]))]
             b = items.pop(j)
             shares = {c: (a[2][c] + b[2][c]) / 2 for c in coords}
             out.append(AircraftMode(kind, gear, tuple(sorted((a[0], b[0]), key=lambda z: z.real)), shares))
