@@ -22,6 +22,7 @@ import numpy as np
 
 from ..errors import InputError
 
+
 class _Default:
     """Marker of a setting left to the optimiser's or the model kind's default (one instance, :data:`DEFAULT`)."""
 
