@@ -46,10 +46,17 @@ MAX_MAGNITUDE = 1e15
 
 _NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
 _UNIT_TEXT = re.compile(r"^[A-Za-z0-9_*/^ .()+-]*$")
+_TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
 @lru_cache(maxsize=1)
 def _registry() -> pint.UnitRegistry:
+    return pint.UnitRegistry()
+
+
+@lru_cache(maxsize=1)
+def _abstract_registry() -> pint.UnitRegistry:
+    """A registry of its own for the abstract units :func:`dimension` defines (the shared one stays pint's)."""
     return pint.UnitRegistry()
 
 
@@ -75,21 +82,37 @@ def parse_unit(unit: str) -> tuple[float, dict[str, int]]:
     UnitError
         On an unknown unit or a malformed expression.
     """
+    q = _base_quantity(unit)
+    if q is None:
+        return 1.0, {}
+    return float(q.magnitude), {k: int(v) for k, v in q.dimensionality.items()}
+
+
+def _base_quantity(unit: str, abstract=()):
+    """One ``unit`` in SI base units (a pint Quantity), or None for a dimensionless ``""``, ``"1"``, ``"-"``.
+
+    ``abstract`` names units that are a base dimension of their own (see :func:`dimension`).
+    """
     text = unit.replace("·", "*").replace("⋅", "*").strip()
     if text in ("", "1", "-"):
-        return 1.0, {}
+        return None
     if not _UNIT_TEXT.match(text):
         raise UnitError(f"malformed unit {unit!r}")
-    ureg = _registry()
+    used = sorted({t for t in _TOKEN.findall(text) if t in set(abstract)})
+    ureg = _abstract_registry() if used else _registry()
+    for name in used:
+        if f"abstract_{name}" not in ureg:
+            ureg.define(f"abstract_{name} = [{name}]")
+    if used:
+        text = _TOKEN.sub(lambda m: f"abstract_{m.group(0)}" if m.group(0) in used else m.group(0), text)
     try:
         units = ureg.parse_units(text)
     except pint.UndefinedUnitError as exc:
-        raise UnitError(f"unknown unit {exc.unit_names if isinstance(exc.unit_names, str) else exc.unit_names[0]!r} "
-                        f"in {unit!r}") from None
+        names = exc.unit_names if isinstance(exc.unit_names, str) else exc.unit_names[0]
+        raise UnitError(f"unknown unit {names!r} in {unit!r}") from None
     except Exception as exc:  # pint's parser raises several types for malformed text
         raise UnitError(f"malformed unit {unit!r} ({exc})") from None
-    q = ureg.Quantity(1.0, units).to_base_units()
-    return float(q.magnitude), {k: int(v) for k, v in q.dimensionality.items()}
+    return ureg.Quantity(1.0, units).to_base_units()
 
 
 _SI = {"mass": "kg", "length": "m", "time": "s", "inertia": "kg*m^2", "stiffness": "N/m", "damping": "N*s/m",
@@ -121,15 +144,6 @@ def dimension_name(dim: dict) -> str:
     return "[" + " ".join(terms) + "]"
 
 
-_dimension_name = dimension_name
-_TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
-
-
-@lru_cache(maxsize=1)
-def _abstract_registry() -> pint.UnitRegistry:
-    return pint.UnitRegistry()
-
-
 def dimension(unit: str, abstract=()) -> dict[str, Fraction]:
     """Dimension of a unit expression, with exact (rational) exponents.
 
@@ -153,26 +167,10 @@ def dimension(unit: str, abstract=()) -> dict[str, Fraction]:
     UnitError
         On an unknown unit or a malformed expression.
     """
-    text = unit.replace("·", "*").replace("⋅", "*").strip()
-    if text in ("", "1", "-"):
+    q = _base_quantity(unit, abstract)
+    if q is None:
         return {}
-    if not _UNIT_TEXT.match(text):
-        raise UnitError(f"malformed unit {unit!r}")
-    used = sorted({t for t in _TOKEN.findall(text) if t in set(abstract)})
-    ureg = _abstract_registry() if used else _registry()
-    for name in used:
-        if f"abstract_{name}" not in ureg:
-            ureg.define(f"abstract_{name} = [{name}]")
-    if used:
-        text = _TOKEN.sub(lambda m: f"abstract_{m.group(0)}" if m.group(0) in used else m.group(0), text)
-    try:
-        dims = ureg.Quantity(1.0, ureg.parse_units(text)).to_base_units().dimensionality
-    except pint.UndefinedUnitError as exc:
-        names = exc.unit_names if isinstance(exc.unit_names, str) else exc.unit_names[0]
-        raise UnitError(f"unknown unit {names!r} in {unit!r}") from None
-    except Exception as exc:  # pint's parser raises several types for malformed text
-        raise UnitError(f"malformed unit {unit!r} ({exc})") from None
-    return {k: Fraction(v).limit_denominator(1000) for k, v in dims.items() if v != 0}
+    return {k: Fraction(v).limit_denominator(1000) for k, v in q.dimensionality.items() if v != 0}
 
 
 def quantity(value, dimension: str, entry: str) -> float:
@@ -214,8 +212,8 @@ def quantity(value, dimension: str, entry: str) -> float:
     except UnitError as exc:
         raise UnitError(f"{entry}: {exc}") from None
     if dim != expected:
-        raise UnitError(f"{entry}: inconsistent unit in {value!r}: expected {_dimension_name(expected)}, "
-                        f"found {_dimension_name(dim)}")
+        raise UnitError(f"{entry}: inconsistent unit in {value!r}: expected {dimension_name(expected)}, "
+                        f"found {dimension_name(dim)}")
     return float(m.group(1)) * factor
 
 
@@ -267,6 +265,6 @@ def header_scale(field: str, dimension: str, entry: str) -> float:
     except UnitError as exc:
         raise UnitError(f"{entry}: header field {field.strip()!r}: {exc}") from None
     if dim != DIMENSIONS[dimension]:
-        raise UnitError(f"{entry}: header field {field.strip()!r}: expected {_dimension_name(DIMENSIONS[dimension])}, "
-                        f"found {_dimension_name(dim)}")
+        raise UnitError(f"{entry}: header field {field.strip()!r}: expected {dimension_name(DIMENSIONS[dimension])}, "
+                        f"found {dimension_name(dim)}")
     return factor

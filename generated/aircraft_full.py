@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_full
-# derivation-sha256: 81d97f129b54b010eddf93b8c6a6df014514f4d8419ed9042243f231b09b419e
+# derivation-sha256: d2b6da90fab096c494a20fab057e7c0b0b83e7ea3cb5af9503cacacc876608db
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels).
 
@@ -89,7 +89,7 @@ import casadi as ca
 
 NAME = 'aircraft_full'
 TITLE = 'Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels)'
-DERIVATION_SHA256 = '81d97f129b54b010eddf93b8c6a6df014514f4d8419ed9042243f231b09b419e'
+DERIVATION_SHA256 = 'd2b6da90fab096c494a20fab057e7c0b0b83e7ea3cb5af9503cacacc876608db'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'phi', 'z2_nose', 'z2_left', 'z2_right')

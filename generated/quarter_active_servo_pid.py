@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_servo_pid
-# derivation-sha256: 81d97f129b54b010eddf93b8c6a6df014514f4d8419ed9042243f231b09b419e
+# derivation-sha256: d2b6da90fab096c494a20fab057e7c0b0b83e7ea3cb5af9503cacacc876608db
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Linear quarter aircraft with a servo-hydraulic series jack and PID control.
 
@@ -72,7 +72,7 @@ import casadi as ca
 
 NAME = 'quarter_active_servo_pid'
 TITLE = 'Linear quarter aircraft with a servo-hydraulic series jack and PID control'
-DERIVATION_SHA256 = '81d97f129b54b010eddf93b8c6a6df014514f4d8419ed9042243f231b09b419e'
+DERIVATION_SHA256 = 'd2b6da90fab096c494a20fab057e7c0b0b83e7ea3cb5af9503cacacc876608db'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
