@@ -18,6 +18,7 @@ import sympy as sp
 from .assemble import DerivedModel, assemble
 from .casadi_printer import CasadiPrinter, identifier
 from .dimensions import check_dimensions
+from .symbols import check_declared
 
 FORMAT = 3
 HEADER = "# generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)"
@@ -71,11 +72,9 @@ def _parameter_info(parameters) -> str:
     rows = []
     for q in parameters:
         try:
-            q.check()
-        except (AttributeError, ValueError) as exc:
-            raise ValueError(f"cannot export: {exc}" if isinstance(exc, ValueError) else
-                             f"cannot export: parameter {q.name!r} is a plain Quantity without default, "
-                             "source and rule (declare it with derive.symbols.param)") from exc
+            check_declared(q)
+        except ValueError as exc:
+            raise ValueError(f"cannot export: {exc}") from exc
         rows.append(f"    {q.name!r}: ({float(q.default)!r}, {q.rule!r}, {q.source!r}),\n")
     return "".join(rows)
 

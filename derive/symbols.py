@@ -105,6 +105,20 @@ class Parameter(Quantity):
                 "default": float(self.default), "source": self.source, "rule": self.rule}
 
 
+def check_declared(q) -> None:
+    """Raise ValueError unless ``q`` is a declared parameter or table whose :meth:`Parameter.check` passes.
+
+    Parameters
+    ----------
+    q : Parameter or Table
+        A plain :class:`Quantity` (no default, source and rule) is refused, naming it.
+    """
+    if not hasattr(q, "check"):
+        raise ValueError(f"parameter {q.name!r} is a plain Quantity without default, source and rule (declare it "
+                         "with derive.symbols.param)")
+    q.check()
+
+
 def check_default(name: str, value, unit: str, rule: str) -> None:
     """Raise ValueError unless ``value`` is a finite number within :data:`gearunits.MAX_MAGNITUDE` that
     satisfies ``rule`` (one of :data:`RULES`), naming the parameter, the rule and the value.

@@ -34,6 +34,7 @@ from .aircraft import AircraftError, aircraft_description, load_aircraft
 from .assemble import assemble
 from .description import ModelDescription
 from .export import FORMAT, derivation_hash, registry_entry, render_module, tool_versions, write_atomic
+from .symbols import check_declared
 
 DEFAULT_OUT = Path("generated_user")
 #: a model name the generated module and its CasADi functions (``<name>``, ``<name>_jacobians``,
@@ -170,11 +171,9 @@ def _assemble(desc: ModelDescription, path: Path):
     frames, the tool's refusals the file."""
     for q in (*desc.parameters(), *desc.tables()):
         try:
-            q.check()
-        except (AttributeError, ValueError) as exc:
-            raise DescriptionError(f"{path}: {exc}" if isinstance(exc, ValueError) else
-                                   f"{path}: parameter {q.name!r} is a plain Quantity without default, source "
-                                   "and rule (declare it with derive.symbols.param)") from None
+            check_declared(q)
+        except ValueError as exc:
+            raise DescriptionError(f"{path}: {exc}") from None
     try:
         return assemble(desc)
     except (Exception, SystemExit) as exc:

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_full
-# derivation-sha256: d2b6da90fab096c494a20fab057e7c0b0b83e7ea3cb5af9503cacacc876608db
+# derivation-sha256: c50774e806cc7e564fb7b71b1eba80ecab8d3f71bb54c575bbad900fb22e42be
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels).
 
@@ -89,7 +89,7 @@ import casadi as ca
 
 NAME = 'aircraft_full'
 TITLE = 'Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels)'
-DERIVATION_SHA256 = 'd2b6da90fab096c494a20fab057e7c0b0b83e7ea3cb5af9503cacacc876608db'
+DERIVATION_SHA256 = 'c50774e806cc7e564fb7b71b1eba80ecab8d3f71bb54c575bbad900fb22e42be'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'phi', 'z2_nose', 'z2_left', 'z2_right')

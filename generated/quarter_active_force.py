@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force
-# derivation-sha256: d2b6da90fab096c494a20fab057e7c0b0b83e7ea3cb5af9503cacacc876608db
+# derivation-sha256: c50774e806cc7e564fb7b71b1eba80ecab8d3f71bb54c575bbad900fb22e42be
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Linear quarter aircraft with a parallel force actuator, open loop.
 
@@ -46,7 +46,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force'
 TITLE = 'Linear quarter aircraft with a parallel force actuator, open loop'
-DERIVATION_SHA256 = 'd2b6da90fab096c494a20fab057e7c0b0b83e7ea3cb5af9503cacacc876608db'
+DERIVATION_SHA256 = 'c50774e806cc7e564fb7b71b1eba80ecab8d3f71bb54c575bbad900fb22e42be'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
