@@ -226,7 +226,7 @@ def _unit_of_header(field: str) -> str | None:
     return None
 
 
-def header_scale(field: str, dimension: str, entry: str) -> float:
+def header_scale(field: str, dimension: str | None, entry: str) -> float:
     """Factor to SI of the unit a CSV header field declares (``"load [kN]"`` → 1000.0 for a force).
 
     Parameters
@@ -234,8 +234,8 @@ def header_scale(field: str, dimension: str, entry: str) -> float:
     field : str
         The header field, e.g. ``"stroke [mm]"`` or ``"pin area (cm^2)"``; without a unit in
         brackets or parentheses it is taken as SI (factor 1).
-    dimension : str
-        Expected dimension, a key of :data:`DIMENSIONS`.
+    dimension : str or None
+        Expected dimension, a key of :data:`DIMENSIONS`; None: any (the unit is only converted).
     entry : str
         Where the field is, for messages (``"pin.csv, line 1"``).
 
@@ -264,7 +264,7 @@ def header_scale(field: str, dimension: str, entry: str) -> float:
         factor, dim = parse_unit(unit)
     except UnitError as exc:
         raise UnitError(f"{entry}: header field {field.strip()!r}: {exc}") from None
-    if dim != DIMENSIONS[dimension]:
+    if dimension is not None and dim != DIMENSIONS[dimension]:
         raise UnitError(f"{entry}: header field {field.strip()!r}: expected {dimension_name(DIMENSIONS[dimension])}, "
                         f"found {dimension_name(dim)}")
     return factor

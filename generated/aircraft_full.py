@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_full
-# derivation-sha256: c50774e806cc7e564fb7b71b1eba80ecab8d3f71bb54c575bbad900fb22e42be
+# derivation-sha256: a8fdd707e04ae15a622a0c7fe7a175316a5696564b888c4175d2f48c06fb7604
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels).
 
@@ -89,7 +89,7 @@ import casadi as ca
 
 NAME = 'aircraft_full'
 TITLE = 'Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels)'
-DERIVATION_SHA256 = 'c50774e806cc7e564fb7b71b1eba80ecab8d3f71bb54c575bbad900fb22e42be'
+DERIVATION_SHA256 = 'a8fdd707e04ae15a622a0c7fe7a175316a5696564b888c4175d2f48c06fb7604'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'phi', 'z2_nose', 'z2_left', 'z2_right')

@@ -168,21 +168,6 @@ def check_table(table: str, xname: str, xs, yname: str, ys) -> None:
                              f"{xs[k + 1]!r} is not > {xname}[{k}] = {xs[k]!r}")
 
 
-def _column_scale(field: str, dimension: str | None, entry: str) -> float:
-    """SI factor of a header field's unit (:func:`gearunits.header_scale`); any dimension if ``dimension`` is None."""
-    from gearunits import DIMENSIONS, UnitError, header_scale
-
-    if dimension is not None:
-        return header_scale(field, dimension, entry)
-    error = None
-    for dim in DIMENSIONS:
-        try:
-            return header_scale(field, dim, entry)
-        except UnitError as exc:
-            error = error or exc
-    raise error
-
-
 def read_table_csv(path, columns: tuple[str, str] = ("x", "y"),
                    dimensions: tuple[str, str] | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The knots (x, y) of a two-column CSV file [SI].
@@ -209,7 +194,7 @@ def read_table_csv(path, columns: tuple[str, str] = ("x", "y"),
         The file cannot be read, is too large, is not text, or a line is malformed (the message
         names the file and the line); a header unit that is unknown or of another dimension.
     """
-    from gearunits import UnitError
+    from gearunits import UnitError, header_scale
 
     name = os.fspath(path)
     text = read_bounded_text(name, "table", MAX_TABLE_BYTES)
@@ -229,7 +214,7 @@ def read_table_csv(path, columns: tuple[str, str] = ("x", "y"),
             seen = True
             if len(fields) == 2:
                 try:
-                    scales = tuple(_column_scale(f, d, f"{name}, line {lineno}")
+                    scales = tuple(header_scale(f, d, f"{name}, line {lineno}")
                                    for f, d in zip(fields, dimensions or (None, None)))
                 except UnitError as exc:
                     raise InputError(f"{exc} (columns: {columns[0]}, {columns[1]})") from None
