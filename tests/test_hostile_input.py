@@ -188,7 +188,8 @@ def test_profile_with_bump_option_names_both(tmp_path):
     assert r.returncode == 1 and "--bump-start" in r.stderr and "--profile" in r.stderr
 
 
-@pytest.mark.parametrize("unit, scale", [("mm", 1e-3), ("cm", 1e-2), ("m", 1.0)])
+@pytest.mark.parametrize("unit, scale", [("mm", 1e-3), ("cm", 1e-2), ("m", 1.0), ("ft", 0.3048), ("km", 1e3),
+                                         ("in", 0.0254)])  # any length unit pint knows
 def test_profile_header_units_are_converted_to_metres(tmp_path, unit, scale):
     path = tmp_path / "p.csv"
     path.write_text(f"distance [m],elevation [{unit}]\n0,0\n10,5\n20,0\n")

@@ -65,14 +65,6 @@ def test_a_table_header_unit_of_the_wrong_dimension_is_refused(tmp_path, capsys,
     assert not out.exists()
 
 
-@pytest.mark.parametrize("unit, scale", [("ft", 0.3048), ("km", 1e3), ("in", 0.0254)])
-def test_profile_header_units_convert_through_pint(tmp_path, unit, scale):
-    path = tmp_path / "p.csv"
-    path.write_text(f"distance [m],elevation [{unit}]\n0,0\n10,5\n20,0\n")
-    _, e = profile_module.read_profile_csv(path)
-    np.testing.assert_allclose(e, [0.0, 5 * scale, 0.0], rtol=1e-15)
-
-
 def test_profile_header_of_the_wrong_dimension_names_field_and_dimensions(tmp_path):
     path = tmp_path / "p.csv"
     path.write_text("distance [m],elevation [kg]\n0,0\n10,5\n")
