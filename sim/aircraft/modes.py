@@ -160,6 +160,24 @@ def aircraft_modes(model, params=None) -> list[AircraftMode]:
     return classify_modes(A, coords, [getattr(prm, info["coordinates"][c]) for c in coords])
 
 
+def lowest_mode(modes, kind: str):
+    """The lowest second-order mode of ``kind`` (an oscillatory or an overdamped pair), or None.
+
+    Parameters
+    ----------
+    modes : sequence of AircraftMode
+        As :func:`classify_modes` returns them (sorted by natural frequency).
+    kind : str
+        ``"heave"``, ``"wheel hop"``, ...
+
+    Returns
+    -------
+    AircraftMode or None
+        An unpaired real eigenvalue (a first-order mode) is not one.
+    """
+    return next((md for md in modes if md.kind == kind and md.damping_ratio is not None), None)
+
+
 def classify_modes(A, coords, inertia) -> list[AircraftMode]:
     """Modes of a state matrix classified by the kinetic-energy share of each coordinate.
 

@@ -157,8 +157,9 @@ class LinearisedGear:
         Not the lowest oscillatory eigenvalue: with a stiff tyre the body mode is overdamped and
         the only oscillatory pair is the wheel hop.
         """
-        # an oscillatory or an overdamped pair; an unpaired real eigenvalue is a first-order mode
-        return next((md for md in self.modes() if md.kind == "heave" and md.damping_ratio is not None), None)
+        from ..aircraft.modes import lowest_mode
+
+        return lowest_mode(self.modes(), "heave")
 
     def quarter_params(self, base=None):
         """Parameters of the linear ``"passive"`` quarter model with these k1, c1, k2, c2."""

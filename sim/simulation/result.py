@@ -114,16 +114,13 @@ class SimulationResult:
         """
         coords = tuple(getattr(self.model.module, "COORDINATES", ()))
         if self.about_initial and coords == ("z1", "z2") and all(hasattr(self.params, k) for k in ("m1", "m2")):
-            from ..aircraft.modes import classify_modes
+            from ..aircraft.modes import classify_modes, lowest_mode
 
             x0 = np.array([v[0] for v in self.states.values()])
             u0 = np.array([self.inputs[n][0] for n in self.model.input_names])
             A = self.model.linearise(self.params, x0, u0, outputs=()).A
             modes = classify_modes(A, coords, (self.params.m1, self.params.m2))
-            # a mode is an oscillatory or an overdamped pair; an unpaired real eigenvalue is first-order
-            pick = lambda kind: next((md for md in modes if md.kind == kind and md.damping_ratio is not None),  # noqa: E731
-                                     None)
-            return pick("heave"), pick("wheel hop")
+            return lowest_mode(modes, "heave"), lowest_mode(modes, "wheel hop")
         modes = self._modes()
         return (modes[0] if modes else None), (modes[-1] if len(modes) > 1 else None)
 
