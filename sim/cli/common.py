@@ -182,8 +182,19 @@ OUTPUT_PATHS = ("csv", "plot", "pin_out", "out")
 FOLDER_OUTPUTS = ("montecarlo", "study", "report")
 
 
-def _option(attr: str) -> str:
-    return "FILE" if attr == "file" else f"--{attr.replace('_', '-')}"
+def option_name(attr: str) -> str:
+    """The command-line spelling of an argument attribute, for messages (``pin_out`` → ``--pin-out``).
+
+    Parameters
+    ----------
+    attr : str
+        An ``argparse`` destination; ``file`` is the positional ``FILE``, ``overrides`` is ``--set``.
+
+    Returns
+    -------
+    str
+    """
+    return {"file": "FILE", "overrides": "--set"}.get(attr, f"--{attr.replace('_', '-')}")
 
 
 def _same(a: str, b: str) -> bool:
@@ -226,11 +237,11 @@ def check_paths(args) -> None:
     for i, (attr, path) in enumerate(outputs):
         for other, source in inputs:
             if _same(path, source):
-                raise InputError(f"{_option(attr)} {path} is also the {_option(other)} input; it would be "
+                raise InputError(f"{option_name(attr)} {path} is also the {option_name(other)} input; it would be "
                                  "overwritten: write the output to another path")
         for other, target in outputs[i + 1:]:
             if _same(path, target):
-                raise InputError(f"{_option(attr)} and {_option(other)} are the same file {path}; give each "
+                raise InputError(f"{option_name(attr)} and {option_name(other)} are the same file {path}; give each "
                                  "output its own path")
     out = getattr(args, "out", None)
     if getattr(args, "command", None) in FOLDER_OUTPUTS and isinstance(out, str):
@@ -252,4 +263,4 @@ def check_paths(args) -> None:
     for attr, (_, _, xname, yname, extra) in TABLE_FILES.items():
         clash = sorted(overrides & {xname, yname, *extra})
         if getattr(args, attr, None) is not None and clash:
-            raise InputError(f"{_option(attr)} sets {', '.join(clash)}; do not --set {clash[0]} too")
+            raise InputError(f"{option_name(attr)} sets {', '.join(clash)}; do not --set {clash[0]} too")

@@ -7,7 +7,7 @@ so :func:`extend` adds the ``--drop`` option to its parser after registration an
 
 from __future__ import annotations
 
-from .common import add_set_option, parse_overrides, print_json, print_table, resolve_model
+from .common import add_set_option, option_name, parse_overrides, print_json, print_table, resolve_model
 from .tables import add_table_options, table_overrides
 
 
@@ -45,10 +45,6 @@ def extend(sub) -> None:
 DROP_ONLY = ("sink_speed", "pin_stroke_limit", "cases", "pin_knots", "pin_out", "pin", "tyre_curve", "overrides")
 
 
-def _flag(attr: str) -> str:
-    return "--set" if attr == "overrides" else f"--{attr.replace('_', '-')}"
-
-
 def check_mode(args) -> None:
     """Refuse an option of the other optimisation: a pin option without ``--drop``, a PID option with it.
 
@@ -61,13 +57,13 @@ def check_mode(args) -> None:
     from .optimise import PID_ONLY
 
     if args.drop:
-        given = [_flag(a) for a in PID_ONLY if hasattr(args, a)]
+        given = [option_name(a) for a in PID_ONLY if hasattr(args, a)]
         if given:
             raise InputError(f"{', '.join(given)} belong{'s' if len(given) == 1 else ''} to the PID optimisation, "
                              "not to --drop (the metering-pin optimisation); leave "
                              f"{'it' if len(given) == 1 else 'them'} out or drop --drop")
     else:
-        given = [_flag(a) for a in DROP_ONLY if getattr(args, a, None) not in (None, False, [])]
+        given = [option_name(a) for a in DROP_ONLY if getattr(args, a, None) not in (None, False, [])]
         if given:
             raise InputError(f"{', '.join(given)} appl{'ies' if len(given) == 1 else 'y'} only with --drop (the "
                              "metering-pin optimisation); add --drop or leave "
