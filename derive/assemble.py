@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from .description import ModelDescription
-from .kinematics import Kinematics, velocity_symbol
+from .kinematics import Kinematics, acceleration_symbol, velocity_symbol
 from .symbols import Quantity, sym
 
 
@@ -173,8 +173,15 @@ def assemble(desc: ModelDescription) -> DerivedModel:
         raise ValueError(f"{desc.name}: substitutions do not terminate")
 
     Qc = Q.applyfunc(close)
-    w_rhs = sp.Matrix([close(rhs) for _, rhs in internal]) if internal else sp.zeros(0, 1)
     qdd = sp.Matrix([Qc[j] / M[j, j] for j in range(len(coords))]) if M.is_diagonal() else M.LUsolve(Qc)
+    # a block measuring an acceleration (the symbol <coordinate>_ddot) gets the equation of motion
+    ddots = {acceleration_symbol(c.name): qdd[j] for j, (c, _) in enumerate(coords)}
+    loop = sorted(str(a) for e in qdd for a in e.free_symbols & set(ddots))
+    if loop:
+        raise ValueError(f"{desc.name}: an acceleration ({', '.join(loop)}) is measured by a block whose command "
+                         "enters that acceleration directly (an algebraic loop); put a lag (a state) between them")
+    subs.update(ddots)
+    w_rhs = sp.Matrix([close(rhs) for _, rhs in internal]) if internal else sp.zeros(0, 1)
 
     states = [c for c, _ in coords] + [Quantity(f"{c.name}_dot", _rate_unit(c.unit), f"rate of {c.name}")
                                        for c, _ in coords] + [w for w, _ in internal]

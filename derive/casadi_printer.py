@@ -145,6 +145,9 @@ class CasadiPrinter:
             for a in args[1:]:
                 out = f"{fn}({out}, {a})"
             return out
+        if isinstance(e, sp.logic.boolalg.ITE):  # SymPy's boolean if-then-else (from Piecewise canonicalisation)
+            c, a, b = (self._p(x) for x in e.args)
+            return f"ca.if_else({c}, {a}, {b})"
         if isinstance(e, sp.Not):
             return f"ca.logic_not({self._p(e.args[0])})"
         if e.func in _FUNCS:

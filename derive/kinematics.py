@@ -94,6 +94,22 @@ def velocity_symbol(coordinate: str) -> sp.Symbol:
     return sym(f"{coordinate}_dot")
 
 
+def acceleration_symbol(coordinate: str) -> sp.Symbol:
+    """Symbol of the second time derivative of a coordinate: ``z1`` → ``z1_ddot`` (the assembler
+    replaces it by the coordinate's equation of motion).
+
+    Parameters
+    ----------
+    coordinate : str
+        Coordinate name.
+
+    Returns
+    -------
+    sympy.Symbol
+    """
+    return sym(f"{coordinate}_ddot")
+
+
 class Kinematics:
     """Maps attachment points to vertical position and velocity expressions.
 
@@ -140,6 +156,22 @@ class Kinematics:
         """
         z = self.position(point)
         return z.subs({s: velocity_symbol(s.name) for s in z.free_symbols if self._is_coordinate(s)},
+                      simultaneous=True)
+
+    def acceleration(self, point: Point) -> sp.Expr:
+        """Vertical acceleration of ``point`` [m/s²]: the position with coordinates → their
+        ``<coordinate>_ddot`` symbols (small-angle kinematics is linear in the coordinates).
+
+        Parameters
+        ----------
+        point : Point
+
+        Returns
+        -------
+        sympy.Expr
+        """
+        z = self.position(point)
+        return z.subs({s: acceleration_symbol(s.name) for s in z.free_symbols if self._is_coordinate(s)},
                       simultaneous=True)
 
     def _is_coordinate(self, s: sp.Symbol) -> bool:

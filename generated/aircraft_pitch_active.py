@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch_active
-# derivation-sha256: a8fdd707e04ae15a622a0c7fe7a175316a5696564b888c4175d2f48c06fb7604
+# derivation-sha256: c0ef5db37106ea7e9275e025ff758fd84cf685ad014f063743b4dfa06b8b4f2e
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels).
 
@@ -122,7 +122,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch_active'
 TITLE = 'Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels)'
-DERIVATION_SHA256 = 'a8fdd707e04ae15a622a0c7fe7a175316a5696564b888c4175d2f48c06fb7604'
+DERIVATION_SHA256 = 'c0ef5db37106ea7e9275e025ff758fd84cf685ad014f063743b4dfa06b8b4f2e'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')
@@ -544,141 +544,151 @@ def build_dynamics(tables=None):
     _w146 = (1.0/tau_f_main)
     _w147 = (_w146*((-_w144) + (-ef_main)))
     _w148 = (_w141 + (_w145*Kp_main) + (_w147*Kd_main))
-    _w149 = (_w58*_w88)
-    _w150 = (_w58*_w89)
-    _w151 = (_w58*_w90)
-    _w152 = (_w58*_w91)
-    _w153 = (_w58*_w92)
-    _w154 = (_w58*_w93)
-    _w155 = (_w58*_w94)
-    _w156 = (_w58*_w96)
-    _w157 = (_w58*_w98)
-    _w158 = (_w8 + ca.constpow(Ps, 2))
-    _w159 = ca.constpow(z1_dot, 2)
-    _w160 = (_w59*_w75)
-    _w161 = (_w59*ca.constpow(k1_main, 2))
-    _w162 = ca.constpow(g, 2)
-    _w163 = ca.constpow(z1, 2)
-    _w164 = ca.constpow(theta_dot, 2)
-    _w165 = (_w160*_w164)
-    _w166 = ca.constpow(theta, 2)
-    _w167 = (_w161*_w166)
-    _w168 = (2.0*z1)
-    _w169 = (_w161*_w168)
-    _w170 = (2.0*z1_dot)
-    _w171 = (_w160*_w170)
-    _w172 = (2.0*_w161*d_main)
-    _w173 = (2.0*_w59)
-    _w174 = (_w173*_w91)
-    _w175 = (_w173*_w92)
-    _w176 = (2.0*_w161*z2_main)
-    _w177 = (theta_dot*xg_main)
-    _w178 = (2.0*_w160*z2_main_dot)
-    _w179 = (2.0*x_cg*xg_main)
-    _w180 = (_w173*_w88)
-    _w181 = (_w173*_w69)
-    _w182 = (_w173*_w96)
-    _w183 = (_w173*_w93)
-    _w184 = (_w119*_w173)
-    _w185 = ((_w112*_w165) + (_w112*_w167) + (_w113*_w184) + (_w114*_w165) + (_w114*_w167) + (_w115*_w184) + (_w159*_w160) + (_w160*ca.constpow(z2_main_dot, 2)) + (_w161*_w163) + (_w161*ca.constpow(d_main, 2)) + (_w161*ca.constpow(z2_main, 2)) + (_w169*_w97) + (_w171*_w177) + (_w172*_w50) + (_w172*z2_main) + (_w174*_w92) + (_w174*_w98) + (_w175*_w96) + (_w176*_w50) + (_w178*_w48) + (_w180*_w69) + (_w180*_w89) + (_w180*_w90) + (_w180*_w94) + (_w181*_w89) + (_w181*_w90) + (_w181*_w93) + (_w181*_w94) + (_w183*_w89) + (_w183*_w90) + (-(_w165*_w179)) + (-(_w167*_w179)) + (-(_w169*_w50)) + (-(_w169*d_main)) + (-(_w169*z2_main)) + (-(_w171*_w48)) + (-(_w171*z2_main_dot)) + (-(_w172*_w97)) + (-(_w174*_w69)) + (-(_w174*_w89)) + (-(_w174*_w90)) + (-(_w174*_w94)) + (-(_w175*_w69)) + (-(_w175*_w88)) + (-(_w175*_w93)) + (-(_w176*_w97)) + (-(_w177*_w178)) + (-(_w180*_w98)) + (-(_w181*_w96)) + (-(_w181*_w98)) + (-(_w182*_w89)) + (-(_w182*_w90)) + (_w162*_w59*ca.constpow(ms_main, 2)) + ((-4.0)*_w59*_w94*_w96))
-    _w186 = ca.sqrt((_w158 + _w185 + (_w152*_w22) + (_w153*_w22) + (_w156*_w22) + (_w157*_w22) + (-(_w149*_w22)) + (-(_w150*_w22)) + (-(_w151*_w22)) + (-(_w154*_w22)) + (-(_w155*_w22)) + (-(_w22*_w70))))
-    _w187 = (2.0*_w149)
-    _w188 = (2.0*_w150)
-    _w189 = (2.0*_w151)
-    _w190 = (2.0*_w152)
-    _w191 = (2.0*_w153)
-    _w192 = (2.0*_w154)
-    _w193 = (2.0*_w155)
-    _w194 = (2.0*_w156)
-    _w195 = (2.0*_w157)
-    _w196 = ca.sqrt((_w190 + _w191 + _w194 + _w195 + _w77 + (-_w187) + (-_w188) + (-_w189) + (-_w192) + (-_w193) + (2.0*_w186)))
-    _w197 = (_w60/((_w196 + _w62)))
-    _w198 = (_w58*_w61)
-    _w199 = (_w60/((_w198 + (_w196*Aj_main))))
-    _w200 = (_w8 + ca.constpow(Pr, 2))
-    _w201 = ca.sqrt((_w185 + _w200 + (_w152*_w36) + (_w153*_w36) + (_w156*_w36) + (_w157*_w36) + (-(_w149*_w36)) + (-(_w150*_w36)) + (-(_w151*_w36)) + (-(_w154*_w36)) + (-(_w155*_w36)) + (-(_w36*_w70))))
-    _w202 = ca.sqrt((_w187 + _w188 + _w189 + _w192 + _w193 + _w84 + (-_w190) + (-_w191) + (-_w194) + (-_w195) + (2.0*_w201)))
-    _w203 = (_w60/((_w202 + _w82)))
-    _w204 = (_w60/(((-_w198) + (_w202*Aj_main))))
-    _w205 = ca.if_else(_w81, ((_w186*_w197) + (_w197*Ps) + (_w199*_w91) + (_w199*_w92) + (_w199*_w96) + (_w199*_w98) + (-(_w199*_w69)) + (-(_w199*_w88)) + (-(_w199*_w89)) + (-(_w199*_w90)) + (-(_w199*_w93)) + (-(_w199*_w94))), ((_w201*_w203) + (_w204*_w69) + (_w204*_w88) + (_w204*_w89) + (_w204*_w90) + (_w204*_w93) + (_w204*_w94) + (-(_w203*Pr)) + (-(_w204*_w91)) + (-(_w204*_w92)) + (-(_w204*_w96)) + (-(_w204*_w98))))
-    _w206 = (_w205*c1_main)
-    _w207 = (_w206*_w58)
-    _w208 = (_w1*_w43)
-    _w209 = (_w1*_w44)
-    _w210 = (_w1*_w45)
-    _w211 = (_w1*_w46)
-    _w212 = (_w1*_w47)
-    _w213 = (_w1*_w49)
-    _w214 = (_w1*_w51)
-    _w215 = (_w1*_w53)
-    _w216 = (_w1*_w55)
-    _w217 = (_w2*_w24)
-    _w218 = (_w2*ca.constpow(k1_nose, 2))
-    _w219 = (_w164*_w217)
-    _w220 = (_w166*_w218)
-    _w221 = (_w168*_w218)
-    _w222 = (_w170*_w217)
-    _w223 = (2.0*_w218*d_nose)
-    _w224 = (2.0*_w2)
-    _w225 = (_w224*_w46)
-    _w226 = (_w224*_w47)
-    _w227 = (2.0*_w218*z2_nose)
-    _w228 = (theta_dot*xg_nose)
-    _w229 = (2.0*_w217*z2_nose_dot)
-    _w230 = (2.0*x_cg*xg_nose)
-    _w231 = (_w224*_w43)
-    _w232 = (_w17*_w224)
-    _w233 = (_w224*_w53)
-    _w234 = (2.0*_w2*_w55)
-    _w235 = (_w224*_w49)
-    _w236 = (_w122*_w224)
-    _w237 = ((_w112*_w219) + (_w112*_w220) + (_w116*_w236) + (_w117*_w219) + (_w117*_w220) + (_w118*_w236) + (_w159*_w217) + (_w163*_w218) + (_w17*_w231) + (_w217*ca.constpow(z2_nose_dot, 2)) + (_w218*ca.constpow(d_nose, 2)) + (_w218*ca.constpow(z2_nose, 2)) + (_w221*_w54) + (_w222*_w228) + (_w223*_w50) + (_w223*z2_nose) + (_w225*_w47) + (_w226*_w53) + (_w227*_w50) + (_w229*_w48) + (_w231*_w44) + (_w231*_w45) + (_w231*_w51) + (_w232*_w44) + (_w232*_w45) + (_w232*_w49) + (_w232*_w51) + (_w234*_w46) + (_w235*_w44) + (_w235*_w45) + (-(_w17*_w225)) + (-(_w17*_w226)) + (-(_w17*_w234)) + (-(_w219*_w230)) + (-(_w220*_w230)) + (-(_w221*_w50)) + (-(_w221*d_nose)) + (-(_w221*z2_nose)) + (-(_w222*_w48)) + (-(_w222*z2_nose_dot)) + (-(_w223*_w54)) + (-(_w225*_w44)) + (-(_w225*_w45)) + (-(_w225*_w51)) + (-(_w226*_w43)) + (-(_w226*_w49)) + (-(_w227*_w54)) + (-(_w228*_w229)) + (-(_w232*_w53)) + (-(_w233*_w44)) + (-(_w233*_w45)) + (-(_w234*_w43)) + (_w162*_w2*ca.constpow(ms_nose, 2)) + ((-4.0)*_w2*_w49*_w55))
-    _w238 = ca.sqrt((_w158 + _w237 + (_w211*_w22) + (_w212*_w22) + (_w215*_w22) + (_w216*_w22) + (-(_w18*_w22)) + (-(_w208*_w22)) + (-(_w209*_w22)) + (-(_w210*_w22)) + (-(_w213*_w22)) + (-(_w214*_w22))))
-    _w239 = (2.0*_w208)
-    _w240 = (2.0*_w209)
-    _w241 = (2.0*_w210)
-    _w242 = (2.0*_w211)
-    _w243 = (2.0*_w212)
-    _w244 = (2.0*_w213)
-    _w245 = (2.0*_w214)
-    _w246 = (2.0*_w215)
-    _w247 = (2.0*_w216)
-    _w248 = ca.sqrt((_w242 + _w243 + _w246 + _w247 + _w27 + (-_w239) + (-_w240) + (-_w241) + (-_w244) + (-_w245) + (2.0*_w238)))
-    _w249 = (_w5/((_w248 + _w7)))
-    _w250 = (_w1*_w6)
-    _w251 = (_w5/((_w250 + (_w248*Aj_nose))))
-    _w252 = ca.sqrt((_w200 + _w237 + (_w211*_w36) + (_w212*_w36) + (_w215*_w36) + (_w216*_w36) + (-(_w18*_w36)) + (-(_w208*_w36)) + (-(_w209*_w36)) + (-(_w210*_w36)) + (-(_w213*_w36)) + (-(_w214*_w36))))
-    _w253 = ca.sqrt((_w239 + _w240 + _w241 + _w244 + _w245 + _w38 + (-_w242) + (-_w243) + (-_w246) + (-_w247) + (2.0*_w252)))
-    _w254 = (_w5/((_w253 + _w33)))
-    _w255 = (_w5/(((-_w250) + (_w253*Aj_nose))))
-    _w256 = ca.if_else(_w32, ((_w238*_w249) + (_w249*Ps) + (_w251*_w46) + (_w251*_w47) + (_w251*_w53) + (_w251*_w55) + (-(_w17*_w251)) + (-(_w251*_w43)) + (-(_w251*_w44)) + (-(_w251*_w45)) + (-(_w251*_w49)) + (-(_w251*_w51))), ((_w17*_w255) + (_w252*_w254) + (_w255*_w43) + (_w255*_w44) + (_w255*_w45) + (_w255*_w49) + (_w255*_w51) + (-(_w254*Pr)) + (-(_w255*_w46)) + (-(_w255*_w47)) + (-(_w255*_w53)) + (-(_w255*_w55))))
-    _w257 = (_w256*c1_nose)
-    _w258 = (_w1*_w257)
-    _w259 = (_w206*_w59)
-    _w260 = (w_bd_nose*z1)
-    _w261 = (w_bv_nose*z1_dot)
-    _w262 = (w_st_nose*z1)
-    _w263 = (w_sv_nose*z1_dot)
-    _w264 = (_w54*w_bd_nose)
-    _w265 = (_w54*w_st_nose)
-    _w266 = (_w228*w_bv_nose)
-    _w267 = (_w228*w_sv_nose)
-    _w268 = (_w138*Kd_nose)
-    _w269 = (_w133 + (Kp_nose*r_nose) + (-(_w260*_w268)) + (-(_w260*Kp_nose)) + (-(_w261*_w268)) + (-(_w261*Kp_nose)) + (-(_w262*_w268)) + (-(_w262*Kp_nose)) + (-(_w263*_w268)) + (-(_w263*Kp_nose)) + (-(_w264*_w268)) + (-(_w264*Kp_nose)) + (-(_w265*_w268)) + (-(_w265*Kp_nose)) + (-(_w266*_w268)) + (-(_w266*Kp_nose)) + (-(_w267*_w268)) + (-(_w267*Kp_nose)) + (-(_w268*ef_nose)) + (_w138*Kd_nose*r_nose) + (Kp_nose*w_st_nose*z2_nose) + (Kp_nose*w_sv_nose*z2_nose_dot) + (_w138*Kd_nose*w_st_nose*z2_nose) + (_w138*Kd_nose*w_sv_nose*z2_nose_dot) + (Kp_nose*theta*w_bd_nose*x_cg) + (Kp_nose*theta*w_st_nose*x_cg) + (Kp_nose*theta_dot*w_bv_nose*x_cg) + (Kp_nose*theta_dot*w_sv_nose*x_cg) + (_w138*Kd_nose*theta*w_bd_nose*x_cg) + (_w138*Kd_nose*theta*w_st_nose*x_cg) + (_w138*Kd_nose*theta_dot*w_bv_nose*x_cg) + (_w138*Kd_nose*theta_dot*w_sv_nose*x_cg))
-    _w270 = ((-_w50) + (-_w67) + (theta*xg_main))
-    _w271 = (_w207 + _w99)
-    _w272 = ((-_w129) + (-_w130) + (c2_main*y_main_dot) + (k2_main*y_main))
-    _w273 = (_w143 + y_main)
-    _w274 = (w_bd_main*z1)
-    _w275 = (w_bv_main*z1_dot)
-    _w276 = (w_st_main*z1)
-    _w277 = (w_sv_main*z1_dot)
-    _w278 = (_w97*w_bd_main)
-    _w279 = (_w97*w_st_main)
-    _w280 = (_w177*w_bv_main)
-    _w281 = (_w177*w_sv_main)
-    _w282 = (_w146*Kd_main)
-    _w283 = (_w141 + (Kp_main*r_main) + (-(_w274*_w282)) + (-(_w274*Kp_main)) + (-(_w275*_w282)) + (-(_w275*Kp_main)) + (-(_w276*_w282)) + (-(_w276*Kp_main)) + (-(_w277*_w282)) + (-(_w277*Kp_main)) + (-(_w278*_w282)) + (-(_w278*Kp_main)) + (-(_w279*_w282)) + (-(_w279*Kp_main)) + (-(_w280*_w282)) + (-(_w280*Kp_main)) + (-(_w281*_w282)) + (-(_w281*Kp_main)) + (-(_w282*ef_main)) + (_w146*Kd_main*r_main) + (Kp_main*w_st_main*z2_main) + (Kp_main*w_sv_main*z2_main_dot) + (_w146*Kd_main*w_st_main*z2_main) + (_w146*Kd_main*w_sv_main*z2_main_dot) + (Kp_main*theta*w_bd_main*x_cg) + (Kp_main*theta*w_st_main*x_cg) + (Kp_main*theta_dot*w_bv_main*x_cg) + (Kp_main*theta_dot*w_sv_main*x_cg) + (_w146*Kd_main*theta*w_bd_main*x_cg) + (_w146*Kd_main*theta*w_st_main*x_cg) + (_w146*Kd_main*theta_dot*w_bv_main*x_cg) + (_w146*Kd_main*theta_dot*w_sv_main*x_cg))
+    _w149 = (_w137*Ki_nose)
+    _w150 = (_w149 > 0.0)
+    _w151 = (_w149 < 0.0)
+    _w152 = (xv_max <= _w140)
+    _w153 = (xv_max <= (-_w140))
+    _w154 = (_w145*Ki_main)
+    _w155 = (_w154 > 0.0)
+    _w156 = (_w154 < 0.0)
+    _w157 = (xv_max <= _w148)
+    _w158 = (xv_max <= (-_w148))
+    _w159 = (_w58*_w88)
+    _w160 = (_w58*_w89)
+    _w161 = (_w58*_w90)
+    _w162 = (_w58*_w91)
+    _w163 = (_w58*_w92)
+    _w164 = (_w58*_w93)
+    _w165 = (_w58*_w94)
+    _w166 = (_w58*_w96)
+    _w167 = (_w58*_w98)
+    _w168 = (_w8 + ca.constpow(Ps, 2))
+    _w169 = ca.constpow(z1_dot, 2)
+    _w170 = (_w59*_w75)
+    _w171 = (_w59*ca.constpow(k1_main, 2))
+    _w172 = ca.constpow(g, 2)
+    _w173 = ca.constpow(z1, 2)
+    _w174 = ca.constpow(theta_dot, 2)
+    _w175 = (_w170*_w174)
+    _w176 = ca.constpow(theta, 2)
+    _w177 = (_w171*_w176)
+    _w178 = (2.0*z1)
+    _w179 = (_w171*_w178)
+    _w180 = (2.0*z1_dot)
+    _w181 = (_w170*_w180)
+    _w182 = (2.0*_w171*d_main)
+    _w183 = (2.0*_w59)
+    _w184 = (_w183*_w91)
+    _w185 = (_w183*_w92)
+    _w186 = (2.0*_w171*z2_main)
+    _w187 = (theta_dot*xg_main)
+    _w188 = (2.0*_w170*z2_main_dot)
+    _w189 = (2.0*x_cg*xg_main)
+    _w190 = (_w183*_w88)
+    _w191 = (_w183*_w69)
+    _w192 = (_w183*_w96)
+    _w193 = (_w183*_w93)
+    _w194 = (_w119*_w183)
+    _w195 = ((_w112*_w175) + (_w112*_w177) + (_w113*_w194) + (_w114*_w175) + (_w114*_w177) + (_w115*_w194) + (_w169*_w170) + (_w170*ca.constpow(z2_main_dot, 2)) + (_w171*_w173) + (_w171*ca.constpow(d_main, 2)) + (_w171*ca.constpow(z2_main, 2)) + (_w179*_w97) + (_w181*_w187) + (_w182*_w50) + (_w182*z2_main) + (_w184*_w92) + (_w184*_w98) + (_w185*_w96) + (_w186*_w50) + (_w188*_w48) + (_w190*_w69) + (_w190*_w89) + (_w190*_w90) + (_w190*_w94) + (_w191*_w89) + (_w191*_w90) + (_w191*_w93) + (_w191*_w94) + (_w193*_w89) + (_w193*_w90) + (-(_w175*_w189)) + (-(_w177*_w189)) + (-(_w179*_w50)) + (-(_w179*d_main)) + (-(_w179*z2_main)) + (-(_w181*_w48)) + (-(_w181*z2_main_dot)) + (-(_w182*_w97)) + (-(_w184*_w69)) + (-(_w184*_w89)) + (-(_w184*_w90)) + (-(_w184*_w94)) + (-(_w185*_w69)) + (-(_w185*_w88)) + (-(_w185*_w93)) + (-(_w186*_w97)) + (-(_w187*_w188)) + (-(_w190*_w98)) + (-(_w191*_w96)) + (-(_w191*_w98)) + (-(_w192*_w89)) + (-(_w192*_w90)) + (_w172*_w59*ca.constpow(ms_main, 2)) + ((-4.0)*_w59*_w94*_w96))
+    _w196 = ca.sqrt((_w168 + _w195 + (_w162*_w22) + (_w163*_w22) + (_w166*_w22) + (_w167*_w22) + (-(_w159*_w22)) + (-(_w160*_w22)) + (-(_w161*_w22)) + (-(_w164*_w22)) + (-(_w165*_w22)) + (-(_w22*_w70))))
+    _w197 = (2.0*_w159)
+    _w198 = (2.0*_w160)
+    _w199 = (2.0*_w161)
+    _w200 = (2.0*_w162)
+    _w201 = (2.0*_w163)
+    _w202 = (2.0*_w164)
+    _w203 = (2.0*_w165)
+    _w204 = (2.0*_w166)
+    _w205 = (2.0*_w167)
+    _w206 = ca.sqrt((_w200 + _w201 + _w204 + _w205 + _w77 + (-_w197) + (-_w198) + (-_w199) + (-_w202) + (-_w203) + (2.0*_w196)))
+    _w207 = (_w60/((_w206 + _w62)))
+    _w208 = (_w58*_w61)
+    _w209 = (_w60/((_w208 + (_w206*Aj_main))))
+    _w210 = (_w8 + ca.constpow(Pr, 2))
+    _w211 = ca.sqrt((_w195 + _w210 + (_w162*_w36) + (_w163*_w36) + (_w166*_w36) + (_w167*_w36) + (-(_w159*_w36)) + (-(_w160*_w36)) + (-(_w161*_w36)) + (-(_w164*_w36)) + (-(_w165*_w36)) + (-(_w36*_w70))))
+    _w212 = ca.sqrt((_w197 + _w198 + _w199 + _w202 + _w203 + _w84 + (-_w200) + (-_w201) + (-_w204) + (-_w205) + (2.0*_w211)))
+    _w213 = (_w60/((_w212 + _w82)))
+    _w214 = (_w60/(((-_w208) + (_w212*Aj_main))))
+    _w215 = ca.if_else(_w81, ((_w196*_w207) + (_w207*Ps) + (_w209*_w91) + (_w209*_w92) + (_w209*_w96) + (_w209*_w98) + (-(_w209*_w69)) + (-(_w209*_w88)) + (-(_w209*_w89)) + (-(_w209*_w90)) + (-(_w209*_w93)) + (-(_w209*_w94))), ((_w211*_w213) + (_w214*_w69) + (_w214*_w88) + (_w214*_w89) + (_w214*_w90) + (_w214*_w93) + (_w214*_w94) + (-(_w213*Pr)) + (-(_w214*_w91)) + (-(_w214*_w92)) + (-(_w214*_w96)) + (-(_w214*_w98))))
+    _w216 = (_w215*c1_main)
+    _w217 = (_w216*_w58)
+    _w218 = (_w1*_w43)
+    _w219 = (_w1*_w44)
+    _w220 = (_w1*_w45)
+    _w221 = (_w1*_w46)
+    _w222 = (_w1*_w47)
+    _w223 = (_w1*_w49)
+    _w224 = (_w1*_w51)
+    _w225 = (_w1*_w53)
+    _w226 = (_w1*_w55)
+    _w227 = (_w2*_w24)
+    _w228 = (_w2*ca.constpow(k1_nose, 2))
+    _w229 = (_w174*_w227)
+    _w230 = (_w176*_w228)
+    _w231 = (_w178*_w228)
+    _w232 = (_w180*_w227)
+    _w233 = (2.0*_w228*d_nose)
+    _w234 = (2.0*_w2)
+    _w235 = (_w234*_w46)
+    _w236 = (_w234*_w47)
+    _w237 = (2.0*_w228*z2_nose)
+    _w238 = (theta_dot*xg_nose)
+    _w239 = (2.0*_w227*z2_nose_dot)
+    _w240 = (2.0*x_cg*xg_nose)
+    _w241 = (_w234*_w43)
+    _w242 = (_w17*_w234)
+    _w243 = (_w234*_w53)
+    _w244 = (2.0*_w2*_w55)
+    _w245 = (_w234*_w49)
+    _w246 = (_w122*_w234)
+    _w247 = ((_w112*_w229) + (_w112*_w230) + (_w116*_w246) + (_w117*_w229) + (_w117*_w230) + (_w118*_w246) + (_w169*_w227) + (_w17*_w241) + (_w173*_w228) + (_w227*ca.constpow(z2_nose_dot, 2)) + (_w228*ca.constpow(d_nose, 2)) + (_w228*ca.constpow(z2_nose, 2)) + (_w231*_w54) + (_w232*_w238) + (_w233*_w50) + (_w233*z2_nose) + (_w235*_w47) + (_w236*_w53) + (_w237*_w50) + (_w239*_w48) + (_w241*_w44) + (_w241*_w45) + (_w241*_w51) + (_w242*_w44) + (_w242*_w45) + (_w242*_w49) + (_w242*_w51) + (_w244*_w46) + (_w245*_w44) + (_w245*_w45) + (-(_w17*_w235)) + (-(_w17*_w236)) + (-(_w17*_w244)) + (-(_w229*_w240)) + (-(_w230*_w240)) + (-(_w231*_w50)) + (-(_w231*d_nose)) + (-(_w231*z2_nose)) + (-(_w232*_w48)) + (-(_w232*z2_nose_dot)) + (-(_w233*_w54)) + (-(_w235*_w44)) + (-(_w235*_w45)) + (-(_w235*_w51)) + (-(_w236*_w43)) + (-(_w236*_w49)) + (-(_w237*_w54)) + (-(_w238*_w239)) + (-(_w242*_w53)) + (-(_w243*_w44)) + (-(_w243*_w45)) + (-(_w244*_w43)) + (_w172*_w2*ca.constpow(ms_nose, 2)) + ((-4.0)*_w2*_w49*_w55))
+    _w248 = ca.sqrt((_w168 + _w247 + (_w22*_w221) + (_w22*_w222) + (_w22*_w225) + (_w22*_w226) + (-(_w18*_w22)) + (-(_w218*_w22)) + (-(_w219*_w22)) + (-(_w22*_w220)) + (-(_w22*_w223)) + (-(_w22*_w224))))
+    _w249 = (2.0*_w218)
+    _w250 = (2.0*_w219)
+    _w251 = (2.0*_w220)
+    _w252 = (2.0*_w221)
+    _w253 = (2.0*_w222)
+    _w254 = (2.0*_w223)
+    _w255 = (2.0*_w224)
+    _w256 = (2.0*_w225)
+    _w257 = (2.0*_w226)
+    _w258 = ca.sqrt((_w252 + _w253 + _w256 + _w257 + _w27 + (-_w249) + (-_w250) + (-_w251) + (-_w254) + (-_w255) + (2.0*_w248)))
+    _w259 = (_w5/((_w258 + _w7)))
+    _w260 = (_w1*_w6)
+    _w261 = (_w5/((_w260 + (_w258*Aj_nose))))
+    _w262 = ca.sqrt((_w210 + _w247 + (_w221*_w36) + (_w222*_w36) + (_w225*_w36) + (_w226*_w36) + (-(_w18*_w36)) + (-(_w218*_w36)) + (-(_w219*_w36)) + (-(_w220*_w36)) + (-(_w223*_w36)) + (-(_w224*_w36))))
+    _w263 = ca.sqrt((_w249 + _w250 + _w251 + _w254 + _w255 + _w38 + (-_w252) + (-_w253) + (-_w256) + (-_w257) + (2.0*_w262)))
+    _w264 = (_w5/((_w263 + _w33)))
+    _w265 = (_w5/(((-_w260) + (_w263*Aj_nose))))
+    _w266 = ca.if_else(_w32, ((_w248*_w259) + (_w259*Ps) + (_w261*_w46) + (_w261*_w47) + (_w261*_w53) + (_w261*_w55) + (-(_w17*_w261)) + (-(_w261*_w43)) + (-(_w261*_w44)) + (-(_w261*_w45)) + (-(_w261*_w49)) + (-(_w261*_w51))), ((_w17*_w265) + (_w262*_w264) + (_w265*_w43) + (_w265*_w44) + (_w265*_w45) + (_w265*_w49) + (_w265*_w51) + (-(_w264*Pr)) + (-(_w265*_w46)) + (-(_w265*_w47)) + (-(_w265*_w53)) + (-(_w265*_w55))))
+    _w267 = (_w266*c1_nose)
+    _w268 = (_w1*_w267)
+    _w269 = (_w216*_w59)
+    _w270 = (w_bd_nose*z1)
+    _w271 = (w_bv_nose*z1_dot)
+    _w272 = (w_st_nose*z1)
+    _w273 = (w_sv_nose*z1_dot)
+    _w274 = (_w54*w_bd_nose)
+    _w275 = (_w54*w_st_nose)
+    _w276 = (_w238*w_bv_nose)
+    _w277 = (_w238*w_sv_nose)
+    _w278 = (_w138*Kd_nose)
+    _w279 = (_w133 + (Kp_nose*r_nose) + (-(_w270*_w278)) + (-(_w270*Kp_nose)) + (-(_w271*_w278)) + (-(_w271*Kp_nose)) + (-(_w272*_w278)) + (-(_w272*Kp_nose)) + (-(_w273*_w278)) + (-(_w273*Kp_nose)) + (-(_w274*_w278)) + (-(_w274*Kp_nose)) + (-(_w275*_w278)) + (-(_w275*Kp_nose)) + (-(_w276*_w278)) + (-(_w276*Kp_nose)) + (-(_w277*_w278)) + (-(_w277*Kp_nose)) + (-(_w278*ef_nose)) + (_w138*Kd_nose*r_nose) + (Kp_nose*w_st_nose*z2_nose) + (Kp_nose*w_sv_nose*z2_nose_dot) + (_w138*Kd_nose*w_st_nose*z2_nose) + (_w138*Kd_nose*w_sv_nose*z2_nose_dot) + (Kp_nose*theta*w_bd_nose*x_cg) + (Kp_nose*theta*w_st_nose*x_cg) + (Kp_nose*theta_dot*w_bv_nose*x_cg) + (Kp_nose*theta_dot*w_sv_nose*x_cg) + (_w138*Kd_nose*theta*w_bd_nose*x_cg) + (_w138*Kd_nose*theta*w_st_nose*x_cg) + (_w138*Kd_nose*theta_dot*w_bv_nose*x_cg) + (_w138*Kd_nose*theta_dot*w_sv_nose*x_cg))
+    _w280 = ((-_w50) + (-_w67) + (theta*xg_main))
+    _w281 = (_w217 + _w99)
+    _w282 = ((-_w129) + (-_w130) + (c2_main*y_main_dot) + (k2_main*y_main))
+    _w283 = (_w143 + y_main)
+    _w284 = (w_bd_main*z1)
+    _w285 = (w_bv_main*z1_dot)
+    _w286 = (w_st_main*z1)
+    _w287 = (w_sv_main*z1_dot)
+    _w288 = (_w97*w_bd_main)
+    _w289 = (_w97*w_st_main)
+    _w290 = (_w187*w_bv_main)
+    _w291 = (_w187*w_sv_main)
+    _w292 = (_w146*Kd_main)
+    _w293 = (_w141 + (Kp_main*r_main) + (-(_w284*_w292)) + (-(_w284*Kp_main)) + (-(_w285*_w292)) + (-(_w285*Kp_main)) + (-(_w286*_w292)) + (-(_w286*Kp_main)) + (-(_w287*_w292)) + (-(_w287*Kp_main)) + (-(_w288*_w292)) + (-(_w288*Kp_main)) + (-(_w289*_w292)) + (-(_w289*Kp_main)) + (-(_w290*_w292)) + (-(_w290*Kp_main)) + (-(_w291*_w292)) + (-(_w291*Kp_main)) + (-(_w292*ef_main)) + (_w146*Kd_main*r_main) + (Kp_main*w_st_main*z2_main) + (Kp_main*w_sv_main*z2_main_dot) + (_w146*Kd_main*w_st_main*z2_main) + (_w146*Kd_main*w_sv_main*z2_main_dot) + (Kp_main*theta*w_bd_main*x_cg) + (Kp_main*theta*w_st_main*x_cg) + (Kp_main*theta_dot*w_bv_main*x_cg) + (Kp_main*theta_dot*w_sv_main*x_cg) + (_w146*Kd_main*theta*w_bd_main*x_cg) + (_w146*Kd_main*theta*w_st_main*x_cg) + (_w146*Kd_main*theta_dot*w_bv_main*x_cg) + (_w146*Kd_main*theta_dot*w_sv_main*x_cg))
     xdot = ca.vertcat(
         z1_dot,
         theta_dot,
@@ -692,42 +702,42 @@ def build_dynamics(tables=None):
         _w41,
         (_w131*((-xv_main) + ca.fmin(xv_max, ca.fmax(_w132, _w148)))),
         _w86,
-        ca.if_else(ca.logic_or(ca.logic_and((_w136 < 0.0), (_w140 >= xv_max)), ca.logic_and((_w136 > 0.0), (_w140 <= (-xv_max)))), 0.0, _w137),
+        ca.if_else(ca.logic_and(ca.logic_and(ca.logic_and(ca.logic_or(_w150, _w151), ca.logic_or(_w150, _w153)), ca.logic_or(_w151, _w152)), ca.logic_or(_w152, _w153)), 0.0, _w137),
         _w139,
-        ca.if_else(ca.logic_or(ca.logic_and((_w144 < 0.0), (_w148 >= xv_max)), ca.logic_and((_w144 > 0.0), (_w148 <= (-xv_max)))), 0.0, _w145),
+        ca.if_else(ca.logic_and(ca.logic_and(ca.logic_and(ca.logic_or(_w155, _w156), ca.logic_or(_w155, _w158)), ca.logic_or(_w156, _w157)), ca.logic_or(_w157, _w158)), 0.0, _w145),
         _w147)
-    body_acceleration = ((_w0*_w207) + (_w0*_w258) + (_w0*_w43) + (_w0*_w44) + (_w0*_w45) + (_w0*_w49) + (_w0*_w51) + (_w0*_w88) + (_w0*_w89) + (_w0*_w90) + (_w0*_w93) + (_w0*_w94) + (-(_w0*_w46)) + (-(_w0*_w47)) + (-(_w0*_w53)) + (-(_w0*_w55)) + (-(_w0*_w91)) + (-(_w0*_w92)) + (-(_w0*_w96)) + (-(_w0*_w98)))
-    pitch_acceleration = ((-(_w101*_w102)) + (-(_w101*_w103)) + (-(_w101*_w104)) + (-(_w101*_w105)) + (-(_w101*_w106)) + (-(_w101*_w107)) + (-(_w101*_w108)) + (-(_w101*_w109)) + (-(_w101*_w110)) + (-(_w101*_w111)) + (-(_w101*_w113)) + (-(_w101*_w115)) + (-(_w101*_w116)) + (-(_w101*_w118)) + (-(_w101*_w120)) + (-(_w101*_w121)) + (-(_w101*_w123)) + (-(_w101*_w124)) + (-(_w101*_w207*x_cg)) + (-(_w101*_w258*x_cg)) + (_w101*c1_main*x_cg*z1_dot) + (_w101*c1_main*xg_main*z2_main_dot) + (_w101*c1_nose*x_cg*z1_dot) + (_w101*c1_nose*xg_nose*z2_nose_dot) + (_w101*d_main*k1_main*xg_main) + (_w101*d_nose*k1_nose*xg_nose) + (_w101*k1_main*x_cg*z1) + (_w101*k1_main*xg_main*z2_main) + (_w101*k1_nose*x_cg*z1) + (_w101*k1_nose*xg_nose*z2_nose) + (_w1*_w101*_w256*c1_nose*xg_nose) + (_w101*_w205*_w58*c1_main*xg_main) + (2.0*_w101*c1_main*theta_dot*x_cg*xg_main) + (2.0*_w101*c1_nose*theta_dot*x_cg*xg_nose) + (2.0*_w101*k1_main*theta*x_cg*xg_main) + (2.0*_w101*k1_nose*theta*x_cg*xg_nose))
+    body_acceleration = ((_w0*_w217) + (_w0*_w268) + (_w0*_w43) + (_w0*_w44) + (_w0*_w45) + (_w0*_w49) + (_w0*_w51) + (_w0*_w88) + (_w0*_w89) + (_w0*_w90) + (_w0*_w93) + (_w0*_w94) + (-(_w0*_w46)) + (-(_w0*_w47)) + (-(_w0*_w53)) + (-(_w0*_w55)) + (-(_w0*_w91)) + (-(_w0*_w92)) + (-(_w0*_w96)) + (-(_w0*_w98)))
+    pitch_acceleration = ((-(_w101*_w102)) + (-(_w101*_w103)) + (-(_w101*_w104)) + (-(_w101*_w105)) + (-(_w101*_w106)) + (-(_w101*_w107)) + (-(_w101*_w108)) + (-(_w101*_w109)) + (-(_w101*_w110)) + (-(_w101*_w111)) + (-(_w101*_w113)) + (-(_w101*_w115)) + (-(_w101*_w116)) + (-(_w101*_w118)) + (-(_w101*_w120)) + (-(_w101*_w121)) + (-(_w101*_w123)) + (-(_w101*_w124)) + (-(_w101*_w217*x_cg)) + (-(_w101*_w268*x_cg)) + (_w101*c1_main*x_cg*z1_dot) + (_w101*c1_main*xg_main*z2_main_dot) + (_w101*c1_nose*x_cg*z1_dot) + (_w101*c1_nose*xg_nose*z2_nose_dot) + (_w101*d_main*k1_main*xg_main) + (_w101*d_nose*k1_nose*xg_nose) + (_w101*k1_main*x_cg*z1) + (_w101*k1_main*xg_main*z2_main) + (_w101*k1_nose*x_cg*z1) + (_w101*k1_nose*xg_nose*z2_nose) + (_w1*_w101*_w266*c1_nose*xg_nose) + (_w101*_w215*_w58*c1_main*xg_main) + (2.0*_w101*c1_main*theta_dot*x_cg*xg_main) + (2.0*_w101*c1_nose*theta_dot*x_cg*xg_nose) + (2.0*_w101*k1_main*theta*x_cg*xg_main) + (2.0*_w101*k1_nose*theta*x_cg*xg_nose))
     stroke_nose = ((-_w15) + (-_w50) + (theta*xg_nose))
-    strut_force_nose = (_w258 + _w56)
+    strut_force_nose = (_w268 + _w56)
     tyre_force_nose = ((-_w126) + (-_w127) + (c2_nose*y_nose_dot) + (k2_nose*y_nose))
     tyre_deflection_nose = (_w135 + y_nose)
-    wheel_acceleration_nose = ((-(_w125*_w126)) + (-(_w125*_w127)) + (-(_w125*_w258)) + (-(_w125*_w43)) + (-(_w125*_w44)) + (-(_w125*_w45)) + (-(_w125*_w49)) + (-(_w125*_w51)) + (_w125*c1_nose*z1_dot) + (_w125*c2_nose*y_nose_dot) + (_w125*k1_nose*z1) + (_w125*k2_nose*y_nose) + (_w125*c1_nose*theta_dot*xg_nose) + (_w125*k1_nose*theta*xg_nose))
-    actuator_force_nose = ((-_w17) + (_w149*Aj_nose) + (_w150*Aj_nose) + (_w151*Aj_nose) + (_w154*Aj_nose) + (_w155*Aj_nose) + (_w259*Aj_nose) + (_w70*Aj_nose) + (-(_w152*Aj_nose)) + (-(_w153*Aj_nose)) + (-(_w156*Aj_nose)) + (-(_w157*Aj_nose)))
-    jack_flow_nose = _w256
-    jack_pressure_nose = (_w18 + _w208 + _w209 + _w210 + _w213 + _w214 + (-_w211) + (-_w212) + (-_w215) + (-_w216) + (_w2*_w257))
+    wheel_acceleration_nose = ((-(_w125*_w126)) + (-(_w125*_w127)) + (-(_w125*_w268)) + (-(_w125*_w43)) + (-(_w125*_w44)) + (-(_w125*_w45)) + (-(_w125*_w49)) + (-(_w125*_w51)) + (_w125*c1_nose*z1_dot) + (_w125*c2_nose*y_nose_dot) + (_w125*k1_nose*z1) + (_w125*k2_nose*y_nose) + (_w125*c1_nose*theta_dot*xg_nose) + (_w125*k1_nose*theta*xg_nose))
+    actuator_force_nose = ((-_w17) + (_w159*Aj_nose) + (_w160*Aj_nose) + (_w161*Aj_nose) + (_w164*Aj_nose) + (_w165*Aj_nose) + (_w269*Aj_nose) + (_w70*Aj_nose) + (-(_w162*Aj_nose)) + (-(_w163*Aj_nose)) + (-(_w166*Aj_nose)) + (-(_w167*Aj_nose)))
+    jack_flow_nose = _w266
+    jack_pressure_nose = (_w18 + _w218 + _w219 + _w220 + _w223 + _w224 + (-_w221) + (-_w222) + (-_w225) + (-_w226) + (_w2*_w267))
     spool_nose = xv_nose
     jack_extension_nose = d_nose
-    control_nose = ca.fmin(xv_max, ca.fmax(_w132, _w269))
-    control_raw_nose = _w269
-    measured_nose = (_w260 + _w261 + _w262 + _w263 + _w264 + _w265 + _w266 + _w267 + (-(_w48*w_bv_nose)) + (-(_w48*w_sv_nose)) + (-(_w50*w_bd_nose)) + (-(_w50*w_st_nose)) + (-(w_st_nose*z2_nose)) + (-(w_sv_nose*z2_nose_dot)))
-    stroke_main = _w270
-    strut_force_main = _w271
-    tyre_force_main = _w272
-    tyre_deflection_main = _w273
-    wheel_acceleration_main = ((-(_w128*_w129)) + (-(_w128*_w130)) + (-(_w128*_w207)) + (-(_w128*_w88)) + (-(_w128*_w89)) + (-(_w128*_w90)) + (-(_w128*_w93)) + (-(_w128*_w94)) + (_w128*c1_main*z1_dot) + (_w128*c2_main*y_main_dot) + (_w128*k1_main*z1) + (_w128*k2_main*y_main) + (_w128*c1_main*theta_dot*xg_main) + (_w128*k1_main*theta*xg_main))
-    actuator_force_main = _w271
-    jack_flow_main = _w205
-    jack_pressure_main = (_w149 + _w150 + _w151 + _w154 + _w155 + _w259 + _w70 + (-_w152) + (-_w153) + (-_w156) + (-_w157))
+    control_nose = ca.fmin(xv_max, ca.fmax(_w132, _w279))
+    control_raw_nose = _w279
+    measured_nose = (_w270 + _w271 + _w272 + _w273 + _w274 + _w275 + _w276 + _w277 + (-(_w48*w_bv_nose)) + (-(_w48*w_sv_nose)) + (-(_w50*w_bd_nose)) + (-(_w50*w_st_nose)) + (-(w_st_nose*z2_nose)) + (-(w_sv_nose*z2_nose_dot)))
+    stroke_main = _w280
+    strut_force_main = _w281
+    tyre_force_main = _w282
+    tyre_deflection_main = _w283
+    wheel_acceleration_main = ((-(_w128*_w129)) + (-(_w128*_w130)) + (-(_w128*_w217)) + (-(_w128*_w88)) + (-(_w128*_w89)) + (-(_w128*_w90)) + (-(_w128*_w93)) + (-(_w128*_w94)) + (_w128*c1_main*z1_dot) + (_w128*c2_main*y_main_dot) + (_w128*k1_main*z1) + (_w128*k2_main*y_main) + (_w128*c1_main*theta_dot*xg_main) + (_w128*k1_main*theta*xg_main))
+    actuator_force_main = _w281
+    jack_flow_main = _w215
+    jack_pressure_main = (_w159 + _w160 + _w161 + _w164 + _w165 + _w269 + _w70 + (-_w162) + (-_w163) + (-_w166) + (-_w167))
     spool_main = xv_main
     jack_extension_main = d_main
-    control_main = ca.fmin(xv_max, ca.fmax(_w132, _w283))
-    control_raw_main = _w283
-    measured_main = (_w274 + _w275 + _w276 + _w277 + _w278 + _w279 + _w280 + _w281 + (-(_w48*w_bv_main)) + (-(_w48*w_sv_main)) + (-(_w50*w_bd_main)) + (-(_w50*w_st_main)) + (-(w_st_main*z2_main)) + (-(w_sv_main*z2_main_dot)))
-    stroke = _w270
-    strut_force = _w271
-    tyre_force = _w272
-    tyre_deflection = _w273
+    control_main = ca.fmin(xv_max, ca.fmax(_w132, _w293))
+    control_raw_main = _w293
+    measured_main = (_w284 + _w285 + _w286 + _w287 + _w288 + _w289 + _w290 + _w291 + (-(_w48*w_bv_main)) + (-(_w48*w_sv_main)) + (-(_w50*w_bd_main)) + (-(_w50*w_st_main)) + (-(w_st_main*z2_main)) + (-(w_sv_main*z2_main_dot)))
+    stroke = _w280
+    strut_force = _w281
+    tyre_force = _w282
+    tyre_deflection = _w283
     return ca.Function(
         'aircraft_pitch_active',
         [_t, _x, _u, _p],
@@ -1009,38 +1019,50 @@ def build_jacobians(tables=None):
     _w196 = (-xv_max)
     _w197 = (_w11 + z1)
     _w198 = ((-r_nose) + (_w197*w_bd_nose) + (_w8*w_bv_nose) + (_w9*w_sv_nose) + (w_st_nose*(_w197 + (-z2_nose))))
-    _w199 = (_w193*Kd_nose)
-    _w200 = ((_w199*((-_w198) + (-ef_nose))) + (Ki_nose*xi_nose) + (-(_w198*Kp_nose)))
-    _w201 = (_w195*ca.if_else((_w200 + xv_max) > 0, 1.0, ca.if_else((_w200 + xv_max) < 0, 0.0, (1.0/2.0)))*ca.if_else((xv_max + (-ca.fmax(_w196, _w200))) > 0, 1.0, ca.if_else((xv_max + (-ca.fmax(_w196, _w200))) < 0, 0.0, (1.0/2.0))))
-    _w202 = ((-(_w7*w_bd_nose)) + (-(_w7*w_st_nose)))
-    _w203 = (_w193*_w202)
-    _w204 = (_w193*w_st_nose)
-    _w205 = ((-w_bv_nose) + (-w_sv_nose))
-    _w206 = (_w193*_w205)
-    _w207 = ((-(_w7*w_bv_nose)) + (-(_w7*w_sv_nose)))
-    _w208 = (_w193*_w207)
-    _w209 = (_w193*w_sv_nose)
-    _w210 = (-_w195)
-    _w211 = (_w1*_w136)
-    _w212 = ((-w_bd_main) + (-w_st_main))
-    _w213 = (1.0/tau_f_main)
-    _w214 = (_w212*_w213)
-    _w215 = (_w74 + z1)
-    _w216 = ((-r_main) + (_w215*w_bd_main) + (_w72*w_bv_main) + (_w73*w_sv_main) + (w_st_main*(_w215 + (-z2_main))))
-    _w217 = (_w213*Kd_main)
-    _w218 = ((_w217*((-_w216) + (-ef_main))) + (Ki_main*xi_main) + (-(_w216*Kp_main)))
-    _w219 = (_w195*ca.if_else((_w218 + xv_max) > 0, 1.0, ca.if_else((_w218 + xv_max) < 0, 0.0, (1.0/2.0)))*ca.if_else((xv_max + (-ca.fmax(_w196, _w218))) > 0, 1.0, ca.if_else((xv_max + (-ca.fmax(_w196, _w218))) < 0, 0.0, (1.0/2.0))))
-    _w220 = ((-(_w71*w_bd_main)) + (-(_w71*w_st_main)))
-    _w221 = (_w213*_w220)
-    _w222 = (_w213*w_st_main)
-    _w223 = ((-w_bv_main) + (-w_sv_main))
-    _w224 = (_w213*_w223)
-    _w225 = ((-(_w71*w_bv_main)) + (-(_w71*w_sv_main)))
-    _w226 = (_w213*_w225)
-    _w227 = (_w213*w_sv_main)
-    _w228 = (_w140*_w67)
-    _w229 = ca.logic_or(ca.logic_and((_w198 < 0.0), (xv_max <= _w200)), ca.logic_and((_w198 > 0.0), (xv_max <= (-_w200))))
-    _w230 = ca.logic_or(ca.logic_and((_w216 < 0.0), (xv_max <= _w218)), ca.logic_and((_w216 > 0.0), (xv_max <= (-_w218))))
+    _w199 = (-_w198)
+    _w200 = (_w193*Kd_nose)
+    _w201 = ((_w199*Kp_nose) + (_w200*((-_w198) + (-ef_nose))) + (Ki_nose*xi_nose))
+    _w202 = (_w195*ca.if_else((_w201 + xv_max) > 0, 1.0, ca.if_else((_w201 + xv_max) < 0, 0.0, (1.0/2.0)))*ca.if_else((xv_max + (-ca.fmax(_w196, _w201))) > 0, 1.0, ca.if_else((xv_max + (-ca.fmax(_w196, _w201))) < 0, 0.0, (1.0/2.0))))
+    _w203 = ((-(_w7*w_bd_nose)) + (-(_w7*w_st_nose)))
+    _w204 = (_w193*_w203)
+    _w205 = (_w193*w_st_nose)
+    _w206 = ((-w_bv_nose) + (-w_sv_nose))
+    _w207 = (_w193*_w206)
+    _w208 = ((-(_w7*w_bv_nose)) + (-(_w7*w_sv_nose)))
+    _w209 = (_w193*_w208)
+    _w210 = (_w193*w_sv_nose)
+    _w211 = (-_w195)
+    _w212 = (_w1*_w136)
+    _w213 = ((-w_bd_main) + (-w_st_main))
+    _w214 = (1.0/tau_f_main)
+    _w215 = (_w213*_w214)
+    _w216 = (_w74 + z1)
+    _w217 = ((-r_main) + (_w216*w_bd_main) + (_w72*w_bv_main) + (_w73*w_sv_main) + (w_st_main*(_w216 + (-z2_main))))
+    _w218 = (-_w217)
+    _w219 = (_w214*Kd_main)
+    _w220 = ((_w218*Kp_main) + (_w219*((-_w217) + (-ef_main))) + (Ki_main*xi_main))
+    _w221 = (_w195*ca.if_else((_w220 + xv_max) > 0, 1.0, ca.if_else((_w220 + xv_max) < 0, 0.0, (1.0/2.0)))*ca.if_else((xv_max + (-ca.fmax(_w196, _w220))) > 0, 1.0, ca.if_else((xv_max + (-ca.fmax(_w196, _w220))) < 0, 0.0, (1.0/2.0))))
+    _w222 = ((-(_w71*w_bd_main)) + (-(_w71*w_st_main)))
+    _w223 = (_w214*_w222)
+    _w224 = (_w214*w_st_main)
+    _w225 = ((-w_bv_main) + (-w_sv_main))
+    _w226 = (_w214*_w225)
+    _w227 = ((-(_w71*w_bv_main)) + (-(_w71*w_sv_main)))
+    _w228 = (_w214*_w227)
+    _w229 = (_w214*w_sv_main)
+    _w230 = (_w140*_w67)
+    _w231 = (_w199*Ki_nose)
+    _w232 = (_w231 > 0.0)
+    _w233 = (_w231 < 0.0)
+    _w234 = (xv_max <= _w201)
+    _w235 = (xv_max <= (-_w201))
+    _w236 = ca.logic_and(ca.logic_and(ca.logic_and(ca.logic_or(_w232, _w233), ca.logic_or(_w232, _w235)), ca.logic_or(_w233, _w234)), ca.logic_or(_w234, _w235))
+    _w237 = (_w218*Ki_main)
+    _w238 = (_w237 > 0.0)
+    _w239 = (_w237 < 0.0)
+    _w240 = (xv_max <= _w220)
+    _w241 = (xv_max <= (-_w220))
+    _w242 = ca.logic_and(ca.logic_and(ca.logic_and(ca.logic_or(_w238, _w239), ca.logic_or(_w238, _w241)), ca.logic_or(_w239, _w240)), ca.logic_or(_w240, _w241))
     A = ca.vertcat(
         ca.horzcat(0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
         ca.horzcat(0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
@@ -1050,14 +1072,14 @@ def build_jacobians(tables=None):
         ca.horzcat((_w184*(_w126 + _w134 + (_w118*xg_main) + (_w65*xg_nose) + (-(_w118*x_cg)) + (-(_w65*x_cg)))), (_w184*((-(_w125*x_cg)) + (-(_w133*x_cg)) + (-(_w185*k1_main)) + (-(_w185*k1_nose)) + (-(_w186*k1_main)) + (-(_w187*k1_nose)) + (2.0*k1_main*x_cg*xg_main) + (2.0*k1_nose*x_cg*xg_nose) + (_w1*_w124*c1_nose*xg_nose) + (_w132*_w67*c1_main*xg_main))), _w188, _w189, (_w184*(_w164 + _w170 + (_w150*xg_nose) + (_w158*xg_main) + (-(_w150*x_cg)) + (-(_w158*x_cg)))), (_w184*((-(_w163*x_cg)) + (-(_w169*x_cg)) + (-(_w185*c1_main)) + (-(_w185*c1_nose)) + (-(_w186*c1_main)) + (-(_w187*c1_nose)) + (2.0*c1_main*x_cg*xg_main) + (2.0*c1_nose*x_cg*xg_nose) + (_w1*_w162*c1_nose*xg_nose) + (_w168*_w67*c1_main*xg_main))), (_w184*((-_w164) + (-(_w173*x_cg)) + (_w1*_w172*c1_nose*xg_nose))), (_w184*((-_w170) + (-(_w176*x_cg)) + (_w175*_w67*c1_main*xg_main))), (_w184*((-(_w180*x_cg)) + (_w1*_w179*c1_nose*xg_nose))), _w188, (_w184*((-(_w183*x_cg)) + (_w182*_w67*c1_main*xg_main))), _w189, 0.0, 0.0, 0.0, 0.0),
         ca.horzcat((_w190*_w66), (-(_w127*_w190)), (_w190*((-_w138) + (-k2_nose))), 0.0, (_w151*_w190), (-(_w165*_w190)), (_w190*((-_w174) + (-c2_nose))), 0.0, (-(_w180*_w190)), (-(_w138*_w190)), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
         ca.horzcat((_w119*_w191), (-(_w135*_w191)), 0.0, (_w191*((-_w142) + (-k2_main))), (_w159*_w191), (-(_w171*_w191)), 0.0, (_w191*((-_w177) + (-c2_main))), 0.0, 0.0, (-(_w183*_w191)), (-(_w142*_w191)), 0.0, 0.0, 0.0, 0.0),
-        ca.horzcat((_w201*((_w192*Kp_nose) + (_w194*Kd_nose))), (_w201*((_w202*Kp_nose) + (_w203*Kd_nose))), (_w201*((_w204*Kd_nose) + (Kp_nose*w_st_nose))), 0.0, (_w201*((_w205*Kp_nose) + (_w206*Kd_nose))), (_w201*((_w207*Kp_nose) + (_w208*Kd_nose))), (_w201*((_w209*Kd_nose) + (Kp_nose*w_sv_nose))), 0.0, _w210, 0.0, 0.0, 0.0, (_w201*Ki_nose), (-(_w199*_w201)), 0.0, 0.0),
-        ca.horzcat((_w1*_w63), (_w1*_w124), _w211, 0.0, (_w1*_w149), (_w1*_w162), (_w1*_w172), 0.0, (_w1*_w179), _w211, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-        ca.horzcat((_w219*((_w212*Kp_main) + (_w214*Kd_main))), (_w219*((_w220*Kp_main) + (_w221*Kd_main))), 0.0, (_w219*((_w222*Kd_main) + (Kp_main*w_st_main))), (_w219*((_w223*Kp_main) + (_w224*Kd_main))), (_w219*((_w225*Kp_main) + (_w226*Kd_main))), 0.0, (_w219*((_w227*Kd_main) + (Kp_main*w_sv_main))), 0.0, 0.0, _w210, 0.0, 0.0, 0.0, (_w219*Ki_main), (-(_w217*_w219))),
-        ca.horzcat((_w116*_w67), (_w132*_w67), 0.0, _w228, (_w157*_w67), (_w168*_w67), 0.0, (_w175*_w67), 0.0, 0.0, (_w182*_w67), _w228, 0.0, 0.0, 0.0, 0.0),
-        ca.horzcat(ca.if_else(_w229, 0.0, _w192), ca.if_else(_w229, 0.0, _w202), ca.if_else(_w229, 0.0, w_st_nose), 0.0, ca.if_else(_w229, 0.0, _w205), ca.if_else(_w229, 0.0, _w207), ca.if_else(_w229, 0.0, w_sv_nose), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-        ca.horzcat(_w194, _w203, _w204, 0.0, _w206, _w208, _w209, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, (-_w193), 0.0, 0.0),
-        ca.horzcat(ca.if_else(_w230, 0.0, _w212), ca.if_else(_w230, 0.0, _w220), 0.0, ca.if_else(_w230, 0.0, w_st_main), ca.if_else(_w230, 0.0, _w223), ca.if_else(_w230, 0.0, _w225), 0.0, ca.if_else(_w230, 0.0, w_sv_main), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-        ca.horzcat(_w214, _w221, 0.0, _w222, _w224, _w226, 0.0, _w227, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, (-_w213)))
+        ca.horzcat((_w202*((_w192*Kp_nose) + (_w194*Kd_nose))), (_w202*((_w203*Kp_nose) + (_w204*Kd_nose))), (_w202*((_w205*Kd_nose) + (Kp_nose*w_st_nose))), 0.0, (_w202*((_w206*Kp_nose) + (_w207*Kd_nose))), (_w202*((_w208*Kp_nose) + (_w209*Kd_nose))), (_w202*((_w210*Kd_nose) + (Kp_nose*w_sv_nose))), 0.0, _w211, 0.0, 0.0, 0.0, (_w202*Ki_nose), (-(_w200*_w202)), 0.0, 0.0),
+        ca.horzcat((_w1*_w63), (_w1*_w124), _w212, 0.0, (_w1*_w149), (_w1*_w162), (_w1*_w172), 0.0, (_w1*_w179), _w212, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        ca.horzcat((_w221*((_w213*Kp_main) + (_w215*Kd_main))), (_w221*((_w222*Kp_main) + (_w223*Kd_main))), 0.0, (_w221*((_w224*Kd_main) + (Kp_main*w_st_main))), (_w221*((_w225*Kp_main) + (_w226*Kd_main))), (_w221*((_w227*Kp_main) + (_w228*Kd_main))), 0.0, (_w221*((_w229*Kd_main) + (Kp_main*w_sv_main))), 0.0, 0.0, _w211, 0.0, 0.0, 0.0, (_w221*Ki_main), (-(_w219*_w221))),
+        ca.horzcat((_w116*_w67), (_w132*_w67), 0.0, _w230, (_w157*_w67), (_w168*_w67), 0.0, (_w175*_w67), 0.0, 0.0, (_w182*_w67), _w230, 0.0, 0.0, 0.0, 0.0),
+        ca.horzcat(ca.if_else(_w236, 0.0, _w192), ca.if_else(_w236, 0.0, _w203), ca.if_else(_w236, 0.0, w_st_nose), 0.0, ca.if_else(_w236, 0.0, _w206), ca.if_else(_w236, 0.0, _w208), ca.if_else(_w236, 0.0, w_sv_nose), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        ca.horzcat(_w194, _w204, _w205, 0.0, _w207, _w209, _w210, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, (-_w193), 0.0, 0.0),
+        ca.horzcat(ca.if_else(_w242, 0.0, _w213), ca.if_else(_w242, 0.0, _w222), 0.0, ca.if_else(_w242, 0.0, w_st_main), ca.if_else(_w242, 0.0, _w225), ca.if_else(_w242, 0.0, _w227), 0.0, ca.if_else(_w242, 0.0, w_sv_main), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        ca.horzcat(_w215, _w223, 0.0, _w224, _w226, _w228, 0.0, _w229, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, (-_w214)))
     B = ca.vertcat(
         ca.horzcat(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
         ca.horzcat(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
@@ -1067,14 +1089,14 @@ def build_jacobians(tables=None):
         ca.horzcat(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
         ca.horzcat((_w190*k2_nose), (_w190*c2_nose), 0.0, 0.0, 0.0, 0.0),
         ca.horzcat(0.0, 0.0, (_w191*k2_main), (_w191*c2_main), 0.0, 0.0),
-        ca.horzcat(0.0, 0.0, 0.0, 0.0, (_w201*(_w199 + Kp_nose)), 0.0),
+        ca.horzcat(0.0, 0.0, 0.0, 0.0, (_w202*(_w200 + Kp_nose)), 0.0),
         ca.horzcat(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-        ca.horzcat(0.0, 0.0, 0.0, 0.0, 0.0, (_w219*(_w217 + Kp_main))),
+        ca.horzcat(0.0, 0.0, 0.0, 0.0, 0.0, (_w221*(_w219 + Kp_main))),
         ca.horzcat(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-        ca.horzcat(0.0, 0.0, 0.0, 0.0, ca.if_else(_w229, 0.0, 1.0), 0.0),
+        ca.horzcat(0.0, 0.0, 0.0, 0.0, ca.if_else(_w236, 0.0, 1.0), 0.0),
         ca.horzcat(0.0, 0.0, 0.0, 0.0, _w193, 0.0),
-        ca.horzcat(0.0, 0.0, 0.0, 0.0, 0.0, ca.if_else(_w230, 0.0, 1.0)),
-        ca.horzcat(0.0, 0.0, 0.0, 0.0, 0.0, _w213))
+        ca.horzcat(0.0, 0.0, 0.0, 0.0, 0.0, ca.if_else(_w242, 0.0, 1.0)),
+        ca.horzcat(0.0, 0.0, 0.0, 0.0, 0.0, _w214))
     return ca.Function(
         'aircraft_pitch_active_jacobians',
         [_x, _u, _p],

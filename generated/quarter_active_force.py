@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force
-# derivation-sha256: a8fdd707e04ae15a622a0c7fe7a175316a5696564b888c4175d2f48c06fb7604
+# derivation-sha256: c0ef5db37106ea7e9275e025ff758fd84cf685ad014f063743b4dfa06b8b4f2e
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Linear quarter aircraft with a parallel force actuator, open loop.
 
@@ -46,7 +46,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force'
 TITLE = 'Linear quarter aircraft with a parallel force actuator, open loop'
-DERIVATION_SHA256 = 'a8fdd707e04ae15a622a0c7fe7a175316a5696564b888c4175d2f48c06fb7604'
+DERIVATION_SHA256 = 'c0ef5db37106ea7e9275e025ff758fd84cf685ad014f063743b4dfa06b8b4f2e'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')

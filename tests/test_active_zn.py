@@ -7,7 +7,7 @@ import pytest
 from scipy.optimize import brentq
 
 from sim.active.ziegler_nichols import ziegler_nichols, zn_gains
-from sim.errors import InputError, NoUltimateGainError, ParameterError, UnstableError
+from sim.errors import InputError, NoUltimateGainError, UnstableError
 from sim import Model, simulate
 from sim.core.traits import feedback_weights
 
@@ -82,8 +82,10 @@ def test_zn_table():
 
 
 def test_errors():
-    with pytest.raises(ParameterError, match="Kp must be >= 0"):
+    # gains are signed (positive feedback where asked); this one destabilises the loop, which is refused
+    with pytest.raises(UnstableError, match="Kp = -1, .*eigenvalue 17.4"):
         Model("active").params(Kp=-1.0)
+    assert Model("active").params(Kp=-1.0, require_stable=0.0).Kp == -1.0
     with pytest.raises(InputError, match="unknown feedback signal 'accel'"):
         Model("active").params(**feedback_weights("accel"))
     with pytest.raises(InputError, match="unknown model 'hydraulic'"):   # the actuator is chosen by the model

@@ -120,8 +120,13 @@ def _fill_zero_defaults(values: dict[str, float], rng: np.random.Generator) -> N
             continue
         if m := re.fullmatch(r"(Kp|Ki|Kd)(_\w+)?", name):
             values[name] = GAIN_SCALE[actuator][m.group(1)] * rng.uniform(0.5, 1.5)
-        elif re.fullmatch(r"w_(bv|st|sv)(_\w+)?", name):       # mix all four measured signals
+        elif re.fullmatch(r"w_(bv|st|sv|jd)(_\w+)?", name):    # mix all the measured signals
             values[name] = rng.uniform(0.0, 1.0)
+        elif re.fullmatch(r"w_ba(_\w+)?", name):               # the body acceleration: m/s² against m
+            values[name] = rng.uniform(0.0, 0.01)
+        elif m := re.fullmatch(r"Ks_(ba|bv|bd|st|sv|jd)", name):  # signed static gains, per signal unit
+            per_unit = {"ba": 0.01, "bv": 0.1, "sv": 0.1}.get(m.group(1), 1.0)  # per m/s², m/s, m
+            values[name] = GAIN_SCALE[actuator]["Kp"] * per_unit * rng.uniform(-1.0, 1.0)
         elif re.fullmatch(r"(x|y|xg|yg)_\w+", name):           # CG / axles off the centreline, axle line
             values[name] = rng.uniform(-0.1, 0.1)
         else:
@@ -245,7 +250,7 @@ def _value_and_magnitude(e, env: dict, memo: dict):
     The magnitude scales what rounding in *any* evaluation order can do to the value, to first
     order: |v| for numbers and symbols, the sum of the term magnitudes for a sum,
     Σ_i mag(f_i)·Π_{j≠i}|f_j| for a product, |f| + |f'|·mag(arg) for a power or function
-    (+ |f·ln b|·mag(exponent) for a symbolic exponent), the selected branch of a Piecewise, the
+    (+ |f·ln b|·mag(exponent) for a symbolic exponent), the selected branch of a Piecewise (or ITE), the
     larger of Max/Min.  A SymPy node it does not know is an error (extend it rather than guess).
     """
     if e in memo:
@@ -279,6 +284,9 @@ def _value_and_magnitude(e, env: dict, memo: dict):
             if _value_and_magnitude(cond, env, memo)[0]:
                 out = _value_and_magnitude(expr, env, memo)
                 break
+    elif isinstance(e, sp.logic.boolalg.ITE):  # a relational of a Piecewise (the clamp of a measured z1'')
+        c, a, b = e.args
+        out = _value_and_magnitude(a if _value_and_magnitude(c, env, memo)[0] else b, env, memo)
     elif isinstance(e, (sp.Max, sp.Min)):
         parts = [_value_and_magnitude(a, env, memo) for a in e.args]
         pick = max if isinstance(e, sp.Max) else min
@@ -324,6 +332,12 @@ def _closed(model: DerivedModel, matrix):
     return matrix.xreplace({s: rates[s] for s in stray})
 
 
+
+def _heaviside(x, h0=0.5):
+    """SymPy's Heaviside(x, h0) in floats."""
+    return 1.0 if x > 0 else 0.0 if x < 0 else float(h0)
+
+
 @dataclass
 class Case:
     """One bundled model: derivation, generated module, random points; lambdified on demand."""
@@ -341,9 +355,15 @@ class Case:
                 [q.symbol for q in self.model.parameters])
 
     def reference(self, group: str, exprs: list):
-        """``lambdify((x, u, p), exprs)`` with Python math, cached per group."""
+        """``lambdify((x, u, p), exprs)`` with Python math, cached per group.
+
+        Heaviside (the derivative of a saturation) is a function of its own here: the printer's
+        default rewrites it as a Piecewise and folds the Piecewise of its argument into it, which
+        grows exponentially with the valve branches inside a measured body acceleration.
+        """
         if group not in self._refs:
-            self._refs[group] = sp.lambdify(list(self.symbols), exprs, modules="math", cse=False)
+            self._refs[group] = sp.lambdify(list(self.symbols), exprs, modules=[{"Heaviside": _heaviside}, "math"],
+                                            cse=False)
         return self._refs[group]
 
     def jacobians(self):

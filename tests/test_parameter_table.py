@@ -37,7 +37,12 @@ def _now() -> dict:
 #: off by default: recoil = 0, k2q = k2c = 0, tyre_table = 0, so every earlier figure stays)
 ADDED = {"Ar": (2.0e-4, "m^2"), "Cdr": (0.6, "1"), "recoil": (0.0, "1"), "k2q": (0.0, "N/m^2"),
          "k2c": (0.0, "N/m^3"), "tyre_table": (0.0, "1"), "tyre_d0": (0.0, "m"), "tyre_d1": (0.1, "m"),
-         "tyre_f0": (0.0, "N"), "tyre_f1": (1.0e5, "N")}
+         "tyre_f0": (0.0, "N"), "tyre_f1": (1.0e5, "N"),
+         # the active gears' sensors: selection weights, static gains (off: 0) and noise densities
+         "w_ba": (0.0, "-"), "w_jd": (0.0, "-"), "Ks_ba": (0.0, "u/(m/s^2)"), "Ks_bv": (0.0, "u/(m/s)"),
+         "Ks_bd": (0.0, "u/(m)"), "Ks_st": (0.0, "u/(m)"), "Ks_sv": (0.0, "u/(m/s)"), "Ks_jd": (0.0, "u/(m)"),
+         "sn_ba": (1e-3, "m/s^1.5"), "sn_bv": (1e-4, "m/s^0.5"), "sn_bd": (1e-4, "m*s^0.5"),
+         "sn_st": (1e-5, "m*s^0.5"), "sn_sv": (1e-4, "m/s^0.5"), "sn_jd": (1e-5, "m*s^0.5")}
 
 
 def test_same_names_numbers_units_and_source_classes():
