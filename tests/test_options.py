@@ -143,8 +143,9 @@ def test_both_spellings_give_the_same_pid_optimum_and_tune_takes_both():
     m = Model("active")
     base = m.params(**feedback_weights("body_displacement"), require_stable=0.0)
     zn = ziegler_nichols(m, "body_displacement", base, confirm=False)
-    scale = np.array([zn.kp, zn.ki, zn.kd])
-    setup = GainSetup(m, base, ("Kp", "Ki", "Kd"), scale, np.ones(3), {"stroke": 0.05},
+    scale = np.array([flat.settings["scales"][k] for k in ("Kp", "Ki", "Kd")])  # optimise_pid's (the passive run's)
+    assert flat.settings["start"] == "ziegler_nichols"
+    setup = GainSetup(m, base, ("Kp", "Ki", "Kd"), scale, np.array([zn.kp, zn.ki, zn.kd]) / scale, {"stroke": 0.05},
                       {"control_raw": 1.0 * base.xv_max}, "routh")
     tuned = tune(setup, condition_set(None, Bump(height=0.10)), objective="ise", margin=0.1, damping_floor=None,
                  settle_window=None, h=1e-3, block=2, max_iter=60, ipopt=QUARTER_ACCEPTABLE)

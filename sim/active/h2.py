@@ -102,7 +102,7 @@ def _check_loop(A, B, c, d, what: str, require_stable: bool = True):
     return A, B, c
 
 
-def wk_rms_expression(A, B, c, shaping: ShapingFilter, reference, *, parameter=None):
+def wk_rms_expression(A, B, c, shaping: ShapingFilter, reference, *, parameter=None, also=()):
     """MX expression of the stationary Wk-weighted RMS acceleration [m/s²] of a linear loop.
 
     Parameters
@@ -123,11 +123,15 @@ def wk_rms_expression(A, B, c, shaping: ShapingFilter, reference, *, parameter=N
         ``parameter(name, value) -> casadi.MX`` registering a symbolic problem parameter
         (:meth:`~sim.active.shooting.ShootingProblem.parameter`), so that a compiled NLP does not
         depend on the balancing; default: the balancing is a constant of the graph.
+    also : sequence of casadi.MX, each shape (1, n)
+        Further output rows of the loop's states (e.g. the spool position) whose stationary RMS
+        is wanted from the same covariance.
 
     Returns
     -------
-    casadi.MX, shape (1, 1)
-        σ_w [m/s²]; meaningful only where A is Hurwitz (see the module docstring).
+    casadi.MX, shape (1 + len(also), 1)
+        σ_w [m/s²], then the RMS of each ``also`` row; meaningful only where A is Hurwitz (see the
+        module docstring).
 
     Raises
     ------
@@ -165,7 +169,8 @@ def wk_rms_expression(A, B, c, shaping: ShapingFilter, reference, *, parameter=N
     Bt = ca.mtimes(ca.diag(1.0 / ts), Ba) / math.sqrt(OMEGA0)
     Ct = ca.mtimes(ca.DM(Ca), ca.diag(ts))
     Pt = lyapunov_solution(At.T, ca.mtimes(Bt, Bt.T))  # Ã P̃ + P̃ Ãᵀ + B̃ B̃ᵀ = 0
-    return ca.sqrt(ca.mtimes([Ct, Pt, Ct.T]))
+    rows = [Ct] + [ca.mtimes(ca.horzcat(r, ca.DM.zeros(1, Aa0.shape[0] - n)), ca.diag(ts)) for r in also]
+    return ca.vertcat(*[ca.sqrt(ca.mtimes([r, Pt, r.T])) for r in rows])
 
 
 def stationary_wk_rms(A, B=None, c=None, d=None, *, shaping: ShapingFilter, output: str = "body_acceleration") -> float:

@@ -6,8 +6,14 @@ objective's exact gradient with it (the objective is a variable bound to J(θ),
 :func:`.result.objective_variable`); IPOPT uses them with a limited-memory Hessian.  The NLP
 functions are compiled to C once and cached on disk (:mod:`sim.numerics.nlpsol_cache`).
 
-Decision variables are the gains scaled by the Ziegler–Nichols gains (θ = K / K_ZN ≥ 0, IPOPT
-starts at θ = 1).  Constraints, each a real inequality in the NLP (the node-wise ones grouped by
+Decision variables are the gains divided by their scales (θ = K / scale, ≥ 0 unless signed gains
+are asked for; :mod:`.gains`: by default the gain that gives a full command at its signal's RMS in
+the passive run on the design runway), starting from given gains, the Ziegler–Nichols gains where
+the loop has an ultimate gain, or a stabilising start found on rays of the scales.  Several signals
+(``feedback="body_velocity,stroke"``): the PID on the first, a static gain on each further one.
+The stability and damping constraints and the stationary objective are those of the loop without
+its structural zero modes (:mod:`.structure`: an unused integral state, or the invariant of an
+integral of a rate signal).  Constraints, each a real inequality in the NLP (the node-wise ones grouped by
 :func:`.result.node_bounds`, the same feasible set):
 
 - peak stroke: |z1 − z2|(t_k) ≤ ``stroke_limit`` at every output node t_k (every ``block``·h);
@@ -33,18 +39,17 @@ from __future__ import annotations
 
 import time
 
-import numpy as np
 
 from ..errors import InputError
 from ..core.model import as_model
 from ..runway import Bump, RunwayInput
-from ..core.traits import FEEDBACK_WEIGHTS, feedback_weights
 from .aircraft_pid import optimise_aircraft_pid
-from .options import DEFAULT, DesignSpec, SolverOptions, ShootingGrid, call_options, check_settle_window
+from .gains import gain_setup, parse_feedback, selection, selection_weights
+from .options import DEFAULT, DesignSpec, GainSpec, SolverOptions, ShootingGrid, call_options, check_settle_window
 from .options import PID_OBJECTIVES  # noqa: F401  (re-exported: the command line lists them)
 from .result import OptimisationResult, condition_set, pid_result
-from .tuning import GainSetup, check_tuning, tune
-from .ziegler_nichols import pid_model, ziegler_nichols
+from .tuning import check_tuning, tune
+from .ziegler_nichols import pid_model
 
 #: the quarter gear's gains
 GAINS = ("Kp", "Ki", "Kd")
@@ -77,8 +82,9 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
                  damping_floor=DEFAULT, roughness=DEFAULT, speed: float | None = None, settle_window=DEFAULT,
                  command_headroom: float | None = None, conditions=None, robust=DEFAULT, block=DEFAULT, jit=DEFAULT,
                  verbose=DEFAULT, station=None, spec: DesignSpec | None = None, grid: ShootingGrid | None = None,
-                 solver: SolverOptions | None = None, **overrides) -> OptimisationResult:
-    """Optimise the PID gains Kp, Ki, Kd ≥ 0 with IPOPT and exact derivatives (docs/guide/active.md).
+                 solver: SolverOptions | None = None, gains: GainSpec | None = None, rms_spool: float | None = None,
+                 **overrides) -> OptimisationResult:
+    """Optimise the gains of a PID (and static-gain) controller with IPOPT and exact derivatives (docs/guide/active.md).
 
     With ``model`` a multi-gear aircraft whose gears carry PID controllers (e.g.
     ``"pitch_active"``), the gains of every controlled gear (``Kp_<g>``, ``Ki_<g>``, ``Kd_<g>``)
@@ -91,8 +97,11 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     model : str or Model
         A quarter gear with a PID block (default ``"active"``, the servo-hydraulic jack;
         ``"active_force_pid"``), or an aircraft with PID gears.
-    feedback : str
-        Measured signal, default ``"body_displacement"``.
+    feedback : str or sequence of str
+        Measured signal(s), default ``"body_displacement"``: one signal (the PID's), or several,
+        ``"body_velocity,stroke"``, the PID on the first and a static gain ``Ks_<key>`` on each
+        further one (a model with sensors: body_acceleration, body_velocity, body_displacement,
+        stroke, stroke_velocity, jack_displacement).
     objective : {"wk", "ise", "rms", "peak", "weighted", "settling", "h2", "damping"}
         Default ``"wk"`` for the quarter gear: the RMS of the ISO 2631-1 Wk-weighted body
         acceleration over the run [m/s²].  See the module docstring.  For an aircraft model,
@@ -107,8 +116,10 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     params : ParameterGroup, optional
         Base parameters of ``model``.
     start : dict, optional
-        Starting gains ``{"Kp", "Ki", "Kd"}`` (default: Ziegler–Nichols PID gains; for a robust
-        tuning the nominal optimum, found first).
+        Starting gains (the flat spelling of ``GainSpec(start=...)``; default: the Ziegler–Nichols
+        gains where the loop has an ultimate gain, else a stabilising start found on rays of the
+        scales; for a robust tuning the nominal optimum, found first).  The result's
+        ``settings["start"]`` says which.
     h : float
         RK4 step [s]. Default 1 ms for the quarter gear (:data:`QUARTER_GRID`), 0.5 ms for an
         aircraft.
@@ -128,6 +139,9 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
         ISO 8608 class (default ``"C"``) and ground speed [m/s] (default the runway's) of the
         ``"h2"`` objective: the stationary RMS of the Wk-weighted body acceleration of the
         linearised loop on that random runway.
+    rms_spool : float, optional
+        Spool budget [m] of the ``"h2"`` objective: its loop's stationary RMS spool position ≤ it
+        (x_v,max / 3: the budget of :func:`sim.active.bound.h2_bound`).  Default: no budget.
     settle_window : float or None
         Terminal band [s] (default 2): over the last ``settle_window`` seconds of the run, |z1|
         within 2 % of its peak (the settling criterion of the metrics), so the response has
@@ -159,12 +173,15 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     spec : DesignSpec, optional
         The design settings as one object (:class:`~.options.DesignSpec`): ``objective``,
         ``stroke_limit``, ``stability_margin``, ``damping_floor``, ``settle_window``,
-        ``command_headroom``, ``weight_displacement``, ``robust``, ``roughness`` and ``speed`` are
-        its flat spelling, which fills it (one or the other, not both).
+        ``command_headroom``, ``weight_displacement``, ``robust``, ``roughness``, ``speed`` and
+        ``rms_spool`` are its flat spelling, which fills it (one or the other, not both).
     grid : ShootingGrid, optional
         ``t_end``, ``h`` and ``block`` as one object (:class:`~.options.ShootingGrid`).
     solver : SolverOptions, optional
         ``max_iter``, ``tol``, ``verbose`` and ``jit`` as one object (:class:`~sim.numerics.options.SolverOptions`).
+    gains : GainSpec, optional
+        The tuned gains, their scales, start, bounds and sign (:class:`~.options.GainSpec`; quarter
+        gear only).
     **overrides : float
         Parameter overrides of ``model`` (unknown names raise UnknownParameterError).
 
@@ -183,7 +200,7 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
         IPOPT did not converge, or ended outside the decay margin or below the damping floor
         (checked with NumPy eigenvalues; ``.best`` carries the last point).
     NoUltimateGainError
-        If no start is given and the loop has no ZN tuning.
+        Ziegler–Nichols scales or start asked for a signal without an ultimate gain.
 
     Examples
     --------
@@ -194,11 +211,15 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     spec, grid, solver = call_options(spec, grid, solver, dict(
         objective=objective, t_end=t_end, stroke_limit=stroke_limit, h=h, max_iter=max_iter, tol=tol,
         weight_displacement=weight_displacement, stability_margin=stability_margin, damping_floor=damping_floor,
-        roughness=roughness, speed=speed, settle_window=settle_window, command_headroom=command_headroom,
+        roughness=roughness, speed=speed, rms_spool=rms_spool, settle_window=settle_window,
+        command_headroom=command_headroom,
         robust=robust, block=block, jit=jit, verbose=verbose))
     solver = solver.with_defaults(max_iter=QUARTER_MAX_ITER)
     runway = Bump(height=0.10) if runway is None else runway
     if m.kind == "aircraft":
+        if gains is not None:
+            raise InputError("gains=GainSpec(...) applies to the quarter gear; an aircraft's gains are Kp_<g>, Ki_<g>, "
+                             "Kd_<g> of every PID gear (see optimise_aircraft_pid)")
         return optimise_aircraft_pid(m, feedback, runway=runway, params=params, start=start, conditions=conditions,
                                      station=station, spec=spec, grid=grid, solver=solver, **overrides)
     spec, grid = spec.with_defaults(**QUARTER_DESIGN), grid.with_defaults(**QUARTER_GRID)
@@ -209,30 +230,37 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
         raise InputError(f"runway must be a RunwayInput (e.g. Bump(height=0.10)), got {type(runway).__name__}")
     t_call = time.perf_counter()
     m = pid_model(m)
+    gspec = _gain_spec(gains, start)
+    primary, _ = parse_feedback(m, feedback)
     base = m.params(params, **overrides)
-    if params is None and not any(k in overrides for k in FEEDBACK_WEIGHTS.values()):
-        base = base.replace(**feedback_weights(feedback))
+    if params is None and not any(k in selection_weights(m) for k in overrides):
+        base = base.replace(**selection(m, primary))
     base = base.replace(require_stable=0.0)  # intermediate gains are checked by the NLP's constraints
-    zn = ziegler_nichols(m, feedback, base, confirm=False)
-    zn_g = {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}
     conds = condition_set(conditions, runway)
     check_tuning(spec.objective, spec.robust, conds, spec.damping_floor)
-    if start is None and len(conds) > 1:  # robust: from the nominal optimum (feasible on the nominal run)
-        start = optimise_pid(m, feedback, runway=runway, params=base, spec=spec, grid=grid, solver=solver).values
-    setup = _gain_setup(m, base, zn_g, start, spec)
+    if gspec.start == "auto" and len(conds) > 1:  # robust: from the nominal optimum (feasible on the nominal run)
+        nominal = optimise_pid(m, feedback, runway=runway, params=base, spec=spec, grid=grid, solver=solver,
+                               gains=gspec)
+        gspec = gspec.replace(start=nominal.values)
+    setup, how, zn = gain_setup(m, base, feedback, gspec, spec, runway, grid.t_end)
     tuned = tune(setup, conds, spec=spec, grid=grid, solver=solver, ipopt=QUARTER_ACCEPTABLE)
+    label = feedback if isinstance(feedback, str) else ",".join(feedback)
     return pid_result(tuned, setup, conds, spec.objective,
-                      f"optimise_pid({m.alias!r}, {feedback!r}, objective={spec.objective!r})", t_call,
-                      zn_reference=True, extra_settings={"feedback": feedback, "runway": runway.label()})
+                      f"optimise_pid({m.alias!r}, {label!r}, objective={spec.objective!r})", t_call,
+                      zn_reference=how == "ziegler_nichols",
+                      extra_settings={"feedback": label, "runway": runway.label(), "gains": list(setup.names),
+                                      "scales": dict(zip(setup.names, setup.scale.tolist())),
+                                      "scale_rule": gspec.scales if isinstance(gspec.scales, str) else "given",
+                                      "start": how, "signed": gspec.signed,
+                                      "structural_modes_removed": 0 if setup.basis is None else
+                                      int(setup.basis.shape[0] - setup.basis.shape[1]),
+                                      **({"zn_gains": zn} if zn is not None else {})})
 
 
-def _gain_setup(m, base, zn_g: dict, start, spec: DesignSpec) -> GainSetup:
-    """The quarter gear's :class:`GainSetup`: gains scaled by ZN, the start checked, the spec's limits."""
-    st = dict(zn_g if start is None else start)
-    for k, v in st.items():
-        if k not in zn_g or not (v >= 0):
-            raise InputError(f"start gain {k} must be one of Kp, Ki, Kd and >= 0, got {v!r}")
-    st = {**zn_g, **st}
-    scale = np.array([zn_g[k] for k in GAINS])
-    return GainSetup(m, base, GAINS, scale, np.array([st[k] for k in GAINS]) / scale, {"stroke": spec.stroke_limit},
-                     {"control_raw": spec.command_headroom * getattr(base, m.module.EXTRA["limit"])}, "routh")
+def _gain_spec(gains, start) -> GainSpec:
+    """The call's :class:`~.options.GainSpec` from ``gains=`` and the flat ``start=`` (one or the other)."""
+    if gains is not None and not isinstance(gains, GainSpec):
+        raise InputError(f"gains must be a GainSpec, got {type(gains).__name__}")
+    if start is not None and gains is not None:
+        raise InputError("start= and gains=GainSpec(...) together: give the start as GainSpec(start=...)")
+    return gains if gains is not None else GainSpec() if start is None else GainSpec(start=start)

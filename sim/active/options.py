@@ -33,7 +33,7 @@ from ..numerics.options import DEFAULT, Options, SolverOptions, _Default, given,
 from ..runway.psd import roughness_gd_n0
 from .shooting import OBJECTIVES
 
-__all__ = ["DEFAULT", "DesignSpec", "GearLimits", "SolverOptions", "ShootingGrid", "PID_OBJECTIVES", "ROBUST",
+__all__ = ["DEFAULT", "DesignSpec", "GainSpec", "GearLimits", "SolverOptions", "ShootingGrid", "PID_OBJECTIVES", "ROBUST",
            "call_options", "check_settle_window"]
 
 #: objectives of the gain tuning: the shooting problem's, the stationary random-runway RMS, the damping floor
@@ -116,12 +116,17 @@ class DesignSpec(Options):
         ISO 8608 class (``"A"`` .. ``"H"``) or Gd(n0) [m³] of the ``"h2"`` objective.  Default ``"C"``.
     speed : float, optional
         Ground speed [m/s], > 0, of the ``"h2"`` objective; None: the runway's.
+    rms_spool : float, optional
+        Spool budget [m], > 0: the stationary RMS of the spool position xv of the ``"h2"``
+        objective's loop must be ≤ it (e.g. x_v,max / 3, the default budget of
+        :func:`sim.active.bound.h2_bound`).  None (default): no budget.
 
     Examples
     --------
     >>> DesignSpec(damping_floor=0.2)
     DesignSpec(objective=DEFAULT, stroke_limit=0.15, stability_margin=0.1, damping_floor=0.2, settle_window=DEFAULT, \
-command_headroom=DEFAULT, weight_displacement=1.0, robust='worst', roughness='C', speed=None)
+command_headroom=DEFAULT, weight_displacement=1.0, robust='worst', roughness='C', speed=None, \
+rms_spool=None)
     """
 
     objective: str | _Default = DEFAULT
@@ -134,6 +139,7 @@ command_headroom=DEFAULT, weight_displacement=1.0, robust='worst', roughness='C'
     robust: str = "worst"
     roughness: str | float = "C"
     speed: float | None = None
+    rms_spool: float | None = None
 
     def __post_init__(self):
         for name in ("objective", "command_headroom"):  # None: the model kind's default, as the flat keywords
@@ -162,6 +168,104 @@ command_headroom=DEFAULT, weight_displacement=1.0, robust='worst', roughness='C'
         roughness_gd_n0(self.roughness)
         if self.speed is not None and not (real("speed", self.speed, "> 0 m/s") > 0 and math.isfinite(self.speed)):
             raise InputError(f"speed must be > 0 m/s and finite (or None: the runway's), got {self.speed!r}")
+        if self.rms_spool is not None and not check_finite("rms_spool", self.rms_spool, "m") > 0:
+            raise InputError(f"rms_spool must be > 0 m (a spool budget), or None, got {self.rms_spool!r}")
+        if self.rms_spool is not None and self.objective is not DEFAULT and self.objective != "h2":
+            raise InputError(f"rms_spool (a stationary spool budget) applies to objective='h2', got {self.objective!r}")
+
+
+#: scale choices of :class:`GainSpec` (besides a mapping of gain name → scale)
+SCALES = ("passive", "ziegler_nichols")
+#: start choices of :class:`GainSpec` (besides a mapping of gain name → value)
+STARTS = ("auto", "ziegler_nichols", "search")
+
+
+def _gain_map(name: str, value, rule) -> tuple:
+    """A gain name → value mapping as a sorted tuple of pairs (hashable), each value checked by ``rule``."""
+    if not isinstance(value, Mapping) or not value:
+        raise InputError(f"{name} must be a non-empty mapping of gain name -> value, got {value!r}")
+    out = []
+    for k, v in value.items():
+        rule(f"{name}[{k!r}]", v)
+        out.append((str(k), v if isinstance(v, tuple) else float(v)))
+    return tuple(sorted(out))
+
+
+def _finite(name, v):
+    check_finite(name, v, "model units")
+
+
+def _positive(name, v):
+    if not check_finite(name, v, "model units") > 0:
+        raise InputError(f"{name} must be > 0 (a gain's scale), got {v!r}")
+
+
+def _bound_pair(name, v):
+    if not (isinstance(v, tuple) and len(v) == 2):
+        raise InputError(f"{name} must be a (lower, upper) pair in model units (±inf for none), got {v!r}")
+    lo, hi = (real(name, b, "a bound") for b in v)
+    if not lo < hi or math.isnan(lo) or math.isnan(hi):
+        raise InputError(f"{name} must satisfy lower < upper, got {v!r}")
+
+
+@dataclass(frozen=True)
+class GainSpec(Options):
+    """Which gains a tuning moves, how they are scaled, where it starts and their bounds.
+
+    Parameters
+    ----------
+    gains : tuple of str, optional
+        The tuned gains; default Kp, Ki, Kd on the PID's signal and ``Ks_<key>`` on every further
+        signal of the feedback (``("Kp", "Ks_st")``: a static gain vector; the others stay at their
+        values, e.g. Ki = 0: no integral action).
+    scales : {"passive", "ziegler_nichols"} or Mapping of str to float
+        θ = K / scale.  ``"passive"`` (default): the gain that gives a command of the command limit at
+        its signal's RMS in the passive run on the design runway (:mod:`sim.active.gains`);
+        ``"ziegler_nichols"``: the Ziegler–Nichols gains (Kp, Ki, Kd only); a mapping gives some or
+        all scales [model units] (the rest ``"passive"``).
+    start : {"auto", "ziegler_nichols", "search"} or Mapping of str to float
+        ``"auto"`` (default): the Ziegler–Nichols gains where the loop has an ultimate gain, else a
+        stabilising start found on rays of the scales; a mapping gives the starting gains [model
+        units] (the others at their scaled default: the Ziegler–Nichols gain or 0).
+    bounds : Mapping of str to (float, float), optional
+        Gain name → (lower, upper) [model units], ±inf for none.  Default: Kp, Ki, Kd ≥ 0, static
+        gains of either sign.
+    signed : bool
+        Kp, Ki, Kd of either sign too (bounds ±inf unless ``bounds`` says otherwise).  Default False.
+
+    Examples
+    --------
+    >>> GainSpec(gains=("Kp", "Kd"), signed=True)
+    GainSpec(gains=('Kp', 'Kd'), scales='passive', start='auto', bounds=None, signed=True)
+    """
+
+    gains: tuple | None = None
+    scales: str | Mapping = "passive"
+    start: str | Mapping = "auto"
+    bounds: Mapping | None = None
+    signed: bool = False
+
+    def __post_init__(self):
+        if self.gains is not None:
+            if isinstance(self.gains, str) or not all(isinstance(g, str) for g in self.gains) or not self.gains:
+                raise InputError(f"gains must be a non-empty tuple of gain names, got {self.gains!r}")
+            object.__setattr__(self, "gains", tuple(self.gains))
+        if isinstance(self.scales, str):
+            if self.scales not in SCALES:
+                raise InputError(f"scales must be one of {', '.join(SCALES)} or a mapping, got {self.scales!r}")
+        else:
+            object.__setattr__(self, "scales", _gain_map("scales", self.scales, _positive))
+        if isinstance(self.start, str):
+            if self.start not in STARTS:
+                raise InputError(f"start must be one of {', '.join(STARTS)} or a mapping, got {self.start!r}")
+        else:
+            object.__setattr__(self, "start", _gain_map("start", self.start, _finite))
+        if self.bounds is not None:
+            object.__setattr__(self, "bounds", _gain_map(
+                "bounds", {k: tuple(v) if isinstance(v, (list, tuple)) else v for k, v in dict(self.bounds).items()},
+                _bound_pair))
+        if not isinstance(self.signed, bool):
+            raise InputError(f"signed must be True or False, got {self.signed!r}")
 
 
 @dataclass(frozen=True)
@@ -219,7 +323,7 @@ def check_settle_window(spec: DesignSpec, grid: ShootingGrid) -> None:
 
 
 #: flat keywords of the optimisers whose None means "not given" (their signature default is None)
-UNSET_NONE = ("objective", "command_headroom", "speed")
+UNSET_NONE = ("objective", "command_headroom", "speed", "rms_spool")
 
 
 def call_options(spec, grid, solver, flat: Mapping, fields: Mapping | None = None) -> tuple:

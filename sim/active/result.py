@@ -340,7 +340,7 @@ def pid_result(tuned, setup, conds, objective, call: str, t_call: float, *, zn_r
     t_call : float
         ``time.perf_counter()`` at the call's start [s].
     zn_reference : bool
-        Report the start's objective as the ZN objective (the quarter gear starts at the ZN gains).
+        Report the start's objective as the ZN objective (the start was the Ziegler–Nichols gains).
     extra_settings : dict, optional
         Added to ``settings``.
 
@@ -360,7 +360,7 @@ def pid_result(tuned, setup, conds, objective, call: str, t_call: float, *, zn_r
     if len(conds) == 1:
         ref["passive"] = nominal["objective_passive"]
         if zn_reference:
-            ref["zn"] = tuned.objective_start if np.allclose(setup.theta0, 1.0) else None
+            ref["zn"] = tuned.objective_start
     cons = {"stroke_limit_m": dict(setup.strokes), "command_limit": dict(setup.commands),
             "stability_margin_1_s": tuned.prob._p_val["margin"][0].item(),
             "constraint_min_scaled": tuned.constraint_min,

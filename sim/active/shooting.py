@@ -24,6 +24,7 @@ import numpy as np
 from ..core.comfort import wk_state_space
 from ..errors import InputError
 from .stability import charpoly, routh_first_column
+from .structure import reduce
 
 OBJECTIVES = ("ise", "rms", "peak", "weighted", "wk", "settling")
 #: time scale of the Routh array [rad/s] (keeps its entries O(1))
@@ -57,6 +58,10 @@ class GainProblem:
         default a new symbol.
     margin : float
         Stability margin σ [1/s] of :meth:`routh` (a problem parameter).
+    basis : numpy.ndarray, shape (nx, r), optional
+        The loop without its structural zero modes (:func:`.structure.marginal_basis`):
+        :meth:`state_matrix`, :meth:`input_matrix`, :meth:`output_rows` and :meth:`routh` are of the
+        reduced loop x = Q ξ; default the whole loop.
 
     Attributes
     ----------
@@ -65,8 +70,9 @@ class GainProblem:
         The model's parameter vector as a function of θ and the problem parameters.
     """
 
-    def __init__(self, model, params, decision, scale, *, theta=None, margin=0.0):
+    def __init__(self, model, params, decision, scale, *, theta=None, margin=0.0, basis=None):
         self.model = model
+        self.basis = basis
         self.mod = model.module
         self.params = params
         names = [n for n, _, _ in self.mod.PARAMETERS]
@@ -118,21 +124,21 @@ class GainProblem:
         return ca.Function(name, [th], full.call([th, ca.DM(pval)]))
 
     def state_matrix(self) -> ca.MX:
-        """A(θ) = ∂f/∂x at x = 0, u = 0 [1/s], shape (nx, nx), from the generated Jacobian."""
-        return self._jacobians()[0]
+        """A(θ) = ∂f/∂x at x = 0, u = 0 [1/s], shape (r, r), from the generated Jacobian (reduced by ``basis``)."""
+        return reduce(self.basis, self._jacobians()[0])[0]
 
     def input_matrix(self) -> ca.MX:
-        """B(θ) = ∂f/∂u at x = 0, u = 0, shape (nx, nu), from the generated Jacobian."""
-        return self._jacobians()[1]
+        """B(θ) = ∂f/∂u at x = 0, u = 0, shape (r, nu), from the generated Jacobian (reduced by ``basis``)."""
+        return reduce(self.basis, self._jacobians()[0], self._jacobians()[1])[1]
 
     def output_rows(self, name: str) -> tuple[ca.MX, ca.MX]:
-        """(C, D) rows of output ``name`` at x = 0, u = 0, shapes (1, nx), (1, nu) (CasADi AD)."""
+        """(C, D) rows of output ``name`` at x = 0, u = 0, shapes (1, r), (1, nu) (CasADi AD)."""
         if name not in self.outputs:
             raise InputError(f"unknown output {name!r} of model {self.model.alias!r}; expected one of "
                              f"{', '.join(self.outputs)}")
         k = self.outputs.index(name)
         C, D = self.model.output_jacobians(np.zeros(self.nx), np.zeros(len(self.mod.INPUTS)), self.pvec)
-        return C[k, :], D[k, :]
+        return reduce(self.basis, self._jacobians()[0], None, C[k, :])[1], D[k, :]
 
     def routh(self, margin: float | None = None):
         """Routh first column (n,) of the characteristic polynomial of (A(θ) + σ·I)/ω0.
@@ -145,7 +151,8 @@ class GainProblem:
             σ [1/s]; default the symbolic problem parameter (value ``margin`` of the constructor).
         """
         sigma = self.margin if margin is None else float(margin)
-        A = (self.state_matrix() + sigma * ca.DM.eye(self.nx)) / ROUTH_OMEGA0
+        A = self.state_matrix()
+        A = (A + sigma * ca.DM.eye(A.shape[0])) / ROUTH_OMEGA0
         return routh_first_column(charpoly(A))
 
     @property
@@ -162,7 +169,7 @@ class ShootingProblem(GainProblem):
 
     Parameters
     ----------
-    model, params, decision, scale, theta
+    model, params, decision, scale, theta, basis
         As in :class:`GainProblem`.
     runway : RunwayInput or Mapping
         Input under the tyre, or ground-input name → profile for a multi-gear model (e.g.
@@ -208,10 +215,11 @@ class ShootingProblem(GainProblem):
     """
 
     def __init__(self, model, params, decision, scale, runway, *, t_end=10.0, h=0.5e-3, block=4,
-                 objective="ise", weight_displacement=1.0, margin=0.0, signal=None, theta=None, outputs=None):
+                 objective="ise", weight_displacement=1.0, margin=0.0, signal=None, theta=None, outputs=None,
+                 basis=None):
         if objective not in OBJECTIVES:
             raise InputError(f"unknown objective {objective!r}; expected one of {', '.join(OBJECTIVES)}")
-        super().__init__(model, params, decision, scale, theta=theta, margin=margin)
+        super().__init__(model, params, decision, scale, theta=theta, margin=margin, basis=basis)
         self.objective = objective
         self.signal = dict(signal or {"body_acceleration": 1.0})
         unknown = sorted(set(self.signal) - set(self.outputs))

@@ -49,7 +49,17 @@ def register(sub) -> None:
                    "mass +-20 %%, 30 and 70 m/s, a 0.06 m bump, a random runway): minimise the worst or the mean "
                    "ratio to passive")
     p.add_argument("--feedback", default=argparse.SUPPRESS,
-                   help="measured signal of the PID (default body_displacement)")
+                   help="measured signal(s), comma-separated: the PID on the first, a static gain on each further "
+                   "one (body_acceleration, body_velocity, body_displacement, stroke, stroke_velocity, "
+                   "jack_displacement; default body_displacement)")
+    p.add_argument("--gains", default=argparse.SUPPRESS, metavar="G1,G2",
+                   help="the tuned gains, comma-separated (e.g. Kp,Kd,Ks_st: a static gain vector without integral "
+                   "action); default Kp, Ki, Kd and a static gain per further signal")
+    p.add_argument("--signed", action="store_true", default=argparse.SUPPRESS,
+                   help="let Kp, Ki, Kd take either sign (static gains always may)")
+    p.add_argument("--rms-spool", type=float, default=argparse.SUPPRESS, metavar="M",
+                   help="h2 objective: spool budget, stationary RMS spool position <= M [m] (e.g. xv_max/3 = "
+                   "0.000667)")
     p.add_argument("--stroke-limit", type=float, default=argparse.SUPPRESS, help="peak stroke bound [m]")
     p.add_argument("--model", metavar="MODEL",
                    help="a quarter gear with a PID (active = active_servo_pid, active_force_pid) or an aircraft "
@@ -82,9 +92,15 @@ def run(args) -> int:
                                              "robust": args.robust}
     design = {k: getattr(args, k) for k in ("objective", "damping_floor", "settle_window", "command_headroom")
               if hasattr(args, k)}
+    gains = None
+    if hasattr(args, "gains") or hasattr(args, "signed"):
+        from ..active.options import GainSpec
+
+        names = tuple(g.strip() for g in args.gains.split(",")) if hasattr(args, "gains") else None
+        gains = GainSpec(gains=names, signed=bool(getattr(args, "signed", False)))
     r = optimise_pid(model, args.feedback, stroke_limit=args.stroke_limit, runway=bump, station=args.station,
                      stability_margin=args.stability_margin, roughness=args.roughness, speed=args.speed, **design,
-                     **robust)
+                     **robust, gains=gains, rms_spool=getattr(args, "rms_spool", None))
     d = r.to_dict()
     if args.json:
         print_json(d)

@@ -1,6 +1,6 @@
 """The gain-tuning NLP shared by the quarter gear and the aircraft (docs/guide/active.md).
 
-Decision variables: the gains θ = K / K_ref ≥ 0 (:class:`GainSetup`), the damping floor ζv of the
+Decision variables: the gains θ = K / K_ref within their bounds (default ≥ 0; :class:`GainSetup`), the damping floor ζv of the
 damping-sector constraint, and τ of an epigraph objective.  Over every :class:`~.conditions.Condition`
 (one, or a robust set), at every output node of its run:
 
@@ -68,6 +68,11 @@ class GainSetup:
         Form of the decay-rate constraint.
     signal : dict or None
         Objective acceleration (output name → weight); None: z1''.
+    lower, upper : numpy.ndarray, shape (nθ,), or None
+        Bounds on θ; None: θ ≥ 0 (gains of the sign of their scale).
+    basis : numpy.ndarray, shape (nx, r), or None
+        The loop without its structural zero modes (:func:`~sim.active.structure.marginal_basis`),
+        in which the stability, damping and stationary objectives are taken; None: the whole loop.
     """
 
     model: object
@@ -79,6 +84,16 @@ class GainSetup:
     commands: dict
     stability: str
     signal: dict | None = None
+    lower: np.ndarray | None = None
+    upper: np.ndarray | None = None
+    basis: np.ndarray | None = None
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lower, upper) bounds on θ, shape (nθ,) each."""
+        n = len(self.names)
+        lo = np.zeros(n) if self.lower is None else np.asarray(self.lower, float)
+        hi = np.full(n, np.inf) if self.upper is None else np.asarray(self.upper, float)
+        return lo, hi
 
 
 @dataclass
@@ -88,7 +103,7 @@ class Tuned:
     Attributes
     ----------
     theta : numpy.ndarray, shape (nθ,)
-        Optimum (≥ 0).
+        Optimum (within the setup's bounds).
     status, success, iterations, timings
         IPOPT's report (:func:`.result.solve_nlp`).
     conditions : dict
@@ -233,16 +248,21 @@ def tune(setup: GainSetup, conditions, *, spec: DesignSpec | None = None, grid: 
     params = {c.name: c.apply(setup.base) for c in conditions}
     A0, zv0 = start_checks(setup, params, margin, damping_floor)
     zv = ca.MX.sym("zeta_floor") if zv0 is not None else None
-    probs, costs = condition_problems(setup, conditions, params, theta, spec, grid)
+    probs, costs, spools = condition_problems(setup, conditions, params, theta, spec, grid)
     # the runs at the start (objectives; body displacements for the settling bands) and with zero
     # gains (the passive objectives), side by side on two threads
     J_start, J_zero, z_start, banded = start_runs(probs, conditions, costs, theta, th0, objective, spec.settle_window)
     nlp = NLP()
     peaks, stab = add_constraints(nlp, setup, conditions, probs, banded, z_start, A0, zv, zv0, margin,
                                   spec.settle_window)
+    shared = next(p for p, c in zip(probs, conditions) if not c.stationary).parameter
+    for name, s_xv in spools.items():  # the spool budget: stationary σ(xv) ≤ rms_spool
+        nlp.rows(s_xv * shared(f"inv_rms_spool_{name}", 1.0 / spec.rms_spool), np.full(1, -np.inf), np.ones(1))
+        peaks[(name, "rms_spool")] = s_xv
     nominal = next(p for p, c in zip(probs, conditions) if not c.stationary)
     zmin = nominal.parameter("damping_floor", 0.0 if damping_floor is None else damping_floor)
-    nlp.variable(theta, list(th0), [0.0] * n_th, [np.inf] * n_th)
+    lo, hi = setup.bounds()
+    nlp.variable(theta, list(th0), list(lo), list(hi))
     if zv is not None:
         nlp.rows(zv - zmin, np.zeros(1), np.full(1, np.inf))
         nlp.variable(zv, zv0, 0.0, 0.99)
@@ -251,7 +271,7 @@ def tune(setup: GainSetup, conditions, *, spec: DesignSpec | None = None, grid: 
                                          objective_as_variable)
     setup_s = time.perf_counter() - t_call
     th, (status, ok, iters, timings), t_eval, (J_opt, cmin, J_th, pk) = solve_and_evaluate(
-        label, nlp, probs, f, f_report, solver, ipopt, n_th, stab, costs, peaks)
+        label, nlp, probs, f, f_report, solver, ipopt, (lo, hi), stab, costs, peaks)
     per = _condition_figures(setup, conditions, params, th, J_th, J_start, J_passive, pk)
     timings.update(setup_s=setup_s, evaluate_s=time.perf_counter() - t_eval)
     tuned = Tuned(th, status, ok, iters, timings, per, J_opt, f_start, cmin, nominal)
@@ -268,7 +288,8 @@ def _condition_figures(setup, conditions, params, th, J_th, J_start, J_passive, 
         lam = np.linalg.eigvals(A)
         per[c.name] = {"objective": float(J_th[i]), "objective_start": float(J_start[i]),
                        "objective_passive": float(J_passive[i]),
-                       **{f"peak_{out}": v for (cn, out), v in pk.items() if cn == c.name},
+                       **{("stationary_rms_spool_m" if out == "rms_spool" else f"peak_{out}"): v
+                          for (cn, out), v in pk.items() if cn == c.name},
                        "min_damping_ratio": float(damping_ratios(A).min()),
                        "max_real_eigenvalue_1_s": float(lam.real.max())}
     return per

@@ -168,7 +168,7 @@ def add_objective(nlp: NLP, conditions, costs: dict, nominal, spec, J_start, J_p
     return J, J0, J
 
 
-def solve_and_evaluate(label: str, nlp: NLP, probs, f, f_report, solver, ipopt, n_th: int, stab, costs, peaks) -> tuple:
+def solve_and_evaluate(label: str, nlp: NLP, probs, f, f_report, solver, ipopt, bounds, stab, costs, peaks) -> tuple:
     """Solve the NLP with IPOPT and evaluate the objective, the stability rows, the costs and the peaks there.
 
     Parameters
@@ -184,15 +184,15 @@ def solve_and_evaluate(label: str, nlp: NLP, probs, f, f_report, solver, ipopt, 
         Resolved.
     ipopt : dict or None
         Further IPOPT options.
-    n_th : int
-        Number of gains (the first decision variables).
+    bounds : (numpy.ndarray, numpy.ndarray)
+        The gains' bounds (the first decision variables), each shape (n_th,).
     stab, costs, peaks
         As :func:`add_constraints` and :func:`condition_problems` return.
 
     Returns
     -------
     th : numpy.ndarray, shape (n_th,)
-        The optimum (>= 0).
+        The optimum (within the bounds).
     report : (str, bool, int, dict)
         IPOPT's status, success, iterations and timings (:func:`.result.solve_nlp`).
     t_eval : float
@@ -210,7 +210,8 @@ def solve_and_evaluate(label: str, nlp: NLP, probs, f, f_report, solver, ipopt, 
                                               tol=solver.tol, print_level=5 if solver.verbose else 0, jit=solver.jit,
                                               ipopt=ipopt)
     t_eval = time.perf_counter()
-    x[:n_th] = th = np.maximum(x[:n_th], 0.0)  # IPOPT may end 1e-10 outside its bounds (gains are >= 0)
+    n_th = len(bounds[0])
+    x[:n_th] = th = np.clip(x[:n_th], *bounds)  # IPOPT may end 1e-10 outside its bounds
     # everything at the optimum in one run of the graphs
     f_eval = ca.Function("f_eval", [xvar, p_sym], [f_report, ca.mmin(ca.vertcat(*stab)), ca.vertcat(*costs.values()),
                                                    ca.vertcat(*peaks.values())])

@@ -17,13 +17,14 @@ from ...core.metrics import SETTLING_BAND
 from ..h2 import closed_loop_matrices, wk_rms_by_frequency, wk_rms_expression
 from ..shooting import GainProblem, ShootingProblem
 from ..stability import damping_ratios
+from ..structure import reduce
 
 #: how far inside the start's least damping ratio ζv starts [-] (the sector form needs a strict start)
 START_INSIDE = 0.005
 
 
 def state_matrix(m, params, setup, th) -> np.ndarray:
-    """Numeric closed-loop A at gains θ·scale [1/s], shape (n, n).
+    """Numeric closed-loop A at gains θ·scale [1/s], shape (r, r) (without the setup's structural zero modes).
 
     Parameters
     ----------
@@ -34,7 +35,7 @@ def state_matrix(m, params, setup, th) -> np.ndarray:
     th : array_like, shape (nθ,)
     """
     values = dict(zip(setup.names, (np.asarray(th) * setup.scale).tolist()))
-    return m.linearise(params.replace(**values), outputs=()).A
+    return reduce(setup.basis, m.linearise(params.replace(**values), outputs=()).A)[0]
 
 
 def start_checks(setup, params: dict, margin: float, damping_floor) -> tuple[dict, float | None]:
@@ -98,19 +99,25 @@ def condition_problems(setup, conditions, params: dict, theta, spec, grid) -> tu
     probs : list of GainProblem
     costs : dict
         Condition name → objective expression.
+    spools : dict
+        Stationary condition name → the spool's stationary RMS [m] (with ``spec.rms_spool`` only).
     """
     th0 = np.asarray(setup.theta0, float)
-    probs, costs = [], {}
+    probs, costs, spools = [], {}, {}
     for c in conditions:
         prob = problem(setup, c, params[c.name], spec.objective, theta, spec.stability_margin, grid,
                        spec.weight_displacement)
         probs.append(prob)
         if c.stationary or spec.objective == "h2":
             spd = c.speed if c.stationary else (spec.speed if spec.speed is not None else getattr(c.runway, "speed", None))
-            costs[c.name] = h2_cost(prob, th0, c.roughness if c.stationary else spec.roughness, spd)
+            both = h2_cost(prob, th0, c.roughness if c.stationary else spec.roughness, spd,
+                           spool=spec.rms_spool is not None)
+            costs[c.name] = both[0]
+            if spec.rms_spool is not None:
+                spools[c.name] = both[1]
         else:
             costs[c.name] = ca.mmax(ca.fabs(prob.acc)) if spec.objective == "peak" else prob.cost()
-    return probs, costs
+    return probs, costs, spools
 
 
 def problem(setup, c, params, objective, theta, margin, grid, weight_displacement):
@@ -134,16 +141,18 @@ def problem(setup, c, params, objective, theta, margin, grid, weight_displacemen
     GainProblem or ShootingProblem
     """
     if c.stationary:
-        return GainProblem(setup.model, params, setup.names, setup.scale, theta=theta, margin=margin)
+        return GainProblem(setup.model, params, setup.names, setup.scale, theta=theta, margin=margin,
+                           basis=setup.basis)
     obj = "ise" if objective in ("h2", "damping") else objective
     carried = [*setup.strokes, *setup.commands, *(["body_acceleration"] if objective == "peak" else [])]
     return ShootingProblem(setup.model, params, setup.names, setup.scale, c.runway, t_end=grid.t_end, h=grid.h,
                            block=grid.block, objective=obj, weight_displacement=weight_displacement, margin=margin,
-                           signal=setup.signal, theta=theta, outputs=carried)
+                           signal=setup.signal, theta=theta, outputs=carried, basis=setup.basis)
 
 
-def h2_cost(prob, th0, roughness, speed):
-    """Stationary Wk-weighted RMS of z1'' [m/s²] of the condition's linearised loop on an ISO 8608 runway.
+def h2_cost(prob, th0, roughness, speed, *, spool: bool = False):
+    """Stationary Wk-weighted RMS of z1'' [m/s²] of the condition's linearised loop on an ISO 8608 runway
+    (shape (1, 1); with ``spool``, (2, 1): then the spool position's stationary RMS [m]).
 
     Parameters
     ----------
@@ -164,8 +173,11 @@ def h2_cost(prob, th0, roughness, speed):
     A, B = prob.state_matrix(), prob.input_matrix()[:, iy]
     c, d = prob.output_rows("body_acceleration")
     ref = prob.function(A, B, c, d[:, iy], name="h2_reference")(th0)
+    if spool and "spool" not in prob.outputs:
+        raise InputError(f"rms_spool= needs a model with a spool output (a servo jack); {prob.model.alias!r} has none")
+    also = [prob.output_rows("spool")[0]] if spool else []
     return wk_rms_expression(A, B, c, ShapingFilter(speed, roughness), tuple(np.array(v) for v in ref),
-                             parameter=prob.parameter)
+                             parameter=prob.parameter, also=also)
 
 
 def start_runs(probs, conditions, costs: dict, theta, th0, objective: str, settle_window) -> tuple:
