@@ -18,16 +18,16 @@ _LAZY = {"discretise": ".numerics.exact.discretise", "LinearModel": ".core.linea
          "landing_cases": ".oleo.cases", "design_gear": ".oleo.design", "size_shock_absorber": ".oleo.sizing",
          "optimise_aircraft_pid": ".active.aircraft_pid", "optimise_damping": ".active.damping",
          "optimise_pid": ".active.optimise", "active_study": ".active.study",
-         "ziegler_nichols": ".active.ziegler_nichols",
+         "ziegler_nichols": ".active.ziegler_nichols", "h2_bound": ".active.bound",
          # option objects of the optimisers and the Monte Carlo (frozen; the flat keywords fill them)
          "DesignSpec": ".active.options", "ShootingGrid": ".active.options", "SolverOptions": ".numerics.options",
          "PinSpec": ".oleo.pin.options", "PinGrid": ".oleo.pin.options", "TimeGrid": ".montecarlo.options",
          "Execution": ".montecarlo.options"}
 
 __all__ = ["Bump", "DesignSpec", "Execution", "LinearModel", "Model", "PinGrid", "PinSpec", "ShootingGrid",
-           "SolverOptions", "TimeGrid", "active_study", "design_gear", "discretise", "drop_test", "landing_cases",
-           "monte_carlo", "optimise_aircraft_pid", "optimise_damping", "optimise_pid", "optimise_pin", "parametric_study",
-           "simulate", "size_shock_absorber", "ziegler_nichols"]
+           "SolverOptions", "TimeGrid", "active_study", "design_gear", "discretise", "drop_test", "h2_bound",
+           "landing_cases", "monte_carlo", "optimise_aircraft_pid", "optimise_damping", "optimise_pid",
+           "optimise_pin", "parametric_study", "simulate", "size_shock_absorber", "ziegler_nichols"]
 
 
 def __getattr__(name: str):

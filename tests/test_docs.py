@@ -53,7 +53,9 @@ def test_a_stale_readme_block_is_caught(monkeypatch):
     extra = block.replace("  --json                print a machine-readable JSON object",
                           "  --json                print a machine-readable JSON object\n  --colour    paint it", 1)
     assert any("lists --colour" in p for p in stale_entries(extra))
-    dropped = block.split("#### `landing-gear modes`")[0]
+    before, after = block.split("#### `landing-gear modes`")
+    rest = after.find("#### `")  # the sections after it stay
+    dropped = before + (after[rest:] if rest >= 0 else "")
     assert "modes" in sections(block) and stale_entries(dropped) == ["landing-gear modes: no section"]
 
 
