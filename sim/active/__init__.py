@@ -19,7 +19,7 @@ _EXPORTS = {
     "optimise_pid": "optimise", "optimise_aircraft_pid": "aircraft_pid", "optimise_damping": "damping",
     "ziegler_nichols": "ziegler_nichols", "active_study": "study", "loop_figures": "loop", "broken_loop": "loop",
     "DesignSpec": "options", "ShootingGrid": "options", "SolverOptions": "options",
-    "h2_bound": "bound",
+    "h2_bound": "bound", "limit_study": "limit", "GainSpec": "options",
     "simulate_controlled": "controlled", "LinearController": "controlled",
 }
 __all__ = sorted(_EXPORTS)

@@ -8,8 +8,10 @@ velocity and Ks_st on the stroke.
 Scales (:class:`~.options.GainSpec` ``scales="passive"``, the default): each gain is divided by the
 gain that gives a command of the command limit (x_v,max for the servo jack) at the RMS of its signal in
 the passive run on the design runway — for Kp and Ks_s the signal itself, for Ki its integral (the
-PID's state xi), for Kd its filtered rate (e − ef)/τf — so θ = 1 is "full command at a typical
-signal" for every signal, also those without a Ziegler–Nichols tuning (body and stroke velocity).
+PID's state xi), for Kd its filtered rate (e − ef)/τf; a signal that stays zero in the passive run
+(the jack displacement) takes the largest RMS of the signals of its unit — so θ = 1 is "full
+command at a typical signal" for every signal, also those without a Ziegler–Nichols tuning (body
+and stroke velocity).
 ``scales="ziegler_nichols"`` divides Kp, Ki, Kd by the Ziegler–Nichols gains (as before 0.5).
 
 Start: given gains, the Ziegler–Nichols gains where the loop has an ultimate gain, or found here
@@ -174,10 +176,14 @@ def passive_scales(m, base, runway, t_end: float, names, primary: str, limit: fl
     tau_f = float(base.tau_f)
     e = -np.asarray(res.outputs["measured"])
     signal = {"Kp": rms(e), "Ki": rms(res.states["xi"]), "Kd": rms((e - np.asarray(res.states["ef"])) / tau_f)}
-    outputs = {f"Ks_{static_key(m, n)}": s["output"] for n, s in sensors(m).items()}
+    known = sensors(m)
+    outputs = {f"Ks_{static_key(m, n)}": s["output"] for n, s in known.items()}
+    units = {f"Ks_{static_key(m, n)}": s["unit"] for n, s in known.items()}
     scales = []
     for n in names:
         r = signal[n] if n in signal else rms(res.outputs[outputs[n]])
+        if not r > 0 and n in units:  # still in the passive run (the jack): the largest signal of its unit
+            r = max(rms(res.outputs[outputs[k]]) for k in units if units[k] == units[n])
         if not r > 0:
             raise InputError(f"the signal of gain {n} (feedback {primary!r}) is zero in the passive run on "
                              f"{runway.label()}; give its scale (GainSpec(scales={{{n!r}: ...}}))")

@@ -7,6 +7,7 @@ import math
 from concurrent.futures import ThreadPoolExecutor
 
 from ..active.figures import design_summary
+from ..active.limit import limit_study
 from ..active.study import CASES, PLOTS, active_study, condition_ratio, submit_optimisations
 from ..active.tradeoff import damping_tradeoff
 from ..core.model import get_model
@@ -66,6 +67,7 @@ def section(ctx) -> str:
             trade = damping_tradeoff("active", pool=pool)
         ratios = {name: f.result() for name, f in ratios.items()}
     zn, info, opts = study.zn, study.simulation_info, study.optimisations
+    limit = None if ctx.quick else limit_study("active", pid_gains=opts["optimised"].values, out_dir=ctx.out)
     if trade is not None:
         from ..io.figures import save
 
@@ -82,8 +84,31 @@ def section(ctx) -> str:
                          for c, o in opts.items()},
         "tradeoff": None if trade is None else trade.to_dict(),
         "simulation": info,
+        "limit": None if limit is None else limit.as_dict(),
     }
-    return _markdown(study, trade, ratios)
+    return _markdown(study, trade, ratios) + ("" if limit is None else "\n\n" + _limit_markdown(limit))
+
+
+def _limit_markdown(limit) -> str:
+    """The paragraphs of the actuator's limit: the bound, the table of every controller, the frontier."""
+    b, rows = limit.bound, limit.rows
+    rec = rows["recommended"]
+    return "\n".join([
+        "**The actuator's limit.** On the stationary class-C runway at 55 m/s and a spool budget 3σ(xv) = xv_max "
+        f"(σ(xv) = {1e3 * b.rms_spool_m:.3f} mm), no controller of this servo jack gets below the LQR bound "
+        f"{b.lqr_wk_rms:.4f} m/s² ({100 * b.improvement_over_passive:.1f} % better than passive, "
+        f"{b.passive_wk_rms:.4f} m/s²); from the six sensors with their noise the LQG reaches {b.lqg_wk_rms:.4f} m/s². "
+        "A static gain vector on the six sensors with integral action on the body displacement, tuned by IPOPT at "
+        f"the same budget, reaches {rows['unconstrained']['stationary_wk_rms_m_s2']:.4f} m/s² unconstrained and "
+        f"{rec['stationary_wk_rms_m_s2']:.4f} m/s² as the recommended design (every mode ζ ≥ 0.25, the bump's stroke, "
+        f"command and settling limits): {100 * (1 - rec['stationary_wk_rms_m_s2'] / b.passive_wk_rms):.1f} % better "
+        "than passive, where the body-displacement PID is "
+        f"{100 * (rows['pid']['stationary_wk_rms_m_s2'] / b.passive_wk_rms - 1):+.1f} %. The LQG and LQR rows' "
+        "stationary figures are the bounds; their simulated figures are runs of those controllers in the nonlinear "
+        "gear (the LQR with full information: the runway state from the tyre's deflection and force).", "",
+        limit.markdown(), "",
+        "CSV: [`table_active_limit.csv`](table_active_limit.csv).", "",
+        "![The LQR bound against the spool RMS, with every controller](active_limit_frontier.png)", ""])
 
 
 def _markdown(study, trade, ratios: dict) -> str:
@@ -145,7 +170,8 @@ def _markdown(study, trade, ratios: dict) -> str:
         "`generated/quarter_active_servo_pid.py`; each table row is from an independent "
         f"`simulate(\"active\", ...)` run ({_integrator(info)}). Ziegler–Nichols Ku/Tu from the eigenvalues of the "
         "linearised P-only loop (Brent's method on the pole-pair crossing). `optimise_pid()`: IPOPT "
-        "(limited-memory Hessian) over θ = K/K_ZN ≥ 0, exact derivatives by CasADi AD through a "
+        "(limited-memory Hessian) over θ = K/scale ≥ 0 (each gain's scale: a full command at its signal's RMS in "
+        "the passive run; from the Ziegler–Nichols gains), exact derivatives by CasADi AD through a "
         f"{d.settings['integrator']} graph (h = {d.settings['step_s'] * 1e3:g} ms, {d.settings['nodes']} constraint "
         "nodes) with the Wk filter's states integrated alongside; decay margin by the Routh–Hurwitz conditions on "
         "A + σI, damping floor by the Lyapunov equation of the sector matrix, H2 by the covariance Lyapunov "
