@@ -12,11 +12,14 @@ NOTEBOOKS = sorted((Path(__file__).resolve().parent.parent / "notebooks").glob("
 
 def test_notebooks_exist():
     assert [p.name for p in NOTEBOOKS] == ["01_derivation.ipynb", "02_seed_reproduction.ipynb",
-                                           "03_optimisation.ipynb"]
+                                           "03_optimisation.ipynb", "04_active_limit.ipynb"]
 
 
-# the optimisation notebook compiles and solves three NLPs (about 50 s from an empty cache): pytest -m slow
-@pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.slow) if p.stem == "03_optimisation" else p
+#: the optimisation notebooks compile and solve NLPs (about 50 s and 40 s from an empty cache): pytest -m slow
+SLOW = ("03_optimisation", "04_active_limit")
+
+
+@pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.slow) if p.stem in SLOW else p
                                   for p in NOTEBOOKS], ids=[p.stem for p in NOTEBOOKS])
 def test_notebook_runs(path, tmp_path):
     nb = nbformat.read(path, as_version=4)
