@@ -19,14 +19,16 @@ API_GROUPS = {
                                        "sim.numerics.exact.expm", "sim.numerics.exact.spline",
                                        "sim.numerics.exact.kernel", "sim.runway", "sim.study"],
     "Active gear": ["sim.active.optimise", "sim.active.options", "sim.active.aircraft_pid", "sim.active.damping",
-                    "sim.active.ziegler_nichols", "sim.active.study", "sim.numerics.options"],
+                    "sim.active.ziegler_nichols", "sim.active.study", "sim.active.gains", "sim.active.structure",
+                    "sim.active.bound", "sim.active.lqg", "sim.active.stationary", "sim.active.controlled",
+                    "sim.active.limit", "sim.numerics.options"],
     "Oleo-pneumatic gear": ["sim.oleo.drop", "sim.oleo.pin", "sim.oleo.pin.options", "sim.oleo.cases", "sim.oleo.sizing",
                             "sim.oleo.design", "sim.oleo.equilibrium"],
     "Random runways and statistics": ["sim.montecarlo", "sim.montecarlo.options", "sim.montecarlo.engine",
                                       "sim.montecarlo.engines.exact", "sim.montecarlo.engines.exact_spline",
                                       "sim.covariance"],
     "Errors, traits, files": ["sim.errors", "sim.core.traits", "sim.core.tables", "sim.io.atomic"],
-    "Derivation (SymPy)": ["derive.symbols", "derive.description", "derive.elements"],
+    "Derivation (SymPy)": ["derive.symbols", "derive.description", "derive.elements", "derive.controllers"],
 }
 API_MODULES = [m for mods in API_GROUPS.values() for m in mods]
 
