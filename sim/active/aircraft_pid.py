@@ -18,10 +18,12 @@ from ..errors import InputError
 from ..core.model import Model, as_model, bundled_models
 from ..runway import Bump, RunwayInput
 from ..core.traits import feedback_weights
+from ..simulation.simulate import simulate
+from .gains import stabilising_start, zn_start
 from .options import DEFAULT, DesignSpec, SolverOptions, ShootingGrid, call_options, check_settle_window
 from .result import OptimisationResult, condition_set, pid_result
 from .tuning import GainSetup, tune
-from .ziegler_nichols import model_argument, ziegler_nichols
+from .ziegler_nichols import model_argument
 
 
 def quarter_pid_model(actuator: str) -> Model:
@@ -154,9 +156,11 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     """Tune the PID gains of every controlled gear of an aircraft together (IPOPT, exact derivatives).
 
     Decision variables ``Kp_<g>``, ``Ki_<g>``, ``Kd_<g>`` ≥ 0 of each gear with a controller,
-    scaled by the quarter gear's Ziegler–Nichols gains for the same actuator and feedback (each
-    bundled gear's jack and valve are scaled to its load, so the quarter tuning is the natural
-    unit).  Constraints at every output node, per gear: |stroke_<g>| ≤ limit and
+    each scaled by the gain that gives the gear's command limit at its signal's RMS in the passive
+    run on the design runway (as :func:`sim.active.optimise.optimise_pid`: a scale for every
+    signal), started from half the quarter gear's Ziegler–Nichols gains for the same actuator and
+    feedback where they exist, else from a stabilising start found on rays of the scales.
+    Constraints at every output node, per gear: |stroke_<g>| ≤ limit and
     |control_raw_<g>| ≤ the command limit (``xv_max`` or ``Fa_max_<g>``); every eigenvalue of
     the whole linearised closed loop with Re < −``stability_margin``, through the Lyapunov
     equation of the shifted loop (:func:`.stability.lyapunov_margin`: a smooth bound on its
@@ -178,7 +182,8 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     start : dict, optional
         Starting gains by parameter name; default half the quarter's ZN gains on every gear
         (the full ZN gains on both gears of the pitch aircraft are slightly unstable: the loops
-        couple through pitch).
+        couple through pitch), or, for a signal without an ultimate gain (body velocity), a
+        stabilising start found on rays of the scales.
     station : str or (float, float), optional
         Objective acceleration at this fuselage station (:func:`station_signal`); default z1''.
     objective, damping_floor, settle_window, command_headroom
@@ -228,7 +233,7 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
     t_call = time.perf_counter()
     runway = Bump(height=0.10) if runway is None else runway
     m, base, _, signal = aircraft_setup(m, params, runway, station, overrides)
-    setup = _aircraft_gains(m, base, feedback, start, spec, signal)
+    setup = _aircraft_gains(m, base, feedback, start, spec, signal, runway, grid.t_end)
     conds = tuple(_gear_condition(c, base) for c in condition_set(conditions, runway))
     tuned = tune(setup, conds, spec=spec, grid=grid, solver=solver, ipopt=AIRCRAFT_ACCEPTABLE,
                  objective_as_variable=False)
@@ -237,8 +242,8 @@ def optimise_aircraft_pid(model="pitch_active", feedback: str = "body_displaceme
                       extra_settings={"signal": signal, "feedback": feedback})
 
 
-def _aircraft_gains(m: Model, base, feedback: str, start, spec: DesignSpec, signal) -> GainSetup:
-    """The aircraft's :class:`GainSetup`: every PID gear's gains, scaled by the quarter ZN gains, and the limits."""
+def _aircraft_gains(m: Model, base, feedback: str, start, spec: DesignSpec, signal, runway, t_end) -> GainSetup:
+    """The aircraft's :class:`GainSetup`: every PID gear's gains, scaled by the passive run, its start and limits."""
     info = m.module.EXTRA["aircraft"]
     gears = [g["name"] for g in info["gears"] if g.get("controller") == "pid"]
     if not gears:
@@ -246,20 +251,50 @@ def _aircraft_gains(m: Model, base, feedback: str, start, spec: DesignSpec, sign
     kinds = {g["name"]: g["strut"] for g in info["gears"]}
     base = base.replace(**{f"{w}_{g}": v for g in gears for w, v in feedback_weights(feedback).items()})
     actuators = {g: "servo" if kinds[g] == "ServoStrut" else "force" for g in gears}
-    zn = {a: ziegler_nichols(quarter_pid_model(a), feedback, confirm=False) for a in set(actuators.values())}
     names = tuple(f"{k}_{g}" for g in gears for k in ("Kp", "Ki", "Kd"))
-    scale = np.array([getattr(zn[actuators[g]], k.lower()) for g in gears for k in ("Kp", "Ki", "Kd")])
-    st = dict(zip(names, (0.5 * scale).tolist())) if start is None else dict(start)
-    for k, v in st.items():
-        if k not in names or not (v >= 0):
-            raise InputError(f"start gain {k} must be one of {', '.join(names)} and >= 0, got {v!r}")
-    th0 = np.array([st.get(n, 0.5 * sc) for n, sc in zip(names, scale)]) / scale
+    ulims = {g: base.xv_max if actuators[g] == "servo" else getattr(base, f"Fa_max_{g}") for g in gears}
+    scale = _passive_scales(m, base, gears, ulims, runway, t_end)
+    if start is None:  # half the quarter's ZN gains (the full ones couple unstably through pitch), else a search
+        zn = {a: zn_start(quarter_pid_model(a), quarter_pid_model(a).params(**feedback_weights(feedback),
+                                                                          require_stable=0.0), feedback)
+              for a in set(actuators.values())}
+        if all(v is not None for v in zn.values()):
+            th0 = np.array([0.5 * zn[actuators[g]][k] for g in gears for k in ("Kp", "Ki", "Kd")]) / scale
+        else:
+            th0 = stabilising_start(m, base, names, scale, None, spec.stability_margin, np.zeros(len(names)),
+                                    np.full(len(names), np.inf))[0]
+    else:
+        st = dict(start)
+        for k, v in st.items():
+            if k not in names or not (v >= 0):
+                raise InputError(f"start gain {k} must be one of {', '.join(names)} and >= 0, got {v!r}")
+        th0 = np.array([st.get(n, float(getattr(base, n))) for n in names]) / scale
     stroke_limit = spec.stroke_limit
     limits = dict(stroke_limit) if isinstance(stroke_limit, Mapping) else \
         {g["name"]: float(stroke_limit) for g in info["gears"]}
-    ulims = {g: base.xv_max if actuators[g] == "servo" else getattr(base, f"Fa_max_{g}") for g in gears}
     return GainSetup(m, base, names, scale, th0, {f"stroke_{g}": v for g, v in limits.items()},
                      {f"control_raw_{g}": spec.command_headroom * v for g, v in ulims.items()}, "lyapunov", signal)
+
+
+def _passive_scales(m: Model, base, gears, ulims: dict, runway, t_end: float) -> np.ndarray:
+    """Each gear's Kp, Ki, Kd scale: the gain giving its command limit at its signal's RMS in the passive run.
+
+    As the quarter gear's (:func:`sim.active.gains.passive_scales`): the measured signal ym of
+    each gear, its integral (the PID's xi) and its filtered rate, in the run of the aircraft with
+    zero gains over the design runway (under the foremost gear, delayed for the others).
+    """
+    zero = {f"{k}_{g}": 0.0 for g in gears for k in ("Kp", "Ki", "Kd")}
+    res = simulate(m, base.replace(**zero), gear_runways(base, runway), t_end=t_end)
+    rms = lambda v: float(np.sqrt(np.mean(np.asarray(v, float) ** 2)))  # noqa: E731
+    out = []
+    for g in gears:
+        e = -np.asarray(res.outputs[f"measured_{g}"])
+        rate = (e - np.asarray(res.states[f"ef_{g}"])) / float(getattr(base, f"tau_f_{g}"))
+        for k, r in (("Kp", rms(e)), ("Ki", rms(res.states[f"xi_{g}"])), ("Kd", rms(rate))):
+            if not r > 0:
+                raise InputError(f"gear {g}: the signal of {k}_{g} is zero in the passive run; give start= gains")
+            out.append(ulims[g] / r)
+    return np.array(out)
 
 
 def _gear_condition(c, params):
