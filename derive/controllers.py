@@ -119,8 +119,10 @@ class Sensors:
         return tuple(s.name for s in self.sensors)
 
     def metadata(self) -> tuple:
-        """The ``EXTRA["sensors"]`` entries: name, output, noise parameter and signal unit of each."""
-        return tuple({"name": s.name, "output": s.output, "noise": s.noise.name, "unit": SIGNALS[s.name][1]}
+        """The ``EXTRA["sensors"]`` entries: name, output, noise parameter, signal unit, and the PID's
+        selection weight and static gain of each."""
+        return tuple({"name": s.name, "output": s.output, "noise": s.noise.name, "unit": SIGNALS[s.name][1],
+                      "weight": selection_weight(s.name).name, "gain": static_gain(s.name).name}
                      for s in self.sensors)
 
     # block interface --------------------------------------------------------------------

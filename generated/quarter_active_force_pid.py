@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force_pid
-# derivation-sha256: c0ef5db37106ea7e9275e025ff758fd84cf685ad014f063743b4dfa06b8b4f2e
+# derivation-sha256: e517feba2bafea5bc86789771871ec29d6217226200f5f00ffc60053500bbe00
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Linear quarter aircraft with a parallel force actuator and PID control.
 
@@ -73,7 +73,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force_pid'
 TITLE = 'Linear quarter aircraft with a parallel force actuator and PID control'
-DERIVATION_SHA256 = 'c0ef5db37106ea7e9275e025ff758fd84cf685ad014f063743b4dfa06b8b4f2e'
+DERIVATION_SHA256 = 'e517feba2bafea5bc86789771871ec29d6217226200f5f00ffc60053500bbe00'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
@@ -173,7 +173,7 @@ TABLE_SIZES = {}
 ALIASES = ('active_force_pid',)
 KIND = 'quarter'
 TRAITS = ('pid',)
-EXTRA = {'actuator': 'force', 'command_unit': 'N', 'limit': 'Fa_max', 'limits': {'stroke_m': 0.4, 'parameters': {'m1': (100.0, 200000.0, "a light aircraft's main-gear share (about a third of 300 kg) up to the heaviest transport-aircraft gear (A380 body gear: 575 t x 0.95 x 6/20 wheels = 1.6e5 kg)")}}, 'sensors': ({'name': 'body_acceleration', 'output': 'body_acceleration', 'noise': 'sn_ba', 'unit': 'm/s^2'}, {'name': 'body_velocity', 'output': 'body_velocity', 'noise': 'sn_bv', 'unit': 'm/s'}, {'name': 'body_displacement', 'output': 'body_displacement', 'noise': 'sn_bd', 'unit': 'm'}, {'name': 'stroke', 'output': 'stroke', 'noise': 'sn_st', 'unit': 'm'}, {'name': 'stroke_velocity', 'output': 'stroke_velocity', 'noise': 'sn_sv', 'unit': 'm/s'})}
+EXTRA = {'actuator': 'force', 'command_unit': 'N', 'limit': 'Fa_max', 'limits': {'stroke_m': 0.4, 'parameters': {'m1': (100.0, 200000.0, "a light aircraft's main-gear share (about a third of 300 kg) up to the heaviest transport-aircraft gear (A380 body gear: 575 t x 0.95 x 6/20 wheels = 1.6e5 kg)")}}, 'sensors': ({'name': 'body_acceleration', 'output': 'body_acceleration', 'noise': 'sn_ba', 'unit': 'm/s^2', 'weight': 'w_ba', 'gain': 'Ks_ba'}, {'name': 'body_velocity', 'output': 'body_velocity', 'noise': 'sn_bv', 'unit': 'm/s', 'weight': 'w_bv', 'gain': 'Ks_bv'}, {'name': 'body_displacement', 'output': 'body_displacement', 'noise': 'sn_bd', 'unit': 'm', 'weight': 'w_bd', 'gain': 'Ks_bd'}, {'name': 'stroke', 'output': 'stroke', 'noise': 'sn_st', 'unit': 'm', 'weight': 'w_st', 'gain': 'Ks_st'}, {'name': 'stroke_velocity', 'output': 'stroke_velocity', 'noise': 'sn_sv', 'unit': 'm/s', 'weight': 'w_sv', 'gain': 'Ks_sv'})}
 #: LaTeX of the derivation, for reports and notebooks (rendered there, not evaluated)
 LATEX = {
     'force:strut_spring': 'k_{1} \\left(- z_{1} + z_{2}\\right)',

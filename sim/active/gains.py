@@ -100,31 +100,26 @@ def selection(m, primary: str) -> dict:
     -------
     dict of str to float
     """
-    weights = {f"w_{k}": 0.0 for k in KEYS.values() if f"w_{k}" in m.parameter_names}
+    weights = dict.fromkeys(selection_weights(m), 0.0)
     if primary in FEEDBACK_WEIGHTS:
         weights.update(feedback_weights(primary))
     else:
-        weights[f"w_{static_key(m, primary)}"] = 1.0
+        weights[sensors(m)[primary]["weight"]] = 1.0
     return weights
 
 
-#: signal name -> the short key of its selection weight w_<key> and static gain Ks_<key> (derive.controllers)
-KEYS = {"body_displacement": "bd", "body_velocity": "bv", "stroke": "st", "stroke_velocity": "sv",
-        "body_acceleration": "ba", "jack_displacement": "jd"}
-
-
 def selection_weights(m) -> tuple:
-    """The selection-weight parameters of a model's PID (``w_bd``, ...).
+    """The selection-weight parameters of a model's PID (``w_bd``, ...): the four of every PID and its sensors'.
 
     Parameters
     ----------
     m : Model
     """
-    return tuple(f"w_{k}" for k in KEYS.values() if f"w_{k}" in m.parameter_names)
+    return tuple(dict.fromkeys((*FEEDBACK_WEIGHTS.values(), *(s["weight"] for s in sensors(m).values()))))
 
 
-def static_key(m, signal: str) -> str:
-    """The short key of a signal's weight and static gain (``stroke`` → ``st``), from the model's parameters.
+def static_gain(m, signal: str) -> str:
+    """The static-gain parameter of a signal (``stroke`` → ``Ks_st``), from the model's sensors.
 
     Parameters
     ----------
@@ -134,12 +129,13 @@ def static_key(m, signal: str) -> str:
     Raises
     ------
     InputError
-        The model has no static gain for the signal.
+        The model has no sensor (and static gain) for the signal.
     """
-    key = KEYS.get(signal)
-    if key is None or f"Ks_{key}" not in m.parameter_names:
-        raise InputError(f"model {m.alias!r} has no static gain for signal {signal!r}")
-    return key
+    known = sensors(m)
+    if signal not in known:
+        raise InputError(f"model {m.alias!r} has no static gain for signal {signal!r}; its sensors: "
+                         f"{', '.join(known) or 'none'}")
+    return known[signal]["gain"]
 
 
 def passive_scales(m, base, runway, t_end: float, names, primary: str, limit: float) -> np.ndarray:
@@ -177,8 +173,8 @@ def passive_scales(m, base, runway, t_end: float, names, primary: str, limit: fl
     e = -np.asarray(res.outputs["measured"])
     signal = {"Kp": rms(e), "Ki": rms(res.states["xi"]), "Kd": rms((e - np.asarray(res.states["ef"])) / tau_f)}
     known = sensors(m)
-    outputs = {f"Ks_{static_key(m, n)}": s["output"] for n, s in known.items()}
-    units = {f"Ks_{static_key(m, n)}": s["unit"] for n, s in known.items()}
+    outputs = {s["gain"]: s["output"] for s in known.values()}
+    units = {s["gain"]: s["unit"] for s in known.values()}
     scales = []
     for n in names:
         r = signal[n] if n in signal else rms(res.outputs[outputs[n]])
@@ -349,7 +345,7 @@ def gain_setup(m, base, feedback, gspec: GainSpec, spec, runway, t_end: float) -
         ``scales`` or ``start`` ``"ziegler_nichols"`` for a signal without an ultimate gain.
     """
     primary, others = parse_feedback(m, feedback)
-    names = gspec.gains or (*PID_GAINS, *(f"Ks_{static_key(m, o)}" for o in others))
+    names = gspec.gains or (*PID_GAINS, *(static_gain(m, o) for o in others))
     bad = [n for n in names if n not in m.parameter_names or not (n in PID_GAINS or n.startswith("Ks_"))]
     if bad:
         known = [n for n in m.parameter_names if n in PID_GAINS or n.startswith("Ks_")]
