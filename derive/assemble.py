@@ -176,7 +176,7 @@ def assemble(desc: ModelDescription) -> DerivedModel:
     qdd = sp.Matrix([Qc[j] / M[j, j] for j in range(len(coords))]) if M.is_diagonal() else M.LUsolve(Qc)
     # a block measuring an acceleration (the symbol <coordinate>_ddot) gets the equation of motion
     ddots = {acceleration_symbol(c.name): qdd[j] for j, (c, _) in enumerate(coords)}
-    loop = sorted(str(a) for e in qdd for a in e.free_symbols & set(ddots))
+    loop = sorted({str(a) for e in qdd for a in e.free_symbols & set(ddots)})
     if loop:
         raise ValueError(f"{desc.name}: an acceleration ({', '.join(loop)}) is measured by a block whose command "
                          "enters that acceleration directly (an algebraic loop); put a lag (a state) between them")

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_full
-# derivation-sha256: e517feba2bafea5bc86789771871ec29d6217226200f5f00ffc60053500bbe00
+# derivation-sha256: a17b0345ffb835c87758c60d2fe9d0d4025ea324618bca74d9026c1b36e107af
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels).
 
@@ -89,7 +89,7 @@ import casadi as ca
 
 NAME = 'aircraft_full'
 TITLE = 'Full aircraft, Fokker 50 class: nose gear + left and right main gears (6 DOF: heave, pitch, roll, 3 wheels)'
-DERIVATION_SHA256 = 'e517feba2bafea5bc86789771871ec29d6217226200f5f00ffc60053500bbe00'
+DERIVATION_SHA256 = 'a17b0345ffb835c87758c60d2fe9d0d4025ea324618bca74d9026c1b36e107af'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'phi', 'z2_nose', 'z2_left', 'z2_right')

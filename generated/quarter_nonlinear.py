@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_nonlinear
-# derivation-sha256: e517feba2bafea5bc86789771871ec29d6217226200f5f00ffc60053500bbe00
+# derivation-sha256: a17b0345ffb835c87758c60d2fe9d0d4025ea324618bca74d9026c1b36e107af
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift.
 
@@ -76,7 +76,7 @@ import casadi as ca
 
 NAME = 'quarter_nonlinear'
 TITLE = 'Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift'
-DERIVATION_SHA256 = 'e517feba2bafea5bc86789771871ec29d6217226200f5f00ffc60053500bbe00'
+DERIVATION_SHA256 = 'a17b0345ffb835c87758c60d2fe9d0d4025ea324618bca74d9026c1b36e107af'
 LINEAR = False
 INTEGRATOR = 'cvodes'
 COORDINATES = ('z1', 'z2')

@@ -98,6 +98,17 @@ def lqr_controller(m, bound) -> LinearController:
     (the tyre's deflection and force carry y and ẏ); the runway filter's state η follows from (y, ẏ)
     through its output matrix; the Wk filter's states are the controller's own, driven by the
     measured body acceleration.
+
+    Parameters
+    ----------
+    m : Model
+        The servo gear (resolved).
+    bound : H2Bound
+        Of :func:`~sim.active.bound.h2_bound` on ``m``.
+
+    Returns
+    -------
+    LinearController
     """
     K = bound.gain.K.reshape(1, -1)
     names = list(bound.gain.state_names)
@@ -117,7 +128,16 @@ def lqr_controller(m, bound) -> LinearController:
 
 
 def lqg_controller(bound) -> LinearController:
-    """The bound's LQG controller as a :class:`~.controlled.LinearController` of the sensors."""
+    """The bound's LQG controller as a :class:`~.controlled.LinearController` of the sensors.
+
+    Parameters
+    ----------
+    bound : H2Bound
+
+    Returns
+    -------
+    LinearController
+    """
     c = bound.controller
     return LinearController(c.A, c.B, c.C, c.D, c.outputs, "LQG")
 

@@ -226,7 +226,7 @@ class GainSpec(Options):
     start : {"auto", "ziegler_nichols", "search"} or Mapping of str to float
         ``"auto"`` (default): the Ziegler–Nichols gains where the loop has an ultimate gain, else a
         stabilising start found on rays of the scales; a mapping gives the starting gains [model
-        units] (the others at their scaled default: the Ziegler–Nichols gain or 0).
+        units] (the others at their values in the parameters, normally 0).
     bounds : Mapping of str to (float, float), optional
         Gain name → (lower, upper) [model units], ±inf for none.  Default: Kp, Ki, Kd ≥ 0, static
         gains of either sign.
