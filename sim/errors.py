@@ -8,6 +8,8 @@ quantity, the value found, the rule and the unit, e.g. ``"m1 must be > 0 kg, got
 
 from __future__ import annotations
 
+import math
+
 
 class LandingGearError(Exception):
     """Base class of every error raised by this package."""
@@ -135,6 +137,30 @@ def check_finite(name: str, value, unit: str) -> float:
     v = float(value)
     if v != v or v in (float("inf"), float("-inf")):
         raise ParameterError(f"{name} must be finite ({unit}), got {v!r}")
+    return v
+
+
+def positive_setting(name: str, value, unit: str) -> float:
+    """Return ``value`` as float, raising :class:`InputError` unless it is a finite real > 0.
+
+    Parameters
+    ----------
+    name : str
+        Setting name used in the message.
+    value : float
+        Value to check (a bool is refused).
+    unit : str
+        SI unit shown in the message.
+
+    Returns
+    -------
+    float
+    """
+    if isinstance(value, bool) or not isinstance(value, (int, float)) and not hasattr(value, "__float__"):
+        raise InputError(f"{name} must be a real number in {unit}, got {value!r}")
+    v = float(value)
+    if not (math.isfinite(v) and v > 0):
+        raise InputError(f"{name} must be > 0 {unit} and finite, got {v!r}")
     return v
 
 

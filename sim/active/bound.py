@@ -37,7 +37,6 @@ RMS) over a range of λ; :meth:`H2Bound.at` solves the bound at any other σ(xv)
 
 from __future__ import annotations
 
-import math
 import warnings
 from dataclasses import dataclass
 
@@ -45,7 +44,7 @@ import numpy as np
 
 from ..core.model import as_model
 from ..covariance import ShapingFilter
-from ..errors import InputError
+from ..errors import InputError, positive_setting
 from . import lqg
 from .bound_point import H2Bound, LQGController, LQRGain, LQRPoint, lqr_point, spool_weight_for_budget
 from .h2 import wk_rms_by_frequency
@@ -111,13 +110,7 @@ class BoundOptions:
         object.__setattr__(self, "params", pairs)
 
 
-def _positive(name: str, value, unit: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise InputError(f"{name} must be a real number in {unit}, got {value!r}")
-    v = float(value)
-    if not (math.isfinite(v) and v > 0):
-        raise InputError(f"{name} must be > 0 {unit} and finite, got {v!r}")
-    return v
+_positive = positive_setting  # a finite real > 0, else InputError
 
 
 def _budget(rms_spool, xv_max: float) -> float:

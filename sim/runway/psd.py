@@ -19,12 +19,11 @@ True
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import InputError, positive_setting
 
 #: ISO 8608 class -> Gd(n0) [m³] at n0 = 0.1 cycle/m (geometric mean of the class).
 ISO8608_CLASSES: dict[str, float] = {
@@ -37,13 +36,7 @@ N0 = 0.1
 BAND = (0.01, 10.0)
 
 
-def _finite_positive(name: str, value, unit: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise InputError(f"{name} must be a real number in {unit}, got {value!r}")
-    v = float(value)
-    if not (math.isfinite(v) and v > 0):
-        raise InputError(f"{name} must be > 0 {unit} and finite, got {v!r}")
-    return v
+_finite_positive = positive_setting  # a finite real > 0, else InputError
 
 
 def roughness_gd_n0(roughness) -> float:
