@@ -182,3 +182,22 @@ def test_nose_and_main_pid_gains_are_tuned_together():
         for f in (0.98, 1.02):
             ise_f, ok_f, _, _ = evaluate(p.replace(**{name: v * f}))
             assert not ok_f or ise_f > ise * (1 - 1e-3), f"{name} x {f}: {ise_f} < {ise} while feasible"
+
+
+@pytest.mark.slow
+def test_body_velocity_feedback_is_tuned_without_ziegler_nichols():
+    """Body velocity has no ultimate gain: the gains are scaled by the passive run and started from a
+    stabilising point found on rays; the invariant xi_g + z_g of each gear leaves the loop (~80 s)."""
+    from sim.active.aircraft_pid import optimise_aircraft_pid
+    from sim.active.structure import loop_basis, reduce
+
+    r = optimise_aircraft_pid("pitch_active", "body_velocity", objective="ise", damping_floor=None,
+                              settle_window=None, command_headroom=1.0, max_iter=200)
+    assert r.success and r.objective < 0.5 * r.objective_reference["passive"]        # measured 0.43 vs 4.09
+    p = PitchActiveParams().replace(**{f"{w}_{g}": float(w == "w_bv") for g in ("nose", "main")
+                                      for w in ("w_bd", "w_bv", "w_st", "w_sv")}, **r.values)
+    lin = Model("pitch_active").linearise(p)
+    A = reduce(loop_basis(lin), lin.A)[0]
+    assert lin.A.shape[0] - A.shape[0] == 2                                            # one invariant per gear
+    assert np.sum(np.abs(np.linalg.eigvals(lin.A)) < 1e-9) == 2
+    assert np.linalg.eigvals(A).real.max() <= -0.1 + 1e-4

@@ -19,7 +19,7 @@ from ..core.model import Model, as_model, bundled_models
 from ..runway import Bump, RunwayInput
 from ..core.traits import feedback_weights
 from ..simulation.simulate import simulate
-from .gains import stabilising_start, zn_start
+from .gains import stabilising_start, tuning_basis, zn_start
 from .options import DEFAULT, DesignSpec, SolverOptions, ShootingGrid, call_options, check_settle_window
 from .result import OptimisationResult, condition_set, pid_result
 from .tuning import GainSetup, tune
@@ -254,6 +254,7 @@ def _aircraft_gains(m: Model, base, feedback: str, start, spec: DesignSpec, sign
     names = tuple(f"{k}_{g}" for g in gears for k in ("Kp", "Ki", "Kd"))
     ulims = {g: base.xv_max if actuators[g] == "servo" else getattr(base, f"Fa_max_{g}") for g in gears}
     scale = _passive_scales(m, base, gears, ulims, runway, t_end)
+    basis = tuning_basis(m, base, names, scale, outputs=None)  # e.g. xi_g + z_g of an integrated body velocity
     if start is None:  # half the quarter's ZN gains (the full ones couple unstably through pitch), else a search
         zn = {a: zn_start(quarter_pid_model(a), quarter_pid_model(a).params(**feedback_weights(feedback),
                                                                           require_stable=0.0), feedback)
@@ -261,7 +262,7 @@ def _aircraft_gains(m: Model, base, feedback: str, start, spec: DesignSpec, sign
         if all(v is not None for v in zn.values()):
             th0 = np.array([0.5 * zn[actuators[g]][k] for g in gears for k in ("Kp", "Ki", "Kd")]) / scale
         else:
-            th0 = stabilising_start(m, base, names, scale, None, spec.stability_margin, np.zeros(len(names)),
+            th0 = stabilising_start(m, base, names, scale, basis, spec.stability_margin, np.zeros(len(names)),
                                     np.full(len(names), np.inf))[0]
     else:
         st = dict(start)
@@ -273,7 +274,8 @@ def _aircraft_gains(m: Model, base, feedback: str, start, spec: DesignSpec, sign
     limits = dict(stroke_limit) if isinstance(stroke_limit, Mapping) else \
         {g["name"]: float(stroke_limit) for g in info["gears"]}
     return GainSetup(m, base, names, scale, th0, {f"stroke_{g}": v for g, v in limits.items()},
-                     {f"control_raw_{g}": spec.command_headroom * v for g, v in ulims.items()}, "lyapunov", signal)
+                     {f"control_raw_{g}": spec.command_headroom * v for g, v in ulims.items()}, "lyapunov", signal,
+                     basis=basis)
 
 
 def _passive_scales(m: Model, base, gears, ulims: dict, runway, t_end: float) -> np.ndarray:

@@ -31,7 +31,7 @@ from ..core.traits import FEEDBACK_WEIGHTS, feedback_weights
 from ..simulation.simulate import simulate
 from .options import GainSpec
 from .stability import damping_ratios
-from .structure import marginal_basis, reduce
+from .structure import marginal_basis, reduce, runway_inputs
 from .tuning import GainSetup
 
 #: the PID's gains on its selected signal
@@ -259,8 +259,7 @@ def tuning_basis(m, base, names, scale, outputs) -> np.ndarray | None:
     zero = base.replace(**dict.fromkeys(names, 0.0))
     lin0 = m.linearise(zero, outputs=outputs)
     dirs = [m.linearise(zero.replace(**{n: float(s)}), outputs=()).A - lin0.A for n, s in zip(names, scale)]
-    cols = [lin0.input_names.index(i) for i in ("y", "y_dot") if i in lin0.input_names]
-    return marginal_basis([lin0.A, *dirs], lin0.B[:, cols], lin0.C)
+    return marginal_basis([lin0.A, *dirs], lin0.B[:, runway_inputs(lin0.input_names)], lin0.C)
 
 
 def stabilising_start(m, base, names, scale, basis, margin: float, lower, upper) -> tuple[np.ndarray, str]:

@@ -110,19 +110,26 @@ def reduce(basis, A, B=None, C=None):
     return tuple(x for x, given in zip(out, (True, B is not None, C is not None)) if given)
 
 
-def loop_basis(lin, inputs=("y", "y_dot")) -> np.ndarray | None:
-    """:func:`marginal_basis` of one linearised loop (a :class:`~sim.core.linear.LinearModel`).
+def runway_inputs(input_names) -> list[int]:
+    """Indices of the runway inputs (``y``, ``y_dot``, ``y_<gear>``, ``y_<gear>_dot``) among a model's inputs.
+
+    Parameters
+    ----------
+    input_names : sequence of str
+    """
+    return [i for i, n in enumerate(input_names) if n == "y" or n.startswith(("y_", "y_dot"))]
+
+
+def loop_basis(lin) -> np.ndarray | None:
+    """:func:`marginal_basis` of one linearised loop (a :class:`~sim.core.linear.LinearModel`), driven by its runway.
 
     Parameters
     ----------
     lin : LinearModel
         With its runway inputs and every output it reports.
-    inputs : sequence of str
-        The inputs that drive the loop.
 
     Returns
     -------
     numpy.ndarray or None
     """
-    cols = [lin.input_names.index(i) for i in inputs if i in lin.input_names]
-    return marginal_basis([lin.A], lin.B[:, cols], lin.C)
+    return marginal_basis([lin.A], lin.B[:, runway_inputs(lin.input_names)], lin.C)
