@@ -45,7 +45,7 @@ from sim.active.options import DesignSpec, GainSpec
 from sim.cli import main
 from sim.core.model import Model
 from sim.covariance import ShapingFilter
-from sim.errors import InputError, NoUltimateGainError, ParameterError, UnstableError
+from sim.errors import InputError, NoUltimateGainError, ParameterError
 from sim.runway import Bump
 
 SPEED, ROUGHNESS = 55.0, "C"       # the h2 objective's runway: the bump's ground speed [m/s], ISO 8608 class
@@ -208,8 +208,8 @@ def test_the_static_gain_controller_evaluates_at_ki_zero(model, static_gains):
     assert r.objective == pytest.approx(wk, rel=1e-8) and r.objective == pytest.approx(0.29903, rel=1e-4)
     A, B, C, names = _loop(model, values)
     shaping = ShapingFilter(SPEED, ROUGHNESS)
-    with pytest.raises(UnstableError):                     # the full loop: xi is a pure integrator at Ki = 0
-        stationary_wk_rms(A, B, C[:1], shaping=shaping)
+    # the full loop at Ki = 0 (xi a pure integrator nothing reads: once an UnstableError) is evaluated without it
+    assert stationary_wk_rms(A, B, C[:1], shaping=shaping) == pytest.approx(wk, rel=1e-8)
     keep = [k for k, s in enumerate(names) if s != "xi"]  # nothing reads xi at Ki = 0: drop it
     Ar, Br, cr = A[np.ix_(keep, keep)], B[keep], C[:1, keep]
     graph = wk_rms_expression(ca.DM(Ar), ca.DM(Br), ca.DM(cr), shaping, (Ar, Br, cr, np.zeros((1, 2))))

@@ -52,6 +52,7 @@ from ..covariance import ShapingFilter, balance_scaling, frequency_response, log
 from ..errors import InputError, UnstableError
 from ..core.linear import LinearModel
 from .stability import OMEGA0, lyapunov_solution
+from .structure import marginal_basis, reduce
 from .ziegler_nichols import model_argument
 
 #: frequency-domain integral of :func:`wk_rms_by_frequency`: points per decade, decades beyond the corners
@@ -204,7 +205,8 @@ def stationary_wk_rms(A, B=None, c=None, d=None, *, shaping: ShapingFilter, outp
     Raises
     ------
     UnstableError
-        A has an eigenvalue with Re ≥ 0 (the message gives the expected and the found value).
+        A has an eigenvalue with Re ≥ 0 beyond the structural zero modes that carry no variance
+        (:func:`sim.active.structure.marginal_basis`; the message gives the expected and the found value).
     InputError
         Malformed matrices, a non-zero feedthrough, or a LinearModel without the inputs/output.
 
@@ -220,7 +222,11 @@ def stationary_wk_rms(A, B=None, c=None, d=None, *, shaping: ShapingFilter, outp
         if B is not None or c is not None or d is not None:
             raise InputError("stationary_wk_rms: with a LinearModel, B, c and d come from it; do not pass them")
         A, B, c, d = _linear_model_loop(A, output)
-    A, B, c = _check_loop(A, B, c, d, what="stationary_wk_rms")
+    A, B, c = _check_loop(A, B, c, d, what="stationary_wk_rms", require_stable=False)
+    # zero modes the runway does not excite or the acceleration does not see (a PID's unused integral at
+    # Ki = 0, the invariant of an integrated rate signal) carry no variance: the loop without them
+    A, B, c = reduce(marginal_basis([A], B, c), A, B, c)
+    _check_loop(A, B, c, d, what="stationary_wk_rms")
     Aa, Ba, Ca = _augment(A, B, c, shaping, np.block)
     P = solve_lyapunov(Aa, Ba @ Ba.T)
     return math.sqrt(max(float((Ca @ P @ Ca.T)[0, 0]), 0.0))
