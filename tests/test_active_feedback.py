@@ -5,7 +5,7 @@ References, each independent of the tuning's own assembly:
 * the full linearised loop (no structural mode removed): its NumPy eigenvalues, the invariant
   xi + z1 of an integrated body velocity removed here by hand (xi = −z1 substituted, xi dropped),
   and its stationary Wk RMS by the frequency-domain integral (which needs no reduction);
-* ``loop_figures_stationary`` (the NumPy Lyapunov path of sim.active.stationary) for the static-gain
+* ``loop_figures_stationary`` (the NumPy Lyapunov path of sim.active.bound.stationary) for the static-gain
   controller and the spool budget;
 * an independent passive run (``sim.simulate`` with zero gains) for the scales;
 * SymPy: the assembled PID command against the block's equation written out here, with z1'' from
@@ -39,7 +39,7 @@ from derive.symbols import Quantity, sym
 from sim import simulate
 from sim.active.gains import gain_setup, parse_feedback
 from sim.active.h2 import stationary_wk_rms, wk_rms_by_frequency, wk_rms_expression
-from sim.active.lqg import loop_figures_stationary
+from sim.active.bound.lqg import loop_figures_stationary
 from sim.active.optimise import QUARTER_DESIGN, optimise_pid
 from sim.active.options import DesignSpec, GainSpec
 from sim.cli import main

@@ -1,4 +1,4 @@
-"""The H2 / LQ bound of the servo jack (sim.active.bound, sim.active.lqg, sim.active.stationary).
+"""The H2 / LQ bound of the servo jack (sim.active.bound, sim.active.bound.lqg, sim.active.bound.stationary).
 
 References, each independent of the module's own assembly and solvers:
 
@@ -30,11 +30,11 @@ import pytest
 from scipy.linalg import solve_continuous_lyapunov
 from scipy.optimize import brentq
 
-from sim.active import lqg
+from sim.active.bound import lqg
 from sim.active.bound import COMMAND_WEIGHT, JACK_WEIGHT, BoundOptions, h2_bound, wk_rms_floor
 from sim.active.h2 import stationary_wk_rms, wk_rms_by_frequency
-from sim.active.lqg import loop_figures_stationary
-from sim.active.stationary import stationary_figures
+from sim.active.bound.lqg import loop_figures_stationary
+from sim.active.bound.stationary import stationary_figures
 from sim.cli import main
 from sim.core.comfort import wk_state_space
 from sim.core.model import Model

@@ -20,7 +20,7 @@ API_GROUPS = {
                                        "sim.numerics.exact.kernel", "sim.runway", "sim.study"],
     "Active gear": ["sim.active.optimise", "sim.active.options", "sim.active.aircraft_pid", "sim.active.damping",
                     "sim.active.ziegler_nichols", "sim.active.study", "sim.active.gains", "sim.active.structure",
-                    "sim.active.bound", "sim.active.lqg", "sim.active.stationary", "sim.active.controlled",
+                    "sim.active.bound", "sim.active.bound.lqg", "sim.active.bound.stationary", "sim.active.controlled",
                     "sim.active.limit", "sim.numerics.options"],
     "Oleo-pneumatic gear": ["sim.oleo.drop", "sim.oleo.pin", "sim.oleo.pin.options", "sim.oleo.cases", "sim.oleo.sizing",
                             "sim.oleo.design", "sim.oleo.equilibrium"],

@@ -33,8 +33,8 @@ from ..runway import Bump, RandomRunway, RunwayInput
 from ..simulation.result import SimulationResult
 from ..simulation.simulate import grid_steps, initial_state
 from ..simulation.validity import warn_outside_limits
-from .lqg import CONTROLLER_PARAMETERS, COMMAND
-from .stationary import servo_model
+from .bound.lqg import CONTROLLER_PARAMETERS, COMMAND
+from .bound.stationary import servo_model
 
 __all__ = ["LinearController", "simulate_controlled", "controller_figures", "pass_through_parameters"]
 

@@ -19,7 +19,7 @@ class-C run, spool saturation included):
   the LQR needs the runway-filter state, which it gets here exactly from the tyre's deflection and
   force (a full-information controller, labelled so).
 
-Every controller's stationary Wk RMS is at least the bound at its own σ(xv) (:meth:`~.bound_point.H2Bound.at`).
+Every controller's stationary Wk RMS is at least the bound at its own σ(xv) (:meth:`~.bound.point.H2Bound.at`).
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ from ..runway import Bump
 from .bound import h2_bound
 from .controlled import LinearController, controller_figures, pass_through_parameters
 from .gains import selection
-from .lqg import loop_figures_stationary
+from .bound.lqg import loop_figures_stationary
 from .optimise import optimise_pid
 from .options import DesignSpec, GainSpec, SolverOptions
 

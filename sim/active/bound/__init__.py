@@ -1,6 +1,6 @@
 """The H2 / LQ bound of the servo jack: the stationary Wk RMS that no controller of this actuator beats at a spool budget.
 
-On an ISO 8608 random runway, with the augmented system of :mod:`sim.active.lqg` (plant, runway
+On an ISO 8608 random runway, with the augmented system of :mod:`sim.active.bound.lqg` (plant, runway
 shaping filter, Wk filter; unit white noise w; command u [m]), the bound at a spool budget σ is
 the value of  min E[aw²]  s.t.  E[xv²] ≤ σ²  (docs/guide/active.md, "The actuator's limit: the H2
 bound").  Its Lagrangian is the LQ cost
@@ -30,9 +30,16 @@ saturation, margins) can only raise what a controller reaches.
 
 Two controllers are evaluated at the budget: the LQR (full state: the bound proper; covariance by a
 Lyapunov solve) and the LQG from the model's sensors (each with its noise density; the Kalman
-filter of :func:`sim.active.lqg.kalman`; the same cost with its own λ, so that the LQG loop's
+filter of :func:`sim.active.bound.lqg.kalman`; the same cost with its own λ, so that the LQG loop's
 σ(xv), driven by w and the sensor noise, is the budget).  The frontier is the LQR's (σ(xv), Wk
 RMS) over a range of λ; :meth:`H2Bound.at` solves the bound at any other σ(xv).
+
+The package: :mod:`.lqg` (the augmented system, LQR, Kalman filter, covariances), :mod:`.point`
+(the result objects and the budget's root find), :mod:`.stationary` (the stationary figures of any
+loop of the gear, without its structural zero modes).  It changes when the bound does.  May import
+:mod:`sim.active.h2`, :mod:`sim.active.structure`, :mod:`sim.active.ziegler_nichols` and the layers
+below :mod:`sim.active`; nothing else of :mod:`sim.active` imports it but the studies that hold
+controllers against it (:mod:`sim.active.limit`, :mod:`sim.active.controlled`).
 """
 
 from __future__ import annotations
@@ -42,12 +49,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.model import as_model
-from ..covariance import ShapingFilter
-from ..errors import InputError, positive_setting
+from ...core.model import as_model
+from ...covariance import ShapingFilter
+from ...errors import InputError, positive_setting
 from . import lqg
-from .bound_point import H2Bound, LQGController, LQRGain, LQRPoint, lqr_point, spool_weight_for_budget
-from .h2 import wk_rms_by_frequency
+from .point import H2Bound, LQGController, LQRGain, LQRPoint, lqr_point, spool_weight_for_budget
+from ..h2 import wk_rms_by_frequency
 from .stationary import servo_model
 
 __all__ = ["BoundOptions", "H2Bound", "LQGController", "LQRGain", "LQRPoint", "h2_bound", "lqr_point",
@@ -127,7 +134,7 @@ def _budget(rms_spool, xv_max: float) -> float:
 
 
 def _sensors(m, prm, sensors, noise_scale: float) -> tuple:
-    """The selected :class:`~sim.active.lqg.Sensor` objects (checked names, densities from ``prm``)."""
+    """The selected :class:`~sim.active.bound.lqg.Sensor` objects (checked names, densities from ``prm``)."""
     table = getattr(m.module, "EXTRA", {}).get("sensors")
     if not table:
         raise InputError(f"model {m.alias!r} declares no sensors (EXTRA['sensors']); the LQG of the bound needs them")

@@ -3,7 +3,7 @@
 The building blocks of :func:`sim.active.bound.h2_bound` (cost E[aw² + q_d d² + λ xv² + ρ_u u²]);
 every function takes the checked :class:`ServoSystem`, never a model name.  The gear's own
 PID / static-gain loops are evaluated by :func:`loop_figures_stationary` (of
-:mod:`sim.active.stationary`, re-exported here).
+:mod:`sim.active.bound.stationary`, re-exported here).
 
 The system
 ----------
@@ -43,10 +43,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import solve_continuous_are
 
-from ..core.comfort import wk_state_space
-from ..core.model import Model
-from ..covariance import ShapingFilter, balance_scaling, solve_lyapunov
-from ..errors import InputError
+from ...core.comfort import wk_state_space
+from ...core.model import Model
+from ...covariance import ShapingFilter, balance_scaling, solve_lyapunov
+from ...errors import InputError
 from .stationary import ACCELERATION, GROUND
 from .stationary import loop_figures_stationary as loop_figures_stationary  # re-exported: the gear's own loops
 
@@ -55,7 +55,7 @@ PID_STATES = ("xi", "ef")
 #: the servo jack's spool position [m] (the budgeted signal) and jack extension [m] (the integrator)
 SPOOL, JACK = "xv", "d"
 #: the PID reference input (the command, at Kp = 1); the runway inputs GROUND and the ACCELERATION the Wk
-#: filter weights are :mod:`sim.active.stationary`'s
+#: filter weights are :mod:`sim.active.bound.stationary`'s
 COMMAND = "r"
 #: controller parameters set to 0 for the plant's linearisation (those the model has): PID gains,
 #: static gains on the sensors, selection weights (``w_v`` is the valve's area gradient, not a weight)

@@ -33,12 +33,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core.comfort import wk_state_space
-from ..core.model import Model, check_kind
-from ..covariance import ShapingFilter, solve_lyapunov
-from ..errors import InputError, UnstableError
-from .structure import marginal_basis, reduce
-from .ziegler_nichols import model_argument
+from ...core.comfort import wk_state_space
+from ...core.model import Model, check_kind
+from ...covariance import ShapingFilter, solve_lyapunov
+from ...errors import InputError, UnstableError
+from ..structure import marginal_basis, reduce
+from ..ziegler_nichols import model_argument
 
 #: runway inputs of the linearised gear (elevation [m], its rate [m/s]) and the acceleration the Wk filter weights
 GROUND, ACCELERATION = ("y", "y_dot"), "body_acceleration"
@@ -153,7 +153,7 @@ def loop_figures_stationary(model, params=None, roughness="C", speed: float = 55
 
     The model with ``params`` (its PID gains, selection weights ``w_*`` and static gains ``Ks_*``),
     linearised at rest (inputs y, ẏ; the reference r held at 0), by
-    :func:`sim.active.stationary.stationary_figures`: zero modes that carry no variance are removed
+    :func:`sim.active.bound.stationary.stationary_figures`: zero modes that carry no variance are removed
     first (the integral xi of a PID with Ki = 0; the invariant xi + z1 of an integrated body
     velocity; the held jack of the zero-gain gear), any other eigenvalue with Re ≥ 0 is refused.
     The figures to hold against :meth:`sim.active.bound.H2Bound.at` at ``rms_spool``.

@@ -1,7 +1,7 @@
 """The bound at one spool budget: the LQR of a multiplier λ, the root find on ln λ, and the result objects.
 
 :func:`lqr_point` solves the LQR of E[aw² + q_d d² + λ xv² + ρ_u u²] on the augmented system of
-:mod:`sim.active.lqg` and :func:`spool_weight_for_budget` finds the λ of a spool budget (the
+:mod:`sim.active.bound.lqg` and :func:`spool_weight_for_budget` finds the λ of a spool budget (the
 Lagrangian argument of :mod:`sim.active.bound`).  :class:`H2Bound` is what
 :func:`sim.active.bound.h2_bound` returns; it keeps its system, so that :meth:`H2Bound.at` solves
 the bound at any other σ(xv) (the frontier's interpolation would not be a bound).
@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from ..errors import InputError
+from ...errors import InputError
 from . import lqg
 
 #: root bracket for ln λ: a first step of this many decades from the start, doubling, up to BRACKET_DECADES
@@ -91,7 +91,7 @@ class LQRGain:
 class LQGController:
     """The LQG controller X̂' = A X̂ + B y_m, u = C X̂ + D y_m from the sensor outputs to the spool command u [m].
 
-    For a time simulation: the model with :func:`sim.active.lqg.plant_parameters` at Kp = 1 passes
+    For a time simulation: the model with :func:`sim.active.bound.lqg.plant_parameters` at Kp = 1 passes
     its reference input ``r`` to the command (u = r); feed it the controller's output and the
     controller the model outputs ``outputs`` (SI, the model's units).
 
