@@ -1,9 +1,12 @@
 """Active landing gear: Ziegler–Nichols tuning, IPOPT gain and damping optimisation, the
-passive-vs-active study and hydraulic cost metrics.  The closed-loop parameter behaviour (feedback
+passive-vs-active study and hydraulic cost metrics; the servo jack's H2 bound (:mod:`sim.active.bound`),
+linear controllers run in the nonlinear gear (:mod:`sim.active.controlled`) and every controller
+against the bound (:mod:`sim.active.limit`).  The closed-loop parameter behaviour (feedback
 selection, stability check) is the ``pid`` trait of :mod:`sim.core.traits`.  The optimisers' settings
-are the option objects of :mod:`sim.active.options` (``DesignSpec``, ``ShootingGrid``, ``SolverOptions``).
-The entry points (``optimise_pid``, ``optimise_aircraft_pid``, ``optimise_damping``,
-``ziegler_nichols``, ``active_study``) resolve a model name once; everything below them takes the Model.
+are the option objects of :mod:`sim.active.options` (``DesignSpec``, ``GainSpec``, ``ShootingGrid``,
+``SolverOptions``).  The entry points (``optimise_pid``, ``optimise_aircraft_pid``, ``optimise_damping``,
+``ziegler_nichols``, ``active_study``, ``h2_bound``, ``limit_study``, ``simulate_controlled``) resolve a
+model name once; everything below them takes the Model.
 
 It changes when the active-gear studies do.  May import :mod:`sim.oleo`, :mod:`sim.simulation`,
 :mod:`sim.aircraft`, :mod:`sim.covariance` and the layers below; not :mod:`sim.montecarlo` or
