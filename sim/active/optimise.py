@@ -37,6 +37,7 @@ frequency ω_b, weight ``w_d``).
 
 from __future__ import annotations
 
+import dataclasses
 import time
 
 
@@ -241,7 +242,7 @@ def optimise_pid(model="active", feedback: str = "body_displacement", *, objecti
     if gspec.start == "auto" and len(conds) > 1:  # robust: from the nominal optimum (feasible on the nominal run)
         nominal = optimise_pid(m, feedback, runway=runway, params=base, spec=spec, grid=grid, solver=solver,
                                gains=gspec)
-        gspec = gspec.replace(start=nominal.values)
+        gspec = dataclasses.replace(gspec, start=nominal.values)
     setup, how, zn = gain_setup(m, base, feedback, gspec, spec, runway, grid.t_end)
     tuned = tune(setup, conds, spec=spec, grid=grid, solver=solver, ipopt=QUARTER_ACCEPTABLE)
     label = feedback if isinstance(feedback, str) else ",".join(feedback)
