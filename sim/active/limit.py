@@ -191,8 +191,8 @@ class LimitStudy:
         for (k, r), mk in zip(self.rows.items(), "osD^vP"):
             ax.plot(1e3 * r["stationary_rms_spool_m"], r["stationary_wk_rms_m_s2"], mk, label=CONTROLLERS[k])
         ax.axvline(1e3 * self.bound.rms_spool_m, ls=":", color="0.5", label="budget 3σ(xv) = x_v,max")
-        ax.set_xscale("log")
-        ax.set_xlabel("spool RMS σ(xv) [mm]")
+        ax.set_xlim(0.0, 1e3 * max(s.max(), *(r["stationary_rms_spool_m"] for r in self.rows.values())) * 1.05)
+        ax.set_xlabel("spool RMS σ(xv) [mm] (the passive gear at 0)")
         ax.set_ylabel("stationary Wk-weighted RMS body acceleration [m/s²]")
         ax.set_title(f"Servo jack on ISO 8608 class {self.bound.roughness} at {self.bound.speed:g} m/s: "
                      "controllers against the bound")
