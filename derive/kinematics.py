@@ -154,9 +154,7 @@ class Kinematics:
         -------
         sympy.Expr
         """
-        z = self.position(point)
-        return z.subs({s: velocity_symbol(s.name) for s in z.free_symbols if self._is_coordinate(s)},
-                      simultaneous=True)
+        return self._rate(point, velocity_symbol)
 
     def acceleration(self, point: Point) -> sp.Expr:
         """Vertical acceleration of ``point`` [m/s²]: the position with coordinates → their
@@ -170,9 +168,12 @@ class Kinematics:
         -------
         sympy.Expr
         """
+        return self._rate(point, acceleration_symbol)
+
+    def _rate(self, point: Point, symbol) -> sp.Expr:
+        """The position of ``point`` with each coordinate replaced by ``symbol(coordinate)`` (its rate)."""
         z = self.position(point)
-        return z.subs({s: acceleration_symbol(s.name) for s in z.free_symbols if self._is_coordinate(s)},
-                      simultaneous=True)
+        return z.subs({s: symbol(s.name) for s in z.free_symbols if self._is_coordinate(s)}, simultaneous=True)
 
     def _is_coordinate(self, s: sp.Symbol) -> bool:
         return any(s.name == q.name for b in self.bodies.values() for q, _ in b.coordinates())

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_active_force_pid
-# derivation-sha256: a17b0345ffb835c87758c60d2fe9d0d4025ea324618bca74d9026c1b36e107af
+# derivation-sha256: df9962c7bb8ccb4ec9d406cd786495e4519912ee1dc45102751a236cfab6af8f
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Linear quarter aircraft with a parallel force actuator and PID control.
 
@@ -73,7 +73,7 @@ import casadi as ca
 
 NAME = 'quarter_active_force_pid'
 TITLE = 'Linear quarter aircraft with a parallel force actuator and PID control'
-DERIVATION_SHA256 = 'a17b0345ffb835c87758c60d2fe9d0d4025ea324618bca74d9026c1b36e107af'
+DERIVATION_SHA256 = 'df9962c7bb8ccb4ec9d406cd786495e4519912ee1dc45102751a236cfab6af8f'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')

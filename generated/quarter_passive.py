@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_passive
-# derivation-sha256: a17b0345ffb835c87758c60d2fe9d0d4025ea324618bca74d9026c1b36e107af
+# derivation-sha256: df9962c7bb8ccb4ec9d406cd786495e4519912ee1dc45102751a236cfab6af8f
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Linear passive quarter aircraft (seed Eq. 3.1-3.3).
 
@@ -41,7 +41,7 @@ import casadi as ca
 
 NAME = 'quarter_passive'
 TITLE = 'Linear passive quarter aircraft (seed Eq. 3.1-3.3)'
-DERIVATION_SHA256 = 'a17b0345ffb835c87758c60d2fe9d0d4025ea324618bca74d9026c1b36e107af'
+DERIVATION_SHA256 = 'df9962c7bb8ccb4ec9d406cd786495e4519912ee1dc45102751a236cfab6af8f'
 LINEAR = True
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'z2')
