@@ -19,7 +19,7 @@ from ..core.model import Model, as_model, bundled_models
 from ..runway import Bump, RunwayInput
 from ..core.traits import feedback_weights
 from ..simulation.simulate import simulate
-from .gains import stabilising_start, tuning_basis, zn_start
+from .gains import pid_signal_rms, stabilising_start, tuning_basis, zn_start
 from .options import DEFAULT, DesignSpec, SolverOptions, ShootingGrid, call_options, check_settle_window
 from .result import OptimisationResult, condition_set, pid_result
 from .tuning import GainSetup, tune
@@ -287,12 +287,9 @@ def _passive_scales(m: Model, base, gears, ulims: dict, runway, t_end: float) ->
     """
     zero = {f"{k}_{g}": 0.0 for g in gears for k in ("Kp", "Ki", "Kd")}
     res = simulate(m, base.replace(**zero), gear_runways(base, runway), t_end=t_end)
-    rms = lambda v: float(np.sqrt(np.mean(np.asarray(v, float) ** 2)))  # noqa: E731
     out = []
     for g in gears:
-        e = -np.asarray(res.outputs[f"measured_{g}"])
-        rate = (e - np.asarray(res.states[f"ef_{g}"])) / float(getattr(base, f"tau_f_{g}"))
-        for k, r in (("Kp", rms(e)), ("Ki", rms(res.states[f"xi_{g}"])), ("Kd", rms(rate))):
+        for k, r in pid_signal_rms(res, float(getattr(base, f"tau_f_{g}")), f"_{g}").items():
             if not r > 0:
                 raise InputError(f"gear {g}: the signal of {k}_{g} is zero in the passive run; give start= gains")
             out.append(ulims[g] / r)

@@ -168,10 +168,7 @@ def passive_scales(m, base, runway, t_end: float, names, primary: str, limit: fl
     """
     zero = {n: 0.0 for n in m.parameter_names if n in PID_GAINS or n.startswith("Ks_")}
     res = simulate(m, base.replace(**zero, require_stable=0.0), runway=runway, t_end=t_end, dt=1e-3)
-    rms = lambda v: float(np.sqrt(np.mean(np.asarray(v, float) ** 2)))  # noqa: E731
-    tau_f = float(base.tau_f)
-    e = -np.asarray(res.outputs["measured"])
-    signal = {"Kp": rms(e), "Ki": rms(res.states["xi"]), "Kd": rms((e - np.asarray(res.states["ef"])) / tau_f)}
+    signal = pid_signal_rms(res, float(base.tau_f))
     known = sensors(m)
     outputs = {s["gain"]: s["output"] for s in known.values()}
     units = {s["gain"]: s["unit"] for s in known.values()}
@@ -185,6 +182,48 @@ def passive_scales(m, base, runway, t_end: float, names, primary: str, limit: fl
                              f"{runway.label()}; give its scale (GainSpec(scales={{{n!r}: ...}}))")
         scales.append(limit / r)
     return np.array(scales)
+
+
+def rms(v) -> float:
+    """Root mean square of the samples of a run (uniform grid) [their unit].
+
+    Parameters
+    ----------
+    v : array_like, shape (n,)
+    """
+    return float(np.sqrt(np.mean(np.asarray(v, float) ** 2)))
+
+
+def pid_signal_rms(res, tau_f: float, suffix: str = "") -> dict:
+    """RMS of the PID's error e = −ym, of its integral xi and of its filtered rate (e − ef)/τf in a run.
+
+    The signals whose RMS scale Kp, Ki and Kd (module docstring).
+
+    Parameters
+    ----------
+    res : SimulationResult
+        A run of a PID model (output ``measured<suffix>``, states ``xi<suffix>``, ``ef<suffix>``).
+    tau_f : float
+        The derivative filter's time constant [s].
+    suffix : str
+        The gear's suffix of an aircraft's PID (``"_nose"``); default the quarter gear's ``""``.
+
+    Returns
+    -------
+    dict
+        ``{"Kp": ..., "Ki": ..., "Kd": ...}`` [ym, ym·s, ym/s].
+    """
+    e = -np.asarray(res.outputs[f"measured{suffix}"])
+    rate = (e - np.asarray(res.states[f"ef{suffix}"])) / tau_f
+    return {"Kp": rms(e), "Ki": rms(res.states[f"xi{suffix}"]), "Kd": rms(rate)}
+
+
+def _zn_gains(m, base, feedback: str) -> dict:
+    """The Ziegler–Nichols PID gains of ``feedback`` (NoUltimateGainError without an ultimate gain)."""
+    from .ziegler_nichols import ziegler_nichols
+
+    zn = ziegler_nichols(m, feedback, base, confirm=False)
+    return {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}
 
 
 def zn_scales(m, base, feedback: str, names) -> tuple[np.ndarray, dict]:
@@ -206,10 +245,7 @@ def zn_scales(m, base, feedback: str, names) -> tuple[np.ndarray, dict]:
     InputError
         A gain other than Kp, Ki, Kd.
     """
-    from .ziegler_nichols import ziegler_nichols
-
-    zn = ziegler_nichols(m, feedback, base, confirm=False)
-    g = {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}
+    g = _zn_gains(m, base, feedback)
     other = [n for n in names if n not in g]
     if other:
         raise InputError(f"Ziegler–Nichols scales exist for Kp, Ki, Kd only; give the scales of {', '.join(other)}")
@@ -226,13 +262,10 @@ def zn_start(m, base, feedback: str) -> dict | None:
     feedback : str
         The PID's signal.
     """
-    from .ziegler_nichols import ziegler_nichols
-
     try:
-        zn = ziegler_nichols(m, feedback, base, confirm=False)
+        return _zn_gains(m, base, feedback)
     except NoUltimateGainError:
         return None
-    return {"Kp": zn.kp, "Ki": zn.ki, "Kd": zn.kd}
 
 
 def tuning_basis(m, base, names, scale, outputs) -> np.ndarray | None:

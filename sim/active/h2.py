@@ -61,8 +61,17 @@ POINTS_PER_DECADE, DECADES_BEYOND = 2000, 6.0
 GAINS = ("Kp", "Ki", "Kd")
 
 
-def _augment(A, B, c, shaping: ShapingFilter, block):
-    """(Aₐ, Bₐ, Cₐ) of [loop; shaping filter; Wk] with ``block`` building block matrices."""
+def augment(A, B, c, shaping: ShapingFilter, block=np.block):
+    """(Aₐ, Bₐ, Cₐ) of [loop; shaping filter; Wk] (module docstring) with ``block`` building block matrices.
+
+    Parameters
+    ----------
+    A, B, c
+        The loop: shapes (n, n), (n, 2) (inputs [y, ẏ]) and (1, n) (the acceleration).
+    shaping : ShapingFilter
+    block : callable
+        ``numpy.block`` (default) or a CasADi equivalent.
+    """
     Af, Bf, Cu, Du = shaping.state_space()
     Aw, Bw, Cw, _ = wk_state_space()
     n, k, q = A.shape[0], Af.shape[0], Aw.shape[0]
@@ -162,10 +171,10 @@ def wk_rms_expression(A, B, c, shaping: ShapingFilter, reference, *, parameter=N
     if A.shape != (n, n) or B.shape != (n, 2) or c.shape != (1, n):
         raise InputError(f"A, B, c must have shapes ({n}, {n}), ({n}, 2), (1, {n}) like the reference, "
                          f"got {A.shape}, {B.shape}, {c.shape}")
-    Aa0, _, _ = _augment(A0, B0, c0, shaping, np.block)
+    Aa0, _, _ = augment(A0, B0, c0, shaping, np.block)
     t = balance_scaling(Aa0)
     ts = ca.DM(t) if parameter is None else parameter("h2_balancing", t)
-    Aa, Ba, Ca = _augment(A, B, c, shaping, _mx_block)
+    Aa, Ba, Ca = augment(A, B, c, shaping, _mx_block)
     At = ca.mtimes([ca.diag(1.0 / ts), Aa, ca.diag(ts)]) / OMEGA0
     Bt = ca.mtimes(ca.diag(1.0 / ts), Ba) / math.sqrt(OMEGA0)
     Ct = ca.mtimes(ca.DM(Ca), ca.diag(ts))
@@ -227,7 +236,7 @@ def stationary_wk_rms(A, B=None, c=None, d=None, *, shaping: ShapingFilter, outp
     # Ki = 0, the invariant of an integrated rate signal) carry no variance: the loop without them
     A, B, c = reduce(marginal_basis([A], B, c), A, B, c)
     _check_loop(A, B, c, d, what="stationary_wk_rms")
-    Aa, Ba, Ca = _augment(A, B, c, shaping, np.block)
+    Aa, Ba, Ca = augment(A, B, c, shaping, np.block)
     P = solve_lyapunov(Aa, Ba @ Ba.T)
     return math.sqrt(max(float((Ca @ P @ Ca.T)[0, 0]), 0.0))
 

@@ -33,10 +33,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...core.comfort import wk_state_space
 from ...core.model import Model, check_kind
 from ...covariance import ShapingFilter, solve_lyapunov
 from ...errors import InputError, UnstableError
+from ..h2 import augment
 from ..structure import marginal_basis, reduce
 from ..ziegler_nichols import model_argument
 
@@ -107,7 +107,7 @@ def stationary_figures(A, B, C, D=None, *, shaping: ShapingFilter):
         if M.shape != shape or not np.all(np.isfinite(M)):
             raise InputError(f"stationary_figures: {name} must be finite with shape {shape} (inputs [y, y_dot]), "
                              f"got shape {M.shape}")
-    Af, Bf, Cu, Du = shaping.state_space()
+    _, _, Cu, Du = shaping.state_space()
     if np.any(D[0] != 0.0) or np.any(D @ Du != 0.0):
         raise InputError("stationary_figures: the acceleration (row 0) must have no feedthrough from [y, y_dot] and "
                          f"no output one from the runway's white noise; got D = {D.tolist()}")
@@ -116,13 +116,10 @@ def stationary_figures(A, B, C, D=None, *, shaping: ShapingFilter):
     if lam.size and not lam.real.max() < 0.0:
         raise UnstableError(f"stationary_figures: a stationary RMS needs every eigenvalue with Re < 0 1/s (after "
                             f"removing the unexcited and unseen zero modes), found {lam[np.argmax(lam.real)]:.6g} 1/s")
-    Aw, Bw, Cw, _ = wk_state_space()
-    r, k, q = Ar.shape[0], Af.shape[0], Aw.shape[0]
-    z = np.zeros
-    Aa = np.block([[Ar, Br @ Cu, z((r, q))], [z((k, r)), Af, z((k, q))], [Bw @ Cr[:1], z((q, k)), Aw]])
-    Ga = np.vstack([Br @ Du, Bf, z((q, 1))])
+    Aa, Ga, Cwa = augment(Ar, Br, Cr[:1], shaping)                # [loop; runway filter; Wk], h2's system
     P = solve_lyapunov(Aa, Ga @ Ga.T)
-    rows = np.vstack([np.hstack([Cr, D @ Cu, z((p, q))]), np.hstack([z((1, r + k)), Cw])])
+    pad = np.zeros((p, Aa.shape[0] - Ar.shape[0] - Cu.shape[1]))
+    rows = np.vstack([np.hstack([Cr, D @ Cu, pad]), Cwa])
     var = np.einsum("ij,jk,ik->i", rows, P, rows)
     rms = np.sqrt(np.maximum(var, 0.0))
     return float(rms[-1]), rms[:-1]
