@@ -18,6 +18,7 @@ MODELS = {
     "quarter_active_force": quarter.active_force,
     "quarter_nonlinear": nonlinear.nonlinear,
     "quarter_nonlinear_two_stage": nonlinear.two_stage,
+    "quarter_nonlinear_drag": nonlinear.drag,
     "quarter_active_servo_pid": active.servo_pid,
     "quarter_active_force_pid": active.force_pid,
     # multi-gear aircraft from the bundled TOML descriptions (docs/guide/aircraft.md; derive/models/aircraft/)

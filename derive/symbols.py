@@ -58,10 +58,11 @@ class Quantity:
 #: surviving seed figures, or chosen here (with the reason)
 SOURCE_CLASSES = ("seed", "reconstructed", "assumed")
 #: validation rules a parameter may declare (the runtime checks them at construction)
-RULES = ("> 0", ">= 0", "finite", "0 <= x < 1", "0 or 1")
+RULES = ("> 0", ">= 0", "finite", "0 <= x < 1", "0 or 1", "-1, 0 or 1")
 #: what each rule requires of a finite value (the runtime, sim.core.params, checks the same)
 _RULE_HOLDS = {"> 0": lambda v: v > 0, ">= 0": lambda v: v >= 0, "finite": lambda v: True,
-               "0 <= x < 1": lambda v: 0 <= v < 1, "0 or 1": lambda v: v in (0.0, 1.0)}
+               "0 <= x < 1": lambda v: 0 <= v < 1, "0 or 1": lambda v: v in (0.0, 1.0),
+               "-1, 0 or 1": lambda v: v in (-1.0, 0.0, 1.0)}
 
 
 @dataclass(frozen=True)

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_nonlinear
-# derivation-sha256: 9aa627a329e82cadf35833a80ff36838b4e37dad361ec944e4d31a049c707810
+# derivation-sha256: b4c796784d2d7e389d278d3b6f2ed17be704db10dee9f7d24b6b3608ebae8b22
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift.
 
@@ -75,7 +75,7 @@ Outputs of build_dynamics() besides ``xdot``:
     11  tyre_deflection  [m]  tyre deflection y - z2 (negative: airborne)
     12  tyre_energy      [J]  energy stored by the tyre's static curve (0 airborne)
     13  gas_energy       [J]  gas energy stored (every chamber), 0 at full extension
-    14  kinetic_energy   [J]  kinetic energy of body and wheel (the wheel's sideways motion included)
+    14  kinetic_energy   [J]  kinetic energy of body and wheel (the wheel's sideways, fore-aft and rotational motion included)
     15  bearing_friction_force [N]  bearing friction force mu_b (|N1| + |N2|) tanh(s'/v_eps)
     16  bearing_lower    [N]  lower (fixed) bearing reaction N1
     17  bearing_upper    [N]  upper (sliding) bearing reaction N2
@@ -87,7 +87,7 @@ import casadi as ca
 
 NAME = 'quarter_nonlinear'
 TITLE = 'Nonlinear quarter aircraft: oleo-pneumatic strut, one-sided tyre, gravity and lift'
-DERIVATION_SHA256 = '9aa627a329e82cadf35833a80ff36838b4e37dad361ec944e4d31a049c707810'
+DERIVATION_SHA256 = 'b4c796784d2d7e389d278d3b6f2ed17be704db10dee9f7d24b6b3608ebae8b22'
 LINEAR = False
 INTEGRATOR = 'cvodes'
 COORDINATES = ('z1', 'z2')
@@ -154,7 +154,7 @@ OUTPUTS = (
     ('tyre_deflection', 'm', 'tyre deflection y - z2 (negative: airborne)'),
     ('tyre_energy', 'J', "energy stored by the tyre's static curve (0 airborne)"),
     ('gas_energy', 'J', 'gas energy stored (every chamber), 0 at full extension'),
-    ('kinetic_energy', 'J', "kinetic energy of body and wheel (the wheel's sideways motion included)"),
+    ('kinetic_energy', 'J', "kinetic energy of body and wheel (the wheel's sideways, fore-aft and rotational motion included)"),
     ('bearing_friction_force', 'N', "bearing friction force mu_b (|N1| + |N2|) tanh(s'/v_eps)"),
     ('bearing_lower', 'N', 'lower (fixed) bearing reaction N1'),
     ('bearing_upper', 'N', 'upper (sliding) bearing reaction N2'),

@@ -113,9 +113,12 @@ def _fill_zero_defaults(values: dict[str, float], rng: np.random.Generator) -> N
     """Give every parameter whose default is 0 a drawn value of its physical scale (in place)."""
     actuator = "force" if "Fa_max" in values else "servo"
     for name, v in values.items():
+        if name == "wheel_phase":                              # the Coulomb law's phase: -1, 0 or 1
+            values[name] = float(rng.integers(-1, 2))
+            continue
         if v != 0.0 or re.fullmatch(r"pin_[sa]\d+|tyre_[df]0", name):   # pin table: _pin_table; tyre curve from (0, 0)
             continue
-        if name in ("recoil", "tyre_table"):                   # switches: either branch
+        if name in ("recoil", "tyre_table", "slip_law"):       # switches: either branch
             values[name] = float(rng.integers(0, 2))
             continue
         if name in ("k2q", "k2c"):                             # a stiffening tyre: + up to k2 at 5 cm
@@ -223,9 +226,14 @@ def _oleo_point(rng: np.random.Generator, pv: dict[str, float], k: int) -> dict[
         delta = rng.uniform(0.1, 0.5) * pv["c2"] * (z2_dot - y_dot) / pv["k2"]
     else:                                                        # tyre deflection δ = y − z2
         delta = rng.uniform(0.0, 0.05) if regime == "loaded" else rng.uniform(-0.02, 0.0)
-    return {"z1": z1, "z2": z2, "z1_dot": z1_dot, "z2_dot": z2_dot, "y": z2 + delta, "y_dot": y_dot,
+    # a gear with drag loads: the axle's fore-aft deflection, the wheel from rest to 20 % over rolling speed
+    rolling = pv.get("V_fwd", 0.0) / pv.get("R_w", 1.0)
+    drag = {"x2": rng.uniform(-0.05, 0.05), "x2_dot": rng.uniform(-1.0, 1.0), "theta_w": rng.uniform(-10.0, 10.0),
+            "theta_w_dot": rng.uniform(0.0, 1.2) * rolling}
+    return {"z1": z1, "z2": z2, "z1_dot": z1_dot, "z2_dot": z2_dot, "y": z2 + delta, "y_dot": y_dot, **drag,
             **{n: rng.uniform(0.0, 1e4) for n in ("E_orifice", "E_recoil", "E_friction", "E_tyre_damping",
-                                                  "E_stop_damping", "E_bearing")}}
+                                                  "E_stop_damping", "E_bearing", "E_sliding", "E_drag_damping",
+                                                  "E_forward")}}
 
 
 def draw_point(model: DerivedModel, pvec: np.ndarray, rng: np.random.Generator, k: int):

@@ -58,7 +58,11 @@ ADDED = {"Ar": (2.0e-4, "m^2"), "Cdr": (0.6, "1"), "recoil": (0.0, "1"), "k2q": 
          # the inclined strut (vertical by default: alpha = 0) and the two-stage gear's second chamber
          "alpha": (0.0, "rad"), "mu_b": (0.07, "1"), "a_b": (0.60, "m"), "b_b": (0.35, "m"), "d_ax": (0.0, "m"),
          "P0_2": (8.0e6, "Pa"), "V0_2": (1.5e-3, "m^3"), "A_2": (0.011310, "m^2"), "n_2": (1.1, "1"),
-         "u_max": (0.11, "m"), "w_2": (1.0e-5, "m")}
+         "u_max": (0.11, "m"), "w_2": (1.0e-5, "m"),
+         # the gear with drag loads: wheel spin-up, slip laws, fore-aft compliance
+         "V_fwd": (45.0, "m/s"), "R_w": (0.42, "m"), "Iw": (10.0, "kg*m^2"), "mu_max": (0.8, "1"),
+         "slip_peak": (0.1, "1"), "C_mu": (1.65, "1"), "mu_c": (0.5, "1"), "slip_law": (0.0, "1"),
+         "wheel_phase": (1.0, "1"), "kx": (2.31e6, "N/m"), "cx": (2450.0, "N*s/m")}
 
 
 def test_same_names_numbers_units_and_source_classes():

@@ -24,6 +24,7 @@ import math
 import sympy as sp
 
 from ..description import ModelDescription, Output
+from ..drag import SHAPE_RANGE, SPEED_RANGE, DragCompliance, Iw, LongitudinalFriction, Wheel
 from ..elements import Ground
 from ..kinematics import Body, Point
 from ..incline import BearingFriction, GuidedMass, alpha
@@ -78,8 +79,15 @@ def two_stage() -> ModelDescription:
                      "Nonlinear quarter aircraft with a two-stage (double-chamber) oleo-pneumatic strut", air=air)
 
 
+def drag() -> ModelDescription:
+    """The vertical nonlinear gear with the wheel's spin-up and the gear's fore-aft compliance (:mod:`derive.drag`)."""
+    return oleo_gear("quarter_nonlinear_drag", ("nonlinear_drag",),
+                     "Nonlinear quarter aircraft with wheel spin-up and fore-aft gear compliance (drag loads)",
+                     inclined=False, drag=True)
+
+
 def oleo_gear(name: str, aliases: tuple, title: str, air: AirSpring | None = None,
-              inclined: bool = True) -> ModelDescription:
+              inclined: bool = True, drag: bool = False) -> ModelDescription:
     """An oleo quarter gear: the strut of :func:`strut_elements`, the one-sided tyre, gravity, lift, energy meters.
 
     Parameters
@@ -90,6 +98,9 @@ def oleo_gear(name: str, aliases: tuple, title: str, air: AirSpring | None = Non
         The gas spring (default the single-chamber one).
     inclined : bool
         Include the strut angle ``alpha``, the wheel's guided sideways motion and the bearing friction.
+    drag : bool
+        Add the wheel's rotation, the axle's fore-aft deflection, their compliance and the tyre's
+        longitudinal friction at the forward speed ``V_fwd`` (:mod:`derive.drag`).
     """
     incline = alpha if inclined else None
     air, orifice, friction, stops = strut_elements(air, incline)
@@ -120,6 +131,14 @@ def oleo_gear(name: str, aliases: tuple, title: str, air: AirSpring | None = Non
             Output("bearing_lower", "N", "lower (fixed) bearing reaction N1", lambda s: s["bearing_lower"]),
             Output("bearing_upper", "N", "upper (sliding) bearing reaction N2", lambda s: s["bearing_upper"]),
         ]
+    bodies, limits = [BODY, WHEEL], {"alpha": ALPHA_RANGE} if inclined else {}
+    if drag:
+        spin = drag_parts(tyre)
+        bodies.append(spin["wheel"])
+        extra_elements += spin["elements"]
+        meters += spin["meters"]
+        extra_outputs += spin["outputs"]
+        limits.update(V_fwd=SPEED_RANGE, C_mu=SHAPE_RANGE)
     if isinstance(air, TwoStageAirSpring):
         extra_outputs += [Output(k, q_unit, d, (lambda k: lambda s: s[k])(k)) for k, q_unit, d in (
             ("gas_pressure", "Pa", "first-chamber gas pressure"),
@@ -128,13 +147,15 @@ def oleo_gear(name: str, aliases: tuple, title: str, air: AirSpring | None = Non
     axis = (lambda s: 1 / sp.cos(s["alpha"])) if inclined else (lambda s: 1)
     guided = (lambda s: s["m2"] * (sp.tan(s["alpha"]) * (s["z2_dot"] - s["z1_dot"])) ** 2 / 2) if inclined else \
         (lambda s: 0)
+    spinning = (lambda s: s["m2"] * s["x2_dot"] ** 2 / 2 + s["Iw"] * s["theta_w_dot"] ** 2 / 2) if drag else \
+        (lambda s: 0)
     return ModelDescription(
         name=name,
         aliases=aliases,
         kind="oleo",
         traits=("oleo",),
         title=title,
-        bodies=(BODY, WHEEL),
+        bodies=tuple(bodies),
         elements=(air, orifice, friction, stops, *extra_elements, tyre, gravity("z1", m1), wing_lift("z1", m1),
                   gravity("z2", m2)),
         blocks=(EnergyMeter(tuple(meters)),),
@@ -159,10 +180,58 @@ def oleo_gear(name: str, aliases: tuple, title: str, air: AirSpring | None = Non
                    lambda s: s["tyre_energy"]),
             Output("gas_energy", "J", "gas energy stored (every chamber), 0 at full extension",
                    lambda s: s["air_spring_gas_energy"]),
-            Output("kinetic_energy", "J", "kinetic energy of body and wheel (the wheel's sideways motion included)",
-                   lambda s: s["m1"] * s["z1_dot"] ** 2 / 2 + s["m2"] * s["z2_dot"] ** 2 / 2 + guided(s)),
+            Output("kinetic_energy", "J", "kinetic energy of body and wheel (the wheel's sideways, fore-aft and "
+                   "rotational motion included)",
+                   lambda s: s["m1"] * s["z1_dot"] ** 2 / 2 + s["m2"] * s["z2_dot"] ** 2 / 2 + guided(s) + spinning(s)),
             *extra_outputs,
         ),
         integrator="cvodes",
-        extra={"limits": {"parameters": {"alpha": ALPHA_RANGE}}} if inclined else {},
+        extra={**({"limits": {"parameters": limits}} if limits else {}),
+               **({"drag": DRAG_NAMES} if drag else {})},
     )
+
+
+#: what the runtime (sim.oleo.spin_up) reads of a gear with drag loads: parameter and output names
+DRAG_NAMES = {"speed": "V_fwd", "law": "slip_law", "phase": "wheel_phase", "sliding_friction": "mu_c",
+              "slip": "slip_velocity", "lock": "lock_force", "ground": "ground_drag_force",
+              "strut": "strut_drag_load", "wheel_speed": "wheel_speed"}
+
+
+def drag_parts(tyre) -> dict:
+    """The wheel body, the drag-plane elements, energy meters and outputs of a gear with drag loads.
+
+    Parameters
+    ----------
+    tyre : OneSidedTyre
+        The tyre whose force F_z loads the friction and whose deflection sets the rolling radius.
+
+    Returns
+    -------
+    dict
+        ``wheel`` (:class:`~derive.drag.Wheel`, coordinates x2 and theta_w), ``elements``,
+        ``meters`` (E_sliding, E_drag_damping, E_forward) and ``outputs``.
+    """
+    wheel = Wheel("theta_w", Iw, fore_aft="x2", fore_aft_mass=m2, description="wheel and axle")
+    compliance = DragCompliance("drag_compliance", "theta_w")
+    friction = LongitudinalFriction("ground_friction", "theta_w", tyre=tyre, compliance=compliance)
+    meters = [("E_sliding", "energy dissipated by the tyre sliding on the runway", friction.sliding_power),
+              ("E_drag_damping", "energy dissipated by the gear's fore-aft damping", compliance.damping_power),
+              ("E_forward", "work of the forward motion (airframe forward kinetic energy spent)",
+               friction.forward_power)]
+
+    def out(name, unit, text, key):
+        return Output(name, unit, text, lambda s: s[key])
+
+    outputs = [
+        out("ground_drag_force", "N", "ground force on the tyre in the drag plane (aft positive)", "ground_drag_force"),
+        out("strut_drag_load", "N", "drag load the axle puts on the gear -(kx x2 + cx x2') (aft positive)",
+            "drag_compliance_load"),
+        out("slip_velocity", "m/s", "slip velocity V + x2' - omega R_e", "slip_velocity"),
+        out("slip_ratio", "1", "slip ratio (V + x2' - omega R_e)/(V + x2')", "slip_ratio"),
+        out("rolling_radius", "m", "rolling radius R_e = R_w - delta/3", "rolling_radius"),
+        out("lock_force", "N", "no-slip (rolling) force of the Coulomb law", "lock_force"),
+        Output("wheel_speed", "rad/s", "wheel angular speed omega", lambda s: s["theta_w_dot"]),
+        Output("drag_spring_energy", "J", "energy of the fore-aft spring kx x2^2/2",
+               lambda s: s["kx"] * s["x2"] ** 2 / 2),
+    ]
+    return {"wheel": wheel, "elements": [compliance, friction], "meters": meters, "outputs": outputs}

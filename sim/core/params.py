@@ -50,7 +50,7 @@ def spec(default, unit: str, description: str, source: str, rule: str = "> 0", t
     source : str
         ``"seed: ..."``, ``"reconstructed: ..."`` or ``"assumed: ..."``.
     rule : str
-        ``"> 0"``, ``">= 0"``, ``"finite"``, ``"0 <= x < 1"`` or ``"0 or 1"``.
+        ``"> 0"``, ``">= 0"``, ``"finite"``, ``"0 <= x < 1"``, ``"0 or 1"`` or ``"-1, 0 or 1"``.
     table : str or bool
         Name of the table this field is a column of (a tuple of floats), or False.
 
@@ -68,6 +68,7 @@ _RULES = {
     "finite": lambda v: True,
     "0 <= x < 1": lambda v: 0 <= v < 1,
     "0 or 1": lambda v: v in (0.0, 1.0),
+    "-1, 0 or 1": lambda v: v in (-1.0, 0.0, 1.0),
 }
 
 
@@ -78,8 +79,8 @@ def _check(name: str, value, unit: str, rule: str) -> float:
     if not _RULES[rule](v):
         if rule == "0 <= x < 1":
             raise ParameterError(f"{name} must satisfy 0 <= {name} < 1, got {v!r}")
-        if rule == "0 or 1":
-            raise ParameterError(f"{name} must be 0 or 1, got {v!r}")
+        if rule in ("0 or 1", "-1, 0 or 1"):
+            raise ParameterError(f"{name} must be {rule}, got {v!r}")
         raise ParameterError(f"{name} must be {rule} {unit}, got {v!r}")
     return v
 

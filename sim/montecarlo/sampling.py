@@ -200,7 +200,8 @@ def _values(dist: Distribution, nominal: float, z: np.ndarray) -> np.ndarray:
 
 
 _VECTOR_RULES = {"> 0": lambda v: v > 0, ">= 0": lambda v: v >= 0, "finite": lambda v: np.ones(v.shape, bool),
-                 "0 <= x < 1": lambda v: (v >= 0) & (v < 1), "0 or 1": lambda v: (v == 0.0) | (v == 1.0)}
+                 "0 <= x < 1": lambda v: (v >= 0) & (v < 1), "0 or 1": lambda v: (v == 0.0) | (v == 1.0),
+                 "-1, 0 or 1": lambda v: (v == -1.0) | (v == 0.0) | (v == 1.0)}
 
 
 def _columns_checkable(cls, names) -> dict | None:

@@ -186,7 +186,8 @@ class Refiner:
             self._windows[a] = (tf[keep], _series(self.model, X, Y, self.Q[a] + np.array(Q).ravel(), keep))
         return self._windows[a]
 
-    def peak(self, name: str, *, absolute: bool = False, offset: float = 0.0, last: int | None = None) -> Peak:
+    def peak(self, name: str, *, absolute: bool = False, offset: float = 0.0, last: int | None = None,
+             first: int | None = None, negate: bool = False) -> Peak:
         """Refined maximum of series ``name`` (an output or a state), or of ``|name − offset|``.
 
         Parameters
@@ -199,19 +200,28 @@ class Refiner:
             Subtracted before ``abs`` (a deviation from the initial value).
         last : int, optional
             Only samples up to this index are candidates (e.g. the compression stroke).
+        first : int, optional
+            Only samples from this index on are candidates, and only fine points from its time.
+        negate : bool
+            Refine the maximum of ``−series`` (a minimum; the Peak's value is then ``−min``).
 
         Returns
         -------
         Peak
         """
-        def f(y):
+        t0 = self.t[first] if first is not None else -np.inf
+
+        def f(y, tf=None):   # with ``first``: the fine points before t[first] are no candidates either
             y = np.asarray(y, float) - offset
-            return np.abs(y) if absolute else y
+            y = np.abs(y) if absolute else -y if negate else y
+            return y if tf is None or first is None else np.where(tf >= t0, y, -np.inf)
 
         full = self.X[self.model.state_names.index(name)] if name in self.model.state_names else None
         sampled = f(full if full is not None else self.outputs[name])
         if last is not None:
             sampled = sampled[:last + 1]
+        if first is not None:
+            sampled = np.where(np.arange(len(sampled)) >= first, sampled, -np.inf)
         try:
             return self._peak(name, f, sampled)
         except RuntimeError as exc:
@@ -221,18 +231,18 @@ class Refiner:
         best = None
         for k in candidates(sampled):
             tf, series = self.window(k)
-            y = f(series[name])
+            y = f(series[name], tf)
             j = int(np.argmax(y))
             if best is None or y[j] > best[0]:
                 best = (float(y[j]), tf, series, j, y)
         _, tf, series, j, y = best
         for _ in range(ZOOM_LEVELS):  # a peak at a corner (a table knot, a contact) has no parabola: zoom in
             tf, series = self._zoom(tf, series, j)
-            y = f(series[name])
+            y = f(series[name], tf)
             j = int(np.argmax(y))
         value = float(y[j])
         frac = 0.0
-        if 0 < j < len(y) - 1:
+        if 0 < j < len(y) - 1 and np.isfinite(y[j - 1]):
             frac, value = (float(v) for v in parabola_vertex(y[j - 1], y[j], y[j + 1]))
         h = tf[1] - tf[0]
         at = {key: _interp3(s, j, frac) for key, s in series.items()}

@@ -33,6 +33,7 @@ from ..core.model import Model, require_model
 from ..numerics.peaks import Refiner
 from ..io.resources import check_memory
 from ..simulation.validity import warn_parameters_outside_limits
+from . import spin_up
 from .drop_result import DropResult, UndefinedFigureWarning
 from .energy import DISSIPATION_STATES, EnergyBalance, energy_balance, gas_energy  # noqa: F401  (re-exported)
 
@@ -165,21 +166,26 @@ def evaluate_outputs(model, X: np.ndarray, p: np.ndarray) -> dict[str, np.ndarra
     return {name: np.array(v).ravel() for name, v in zip(m.output_names, outs[1:])}
 
 
-def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_ratio: float | None = None,
-              t_end: float = 1.5, dt: float = 1e-3, rtol: float = 1e-8, atol: float = 1e-10,
-              max_step: float = 5e-4, **overrides) -> DropResult:
-    """Drop test of the nonlinear gear (docs/theory/drop-test.md).
+def drop_test(model=None, params=None, *, sink_speed: float = 3.05, lift_ratio: float | None = None,
+              forward_speed: float | None = None, t_end: float = 1.5, dt: float = 1e-3, rtol: float = 1e-8,
+              atol: float = 1e-10, max_step: float = 5e-4, **overrides) -> DropResult:
+    """Drop test of the nonlinear gear (docs/theory/drop-test.md), with forward speed the spin-up (spin-up.md).
 
     Parameters
     ----------
-    model : str or Model
-        An oleo-pneumatic quarter gear (default ``"nonlinear"``).
+    model : str or Model, optional
+        An oleo-pneumatic quarter gear (default ``"nonlinear"``; with ``forward_speed``
+        ``"nonlinear_drag"``, the gear with the wheel's rotation and fore-aft compliance).
     params : ParameterGroup, optional
         Gear parameters (default the model's).
     sink_speed : float
         Sink speed v0 > 0 [m/s], default 3.05 (10 ft/s limit sink speed).
     lift_ratio : float, optional
         Wing lift λ [-] (default ``params.lam`` = 1.0: lift = weight).
+    forward_speed : float, optional
+        Forward speed V > 0 [m/s] of a gear with drag loads, replacing its ``V_fwd``: the wheel
+        starts at rest and spins up (``result.drag``, :class:`~sim.oleo.spin_up.DragLoads`).  A gear
+        with drag loads runs at its ``V_fwd`` without it.
     t_end, dt : float
         Run length [s] (default 1.5) and output interval [s] (default 1e-3).
     rtol, atol : float
@@ -200,7 +206,8 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     Raises
     ------
     InputError
-        sink_speed ≤ 0, bad grid, a model that is not an oleo gear.
+        sink_speed ≤ 0, forward_speed ≤ 0 or given to a gear without drag loads, bad grid, a model that
+        is not an oleo gear.
     ParameterError, UnknownParameterError
         Invalid or unknown parameters.
     IntegrationError
@@ -213,7 +220,17 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     0.36
     """
     v0 = _sink_speed(sink_speed)
-    m, prm = oleo_setup(oleo_model(model), params, lift_ratio, overrides)
+    if model is None:
+        model = "nonlinear" if forward_speed is None else "nonlinear_drag"
+    m = oleo_model(model)
+    if forward_speed is not None:
+        names = spin_up.drag_names(m)
+        if names["speed"] in overrides:
+            raise InputError(f"give the forward speed once: forward_speed={forward_speed!r} and "
+                             f"{names['speed']}={overrides[names['speed']]!r} both set it")
+        overrides = {**overrides, names["speed"]: spin_up.forward_speed_value(forward_speed)}
+    m, prm = oleo_setup(m, params, lift_ratio, overrides)
+    drag = m.module.EXTRA.get("drag")
     warn_parameters_outside_limits(m, prm)   # an inclination beyond the stated bearing model
     for name, v in (("t_end", t_end), ("dt", dt)):
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0 < v < math.inf):
@@ -230,12 +247,17 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     import time
 
     t0 = time.perf_counter()
-    try:
-        sol = _integrator(m, n, float(dt), rtol, atol, max_step)(x0=x0, p=p)
-    except RuntimeError as exc:
-        raise IntegrationError(f"CVODES drop-test integration failed: {exc}") from exc
-    X = np.hstack([x0[:, None], np.array(sol["xf"])])
-    W = np.concatenate([[0.0], np.array(sol["qf"]).ravel()])
+    coulomb = bool(drag) and float(getattr(prm, drag["law"])) == 1.0
+    events = ()
+    if coulomb:   # the phases of the Coulomb law, events between them (sim.oleo.spin_up)
+        X, W, events, _ = spin_up.coulomb_run(m, x0, p, n, float(dt), rtol, atol, max_step, STRUT_POWER)
+    else:
+        try:
+            sol = _integrator(m, n, float(dt), rtol, atol, max_step)(x0=x0, p=p)
+        except RuntimeError as exc:
+            raise IntegrationError(f"CVODES drop-test integration failed: {exc}") from exc
+        X = np.hstack([x0[:, None], np.array(sol["xf"])])
+        W = np.concatenate([[0.0], np.array(sol["qf"]).ravel()])
     if not np.all(np.isfinite(X)):
         k = int(np.argmax(~np.all(np.isfinite(X), axis=0)))
         raise IntegrationError(f"drop test produced non-finite states at t = {k * dt:.6g} s")
@@ -247,9 +269,12 @@ def drop_test(model="nonlinear", params=None, *, sink_speed: float = 3.05, lift_
     peaks = {name: ref.peak(name, absolute=a) for name, a in PEAK_OUTPUTS.items()}
     # the efficiency's Fs_max is the compression stroke's (t = 0 to max stroke), not a later bounce's
     peaks["strut_force_compression"] = ref.peak("strut_force", last=int(np.argmax(outputs["stroke"])) + 1)
+    loads = None
+    if drag:   # the Coulomb law's drag peaks on the output grid: the refiner holds one phase
+        loads = spin_up.drag_loads(m, prm, t, outputs, None if coulomb else ref, getattr(prm, drag["speed"]), events)
     result = DropResult(prm, v0, t, dict(zip(m.state_names, X)), outputs, energy,
                         {"method": "cvodes", "rtol": rtol, "atol": atol, "max_step": max_step, "dt": dt,
-                         "wall_time_s": time.perf_counter() - t0}, peaks=peaks, strut_work=W)
+                         "wall_time_s": time.perf_counter() - t0}, peaks=peaks, strut_work=W, drag=loads)
     why = result.undefined()
     if why:
         warnings.warn(why, UndefinedFigureWarning, stacklevel=2)

@@ -42,6 +42,8 @@ class DropResult:
         ``strut_force_compression``, the peak strut force up to the end of the compression stroke.
     strut_work : numpy.ndarray, shape (n,)
         Absorbed strut energy ∫Fs·ṡ dt [J] from t = 0, the integrator's quadrature.
+    drag : sim.oleo.spin_up.DragLoads or None
+        The spin-up and spring-back figures of a gear with drag loads (None without).
     """
 
     params: object
@@ -53,6 +55,7 @@ class DropResult:
     info: dict = field(default_factory=dict)
     peaks: dict = field(default_factory=dict)
     strut_work: np.ndarray | None = None
+    drag: object = None
 
     def __getitem__(self, name):
         return self.states[name] if name in self.states else self.outputs[name]
@@ -274,6 +277,7 @@ class DropResult:
             "rebound_speed_m_s": self.rebound_speed,
             "liftoff_internal_energy_j": self.liftoff_internal_energy,
             **self._strut_figures(),
+            **(self.drag.figures() if self.drag is not None else {}),
         }
 
     def _strut_figures(self) -> dict:

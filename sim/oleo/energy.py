@@ -11,7 +11,10 @@ from dataclasses import dataclass
 import numpy as np
 
 #: model states that integrate the dissipated energies [J] (``E_bearing``: an inclined strut's bearings)
-DISSIPATION_STATES = ("E_orifice", "E_recoil", "E_friction", "E_tyre_damping", "E_stop_damping", "E_bearing")
+DISSIPATION_STATES = ("E_orifice", "E_recoil", "E_friction", "E_tyre_damping", "E_stop_damping", "E_bearing",
+                      "E_sliding", "E_drag_damping")
+#: the state that integrates the work of the forward motion F_x·V [J] (a gear with drag loads)
+FORWARD_WORK_STATE = "E_forward"
 
 
 def gas_energy(params, s) -> np.ndarray:
@@ -53,7 +56,13 @@ class EnergyBalance:
         (every chamber), the tyre's the integral of its static load–deflection curve (the model
         output ``tyre_energy``).
     input_energy : float
-        ½(m1+m2)v0² + max_t(gravity_work + lift_work) [J]: the normaliser of the residual.
+        ½(m1+m2)v0² + max_t(gravity_work + lift_work) [J] (+ the final forward work): the normaliser
+        of the residual.
+    forward_work, sliding, drag_damping, drag_spring : numpy.ndarray
+        A gear with drag loads (zero otherwise): the work of the forward motion ∫F_x·V dt put in, the
+        energy dissipated by the tyre sliding and by the fore-aft damping, the fore-aft spring's energy.
+        The wheel's rotational and fore-aft kinetic energy are in ``kinetic_in`` (the model output
+        ``kinetic_energy``).
     """
 
     kinetic_in: np.ndarray
@@ -69,21 +78,26 @@ class EnergyBalance:
     tyre: np.ndarray
     stops: np.ndarray
     input_energy: float
+    forward_work: np.ndarray | float = 0.0
+    sliding: np.ndarray | float = 0.0
+    drag_damping: np.ndarray | float = 0.0
+    drag_spring: np.ndarray | float = 0.0
 
     @property
     def energy_in(self) -> np.ndarray:
-        """Kinetic + potential energy put in (lift work included) [J]."""
-        return self.kinetic_in + self.gravity_work + self.lift_work
+        """Kinetic + potential energy put in (lift work and the forward motion's work included) [J]."""
+        return self.kinetic_in + self.gravity_work + self.lift_work + self.forward_work
 
     @property
     def dissipated(self) -> np.ndarray:
         """Total dissipated energy [J]."""
-        return self.orifice + self.recoil + self.friction + self.tyre_damping + self.stop_damping + self.bearing
+        return (self.orifice + self.recoil + self.friction + self.tyre_damping + self.stop_damping + self.bearing
+                + self.sliding + self.drag_damping)
 
     @property
     def stored(self) -> np.ndarray:
         """Total stored energy [J]."""
-        return self.gas + self.tyre + self.stops
+        return self.gas + self.tyre + self.stops + self.drag_spring
 
     @property
     def residual(self) -> np.ndarray:
@@ -98,8 +112,9 @@ class EnergyBalance:
     def final(self) -> dict[str, float]:
         """Every term at the end of the run [J], plus the relative residual."""
         keys = ("kinetic_in", "gravity_work", "lift_work", "orifice", "recoil", "friction", "tyre_damping",
-                "stop_damping", "bearing", "gas", "tyre", "stops")
-        out = {f"{k}_j": float(getattr(self, k)[-1]) for k in keys}
+                "stop_damping", "bearing", "gas", "tyre", "stops", "forward_work", "sliding", "drag_damping",
+                "drag_spring")
+        out = {f"{k}_j": float(np.asarray(getattr(self, k)).ravel()[-1]) for k in keys}
         out.update(input_energy_j=self.input_energy, residual_j=float(self.residual[-1]),
                    relative_residual=self.relative_residual)
         return out
@@ -137,7 +152,10 @@ def energy_balance(params, sink_speed: float, X: np.ndarray, outputs: dict, stat
     gas = outputs["gas_energy"] if "gas_energy" in outputs else gas_energy(pr, s)
     names = list(state_names)
     diss = {k: X[names.index(k)] if k in names else np.zeros_like(z1) for k in DISSIPATION_STATES}
-    e_in = 0.5 * (pr.m1 + pr.m2) * sink_speed ** 2 + float(np.max(grav + lift))
+    forward = X[names.index(FORWARD_WORK_STATE)] if FORWARD_WORK_STATE in names else np.zeros_like(z1)
+    spring = outputs["drag_spring_energy"] if "drag_spring_energy" in outputs else np.zeros_like(z1)
+    e_in = 0.5 * (pr.m1 + pr.m2) * sink_speed ** 2 + float(np.max(grav + lift)) + float(forward[-1])
     return EnergyBalance(ke[0] - ke, grav, lift, diss["E_orifice"], diss["E_recoil"], diss["E_friction"],
                          diss["E_tyre_damping"], diss["E_stop_damping"], diss["E_bearing"], gas - gas[0],
-                         tyre - tyre[0], stops - stops[0], e_in)
+                         tyre - tyre[0], stops - stops[0], e_in, forward, diss["E_sliding"], diss["E_drag_damping"],
+                         spring - spring[0])
