@@ -54,7 +54,8 @@ slip_peak = param("slip_peak", "1", "slip ratio at the friction peak (smooth sli
 C_mu = param("C_mu", "1", "shape factor C of the smooth slip law (1 < C < 2)", 1.65,
              "assumed: 1.65, the longitudinal shape factor of Bakker, Nyborg & Pacejka (SAE 870421, 1987)")
 mu_c = param("mu_c", "1", "sliding friction coefficient (Coulomb slip law)", 0.5,
-             "assumed: 0.50, the smooth law's sliding value mu_max sin(C atan B) at full slip with its defaults")
+             "assumed: 0.5, near the smooth law's full-slip value mu_max sin(C atan B) = 0.495 with its "
+             "defaults")
 slip_law = param("slip_law", "1", "slip-law switch: 0 = smooth slip curve, 1 = Coulomb sliding with lock-up", 0.0,
                  "assumed: the smooth slip curve", "0 or 1")
 wheel_phase = param("wheel_phase", "1", "Coulomb phase: +1 sliding (wheel slower than the ground), 0 rolling, "

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: aircraft_pitch_active
-# derivation-sha256: b4c796784d2d7e389d278d3b6f2ed17be704db10dee9f7d24b6b3608ebae8b22
+# derivation-sha256: 86c15b422375a52cc4b2370ec8b7124360822209bd42355518ffb042d58c4533
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels).
 
@@ -122,7 +122,7 @@ import casadi as ca
 
 NAME = 'aircraft_pitch_active'
 TITLE = 'Active pitch-plane aircraft, Fokker 50 class: servo jack + PID on the nose and lumped main gears (4 DOF: heave, pitch, 2 wheels)'
-DERIVATION_SHA256 = 'b4c796784d2d7e389d278d3b6f2ed17be704db10dee9f7d24b6b3608ebae8b22'
+DERIVATION_SHA256 = '86c15b422375a52cc4b2370ec8b7124360822209bd42355518ffb042d58c4533'
 LINEAR = False
 INTEGRATOR = 'rk4'
 COORDINATES = ('z1', 'theta', 'z2_nose', 'z2_main')

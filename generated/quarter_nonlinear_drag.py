@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_nonlinear_drag
-# derivation-sha256: b4c796784d2d7e389d278d3b6f2ed17be704db10dee9f7d24b6b3608ebae8b22
+# derivation-sha256: 86c15b422375a52cc4b2370ec8b7124360822209bd42355518ffb042d58c4533
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Nonlinear quarter aircraft with wheel spin-up and fore-aft gear compliance (drag loads).
 
@@ -104,7 +104,7 @@ import casadi as ca
 
 NAME = 'quarter_nonlinear_drag'
 TITLE = 'Nonlinear quarter aircraft with wheel spin-up and fore-aft gear compliance (drag loads)'
-DERIVATION_SHA256 = 'b4c796784d2d7e389d278d3b6f2ed17be704db10dee9f7d24b6b3608ebae8b22'
+DERIVATION_SHA256 = '86c15b422375a52cc4b2370ec8b7124360822209bd42355518ffb042d58c4533'
 LINEAR = False
 INTEGRATOR = 'cvodes'
 COORDINATES = ('z1', 'z2', 'x2', 'theta_w')
@@ -221,7 +221,7 @@ PARAMETER_INFO = {
     'mu_max': (0.8, '> 0', 'assumed: dry concrete, up to about 0.8 (Sawyer & Kolnick, NASA TR R-20, 1959)'),
     'slip_peak': (0.1, '> 0', 'assumed: 0.1, longitudinal peak slip of pneumatic tyres 0.1-0.2 (Pacejka, Tyre and Vehicle Dynamics, 3rd ed., 2012, ch. 1)'),
     'C_mu': (1.65, '> 0', 'assumed: 1.65, the longitudinal shape factor of Bakker, Nyborg & Pacejka (SAE 870421, 1987)'),
-    'mu_c': (0.5, '> 0', "assumed: 0.50, the smooth law's sliding value mu_max sin(C atan B) at full slip with its defaults"),
+    'mu_c': (0.5, '> 0', "assumed: 0.5, near the smooth law's full-slip value mu_max sin(C atan B) = 0.495 with its defaults"),
     'slip_law': (0.0, '0 or 1', 'assumed: the smooth slip curve'),
     'wheel_phase': (1.0, '-1, 0 or 1', 'assumed: +1, the wheel does not turn at touchdown'),
     'k2': (1000000.0, '> 0', 'assumed: typical for a 9 t share on one gear'),

@@ -1,6 +1,6 @@
 # generated, do not edit; regenerate with `landing-gear regenerate` (or `python -m derive`)
 # model: quarter_nonlinear_two_stage
-# derivation-sha256: b4c796784d2d7e389d278d3b6f2ed17be704db10dee9f7d24b6b3608ebae8b22
+# derivation-sha256: 86c15b422375a52cc4b2370ec8b7124360822209bd42355518ffb042d58c4533
 # tools: sympy 1.14.0, casadi 3.8.2, exporter format 3
 """Nonlinear quarter aircraft with a two-stage (double-chamber) oleo-pneumatic strut.
 
@@ -96,7 +96,7 @@ import casadi as ca
 
 NAME = 'quarter_nonlinear_two_stage'
 TITLE = 'Nonlinear quarter aircraft with a two-stage (double-chamber) oleo-pneumatic strut'
-DERIVATION_SHA256 = 'b4c796784d2d7e389d278d3b6f2ed17be704db10dee9f7d24b6b3608ebae8b22'
+DERIVATION_SHA256 = '86c15b422375a52cc4b2370ec8b7124360822209bd42355518ffb042d58c4533'
 LINEAR = False
 INTEGRATOR = 'cvodes'
 COORDINATES = ('z1', 'z2')

@@ -132,13 +132,15 @@ PEAK_OUTPUTS = {"strut_force": False, "tyre_force": False, "stroke": False, "bod
 
 
 @lru_cache(maxsize=16)
-def _integrator(m: Model, n_steps: int, dt: float, rtol: float, atol: float, max_step: float):
-    """CVODES on the output grid with the absorbed strut energy ∫Fs·ṡ dt as its quadrature."""
+def _integrator(m: Model, n_steps: int, dt: float, rtol: float, atol: float, max_step: float,
+                quad_outputs: tuple = STRUT_POWER):
+    """CVODES on the output grid with the product of ``quad_outputs`` (the absorbed strut energy ∫Fs·ṡ dt)
+    as its quadrature (0 for none)."""
     x = ca.SX.sym("x", len(m.state_names))
     p = ca.SX.sym("p", len(m.parameter_names))
     out = m.dynamics(0.0, x, ca.DM.zeros(len(m.input_names)), p)
-    quad = 1
-    for name in STRUT_POWER:
+    quad = ca.SX(1.0) if quad_outputs else ca.SX(0.0)
+    for name in quad_outputs:
         quad = quad * out[1 + m.output_names.index(name)]
     grid = dt * np.arange(1, n_steps + 1)
     opts = {"reltol": rtol, "abstol": atol, "max_step_size": max_step, "max_num_steps": 10 ** 7}

@@ -313,11 +313,16 @@ class DropResult:
         return write_text(path, buf.getvalue())
 
     def plot(self, *, fig=None):
-        """Force–stroke loop and time histories (stroke, forces, energy) as a matplotlib Figure."""
+        """Force–stroke loop and time histories (stroke, forces, energy) as a matplotlib Figure.
+
+        A gear with drag loads adds a row: the drag loads with the vertical load, and the wheel's rim
+        speed against the axle's ground speed.
+        """
         import matplotlib.pyplot as plt
 
-        fig = fig or plt.figure(figsize=(11, 7))
-        ax = fig.subplots(2, 2)
+        rows = 3 if self.drag is not None else 2
+        fig = fig or plt.figure(figsize=(11, 3.5 * rows))
+        ax = fig.subplots(rows, 2)
         s, o = self.outputs["stroke"], self.outputs
         ax[0, 0].plot(s * 1e3, o["strut_force"] / 1e3, label="strut Fs")
         ax[0, 0].plot(s * 1e3, o["air_spring_force"] / 1e3, "--", label="air spring")
@@ -335,9 +340,29 @@ class DropResult:
         ax[1, 1].plot(self.t, e.stored / 1e3, label="stored")
         ax[1, 1].plot(self.t, e.residual / 1e3, label="residual")
         ax[1, 1].set(xlabel="t [s]", ylabel="energy [kJ]", title="energy balance")
+        title = f"Drop test, v0 = {self.sink_speed:g} m/s, lambda = {self.params.lam:g}"
+        if self.drag is not None:
+            self._plot_drag(ax[2, 0], ax[2, 1])
+            title += f", forward speed {self.drag.forward_speed:g} m/s"
         for a in ax.flat:
             a.grid(True, alpha=0.3)
             a.legend(fontsize=8)
-        fig.suptitle(f"Drop test, v0 = {self.sink_speed:g} m/s, lambda = {self.params.lam:g}")
+        fig.suptitle(title)
         fig.tight_layout()
         return fig
+
+    def _plot_drag(self, loads, speeds):
+        """Drag and vertical loads, and wheel rim speed against axle ground speed, on two axes."""
+        o, d = self.outputs, self.drag
+        loads.plot(self.t, o["ground_drag_force"] / 1e3, label="ground drag F_x (aft +)")
+        loads.plot(self.t, o["strut_drag_load"] / 1e3, label="strut drag load (aft +)")
+        loads.plot(self.t, o["tyre_force"] / 1e3, "--", label="vertical F_z")
+        loads.plot([d.spin_up_drag_time], [d.spin_up_drag / 1e3], "v", label="spin-up peak")
+        if d.spring_back_drag is not None:
+            loads.plot([d.spring_back_time], [-d.spring_back_drag / 1e3], "^", label="spring-back peak")
+        loads.set(xlabel="t [s]", ylabel="force [kN]", title="drag and vertical loads")
+        speeds.plot(self.t, o["wheel_speed"] * o["rolling_radius"], label="wheel rim speed omega R_e")
+        speeds.plot(self.t, d.forward_speed + self.states["x2_dot"], "--", label="axle ground speed V + x'")
+        if d.spin_up_time is not None:
+            speeds.axvline(d.spin_up_time, color="k", lw=0.8, ls=":", label="spin-up")
+        speeds.set(xlabel="t [s]", ylabel="speed [m/s]", title="wheel spin-up")

@@ -56,7 +56,7 @@ def drag_names(model) -> dict:
 
     info = model.module.EXTRA.get("drag")
     if not info:
-        have = [m.aliases[0] if m.aliases else m.name for m in bundled_models(lambda k, t: k == "oleo")
+        have = [m.alias for m in bundled_models(lambda k, t: k == "oleo")
                 if m.module.EXTRA.get("drag")]
         raise InputError(f"model {model.name!r} has no wheel rotation or fore-aft compliance (no drag loads); "
                          f"a forward speed needs one of: {', '.join(have)}")
@@ -78,7 +78,7 @@ def _step(m, rtol: float, atol: float, max_step: float, dt: float, quad: tuple):
     p = ca.SX.sym("p", len(m.parameter_names))
     h = ca.SX.sym("h")
     out = m.dynamics(0.0, x, ca.DM.zeros(len(m.input_names)), p)
-    q = 1
+    q = ca.SX(1.0) if quad else ca.SX(0.0)
     for name in quad:
         q = q * out[1 + m.output_names.index(name)]
     # the maximum step is in τ: max_step/dt caps the real step at max_step for every h <= dt
@@ -217,7 +217,7 @@ def coulomb_run(m, x0, p, n: int, dt: float, rtol: float, atol: float, max_step:
                 k += 1
                 X[:, k], Q[k], x, q, ts = xb, q + qb, xb, q + qb, t[k]
                 continue
-            sol = _integrator(m, n - k, float(dt), rtol, atol, max_step)(x0=x, p=p)
+            sol = _integrator(m, n - k, float(dt), rtol, atol, max_step, tuple(quad))(x0=x, p=p)
             Xs, Qs = np.array(sol["xf"]), q + np.array(sol["qf"]).ravel()
             hit = np.flatnonzero(_triggered(phase, *_signals(m, names, Xs, p), mu_c))
             j = int(hit[0]) if hit.size else n - k   # output intervals completed before the event's
