@@ -228,3 +228,78 @@ def test_cli_json_equals_the_api(tmp_path):
             assert [e["time_s"] for e in got["metrics"][k]] == pytest.approx([e["time_s"] for e in v], rel=1e-12)
         else:
             assert got["metrics"][k] == v, k
+
+
+# -- the landing case and the report ------------------------------------------------------------
+@pytest.fixture(scope="module")
+def cases():
+    from sim.oleo.cases import landing_cases
+
+    return landing_cases("nonlinear_drag")
+
+
+def test_spin_up_cases_at_vl1_and_1_25_vl2(cases):
+    from sim.oleo.drag_cases import HOT_DAY_DELTA, T_STANDARD
+
+    vl1 = D.V_fwd.default
+    vl2 = vl1 * np.sqrt((T_STANDARD + 41.0 * 5 / 9) / T_STANDARD)        # TAS at equal EAS on the hot day
+    assert HOT_DAY_DELTA == pytest.approx(22.7778, abs=1e-4)
+    assert [r.case.forward_speed for r in cases.spin_up] == pytest.approx([vl1, 1.25 * vl2], rel=1e-15)
+    for r in cases.spin_up:
+        up, back = r.combinations()
+        assert up["drag_n"] > 0 > back["drag_n"] and up["time_s"] < back["time_s"]
+        k = int(round(up["time_s"] / r.drop.info["dt"]))
+        assert up["vertical_n"] == pytest.approx(r.drop.outputs["tyre_force"][k], rel=3e-2)
+        assert r.drop.energy.relative_residual < 1e-6
+    d = cases.to_dict()
+    static = d["static_drag_case"]
+    assert static["drag_n"] == pytest.approx(0.25 * max(c["peak_tyre_force_n"] for c in d["cases"] if c["kind"] == "limit"))
+    # a faster touchdown needs longer to spin the wheel up: t ~ V at the same friction
+    assert cases.spin_up[1].drop.drag.spin_up_time > cases.spin_up[0].drop.drag.spin_up_time
+
+
+def test_energy_cases_of_the_drag_gear_are_the_vertical_gear_s(cases):
+    from sim.oleo.cases import landing_cases
+
+    ref = landing_cases("nonlinear")
+    assert not ref.spin_up and "spin_up_cases" not in ref.to_dict()
+    for a, b in zip(cases.results, ref.results):
+        assert a.load_factor == pytest.approx(b.load_factor, rel=1e-6)
+
+
+def test_spin_up_case_refusals():
+    from sim.oleo.cases import landing_cases
+    from sim.oleo.drag_cases import LandingSpeeds
+
+    with pytest.raises(InputError, match="no wheel rotation"):
+        landing_cases("nonlinear", speeds=LandingSpeeds(45.0))
+    with pytest.raises(InputError, match="VL2 must be >= VL1"):
+        LandingSpeeds(50.0, 40.0).resolve(45.0)
+    with pytest.raises(InputError, match="forward_speed must be > 0"):
+        LandingSpeeds(-1.0).resolve(45.0)
+
+
+def test_cases_cli_json_equals_the_api(cases, tmp_path):
+    r = subprocess.run([sys.executable, "-m", "sim.cli", "cases", "--vl1", "45", "--json"], capture_output=True,
+                       text=True, timeout=600, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    got = json.loads(r.stdout)
+    assert got["model"] == "nonlinear_drag"
+    for g, w in zip(got["spin_up_cases"], cases.to_dict()["spin_up_cases"]):
+        for key in ("forward_speed_m_s", "spin_up_time_s", "spin_up_drag_n", "spring_back_drag_n", "drag_overshoot"):
+            assert g[key] == pytest.approx(w[key], rel=1e-12), key
+
+
+def test_report_part_quotes_the_cases(cases, tmp_path):
+    from sim.report import ReportContext
+    from sim.report import spin_up as report
+
+    ctx = ReportContext(tmp_path)
+    md = "\n".join(report.part(ctx))
+    v = ctx.values["cases"]["spin_up"]
+    for got, r in zip(v["cases"], cases.spin_up):
+        d = r.drop.drag
+        assert got["spin_up_drag_n"] == pytest.approx(d.spin_up_drag, rel=1e-12)
+        assert f"| {r.case.name} | {r.case.forward_speed:.1f} | {d.spin_up_time * 1e3:.1f} | " in md
+    assert v["energy_balance_residual"] < 1e-6
+    assert (tmp_path / "cases_spin_up.png").stat().st_size > 10_000

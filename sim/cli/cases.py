@@ -5,7 +5,7 @@ from __future__ import annotations
 import contextlib
 import sys
 
-from .common import (add_json_option, add_model_option, add_set_option, parse_overrides, print_json, print_table,
+from .common import (add_dir_option, add_json_option, add_set_option, parse_overrides, print_json, print_table,
                      resolve_model, streamed_outputs)
 from .tables import add_table_options, table_overrides
 
@@ -47,8 +47,12 @@ def register(sub) -> None:
                                    "design take-off weight) and reserve-energy (3.66 m/s, landing weight) drop tests "
                                    "with lift = weight, and checks the load factor, the stroke margin and bottoming. "
                                    f"Exit status 0 when every case passes, {EXIT_CASE_FAILED} when one fails, 1 on an "
-                                   "error.")
-    add_model_option(p, "nonlinear")
+                                   "error.  A gear with drag loads (nonlinear_drag; chosen by --vl1/--vl2) adds the "
+                                   "spin-up and spring-back cases of CS 25.479 at VL1 and 1.25 VL2.")
+    p.add_argument("--model", default=None, metavar="MODEL",
+                   help="model name or alias (default: nonlinear; with --vl1/--vl2: nonlinear_drag; a user model "
+                        "with --dir)")
+    add_dir_option(p)
     p.add_argument("--landing-mass", type=float, default=None,
                    help="design landing mass per gear [kg] (default: the gear's m1)")
     p.add_argument("--takeoff-mass", type=float, default=None,
@@ -58,6 +62,12 @@ def register(sub) -> None:
                    help="largest Ft,max/(m g) at the limit cases (default: %(default)s)")
     p.add_argument("--min-stroke-margin", type=float, default=0.05,
                    help="smallest stroke margin to s_max at the limit cases, fraction of s_max (default: %(default)s)")
+    p.add_argument("--vl1", type=float, default=None, metavar="V",
+                   help="VL1 [m/s] of the spin-up cases: VS0 (TAS) at landing weight, standard sea level (default: "
+                        "the gear's V_fwd, 45 m/s)")
+    p.add_argument("--vl2", type=float, default=None, metavar="V",
+                   help="VL2 [m/s]: VS0 (TAS) on the hot day, 41 F above standard (default: VL1 sqrt(T_hot/T_std) "
+                        "at sea level)")
     add_set_option(p, "Ao=5e-4")
     add_table_options(p)
     add_json_option(p)
@@ -68,10 +78,14 @@ def register(sub) -> None:
 def run(args) -> int:
     """Execute the subcommand."""
     from ..oleo.cases import CaseLimits, landing_cases
+    from ..oleo.drag_cases import LandingSpeeds
 
     report_to = sys.stderr if streamed_outputs(args) else sys.stdout
+    speeds = None if args.vl1 is None and args.vl2 is None else LandingSpeeds(args.vl1, args.vl2)
+    if args.model is None:
+        args.model = "nonlinear" if speeds is None else "nonlinear_drag"
     r = landing_cases(resolve_model(args), landing_mass=args.landing_mass, takeoff_mass=args.takeoff_mass,
-                      lift_ratio=args.lift_ratio,
+                      lift_ratio=args.lift_ratio, speeds=speeds,
                       limits=CaseLimits(args.max_load_factor, args.min_stroke_margin),
                       **table_overrides(args, parse_overrides(args.overrides)))
     if args.plot:
@@ -100,6 +114,18 @@ def run(args) -> int:
             if f["undefined"]:
                 rows.append(("undefined figures", f["undefined"], ""))
             print_table(rows, title=f"{c.case.name} ({c.case.regulation}): {'PASS' if c.passed else 'FAIL'}")
+        for c in r.spin_up:
+            d = c.drop.drag
+            rows = [("forward speed", c.case.forward_speed, "m/s"), ("spin-up time", _g(d.spin_up_time), "s"),
+                    *((f"{k['condition']}: drag, vertical at {k['time_s']:.4f} s",
+                       f"{k['drag_n'] / 1e3:.2f} kN, {k['vertical_n'] / 1e3:.2f} kN (ratio {k['drag_over_vertical']:.3f})",
+                       "") for k in c.combinations()),
+                    ("drag overshoot over the ground drag", d.drag_overshoot, ""),
+                    ("largest ground drag / vertical", d.max_drag_ratio, "")]
+            print_table(rows, title=f"{c.case.name} ({c.case.regulation}; drag aft positive)")
+        if r.spin_up:
+            s = r.static_drag_case()
+            print(f"{s['condition']}: vertical {s['vertical_n'] / 1e3:.2f} kN with drag {s['drag_n'] / 1e3:.2f} kN")
         print(f"landing cases: {'every case passes' if r.passed else 'a case FAILS'} "
               f"(worst load factor {r.worst_load_factor:.4g}); reserve-energy check: no bottoming, a project "
               "criterion standing in for 'the gear may not fail'")

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError, check_finite
+from .drag_cases import LandingSpeeds, run_spin_up_cases, static_drag_case
 from .drop import drop_test, oleo_model
 from .drop_result import DropResult
 
@@ -192,11 +193,15 @@ class LandingCases:
     limits : CaseLimits
     params : ParameterGroup
         The gear (its m1 is the design landing mass per gear).
+    spin_up : tuple of SpinUpResult
+        The spin-up and spring-back cases of a gear with drag loads (:mod:`sim.oleo.drag_cases`;
+        loads for the structure, no pass/fail), empty otherwise.
     """
 
     results: tuple
     limits: CaseLimits
     params: object
+    spin_up: tuple = ()
 
     @property
     def passed(self) -> bool:
@@ -217,11 +222,19 @@ class LandingCases:
     def to_dict(self) -> dict:
         """Every case's figures, the limits and the verdict (JSON-ready)."""
         lim = self.limits
-        return {"cases": [r.figures() for r in self.results], "passed": self.passed,
-                "worst_load_factor": self.worst_load_factor,
-                "limits": {"max_load_factor": lim.max_load_factor, "min_stroke_margin_fraction": lim.min_stroke_margin,
-                           "reserve_no_bottoming": lim.reserve_no_bottoming,
-                           "reserve_criterion": "project criterion standing in for 'the gear may not fail'"}}
+        out = {"cases": [r.figures() for r in self.results], "passed": self.passed,
+               "worst_load_factor": self.worst_load_factor,
+               "limits": {"max_load_factor": lim.max_load_factor, "min_stroke_margin_fraction": lim.min_stroke_margin,
+                          "reserve_no_bottoming": lim.reserve_no_bottoming,
+                          "reserve_criterion": "project criterion standing in for 'the gear may not fail'"}}
+        if self.spin_up:
+            out["spin_up_cases"] = [r.figures() for r in self.spin_up]
+            out["static_drag_case"] = self.static_drag_case()
+        return out
+
+    def static_drag_case(self) -> dict:
+        """CS 25.479(d)(1) on the largest vertical (tyre) load of the limit cases: drag 25 % of it."""
+        return static_drag_case(max(r.drop.peak_tyre_force for r in self.results if r.case.kind == "limit"))
 
     def plot(self, *, fig=None):
         """Force–stroke loops of every case as a matplotlib Figure."""
@@ -296,7 +309,8 @@ def case_masses(params, landing_mass, takeoff_mass) -> dict[str, float]:
 
 def landing_cases(model="nonlinear", params=None, *, cases=CS25_CASES, landing_mass: float | None = None,
                   takeoff_mass: float | None = None, lift_ratio: float = 1.0, limits: CaseLimits | None = None,
-                  t_end: float = 1.5, dt: float = 1e-3, **overrides) -> LandingCases:
+                  speeds: LandingSpeeds | None = None, t_end: float = 1.5, dt: float = 1e-3,
+                  **overrides) -> LandingCases:
     """Run the certification landing cases of a gear and check them against declared limits.
 
     Parameters
@@ -315,6 +329,10 @@ def landing_cases(model="nonlinear", params=None, *, cases=CS25_CASES, landing_m
     limits : CaseLimits, optional
         Pass/fail limits (default :class:`CaseLimits`: load factor 2.0, stroke margin 5 %, no
         bottoming at reserve energy).
+    speeds : LandingSpeeds, optional
+        VL1 and VL2 of the spin-up cases (:mod:`sim.oleo.drag_cases`), which a gear with drag loads
+        (``"nonlinear_drag"``) runs beside the energy cases; default VL1 = its ``V_fwd``.  A gear
+        without drag loads refuses them.
     t_end, dt : float
         Run length [s] and output interval [s] of each drop test (peaks are located between
         output points whatever ``dt``).
@@ -355,4 +373,7 @@ def landing_cases(model="nonlinear", params=None, *, cases=CS25_CASES, landing_m
         mass = masses[c.weight]
         r = drop_test(m, base.replace(m1=mass), sink_speed=c.sink_speed, lift_ratio=lam, t_end=t_end, dt=dt)
         results.append(CaseResult(c, mass, lam, r, case_checks(c, r, mass, limits)))
-    return LandingCases(tuple(results), limits, base.replace(m1=masses["landing"]))
+    spin = ()
+    if m.module.EXTRA.get("drag") or speeds is not None:
+        spin = run_spin_up_cases(m, base, masses["landing"], lam, speeds, t_end, dt)
+    return LandingCases(tuple(results), limits, base.replace(m1=masses["landing"]), spin)

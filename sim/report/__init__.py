@@ -81,7 +81,8 @@ def _sections():
          active.prepare),
         ("drop", "Landing impact: drop test, metering-pin optimisation, static equilibrium",
          _drop_section),
-        ("cases", "Landing cases (CS 25.473 / 25.723), one pin for every case, preliminary sizing", cases.section),
+        ("cases", "Landing cases (CS 25.473 / 25.723 / 25.479), one pin for every case, preliminary sizing, "
+         "spin-up and spring-back", cases.section),
         ("two_stage", "Two-stage shock absorber and inclined strut: force–stroke curves, bearing friction", two_stage.section),
         ("random_runway", "Random-runway statistics of the passive gear", random_runway.section),
         ("aircraft", "Pitch-plane and full aircraft: static gear loads, modes, bump response",

@@ -1,5 +1,6 @@
 """Report section: the certification landing cases (CS 25.473, 25.723) of the default gear, one metering
-pin for every case, and a gear sized by the textbook method beside the default (docs/guide/drop.md).
+pin for every case, a gear sized by the textbook method beside the default (docs/guide/drop.md), and the
+spin-up and spring-back drag loads (CS 25.479, :mod:`sim.report.spin_up`).
 
 ``ctx.values["cases"]`` holds every number quoted.  ``--quick`` leaves out the sized gear (its
 ``design_gear`` takes about 20 s); the cases and the pins take seconds (CVODES, compiled NLPs).
@@ -11,6 +12,7 @@ from ..io.figures import save
 from ..oleo.cases import TAKEOFF_MASS_SOURCE, landing_cases
 from ..oleo.design import design_gear
 from ..oleo.pin import optimise_pin
+from . import spin_up
 from .drop import default_pin
 
 #: sizing inputs of the designed gear: the default gear's mass, the limit sink speed, the declared
@@ -121,6 +123,6 @@ def section(ctx) -> str:
         "**Table.** Landing cases of the default gear with the multi-case pin", "", *_case_rows(multi.cases_after), "",
         *(_sized_part(design, d) if design else ["_The sized gear is left out of a `--quick` report._", ""]),
         "![Force-stroke loops of the landing cases](cases_force_stroke.png)", "",
-        "Spin-up and spring-back drag loads (CS 25.479) are not modelled.",
+        *spin_up.part(ctx),
     ]
     return "\n".join(parts)
