@@ -87,7 +87,17 @@ class SpinUpCase:
 
 
 def spin_up_cases(vl1: float, vl2: float) -> tuple[SpinUpCase, SpinUpCase]:
-    """The two cases at VL1 and 1.25·VL2 [m/s]."""
+    """The two cases at VL1 and 1.25·VL2.
+
+    Parameters
+    ----------
+    vl1, vl2 : float
+        VL1 and VL2 [m/s].
+
+    Returns
+    -------
+    tuple of SpinUpCase
+    """
     return (SpinUpCase("spin_up_VL1", vl1, regulation="CS 25.479(a): VL1, the lowest forward speed"),
             SpinUpCase("spin_up_1.25VL2", 1.25 * vl2, regulation="CS 25.479(a): 1.25 VL2, the highest forward speed"))
 
@@ -128,7 +138,18 @@ class SpinUpResult:
 
 
 def static_drag_case(vertical: float) -> dict:
-    """CS 25.479(d)(1): the largest vertical load [N] with a drag component of 25 % of it."""
+    """CS 25.479(d)(1): the largest vertical load with a drag component of 25 % of it.
+
+    Parameters
+    ----------
+    vertical : float
+        The largest vertical load [N].
+
+    Returns
+    -------
+    dict
+        ``condition``, ``vertical_n``, ``drag_n`` and ``drag_over_vertical``.
+    """
     return {"condition": "CS 25.479(d)(1) static", "vertical_n": vertical, "drag_n": STATIC_DRAG_FRACTION * vertical,
             "drag_over_vertical": STATIC_DRAG_FRACTION}
 

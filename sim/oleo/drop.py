@@ -23,9 +23,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from functools import lru_cache
 
-import casadi as ca
 import numpy as np
 
 from ..errors import InputError, IntegrationError, check_finite
@@ -34,6 +32,7 @@ from ..numerics.peaks import Refiner
 from ..io.resources import check_memory
 from ..simulation.validity import warn_parameters_outside_limits
 from . import spin_up
+from .grid_run import STRUT_POWER, evaluate_outputs, grid_integrator  # noqa: F401  (re-exported)
 from .drop_result import DropResult, UndefinedFigureWarning
 from .energy import DISSIPATION_STATES, EnergyBalance, energy_balance, gas_energy  # noqa: F401  (re-exported)
 
@@ -124,48 +123,9 @@ def _sink_speed(v) -> float:
     return v
 
 
-#: outputs whose product is the strut power Fs·ṡ [W], integrated as the absorbed strut energy
-STRUT_POWER = ("strut_force", "stroke_rate")
 #: refined peaks of a drop test: output name → refine |output| (accelerations) or the output itself
 PEAK_OUTPUTS = {"strut_force": False, "tyre_force": False, "stroke": False, "body_acceleration": True,
                 "wheel_acceleration": True}
-
-
-@lru_cache(maxsize=16)
-def _integrator(m: Model, n_steps: int, dt: float, rtol: float, atol: float, max_step: float,
-                quad_outputs: tuple = STRUT_POWER):
-    """CVODES on the output grid with the product of ``quad_outputs`` (the absorbed strut energy ∫Fs·ṡ dt)
-    as its quadrature (0 for none)."""
-    x = ca.SX.sym("x", len(m.state_names))
-    p = ca.SX.sym("p", len(m.parameter_names))
-    out = m.dynamics(0.0, x, ca.DM.zeros(len(m.input_names)), p)
-    quad = ca.SX(1.0) if quad_outputs else ca.SX(0.0)
-    for name in quad_outputs:
-        quad = quad * out[1 + m.output_names.index(name)]
-    grid = dt * np.arange(1, n_steps + 1)
-    opts = {"reltol": rtol, "abstol": atol, "max_step_size": max_step, "max_num_steps": 10 ** 7}
-    return ca.integrator("drop_cvodes", "cvodes", {"x": x, "p": p, "ode": out[0], "quad": quad}, 0.0, grid, opts)
-
-
-def evaluate_outputs(model, X: np.ndarray, p: np.ndarray) -> dict[str, np.ndarray]:
-    """Model outputs along a flat-runway trajectory ``X`` (nx, n) for parameters ``p``.
-
-    Parameters
-    ----------
-    model : Model
-    X : numpy.ndarray, shape (nx, n)
-        States along the run.
-    p : numpy.ndarray, shape (np,)
-        Parameters in the model's order.
-
-    Returns
-    -------
-    dict of str to numpy.ndarray, shape (n,)
-    """
-    m = model
-    n = X.shape[1]
-    outs = m.dynamics.map(n)(0.0, X, ca.DM.zeros(len(m.input_names), n), ca.repmat(ca.DM(p), 1, n))
-    return {name: np.array(v).ravel() for name, v in zip(m.output_names, outs[1:])}
 
 
 def drop_test(model=None, params=None, *, sink_speed: float = 3.05, lift_ratio: float | None = None,
@@ -255,7 +215,7 @@ def drop_test(model=None, params=None, *, sink_speed: float = 3.05, lift_ratio: 
         X, W, events, _ = spin_up.coulomb_run(m, x0, p, n, float(dt), rtol, atol, max_step, STRUT_POWER)
     else:
         try:
-            sol = _integrator(m, n, float(dt), rtol, atol, max_step)(x0=x0, p=p)
+            sol = grid_integrator(m, n, float(dt), rtol, atol, max_step)(x0=x0, p=p)
         except RuntimeError as exc:
             raise IntegrationError(f"CVODES drop-test integration failed: {exc}") from exc
         X = np.hstack([x0[:, None], np.array(sol["xf"])])

@@ -23,6 +23,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError, IntegrationError, check_finite
+from .grid_run import evaluate_outputs, grid_integrator
 
 #: event times are located to this [s] by bisection of the output interval
 EVENT_TIME_TOL = 1e-13
@@ -64,7 +65,22 @@ def drag_names(model) -> dict:
 
 
 def forward_speed_value(v) -> float:
-    """A forward speed [m/s], checked finite and > 0."""
+    """A forward speed, checked.
+
+    Parameters
+    ----------
+    v : float
+        Forward speed [m/s].
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    InputError
+        Not finite, or ≤ 0.
+    """
     v = check_finite("forward_speed", v, "m/s")
     if not v > 0:
         raise InputError(f"forward_speed must be > 0 m/s (the aircraft moves forward), got {v!r}")
@@ -89,8 +105,6 @@ def _step(m, rtol: float, atol: float, max_step: float, dt: float, quad: tuple):
 
 def _signals(m, names, X, p):
     """(slip velocity, lock force, tyre force) along states ``X`` (nx, k)."""
-    from .drop import evaluate_outputs
-
     o = evaluate_outputs(m, np.asarray(X, float).reshape(len(m.state_names), -1), p)
     return o[names["slip"]], o[names["lock"]], o["tyre_force"]
 
@@ -166,8 +180,6 @@ def coulomb_run(m, x0, p, n: int, dt: float, rtol: float, atol: float, max_step:
     IntegrationError
         CVODES failure, or more than :data:`MAX_EVENTS` phase changes (chatter).
     """
-    from .drop import _integrator
-
     names = drag_names(m)
     p = np.array(p, float)
     ip = m.parameter_names.index(names["phase"])
@@ -217,7 +229,7 @@ def coulomb_run(m, x0, p, n: int, dt: float, rtol: float, atol: float, max_step:
                 k += 1
                 X[:, k], Q[k], x, q, ts = xb, q + qb, xb, q + qb, t[k]
                 continue
-            sol = _integrator(m, n - k, float(dt), rtol, atol, max_step, tuple(quad))(x0=x, p=p)
+            sol = grid_integrator(m, n - k, float(dt), rtol, atol, max_step, tuple(quad))(x0=x, p=p)
             Xs, Qs = np.array(sol["xf"]), q + np.array(sol["qf"]).ravel()
             hit = np.flatnonzero(_triggered(phase, *_signals(m, names, Xs, p), mu_c))
             j = int(hit[0]) if hit.size else n - k   # output intervals completed before the event's
