@@ -303,3 +303,11 @@ def test_report_part_quotes_the_cases(cases, tmp_path):
         assert f"| {r.case.name} | {r.case.forward_speed:.1f} | {d.spin_up_time * 1e3:.1f} | " in md
     assert v["energy_balance_residual"] < 1e-6
     assert (tmp_path / "cases_spin_up.png").stat().st_size > 10_000
+
+
+def test_equilibrium_runs_are_refused_naming_the_drop_test():
+    from sim.oleo.equilibrium import static_equilibrium, taxi
+
+    for run in (static_equilibrium, taxi):
+        with pytest.raises(InputError, match="runs start at touchdown"):
+            run("nonlinear_drag")

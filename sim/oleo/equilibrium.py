@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from ..errors import IntegrationError
+from ..errors import InputError, IntegrationError
 from ..core.model import as_model
 from .drop import oleo_model, oleo_setup
 
@@ -71,8 +71,15 @@ def static_equilibrium(model="nonlinear", params=None, *, lift_ratio: float | No
     ------
     IntegrationError
         If Newton does not converge to net forces below 1e-6 N.
+    InputError
+        A gear with drag loads (its runs start at touchdown: ``drop_test(forward_speed=...)``).
     """
-    m, prm = oleo_setup(oleo_model(model), params, lift_ratio, overrides)
+    m = oleo_model(model)
+    if m.module.EXTRA.get("drag"):
+        raise InputError(f"model {m.alias!r} has the wheel's rotation and the gear's fore-aft motion: its runs start "
+                         "at touchdown (drop_test(forward_speed=...), landing-gear drop --forward-speed); for static "
+                         "equilibrium, taxi and linearisation use the vertical gear 'nonlinear'")
+    m, prm = oleo_setup(m, params, lift_ratio, overrides)
     p = m.parameter_vector(prm)
     f = m.dynamics
     q = ca.SX.sym("q", 2)
