@@ -120,9 +120,9 @@ def _next_phase(phase: float, slip: float, lock: float, fz: float, mu_c: float) 
     """The phase after an event at (slip velocity, lock force, tyre force)."""
     if phase == 0:
         return float(np.sign(lock)) or 1.0
-    if abs(slip) <= LOCK_SLIP_TOL and abs(lock) <= mu_c * fz:
-        return 0.0
-    return float(np.sign(slip)) or -phase
+    if abs(slip) <= LOCK_SLIP_TOL:   # the slip passes through zero: roll if the friction can hold it
+        return 0.0 if abs(lock) <= mu_c * fz else float(np.sign(lock)) or phase
+    return float(np.sign(slip))
 
 
 @dataclass(frozen=True)
