@@ -23,10 +23,11 @@ _LAZY = {"discretise": ".numerics.exact.discretise", "LinearModel": ".core.linea
          # option objects of the optimisers and the Monte Carlo (frozen; the flat keywords fill them)
          "DesignSpec": ".active.options", "ShootingGrid": ".active.options", "SolverOptions": ".numerics.options",
          "PinSpec": ".oleo.pin.options", "PinGrid": ".oleo.pin.options", "TimeGrid": ".montecarlo.options",
-         "Execution": ".montecarlo.options", "DamperSpec": ".shimmy.design"}
+         "Execution": ".montecarlo.options", "DamperSpec": ".shimmy.design",
+         "export_fmu": ".export.fmu"}  # FMI 2.0 FMU of a model (docs/guide/interop.md)
 
 __all__ = ["Bump", "DamperSpec", "DesignSpec", "Execution", "LinearModel", "Model", "PinGrid", "PinSpec", "ShootingGrid",
-           "SolverOptions", "TimeGrid", "active_study", "design_gear", "discretise", "drop_test", "h2_bound",
+           "SolverOptions", "TimeGrid", "active_study", "design_gear", "discretise", "drop_test", "export_fmu", "h2_bound",
            "landing_cases", "monte_carlo", "optimise_aircraft_pid", "optimise_damping", "optimise_pid",
            "optimise_pin", "parametric_study", "simulate", "size_shock_absorber", "speed_scan", "stability_map",
            "design_damper", "ziegler_nichols"]

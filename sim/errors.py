@@ -55,6 +55,10 @@ class NoUltimateGainError(LandingGearError, ValueError):
     """A proportional-only loop has no finite ultimate gain (no pole pair ever crosses the axis)."""
 
 
+class CompilerError(LandingGearError, RuntimeError):
+    """No usable C compiler, or the compilation of an FMU's sources failed (:mod:`sim.export`)."""
+
+
 class OptimisationError(LandingGearError, RuntimeError):
     """An NLP solver did not converge; carries the solver status and the best point."""
 
