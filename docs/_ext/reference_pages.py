@@ -23,16 +23,18 @@ API_GROUPS = {
                     "sim.active.bound", "sim.active.bound.lqg", "sim.active.bound.stationary", "sim.active.controlled",
                     "sim.active.limit", "sim.numerics.options"],
     "Oleo-pneumatic gear": ["sim.oleo.drop", "sim.oleo.pin", "sim.oleo.pin.options", "sim.oleo.cases", "sim.oleo.sizing",
-                            "sim.oleo.second_chamber", "sim.oleo.design", "sim.oleo.equilibrium"],
+                            "sim.oleo.second_chamber", "sim.oleo.design", "sim.oleo.equilibrium", "sim.oleo.spin_up",
+                            "sim.oleo.drag_cases"],
     "Random runways and statistics": ["sim.montecarlo", "sim.montecarlo.options", "sim.montecarlo.engine",
                                       "sim.montecarlo.engines.exact", "sim.montecarlo.engines.exact_spline",
                                       "sim.covariance"],
     "Nose-gear shimmy": ["sim.shimmy.spectrum", "sim.shimmy.maps", "sim.shimmy.design", "sim.shimmy.figures",
                          "sim.shimmy.cycles", "sim.shimmy.floquet"],
+    "Interoperability": ["sim.export.fmu"],
     "Errors, traits, files": ["sim.errors", "sim.core.traits", "sim.core.tables", "sim.io.atomic"],
     "Derivation (SymPy)": ["derive.symbols", "derive.description", "derive.elements", "derive.controllers",
                            "derive.two_stage", "derive.incline", "derive.helpers", "derive.lateral",
-                           "derive.lateral_laws"],
+                           "derive.lateral_laws", "derive.drag"],
 }
 API_MODULES = [m for mods in API_GROUPS.values() for m in mods]
 
