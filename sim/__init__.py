@@ -24,9 +24,11 @@ _LAZY = {"discretise": ".numerics.exact.discretise", "LinearModel": ".core.linea
          "DesignSpec": ".active.options", "ShootingGrid": ".active.options", "SolverOptions": ".numerics.options",
          "PinSpec": ".oleo.pin.options", "PinGrid": ".oleo.pin.options", "TimeGrid": ".montecarlo.options",
          "Execution": ".montecarlo.options", "DamperSpec": ".shimmy.design",
+         "LandingSpeeds": ".oleo.drag_cases",
          "export_fmu": ".export.fmu"}  # FMI 2.0 FMU of a model (docs/guide/interop.md)
 
-__all__ = ["Bump", "DamperSpec", "DesignSpec", "Execution", "LinearModel", "Model", "PinGrid", "PinSpec", "ShootingGrid",
+__all__ = ["Bump", "DamperSpec", "DesignSpec", "Execution", "LandingSpeeds", "LinearModel", "Model", "PinGrid",
+           "PinSpec", "ShootingGrid",
            "SolverOptions", "TimeGrid", "active_study", "design_gear", "discretise", "drop_test", "export_fmu", "h2_bound",
            "landing_cases", "monte_carlo", "optimise_aircraft_pid", "optimise_damping", "optimise_pid",
            "optimise_pin", "parametric_study", "simulate", "size_shock_absorber", "speed_scan", "stability_map",

@@ -269,7 +269,7 @@ def test_energy_cases_of_the_drag_gear_are_the_vertical_gear_s(cases):
 
 def test_spin_up_case_refusals():
     from sim.oleo.cases import landing_cases
-    from sim.oleo.drag_cases import LandingSpeeds
+    from sim import LandingSpeeds
 
     with pytest.raises(InputError, match="no wheel rotation"):
         landing_cases("nonlinear", speeds=LandingSpeeds(45.0))
