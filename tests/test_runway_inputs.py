@@ -154,3 +154,35 @@ def test_a_delayed_profile_samples_through_its_inner_numpy_path():
         # as undelayed: the random runway's NumPy spline and CasADi's differ by ~1e-15 m, 3e-12 m/s
         assert np.allclose(y, ys, rtol=0, atol=1e-13) and np.allclose(yd, yds, rtol=0, atol=1e-10)
         assert np.array_equal(y, inner.elevation_on_grid(t - 0.177)[0])
+
+
+# -- the NumPy sampling path of the closed-form profiles (one formula, two operation sets) ------
+CLOSED_FORMS = [Bump(), Bump(height=0.1, length=20.0, speed=40.0, start=0.0), RepeatedBumps(count=3),
+                Step(), Step(shape="linear", height=-0.03), Ramp(), Ramp(height=-0.1, start=0.0),
+                Superposition((Bump(), Step(start=2.0))), Bump().delayed(0.37)]
+
+
+@pytest.mark.parametrize("inp", CLOSED_FORMS, ids=lambda i: type(i).__name__)
+def test_numpy_samples_equal_the_casadi_expression(inp):
+    """``sample`` (NumPy, nothing built per call) against the CasADi expression mapped over the same times:
+    the same formula, so equal up to the last bits of each library's cos/sin (1e-15 of the height)."""
+    t = np.concatenate([np.linspace(-0.5, 6.0, 6501), [0.5, 0.5 + 44.0 / 55.0]])   # breakpoints included
+    ts = ca.SX.sym("t")
+    ref = ca.Function("ref", [ts], list(inp.expr(ts))).map(t.size)(t[None, :])
+    y, yd = inp.sample(t)
+    ry, ryd = (np.asarray(r).ravel() for r in ref)
+    assert np.max(np.abs(y - ry)) <= 1e-15 * np.max(np.abs(ry))
+    assert np.max(np.abs(yd - ryd)) <= 1e-15 * np.max(np.abs(ryd))
+    assert y.shape == yd.shape == t.shape and y.flags.writeable
+
+
+def test_simulate_is_unchanged_by_the_numpy_sampling(monkeypatch):
+    """The passive bump run with the NumPy samples against the CasADi-sampled run: states to 1e-12 of their peaks."""
+    from sim import simulate
+    from sim.runway import base
+
+    new = simulate("passive")
+    monkeypatch.setattr(base.RunwayInput, "_closed_form", property(lambda self: False))
+    old = simulate("passive")
+    for k, v in new.states.items():
+        assert np.max(np.abs(v - old.states[k])) <= 1e-12 * np.max(np.abs(old.states[k])), k

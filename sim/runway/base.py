@@ -6,23 +6,51 @@ from __future__ import annotations
 import abc
 from dataclasses import dataclass
 from functools import cached_property
+from types import SimpleNamespace
 
 import casadi as ca
 import numpy as np
 
 from ..errors import InputError
 
+#: the elementwise operations a profile is written in (:meth:`RunwayInput.profile`): CasADi's, for the
+#: symbolic time of integrators and NLPs, and NumPy's, for arrays of sample times.  The same formula
+#: evaluated either way gives the same numbers to the last bit or two (each library's own cos/sin).
+CASADI_OPS = SimpleNamespace(cos=ca.cos, sin=ca.sin, floor=ca.floor, where=ca.if_else, logical_and=ca.logic_and,
+                             fmin=ca.fmin, fmax=ca.fmax)
+NUMPY_OPS = SimpleNamespace(cos=np.cos, sin=np.sin, floor=np.floor, where=np.where, logical_and=np.logical_and,
+                            fmin=np.fmin, fmax=np.fmax)
+
 
 class RunwayInput(abc.ABC):
     """A runway elevation seen by one tyre as a function of time.
 
-    Subclasses are frozen dataclasses (value objects).  They implement :meth:`expr`, which
-    returns the elevation y [m] and its rate dy/dt [m/s] as CasADi expressions of a symbolic
-    time, so the profile can sit inside integrators and NLPs; numeric sampling, delays and
-    plotting are provided here.
+    Subclasses are frozen dataclasses (value objects).  A closed-form profile implements
+    :meth:`profile` once, in the operations it is given (:data:`CASADI_OPS` or :data:`NUMPY_OPS`):
+    :meth:`expr` is then its CasADi expression of a symbolic time, so the profile can sit inside
+    integrators and NLPs, and :meth:`sample` its NumPy evaluation on arrays of times, with nothing
+    built per call.  A profile without a closed form (a measured one, a random realisation)
+    implements :meth:`expr` itself, and :meth:`sample` maps its CasADi function (built once per
+    sample count).  Delays and plotting are provided here.
     """
 
-    @abc.abstractmethod
+    def profile(self, t, ops):
+        """Elevation and its rate at time ``t``, in the operations ``ops``.
+
+        Parameters
+        ----------
+        t : casadi.SX, casadi.MX or numpy.ndarray
+            Time [s]: a symbolic scalar with :data:`CASADI_OPS`, an array with :data:`NUMPY_OPS`.
+        ops : types.SimpleNamespace
+            ``cos``, ``sin``, ``floor``, ``where`` (if-else), ``logical_and``, ``fmin``, ``fmax``.
+
+        Returns
+        -------
+        tuple
+            ``(y, yd)``: elevation [m] and its time derivative [m/s].
+        """
+        raise NotImplementedError(f"{type(self).__name__} defines expr() itself")
+
     def expr(self, t):
         """Elevation and its rate at time ``t``.
 
@@ -36,6 +64,11 @@ class RunwayInput(abc.ABC):
         tuple of casadi expressions
             ``(y, yd)``: elevation [m] and its time derivative [m/s].
         """
+        return self.profile(t, CASADI_OPS)
+
+    @property
+    def _closed_form(self) -> bool:
+        return type(self).profile is not RunwayInput.profile
 
     def breakpoints(self) -> tuple[float, ...]:
         """Times [s] where the profile or its derivative is not smooth (for adaptive steps)."""
@@ -61,9 +94,21 @@ class RunwayInput(abc.ABC):
             Elevation [m] and its rate [m/s].
         """
         t = np.atleast_1d(np.asarray(t, dtype=float))
-        f = self._function.map(t.size)
-        y, yd = f(t.reshape(1, -1))
+        if self._closed_form:
+            y, yd = self.profile(t, NUMPY_OPS)
+            return np.broadcast_to(np.asarray(y, float), t.shape).copy(), \
+                np.broadcast_to(np.asarray(yd, float), t.shape).copy()
+        y, yd = self._mapped(t.size)(t.reshape(1, -1))
         return np.asarray(y).ravel(), np.asarray(yd).ravel()
+
+    def _mapped(self, n: int) -> ca.Function:
+        """:attr:`_function` mapped over ``n`` times, built once per count (a few per object)."""
+        cache = self.__dict__.setdefault("_maps", {})
+        if n not in cache:
+            if len(cache) >= 8:
+                cache.pop(next(iter(cache)))
+            cache[n] = self._function.map(n)
+        return cache[n]
 
     def elevation_on_grid(self, t) -> tuple[np.ndarray, np.ndarray]:
         """Elevation and rate on an array of times, for batch simulations.
@@ -179,6 +224,10 @@ class Delayed(RunwayInput):
 
     def expr(self, t):
         return self.inner.expr(t - self.delay)
+
+    def sample(self, t):
+        """The inner profile's samples at ``t − delay`` (see :meth:`RunwayInput.sample`)."""
+        return self.inner.sample(np.atleast_1d(np.asarray(t, dtype=float)) - self.delay)
 
     def elevation_on_grid(self, t):
         """The inner profile's NumPy path at ``t − delay`` (see :meth:`RunwayInput.elevation_on_grid`)."""

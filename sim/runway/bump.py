@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import casadi as ca
 
 from . import _validate as v
 from .base import RunwayInput
@@ -51,13 +50,13 @@ class Bump(RunwayInput):
         """Time [s] the tyre spends on the bump, L / V."""
         return self.length / self.speed
 
-    def expr(self, t):
+    def profile(self, t, ops):
         h, length, speed, t0 = self.height, self.length, self.speed, self.start
         omega = 2.0 * math.pi * speed / length
         tau = t - t0
-        on = ca.logic_and(tau >= 0, tau <= length / speed)
-        y = ca.if_else(on, 0.5 * h * (1 - ca.cos(omega * tau)), 0)
-        yd = ca.if_else(on, 0.5 * h * omega * ca.sin(omega * tau), 0)
+        on = ops.logical_and(tau >= 0, tau <= length / speed)
+        y = ops.where(on, 0.5 * h * (1 - ops.cos(omega * tau)), 0)
+        yd = ops.where(on, 0.5 * h * omega * ops.sin(omega * tau), 0)
         return y, yd
 
     def breakpoints(self):

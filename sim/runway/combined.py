@@ -40,6 +40,22 @@ class Superposition(RunwayInput):
             y, yd = y + a, yd + b
         return y, yd
 
+    def elevation_on_grid(self, t):
+        """The sum of the components' NumPy paths (see :meth:`RunwayInput.elevation_on_grid`)."""
+        y, yd = self.inputs[0].elevation_on_grid(t)
+        for i in self.inputs[1:]:
+            a, b = i.elevation_on_grid(t)
+            y, yd = y + a, yd + b
+        return y, yd
+
+    def sample(self, t):
+        """The sum of the components' samples (see :meth:`RunwayInput.sample`)."""
+        y, yd = self.inputs[0].sample(t)
+        for i in self.inputs[1:]:
+            a, b = i.sample(t)
+            y, yd = y + a, yd + b
+        return y, yd
+
     def breakpoints(self):
         return tuple(sorted({b for i in self.inputs for b in i.breakpoints()}))
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import casadi as ca
 
 from ..errors import InputError
 from . import _validate as v
@@ -75,16 +74,16 @@ class RepeatedBumps(RunwayInput):
         """Time [s] the tyre leaves the last bump."""
         return self.start + ((self.count - 1) * self.pitch + self.length) / self.speed
 
-    def expr(self, t):
+    def profile(self, t, ops):
         h, V = self.height, self.speed
         omega = 2.0 * math.pi * V / self.length
         period = self.pitch / V
         tau = t - self.start
-        k = ca.floor(tau / period)
+        k = ops.floor(tau / period)
         loc = tau - k * period
-        on = ca.logic_and(ca.logic_and(tau >= 0, k <= self.count - 1), loc <= self.length / V)
-        y = ca.if_else(on, 0.5 * h * (1 - ca.cos(omega * loc)), 0)
-        yd = ca.if_else(on, 0.5 * h * omega * ca.sin(omega * loc), 0)
+        on = ops.logical_and(ops.logical_and(tau >= 0, k <= self.count - 1), loc <= self.length / V)
+        y = ops.where(on, 0.5 * h * (1 - ops.cos(omega * loc)), 0)
+        yd = ops.where(on, 0.5 * h * omega * ops.sin(omega * loc), 0)
         return y, yd
 
     def breakpoints(self):

@@ -17,7 +17,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import casadi as ca
 
 from ..errors import InputError
 from . import _validate as v
@@ -26,18 +25,18 @@ from .base import RunwayInput
 _SHAPES = ("cosine", "linear")
 
 
-def _rise(t, h, length, speed, start, shape):
+def _rise(t, h, length, speed, start, shape, ops):
     xi = speed * (t - start) / length
     rate = speed / length
-    inside = ca.logic_and(xi >= 0, xi <= 1)
+    inside = ops.logical_and(xi >= 0, xi <= 1)
     if shape == "cosine":
-        y_in = 0.5 * h * (1 - ca.cos(math.pi * xi))
-        yd_in = 0.5 * h * math.pi * rate * ca.sin(math.pi * xi)
+        y_in = 0.5 * h * (1 - ops.cos(math.pi * xi))
+        yd_in = 0.5 * h * math.pi * rate * ops.sin(math.pi * xi)
     else:
         y_in = h * xi
         yd_in = h * rate
-    y = ca.if_else(xi < 0, 0, ca.if_else(xi > 1, h, y_in))
-    yd = ca.if_else(inside, yd_in, 0)
+    y = ops.where(xi < 0, 0, ops.where(xi > 1, h, y_in))
+    yd = ops.where(inside, yd_in, 0)
     return y, yd
 
 
@@ -85,8 +84,8 @@ class Step(RunwayInput):
         """Time [s] to cross the rise, Lr / V."""
         return self.rise_length / self.speed
 
-    def expr(self, t):
-        return _rise(t, self.height, self.rise_length, self.speed, self.start, self.shape)
+    def profile(self, t, ops):
+        return _rise(t, self.height, self.rise_length, self.speed, self.start, self.shape, ops)
 
     def breakpoints(self):
         return (float(self.start), float(self.start + self.rise_time))
@@ -139,8 +138,8 @@ class Ramp(RunwayInput):
         """Time [s] on the ramp, L / V."""
         return self.length / self.speed
 
-    def expr(self, t):
-        return _rise(t, self.height, self.length, self.speed, self.start, "linear")
+    def profile(self, t, ops):
+        return _rise(t, self.height, self.length, self.speed, self.start, "linear", ops)
 
     def breakpoints(self):
         return (float(self.start), float(self.start + self.duration))
