@@ -34,27 +34,15 @@ class Superposition(RunwayInput):
         object.__setattr__(self, "inputs", items)
 
     def expr(self, t):
-        y, yd = self.inputs[0].expr(t)
-        for i in self.inputs[1:]:
-            a, b = i.expr(t)
-            y, yd = y + a, yd + b
-        return y, yd
+        return _total(i.expr(t) for i in self.inputs)
 
     def elevation_on_grid(self, t):
         """The sum of the components' NumPy paths (see :meth:`RunwayInput.elevation_on_grid`)."""
-        y, yd = self.inputs[0].elevation_on_grid(t)
-        for i in self.inputs[1:]:
-            a, b = i.elevation_on_grid(t)
-            y, yd = y + a, yd + b
-        return y, yd
+        return _total(i.elevation_on_grid(t) for i in self.inputs)
 
     def sample(self, t):
         """The sum of the components' samples (see :meth:`RunwayInput.sample`)."""
-        y, yd = self.inputs[0].sample(t)
-        for i in self.inputs[1:]:
-            a, b = i.sample(t)
-            y, yd = y + a, yd + b
-        return y, yd
+        return _total(i.sample(t) for i in self.inputs)
 
     def breakpoints(self):
         return tuple(sorted({b for i in self.inputs for b in i.breakpoints()}))
@@ -66,3 +54,12 @@ class Superposition(RunwayInput):
 
     def label(self) -> str:
         return " + ".join(i.label() for i in self.inputs)
+
+
+def _total(pairs):
+    """The sum of (elevation, rate) pairs, in the order given (CasADi expressions or arrays)."""
+    pairs = iter(pairs)
+    y, yd = next(pairs)
+    for a, b in pairs:
+        y, yd = y + a, yd + b
+    return y, yd
