@@ -105,8 +105,9 @@ def test_plain_text_bars_are_escaped_outside_literals():
 def test_no_design_file_references_in_tracked_files():
     if shutil.which("git") is None or not (ROOT / ".git").exists():
         pytest.skip("not a git work tree")
-    # the patterns are spelt so that this file does not match itself: SPE[C] and ../share[d]
-    found = subprocess.run(["git", "grep", "-n", "-e", "SPE[C]", "-e", r"\.\./share[d]"], cwd=ROOT,
+    # the patterns are spelt so that this file does not match itself: SPE[C] and ../share[d]; whole words, so
+    # that a licence's "SPECIAL" (the FMI headers of sim/export) is no reference
+    found = subprocess.run(["git", "grep", "-n", "-w", "-e", "SPE[C]", "-e", r"\.\./share[d]"], cwd=ROOT,
                            capture_output=True, text=True)
     assert found.returncode == 1, f"references to the design file remain:\n{found.stdout[:4000]}"
 
