@@ -31,7 +31,7 @@ API_GROUPS = {
     "Nose-gear shimmy": ["sim.shimmy.spectrum", "sim.shimmy.maps", "sim.shimmy.design", "sim.shimmy.figures",
                          "sim.shimmy.cycles", "sim.shimmy.floquet"],
     "Interoperability": ["sim.export.fmu"],
-    "Errors, traits, files": ["sim.errors", "sim.core.traits", "sim.core.tables", "sim.io.atomic"],
+    "Errors, traits, files": ["sim.errors", "sim.core.traits", "sim.core.tables", "sim.io.atomic", "sim.io.frames"],
     "Derivation (SymPy)": ["derive.symbols", "derive.description", "derive.elements", "derive.controllers",
                            "derive.two_stage", "derive.incline", "derive.helpers", "derive.lateral",
                            "derive.lateral_laws", "derive.drag"],

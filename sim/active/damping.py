@@ -204,4 +204,4 @@ def _damping_result(m, prob, block, limits, smax, signal, values, J, ref, status
                 "stroke_limit_m": {k[1:]: v for k, v in limits.items()}}
         settings = {**shooting_settings(prob, block), "model": m.alias, "signal": signal}
     return OptimisationResult(values, J, ref, cons, status, ok, iters, time.perf_counter() - t_call, objective,
-                              start=dict(zip(names, scale.tolist())), timings=timings, settings=settings)
+                              start=dict(zip(names, scale.tolist())), timings=timings, settings=settings, units=m.units)

@@ -47,7 +47,7 @@ from ..runway import Bump, RunwayInput
 from .aircraft_pid import optimise_aircraft_pid
 from .gains import gain_setup, parse_feedback, selection, selection_weights
 from .options import DEFAULT, DesignSpec, GainSpec, SolverOptions, ShootingGrid, call_options, check_settle_window
-from .options import PID_OBJECTIVES  # noqa: F401  (re-exported: the command line lists them)
+from .options import OBJECTIVE_UNITS, PID_OBJECTIVES  # noqa: F401  (re-exported: the command line lists them)
 from .result import OptimisationResult, condition_set, pid_result
 from .tuning import check_tuning, tune
 from .ziegler_nichols import pid_model
@@ -64,9 +64,6 @@ QUARTER_DESIGN = {"objective": "wk", "damping_floor": 0.25, "settle_window": 2.0
 QUARTER_GRID = {"h": 1e-3, "block": 2}
 #: IPOPT's iteration limit of optimise_pid (also for an aircraft model: optimise_aircraft_pid's own is 200)
 QUARTER_MAX_ITER = 100
-#: objective name -> unit of its value
-OBJECTIVE_UNITS = {"ise": "(m/s²)²·s", "rms": "m/s²", "peak": "m/s²", "weighted": "(m/s²)²·s", "wk": "m/s²",
-                   "settling": "m²·s²", "h2": "m/s²", "damping": "- (minus the floor ζ)"}
 #: IPOPT's "acceptable level" for the quarter tuning: where the Lyapunov-form constraints are active,
 #: trial steps past them evaluate to NaN and IPOPT's line search cuts its steps, so the dual
 #: infeasibility can stall at 1e-3..1e-2 with the objective stationary (the H2 tuning: 0.7033562

@@ -38,6 +38,9 @@ __all__ = ["DEFAULT", "DesignSpec", "GainSpec", "GearLimits", "SolverOptions", "
 
 #: objectives of the gain tuning: the shooting problem's, the stationary random-runway RMS, the damping floor
 PID_OBJECTIVES = OBJECTIVES + ("h2", "damping")
+#: objective name -> unit of its value
+OBJECTIVE_UNITS = {"ise": "(m/s²)²·s", "rms": "m/s²", "peak": "m/s²", "weighted": "(m/s²)²·s", "wk": "m/s²",
+                   "settling": "m²·s²", "h2": "m/s²", "damping": "- (minus the floor ζ)"}
 #: combinations of several conditions' objectives
 ROBUST = ("worst", "mean")
 

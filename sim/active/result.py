@@ -57,6 +57,9 @@ class OptimisationResult:
     loop : dict
         Gain tuning: loop figures of the optimum (margins, sensitivity peak, closed-loop poles,
         hydraulic cost on the nominal run), when computed.
+    units : dict of str to str
+        Unit of every name of the model (its parameters, states and outputs): the units of the
+        tables of :meth:`to_pandas`.
     """
 
     values: dict
@@ -73,6 +76,7 @@ class OptimisationResult:
     settings: dict = field(default_factory=dict)
     conditions: dict = field(default_factory=dict)
     loop: dict = field(default_factory=dict)
+    units: dict = field(default_factory=dict, repr=False)
 
     @property
     def kp(self):
@@ -93,6 +97,14 @@ class OptimisationResult:
     @property
     def objective_passive(self):
         return self.objective_reference.get("passive")
+
+    def to_pandas(self, kind: str = "gains"):
+        """A pandas table of the result (the extra ``landing-gear[pandas]``): ``kind`` one of
+        ``"gains"``, ``"figures"``, ``"design"``, ``"loop"``, ``"poles"``, ``"conditions"``, as
+        :func:`sim.active.frames.optimisation_frame` makes them (``attrs["units"]`` name → unit)."""
+        from .frames import optimisation_frame
+
+        return optimisation_frame(self, kind)
 
     def to_dict(self) -> dict:
         """JSON-ready dict (keys ``kp``, ``ki``, ``kd``, ``objective``, ``objective_zn``, ...)."""
@@ -377,7 +389,7 @@ def pid_result(tuned, setup, conds, objective, call: str, t_call: float, *, zn_r
                              start=dict(zip(setup.names, (setup.theta0 * setup.scale).tolist())), timings=tuned.timings,
                              settings={**shooting_settings(tuned.prob, tuned.prob.block), "model": setup.model.alias,
                                        **(extra_settings or {})},
-                             conditions=tuned.conditions, loop=loop)
+                             conditions=tuned.conditions, loop=loop, units=setup.model.units)
     if not tuned.success:
         raise OptimisationError(f"IPOPT did not converge for {call}: status {tuned.status!r} after {tuned.iterations} "
                                 f"iterations (best point {values}, objective {J:.6g})", status=tuned.status, best=res)

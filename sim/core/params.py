@@ -243,6 +243,39 @@ class ParameterGroup:
         """Metadata rows: name, default, unit, description, source, rule, table."""
         return [{"name": f.name, "default": f.default, **f.metadata} for f in dataclasses.fields(cls)]
 
+    @classmethod
+    def info_frame(cls):
+        """:meth:`info` as a pandas table (the extra ``landing-gear[pandas]``; docs/guide/interop.md).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Index ``name``; columns ``default`` (a tuple for a table column), ``unit``,
+            ``description``, ``source``, ``rule``, ``table`` (the table's name, or False);
+            ``attrs["units"]`` parameter → unit.
+        """
+        from ..io.frames import record_frame
+
+        df = record_frame(cls.info(), index="name", units=dict.fromkeys(("unit", "description", "source", "rule"), ""),
+                          sequences=True)
+        df.attrs["units"] = {"name": "", **df["unit"].to_dict()}
+        return df
+
+    def to_pandas(self):
+        """This parameter set as a pandas table: :meth:`info_frame` with the set's ``value`` first.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Index ``name``; ``value`` [the row's ``unit``] (a tuple for a table column), then the
+            columns of :meth:`info_frame`.
+        """
+        from ..io.frames import column
+
+        df = self.info_frame()
+        df.insert(0, "value", column([getattr(self, n) for n in df.index]))
+        return df
+
 
 def check_names(cls, values: dict) -> None:
     """Raise :class:`UnknownParameterError` naming every key of ``values`` that ``cls`` lacks.

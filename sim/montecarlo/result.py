@@ -59,6 +59,8 @@ class MonteCarloResult:
     info : dict
         Backend, chunks computed and reused, wall time.
     out : pathlib.Path or None
+    units : dict of str to str
+        Unit of each uncertain parameter column (the model's); the metrics' are in their names.
     """
 
     config: MonteCarloConfig
@@ -68,6 +70,7 @@ class MonteCarloResult:
     theory: dict | None = None
     info: dict = field(default_factory=dict)
     out: Path | None = None
+    units: dict = field(default_factory=dict)
 
     def __getitem__(self, name: str) -> np.ndarray:
         """A column of the table by name, shape (N,)."""
@@ -94,6 +97,46 @@ class MonteCarloResult:
         if self.theory:
             out["frequency_domain"] = dict(self.theory)
         return out
+
+    def to_pandas(self, kind: str = "samples"):
+        """A pandas table of the run (the extra ``landing-gear[pandas]``; docs/guide/interop.md).
+
+        Parameters
+        ----------
+        kind : {"samples", "summary"}
+            ``"samples"``: one row per sample (index ``sample``), the columns of :meth:`to_csv`
+            (``runway_seed`` the exact integer seed, the uncertain parameters, the metrics);
+            ``"summary"``: one row per metric (index ``metric``), its :meth:`statistics` (``ci95`` as
+            ``ci95_low``, ``ci95_high``), its ``unit`` and, for a linear model's RMS metrics, the
+            frequency-domain value ``frequency_domain``.
+
+        Returns
+        -------
+        pandas.DataFrame
+            ``attrs["units"]``: name → unit.
+        """
+        from ..io import frames
+
+        if frames.check_kind(kind, ("samples", "summary")) == "summary":
+            rows = []
+            for m, st in self.statistics().items():
+                lo, hi = st.pop("ci95")
+                row = {"metric": m, **st, "ci95_low": lo, "ci95_high": hi, "unit": frames.suffix_unit(m)}
+                if self.theory:
+                    _, sig, _ = split_metric(m)
+                    row["frequency_domain"] = self.theory.get(sig, math.nan) if m.startswith("rms_") else math.nan
+                rows.append(row)
+            df = frames.record_frame(rows, index="metric", units={"unit": ""})
+            df.attrs["units"] = {"metric": "", "unit": "", **{r["metric"]: r["unit"] for r in rows}}
+            return df
+        pd = frames.pandas()
+        data = {c: self.table[:, j] for j, c in enumerate(self.columns)}
+        data["sample"] = data["sample"].astype(np.int64)
+        data["runway_seed"] = np.array([sampling.runway_seed(self.config.seed, int(i)) for i in data["sample"]], np.int64)
+        df = pd.DataFrame(data).set_index("sample")
+        df.attrs["units"] = {"sample": "", "runway_seed": "", **{c: self.units.get(c, "-") for c in self.config.uncertainty},
+                             **{m: frames.suffix_unit(m) for m in self.metric_names}}
+        return df
 
     def plot_histograms(self, metrics=None, *, bins: int = 30):
         """Histograms of selected metrics (default the RMS ones), with mean and 95 % CI marked.

@@ -163,7 +163,8 @@ def monte_carlo(model="passive", *, samples: int = 100, seed: int = 0, runway_cl
         if theory and plan.model.linear else None
     info.update({"compiled": plan.engine.jit, "substeps": cfg.substeps, "integrator": cfg.integrator or "rk4",
                  "scheduler": execution.scheduler, "workers": execution.workers})
-    res = MonteCarloResult(cfg, columns, table, plan.engine.metric_names, th, info, out)
+    res = MonteCarloResult(cfg, columns, table, plan.engine.metric_names, th, info, out,
+                           {n: plan.model.units.get(n, "-") for n in cfg.uncertainty})
     if out is not None:
         write_text(out / "samples.csv", ",".join(columns) + "\n" + text)
         write_text(out / "summary.json", json.dumps(_json_clean(res.summary()), indent=2) + "\n")

@@ -232,6 +232,36 @@ class LandingCases:
             out["static_drag_case"] = self.static_drag_case()
         return out
 
+    def to_pandas(self, kind: str = "cases"):
+        """A pandas table (the extra ``landing-gear[pandas]``; docs/guide/interop.md), ``attrs["units"]`` name → unit.
+
+        ``kind``: ``"cases"`` one row per energy case (index ``case``, the columns of
+        :meth:`CaseResult.figures` less the checks); ``"checks"`` one row per (case, check): ``value``,
+        ``limit``, ``passed``, ``unit``; ``"spin_up"`` one row per spin-up case of a gear with drag
+        loads (:meth:`SpinUpResult.figures`); ``"combinations"`` their drag/vertical combinations and
+        the static case of CS 25.479(d)(1) (case ``static``).
+        """
+        from ..io import frames
+
+        kind = frames.check_kind(kind, ("cases", "checks", "spin_up", "combinations"))
+        if kind == "cases":
+            return frames.record_frame([{k: v for k, v in r.figures().items() if k != "checks"} for r in self.results],
+                                       index="case", units={"undefined": ""})
+        if kind == "checks":
+            rows = [{"case": r.case.name, "check": k, "value": v, "limit": lim, "passed": ok, "unit": frames.suffix_unit(k)}
+                    for r in self.results for k, (v, lim, ok) in r.checks.items()]
+            return frames.record_frame(rows, index="case", units=dict.fromkeys(("check", "value", "limit", "unit"), "")) \
+                .set_index("check", append=True)
+        if not self.spin_up:
+            raise InputError("no spin-up cases: the gear has no drag loads (a model such as 'nonlinear_drag' has)")
+        if kind == "spin_up":
+            return frames.record_frame([{k: v for k, v in r.figures().items() if k not in ("combinations", "phase_events")}
+                                        for r in self.spin_up], index="case")
+        rows = [{"case": r.case.name, "forward_speed_m_s": r.case.forward_speed, **c} for r in self.spin_up
+                for c in r.combinations()]
+        return frames.record_frame([*rows, {"case": "static", **self.static_drag_case()}], index="case",
+                                   units={"condition": ""}).set_index("condition", append=True)
+
     def static_drag_case(self) -> dict:
         """CS 25.479(d)(1) on the largest vertical (tyre) load of the limit cases: drag 25 % of it."""
         return static_drag_case(max(r.drop.peak_tyre_force for r in self.results if r.case.kind == "limit"))

@@ -312,6 +312,44 @@ class DropResult:
         w.writerows(np.column_stack(list(cols.values())).tolist())
         return write_text(path, buf.getvalue())
 
+    def to_pandas(self, kind: str = "series"):
+        """A pandas table of the drop test (the extra ``landing-gear[pandas]``; docs/guide/interop.md).
+
+        Parameters
+        ----------
+        kind : {"series", "figures", "energy", "events"}
+            ``"series"``: index ``t`` [s], the columns of :meth:`to_csv`; ``"figures"``: :meth:`figures`
+            (a gear's drag figures among them), one row each with ``value`` and ``unit``; ``"energy"``:
+            ``energy.final()``, the terms at the end of the run; ``"events"``: the Coulomb slip law's
+            phase changes of a gear with drag loads (``drag.events``), one row each.
+
+        Returns
+        -------
+        pandas.DataFrame
+            ``attrs["units"]``: name → unit.
+        """
+        from ..errors import InputError
+        from ..io import frames
+
+        kind = frames.check_kind(kind, ("series", "figures", "energy", "events"))
+        if kind in ("figures", "energy"):
+            return frames.quantity_frame(self.figures()) if kind == "figures" else \
+                frames.quantity_frame(self.energy.final(), index="term")
+        if kind == "events":
+            if self.drag is None:
+                raise InputError("events are the phase changes of a gear with drag loads; this drop test has none")
+            keys = ("event", "time_s", "kind", "phase_before", "phase_after", "slip_velocity_m_s", "lock_force_n",
+                    "tyre_force_n")
+            return frames.record_frame([dict(zip(keys, (i, e.time, e.kind, e.before, e.after, e.slip_velocity,
+                                                        e.lock_force, e.tyre_force))) for i, e in
+                                        enumerate(self.drag.events)], index="event", columns=keys, units={"kind": ""})
+        e, module = self.energy, self.params.MODULE
+        cols = {**self.states, **self.outputs, **{f"energy_{k}": getattr(e, k) for k in
+                                                  ("kinetic_in", "gravity_work", "lift_work", "gas", "tyre", "stops")},
+                "energy_residual": e.residual, **({} if self.strut_work is None else {"strut_work": self.strut_work})}
+        units = {n: u for table in (module.STATES, module.OUTPUTS) for n, u, _ in table}
+        return frames.series_frame(self.t, cols, {**units, **{k: "J" for k in cols if k not in units}})
+
     def plot(self, *, fig=None):
         """Force–stroke loop and time histories (stroke, forces, energy) as a matplotlib Figure.
 

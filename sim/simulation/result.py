@@ -158,6 +158,27 @@ class SimulationResult:
             cols.update({f"{k} [{units.get(k, '-')}]": v for k, v in table.items()})
         return cols
 
+    def to_pandas(self):
+        """Every series as a pandas table (the optional extra ``landing-gear[pandas]``).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Index ``t`` [s]; one column per input, state and output (the order of :meth:`columns`),
+            named as the model names them; ``attrs["units"]`` name → unit (``model.units``, ``-``
+            where the model records none).  ``sim.io.frames.with_units(df)`` names the columns
+            ``"name [unit]"``, the header of :meth:`to_csv` (docs/guide/interop.md).
+
+        Examples
+        --------
+        >>> df = simulate("passive").to_pandas()
+        >>> df["body_acceleration"].abs().max(), df.attrs["units"]["body_acceleration"]  # doctest: +SKIP
+        (2.0864669540220118, 'm/s^2')
+        """
+        from ..io.frames import series_frame
+
+        return series_frame(self.t, {**self.inputs, **self.states, **self.outputs}, self.model.units)
+
     def to_csv(self, path) -> Path:
         """Write every series to a CSV file (atomically), one row per output time.
 

@@ -132,6 +132,26 @@ class PinOptimum:
                if self.cases_after is not None else {}),
         }
 
+    def to_pandas(self, kind: str = "profile"):
+        """A pandas table (the extra ``landing-gear[pandas]``; docs/guide/interop.md), ``attrs["units"]`` name → unit.
+
+        ``kind``: ``"profile"`` one row per knot (index ``knot``): ``stroke_m``, ``orifice_area_m2``,
+        ``relative_area`` (to the baseline Ao) and the pin's ``pin_area_m2``; ``"figures"`` the drop-test
+        figures of the ``baseline`` and the ``optimised`` gear side by side, with their ``unit``.
+        """
+        from ...io import frames
+
+        if frames.check_kind(kind, ("profile", "figures")) == "figures":
+            base = frames.quantity_frame(self.baseline.figures())
+            opt = frames.quantity_frame(self.optimised.figures())
+            df = frames.pandas().DataFrame({"baseline": base["value"], "optimised": opt["value"]})
+            df.attrs["units"] = {**opt.attrs["units"], **base.attrs["units"]}
+            df["unit"] = [df.attrs["units"][k] for k in df.index]
+            return df
+        rows = [{"knot": k, "stroke_m": s, "orifice_area_m2": a, "relative_area": r, "pin_area_m2": p} for k, (s, a, r, p)
+                in enumerate(zip(self.strokes.tolist(), self.areas.tolist(), self.relative_areas.tolist(), self.params.pin_a))]
+        return frames.record_frame(rows, index="knot")
+
 
 def optimise_pin(model="nonlinear", params=None, *, sink_speed: float | None = None,
                  stroke_limit: float | None = None, cases=None, landing_mass: float | None = None,
