@@ -145,3 +145,23 @@ def test_one_compiled_rk4_loop_serves_every_runway_and_run_length(tmp_path, monk
     assert len(compiled.COMPILATIONS) - before == 1, compiled.COMPILATIONS[before:]
     c = simulate("passive", runway=Bump(height=0.05), t_end=2.0, substeps=4, jit=False)
     assert not c.info["compiled"] and np.array_equal(a["z1"], c["z1"])  # the interpreter: the same arithmetic
+
+
+def test_a_simulator_keeps_its_input_samples_and_reruns_bit_for_bit(monkeypatch):
+    """A parameter sweep samples the runway once: the kept samples give the fresh run's numbers exactly."""
+    from sim.numerics import integrate
+
+    first = simulate("passive", k1=3.0e5)
+    calls = []
+    real = integrate.input_samples
+    monkeypatch.setattr(integrate, "input_samples", lambda *a: calls.append(1) or real(*a))
+    again = simulate("passive", k1=3.0e5)
+    other = simulate("passive", k1=3.5e5)
+    assert not calls                                        # both reused the kept samples
+    for k in first.states:
+        assert np.array_equal(first.states[k], again.states[k]), k
+    assert not np.array_equal(first.states["z1"], other.states["z1"])
+    integrate.build_simulator.cache_clear()                 # a fresh simulator samples again, the same numbers
+    fresh = simulate("passive", k1=3.5e5)
+    assert calls and all(np.array_equal(fresh.states[k], other.states[k]) for k in fresh.states)
+    assert np.array_equal(fresh.inputs["y"], other.inputs["y"]) and fresh.inputs["y"] is not other.inputs["y"]

@@ -43,6 +43,9 @@ MAX_RK4_STEPS_PER_S = 1e6
 RK4_CHUNK = 200
 #: stage times sampled per call of the runway's evaluator (a few MB of samples at a time)
 SAMPLES_PER_CALL = 2 ** 18
+#: a simulator keeps its runs' input samples (the same runway and grid on every call: a parameter sweep
+#: samples them once) when they are at most this many values (8 MB)
+KEPT_SAMPLES = 2 ** 20
 
 
 def _check_inputs(model, runways: dict, constants: dict) -> None:
@@ -230,7 +233,9 @@ class SampledRK4:
     The run is :data:`RK4_CHUNK` output intervals per call of :func:`rk4_chunk_function`, compiled
     to C (cached on disk by content) when ``jit`` and a compiler allow, else interpreted by
     CasADi (the same arithmetic).  Each call's inputs are sampled by :func:`input_samples`; the
-    last call is padded with its last interval's inputs, and its padding discarded.
+    last call is padded with its last interval's inputs, and its padding discarded.  The samples
+    depend on the runway and the grid only, so a simulator keeps them (up to :data:`KEPT_SAMPLES`
+    values) and the next run with other parameters or another initial state reuses them.
 
     Parameters
     ----------
@@ -253,16 +258,13 @@ class SampledRK4:
         f = model.dynamics
         self._outputs = lambda x, t, u, p: np.array(ca.vertcat(*f(t, x, u, p)[1:])).ravel()
 
-    def __call__(self, x0, p) -> list:
+    def _samples(self):
+        """The grid's inputs U (nu, n + 1), then per block of loop calls its first interval, its
+        interval indices (padded) and its stage inputs q (nu·(2s + 1), padded): a generator."""
         m, n, dt, s = self.model, self.n, self.dt, self.substeps
-        h = dt / s
-        p = np.asarray(p, dtype=float).ravel()
-        nx, nu = len(m.state_names), len(m.input_names)
+        nu, h = len(m.input_names), dt / s
         grid = dt * np.arange(n + 1)
-        U = input_samples(m, self.runways, self.constants, grid)
-        X = np.empty((nx, n + 1))
-        Y = np.empty((len(m.output_names), n + 1))
-        X[:, 0] = x = np.asarray(x0, dtype=float).ravel()
+        yield input_samples(m, self.runways, self.constants, grid)
         offsets = 0.5 * h * np.arange(2 * s + 1)
         per_sampling = RK4_CHUNK * max(1, SAMPLES_PER_CALL // (RK4_CHUNK * (2 * s + 1)))  # intervals
         for j0 in range(0, n, per_sampling):  # the inputs of several loop calls sampled at once
@@ -270,7 +272,25 @@ class SampledRK4:
             k = np.minimum(np.arange(j0, j0 + padded), n - 1)  # the padding repeats the last interval
             times = grid[k][:, None] + offsets[None, :]
             q = input_samples(m, self.runways, self.constants, times.ravel()).reshape(nu, padded, 2 * s + 1)
-            q = q.transpose(2, 0, 1).reshape(-1, padded)
+            yield j0, k, q.transpose(2, 0, 1).reshape(-1, padded)
+
+    def __call__(self, x0, p) -> list:
+        m, n, dt, s = self.model, self.n, self.dt, self.substeps
+        h = dt / s
+        p = np.asarray(p, dtype=float).ravel()
+        nx = len(m.state_names)
+        grid = dt * np.arange(n + 1)
+        kept = getattr(self, "_kept", None)
+        samples = iter(kept) if kept is not None else self._samples()
+        if kept is None and len(m.input_names) * (2 * s + 2) * n <= KEPT_SAMPLES:
+            self._kept = kept = list(samples)
+            samples = iter(kept)
+        U = next(samples)
+        X = np.empty((nx, n + 1))
+        Y = np.empty((len(m.output_names), n + 1))
+        X[:, 0] = x = np.asarray(x0, dtype=float).ravel()
+        per_sampling = RK4_CHUNK * max(1, SAMPLES_PER_CALL // (RK4_CHUNK * (2 * s + 1)))  # intervals
+        for j0, k, q in samples:
             for k0 in range(j0, min(j0 + per_sampling, n), RK4_CHUNK):
                 c = slice(k0 - j0, k0 - j0 + RK4_CHUNK)
                 Xc, Yc = self._loop(x, grid[k[c]][None, :], h, p, q[:, c])
@@ -279,7 +299,7 @@ class SampledRK4:
                 Y[:, k0:k0 + used] = Yc[:, :used]
                 x = Xc[:, used - 1]
         Y[:, n] = self._outputs(X[:, n], grid[n], U[:, n], p)
-        return [X, Y, U]
+        return [X, Y, U.copy()]
 
 
 def symbolic_simulator(model, ufun_key, n_steps: int, dt: float, method: str, substeps: int = 1,
