@@ -295,6 +295,13 @@ class DropResult:
         return out
 
     # output -----------------------------------------------------------------------------------
+    def _series(self) -> dict:
+        """Every time series by name: states, outputs, the energy terms [J] and the absorbed strut energy [J]."""
+        e = self.energy
+        return {**self.states, **self.outputs,
+                **{f"energy_{k}": getattr(e, k) for k in ("kinetic_in", "gravity_work", "lift_work", "gas", "tyre", "stops")},
+                "energy_residual": e.residual, **({} if self.strut_work is None else {"strut_work": self.strut_work})}
+
     def to_csv(self, path):
         """Write every time series and energy term to ``path`` (atomically)."""
         import csv
@@ -302,10 +309,7 @@ class DropResult:
 
         from ..io.atomic import write_text
 
-        cols = {"t": self.t, **self.states, **self.outputs,
-                **{f"energy_{k}": getattr(self.energy, k) for k in
-                   ("kinetic_in", "gravity_work", "lift_work", "gas", "tyre", "stops")},
-                "energy_residual": self.energy.residual, "strut_work": self.strut_work}
+        cols = {"t": self.t, **self._series()}
         buf = io.StringIO()
         w = csv.writer(buf)
         w.writerow(list(cols))
@@ -343,10 +347,7 @@ class DropResult:
             return frames.record_frame([dict(zip(keys, (i, e.time, e.kind, e.before, e.after, e.slip_velocity,
                                                         e.lock_force, e.tyre_force))) for i, e in
                                         enumerate(self.drag.events)], index="event", columns=keys, units={"kind": ""})
-        e, module = self.energy, self.params.MODULE
-        cols = {**self.states, **self.outputs, **{f"energy_{k}": getattr(e, k) for k in
-                                                  ("kinetic_in", "gravity_work", "lift_work", "gas", "tyre", "stops")},
-                "energy_residual": e.residual, **({} if self.strut_work is None else {"strut_work": self.strut_work})}
+        module, cols = self.params.MODULE, self._series()
         units = {n: u for table in (module.STATES, module.OUTPUTS) for n, u, _ in table}
         return frames.series_frame(self.t, cols, {**units, **{k: "J" for k in cols if k not in units}})
 
