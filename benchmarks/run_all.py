@@ -27,6 +27,7 @@ SCRIPTS = {
     "bench_oleo_batch": ([], ["--samples", "4", "--t-end", "2", "--no-scipy"]),
     "bench_optimisers": ([], ["--runs", "1", "--cold-runs", "1", "--only", "optimise_pid default", "--no-peer"]),
     "bench_report": (["--runs", "1"], ["--runs", "1", "--quick"]),
+    "bench_identify": ([], []),
 }
 
 

@@ -20,6 +20,7 @@ _LAZY = {"discretise": ".numerics.exact.discretise", "LinearModel": ".core.linea
          "optimise_pid": ".active.optimise", "active_study": ".active.study",
          "ziegler_nichols": ".active.ziegler_nichols", "h2_bound": ".active.bound",
          "speed_scan": ".shimmy.spectrum", "stability_map": ".shimmy.maps", "design_damper": ".shimmy.design",
+         "identify": ".identification.fit",  # parameter identification from drop-test records
          # option objects of the optimisers and the Monte Carlo (frozen; the flat keywords fill them)
          "DesignSpec": ".active.options", "ShootingGrid": ".active.options", "SolverOptions": ".numerics.options",
          "PinSpec": ".oleo.pin.options", "PinGrid": ".oleo.pin.options", "TimeGrid": ".montecarlo.options",
@@ -32,7 +33,7 @@ __all__ = ["Bump", "DamperSpec", "DesignSpec", "Execution", "LandingSpeeds", "Li
            "SolverOptions", "TimeGrid", "active_study", "design_gear", "discretise", "drop_test", "export_fmu", "h2_bound",
            "landing_cases", "monte_carlo", "optimise_aircraft_pid", "optimise_damping", "optimise_pid",
            "optimise_pin", "parametric_study", "simulate", "size_shock_absorber", "speed_scan", "stability_map",
-           "design_damper", "ziegler_nichols"]
+           "design_damper", "ziegler_nichols", "identify"]
 
 
 def __getattr__(name: str):

@@ -13,7 +13,8 @@ NOTEBOOKS = sorted((Path(__file__).resolve().parent.parent / "notebooks").glob("
 def test_notebooks_exist():
     assert [p.name for p in NOTEBOOKS] == ["01_derivation.ipynb", "02_seed_reproduction.ipynb",
                                            "03_optimisation.ipynb", "04_active_limit.ipynb", "05_shimmy.ipynb",
-                                           "06_shimmy_nonlinear.ipynb", "07_two_stage.ipynb", "08_spin_up.ipynb"]
+                                           "06_shimmy_nonlinear.ipynb", "07_two_stage.ipynb", "08_spin_up.ipynb",
+                                           "09_identification.ipynb"]
 
 
 #: the optimisation notebooks compile and solve NLPs (about 50 s and 40 s from an empty cache): pytest -m slow

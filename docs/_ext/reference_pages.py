@@ -30,6 +30,8 @@ API_GROUPS = {
                                       "sim.covariance"],
     "Nose-gear shimmy": ["sim.shimmy.spectrum", "sim.shimmy.maps", "sim.shimmy.design", "sim.shimmy.figures",
                          "sim.shimmy.cycles", "sim.shimmy.floquet"],
+    "Identification": ["sim.identification.fit", "sim.identification.records", "sim.identification.result", "sim.identification.uncertainty",
+                       "sim.io.param_file"],
     "Interoperability": ["sim.export.fmu"],
     "Errors, traits, files": ["sim.errors", "sim.core.traits", "sim.core.tables", "sim.io.atomic", "sim.io.frames"],
     "Derivation (SymPy)": ["derive.symbols", "derive.description", "derive.elements", "derive.controllers",

@@ -21,7 +21,7 @@ from .simulate import nonlinear  # noqa: F401  (nonlinear gear starts from stati
 #: subcommand modules in help order; each defines register(subparsers) -> None and sets
 #: ``func(args) -> int`` on its parser with ``set_defaults(func=...)``.
 COMMANDS = ["regenerate", "derive", "simulate", "study", "report", "montecarlo", "tune", "optimise", "drop", "cases",
-            "size", "modes", "bound", "shimmy", "export"]
+            "size", "modes", "bound", "shimmy", "export", "fit"]
 
 
 def build_parser() -> argparse.ArgumentParser:

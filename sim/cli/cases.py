@@ -7,6 +7,7 @@ import sys
 
 from .common import (add_dir_option, add_json_option, add_set_option, parse_overrides, print_json, print_table,
                      resolve_model, streamed_outputs)
+from .common import add_param_file_option
 from .tables import add_table_options, table_overrides
 
 #: exit status when the run completed but a case fails its limits (0: every case passes; 1: an error)
@@ -73,6 +74,7 @@ def register(sub) -> None:
     add_json_option(p)
     p.add_argument("--plot", metavar="FILE", help="write a PNG of the force-stroke loops of the cases")
     p.set_defaults(func=run)
+    add_param_file_option(p)  # after func: reads the file before run
 
 
 def run(args) -> int:

@@ -99,22 +99,24 @@ def resolve_model(args):
 
 
 def parse_overrides(items) -> dict[str, float]:
-    """``["k1=2e5", ...]`` → ``{"k1": 200000.0}``.
+    """``["k1=2e5", ...]`` → ``{"k1": 200000.0}``, on top of a ``--param-file``'s values.
 
     Parameters
     ----------
     items : list of str
+        ``args.overrides``; after :func:`add_param_file_option` read a file, it also carries the
+        file's values (``from_file``), which ``--set`` overrides.
 
     Returns
     -------
-    dict of str to float
+    dict of str to float (a table column: tuple of float)
 
     Raises
     ------
     ParameterError
         On a malformed item or a non-numeric value.
     """
-    out: dict[str, float] = {}
+    out: dict = dict(getattr(items, "from_file", {}))  # a --param-file's values; --set overrides them
     given: dict[str, str] = {}
     for item in items:
         name, sep, value = item.partition("=")
@@ -129,6 +131,89 @@ def parse_overrides(items) -> dict[str, float]:
             raise ParameterError(f"--set {name} needs a number in SI units, got {value!r}") from None
         given[name] = value.strip()
     return out
+
+
+class _WithFileValues(list):
+    """The ``--set`` items of a command, carrying the values of its ``--param-file`` (``from_file``)."""
+
+    from_file: dict = {}
+
+
+def add_param_file_option(parser) -> None:
+    """Add ``--param-file FILE``: start from the parameter set of a TOML parameter file.
+
+    Call it after ``parser.set_defaults(func=run)``: the command then reads the file before it runs
+    (:func:`load_param_file`), and every :func:`parse_overrides` of its ``--set`` items returns the
+    file's values with ``--set`` on top.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+    """
+    import functools
+
+    parser.add_argument("--param-file", metavar="FILE",
+                        help="start from the parameters of a TOML parameter file (SI units; written by "
+                             "`landing-gear fit --param-out`); --set overrides its values")
+    run = parser.get_default("func")
+
+    @functools.wraps(run)
+    def run_with_file(args):
+        load_param_file(args)
+        return run(args)
+
+    parser.set_defaults(func=run_with_file)
+
+
+def load_param_file(args) -> dict:
+    """Read ``args.param_file`` (if given) for ``args.model`` and attach its values to ``args.overrides``.
+
+    The file must be for ``--model``; a command whose ``--model`` defaults to None (``drop``,
+    ``cases``: the model follows from other options) checks the values against the file's own
+    model.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``param_file``, ``model`` (and ``dir``) and ``overrides``.
+
+    Returns
+    -------
+    dict
+        The file's values [SI] (empty without a file).
+
+    Raises
+    ------
+    InputError
+        The file cannot be read or is malformed, or it is for another model.
+    ParameterError, UnknownParameterError
+        A value outside its rule, or a name the model does not have.
+    """
+    from ..core.model import get_model, resolve
+    from ..io.param_file import read_param_file
+
+    path = getattr(args, "param_file", None)
+    if path is None:
+        return {}
+    if getattr(args, "model", None) is None:  # a command that picks its model later (drop, cases): the file's
+        pf = read_param_file(path)
+        model = get_model(pf.model)
+        pf = read_param_file(path, model.units)
+    else:
+        model = resolve_model(args)
+        pf = read_param_file(path, model.units)
+        try:
+            name = resolve(pf.model, model.directory)
+        except InputError:
+            name = pf.model
+        if name != model.name:
+            raise InputError(f"--param-file {path} holds parameters of model {pf.model!r}, not of --model {args.model} "
+                             f"({model.name})")
+    model.params(**pf.values)  # every name known, every value within its rule
+    items = _WithFileValues(args.overrides or [])
+    items.from_file = dict(pf.values)
+    args.overrides = items
+    return pf.values
 
 
 def _clean(obj):
@@ -181,8 +266,8 @@ def print_table(rows, title: str = "") -> None:
 
 
 #: argument attributes that name files or folders the commands read, and those they write
-INPUT_PATHS = ("file", "profile", "pin", "tyre_curve", "dir")
-OUTPUT_PATHS = ("csv", "plot", "pin_out", "out")
+INPUT_PATHS = ("file", "profile", "pin", "tyre_curve", "dir", "param_file")
+OUTPUT_PATHS = ("csv", "plot", "pin_out", "out", "param_out")
 #: commands whose ``--out`` is a folder they fill (checked before the work starts)
 FOLDER_OUTPUTS = ("montecarlo", "study", "report")
 

@@ -9,6 +9,7 @@ import sys
 from ..errors import InputError
 from .common import (add_dir_option, add_json_option, add_set_option, parse_overrides, print_json, print_table,
                      resolve_model, streamed_outputs)
+from .common import add_param_file_option
 from .tables import add_table_options, table_overrides
 
 UNITS = {"peak_strut_force_n": "N", "peak_tyre_force_n": "N", "load_factor": "", "max_stroke_m": "m",
@@ -56,6 +57,7 @@ def register(sub) -> None:
     p.add_argument("--csv", metavar="FILE", help="write every time series and energy term to FILE")
     p.add_argument("--plot", metavar="FILE", help="write a PNG of the force-stroke loop and time histories")
     p.set_defaults(func=run)
+    add_param_file_option(p)  # after func: reads the file before run
 
 
 def run(args) -> int:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from .common import (add_dir_option, add_json_option, add_set_option, help_models, vertical, parse_overrides, print_json,
                      print_table, resolve_model)
+from .common import add_param_file_option
 
 
 def _uncertainty(items) -> dict:
@@ -64,6 +65,7 @@ def register(sub) -> None:
     add_set_option(p)
     add_json_option(p)
     p.set_defaults(func=run)
+    add_param_file_option(p)  # after func: reads the file before run
 
 
 def run(args) -> int:

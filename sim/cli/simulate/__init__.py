@@ -16,6 +16,7 @@ from ...simulation.simulate import simulate
 from ...simulation.validity import bottoming_report
 from ..common import (add_dir_option, add_json_option, add_set_option, help_models, vertical, parse_overrides, print_json,
                      print_table, resolve_model, streamed_outputs)
+from ..common import add_param_file_option
 
 #: the 1-cosine bump of the passive study: height [m], length [m], start [s]
 BUMP_DEFAULTS = {"bump_height": 0.06, "bump_length": 44.0, "bump_start": 0.5}
@@ -54,6 +55,7 @@ def register(sub) -> None:
     for extend in EXTENSIONS:
         extend(p)
     p.set_defaults(func=run)
+    add_param_file_option(p)  # after func: reads the file before run (the hooks' --set values include it)
 
 
 def run(args) -> int:
